@@ -1,0 +1,47 @@
+"""Dialogue scripts (``lingua run``): one turn per line, ``#`` comments, ``@`` directives.
+
+After each utterance the session ticks until it is idle or waiting for the person, bounded by
+``max_ticks``. Scripts run the same way from the CLI, the tests and the web viewer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+from lingua_bt.dialogue.session import Line, Session
+
+
+@dataclass(frozen=True)
+class Turn:
+    kind: str  # "say" | "directive"
+    text: str
+    line_no: int
+
+
+def read_script(lines: Iterable[str]) -> Iterator[Turn]:
+    for number, raw in enumerate(lines, 1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        if line.startswith("@"):
+            yield Turn("directive", line, number)
+        else:
+            text = line[2:].strip() if line[:2].upper() == "H:" else line
+            yield Turn("say", text, number)
+
+
+def run_script(session: Session, turns: Iterable[Turn], max_ticks: int = 20_000) -> Iterator[Line]:
+    """Play a script; yields each new transcript line as it happens."""
+    seen = len(session.transcript)
+    for turn in turns:
+        if turn.kind == "directive":
+            note = session.domain.directive(turn.text)
+            if note:
+                session.transcript.append(Line("#", note))
+            session.run_until_idle(max_ticks)
+        else:
+            session.hear(turn.text)
+            session.run_until_idle(max_ticks)
+        yield from session.transcript[seen:]
+        seen = len(session.transcript)

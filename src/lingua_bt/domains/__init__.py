@@ -1,0 +1,16 @@
+"""The simulated robots, by name."""
+
+from __future__ import annotations
+
+from lingua_bt.domains.base import Domain
+from lingua_bt.domains.tabletop import Tabletop
+from lingua_bt.errors import UsageError
+
+DOMAINS: dict[str, type[Domain]] = {"tabletop": Tabletop}
+
+
+def make_domain(name: str) -> Domain:
+    try:
+        return DOMAINS[name]()
+    except KeyError:
+        raise UsageError(f"Unknown domain {name!r} (known: {', '.join(sorted(DOMAINS))}).") from None

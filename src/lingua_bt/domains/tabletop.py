@@ -1,0 +1,251 @@
+"""The tabletop arm (the paper's Franka Panda): sorting coloured blocks.
+
+World (metres): a table (also called "home") centred at the origin, a bin and a box beside it, a
+gripper above the table, and blocks spawned on the table by ``@spawn block color=red on=table``.
+Motion is simulated at a fixed speed, so a move takes several ticks; relations come from geometry:
+``on(x, table)`` and ``in(x, bin|box)`` are region tests, ``visible(x)`` holds for a block on the
+table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from py_trees.common import Status
+
+from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.errors import UsageError
+from lingua_bt.memory.method import Method
+from lingua_bt.trees.actions import Action
+from lingua_bt.world.kb import KnowledgeBase, Position, Thing
+
+SPEED = 0.5  # m/s
+GRASP_TICKS = 3
+HOVER = 0.3  # height of the gripper above a target
+REGIONS = {  # centre (x, y), half-size (x, y), surface height
+    "table": ((0.0, 0.0), (0.5, 0.4), 0.0),
+    "bin": ((0.9, 0.35), (0.15, 0.15), -0.2),
+    "box": ((0.9, -0.35), (0.15, 0.15), -0.1),
+}
+
+
+class Tabletop(Domain):
+    name = "tabletop"
+    description = "a robot arm at a table with a bin and a box, sorting coloured blocks"
+
+    def type_parents(self) -> dict[str, str]:
+        return {"object": "thing", "block": "object", "place": "thing", "container": "place",
+                "surface": "place", "bin": "container", "box": "container", "table": "surface",
+                "gripper": "thing", "robot": "thing"}
+
+    def build(self) -> None:
+        kb = self.kb
+        kb.add(Thing("table", "table", position=(0.0, 0.0, 0.0), names=("home",)))
+        kb.add(Thing("bin", "bin", position=(0.9, 0.35, -0.2)))
+        kb.add(Thing("box", "box", position=(0.9, -0.35, -0.1)))
+        kb.add(Thing("gripper", "gripper", {"open": True, "holding": None, "moving": False}, (0.0, 0.0, HOVER)))
+        kb.add(Thing("robot", "robot"))
+        kb.register_relation("on", _on)
+        kb.register_relation("in", _in)
+        kb.register_relation("holding", _holding)
+        kb.register_relation("empty", lambda kb, a, b: b is None and a == "gripper"
+                             and kb["gripper"].attributes["holding"] is None)
+        kb.register_relation("open", lambda kb, a, b: b is None and kb[a].attributes.get("open")
+                             is True)
+        kb.register_relation("at", lambda kb, a, b: b is not None and a == "gripper"
+                             and _distance(kb[a].position, target_position(kb, b)) < 1e-6)
+        kb.register_relation("visible", lambda kb, a, b: b is None and kb[a].type == "block"
+                             and not kb["gripper"].attributes["moving"] and _on(kb, a, "table"))
+        self.directives["spawn"] = self._spawn
+
+    def primitives(self) -> list[Method]:
+        return [
+            primitive("open", "g: gripper", eff=["open(?g)", "empty(?g)"],
+                      doc="Open the gripper, releasing what it holds."),
+            primitive("close", "g: gripper", eff=["not open(?g)"],
+                      doc="Close the gripper, grasping what is under it."),
+            primitive("move_to", "target: thing", eff=["at(gripper, ?target)"],
+                      doc="Move the gripper above a thing or place."),
+            primitive("see", "x: thing", doc="Succeed while a matching thing is visible."),
+            primitive("stop", doc="Stop moving."),
+        ]
+
+    def action_classes(self) -> dict[str, type[Action]]:
+        return {"open": OpenGripper, "close": CloseGripper, "move_to": MoveTo, "see": See,
+                "stop": Stop}
+
+    def physics(self, dt: float) -> None:
+        held = self.kb["gripper"].attributes["holding"]
+        if held is not None and held in self.kb:
+            gx, gy, gz = self.kb["gripper"].position
+            self.kb[held].position = (gx, gy, gz - 0.05)
+
+    # --- directives ---------------------------------------------------------------------
+    def _spawn(self, args: list[str], options: dict[str, str]) -> str | None:
+        """``@spawn block color=red on=table [at=x,y]``: a new block appears."""
+        if args != ["block"]:
+            raise UsageError("Usage: @spawn block color=<colour> [on=table] [at=x,y]")
+        where = options.pop("on", "table")
+        if where not in REGIONS:
+            raise UsageError(f"@spawn: unknown place {where!r} (table, bin or box).")
+        spot = options.pop("at", None)
+        block_id = self.kb.new_id("block")
+        if spot:
+            try:
+                x, y = (float(v) for v in spot.split(","))
+            except ValueError:
+                raise UsageError(f"@spawn: bad position {spot!r} (try at=0.1,-0.2).") from None
+        else:
+            x, y = self._free_spot(where)
+        surface = REGIONS[where][2]
+        self.kb.add(Thing(block_id, "block", dict(options), (x, y, surface)))
+        return f"(a {options.get('color', '')} block appears on the {where})".replace("  ", " ")
+
+    def _free_spot(self, where: str) -> tuple[float, float]:
+        (cx, cy), (hx, hy), _ = REGIONS[where]
+        taken = [t.position for t in self.kb.things("block")]
+        for i in range(64):
+            x = cx - hx + 0.1 + (i % 4) * 0.2
+            y = cy - hy + 0.1 + (i // 4) * 0.15
+            if all(_distance((x, y, 0), (p[0], p[1], 0)) > 0.08 for p in taken):
+                return round(x, 3), round(y, 3)
+        return cx, cy
+
+
+def _distance(a: Position, b: Position) -> float:
+    return math.dist(a, b)
+
+
+def _in_region(kb: KnowledgeBase, thing: str, region: str) -> bool:
+    if region not in REGIONS or thing not in kb or thing == region:
+        return False
+    (cx, cy), (hx, hy), surface = REGIONS[region]
+    x, y, z = kb[thing].position
+    return abs(x - cx) <= hx and abs(y - cy) <= hy and abs(z - surface) < 0.02
+
+
+def _on(kb: KnowledgeBase, a: str, b: str | None) -> bool:
+    return b == "table" and kb[a].type == "block" and _in_region(kb, a, "table")
+
+
+def _in(kb: KnowledgeBase, a: str, b: str | None) -> bool:
+    return b in ("bin", "box") and kb[a].type == "block" and _in_region(kb, a, b)
+
+
+def _holding(kb: KnowledgeBase, a: str, b: str | None) -> bool:
+    return a == "gripper" and b is not None and kb["gripper"].attributes["holding"] == b
+
+
+def target_position(kb: KnowledgeBase, thing_id: str) -> Position:
+    """Where the gripper goes to reach a thing: above it (the table's "home" is its centre)."""
+    x, y, z = kb[thing_id].position
+    if thing_id == "table":
+        return (0.0, 0.0, HOVER)
+    if kb[thing_id].type == "block":
+        return (x, y, z + 0.05)
+    return (x, y, HOVER)
+
+
+class TabletopAction(Action):
+    @property
+    def gripper(self) -> Thing:
+        return self.rt.kb["gripper"]
+
+
+class MoveTo(TabletopAction):
+    """Move at a fixed speed; RUNNING until there, cancellable (the arm stops where it is)."""
+
+    primitive = "move_to"
+
+    def __init__(self, args: Sequence[str] = (), name: str | None = None) -> None:
+        super().__init__(args, name)
+        self.target: Position = (0.0, 0.0, 0.0)
+        self.last = 0.0
+
+    def start(self) -> None:
+        self.target = target_position(self.rt.kb, self.args[-1])
+        self.last = self.rt.clock.now()
+        self.gripper.attributes["moving"] = True
+
+    def step(self) -> Status:
+        now = self.rt.clock.now()
+        budget, self.last = SPEED * (now - self.last), now
+        pos = self.gripper.position
+        gap = _distance(pos, self.target)
+        if gap <= budget or gap < 1e-9:
+            self.gripper.position = self.target
+            self.gripper.attributes["moving"] = False
+            return Status.SUCCESS
+        f = budget / gap
+        x, y, z = (p + (t - p) * f for p, t in zip(pos, self.target))
+        self.gripper.position = (x, y, z)
+        return Status.RUNNING
+
+    def cancel(self) -> None:
+        self.gripper.attributes["moving"] = False
+
+
+class _Timed(TabletopAction):
+    ticks = GRASP_TICKS
+
+    def start(self) -> None:
+        self.left = self.ticks
+
+    def step(self) -> Status:
+        self.left -= 1
+        if self.left > 0:
+            return Status.RUNNING
+        return self.finish()
+
+    def finish(self) -> Status:
+        return Status.SUCCESS
+
+
+class OpenGripper(_Timed):
+    primitive = "open"
+
+    def finish(self) -> Status:
+        gripper = self.gripper
+        held = gripper.attributes["holding"]
+        if held is not None and held in self.rt.kb:
+            x, y, _ = gripper.position
+            self.rt.kb[held].position = (x, y, _surface_below(x, y))
+        gripper.attributes.update(open=True, holding=None)
+        return Status.SUCCESS
+
+
+class CloseGripper(_Timed):
+    primitive = "close"
+
+    def finish(self) -> Status:
+        gripper = self.gripper
+        if gripper.attributes["holding"] is None:
+            under = [b for b in self.rt.kb.things("block")
+                     if _distance(target_position(self.rt.kb, b.id), gripper.position) < 0.03]
+            gripper.attributes["holding"] = under[0].id if under else None
+        gripper.attributes["open"] = False
+        return Status.SUCCESS
+
+
+class See(TabletopAction):
+    primitive = "see"
+
+    def step(self) -> Status:
+        if self.rt.kb.holds("visible", self.args[0]):
+            return Status.SUCCESS
+        return self.fail(f"I can't see the {self.rt.kb[self.args[0]].describe()}.")
+
+
+class Stop(TabletopAction):
+    primitive = "stop"
+
+    def step(self) -> Status:
+        return Status.SUCCESS
+
+
+def _surface_below(x: float, y: float) -> float:
+    for (cx, cy), (hx, hy), surface in (REGIONS["bin"], REGIONS["box"], REGIONS["table"]):
+        if abs(x - cx) <= hx and abs(y - cy) <= hy:
+            return surface
+    return -0.8  # the floor

@@ -1,0 +1,174 @@
+"""The ``lingua`` command: a thin layer over the library.
+
+Exit codes: 0 success (for ``run``: the script ran to its end, whatever the robot did); 1 the input
+was not understood (``parse``); 2 a usage error (bad option, missing file, unknown domain). Errors
+are one clear line on stderr, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from rich.console import Console
+
+from lingua_bt import __version__
+from lingua_bt.errors import LinguaError, UsageError
+
+EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="lingua", description="Teach a robot new tasks in plain English.")
+    p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    parse = sub.add_parser("parse", help="parse an instruction and print its tree")
+    parse.add_argument("text", nargs="*", help="the instruction")
+    parse.add_argument("--json", action="store_true", help="print the frame as JSON")
+    parse.add_argument("--jsonl", metavar="FILE", help="parse one utterance per line of FILE "
+                       "('-' for stdin), print one JSON object per line")
+
+    def robot(cmd: argparse.ArgumentParser) -> None:
+        cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+        cmd.add_argument("--methods", metavar="DIR", help="methods directory (default "
+                         "$LINGUA_METHODS or the user data directory)")
+        cmd.add_argument("--show-tree", action="store_true", help="print the tree after each turn")
+        cmd.add_argument("--max-ticks", type=int, default=20_000,
+                         help="tick budget per turn (default 20000)")
+
+    chat = sub.add_parser("chat", help="talk to a simulated robot")
+    robot(chat)
+    run = sub.add_parser("run", help="play a dialogue script")
+    robot(run)
+    run.add_argument("script", help="script file (one turn per line)")
+    run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
+    demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
+    demo.add_argument("--methods", metavar="DIR", help="methods directory (default: a fresh copy "
+                      "of the shipped examples)")
+    demo.add_argument("--show-tree", action="store_true")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    console, errors = Console(highlight=False), Console(stderr=True, highlight=False)
+    try:
+        args = build_parser().parse_args(argv)
+        return COMMANDS[args.command](args, console)
+    except LinguaError as err:
+        errors.print(f"lingua: {err.message}", markup=False)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        return 130
+
+
+# --- commands ---------------------------------------------------------------------------------
+def cmd_parse(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.pipeline import parse_json
+
+    if args.jsonl:
+        source = sys.stdin if args.jsonl == "-" else _open(args.jsonl)
+        for line in source:
+            print(json.dumps(parse_json(line.rstrip("\n")), ensure_ascii=False), flush=False)
+        return EXIT_OK
+    if not args.text:
+        raise UsageError("lingua parse: give an instruction, e.g. lingua parse \"pick up the block\"")
+    out = parse_json(" ".join(args.text))
+    if args.json:
+        print(json.dumps(out, ensure_ascii=False))
+    elif out["ok"]:
+        console.print(out["tree"] or json.dumps(out["frame"]), markup=False)
+    else:
+        console.print(out["error"]["message"], markup=False)
+    return EXIT_OK if out["ok"] else EXIT_NOT_UNDERSTOOD
+
+
+def _open(path: str):  # type: ignore[no-untyped-def]
+    try:
+        return open(path, encoding="utf-8", errors="replace")
+    except OSError as err:
+        raise UsageError(f"can't read {path}: {err.strerror}") from None
+
+
+def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from lingua_bt.dialogue.session import Session
+    from lingua_bt.domains import make_domain
+    from lingua_bt.memory.store import default_methods_dir
+
+    methods = Path(args.methods) if args.methods else default_methods_dir()
+    return Session.open(make_domain(args.domain), methods)
+
+
+def cmd_run(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.dialogue.script import read_script, run_script
+
+    script = _open(args.script)
+    session = _session(args)
+    for line in run_script(session, read_script(script), args.max_ticks):
+        _print_line(console, line)
+        if args.show_tree and line.speaker == "H":
+            console.print(session.tree_text(), markup=False)
+    if args.state_json:
+        Path(args.state_json).write_text(json.dumps(session.domain.state(), indent=1) + "\n")
+    return EXIT_OK
+
+
+def cmd_chat(args: argparse.Namespace, console: Console) -> int:
+    session = _session(args)
+    console.print(f"[bold]lingua chat[/] — {session.domain.description}. "
+                  "Type an instruction; @directives work too; Ctrl-D to quit.")
+    for line in session.transcript:
+        _print_line(console, line)
+    seen = len(session.transcript)
+    while True:
+        try:
+            text = console.input("[bold cyan]H:[/] ").strip()
+        except EOFError:
+            console.print()
+            return EXIT_OK
+        if not text:
+            continue
+        try:
+            if text.startswith("@"):
+                session.domain.directive(text)
+            else:
+                session.hear(text)
+            session.run_until_idle(args.max_ticks)
+        except UsageError as err:
+            console.print(err.message, markup=False)
+            continue
+        for line in session.transcript[seen:]:
+            if line.speaker != "H":
+                _print_line(console, line)
+        seen = len(session.transcript)
+        if args.show_tree:
+            console.print(session.tree_text(), markup=False)
+
+
+def cmd_demo(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces.demo import run_demo
+
+    return run_demo(console, Path(args.methods) if args.methods else None, args.show_tree)
+
+
+def _print_line(console: Console, line: object) -> None:
+    speaker = getattr(line, "speaker", "")
+    text = getattr(line, "text", str(line))
+    style = {"H": "bold cyan", "R": "bold green", "#": "dim"}.get(speaker, "")
+    console.print(f"[{style}]{speaker}:[/] " if speaker != "#" else "", end="")
+    console.print(text, markup=False, style="dim" if speaker == "#" else None)
+
+
+COMMANDS = {"parse": cmd_parse, "run": cmd_run, "chat": cmd_chat, "demo": cmd_demo}
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,314 @@
+# Closed-class words of the language stage, written by hand.
+#
+# Each section maps a surface form (one or more words) to what the tagger needs. Multi-word entries
+# ("next to", "as soon as") are matched longest first. A word may appear in several sections: the tagger
+# offers every category it has and the parser's search picks the one the grammar accepts.
+#
+# Keep this file small and explicit; open-class words (nouns, verbs, adjectives, adverbs) come from the
+# WordNet lexicon.
+
+format: 1
+
+# determiner -> [cardinality kind, n]. "the" is exact 1 for a singular noun and all for a plural one.
+determiners:
+  the: [exact, 1]
+  a: [exact, 1]
+  an: [exact, 1]
+  all: [all, null]
+  every: [all, null]
+  each: [all, null]
+  both: [exact, 2]
+  some: [any, null]
+  any: [any, null]
+  this: [exact, 1]
+  that: [exact, 1]
+  these: [all, null]
+  those: [all, null]
+  another: [exact, 1]
+  other: [any, null]
+  enough: [any, null]
+  more: [any, null]
+  several: [any, null]
+  few: [any, null]
+  many: [any, null]
+  no: [exact, 0]
+
+# Words that can stand alone as a noun phrase ("take that", "put everything on the table").
+pronoun_nouns:
+  everything: all
+  anything: any
+  something: any
+  all: all
+  both: both
+  some: any
+  any: any
+  this: this
+  that: that
+  these: these
+  those: those
+  one: one
+  ones: one
+  rest: the
+
+# Anaphoric pronouns resolved against earlier objects; possessive forms modify a noun.
+pronouns: [it, them, they, itself, themselves]
+possessives:
+  its: anaphora
+  their: anaphora
+  your: agent
+  my: speaker
+  our: speaker
+you: [you, yourself]
+speaker: [me, us, myself, ourselves, i, we]
+
+# Prepositions, normalised for method names (docs/notation.md).
+prepositions:
+  in: in
+  into: in
+  inside: in
+  inside of: in
+  within: in
+  on: "on"
+  onto: "on"
+  upon: "on"
+  on top of: "on"
+  at: at
+  to: to
+  towards: to
+  toward: to
+  from: from
+  out of: out_of
+  off: "off"
+  off of: "off"
+  with: with
+  without: without
+  by: by
+  near: near
+  beside: beside
+  next to: next_to
+  in front of: in_front_of
+  behind: behind
+  under: under
+  underneath: under
+  beneath: under
+  below: under
+  over: over
+  above: above
+  across: across
+  around: around
+  through: through
+  along: along
+  along with: with
+  against: against
+  between: between
+  among: among
+  for: for
+  of: of
+  up: up
+  down: down
+  out: out
+  about: about
+  after: after
+  before: before
+
+# Particles of phrasal verbs ("pick up", "throw out", "turn on", "put away").
+particles: [up, down, "on", "off", in, out, away, back, over, around, aside, together, apart, through, along]
+
+conjunctions:
+  and: and
+  or: or
+  but: and
+  plus: and
+  as well as: and
+  and/or: or
+
+then_words: [then, "after that", afterwards, afterward, next, "and then", later, "after this", finally]
+
+numbers:
+  one: 1
+  two: 2
+  three: 3
+  four: 4
+  five: 5
+  six: 6
+  seven: 7
+  eight: 8
+  nine: 9
+  ten: 10
+  eleven: 11
+  twelve: 12
+  thirteen: 13
+  fourteen: 14
+  fifteen: 15
+  sixteen: 16
+  seventeen: 17
+  eighteen: 18
+  nineteen: 19
+  twenty: 20
+  thirty: 30
+  forty: 40
+  fifty: 50
+  sixty: 60
+  ninety: 90
+  hundred: 100
+  a couple of: 2
+  a few: 3
+  half: 0.5
+  half a: 0.5
+  half an: 0.5
+
+frequencies:
+  twice: 2
+  thrice: 3
+
+# Control words: category names are grammar terminals.
+control:
+  if: IF
+  when: WHEN
+  once: WHEN
+  as soon as: WHEN
+  after: WHEN
+  whenever: WHENEVER
+  every time: WHENEVER
+  each time: WHENEVER
+  until: UNTIL
+  till: UNTIL
+  til: UNTIL
+  unless: UNLESS
+  while: WHILE
+  as long as: WHILE
+  else: ELSE
+  otherwise: ELSE
+  or else: ELSE
+  times: TIMES
+  time: TIMES
+  keep: KEEP
+  keep on: KEEP
+  repeatedly: FOREVER
+  continuously: FOREVER
+  continually: FOREVER
+  forever: FOREVER
+  constantly: FOREVER
+  again and again: FOREVER
+  for: FOR
+  not: NOT
+  never: NEVER
+  do: DO
+  does: DO
+  did: DO
+  is: BE
+  are: BE
+  am: BE
+  was: BE
+  were: BE
+  be: BE
+  been: BE
+  gets: BE
+  becomes: BE
+  has: HAVE
+  have: HAVE
+  there: THERE
+  that: REL
+  which: REL
+  who: REL
+  where: REL
+  how: HOW
+  what: WHAT
+  to: TO
+  "'s": GEN
+  "?": QMARK
+  ",": COMMA
+  ".": STOP
+  ";": STOP
+  "!": STOP
+  ":": COMMA
+  forget: FORGET
+  using: USING
+
+# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
+fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
+          "robot", "okay now", "go ahead and", "can you", "could you", "would you", "will you",
+          "i want you to", "i would like you to", "you should", "you need to", "you must", "try to",
+          "make sure to", "be sure to", "lets", "let's", "first", "firstly", "second", "secondly",
+          "lastly", "preferably", "immediately", "as well", "etc",
+          "all the way", "right away", "by yourself", "neatly", "evenly", "properly"]
+
+# Time units in seconds.
+time_units:
+  second: 1
+  seconds: 1
+  sec: 1
+  secs: 1
+  s: 1
+  minute: 60
+  minutes: 60
+  min: 60
+  mins: 60
+  hour: 3600
+  hours: 3600
+  hr: 3600
+  hrs: 3600
+
+# "X of Y": X gives way to what it holds (amount words and containers).
+amount_words: [cup, cups, bag, bags, bottle, bottles, can, cans, box, boxes, bowl, bowls, glass, glasses,
+               mug, mugs, jar, jars, scoop, scoops, spoonful, spoonfuls, squirt, squirts, piece, pieces,
+               slice, slices, pack, packs, packet, packets, carton, cartons, plate, plates, pot, pots,
+               bunch, handful, pinch, dash, drop, drops, amount, bit, lot, lots, pair, pairs, couple,
+               tablespoon, teaspoon, spoon, kettle, pitcher, serving, servings, portion, portions,
+               container, containers, bucket, tub, loaf, stack, pile, sack, case, cup-full, bit,
+               ounce, ounces, liter, liters, litre, gallon, quart, pint, quantity, half, third, thirds,
+               quarter, kind, sort, type, package, packages]
+quantifier_words: [all, some, any, each, both, none, most, one, two, three, four, five, rest, few, many,
+                   several, half, either, neither, every]
+
+# Words answering a question, ending a lesson or cancelling.
+dialogue:
+  yes: affirmative
+  yeah: affirmative
+  yep: affirmative
+  yup: affirmative
+  sure: affirmative
+  ok: affirmative
+  okay: affirmative
+  right: affirmative
+  correct: affirmative
+  exactly: affirmative
+  no: negative
+  nope: negative
+  nah: negative
+  wrong: negative
+  try: terminal
+  try it: terminal
+  done: terminal
+  that is it: terminal
+  that is all: terminal
+  that is everything: terminal
+  i am done: terminal
+  finished: terminal
+  stop: cancel
+  never mind: cancel
+  nevermind: cancel
+  cancel: cancel
+  forget it: cancel
+  abort: cancel
+
+# Verbs of motion that take a destination but no object ("walk to the fridge").
+motion_verbs: [go, walk, come, run, drive, head, return, travel, proceed, step, navigate, sit, stand, wait,
+               look, stay, move]
+# Verbs whose prepositional phrase is their destination, source or content by default.
+pp_verbs: [put, place, pour, move, bring, take, set, add, transfer, drop, dump, throw, carry, insert, lay,
+           fill, empty, serve, give, hand, load, push, pull, slide, stack, arrange, toss, position, return,
+           scoop, sprinkle, spread, squeeze, drizzle, rinse, wash, mix, stir, heat, cook, boil, microwave,
+           hang, plug, connect, attach, remove, get, turn, switch, wipe, clean, cover, top, walk, go, come,
+           replace, keep, leave, store, organize, organise, gather, collect, fetch, grab, pick, discard,
+           dispose, open, close, change, set, hook, line, seat, shift, relocate, drag, rotate, face, look]
+# After these verbs the object is complete: a following "on the table"/"from the fridge" describes it.
+complete_object_verbs: [pick, grab, get, take, fetch, find, grasp, hold, lift, collect, gather, remove,
+                        open, close, clean, wash, use, see, choose, select, turn, switch, toggle, start,
+                        play, watch, eat, drink, cook, boil, heat, prepare, make]
+# The prepositions that usually begin a destination/source for those verbs despite the default above.
+directional_prepositions: [to, in, into, "on", onto, next_to, in_front_of, from, out_of, "off", under,
+                           behind, near, beside, by, over, with, for, inside, toward, towards, against,
+                           on_top_of, above, across, around, through, between, among, at, along]
+# Sensing verbs: a clause with one of these can be a condition ("you see a block").
+sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe]

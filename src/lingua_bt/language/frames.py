@@ -1,0 +1,390 @@
+"""Semantic frames: the plain-data meaning of an utterance.
+
+Frames are what the parser produces and what the compiler, the dialogue and the method store consume
+(the JSON contract is ``shared/docs/frames.md``). Every frame is a frozen dataclass with a ``type``
+tag, ``to_dict`` and a matching ``frame_from_dict``; tuples stand for lists so frames hash and compare
+by value.
+
+Two frame types are internal and never produced by the parser: ``param`` (a method parameter inside a
+stored method body) and ``ref`` (an argument already grounded to object ids when a method expands).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+from typing import Any, ClassVar, Union
+
+Json = dict[str, Any]
+
+
+@dataclass(frozen=True)
+class Cardinality:
+    """How many referents a description asks for: exactly n, any one, all, or a count."""
+
+    kind: str = "exact"  # exact | any | all | count
+    n: int | None = 1
+
+    def to_dict(self) -> Json:
+        return {"kind": self.kind, "n": self.n}
+
+    @staticmethod
+    def from_dict(d: Json) -> Cardinality:
+        return Cardinality(d.get("kind", "exact"), d.get("n"))
+
+
+class Frame:
+    """Base of all frames; ``type`` names the frame in JSON."""
+
+    type: ClassVar[str] = "frame"
+
+    def to_dict(self) -> Json:
+        out: Json = {"type": self.type}
+        for f in fields(self):  # type: ignore[arg-type]
+            out[f.name.rstrip("_")] = _encode(getattr(self, f.name))
+        return out
+
+
+def _encode(value: Any) -> Any:
+    if isinstance(value, (Frame, Cardinality)):
+        return value.to_dict()
+    if isinstance(value, Relation):
+        return value.to_dict()
+    if isinstance(value, tuple):
+        return [_encode(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _encode(v) for k, v in value.items()}
+    return value
+
+
+@dataclass(frozen=True)
+class Relation:
+    """A prepositional modifier of an object: "on the table"."""
+
+    preposition: str
+    object: Frame
+
+    def to_dict(self) -> Json:
+        return {"preposition": self.preposition, "object": self.object.to_dict()}
+
+
+@dataclass(frozen=True)
+class ObjectFrame(Frame):
+    """A description to ground in the world: "the two red blocks on the table"."""
+
+    type: ClassVar[str] = "object"
+    noun: str
+    adjectives: tuple[str, ...] = ()
+    determiner: str | None = None
+    cardinality: Cardinality = field(default_factory=Cardinality)
+    relations: tuple[Relation, ...] = ()
+    negated_adjectives: tuple[str, ...] = ()
+    text: str = ""
+    amount: str | None = None  # "1 cup of water" keeps "1 cup" here
+
+    def __str__(self) -> str:
+        return self.text or self.noun
+
+
+@dataclass(frozen=True)
+class Anaphora(Frame):
+    """A pronoun ("it", "them"), resolved against the dialogue topic when possible."""
+
+    type: ClassVar[str] = "anaphora"
+    word: str
+    resolved: Frame | None = None
+
+    def __str__(self) -> str:
+        return str(self.resolved) if self.resolved is not None else self.word
+
+
+@dataclass(frozen=True)
+class Agent(Frame):
+    """"you": the robot."""
+
+    type: ClassVar[str] = "agent"
+
+    def __str__(self) -> str:
+        return "you"
+
+
+@dataclass(frozen=True)
+class Speaker(Frame):
+    """"me" / "us": the person."""
+
+    type: ClassVar[str] = "speaker"
+
+    def __str__(self) -> str:
+        return "me"
+
+
+@dataclass(frozen=True)
+class SetFrame(Frame):
+    """Several objects given to one verb: "the bottle, can and chips"."""
+
+    type: ClassVar[str] = "set"
+    items: tuple[Frame, ...]
+    connective: str = "and"
+
+    def __str__(self) -> str:
+        return f" {self.connective} ".join(str(i) for i in self.items)
+
+
+@dataclass(frozen=True)
+class Param(Frame):
+    """A parameter of a stored method body (internal)."""
+
+    type: ClassVar[str] = "param"
+    name: str
+    noun: str = ""
+
+    def __str__(self) -> str:
+        return self.noun or self.name
+
+
+@dataclass(frozen=True)
+class Ref(Frame):
+    """An argument already grounded to object ids (internal)."""
+
+    type: ClassVar[str] = "ref"
+    ids: tuple[str, ...]
+    noun: str = ""
+
+    def __str__(self) -> str:
+        return self.noun or ",".join(self.ids)
+
+
+@dataclass(frozen=True)
+class Task(Frame):
+    """One action to do, matched to a method by ``name`` and argument types."""
+
+    type: ClassVar[str] = "task"
+    name: str
+    verb: str
+    particle: str | None = None
+    args: tuple[Frame, ...] = ()
+    negated: bool = False
+    text: str = ""
+    adverbs: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return self.text or " ".join([self.name, *map(str, self.args)])
+
+
+@dataclass(frozen=True)
+class Statement(Frame):
+    """A fact told to the robot ("this is the kitchen"); compiled like a task."""
+
+    type: ClassVar[str] = "statement"
+    name: str
+    args: tuple[Frame, ...] = ()
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Assertion(Frame):
+    """A condition on the world: "it is red", "the block is on the table"."""
+
+    type: ClassVar[str] = "assertion"
+    subject: Frame
+    property: Json  # {"adjective": "red"} or {"preposition": "on", "object": Frame}
+    negated: bool = False
+    told: bool = False  # said as a fact ("the block is red") rather than tested
+
+    def to_dict(self) -> Json:
+        prop = dict(self.property)
+        if isinstance(prop.get("object"), Frame):
+            prop["object"] = prop["object"].to_dict()
+        return {"type": self.type, "subject": self.subject.to_dict(), "property": prop,
+                "negated": self.negated, "told": self.told}
+
+    def __hash__(self) -> int:
+        return hash((self.subject, tuple(sorted((k, str(v)) for k, v in self.property.items())),
+                     self.negated))
+
+
+@dataclass(frozen=True)
+class Not(Frame):
+    """Negation of a condition or a task ("do not touch ...")."""
+
+    type: ClassVar[str] = "not"
+    child: Frame
+
+
+@dataclass(frozen=True)
+class Sequence(Frame):
+    type: ClassVar[str] = "sequence"
+    children: tuple[Frame, ...]
+
+
+@dataclass(frozen=True)
+class Selector(Frame):
+    type: ClassVar[str] = "selector"
+    children: tuple[Frame, ...]
+
+
+@dataclass(frozen=True)
+class If(Frame):
+    type: ClassVar[str] = "if"
+    condition: Frame
+    then: Frame
+    else_: Frame | None = None
+
+
+@dataclass(frozen=True)
+class When(Frame):
+    """A trigger: one-shot (when/once) or persistent (whenever/every time)."""
+
+    type: ClassVar[str] = "when"
+    condition: Frame
+    body: Frame
+    persistent: bool = False
+
+
+@dataclass(frozen=True)
+class While(Frame):
+    type: ClassVar[str] = "while"
+    condition: Frame
+    body: Frame
+
+
+@dataclass(frozen=True)
+class Until(Frame):
+    type: ClassVar[str] = "until"
+    condition: Frame
+    body: Frame
+
+
+@dataclass(frozen=True)
+class Repeat(Frame):
+    type: ClassVar[str] = "repeat"
+    times: int | None
+    body: Frame
+
+
+@dataclass(frozen=True)
+class ForDuration(Frame):
+    type: ClassVar[str] = "for_duration"
+    seconds: float
+    body: Frame
+
+
+@dataclass(frozen=True)
+class Affirmative(Frame):
+    type: ClassVar[str] = "affirmative"
+
+
+@dataclass(frozen=True)
+class Negative(Frame):
+    type: ClassVar[str] = "negative"
+
+
+@dataclass(frozen=True)
+class Terminal(Frame):
+    """"try", "done", "that's it": end of a lesson."""
+
+    type: ClassVar[str] = "terminal"
+
+
+@dataclass(frozen=True)
+class Question(Frame):
+    """A question to the robot: "how do you put the block away?", "what are you doing?"."""
+
+    type: ClassVar[str] = "question"
+    kind: str  # how | what_doing | other
+    task: Frame | None = None
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Forget(Frame):
+    """"forget how to put the block away"."""
+
+    type: ClassVar[str] = "forget"
+    task: Frame
+
+
+@dataclass(frozen=True)
+class Cancel(Frame):
+    """"stop", "never mind": cancel what is running or being asked."""
+
+    type: ClassVar[str] = "cancel"
+
+
+FrameLike = Union[Frame, None]
+
+FRAME_TYPES: dict[str, type[Frame]] = {
+    cls.type: cls
+    for cls in (ObjectFrame, Anaphora, Agent, Speaker, SetFrame, Param, Ref, Task, Statement,
+                Assertion, Not, Sequence, Selector, If, When, While, Until, Repeat, ForDuration,
+                Affirmative, Negative, Terminal, Question, Forget, Cancel)
+}
+
+
+def frame_from_dict(d: Json) -> Frame:
+    """Rebuild a frame from its ``to_dict`` form (used by the method store and tests)."""
+    cls = FRAME_TYPES[d["type"]]
+    kwargs: dict[str, Any] = {}
+    for f in fields(cls):  # type: ignore[arg-type]
+        key = f.name.rstrip("_")
+        if key not in d:
+            continue
+        kwargs[f.name] = _decode(f.name, d[key])
+    return cls(**kwargs)
+
+
+def _decode(name: str, value: Any) -> Any:
+    if name == "cardinality":
+        return Cardinality.from_dict(value)
+    if name == "relations":
+        return tuple(Relation(r["preposition"], frame_from_dict(r["object"])) for r in value)
+    if name == "property":
+        prop = dict(value)
+        if isinstance(prop.get("object"), dict):
+            prop["object"] = frame_from_dict(prop["object"])
+        return prop
+    if isinstance(value, dict) and "type" in value:
+        return frame_from_dict(value)
+    if isinstance(value, list):
+        return tuple(_decode(name, v) for v in value)
+    return value
+
+
+def walk(frame: Frame):  # type: ignore[no-untyped-def]
+    """Yield a frame and every frame inside it, depth first."""
+    yield frame
+    for f in fields(frame):  # type: ignore[arg-type]
+        value = getattr(frame, f.name)
+        for item in value if isinstance(value, tuple) else (value,):
+            if isinstance(item, Frame):
+                yield from walk(item)
+            elif isinstance(item, Relation):
+                yield from walk(item.object)
+        if isinstance(value, dict) and isinstance(value.get("object"), Frame):
+            yield from walk(value["object"])
+
+
+def map_frames(frame: Frame, fn) -> Frame:  # type: ignore[no-untyped-def]
+    """Rebuild a frame bottom-up, replacing each sub-frame ``x`` by ``fn(x)``."""
+    changes: dict[str, Any] = {}
+    for f in fields(frame):  # type: ignore[arg-type]
+        value = getattr(frame, f.name)
+        new = _map_value(value, fn)
+        if new is not value:
+            changes[f.name] = new
+    rebuilt = replace(frame, **changes) if changes else frame  # type: ignore[type-var]
+    return fn(rebuilt)
+
+
+def _map_value(value: Any, fn) -> Any:  # type: ignore[no-untyped-def]
+    if isinstance(value, Frame):
+        return map_frames(value, fn)
+    if isinstance(value, Relation):
+        obj = map_frames(value.object, fn)
+        return value if obj is value.object else Relation(value.preposition, obj)
+    if isinstance(value, tuple):
+        items = tuple(_map_value(v, fn) for v in value)
+        return value if all(a is b for a, b in zip(items, value)) else items
+    if isinstance(value, dict) and isinstance(value.get("object"), Frame):
+        obj = map_frames(value["object"], fn)
+        return value if obj is value["object"] else {**value, "object": obj}
+    return value

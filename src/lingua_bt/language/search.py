@@ -1,0 +1,125 @@
+"""Bounded best-first search over the tag lattice, driving lark's LALR parse table.
+
+The grammar (grammar.lark) is LALR(1) over word categories; the tagger gives every word several
+categories with costs. A search node is an LALR stack (states and values) after a prefix of the
+lattice, with the total cost of the categories chosen so far. Nodes are expanded cheapest first (ties:
+deepest first, so the search behaves like a greedy parse until something fails). A category the LALR
+table does not accept in the node's state is rejected by one dictionary lookup, so dead readings cost
+almost nothing; an accepted one copies the two stacks (values are lark trees, shared, never mutated).
+
+Besides the lattice, the search may insert a GLUE token (a missing conjunction: "get the water pour it
+into the bowl") before a word that can be a verb, at a cost.
+
+The work is bounded twice: at most ``max_results`` complete parses and at most ``max_expansions`` node
+expansions, so no utterance can explode; the caller scores the complete parses it gets.
+"""
+
+from __future__ import annotations
+
+import heapq
+from dataclasses import dataclass
+from typing import Any
+
+from lark import Lark, Token, Tree
+from lark.parsers.lalr_analysis import Shift
+
+from lingua_bt.language.tagging import Alt
+
+GLUE_COST = 2.2
+
+
+@dataclass(frozen=True)
+class Parse:
+    """One complete parse: the lark tree and the summed cost of its categories."""
+
+    tree: Tree
+    cost: float
+
+
+@dataclass
+class SearchOutcome:
+    parses: list[Parse]
+    furthest: int  # furthest lattice position any reading reached (for error messages)
+    expansions: int
+
+
+class LatticeParser:
+    """Runs the best-first search for one compiled grammar."""
+
+    def __init__(self, lark: Lark) -> None:
+        conf = lark.parse_interactive("").parser_state.parse_conf
+        self._states: dict[Any, dict[str, tuple[Any, Any]]] = conf.states
+        self._callbacks = conf.callbacks
+        self._start = conf.start_state
+        self._end = conf.end_state
+
+    def _feed(self, states: list[Any], values: list[Any], token: Token, is_end: bool) -> Any:
+        """Feed one token to (copies of) the stacks; return (states, values, result) or None."""
+        table = self._states
+        callbacks = self._callbacks
+        while True:
+            action = table[states[-1]].get(token.type)
+            if action is None:
+                return None
+            kind, arg = action
+            if kind is Shift:
+                states.append(arg)
+                values.append(token)
+                return states, values, None
+            size = len(arg.expansion)
+            if size:
+                children = values[-size:]
+                del states[-size:]
+                del values[-size:]
+            else:
+                children = []
+            value = callbacks[arg](children)
+            goto = table[states[-1]][arg.origin.name]
+            states.append(goto[1])
+            values.append(value)
+            if is_end and states[-1] == self._end:
+                return states, values, value
+
+    def search(self, lattice: list[list[Alt]], max_results: int = 6, max_expansions: int = 1500,
+               glue_before: set[int] | None = None) -> SearchOutcome:
+        """Best-first search for up to ``max_results`` complete parses of the lattice."""
+        n = len(lattice)
+        glue_before = glue_before or set()
+        heap: list[tuple[float, int, int, int, list[Any], list[Any], bool]] = []
+        counter = 0
+        heapq.heappush(heap, (0.0, 0, counter, 0, [self._start], [], False))
+        parses: list[Parse] = []
+        furthest = 0
+        expansions = 0
+        table = self._states
+        while heap and expansions < max_expansions and len(parses) < max_results:
+            cost, _, _, pos, states, values, glued = heapq.heappop(heap)
+            expansions += 1
+            furthest = max(furthest, pos)
+            if pos == n:
+                end = self._feed(list(states), list(values), Token("$END", "", 0, 0, 0), True)
+                if end is not None and end[2] is not None:
+                    parses.append(Parse(end[2], cost))
+                continue
+            accepted = table[states[-1]]
+            for k, alt in enumerate(lattice[pos]):
+                if alt.term is None:
+                    counter += 1
+                    heapq.heappush(heap, (cost + alt.cost, -(pos + alt.length), counter,
+                                          pos + alt.length, states, values, False))
+                    continue
+                if alt.term not in accepted:
+                    continue
+                tok = Token(alt.term, alt.value, start_pos=pos, line=pos + alt.length, column=k)
+                fed = self._feed(list(states), list(values), tok, False)
+                if fed is None:
+                    continue
+                counter += 1
+                heapq.heappush(heap, (cost + alt.cost, -(pos + alt.length), counter,
+                                      pos + alt.length, fed[0], fed[1], False))
+            if pos in glue_before and not glued and "GLUE" in accepted:
+                fed = self._feed(list(states), list(values), Token("GLUE", "", start_pos=pos), False)
+                if fed is not None:
+                    counter += 1
+                    heapq.heappush(heap, (cost + GLUE_COST, -pos, counter, pos, fed[0], fed[1], True))
+        return SearchOutcome(parses, furthest, expansions)

@@ -1,0 +1,302 @@
+"""Tagging: every token gets the grammar categories it may have, each with a cost.
+
+The result is a lattice: ``alternatives[i]`` lists the ways to read the words starting at token
+``i``. An alternative names a grammar terminal (or ``None``: skip the words, for fillers), how many
+tokens it covers (multi-word entries: "next to", "as soon as", WordNet compounds "ice cream"), the
+normalised value the semantics needs (lemma, canonical preposition, number, cardinality) and a cost
+(lower = likelier). The parser's search walks the lattice best-first, so tagging never commits to a
+reading; it only orders them.
+
+Sources, in this order: hand-written closed-class words (``data/closed_class.yaml``), then the WordNet
+lexicon's open-class readings, then a noun fallback for unknown words (costly: a name like "xbox" is
+only accepted where the grammar wants a noun). Costs come from the lexicon's weights plus a few
+contextual preferences that need only the neighbouring words (a verb is likely at the start of a
+clause, a noun after a determiner, "and" before a verb joins tasks rather than nouns).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
+from typing import Any
+
+import yaml
+
+from lingua_bt.language.lexicon import Lexicon
+from lingua_bt.language.tokens import Token
+
+UNKNOWN_NOUN_COST = 2.5
+FALLBACK_NOUN_COST = 3.5
+_FORM_TERMS = {"NN": "NOUN", "NNS": "NOUN", "NNP": "NOUN", "VB": "VERB", "VBP": "VERB", "VBZ": "VERBZ",
+               "VBD": "VERBD", "VBN": "VERBD", "VBG": "VING", "JJ": "ADJ", "JJR": "ADJ",
+               "JJS": "ADJ", "RB": "ADV", "RBR": "ADV", "RBS": "ADV"}
+_BE_AFTER = {"it", "that", "there", "what", "here", "where", "who", "he", "she", "this", "which"}
+_CLAUSE_BREAK = {"COMMA", "AND", "THEN", "OR", "ELSE", "TOV", "STOP", "IF", "WHEN", "UNTIL", "WHILE"}
+# Control words that are also ordinary words and keep their lexicon readings.
+_ALSO_OPEN = {"keep", "time", "once", "after", "forget", "there", "done", "finished", "stop", "try",
+              "cancel", "right", "correct", "sure", "ok", "okay", "back", "away", "aside", "together",
+              "apart", "one", "left", "while", "wrong", "set", "can", "have", "has", "does", "do",
+              "using", "rest", "more", "other", "few", "half", "first", "next", "last", "lastly"}
+
+
+@dataclass(frozen=True)
+class Alt:
+    """One reading of the words at a lattice position."""
+
+    term: str | None  # grammar terminal; None = skip these words
+    length: int
+    value: str  # lemma or canonical closed-class value
+    form: str  # Penn tag, or the closed-class section it came from
+    cost: float
+    info: Any = None  # cardinality (kind, n), number value, seconds per time unit...
+    unknown: bool = False
+
+
+@dataclass(frozen=True)
+class ClosedClass:
+    """The closed-class data, indexed by first word: entry -> [(terminal, value, form, info)]."""
+
+    entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]]
+    by_first: dict[str, list[tuple[str, ...]]]
+    data: dict[str, Any]
+
+    def words(self, section: str) -> set[str]:
+        value = self.data.get(section) or ()
+        return set(value)
+
+
+@lru_cache(maxsize=1)
+def closed_class() -> ClosedClass:
+    """Load ``closed_class.yaml`` once."""
+    text = files("lingua_bt.language.data").joinpath("closed_class.yaml").read_text("utf-8")
+    data = yaml.safe_load(text)
+    entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]] = {}
+
+    def add(phrase: str, term: str | None, value: str, form: str, info: Any = None) -> None:
+        key = tuple(str(phrase).split())
+        entries.setdefault(key, []).append((term, value, form, info))
+
+    for word, card in data["determiners"].items():
+        add(word, "DET", word, "determiner", tuple(card))
+    for word, det in data["pronoun_nouns"].items():
+        add(word, "PN", word, "pronoun_noun", det)
+    for word in data["pronouns"]:
+        add(word, "PRON", {"they": "them", "themselves": "them", "itself": "it"}.get(word, word), "pronoun")
+    for word, kind in data["possessives"].items():
+        add(word, "POSS", word, "possessive", kind)
+    for word in data["you"]:
+        add(word, "YOU", "you", "you")
+    for word in data["speaker"]:
+        add(word, "ME", "me", "speaker")
+    for word, canon in data["prepositions"].items():
+        add(word, "OF" if word == "of" else "PREP", canon, "preposition")
+    for word in data["particles"]:
+        add(word, "PART", word, "particle")
+    for word, kind in data["conjunctions"].items():
+        term = "AND" if kind == "and" else "OR"
+        add(word, term, kind, "conjunction")
+        add(word, "NP" + term, kind, "conjunction")
+    for word in data["then_words"]:
+        add(word, "THEN", "then", "then")
+    for word, n in data["numbers"].items():
+        add(word, "NUM", str(n), "number", n)
+    for word, n in data["frequencies"].items():
+        add(word, "FREQ", str(n), "frequency", n)
+    for word, term in data["control"].items():
+        add(word, term, str(word), "control")
+        if term == "COMMA":
+            add(word, "NPCOMMA", ",", "control")
+    for word in data["fillers"]:
+        add(word, None, str(word), "filler")
+    for word, seconds in data["time_units"].items():
+        add(word, "TIMEUNIT", str(word), "time_unit", seconds)
+    for word, kind in data["dialogue"].items():
+        add(word, "DIALOG", kind, "dialogue")
+    by_first: dict[str, list[tuple[str, ...]]] = {}
+    for key in entries:
+        by_first.setdefault(key[0], []).append(key)
+    for keys in by_first.values():
+        keys.sort(key=len, reverse=True)
+    return ClosedClass(entries, by_first, data)
+
+
+def prepare(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
+    """Split or join hyphenated words the lexicon does not know ("x-box" -> "xbox"? no: "x" "box")."""
+    out: list[Token] = []
+    for tok in tokens:
+        word = tok.text
+        if "-" in word and not lexicon.is_word(word) and word not in closed_class().by_first:
+            joined = word.replace("-", "")
+            if lexicon.is_word(joined):
+                out.append(Token(joined, tok.start, tok.end))
+                continue
+            pos = tok.start
+            for part in word.split("-"):
+                out.append(Token(part, pos, pos + len(part)))
+                pos += len(part) + 1
+            continue
+        out.append(tok)
+    return out
+
+
+def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
+    """The lattice of alternatives per token position (see the module docstring)."""
+    cc = closed_class()
+    words = [t.text for t in tokens]
+    n = len(words)
+    lattice: list[list[Alt]] = [[] for _ in range(n)]
+    for i, word in enumerate(words):
+        alts = lattice[i]
+        prev = words[i - 1] if i else ""
+        nxt = words[i + 1] if i + 1 < n else ""
+        closed_here = False
+        for key in cc.by_first.get(word, ()):
+            if tuple(words[i:i + len(key)]) != key:
+                continue
+            closed_here = closed_here or len(key) == 1
+            bonus = -0.3 * (len(key) - 1)
+            for term, value, form, info in cc.entries[key]:
+                alts.extend(_closed_alts(term, value, form, info, key, i, words, lexicon, bonus))
+        if word == "'s":
+            if prev in _BE_AFTER:
+                alts.append(Alt("BE", 1, "is", "control", 0.0))
+            else:
+                alts.append(Alt("GEN", 1, "'s", "genitive", 0.0))
+                alts.append(Alt("PLURAL_S", 1, "s", "plural", 0.8))
+                alts.append(Alt("BE", 1, "is", "control", 1.5))
+        elif _is_number(word):
+            value = _number(word)
+            term = "TNUM" if nxt in ("times", "time") else "NUM"
+            alts.append(Alt(term, 1, word, "number", 0.0, value))
+        if not closed_here or word in _ALSO_OPEN:
+            alts.extend(_open_alts(word, i, words, lexicon, penalty=1.0 if closed_here else 0.0))
+            alts.extend(_compound_alts(i, words, lexicon))
+        if not alts and word[0].isalnum():
+            alts.append(Alt("NOUN", 1, word, "NN", UNKNOWN_NOUN_COST, unknown=True))
+        _contextual(alts, i, words, lattice)
+        lattice[i] = _dedupe(alts)
+    return lattice
+
+
+def _closed_alts(term: str | None, value: str, form: str, info: Any, key: tuple[str, ...], i: int,
+                 words: list[str], lexicon: Lexicon, bonus: float) -> list[Alt]:
+    """Alternatives of one closed-class entry, adjusted by its neighbours."""
+    length = len(key)
+    nxt = words[i + length] if i + length < len(words) else ""
+    cost = bonus
+    if term == "NUM" and nxt in ("times", "time"):
+        term = "TNUM"
+    if term == "DIALOG" and len(words) > length:
+        cost += 1.0  # inside a longer utterance "try"/"done" are more likely ordinary words
+    if term in ("AND", "NPAND", "OR", "NPOR", "COMMA", "NPCOMMA"):
+        verb_next = _likely_verb(nxt, lexicon)
+        wants_task = term in ("AND", "OR", "COMMA")
+        cost += 0.0 if wants_task == verb_next else 0.6
+    if term == "REL":
+        cost += 0.5
+    if term == "PN" and key == ("that",):
+        cost += 0.2
+    out = [Alt(term, length, value, form, cost, info)]
+    if key == ("to",):
+        # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
+        if _likely_verb(nxt, lexicon):
+            out.append(Alt("TOV", 1, "to", "control", 0.8))
+    if term == "FOR" and key == ("for",):
+        out = [Alt("FOR", 1, "for", "control", 0.0 if _duration_ahead(words, i + 1) else 3.0)]
+        out.append(Alt("PREP", 1, "for", "preposition", 0.0 if not _duration_ahead(words, i + 1) else 2.0))
+    return out
+
+
+def _open_alts(word: str, i: int, words: list[str], lexicon: Lexicon, penalty: float) -> list[Alt]:
+    """Alternatives from the lexicon's open-class readings."""
+    readings = lexicon.readings(word)
+    out: list[Alt] = []
+    if readings:
+        top = max(r.weight for r in readings)
+        for r in readings:
+            term = _FORM_TERMS.get(r.form)
+            if term is None:
+                continue
+            cost = min(2.0, 0.4 * (top - r.weight)) + penalty
+            if term == "ADV":
+                out.append(Alt(None, 1, r.lemma, r.form, cost + 0.3))
+            out.append(Alt(term, 1, r.lemma, r.form, cost))
+        if not any(a.term == "NOUN" for a in out):
+            out.append(Alt("NOUN", 1, word, "NN", FALLBACK_NOUN_COST))
+    return out
+
+
+def _compound_alts(i: int, words: list[str], lexicon: Lexicon) -> list[Alt]:
+    """WordNet noun compounds spelled out over several tokens ("living room", "garbage can")."""
+    out: list[Alt] = []
+    for parts in lexicon.compounds(words[i], "noun"):
+        k = len(parts)
+        if k < 2 or k > 3 or i + k > len(words):
+            continue
+        span = words[i:i + k]
+        if list(parts[:-1]) != span[:-1]:
+            continue
+        last = span[-1]
+        if last != parts[-1] and lexicon.singular(last) != parts[-1]:
+            continue
+        out.append(Alt("NOUN", k, " ".join(parts), "NNS" if last != parts[-1] else "NN", -0.2))
+        break
+    return out
+
+
+def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Alt]]) -> None:
+    """Prefer verbs at the start of a clause and nouns after a determiner."""
+    if not alts:
+        return
+    starts_clause = i == 0 or any(a.term in _CLAUSE_BREAK for a in lattice[i - 1]) or \
+        any(a.term is None for a in lattice[i - 1])
+    after_det = i > 0 and any(a.term in ("DET", "POSS", "NUM") for a in lattice[i - 1])
+    for k, a in enumerate(alts):
+        if starts_clause and a.term == "VERB":
+            alts[k] = Alt(a.term, a.length, a.value, a.form, min(a.cost, 0.1) - 0.2, a.info)
+        elif starts_clause and a.term == "NOUN" and i == 0:
+            alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.0, a.info, a.unknown)
+        elif after_det and a.term in ("VERB", "VERBZ"):
+            alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.5, a.info)
+
+
+def _dedupe(alts: list[Alt]) -> list[Alt]:
+    best: dict[tuple[str | None, int, str, str], Alt] = {}
+    for a in alts:
+        key = (a.term, a.length, a.value, a.form if a.term in ("NOUN", "DET", "PREP") else "")
+        if key not in best or a.cost < best[key].cost:
+            best[key] = a
+    return sorted(best.values(), key=lambda a: a.cost)
+
+
+def _likely_verb(word: str, lexicon: Lexicon) -> bool:
+    """Whether a word's likeliest open-class reading (near the top) is a base-form verb."""
+    if not word:
+        return False
+    readings = lexicon.readings(word)
+    if not readings:
+        return False
+    top = readings[0].weight
+    return any(r.form in ("VB", "VBP") and r.weight >= top - 1.5 for r in readings)
+
+
+def _duration_ahead(words: list[str], j: int) -> bool:
+    """True when "for" starts a duration: "for 30 minutes", "for an hour", "for half a minute"."""
+    units = closed_class().data["time_units"]
+    return any(w in units for w in words[j:j + 4])
+
+
+def _is_number(word: str) -> bool:
+    return word[:1].isdigit() and all(c.isdigit() or c in "./" for c in word)
+
+
+def _number(word: str) -> float:
+    try:
+        if "/" in word:
+            a, b = word.split("/", 1)
+            return float(a) / float(b)
+        return float(word)
+    except (ValueError, ZeroDivisionError):
+        return math.nan

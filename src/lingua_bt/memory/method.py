@@ -1,0 +1,172 @@
+"""Methods: what the robot knows how to do.
+
+A method is described once (label, typed parameters, preconditions, effects, body, doc) and that one
+description serves the compiler (expanding a Subtree), the planner (preconditions and effects), the
+method store (files) and the viewer. A *primitive* method is carried out by a domain action; a
+*composite* method's body is a frame whose ``param`` frames stand for its parameters.
+
+Conditions are ground-able atoms ``(predicate, term, term?)`` where a term starting with ``?`` names a
+parameter (``("at", "robot", "?place")``) and any other term is a constant object id.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from lingua_bt.language.frames import (
+    Frame,
+    ObjectFrame,
+    Param,
+    Sequence,
+    Task,
+    frame_from_dict,
+    walk,
+)
+
+FORMAT = 1
+
+
+@dataclass(frozen=True)
+class Parameter:
+    name: str
+    type: str = "thing"
+
+    def __str__(self) -> str:
+        return f"{self.name}: {self.type}"
+
+
+@dataclass(frozen=True)
+class Condition:
+    """A (possibly negated) atom over parameters and constants."""
+
+    predicate: str
+    terms: tuple[str, ...]
+    negated: bool = False
+
+    def __str__(self) -> str:
+        atom = f"{self.predicate}({', '.join(self.terms)})"
+        return f"not {atom}" if self.negated else atom
+
+    def bind(self, binding: dict[str, str]) -> Condition:
+        """Replace ``?param`` terms by the object ids they are bound to."""
+        terms = tuple(
+            binding.get(t[1:], t) if t.startswith("?") else t for t in self.terms
+        )
+        return Condition(self.predicate, terms, self.negated)
+
+    def to_dict(self) -> Any:
+        atom = [self.predicate, *self.terms]
+        return {"not": atom} if self.negated else atom
+
+    @staticmethod
+    def from_dict(value: Any) -> Condition:
+        if isinstance(value, dict):
+            return Condition(value["not"][0], tuple(value["not"][1:]), True)
+        return Condition(value[0], tuple(value[1:]))
+
+    @staticmethod
+    def parse(text: str) -> Condition:
+        """``"at(robot, ?place)"`` or ``"not holding(gripper, ?x)"`` to a condition."""
+        text = text.strip()
+        negated = text.startswith("not ")
+        if negated:
+            text = text[4:].strip()
+        name, _, rest = text.partition("(")
+        terms = tuple(t.strip() for t in rest.rstrip(")").split(",") if t.strip())
+        return Condition(name.strip(), terms, negated)
+
+
+@dataclass(frozen=True)
+class Method:
+    """One way of doing a task; several methods may share a label (overloads by type)."""
+
+    label: str
+    params: tuple[Parameter, ...] = ()
+    preconditions: tuple[Condition, ...] = ()
+    effects: tuple[Condition, ...] = ()
+    body: Frame | None = None
+    primitive: str | None = None  # the domain action that carries it out
+    doc: str = ""
+    learned: bool = False
+    words: str = ""  # how the person first said it: "put the block away"
+
+    def __post_init__(self) -> None:
+        if (self.body is None) == (self.primitive is None):
+            raise ValueError(
+                f"method {self.label!r} needs exactly one of body and primitive"
+            )
+
+    @property
+    def signature(self) -> str:
+        return f"{self.label}({', '.join(map(str, self.params))})"
+
+    def __str__(self) -> str:
+        return self.signature
+
+    def step_parameters(self) -> list[list[str]]:
+        """For each top-level step of the body, the parameters it uses."""
+        if self.body is None:
+            return []
+        steps = getattr(self.body, "children", None) or (self.body,)
+        return [
+            sorted({f.name for f in walk(s) if isinstance(f, Param)}) for s in steps
+        ]
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "label": self.label,
+            "params": [{"name": p.name, "type": p.type} for p in self.params],
+            "preconditions": [c.to_dict() for c in self.preconditions],
+            "effects": [c.to_dict() for c in self.effects],
+            "doc": self.doc,
+            "learned": self.learned,
+        }
+        if self.words:
+            out["words"] = self.words
+        if self.primitive is not None:
+            out["primitive"] = self.primitive
+        if self.body is not None:
+            out["body"] = self.body.to_dict()
+            out["step_parameters"] = self.step_parameters()
+        return out
+
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> Method:
+        params = tuple(
+            Parameter(p["name"], p.get("type", "thing")) for p in d.get("params", [])
+        )
+        body = frame_from_dict(d["body"]) if d.get("body") is not None else None
+        if body is None and d.get("steps"):
+            body = steps_body(d["steps"], {p.name: p.type for p in params})
+        return Method(
+            label=d["label"],
+            params=params,
+            preconditions=tuple(
+                Condition.from_dict(c) for c in d.get("preconditions", [])
+            ),
+            effects=tuple(Condition.from_dict(c) for c in d.get("effects", [])),
+            body=body,
+            primitive=d.get("primitive"),
+            doc=d.get("doc", ""),
+            learned=bool(d.get("learned", False)),
+            words=d.get("words", ""),
+        )
+
+
+def steps_body(steps: list[str], param_types: dict[str, str]) -> Frame:
+    """A body from hand-written steps like ``["open(gripper)", "move_to(?x)"]``: each step calls a
+    method label with ``?param`` arguments or constant nouns (grounded afresh each time)."""
+    tasks = []
+    for step in steps:
+        label, _, rest = step.strip().partition("(")
+        args: list[Frame] = []
+        for term in (t.strip() for t in rest.rstrip(")").split(",") if t.strip()):
+            if term.startswith("?"):
+                args.append(Param(term[1:], param_types.get(term[1:], "thing")))
+            else:
+                args.append(ObjectFrame(term, determiner="the", text=f"the {term}"))
+        label = label.strip()
+        verb = label.partition("_")[0]
+        tasks.append(Task(label, verb, None, tuple(args)))
+    return tasks[0] if len(tasks) == 1 else Sequence(tuple(tasks))

@@ -1,0 +1,71 @@
+"""The registry of actions: every primitive and every known method, looked up by label and types.
+
+Lookup takes the label and, for each argument, the types of the objects it grounded to; a method
+matches when each argument's type is its parameter's type or a subtype of it (so ``drive_to(place)``
+and ``drive_to(thing)`` can share a label). Among matches the most specific wins.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+from lingua_bt.memory.method import Method
+from lingua_bt.world.kb import TypeHierarchy
+
+
+class MethodRegistry:
+    """Methods by label, each label holding its overloads in the order they were added."""
+
+    def __init__(self, methods: Iterable[Method] = ()) -> None:
+        self._by_label: dict[str, list[Method]] = {}
+        for m in methods:
+            self.add(m)
+
+    def add(self, method: Method) -> None:
+        """Add a method, replacing an earlier one with the same label and parameter types."""
+        overloads = self._by_label.setdefault(method.label, [])
+        types = [p.type for p in method.params]
+        overloads[:] = [m for m in overloads if [p.type for p in m.params] != types]
+        overloads.append(method)
+
+    def remove(self, label: str) -> list[Method]:
+        return self._by_label.pop(label, [])
+
+    def __contains__(self, label: str) -> bool:
+        return label in self._by_label
+
+    def labels(self) -> list[str]:
+        return sorted(self._by_label)
+
+    def overloads(self, label: str) -> list[Method]:
+        return list(self._by_label.get(label, []))
+
+    def __iter__(self):  # type: ignore[no-untyped-def]
+        for label in self.labels():
+            yield from self._by_label[label]
+
+    def lookup(self, label: str, arg_types: Sequence[str | None],
+               types: TypeHierarchy) -> Method | None:
+        """The most specific method of ``label`` whose parameters accept the argument types.
+
+        An argument type of ``None`` (not grounded yet) matches any parameter.
+        """
+        best: tuple[int, Method] | None = None
+        for method in self._by_label.get(label, []):
+            if len(method.params) != len(arg_types):
+                continue
+            score = 0
+            for param, arg in zip(method.params, arg_types):
+                if arg is None:
+                    continue
+                chain = types.ancestors(arg)
+                if param.type not in chain:
+                    break
+                score -= chain.index(param.type)  # nearer ancestor = more specific
+            else:
+                if best is None or score > best[0]:
+                    best = (score, method)
+        return best[1] if best else None
+
+    def arities(self, label: str) -> set[int]:
+        return {len(m.params) for m in self._by_label.get(label, [])}

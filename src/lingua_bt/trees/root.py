@@ -1,0 +1,79 @@
+"""The Lingua root: where the dialogue hands new trees to the running robot.
+
+A one-shot selector over *jobs*, newest first:
+
+* a new job pre-empts older ones: while it is RUNNING the older ones are not ticked (they are paused,
+  not cancelled, and resume when the newer work is done);
+* a job that succeeds or fails is popped (its outcome goes to the ``on_finish`` callback, which the
+  session uses to speak);
+* triggers that are waiting for their condition do not hold older work up, and persistent ones
+  ("whenever ...") stay for ever.
+
+It is a normal py_trees composite, so it can be embedded as one node in a user's larger tree. Jobs
+are only added or removed between ticks (``push``/``cancel_all``), never while the tree is ticking.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+
+import py_trees
+from py_trees.common import Status
+
+from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
+
+FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
+
+
+class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
+    def __init__(self, name: str = "Lingua", on_finish: FinishCallback | None = None) -> None:
+        super().__init__(name=name)
+        self.on_finish = on_finish
+        self.busy = False  # did a job (not a waiting trigger) run on the last tick?
+
+    def push(self, job: py_trees.behaviour.Behaviour, runtime: Runtime | None = None) -> None:
+        """Add a new job in front of all others (call between ticks)."""
+        self.insert_child(job, 0)
+        bind(job, runtime or self.runtime)
+
+    def cancel_all(self) -> int:
+        """Stop and drop every job; returns how many there were."""
+        jobs = list(self.children)
+        for job in jobs:
+            if job.status == Status.RUNNING:
+                job.stop(Status.INVALID)
+        self.remove_all_children()
+        return len(jobs)
+
+    @property
+    def idle(self) -> bool:
+        """Nothing to do but wait for a trigger or for the person."""
+        return all(getattr(j, "waiting", False) for j in self.children)
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        self.busy = False
+        for job in list(self.children):
+            for node in job.tick():
+                yield node
+            if job.status == Status.RUNNING:
+                if getattr(job, "waiting", False):
+                    continue  # a trigger still waiting: let older work go on
+                self.busy = True
+                break
+            self.remove_child(job)
+            if self.on_finish is not None:
+                self.on_finish(job, job.status)
+            self.busy = True
+            break
+        self.status = Status.RUNNING if self.children else Status.SUCCESS
+        yield self
+
+    def tip(self) -> py_trees.behaviour.Behaviour | None:
+        running = [c for c in self.children if c.status == Status.RUNNING
+                   and not getattr(c, "waiting", False)]
+        return running[0].tip() if running else self
+
+    def notation(self) -> str:
+        from lingua_bt.trees.render import notation
+
+        return "Lingua(" + ", ".join(notation(c) for c in self.children) + ")"

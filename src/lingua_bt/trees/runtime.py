@@ -1,0 +1,60 @@
+"""The runtime: what a tree's nodes bind to when they are set up.
+
+A tree can be built and drawn with no robot attached; ``setup(runtime=...)`` gives each node the
+knowledge base, the method registry, the clock, the domain's action factory and a way to speak. The
+runtime is scoped to one session (no process-global blackboard).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Protocol
+
+from lingua_bt.execution.clock import Clock
+from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.world.kb import KnowledgeBase
+
+if TYPE_CHECKING:
+    import py_trees
+
+
+class ActionFactory(Protocol):
+    """Builds the py_trees behaviour that carries out a primitive with grounded arguments."""
+
+    def __call__(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour: ...
+
+
+@dataclass
+class Runtime:
+    kb: KnowledgeBase
+    methods: MethodRegistry
+    clock: Clock
+    actions: ActionFactory
+    say: Callable[[str], None] = lambda text: None
+    training: bool = False  # endless loops run one iteration while a lesson is tried
+    prohibited: set[tuple[str, tuple[str, ...]]] = field(default_factory=set)
+    hooks: dict[str, Any] = field(default_factory=dict)  # extension points (planner, dialogue)
+
+
+def bind(node: py_trees.behaviour.Behaviour, runtime: Runtime | None) -> None:
+    """Set up a node and all its descendants with the runtime (used when trees grow at run time)."""
+    for n in node.iterate():
+        n.setup(runtime=runtime)
+
+
+class UsesRuntime:
+    """Mixin for nodes that need the runtime: stores it at ``setup`` (``__init__`` stays pure)."""
+
+    runtime: Runtime | None = None
+
+    def setup(self, **kwargs: object) -> None:
+        runtime = kwargs.get("runtime")
+        if isinstance(runtime, Runtime):
+            self.runtime = runtime
+
+    @property
+    def rt(self) -> Runtime:
+        if self.runtime is None:
+            raise RuntimeError(f"{type(self).__name__} ticked before setup(runtime=...)")
+        return self.runtime

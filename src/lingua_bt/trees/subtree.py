@@ -1,0 +1,193 @@
+"""Subtree: a task node that becomes the tree of its method when it starts.
+
+At ``initialise`` a Subtree grounds its arguments, looks its method up in the registry by label and
+argument types, binds the parameters and expands to::
+
+    Selector(Effects(E), Sequence(Preconditions(P), body))     # when the method declares effects
+    Sequence(Preconditions(P), body)                           # preconditions only
+    body                                                       # neither
+
+so work whose effects already hold is skipped. ``body`` is the domain action of a primitive or the
+compiled body of a composite method. An argument that grounds to several objects where the method
+takes one expands into one call per object. The children are cleared at ``terminate``, so every run
+expands afresh against the world as it is then.
+
+Problems (nothing to ground, an ambiguous reference, an unknown task) are reported as FAILURE with a
+``feedback_message``, unless the session installed a hook that turns them into dialogue (a
+Disambiguate or LearnMethod node, see ``Runtime.hooks``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import py_trees
+from py_trees.common import Status
+
+from lingua_bt import messages
+from lingua_bt.language.frames import Frame, Param, Ref, Task, map_frames
+from lingua_bt.memory.method import Method
+from lingua_bt.trees.conditions import Holds
+from lingua_bt.trees.naming import arg_text, task_words
+from lingua_bt.trees.runtime import UsesRuntime, bind
+from lingua_bt.world.grounding import Grounding, ground
+from lingua_bt.world.kb import KnowledgeBase
+
+
+class Expansion(Exception):
+    """Raised inside ``Subtree.expand`` to fail with a message (never escapes the node)."""
+
+
+def subtree_notation(task: Task) -> str:
+    return f'Subtree("{task.name}"' + "".join(f', "{arg_text(a)}"' for a in task.args) + ")"
+
+
+class Subtree(UsesRuntime, py_trees.composites.Composite):
+    """A call of a method by label, with description arguments."""
+
+    def __init__(self, task: Task) -> None:
+        super().__init__(name=subtree_notation(task))
+        self.task = task
+        self.method: Method | None = None
+        self.problem = ""
+
+    def notation(self) -> str:
+        return subtree_notation(self.task)
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def initialise(self) -> None:
+        self.remove_all_children()
+        self.method, self.problem, self.feedback_message = None, "", ""
+        try:
+            child = self.expand()
+        except Expansion as why:
+            self.problem = str(why)
+            return
+        self.add_child(child)
+        bind(child, self.runtime)
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        if self.status != Status.RUNNING:
+            self.initialise()
+        if self.problem:
+            self.feedback_message = self.problem
+            self.stop(Status.FAILURE)
+            yield self
+            return
+        child = self.children[0]
+        for node in child.tick():
+            yield node
+        new_status = child.status
+        if new_status == Status.FAILURE:
+            self.feedback_message = child.feedback_message or self.feedback_message
+        if new_status != Status.RUNNING:
+            self.stop(new_status)
+        self.status = new_status
+        yield self
+
+    def terminate(self, new_status: Status) -> None:
+        if new_status == Status.INVALID:
+            for child in self.children:
+                child.stop(Status.INVALID)
+        self.remove_all_children()
+
+    def tip(self) -> py_trees.behaviour.Behaviour | None:
+        return self.children[0].tip() if self.children else self
+
+    # --- expansion -----------------------------------------------------------------------
+    def expand(self) -> py_trees.behaviour.Behaviour:
+        rt = self.rt
+        groundings = [ground(a, rt.kb) for a in self.task.args]
+        for index, grounding in enumerate(groundings):
+            if not grounding.ok:
+                hook = rt.hooks.get("grounding")
+                node = hook(self, index, grounding) if hook else None
+                if node is not None:
+                    return node
+                raise Expansion(grounding_problem(grounding))
+        label = self.resolve_label(len(groundings))
+        if label is None:
+            hook = rt.hooks.get("unknown_task")
+            node = hook(self) if hook else None
+            if node is not None:
+                return node
+            raise Expansion(messages.unknown_task(task_words(self.task)))
+        for index, grounding in enumerate(groundings):
+            if len(grounding.chosen) > 1:
+                return self.one_call_each(index, grounding)
+        ids = [g.chosen[0] for g in groundings]
+        key = (label, tuple(ids))
+        if key in rt.prohibited or (label, ()) in rt.prohibited:
+            raise Expansion(f"You told me not to {task_words(self.task)}.")
+        method = rt.methods.lookup(label, [rt.kb[i].type for i in ids], rt.kb.types)
+        if method is None:
+            names = " and ".join(rt.kb[i].describe() for i in ids)
+            raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {names}.")
+        self.method = method
+        return self.method_tree(method, ids)
+
+    def resolve_label(self, arity: int) -> str | None:
+        """The task's own label, or the one method label that extends it with a preposition
+        ("move home" is ``move_to``), when that is unambiguous."""
+        methods = self.rt.methods
+        if arity in methods.arities(self.task.name):
+            return self.task.name
+        extended = [label for label in methods.labels()
+                    if label.startswith(self.task.name + "_") and arity in methods.arities(label)
+                    and label.count("_") == self.task.name.count("_") + 1]
+        return extended[0] if len(extended) == 1 else None
+
+    def one_call_each(self, index: int, grounding: Grounding) -> py_trees.behaviour.Behaviour:
+        calls = []
+        for thing_id in grounding.chosen:
+            args = list(self.task.args)
+            args[index] = Ref((thing_id,), self.rt.kb[thing_id].describe())
+            calls.append(Subtree(Task(self.task.name, self.task.verb, self.task.particle,
+                                      tuple(args), text=self.task.text)))
+        return py_trees.composites.Sequence("Sequence", memory=True, children=calls)
+
+    def method_tree(self, method: Method, ids: list[str]) -> py_trees.behaviour.Behaviour:
+        from lingua_bt.trees.compiler import compile_frame  # bodies hold Subtrees: mutual recursion
+
+        binding = {p.name: i for p, i in zip(method.params, ids)}
+        if method.primitive is not None:
+            body = self.rt.actions(method.primitive, ids)
+        else:
+            assert method.body is not None
+            body = compile_frame(bind_parameters(method.body, binding, self.rt.kb))
+        preconditions = [c.bind(binding) for c in method.preconditions]
+        effects = [c.bind(binding) for c in method.effects]
+        work = body
+        if preconditions:
+            hook = self.rt.hooks.get("preconditions")
+            check = hook(preconditions) if hook else Holds("preconditions", preconditions)
+            work = py_trees.composites.Sequence("Sequence", memory=True, children=[check, body])
+        if effects:
+            return py_trees.composites.Selector("Selector", memory=False,
+                                                children=[Holds("effects", effects), work])
+        return work
+
+
+def bind_parameters(body: Frame, binding: dict[str, str], kb: KnowledgeBase) -> Frame:
+    """A method body with each ``param`` frame replaced by the object its parameter is bound to
+    (described as that thing is: "red block")."""
+
+    def substitute(frame: Frame) -> Frame:
+        if isinstance(frame, Param) and frame.name in binding:
+            thing_id = binding[frame.name]
+            return Ref((thing_id,), kb[thing_id].describe() if thing_id in kb else frame.noun)
+        return frame
+
+    return map_frames(body, substitute)
+
+
+def grounding_problem(grounding: Grounding) -> str:
+    """Why a grounding is not usable, in words."""
+    if grounding.unresolved is not None:
+        return messages.dont_know_referent(grounding.unresolved)
+    if grounding.status == "none":
+        return messages.cannot_see(grounding.noun)
+    if grounding.status == "too_few":
+        return messages.too_few(grounding.noun, len(grounding.candidates), grounding.wanted or 0)
+    return messages.ambiguous_plain(grounding.noun, len(grounding.candidates),
+                                    grounding.wanted or 1)

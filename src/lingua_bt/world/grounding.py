@@ -1,0 +1,152 @@
+"""Grounding: from a description (an object frame) to the things in the world it picks out.
+
+``ground`` is a pure function of a frame and a knowledge base. It returns a ``Grounding`` value that
+says which things match and whether that is the number the description asks for; an ambiguous or
+empty result is data the caller acts on (the dialogue asks, a tree node fails with a message).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lingua_bt.language.frames import (
+    Agent,
+    Anaphora,
+    Frame,
+    ObjectFrame,
+    Param,
+    Ref,
+    SetFrame,
+    Speaker,
+)
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
+
+# Prepositions of the language mapped to the relation predicates domains compute.
+PREPOSITIONS = {
+    "on": "on", "onto": "on", "on top of": "on", "upon": "on",
+    "in": "in", "into": "in", "inside": "in", "inside of": "in", "within": "in",
+    "near": "near", "next to": "near", "beside": "near", "by": "near", "close to": "near",
+    "at": "at", "under": "under", "below": "under", "beneath": "under",
+    "in front of": "in_front_of", "behind": "behind", "between": "between",
+    "from": "from", "off": "on", "off of": "on", "with": "with", "of": "of",
+}
+# Determiners that let the robot pick any matching thing rather than asking which.
+INDEFINITE = {"a", "an", "some", "any", "another", None}
+GENERIC_NOUNS = {"thing", "object", "item", "one", "stuff"}
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """The things a description picks out, checked against how many it asks for."""
+
+    noun: str
+    candidates: tuple[str, ...]
+    wanted: int | None  # None = all of them
+    indefinite: bool = False
+    unresolved: str | None = None  # a pronoun with no antecedent
+
+    @property
+    def status(self) -> str:
+        """``ok``, ``none``, ``ambiguous`` or ``too_few``."""
+        if self.unresolved is not None or not self.candidates:
+            return "none"
+        if self.wanted is None:
+            return "ok"
+        if len(self.candidates) < self.wanted:
+            return "too_few"
+        if len(self.candidates) > self.wanted and not self.indefinite:
+            return "ambiguous"
+        return "ok"
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    @property
+    def chosen(self) -> tuple[str, ...]:
+        """The referents when ``ok``: all, or the first ``wanted`` for an indefinite."""
+        if self.wanted is None or not self.ok:
+            return self.candidates
+        return self.candidates[: self.wanted]
+
+    def narrowed(self, keep: set[str]) -> Grounding:
+        return Grounding(self.noun, tuple(c for c in self.candidates if c in keep), self.wanted,
+                         self.indefinite)
+
+
+def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
+    """What ``frame`` refers to in ``kb``."""
+    if isinstance(frame, Ref):
+        return Grounding(frame.noun or "thing", frame.ids, len(frame.ids))
+    if isinstance(frame, Anaphora):
+        if frame.resolved is None:
+            return Grounding(frame.word or "it", (), 1, unresolved=frame.word or "it")
+        inner = ground(frame.resolved, kb)
+        if frame.word == "them":
+            return Grounding(inner.noun, inner.candidates, None)
+        return inner
+    if isinstance(frame, (Agent, Speaker)):
+        role = "robot" if isinstance(frame, Agent) else "person"
+        found = tuple(t.id for t in kb.things(role))
+        return Grounding(role, found, 1)
+    if isinstance(frame, SetFrame):
+        parts = [ground(i, kb) for i in frame.items]
+        found = tuple(dict.fromkeys(c for p in parts for c in p.chosen))
+        return Grounding(frame.items[0].__str__(), found, len(found) if frame.connective == "and"
+                         else 1, indefinite=frame.connective == "or")
+    if isinstance(frame, Param):
+        raise ValueError(f"parameter {frame.name!r} must be bound before grounding")
+    if not isinstance(frame, ObjectFrame):
+        raise TypeError(f"cannot ground a {frame.type} frame")
+    return _ground_object(frame, kb)
+
+
+def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
+    matches = [t for t in kb.things() if noun_matches(frame.noun, t, kb.types)]
+    matches = [t for t in matches if all(has_property(kb, t, a) for a in frame.adjectives)]
+    matches = [t for t in matches if not any(has_property(kb, t, a)
+                                             for a in frame.negated_adjectives)]
+    for relation in frame.relations:
+        predicate = PREPOSITIONS.get(relation.preposition, relation.preposition)
+        others = ground(relation.object, kb).candidates
+        matches = [t for t in matches if any(_related(kb, predicate, t.id, o) for o in others)]
+    card = frame.cardinality
+    wanted: int | None = None if card.kind == "all" else (card.n or 1)
+    indefinite = card.kind == "any" or frame.determiner in INDEFINITE
+    return Grounding(frame.noun, tuple(t.id for t in matches), wanted, indefinite)
+
+
+def _related(kb: KnowledgeBase, predicate: str, a: str, b: str) -> bool:
+    if predicate == "from":  # "the cup from the shelf": where it is now
+        return kb.holds("on", a, b) or kb.holds("in", a, b)
+    return kb.holds(predicate, a, b)
+
+
+def noun_matches(noun: str, thing: Thing, types: TypeHierarchy) -> bool:
+    """Does a noun describe a thing: its type or a supertype, an extra name, or a generic noun?"""
+    if noun in GENERIC_NOUNS:
+        return True
+    if noun == thing.id or noun in thing.names:
+        return True
+    if noun in types:
+        return types.is_a(thing.type, noun)
+    return noun.replace(" ", "_") == thing.type
+
+
+def has_property(kb: KnowledgeBase, thing: Thing, adjective: str) -> bool:
+    """An adjective holds of a thing as an attribute value ("red"), a true flag or a fact ("open")."""
+    for key, value in thing.attributes.items():
+        if value == adjective or (value is True and key == adjective):
+            return True
+    return kb.holds(adjective, thing.id)
+
+
+def distinguishing(kb: KnowledgeBase, candidates: tuple[str, ...]) -> list[str] | None:
+    """One word per candidate that tells it apart from the others ("red", "green"), if any."""
+    things = [kb[c] for c in candidates]
+    keys = sorted({k for t in things for k in t.attributes})
+    for key in keys:
+        values = [t.attributes.get(key) for t in things]
+        if all(isinstance(v, str) for v in values) and len(set(values)) == len(values):
+            return [str(v) for v in values]
+    return None
