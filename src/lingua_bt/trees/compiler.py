@@ -74,6 +74,8 @@ def _sequence(children: list[Behaviour]) -> Behaviour:
     flat: list[Behaviour] = []
     for child in children:
         if type(child) is py_trees.composites.Sequence:
+            for grandchild in child.children:
+                grandchild.parent = None  # adopted by the flattened sequence
             flat.extend(child.children)
             child.children.clear()
         else:

@@ -97,6 +97,13 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
     # --- expansion -----------------------------------------------------------------------
     def expand(self) -> py_trees.behaviour.Behaviour:
         rt = self.rt
+        label = self.resolve_label(len(self.task.args))
+        if label is None:
+            hook = rt.hooks.get("unknown_task")
+            node = hook(self) if hook else None
+            if node is not None:
+                return node
+            raise Expansion(messages.unknown_task(task_words(self.task)))
         groundings = [ground(a, rt.kb) for a in self.task.args]
         for index, grounding in enumerate(groundings):
             if not grounding.ok:
@@ -105,13 +112,6 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
                 if node is not None:
                     return node
                 raise Expansion(grounding_problem(grounding))
-        label = self.resolve_label(len(groundings))
-        if label is None:
-            hook = rt.hooks.get("unknown_task")
-            node = hook(self) if hook else None
-            if node is not None:
-                return node
-            raise Expansion(messages.unknown_task(task_words(self.task)))
         for index, grounding in enumerate(groundings):
             if len(grounding.chosen) > 1:
                 return self.one_call_each(index, grounding)

@@ -124,13 +124,11 @@ def _related(kb: KnowledgeBase, predicate: str, a: str, b: str) -> bool:
 
 def noun_matches(noun: str, thing: Thing, types: TypeHierarchy) -> bool:
     """Does a noun describe a thing: its type or a supertype, an extra name, or a generic noun?"""
-    if noun in GENERIC_NOUNS:
-        return True
     if noun == thing.id or noun in thing.names:
         return True
     if noun in types:
         return types.is_a(thing.type, noun)
-    return noun.replace(" ", "_") == thing.type
+    return noun in GENERIC_NOUNS or noun.replace(" ", "_") == thing.type
 
 
 def has_property(kb: KnowledgeBase, thing: Thing, adjective: str) -> bool:

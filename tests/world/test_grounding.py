@@ -1,0 +1,80 @@
+"""Grounding descriptions in the knowledge base, with cardinality."""
+
+from __future__ import annotations
+
+import pytest
+
+from lingua_bt.language.frames import Anaphora, Cardinality, ObjectFrame, Relation, SetFrame
+from lingua_bt.world.grounding import distinguishing, ground
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
+
+
+@pytest.fixture
+def kb() -> KnowledgeBase:
+    kb = KnowledgeBase(TypeHierarchy({"object": "thing", "block": "object", "ball": "object",
+                                      "table": "thing"}))
+    kb.add(Thing("table", "table"))
+    kb.add(Thing("block_1", "block", {"color": "red"}))
+    kb.add(Thing("block_2", "block", {"color": "blue"}))
+    kb.add(Thing("ball_1", "ball", {"color": "red"}))
+    kb.assert_fact("on", "block_1", "table")
+    return kb
+
+
+def obj(noun: str, *adjectives: str, det: str | None = "the", card: Cardinality | None = None,
+        relations: tuple[Relation, ...] = ()) -> ObjectFrame:
+    return ObjectFrame(noun, adjectives, det, card or Cardinality(), relations)
+
+
+def test_unique_description_is_ok(kb: KnowledgeBase) -> None:
+    g = ground(obj("block", "red"), kb)
+    assert g.status == "ok" and g.chosen == ("block_1",)
+
+
+def test_definite_singular_with_two_matches_is_ambiguous(kb: KnowledgeBase) -> None:
+    g = ground(obj("block"), kb)
+    assert g.status == "ambiguous"
+    assert set(g.candidates) == {"block_1", "block_2"}
+    assert distinguishing(kb, g.candidates) == ["red", "blue"]
+
+
+def test_indefinite_picks_any_one(kb: KnowledgeBase) -> None:
+    g = ground(obj("block", det="a"), kb)
+    assert g.status == "ok" and len(g.chosen) == 1
+
+
+def test_all_takes_every_match_and_supertypes_find_subtypes(kb: KnowledgeBase) -> None:
+    g = ground(obj("object", det="all", card=Cardinality("all", None)), kb)
+    assert g.status == "ok" and set(g.chosen) == {"block_1", "block_2", "ball_1"}
+
+
+def test_both_needs_exactly_two(kb: KnowledgeBase) -> None:
+    both = Cardinality("exact", 2)
+    assert ground(obj("block", det="both", card=both), kb).status == "ok"
+    assert ground(obj("ball", det="both", card=both), kb).status == "too_few"
+
+
+def test_nothing_matches(kb: KnowledgeBase) -> None:
+    assert ground(obj("block", "green"), kb).status == "none"
+    assert ground(obj("cup"), kb).status == "none"
+
+
+def test_relation_narrows(kb: KnowledgeBase) -> None:
+    g = ground(obj("block", relations=(Relation("on", obj("table")),)), kb)
+    assert g.chosen == ("block_1",)
+
+
+def test_negated_adjective(kb: KnowledgeBase) -> None:
+    frame = ObjectFrame("block", negated_adjectives=("red",), determiner="the")
+    assert ground(frame, kb).chosen == ("block_2",)
+
+
+def test_pronoun_follows_its_antecedent_or_reports_it_is_unresolved(kb: KnowledgeBase) -> None:
+    assert ground(Anaphora("it", obj("ball")), kb).chosen == ("ball_1",)
+    g = ground(Anaphora("it"), kb)
+    assert g.status == "none" and g.unresolved == "it"
+
+
+def test_set_of_descriptions(kb: KnowledgeBase) -> None:
+    g = ground(SetFrame((obj("ball"), obj("block", "blue"))), kb)
+    assert g.status == "ok" and g.chosen == ("ball_1", "block_2")
