@@ -23,7 +23,7 @@ EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # type: ignore[override]
-        raise UsageError(f"{self.prog}: {message}")
+        raise UsageError(f"{message} (see '{self.prog} --help')")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -55,16 +55,24 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--methods", metavar="DIR", help="methods directory (default: a fresh copy "
                       "of the shipped examples)")
     demo.add_argument("--show-tree", action="store_true")
+    serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
+    serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+    serve.add_argument("--methods", metavar="DIR", help="methods directory (default "
+                       "$LINGUA_METHODS or the user data directory)")
+    serve.add_argument("--host", default="127.0.0.1", help="address to listen on (default "
+                       "127.0.0.1: this machine only)")
+    serve.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
+    serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
     return p
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    console, errors = Console(highlight=False), Console(stderr=True, highlight=False)
+    console = Console(highlight=False)
     try:
         args = build_parser().parse_args(argv)
         return COMMANDS[args.command](args, console)
     except LinguaError as err:
-        errors.print(f"lingua: {err.message}", markup=False)
+        print(f"lingua: {err.message}", file=sys.stderr)  # one line, never wrapped
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
@@ -85,9 +93,9 @@ def cmd_parse(args: argparse.Namespace, console: Console) -> int:
     if args.json:
         print(json.dumps(out, ensure_ascii=False))
     elif out["ok"]:
-        console.print(out["tree"] or json.dumps(out["frame"]), markup=False)
+        print(out["tree"] or json.dumps(out["frame"]))  # plain print: never wrapped
     else:
-        console.print(out["error"]["message"], markup=False)
+        print(out["error"]["message"], file=sys.stderr)
     return EXIT_OK if out["ok"] else EXIT_NOT_UNDERSTOOD
 
 
@@ -159,6 +167,24 @@ def cmd_demo(args: argparse.Namespace, console: Console) -> int:
     return run_demo(console, Path(args.methods) if args.methods else None, args.show_tree)
 
 
+def cmd_serve(args: argparse.Namespace, console: Console) -> int:
+    try:
+        from lingua_bt.interfaces.web.app import serve
+    except ImportError as err:
+        raise UsageError(f"lingua serve needs the web extra ({err.name} is missing): "
+                         "pip install 'lingua-bt[web]'") from None
+    if not 0 <= args.port <= 65535:
+        raise UsageError(f"lingua serve: bad port {args.port}")
+    if not 0 < args.rate <= 1000:
+        raise UsageError("lingua serve: --rate must be between 0 and 1000 ticks per second")
+    session = _session(args)
+    shown = f"[{args.host}]" if ":" in args.host else args.host
+    console.print(f"[bold]lingua serve[/] — {session.domain.description}: "
+                  f"http://{shown}:{args.port}/  (Ctrl-C to stop)", highlight=False)
+    serve(session, host=args.host, port=args.port, rate_hz=args.rate)
+    return EXIT_OK
+
+
 def _print_line(console: Console, line: object) -> None:
     speaker = getattr(line, "speaker", "")
     text = getattr(line, "text", str(line))
@@ -167,7 +193,8 @@ def _print_line(console: Console, line: object) -> None:
     console.print(text, markup=False, style="dim" if speaker == "#" else None)
 
 
-COMMANDS = {"parse": cmd_parse, "run": cmd_run, "chat": cmd_chat, "demo": cmd_demo}
+COMMANDS = {"parse": cmd_parse, "run": cmd_run, "chat": cmd_chat, "demo": cmd_demo,
+            "serve": cmd_serve}
 
 
 if __name__ == "__main__":  # pragma: no cover
