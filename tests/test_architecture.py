@@ -1,0 +1,71 @@
+"""The layering of the package, checked: dependencies point one way.
+
+    errors < language < messages < world < memory < planning, execution < trees < domains, pipeline
+    < dialogue < bench < interfaces
+
+A module may import its own package and any package of a lower layer, never a higher one; the
+language stage knows nothing of py_trees; nothing imports ``interfaces``.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "src" / "lingua_bt"
+LAYERS = {
+    "errors": 0, "language": 1, "messages": 1.5, "world": 2, "memory": 3, "planning": 4,
+    "execution": 4, "trees": 5, "domains": 6, "pipeline": 6, "dialogue": 7, "bench": 8,
+    "interfaces": 9, "examples": 0,
+}
+
+
+def imports(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            found.add(node.module)
+    return found
+
+
+def part(module: str) -> str | None:
+    bits = module.split(".")
+    return bits[1] if bits[0] == "lingua_bt" and len(bits) > 1 else None
+
+
+def modules() -> list[tuple[str, Path]]:
+    out = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        rel = path.relative_to(PACKAGE)
+        if rel.parts == ("__init__.py",):
+            continue
+        out.append((rel.parts[0].removesuffix(".py"), path))
+    return out
+
+
+def test_every_top_level_part_has_a_layer() -> None:
+    assert {name for name, _ in modules()} <= set(LAYERS)
+
+
+def test_dependencies_point_one_way() -> None:
+    bad = []
+    for name, path in modules():
+        for imported in imports(path):
+            other = part(imported)
+            if other is None or other == name:
+                continue
+            if other not in LAYERS:
+                bad.append(f"{path.relative_to(PACKAGE)} imports unknown part {imported}")
+            elif LAYERS[other] > LAYERS[name] or (LAYERS[other] == LAYERS[name]
+                                                  and other != name):
+                bad.append(f"{path.relative_to(PACKAGE)} ({name}) imports {imported}")
+    assert not bad, "\n".join(bad)
+
+
+def test_language_knows_nothing_of_py_trees() -> None:
+    for name, path in modules():
+        if name in ("language", "world", "memory", "planning"):
+            assert not any(i.startswith("py_trees") for i in imports(path)), path
