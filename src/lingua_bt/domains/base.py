@@ -63,10 +63,10 @@ class Domain:
         """Advance anything that moves by itself."""
 
     # --- provided -----------------------------------------------------------------------
-    def action(self, name: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
-        cls = self.action_classes().get(name)
+    def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
+        cls = self.action_classes().get(primitive)
         if cls is None:
-            raise KeyError(f"domain {self.name!r} has no primitive {name!r}")
+            raise KeyError(f"domain {self.name!r} has no primitive {primitive!r}")
         return cls(args)
 
     def step(self) -> None:

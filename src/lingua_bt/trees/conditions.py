@@ -55,7 +55,7 @@ def _assertion(frame: Assertion, kb: KnowledgeBase) -> Outcome:
         adjective = str(prop["adjective"])
         true_of = tuple(c for c in subject.candidates if has_property(kb, kb[c], adjective))
     else:
-        predicate = PREPOSITIONS.get(prop["preposition"], prop["preposition"])
+        predicate = str(PREPOSITIONS.get(prop["preposition"], prop["preposition"]))
         others = ground(prop["object"], kb).candidates
         true_of = tuple(c for c in subject.candidates
                         if any(kb.holds(predicate, c, o) for o in others))

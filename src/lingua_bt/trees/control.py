@@ -275,6 +275,7 @@ class Tell(UsesRuntime, py_trees.behaviour.Behaviour):
             return Status.FAILURE
         prop = self.assertion.property
         for thing_id in subject.chosen:
+            fact: tuple[str, ...]
             if "adjective" in prop:
                 fact = (str(prop["adjective"]), thing_id)
             else:

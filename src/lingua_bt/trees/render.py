@@ -31,7 +31,8 @@ def unicode_tree(root: py_trees.behaviour.Behaviour) -> str:
 
 def running_path(root: py_trees.behaviour.Behaviour) -> list[str]:
     """Names from the root down to the deepest RUNNING node."""
-    path, node = [], root
+    path: list[str] = []
+    node: py_trees.behaviour.Behaviour | None = root
     while node is not None and node.status == Status.RUNNING:
         path.append(node.name)
         node = next((c for c in node.children if c.status == Status.RUNNING), None)
