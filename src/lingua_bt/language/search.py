@@ -2,15 +2,20 @@
 
 The grammar (grammar.lark) is LALR(1) over word categories; the tagger gives every word several
 categories with costs. A search node is an LALR stack (states and values) after a prefix of the
-lattice, with the total cost of the categories chosen so far. Nodes are expanded cheapest first (ties:
+lattice, with the total cost of the categories chosen so far. Nodes are expanded cheapest first
+(ties:
 deepest first, so the search behaves like a greedy parse until something fails). A category the LALR
-table does not accept in the node's state is rejected by one dictionary lookup, so dead readings cost
-almost nothing; an accepted one copies the two stacks (values are lark trees, shared, never mutated).
+table does not accept in the node's state is rejected by one dictionary lookup, so dead readings
+cost
+almost nothing; an accepted one copies the two stacks (values are lark trees, shared, never
+mutated).
 
-Besides the lattice, the search may insert a GLUE token (a missing conjunction: "get the water pour it
+Besides the lattice, the search may insert a GLUE token (a missing conjunction: "get the water pour
+it
 into the bowl") before a word that can be a verb, at a cost.
 
-The work is bounded twice: at most ``max_results`` complete parses and at most ``max_expansions`` node
+The work is bounded twice: at most ``max_results`` complete parses and at most ``max_expansions``
+node
 expansions, so no utterance can explode; the caller scores the complete parses it gets.
 """
 
@@ -25,7 +30,7 @@ from lark.parsers.lalr_analysis import Shift
 
 from lingua_bt.language.tagging import Alt
 
-GLUE_COST = 2.2
+GLUE_COST = 1.6
 
 
 @dataclass(frozen=True)
@@ -43,13 +48,31 @@ class SearchOutcome:
     expansions: int
 
 
+def _non_mutating(callback: Any) -> Any:
+    """Wrap a lark tree-builder callback so it never mutates a child tree.
+
+    lark's LALR tree builder extends the children list of an inlined repetition node in place (an
+    optimisation for left recursion). Search nodes share value stacks, so such a node may belong to
+    several paths; copying the list of inlined children first keeps every path's trees intact.
+    """
+
+    def call(children: list[Any]) -> Any:
+        safe = [
+            Tree(c.data, list(c.children)) if isinstance(c, Tree) and c.data.startswith("_") else c
+            for c in children
+        ]
+        return callback(safe)
+
+    return call
+
+
 class LatticeParser:
     """Runs the best-first search for one compiled grammar."""
 
     def __init__(self, lark: Lark) -> None:
         conf = lark.parse_interactive("").parser_state.parse_conf
         self._states: dict[Any, dict[str, tuple[Any, Any]]] = conf.states
-        self._callbacks = conf.callbacks
+        self._callbacks = {rule: _non_mutating(cb) for rule, cb in conf.callbacks.items()}
         self._start = conf.start_state
         self._end = conf.end_state
 
@@ -80,8 +103,13 @@ class LatticeParser:
             if is_end and states[-1] == self._end:
                 return states, values, value
 
-    def search(self, lattice: list[list[Alt]], max_results: int = 6, max_expansions: int = 1500,
-               glue_before: set[int] | None = None) -> SearchOutcome:
+    def search(
+        self,
+        lattice: list[list[Alt]],
+        max_results: int = 4,
+        max_expansions: int = 700,
+        glue_before: set[int] | None = None,
+    ) -> SearchOutcome:
         """Best-first search for up to ``max_results`` complete parses of the lattice."""
         n = len(lattice)
         glue_before = glue_before or set()
@@ -105,8 +133,18 @@ class LatticeParser:
             for k, alt in enumerate(lattice[pos]):
                 if alt.term is None:
                     counter += 1
-                    heapq.heappush(heap, (cost + alt.cost, -(pos + alt.length), counter,
-                                          pos + alt.length, states, values, False))
+                    heapq.heappush(
+                        heap,
+                        (
+                            cost + alt.cost,
+                            -(pos + alt.length),
+                            counter,
+                            pos + alt.length,
+                            states,
+                            values,
+                            False,
+                        ),
+                    )
                     continue
                 if alt.term not in accepted:
                     continue
@@ -115,11 +153,25 @@ class LatticeParser:
                 if fed is None:
                     continue
                 counter += 1
-                heapq.heappush(heap, (cost + alt.cost, -(pos + alt.length), counter,
-                                      pos + alt.length, fed[0], fed[1], False))
+                heapq.heappush(
+                    heap,
+                    (
+                        cost + alt.cost,
+                        -(pos + alt.length),
+                        counter,
+                        pos + alt.length,
+                        fed[0],
+                        fed[1],
+                        False,
+                    ),
+                )
             if pos in glue_before and not glued and "GLUE" in accepted:
-                fed = self._feed(list(states), list(values), Token("GLUE", "", start_pos=pos), False)
+                fed = self._feed(
+                    list(states), list(values), Token("GLUE", "", start_pos=pos), False
+                )
                 if fed is not None:
                     counter += 1
-                    heapq.heappush(heap, (cost + GLUE_COST, -pos, counter, pos, fed[0], fed[1], True))
+                    heapq.heappush(
+                        heap, (cost + GLUE_COST, -pos, counter, pos, fed[0], fed[1], True)
+                    )
         return SearchOutcome(parses, furthest, expansions)

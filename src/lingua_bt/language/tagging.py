@@ -7,7 +7,8 @@ normalised value the semantics needs (lemma, canonical preposition, number, card
 (lower = likelier). The parser's search walks the lattice best-first, so tagging never commits to a
 reading; it only orders them.
 
-Sources, in this order: hand-written closed-class words (``data/closed_class.yaml``), then the WordNet
+Sources, in this order: hand-written closed-class words (``data/closed_class.yaml``), then the
+WordNet
 lexicon's open-class readings, then a noun fallback for unknown words (costly: a name like "xbox" is
 only accepted where the grammar wants a noun). Costs come from the lexicon's weights plus a few
 contextual preferences that need only the neighbouring words (a verb is likely at the start of a
@@ -29,16 +30,84 @@ from lingua_bt.language.tokens import Token
 
 UNKNOWN_NOUN_COST = 2.5
 FALLBACK_NOUN_COST = 3.5
-_FORM_TERMS = {"NN": "NOUN", "NNS": "NOUN", "NNP": "NOUN", "VB": "VERB", "VBP": "VERB", "VBZ": "VERBZ",
-               "VBD": "VERBD", "VBN": "VERBD", "VBG": "VING", "JJ": "ADJ", "JJR": "ADJ",
-               "JJS": "ADJ", "RB": "ADV", "RBR": "ADV", "RBS": "ADV"}
+_FORM_TERMS = {
+    "NN": "NOUN",
+    "NNS": "NOUN",
+    "NNP": "NOUN",
+    "VB": "VERB",
+    "VBP": "VERB",
+    "VBZ": "VERBZ",
+    "VBD": "VERBD",
+    "VBN": "VERBD",
+    "VBG": "VING",
+    "JJ": "ADJ",
+    "JJR": "ADJ",
+    "JJS": "ADJ",
+    "RB": "ADV",
+    "RBR": "ADV",
+    "RBS": "ADV",
+}
 _BE_AFTER = {"it", "that", "there", "what", "here", "where", "who", "he", "she", "this", "which"}
-_CLAUSE_BREAK = {"COMMA", "AND", "THEN", "OR", "ELSE", "TOV", "STOP", "IF", "WHEN", "UNTIL", "WHILE"}
+_CLAUSE_BREAK = {
+    "COMMA",
+    "AND",
+    "THEN",
+    "OR",
+    "ELSE",
+    "TOV",
+    "STOP",
+    "IF",
+    "WHEN",
+    "UNTIL",
+    "WHILE",
+}
 # Control words that are also ordinary words and keep their lexicon readings.
-_ALSO_OPEN = {"keep", "time", "once", "after", "forget", "there", "done", "finished", "stop", "try",
-              "cancel", "right", "correct", "sure", "ok", "okay", "back", "away", "aside", "together",
-              "apart", "one", "left", "while", "wrong", "set", "can", "have", "has", "does", "do",
-              "using", "rest", "more", "other", "few", "half", "first", "next", "last", "lastly"}
+_ALSO_OPEN = {
+    "keep",
+    "time",
+    "once",
+    "after",
+    "forget",
+    "there",
+    "done",
+    "finished",
+    "stop",
+    "try",
+    "cancel",
+    "right",
+    "correct",
+    "sure",
+    "ok",
+    "okay",
+    "back",
+    "away",
+    "aside",
+    "together",
+    "apart",
+    "one",
+    "left",
+    "while",
+    "wrong",
+    "set",
+    "can",
+    "have",
+    "has",
+    "does",
+    "do",
+    "using",
+    "rest",
+    "more",
+    "other",
+    "few",
+    "half",
+    "first",
+    "next",
+    "last",
+    "lastly",
+}
+
+# Prepositions/particles that can also be adjectives ("the off button", "the tv is off").
+_ADJ_ONLY = {"on", "off", "out", "down", "up", "inside", "outside", "over"}
 
 
 @dataclass(frozen=True)
@@ -71,7 +140,7 @@ class ClosedClass:
 def closed_class() -> ClosedClass:
     """Load ``closed_class.yaml`` once."""
     text = files("lingua_bt.language.data").joinpath("closed_class.yaml").read_text("utf-8")
-    data = yaml.safe_load(text)
+    data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]] = {}
 
     def add(phrase: str, term: str | None, value: str, form: str, info: Any = None) -> None:
@@ -83,7 +152,12 @@ def closed_class() -> ClosedClass:
     for word, det in data["pronoun_nouns"].items():
         add(word, "PN", word, "pronoun_noun", det)
     for word in data["pronouns"]:
-        add(word, "PRON", {"they": "them", "themselves": "them", "itself": "it"}.get(word, word), "pronoun")
+        add(
+            word,
+            "PRON",
+            {"they": "them", "themselves": "them", "itself": "it"}.get(word, word),
+            "pronoun",
+        )
     for word, kind in data["possessives"].items():
         add(word, "POSS", word, "possessive", kind)
     for word in data["you"]:
@@ -123,10 +197,13 @@ def closed_class() -> ClosedClass:
 
 
 def prepare(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
-    """Split or join hyphenated words the lexicon does not know ("x-box" -> "xbox"? no: "x" "box")."""
+    """Join ("re-arrange" -> "rearrange") or split ("x-box" -> "x" "box") unknown hyphenated."""
     out: list[Token] = []
     for tok in tokens:
         word = tok.text
+        if word == "'s" and out and out[-1].text in _BE_AFTER:
+            out.append(Token("is", tok.start, tok.end))
+            continue
         if "-" in word and not lexicon.is_word(word) and word not in closed_class().by_first:
             joined = word.replace("-", "")
             if lexicon.is_word(joined):
@@ -153,7 +230,7 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
         nxt = words[i + 1] if i + 1 < n else ""
         closed_here = False
         for key in cc.by_first.get(word, ()):
-            if tuple(words[i:i + len(key)]) != key:
+            if tuple(words[i : i + len(key)]) != key:
                 continue
             closed_here = closed_here or len(key) == 1
             bonus = -0.3 * (len(key) - 1)
@@ -167,10 +244,20 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
                 alts.append(Alt("PLURAL_S", 1, "s", "plural", 0.8))
                 alts.append(Alt("BE", 1, "is", "control", 1.5))
         elif _is_number(word):
-            value = _number(word)
-            term = "TNUM" if nxt in ("times", "time") else "NUM"
-            alts.append(Alt(term, 1, word, "number", 0.0, value))
-        if not closed_here or word in _ALSO_OPEN:
+            number = _number(word)
+            term = (
+                "TNUM"
+                if nxt in ("times", "time")
+                else "DNUM"
+                if nxt in cc.data["time_units"]
+                else "NUM"
+            )
+            alts.append(Alt(term, 1, word, "number", 0.0, number))
+        if closed_here and word in _ADJ_ONLY:
+            alts.extend(
+                a for a in _open_alts(word, i, words, lexicon, penalty=1.5) if a.term == "ADJ"
+            )
+        elif (not closed_here or word in _ALSO_OPEN) and not _is_number(word):
             alts.extend(_open_alts(word, i, words, lexicon, penalty=1.0 if closed_here else 0.0))
             alts.extend(_compound_alts(i, words, lexicon))
         if not alts and word[0].isalnum():
@@ -180,32 +267,64 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
     return lattice
 
 
-def _closed_alts(term: str | None, value: str, form: str, info: Any, key: tuple[str, ...], i: int,
-                 words: list[str], lexicon: Lexicon, bonus: float) -> list[Alt]:
+def _closed_alts(
+    term: str | None,
+    value: str,
+    form: str,
+    info: Any,
+    key: tuple[str, ...],
+    i: int,
+    words: list[str],
+    lexicon: Lexicon,
+    bonus: float,
+) -> list[Alt]:
     """Alternatives of one closed-class entry, adjusted by its neighbours."""
     length = len(key)
     nxt = words[i + length] if i + length < len(words) else ""
     cost = bonus
     if term == "NUM" and nxt in ("times", "time"):
         term = "TNUM"
-    if term == "DIALOG" and len(words) > length:
-        cost += 1.0  # inside a longer utterance "try"/"done" are more likely ordinary words
+    elif term == "NUM" and nxt in closed_class().data["time_units"]:
+        term = "DNUM"
+    if term == "DIALOG":
+        # alone, "stop"/"try"/"done" are dialogue words; inside a longer utterance ordinary words
+        cost += 1.0 if len(words) > length else -1.0
     if term in ("AND", "NPAND", "OR", "NPOR", "COMMA", "NPCOMMA"):
         verb_next = _likely_verb(nxt, lexicon)
         wants_task = term in ("AND", "OR", "COMMA")
         cost += 0.0 if wants_task == verb_next else 0.6
+        if key[0] in ("and", "or") and i >= 2 and words[i - 2] == ",":
+            # "X , Y and Z": the last item of a list of nouns
+            cost += 0.8 if wants_task else -0.3
     if term == "REL":
         cost += 0.5
     if term == "PN" and key == ("that",):
         cost += 0.2
+    if term == "PART" or (term == "PREP" and key[0] in closed_class().words("particles")):
+        verb = _verb_before(words, i, lexicon)
+        phrasal = verb is not None and lexicon.phrasal(verb, key[0])
+        if term == "PART":
+            cost += 0.0 if phrasal else (1.0 if verb is not None else 3.0)
+        elif phrasal and words[i - 1 : i] and _verb_before(words, i, lexicon, 1):
+            cost += 0.3
     out = [Alt(term, length, value, form, cost, info)]
-    if key == ("to",):
+    if key == ("to",) and _likely_verb(nxt, lexicon):
         # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
-        if _likely_verb(nxt, lexicon):
-            out.append(Alt("TOV", 1, "to", "control", 0.8))
-    if term == "FOR" and key == ("for",):
-        out = [Alt("FOR", 1, "for", "control", 0.0 if _duration_ahead(words, i + 1) else 3.0)]
-        out.append(Alt("PREP", 1, "for", "preposition", 0.0 if not _duration_ahead(words, i + 1) else 2.0))
+        out.append(Alt("TOV", 1, "to", "control", 0.8))
+    if key == ("and",) and term == "AND":
+        out.append(Alt("CAND", 1, "and", "conjunction", 0.5))
+    if (
+        key in (("after",), ("in",), ("within",))
+        and term in ("WHEN", "PREP")
+        and _duration_ahead(words, i + 1)
+    ):
+        out.append(Alt("DELAY", 1, key[0], "control", -0.5))
+    if key == ("for",):
+        ahead = _duration_ahead(words, i + 1)
+        if term == "FOR":
+            out = [Alt("FOR", 1, "for", "control", 0.0 if ahead else 3.0)]
+        elif term == "PREP" and ahead:
+            out = [Alt("PREP", 1, "for", "preposition", 2.0)]
     return out
 
 
@@ -213,6 +332,7 @@ def _open_alts(word: str, i: int, words: list[str], lexicon: Lexicon, penalty: f
     """Alternatives from the lexicon's open-class readings."""
     readings = lexicon.readings(word)
     out: list[Alt] = []
+    _CACHE.setdefault(word, tuple(_plain_alts(readings)))
     if readings:
         top = max(r.weight for r in readings)
         for r in readings:
@@ -228,6 +348,17 @@ def _open_alts(word: str, i: int, words: list[str], lexicon: Lexicon, penalty: f
     return out
 
 
+def _plain_alts(readings: tuple[Any, ...]) -> list[Alt]:
+    """Context-free alternatives of a word's readings (to judge a neighbour's likely category)."""
+    if not readings:
+        return []
+    top = max(r.weight for r in readings)
+    return [
+        Alt(_FORM_TERMS.get(r.form), 1, r.lemma, r.form, min(2.0, 0.4 * (top - r.weight)))
+        for r in readings
+    ]
+
+
 def _compound_alts(i: int, words: list[str], lexicon: Lexicon) -> list[Alt]:
     """WordNet noun compounds spelled out over several tokens ("living room", "garbage can")."""
     out: list[Alt] = []
@@ -235,7 +366,7 @@ def _compound_alts(i: int, words: list[str], lexicon: Lexicon) -> list[Alt]:
         k = len(parts)
         if k < 2 or k > 3 or i + k > len(words):
             continue
-        span = words[i:i + k]
+        span = words[i : i + k]
         if list(parts[:-1]) != span[:-1]:
             continue
         last = span[-1]
@@ -250,16 +381,42 @@ def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Al
     """Prefer verbs at the start of a clause and nouns after a determiner."""
     if not alts:
         return
-    starts_clause = i == 0 or any(a.term in _CLAUSE_BREAK for a in lattice[i - 1]) or \
-        any(a.term is None for a in lattice[i - 1])
+    starts_clause = (
+        i == 0
+        or any(a.term in _CLAUSE_BREAK for a in lattice[i - 1])
+        or any(a.term is None for a in lattice[i - 1])
+    )
     after_det = i > 0 and any(a.term in ("DET", "POSS", "NUM") for a in lattice[i - 1])
     for k, a in enumerate(alts):
         if starts_clause and a.term == "VERB":
-            alts[k] = Alt(a.term, a.length, a.value, a.form, min(a.cost, 0.1) - 0.2, a.info)
+            alts[k] = Alt(a.term, a.length, a.value, a.form, min(a.cost, 1.0) - 0.2, a.info)
+        elif (
+            a.term == "NOUN"
+            and a.length == 1
+            and i > 0
+            and not starts_clause
+            and not after_det
+            and _verb_first(a.value, words[i], lattice[i - 1])
+        ):
+            # "... the table turn off the tv": a likely verb after a noun starts a new clause
+            alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.5, a.info, a.unknown)
         elif starts_clause and a.term == "NOUN" and i == 0:
             alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.0, a.info, a.unknown)
+        elif a.term == "NOUN" and any(b.term == "ADJ" and b.cost <= a.cost for b in alts):
+            # "instant ramen": an adjective reading at least as likely as the noun one wins
+            alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 0.3, a.info, a.unknown)
         elif after_det and a.term in ("VERB", "VERBZ"):
             alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.5, a.info)
+
+
+def _verb_first(lemma: str, word: str, before: list[Alt]) -> bool:
+    """Whether ``word`` after a possible noun is rather a verb than a compound's second noun."""
+    if not any(a.term == "NOUN" for a in before):
+        return False
+    return any(a.term == "VERB" and a.cost <= 1.2 for a in _CACHE.get(word, ()))
+
+
+_CACHE: dict[str, tuple[Alt, ...]] = {}
 
 
 def _dedupe(alts: list[Alt]) -> list[Alt]:
@@ -279,13 +436,24 @@ def _likely_verb(word: str, lexicon: Lexicon) -> bool:
     if not readings:
         return False
     top = readings[0].weight
-    return any(r.form in ("VB", "VBP") and r.weight >= top - 1.5 for r in readings)
+    return any(r.form in ("VB", "VBP") and r.weight >= top - 0.7 for r in readings)
+
+
+def _verb_before(words: list[str], i: int, lexicon: Lexicon, window: int = 5) -> str | None:
+    """The lemma of the nearest word before ``i`` (within ``window``) that can be a base verb."""
+    for j in range(i - 1, max(-1, i - 1 - window), -1):
+        for r in lexicon.readings(words[j]):
+            if r.pos == "verb" and r.form in ("VB", "VBP", "VBG"):
+                return r.lemma
+        if words[j] in (",", "and", "then", "or"):
+            return None
+    return None
 
 
 def _duration_ahead(words: list[str], j: int) -> bool:
     """True when "for" starts a duration: "for 30 minutes", "for an hour", "for half a minute"."""
     units = closed_class().data["time_units"]
-    return any(w in units for w in words[j:j + 4])
+    return any(w in units for w in words[j : j + 4])
 
 
 def _is_number(word: str) -> bool:

@@ -3,10 +3,12 @@
 Design:
 
 - Normalisation happens per character so every token keeps the span of the characters it came from:
-  Unicode compatibility forms (NFKC), lower case, typographic quotes and dashes to ASCII, control and
+  Unicode compatibility forms (NFKC), lower case, typographic quotes and dashes to ASCII, control
+  and
   other invisible characters to spaces.
 - Words are runs of letters/digits with inner apostrophes, hyphens, dots, slashes ("2/3", "1.5",
-  "x-box"); digits glued to letters are split ("10minutes" -> "10", "minutes"); punctuation marks that
+  "x-box"); digits glued to letters are split ("10minutes" -> "10", "minutes"); punctuation marks
+  that
   matter to the grammar (, . ; : ! ?) are tokens of their own; every other symbol is dropped.
 - English clitics are split off: "don't" -> "do" "not", "it's" -> "it" "'s", "pot's" -> "pot" "'s";
   the tagger decides whether "'s" is "is" or a genitive.
@@ -25,15 +27,40 @@ from lingua_bt.errors import InputTooLong
 MAX_WORDS = 200
 _MAX_CHARS = MAX_WORDS * 40  # beyond this the input cannot be under the bound in any sane form
 
-_QUOTES = {"\u2018": "'", "\u2019": "'", "\u201b": "'", "\u2032": "'", "`": "'", "\u00b4": "'",
-           "\u201c": '"', "\u201d": '"', "\u2013": "-", "\u2014": "-", "\u2212": "-", "\u2010": "-",
-           "\u2011": "-"}
+_QUOTES = {
+    "\u2018": "'",
+    "\u2019": "'",
+    "\u201b": "'",
+    "\u2032": "'",
+    "`": "'",
+    "\u00b4": "'",
+    "\u201c": '"',
+    "\u201d": '"',
+    "\u2013": "-",
+    "\u2014": "-",
+    "\u2212": "-",
+    "\u2010": "-",
+    "\u2011": "-",
+}
 _WORD = re.compile(r"[^\W_]+(?:['\-./][^\W_]+)*'?|[,.;:!?%&]")
-_CLITICS = (("n't", ("not",)), ("'ll", ("will",)), ("'re", ("are",)), ("'m", ("am",)),
-            ("'ve", ("have",)), ("'d", ("would",)), ("'s", ("'s",)))
-_IRREGULAR = {"won't": ("will", "not"), "can't": ("can", "not"), "cannot": ("can", "not"),
-              "shan't": ("shall", "not"), "ain't": ("is", "not"), "let's": ("let's",),
-              "o'clock": ("o'clock",)}
+_CLITICS = (
+    ("n't", ("not",)),
+    ("'ll", ("will",)),
+    ("'re", ("are",)),
+    ("'m", ("am",)),
+    ("'ve", ("have",)),
+    ("'d", ("would",)),
+    ("'s", ("'s",)),
+)
+_IRREGULAR = {
+    "won't": ("will", "not"),
+    "can't": ("can", "not"),
+    "cannot": ("can", "not"),
+    "shan't": ("shall", "not"),
+    "ain't": ("is", "not"),
+    "let's": ("let's",),
+    "o'clock": ("o'clock",),
+}
 _SYMBOLS = {"%": "percent", "&": "and"}
 
 
@@ -73,8 +100,9 @@ def normalise(text: str) -> tuple[str, list[int]]:
 def tokenize(text: str, max_words: int = MAX_WORDS) -> list[Token]:
     """Split ``text`` into tokens; raise ``InputTooLong`` beyond ``max_words`` words."""
     if len(text) > _MAX_CHARS and len(text.split(None, max_words + 1)) > max_words:
-        raise InputTooLong(f"That is too long for me: please say it in at most {max_words} words.",
-                           (0, len(text)))
+        raise InputTooLong(
+            f"That is too long for me: please say it in at most {max_words} words.", (0, len(text))
+        )
     norm, index = normalise(text)
     tokens: list[Token] = []
     for m in _WORD.finditer(norm):
@@ -82,8 +110,10 @@ def tokenize(text: str, max_words: int = MAX_WORDS) -> list[Token]:
         for piece, s, e in _split_word(m.group(), m.start()):
             tokens.append(Token(piece, index[s], index[e - 1] + 1 if e > s else end))
         if sum(1 for t in tokens if t.text[0].isalnum()) > max_words:
-            raise InputTooLong(f"That is too long for me: please say it in at most {max_words} words.",
-                               (start, len(text)))
+            raise InputTooLong(
+                f"That is too long for me: please say it in at most {max_words} words.",
+                (start, len(text)),
+            )
     return tokens
 
 
@@ -100,8 +130,7 @@ def _split_word(word: str, offset: int) -> list[tuple[str, int, int]]:
             cut = offset + len(stem)
             return [*_split_word(stem, offset), *((w, cut, offset + len(word)) for w in expansion)]
     m = re.fullmatch(r"(\d+(?:[./]\d+)?)([a-z]{2,})", word)
-    if m:  # "10minutes", "2nd" stays whole below
-        if m.group(2) not in ("st", "nd", "rd", "th"):
-            n = len(m.group(1))
-            return [(m.group(1), offset, offset + n), (m.group(2), offset + n, offset + len(word))]
+    if m and m.group(2) not in ("st", "nd", "rd", "th"):  # "10minutes"; "2nd" stays whole
+        n = len(m.group(1))
+        return [(m.group(1), offset, offset + n), (m.group(2), offset + n, offset + len(word))]
     return [(word, offset, offset + len(word))]

@@ -31,7 +31,7 @@ determiners:
   several: [any, null]
   few: [any, null]
   many: [any, null]
-  no: [exact, 0]
+  "no": [exact, 0]
 
 # Words that can stand alone as a noun phrase ("take that", "put everything on the table").
 pronoun_nouns:
@@ -49,6 +49,9 @@ pronoun_nouns:
   one: one
   ones: one
   rest: the
+  everything else: all
+  anything else: any
+  something else: any
 
 # Anaphoric pronouns resolved against earlier objects; possessive forms modify a noun.
 pronouns: [it, them, they, itself, themselves]
@@ -61,55 +64,56 @@ possessives:
 you: [you, yourself]
 speaker: [me, us, myself, ourselves, i, we]
 
-# Prepositions, normalised for method names (docs/notation.md).
+# Prepositions -> their spelling in method names: only the synonyms docs/notation.md lists are
+# normalised (into -> in, onto / on top of -> on, inside (of) -> in, towards -> to).
 prepositions:
-  in: in
+  in: "in"
   into: in
   inside: in
   inside of: in
-  within: in
-  on: "on"
+  within: "within"
+  "on": "on"
   onto: "on"
-  upon: "on"
-  on top of: "on"
-  at: at
-  to: to
+  upon: "upon"
+  "on top of": "on"
+  at: "at"
+  to: "to"
   towards: to
   toward: to
-  from: from
-  out of: out_of
-  off: "off"
-  off of: "off"
-  with: with
-  without: without
-  by: by
-  near: near
-  beside: beside
-  next to: next_to
-  in front of: in_front_of
-  behind: behind
-  under: under
-  underneath: under
-  beneath: under
-  below: under
-  over: over
-  above: above
-  across: across
-  around: around
-  through: through
-  along: along
-  along with: with
-  against: against
-  between: between
-  among: among
-  for: for
-  of: of
-  up: up
-  down: down
-  out: out
-  about: about
-  after: after
-  before: before
+  from: "from"
+  out of: "out_of"
+  "off": "off"
+  "off of": "off_of"
+  with: "with"
+  without: "without"
+  by: "by"
+  near: "near"
+  beside: "beside"
+  next to: "next_to"
+  in front of: "in_front_of"
+  behind: "behind"
+  under: "under"
+  underneath: "underneath"
+  beneath: "beneath"
+  below: "below"
+  over: "over"
+  above: "above"
+  across: "across"
+  around: "around"
+  through: "through"
+  along: "along"
+  along with: "along_with"
+  against: "against"
+  between: "between"
+  among: "among"
+  for: "for"
+  of: "of"
+  up: "up"
+  down: "down"
+  out: "out"
+  about: "about"
+  after: "after"
+  before: "before"
 
 # Particles of phrasal verbs ("pick up", "throw out", "turn on", "put away").
 particles: [up, down, "on", "off", in, out, away, back, over, around, aside, together, apart, through, along]
@@ -204,6 +208,15 @@ control:
   be: BE
   been: BE
   gets: BE
+  will be: BE
+  should be: BE
+  must be: BE
+  has to be: BE
+  have to be: BE
+  needs to be: BE
+  need to be: BE
+  has been: BE
+  is being: BE
   becomes: BE
   has: HAVE
   have: HAVE
@@ -223,6 +236,13 @@ control:
   "!": STOP
   ":": COMMA
   forget: FORGET
+  make sure: ENSURE
+  make sure that: ENSURE
+  ensure: ENSURE
+  ensure that: ENSURE
+  check that: ENSURE
+  check if: ENSURE
+  be sure that: ENSURE
   using: USING
 
 # Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
@@ -263,7 +283,7 @@ quantifier_words: [all, some, any, each, both, none, most, one, two, three, four
 
 # Words answering a question, ending a lesson or cancelling.
 dialogue:
-  yes: affirmative
+  "yes": affirmative
   yeah: affirmative
   yep: affirmative
   yup: affirmative
@@ -273,7 +293,7 @@ dialogue:
   right: affirmative
   correct: affirmative
   exactly: affirmative
-  no: negative
+  "no": negative
   nope: negative
   nah: negative
   wrong: negative
@@ -308,7 +328,10 @@ complete_object_verbs: [pick, grab, get, take, fetch, find, grasp, hold, lift, c
                         play, watch, eat, drink, cook, boil, heat, prepare, make]
 # The prepositions that usually begin a destination/source for those verbs despite the default above.
 directional_prepositions: [to, in, into, "on", onto, next_to, in_front_of, from, out_of, "off", under,
-                           behind, near, beside, by, over, with, for, inside, toward, towards, against,
+                           underneath, beneath, off_of, behind, near, beside, by, over, for, inside, toward, towards, against,
                            on_top_of, above, across, around, through, between, among, at, along]
+# Verbs whose "with" phrase is an argument (content or instrument): fill_with, mix_with.
+with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, replace, rinse, scrub, feed,
+             garnish, sprinkle, open, cut, hit, tie, wrap, combine, pair, load, stuff, decorate]
 # Sensing verbs: a clause with one of these can be a condition ("you see a block").
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe]

@@ -1,0 +1,353 @@
+"""Build frames from drafts: attachment choice, method names, anaphora and ellipsis, control.
+
+Drafts are read in sentence order, so a pronoun sees exactly the objects mentioned before it:
+"get a pot and fill it with water" resolves "it" to the pot. An antecedent is looked for among
+earlier
+clauses' direct objects first (most recent first), then any earlier object, with number agreement
+("them" prefers a plural or a set); the same clause's own objects are not candidates. With no
+antecedent
+the ParseContext topic is used, else the anaphora stays unresolved. A missing object (ellipsis,
+"take the
+cup and place in the sink") is the previous clause's object.
+
+``choices`` selects an attachment candidate per clause (by clause start position); absent means the
+best by default score. The parser varies it when an AttachmentScorer is given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from lingua_bt.language import frames as F
+from lingua_bt.language.attachment import VERB, Attachment, candidates, flatten
+from lingua_bt.language.drafts import (
+    NP,
+    PP,
+    Cond,
+    Control,
+    Dialogue,
+    NPList,
+    QuestionD,
+    Seq,
+    StatementD,
+    TaskD,
+)
+from lingua_bt.language.lexicon import Lexicon
+from lingua_bt.language.tagging import closed_class
+
+_DIALOGUE = {
+    "affirmative": F.Affirmative,
+    "negative": F.Negative,
+    "terminal": F.Terminal,
+    "cancel": F.Cancel,
+}
+
+
+@dataclass
+class Mention:
+    frame: F.Frame
+    clause: int  # start token of the clause it belongs to
+    direct: bool  # a direct object or a condition's subject
+
+
+@dataclass
+class Builder:
+    lexicon: Lexicon
+    words: list[str]
+    topic: F.Frame | None = None
+    choices: dict[int, int] = field(default_factory=dict)
+    options: dict[int, list[Attachment]] = field(default_factory=dict)
+    mentions: list[Mention] = field(default_factory=list)
+    clause: int = -1
+    root: Any = None
+    penalty: float = 0.0  # implausible choices the parse forced (compared across parses)
+
+    # ---- entry ---------------------------------------------------------------------------------
+
+    def build(self, draft: Any) -> F.Frame:
+        if self.root is None:
+            self.root = draft
+        if isinstance(draft, Seq):
+            return self.seq(draft)
+        if isinstance(draft, TaskD):
+            return self.task(draft)
+        if isinstance(draft, Control):
+            return self.control(draft)
+        if isinstance(draft, Cond):
+            return self.cond(draft)
+        if isinstance(draft, (NP, NPList)):
+            return self.obj(draft)
+        if isinstance(draft, Dialogue):
+            return _DIALOGUE[draft.kind]()
+        if isinstance(draft, QuestionD):
+            body = self.seq(draft.body) if draft.body is not None else None
+            if draft.kind == "forget":
+                assert body is not None
+                return F.Forget(body)
+            return F.Question(draft.kind, body, draft.text)
+        if isinstance(draft, StatementD):
+            return F.Statement(
+                draft.name,
+                (self.statement_arg(draft.subject), self.statement_arg(draft.obj)),
+                " ".join(self.words),
+            )
+        raise TypeError(f"no frame for draft {draft!r}")
+
+    # ---- control -------------------------------------------------------------------------------
+
+    def seq(self, s: Seq) -> F.Frame:
+        groups: list[list[F.Frame]] = [[]]
+        for k, item in enumerate(s.items):
+            if k and s.conns[k - 1] in ("seq", "tov"):
+                groups.append([])
+            groups[-1].append(self.build(item))
+        parts = [g[0] if len(g) == 1 else F.Selector(tuple(g)) for g in groups if g]
+        if len(parts) == 1:
+            return parts[0]
+        flat: list[F.Frame] = []
+        for p in parts:
+            flat.extend(p.children if isinstance(p, F.Sequence) else (p,))
+        return F.Sequence(tuple(flat))
+
+    def control(self, c: Control) -> F.Frame:
+        if c.kind == "repeat":
+            return F.Repeat(c.times, self.build(c.body))
+        if c.kind == "for":
+            return F.ForDuration(float(c.seconds or 0.0), self.build(c.body))
+        if c.kind == "not":
+            return F.Not(self.build(c.body))
+        assert c.cond is not None
+        if c.post:  # body first: its objects are mentioned before the condition's
+            body = self.build(c.body)
+            cond = self.cond(c.cond)
+        else:
+            cond = self.cond(c.cond)
+            body = None
+        if c.kind == "if":
+            if body is None and isinstance(c.body, Seq) and "else" in c.body.conns:
+                k = c.body.conns.index("else")
+                then = self.seq(Seq(c.body.items[: k + 1], c.body.conns[:k]))
+                other = self.seq(Seq(c.body.items[k + 1 :], c.body.conns[k + 1 :]))
+                return F.If(cond, then, other)
+            return F.If(cond, body if body is not None else self.build(c.body), None)
+        body = body if body is not None else self.build(c.body)
+        if c.kind in ("when", "whenever"):
+            return F.When(cond, body, persistent=c.kind == "whenever")
+        if c.kind == "until":
+            return F.Until(cond, body)
+        return F.While(cond, body)
+
+    def cond(self, c: Cond) -> F.Frame:
+        if c.also:
+            first = self.cond(Cond(c.kind, c.subject, c.pred, c.negated, c.task, c.told))
+            subject = first.subject if isinstance(first, F.Assertion) else None
+            rest = []
+            for more in c.also:
+                frame = self.cond(more)
+                if isinstance(frame, F.Assertion) and subject is not None:
+                    frame = F.Assertion(subject, frame.property, frame.negated, frame.told)
+                rest.append(frame)
+            return F.Sequence((first, *rest))
+        if c.kind == "task" and c.task is not None:
+            task = self.task(c.task)
+            return F.Not(task) if c.negated else task
+        self.clause = -2 - (c.subject.start if c.subject is not None else 0)
+        subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
+        if c.subject is not None:
+            self.mentions.append(Mention(subject, self.clause, True))
+        pred = c.pred
+        prop: dict[str, Any]
+        if c.kind == "there":
+            rel = (
+                subject.relations[0]
+                if isinstance(subject, F.ObjectFrame) and subject.relations
+                else None
+            )
+            if rel is not None:
+                assert isinstance(subject, F.ObjectFrame)
+                subject = F.ObjectFrame(**{**subject.__dict__, "relations": subject.relations[1:]})
+                prop = {"preposition": rel.preposition, "object": rel.object}
+            else:
+                prop = {"adjective": "present"}
+        elif pred.kind == "preposition" and pred.obj is not None:
+            prop = {"preposition": pred.value, "object": self.obj(pred.obj)}
+        elif pred.kind == "verb":
+            objs = pred.args.objs if pred.args is not None else []
+            if objs:
+                prop = {"preposition": pred.value, "object": self.obj(objs[0])}
+            else:
+                prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
+        else:
+            prop = {"adjective": pred.value}
+        return F.Assertion(subject, prop, negated=c.negated, told=c.told)
+
+    # ---- tasks ---------------------------------------------------------------------------------
+
+    def task(self, t: TaskD) -> F.Frame:
+        chain = flatten(t)
+        options = candidates(t, chain, self.lexicon)
+        self.options[t.start] = options
+        chosen = options[min(self.choices.get(t.start, 0), len(options) - 1)]
+        for j, target in enumerate(chosen.targets):
+            if target != VERB:
+                anchor = chain.anchors[target]
+                assert anchor is not None
+                last = anchor.items[-1] if isinstance(anchor, NPList) else anchor
+                last.pps.append(chain.pps[j])
+        verb_pps = [chain.pps[j] for j, target in enumerate(chosen.targets) if target == VERB]
+        if t.using is not None:
+            verb_pps.append(PP("with", t.using, t.end, t.end))
+        previous = [m for m in self.mentions if m.direct and m.clause != t.start]
+        self.clause = t.start
+        if len(t.objs) > 1 and isinstance(t.objs[0], NP) and t.objs[0].kind == "object":
+            self.penalty += 1.5  # "give me the cup" is usual; "give the dog a bone" is rarer
+        args: list[F.Frame] = [self.obj(o) for o in t.objs]
+        for frame in args:
+            self.mentions.append(Mention(frame, t.start, True))
+        if not t.objs and self._elliptic(t, bool(previous)):
+            antecedent = _resolved(previous[-1].frame) if previous else self.topic
+            args.insert(0, F.Anaphora("", antecedent))
+        for pp in verb_pps:
+            frame = self.obj(pp.np)
+            args.append(frame)
+            self.mentions.append(Mention(frame, t.start, False))
+        preps = [_canon(pp.prep) for pp in verb_pps]
+        name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
+        particle = "_".join(t.particles) or None
+        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, tuple(t.adverbs))
+
+    def _elliptic(self, t: TaskD, has_antecedent: bool) -> bool:
+        """Whether a clause without an object leaves its object unsaid (not intransitive)."""
+        data = closed_class().data
+        if t.verb in data["motion_verbs"] or t.verb in data["sensing_verbs"]:
+            return False
+        info = self.lexicon.verb(t.verb)
+        if info is None or not info.transitive:
+            return False
+        if t.verb in data["pp_verbs"] or t.particles or t.using is not None:
+            return True
+        return has_antecedent and not info.intransitive
+
+    # ---- objects -------------------------------------------------------------------------------
+
+    def statement_arg(self, x: NP | NPList) -> F.Frame:
+        if isinstance(x, NP) and x.kind == "pronoun":
+            return F.ObjectFrame(noun=x.word, determiner=x.word, text=x.word)
+        return self.obj(x)
+
+    def obj(self, x: NP | NPList) -> F.Frame:
+        if isinstance(x, NPList):
+            return F.SetFrame(tuple(self.obj(i) for i in x.items), x.connective)
+        if x.kind == "you":
+            return F.Agent()
+        if x.kind == "me":
+            return F.Speaker()
+        if x.kind == "pronoun":
+            return self.anaphora(x.word)
+        return self.object_frame(x)
+
+    def object_frame(self, x: NP) -> F.Frame:
+        data = closed_class().data
+        pps = list(x.pps)
+        amount: str | None = None
+        if pps and pps[0].prep == "of" and isinstance(pps[0].np, NP) and pps[0].np.kind == "object":
+            inner = pps[0].np
+            head = x.lemma.split(" ")[-1]
+            if head in data["amount_words"] or (
+                x.nouns[-1:] and x.nouns[-1] in data["amount_words"]
+            ):
+                amount = " ".join(
+                    w for w in [str(x.number) if x.number is not None else "", x.lemma] if w
+                )
+                inner.pps.extend(pps[1:])
+                inner.adjectives = x.adjectives + inner.adjectives
+                if inner.det is None and x.det in ("the", "a", "an", "this", "that", "some", "any"):
+                    inner.det = x.det
+                if inner.card is None:
+                    inner.card = _card(x)  # "the bag of chips" is one (bag of) chips
+                    inner.plural = False
+                frame = self.object_frame(inner)
+                assert isinstance(frame, F.ObjectFrame)
+                return F.ObjectFrame(
+                    **{**frame.__dict__, "amount": amount, "text": x.text or frame.text}
+                )
+            if x.lemma in data["quantifier_words"] and not x.adjectives:
+                inner.pps.extend(pps[1:])
+                inner.det = x.lemma if x.lemma != "rest" else "the"
+                inner.card = _card(x) if x.lemma not in ("one",) else ("exact", 1)
+                if x.lemma in ("all", "both", "each", "every", "rest"):
+                    inner.card = ("all", None) if x.lemma != "both" else ("exact", 2)
+                frame = self.object_frame(inner)
+                assert isinstance(frame, F.ObjectFrame)
+                return F.ObjectFrame(**{**frame.__dict__, "text": x.text or frame.text})
+        relations = [F.Relation(_canon(pp.prep), self.obj(pp.np)) for pp in pps]
+        if x.possessor is not None:
+            relations.insert(0, F.Relation("of", self.obj(x.possessor)))
+        adjectives = list(x.adjectives)
+        negated: list[str] = []
+        for neg, pred in x.rels:
+            if pred.kind == "adjective":
+                (negated if neg else adjectives).append(pred.value)
+            elif pred.kind == "preposition" and pred.obj is not None:
+                relations.append(
+                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.obj))
+                )
+            elif pred.kind == "verb" and pred.args is not None and pred.args.objs:
+                relations.append(
+                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.args.objs[0]))
+                )
+        kind, n = _card(x)
+        core_end = x.core_end if x.core_end >= 0 else x.end
+        end = max([core_end, *(p.end for p in pps)])
+        text = " ".join(self.words[x.start : end]) if end > x.start else x.text
+        return F.ObjectFrame(
+            noun=x.lemma,
+            adjectives=tuple(adjectives),
+            determiner=x.det,
+            cardinality=F.Cardinality(kind, n),
+            relations=tuple(relations),
+            negated_adjectives=tuple(negated),
+            text=text,
+            amount=amount,
+        )
+
+    def anaphora(self, word: str) -> F.Anaphora:
+        plural = word in ("them", "they", "these", "those")
+        earlier = [m for m in self.mentions if m.clause != self.clause]
+        ranked = [m for m in reversed(earlier) if m.direct] + [
+            m for m in reversed(earlier) if not m.direct
+        ]
+        for want in (True, False):
+            for m in ranked:
+                if not want or _is_plural(m.frame) == plural:
+                    return F.Anaphora(word, _resolved(m.frame))
+        return F.Anaphora(word, self.topic)
+
+
+def _resolved(frame: F.Frame) -> F.Frame | None:
+    return frame.resolved if isinstance(frame, F.Anaphora) else frame
+
+
+def _is_plural(frame: F.Frame) -> bool:
+    frame = _resolved(frame) or frame
+    if isinstance(frame, F.SetFrame):
+        return True
+    if isinstance(frame, F.ObjectFrame):
+        return frame.cardinality.kind == "all" or (frame.cardinality.n or 1) > 1
+    return False
+
+
+def _card(x: NP) -> tuple[str, int | None]:
+    if x.card is not None:
+        kind, n = x.card
+        if x.det == "the" and x.plural and x.number is None:
+            return ("all", None)
+        return (kind, n)
+    if x.det in ("the", "this", "that") and x.plural:
+        return ("all", None)
+    return ("all", None) if x.plural else ("exact", 1)
+
+
+def _canon(prep: str) -> str:
+    return prep.replace(" ", "_")

@@ -1,0 +1,277 @@
+"""The language stage's public entry point: text -> ParseResult (a frame or a typed error).
+
+Pipeline: tokens.tokenize (normalise, spans, length bound) -> tagging.tag (a lattice of categories
+per
+word from the closed-class data and the WordNet lexicon) -> search.LatticeParser (bounded best-first
+search over the lattice with lark's LALR table; up to a few complete parses) -> semantics.Semantics
+(lark Transformer: parse tree -> drafts) -> build.Builder (PP attachment, anaphora, ellipsis ->
+frames).
+
+Choosing among readings: each complete parse is built with its default attachments and scored as
+``-tag cost + attachment score``; with a ParseContext.scorer, the scorer's opinion of the whole
+frame is
+added (weighted to dominate) and the attachments of each clause are improved one clause at a time
+(coordinate ascent), so the scorer is called a bounded number of times.
+
+``Parser.parse`` never raises: user problems become LinguaError results (UnknownWord, Unparseable,
+InputTooLong); an unexpected exception becomes an Unparseable result carrying the exception in
+``error.details["internal"]`` so tests can still see it.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
+from typing import Any, Protocol
+
+from lark import Lark
+
+from lingua_bt.errors import LinguaError, UnknownWord, Unparseable
+from lingua_bt.language import frames as F
+from lingua_bt.language.build import Builder
+from lingua_bt.language.drafts import NP, NPList
+from lingua_bt.language.lexicon import Lexicon, default_lexicon
+from lingua_bt.language.search import LatticeParser
+from lingua_bt.language.semantics import Semantics
+from lingua_bt.language.tagging import Alt, prepare, tag
+from lingua_bt.language.tokens import Token, tokenize
+
+SCORER_WEIGHT = 10.0
+FRAGMENT_PENALTY = 3.0
+ELLIPSIS_PENALTY = 0.5  # across parses: prefer a reading that does not assume an unsaid object
+MAX_SCORER_CALLS = 40
+_QUESTION_WORDS = {
+    "what",
+    "where",
+    "which",
+    "who",
+    "why",
+    "how",
+    "can",
+    "could",
+    "is",
+    "are",
+    "do",
+    "does",
+    "will",
+    "would",
+    "should",
+    "did",
+    "whose",
+    "when",
+}
+_NO_GLUE_BEFORE = {
+    "AND",
+    "COMMA",
+    "THEN",
+    "OR",
+    "ELSE",
+    "TOV",
+    "IF",
+    "WHEN",
+    "WHENEVER",
+    "UNTIL",
+    "WHILE",
+    "UNLESS",
+    "NOT",
+    "NEVER",
+    "DO",
+    "KEEP",
+    "FOREVER",
+    "STOP",
+}
+
+
+@dataclass(frozen=True)
+class ParseResult:
+    """The outcome of parsing one utterance: a frame, or an error for the person."""
+
+    utterance: str
+    frame: F.Frame | None
+    error: LinguaError | None
+    parse_ms: float
+
+    @property
+    def ok(self) -> bool:
+        return self.frame is not None and self.error is None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "utterance": self.utterance,
+            "ok": self.ok,
+            "frame": self.frame.to_dict() if self.frame is not None else None,
+            "parse_ms": round(self.parse_ms, 3),
+            "error": self.error.to_dict() if self.error is not None else None,
+        }
+
+
+class AttachmentScorer(Protocol):
+    """Scores a candidate reading of a whole utterance: higher is better.
+
+    The dialogue layer supplies one that knows method signatures and what grounds in the current
+    world; the parser knows neither."""
+
+    def __call__(self, frame: F.Frame) -> float: ...
+
+
+@dataclass
+class ParseContext:
+    topic: F.Frame | None = (
+        None  # what "it"/"them" refer to when nothing earlier in the utterance does
+    )
+    scorer: AttachmentScorer | None = None
+
+
+@lru_cache(maxsize=1)
+def _grammar() -> Lark:
+    text = files("lingua_bt.language").joinpath("grammar.lark").read_text("utf-8")
+    return Lark(text, parser="lalr", lexer="basic", start="start", cache=True)
+
+
+class Parser:
+    """Parses English instructions into frames (see the module docstring)."""
+
+    def __init__(self, lexicon: Lexicon | None = None) -> None:
+        self.lexicon = lexicon or default_lexicon()
+        self._search = LatticeParser(_grammar())
+
+    def parse(self, text: str, context: ParseContext | None = None) -> ParseResult:
+        """Parse one utterance; never raises."""
+        t0 = time.perf_counter()
+        context = context or ParseContext()
+        try:
+            frame = self._parse(text if isinstance(text, str) else str(text), context)
+            error: LinguaError | None = None
+        except LinguaError as e:
+            frame, error = None, e
+        except Exception as e:
+            frame = None
+            error = Unparseable(
+                "Sorry, something went wrong while I read that.", None, internal=repr(e)
+            )
+        return ParseResult(text, frame, error, (time.perf_counter() - t0) * 1000.0)
+
+    def _parse(self, text: str, context: ParseContext) -> F.Frame:
+        tokens = prepare(tokenize(text), self.lexicon)
+        if not any(t.text[0].isalnum() for t in tokens):
+            raise Unparseable("I did not hear any words.", None)
+        lattice = tag(tokens, self.lexicon)
+        words = [t.text for t in tokens]
+        outcome = self._search.search(lattice, glue_before=_glue_positions(lattice))
+        if not outcome.parses:
+            return self._fallback(text, tokens, lattice, outcome.furthest)
+        best: tuple[float, Any, F.Frame, Builder] | None = None
+        for parse in outcome.parses:
+            draft = Semantics(lattice, words).transform(parse.tree)
+            builder = Builder(self.lexicon, words, context.topic)
+            frame = builder.build(draft)
+            score = -parse.cost - ELLIPSIS_PENALTY * _ellipses(frame) - builder.penalty
+            if isinstance(draft, (NP, NPList)):
+                score -= FRAGMENT_PENALTY
+            if context.scorer is not None:
+                score += SCORER_WEIGHT * context.scorer(frame)
+            if best is None or score > best[0]:
+                best = (score, parse.tree, frame, builder)
+        assert best is not None
+        if isinstance(best[3].root, (NP, NPList)):
+            _check_fragment(best[3].root, tokens)
+        if context.scorer is not None:
+            return self._improve(best, lattice, words, context)
+        return best[2]
+
+    def _improve(
+        self,
+        best: tuple[float, Any, F.Frame, Builder],
+        lattice: list[list[Alt]],
+        words: list[str],
+        context: ParseContext,
+    ) -> F.Frame:
+        """Coordinate ascent over each clause's attachment candidates, judged by the scorer."""
+        assert context.scorer is not None
+        _, tree, frame, builder = best
+        choices: dict[int, int] = {}
+        current = context.scorer(frame) * SCORER_WEIGHT + _default(builder, choices)
+        calls = 0
+        for clause, options in sorted(builder.options.items()):
+            for k in range(1, len(options)):
+                if calls >= MAX_SCORER_CALLS:
+                    return frame
+                trial = {**choices, clause: k}
+                b = Builder(self.lexicon, words, context.topic, choices=trial)
+                f = b.build(Semantics(lattice, words).transform(tree))
+                calls += 1
+                s = context.scorer(f) * SCORER_WEIGHT + _default(b, trial)
+                if s > current:
+                    current, frame, choices = s, f, trial
+        return frame
+
+    def _fallback(
+        self, text: str, tokens: list[Token], lattice: list[list[Alt]], furthest: int
+    ) -> F.Frame:
+        """No parse: a question we cannot analyse, an unknown word, or a syntax error."""
+        words = [t.text for t in tokens]
+        if (words and words[-1] == "?") or words[0] in _QUESTION_WORDS:
+            return F.Question("other", None, " ".join(words))
+        for i, alts in enumerate(lattice):
+            if i <= furthest + 1 and alts and all(a.unknown for a in alts):
+                tok = tokens[i]
+                raise UnknownWord(
+                    f"Sorry, I don't know the word '{tok.text}'.",
+                    (tok.start, tok.end),
+                    word=tok.text,
+                )
+        pos = min(furthest, len(tokens) - 1)
+        tok = tokens[pos]
+        if furthest >= len(tokens):
+            raise Unparseable(
+                "Sorry, I could not understand how that sentence ends.",
+                (tokens[-1].start, tokens[-1].end),
+            )
+        raise Unparseable(
+            f"Sorry, I could not understand that from '{tok.text}' (character {tok.start + 1}) on.",
+            (tok.start, tok.end),
+        )
+
+
+def _default(builder: Builder, choices: dict[int, int]) -> float:
+    return sum(
+        opts[min(choices.get(k, 0), len(opts) - 1)].score for k, opts in builder.options.items()
+    )
+
+
+def _ellipses(frame: F.Frame) -> int:
+    return sum(1 for f in F.walk(frame) if isinstance(f, F.Anaphora) and f.word == "")
+
+
+def _glue_positions(lattice: list[list[Alt]]) -> set[int]:
+    """Where a missing conjunction may be assumed: before a word that can be a verb."""
+    out: set[int] = set()
+    for i in range(1, len(lattice)):
+        if any(a.term == "VERB" for a in lattice[i]) and not any(
+            a.term in _NO_GLUE_BEFORE for a in lattice[i - 1]
+        ):
+            out.add(i)
+    return out
+
+
+def _check_fragment(draft: NP | NPList, tokens: list[Token]) -> None:
+    """A bare unknown word is not an answer we understood: report the word."""
+    items = draft.items if isinstance(draft, NPList) else [draft]
+    for np in items:
+        if np.unknown and np.det is None and not np.adjectives:
+            tok = tokens[np.start]
+            raise UnknownWord(
+                f"Sorry, I don't know the word '{tok.text}'.", (tok.start, tok.end), word=tok.text
+            )
+
+
+@lru_cache(maxsize=1)
+def default_parser() -> Parser:
+    return Parser()
+
+
+def parse(text: str, context: ParseContext | None = None) -> ParseResult:
+    """Parse with the cached default Parser."""
+    return default_parser().parse(text, context)
