@@ -99,3 +99,178 @@ def not_understood(message: str) -> str:
 
 def said(items: Sequence[str]) -> str:
     return _and_list(items)
+
+
+# --- planning (precondition repair) ---------------------------------------------------------
+def _the(name: str) -> str:
+    return name if name in ("me", "you", "I") else f"the {name}"
+
+
+def _be(name: str) -> str:
+    return "are" if name.endswith("s") and not name.endswith("ss") else "is"
+
+
+# What making an atom true (or false) is called: at(robot, bell) is "get to the bell".
+_ACHIEVE = {
+    ("at", False): "get to {1}", ("at", True): "leave {1}",
+    ("locked", False): "lock {0}", ("locked", True): "unlock {0}",
+    ("open", False): "open {0}", ("open", True): "close {0}",
+    ("empty", False): "empty {0}", ("empty", True): "fill {0}",
+    ("holding", False): "hold {1}", ("holding", True): "let go of {1}",
+    ("rung", False): "ring {0}",
+    ("in", False): "get {0} into {1}", ("on", False): "get {0} onto {1}",
+}
+
+
+def achieve(predicate: str, names: Sequence[str], negated: bool = False) -> str:
+    """The words for making an atom true: "get to the bell", "unlock the brakes"."""
+    phrases = [_the(n) for n in names]
+    template = _ACHIEVE.get((predicate, negated))
+    if template is not None and len(phrases) >= template.count("{"):
+        return template.format(*phrases)
+    return f"make sure {state(predicate, names, negated)}"
+
+
+def state(predicate: str, names: Sequence[str], negated: bool = False) -> str:
+    """An atom as a statement: "the brakes are locked", "the bell is not reachable"."""
+    if not names:
+        return predicate.replace("_", " ")
+    subject = "I" if names[0] == "robot" else _the(names[0])
+    verb = "am" if subject == "I" else _be(names[0])
+    words = predicate.replace("_", " ")
+    rest = f" {_the(names[1])}" if len(names) > 1 else ""
+    return f"{subject} {verb}{' not' if negated else ''} {words}{rest}"
+
+
+def achieve_all(goals: Sequence[str]) -> str:
+    return _and_list(goals)
+
+
+def step_failed_in_plan(why: str) -> str:
+    return why if why.endswith((".", "!", "?")) else why + "."
+
+
+def nothing_achieves(goal: str) -> str:
+    return f"I don't know anything that would {goal}."
+
+
+def blocked_by(reasons: Sequence[str]) -> str:
+    return f"{_and_list(reasons)}."
+
+
+def no_plan_from_here(depth: int) -> str:
+    return f"nothing I know how to do gets there from here (I looked {depth} steps ahead)."
+
+
+def plan_gave_up(why: str, expanded: int) -> str:
+    return f"I gave up looking for a plan ({why}, after {expanded} situations)."
+
+
+def still_unmet(facts: str) -> str:
+    """After a plan ran: "I did everything I planned, but the brakes are locked."."""
+    return f"I did everything I planned, but {facts}."
+
+
+def too_deep() -> str:
+    return "fixing that needs more steps inside steps than I allow."
+
+
+# --- dialogue: asking, learning, explaining, forgetting ----------------------------------------
+def no_match(answer: str, noun: str) -> str:
+    return f"None of them is {answer}."
+
+
+def look_alike(noun: str, n: int) -> str:
+    return f"I can see {count(n, noun)} that look the same to me; I'll take the first one."
+
+
+def dropped(words: str) -> str:
+    return f"OK, I won't {words}."
+
+
+def step_needed() -> str:
+    return "Tell me what to do as a step, or say 'try' when you are done."
+
+
+def no_steps_yet(words: str) -> str:
+    return f"You haven't told me how to {words} yet. What should I do first?"
+
+
+def did_i_finish() -> str:
+    return "Did I finish the task?"
+
+
+def what_else() -> str:
+    return "What else should I do?"
+
+
+def yes_or_no(question: str) -> str:
+    return f"Please say yes or no: {question}"
+
+
+def try_failed(why: str) -> str:
+    return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+
+
+def learned(words: str) -> str:
+    return f"OK, now I know how to {words}."
+
+
+def nothing_pending() -> str:
+    return "I'm not waiting for an answer."
+
+
+def nothing_to_try() -> str:
+    return "There's nothing for me to try: I'm not learning anything right now."
+
+
+def stopped(n: int) -> str:
+    return "Stopped." if n else "I'm not doing anything."
+
+
+def doing(task: str, now: str | None = None) -> str:
+    return f"I'm {task}; right now I'm {now}." if now and now != task else f"I'm {task}."
+
+
+def doing_nothing() -> str:
+    return "Nothing at the moment."
+
+
+def waiting_for(condition: str) -> str:
+    return f"I'm waiting until {condition}."
+
+
+def learning_now(words: str) -> str:
+    return f"I'm learning how to {words}."
+
+
+def waiting_for_answer(question: str) -> str:
+    return f"I'm waiting for your answer: {question}"
+
+
+def explain_method(title: str, steps: str) -> str:
+    return f"To {title}, {steps}."
+
+
+def explain_primitive(words: str, doc: str) -> str:
+    return f"That's one of my basic skills. {doc}" if doc else f"I just {words}; it's built in."
+
+
+def cannot_answer() -> str:
+    return "I can't answer that kind of question yet."
+
+
+def confirm_forget(words: str) -> str:
+    return f"Do you want me to forget how to {words}?"
+
+
+def forgot(words: str) -> str:
+    return f"OK, I've forgotten how to {words}."
+
+
+def kept(words: str) -> str:
+    return f"OK, I still know how to {words}."
+
+
+def cannot_forget_builtin(words: str) -> str:
+    return f"I can't forget how to {words}: it is one of my basic skills."

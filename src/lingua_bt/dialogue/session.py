@@ -1,31 +1,58 @@
 """The session: one conversation with one robot, and the single facade every interface drives.
 
-The CLI, the web viewer, the demo and the tests all do the same thing: ``hear`` what the person says,
-``tick`` (or ``run_until_idle``) and read what the robot ``said``. Utterances are queued and handled
-between ticks, so a tree is never changed while it is being ticked.
+The CLI, the web viewer, the demo and the tests all do the same thing: ``hear`` what the person
+says,
+``tick`` (or ``run_until_idle``) and read what the robot said in the ``transcript``. Utterances are
+queued and handled between ticks, so a tree is never changed while it is being ticked.
+
+Turn state. The session routes each understood frame by what the dialogue is waiting for:
+
+* a ``forget`` being confirmed ("Do you want me to forget how to ...?") takes yes / no;
+* otherwise the innermost *listener* takes it: a tree node that waits for the person, registered
+  through the ``Port`` methods below (a ``Disambiguate`` node answering "which ball?", a
+  ``LearnMethod`` node collecting steps or asking "Did I finish the task?"; lessons nest, so
+  listeners form a stack);
+* questions ("how do you ...?", "what are you doing?") are answered at any time without disturbing
+  the turn; "never mind" / "stop" drops the innermost pending question or lesson, or, when nothing
+  is pending, cancels everything running;
+* anything else that is a program becomes a new job on the Lingua root.
+
+Waiting for the person counts as idle for ``run_until_idle``, so scripts move on to their next line.
+The topic for pronouns is the innermost lesson's argument while a lesson listens, else the object of
+the last instruction (or the thing a "which one?" question settled on).
 """
 
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import Any
 
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import messages
+from lingua_bt.dialogue import explain
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import topic_of
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, MethodFileError
 from lingua_bt.language import frames as f
 from lingua_bt.language.parser import ParseContext, Parser
+from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
 from lingua_bt.trees.compiler import compile_frame, is_program
+from lingua_bt.trees.disambiguate import Disambiguate, Listener
+from lingua_bt.trees.learning import LearnMethod
+from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.render import notation, unicode_tree
+from lingua_bt.trees.resolution import install_planning
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.runtime import Runtime
+from lingua_bt.trees.subtree import Subtree
+from lingua_bt.world.grounding import Grounding, ground
 
 
 @dataclass(frozen=True)
@@ -59,12 +86,22 @@ class Session:
             for method in report.methods:
                 self.methods.add(method)
             self.load_errors = report.errors
-        self.runtime = Runtime(kb=self.domain.kb, methods=self.methods, clock=self.domain.clock,
-                               actions=self.domain.action, say=self.say)
+        self.runtime = Runtime(
+            kb=self.domain.kb,
+            methods=self.methods,
+            clock=self.domain.clock,
+            actions=self.domain.action,
+            say=self.say,
+        )
+        self.runtime.hooks["grounding"] = self._on_grounding
+        self.runtime.hooks["unknown_task"] = self._on_unknown_task
+        install_planning(self.runtime)  # unmet preconditions are repaired by planning
         self.root = LinguaRoot(on_finish=self._finished)
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()
         self.topic: f.Frame | None = None
+        self.listeners: list[Listener] = []
+        self.forgetting: tuple[str, list[Method]] | None = None  # (words, methods) to confirm
         self.ticks = 0
         for err in self.load_errors:
             self.say(err.message)
@@ -96,18 +133,38 @@ class Session:
         self.ticks += 1
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
-        """Tick until nothing runs but waiting triggers (or ``max_ticks``); returns ticks used."""
+        """Tick until nothing runs but waiting triggers, or the robot waits for the person (or
+        ``max_ticks``); returns the ticks used."""
         used = 0
         while used < max_ticks:
             self.tick()
             used += 1
-            if self.root.idle and not self.inbox:
+            if (self.root.idle or self.awaiting) and not self.inbox:
                 break
         return used
 
     @property
+    def awaiting(self) -> bool:
+        """Is the robot waiting for the person to answer (a question, a lesson, a confirmation)?"""
+        if self.forgetting is not None:
+            return True
+        return bool(self.listeners) and self.listeners[-1].waiting_for_person
+
+    @property
     def busy(self) -> bool:
-        return not self.root.idle
+        return not self.root.idle and not self.awaiting
+
+    @property
+    def state(self) -> str:
+        """Turn state: normal, answering, lesson, confirming_lesson, forgetting."""
+        if self.forgetting is not None:
+            return "forgetting"
+        top = self.listeners[-1] if self.listeners else None
+        if isinstance(top, Disambiguate):
+            return "answering"
+        if isinstance(top, LearnMethod):
+            return "confirming_lesson" if top.mode == "confirming" else "lesson"
+        return "normal"
 
     def tree_text(self) -> str:
         return unicode_tree(self.root)
@@ -115,9 +172,55 @@ class Session:
     def tree_notation(self) -> str:
         return notation(self.root)
 
+    # --- the Port that listening tree nodes use (called during a tick or between ticks) -------
+    def listen(self, node: Listener) -> None:
+        self.unlisten(node)
+        self.listeners.append(node)
+
+    def unlisten(self, node: Listener) -> None:
+        self.listeners = [n for n in self.listeners if n is not node]
+
+    def push(self, job: py_trees.behaviour.Behaviour) -> None:
+        self.root.push(job, self.runtime)
+
+    def resolved(self, frame: f.Frame) -> None:
+        self.topic = frame
+
+    def learning(self, label: str) -> bool:
+        return any(isinstance(n, LearnMethod) and n.label == label for n in self.listeners)
+
+    def learned(self, method: Method) -> None:
+        """A lesson ended with "yes": remember the method, on disk too when there is a store."""
+        self.methods.add(method)
+        if self.store is not None:
+            own = [m for m in self.methods.overloads(method.label) if m.primitive is None]
+            self.store.save(method.label, own)
+
+    # --- hooks of the Subtree ----------------------------------------------------------------
+    def _on_grounding(
+        self, subtree: Subtree, index: int, grounding: Grounding
+    ) -> py_trees.behaviour.Behaviour | None:
+        if grounding.status != "ambiguous":
+            return None  # nothing there, or too few: the Subtree fails with the default message
+        return Disambiguate(subtree.task, index, grounding, self)
+
+    def _on_unknown_task(self, subtree: Subtree) -> py_trees.behaviour.Behaviour | None:
+        ids = [ground(a, self.domain.kb).chosen for a in subtree.task.args]
+        if self.learning(subtree.task.name) or not all(ids):
+            return None  # asked to do what is being taught (recursion), or arguments unusable
+        return LearnMethod(subtree.task, ids, self)
+
     # --- understanding ------------------------------------------------------------------
+    def current_topic(self) -> f.Frame | None:
+        for node in reversed(self.listeners):
+            if node.topic is not None:
+                return node.topic
+        return self.topic
+
     def _handle(self, text: str) -> None:
-        context = ParseContext(topic=self.topic, scorer=WorldScorer(self.methods, self.domain.kb))
+        context = ParseContext(
+            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb)
+        )
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None
@@ -126,10 +229,26 @@ class Session:
         self.respond(result.frame)
 
     def respond(self, frame: f.Frame) -> None:
-        """Act on one understood utterance."""
+        """Act on one understood utterance (between ticks)."""
+        frame = f.map_frames(frame, _own_parts)
+        if isinstance(frame, f.Question):
+            self.say(explain.answer(frame, self))
+            return
+        if self.forgetting is not None and self._confirm_forget(frame):
+            return
         if isinstance(frame, f.Cancel):
-            n = self.root.cancel_all()
-            self.say("Stopped." if n else "I'm not doing anything.")
+            self._cancel()
+            return
+        if isinstance(frame, f.Forget):
+            self._start_forget(frame)
+            return
+        if self.listeners and self.listeners[-1].hear(frame):
+            return
+        if isinstance(frame, f.Terminal):
+            self.say(messages.nothing_to_try())
+            return
+        if isinstance(frame, (f.Affirmative, f.Negative, f.ObjectFrame)):
+            self.say(messages.nothing_pending())
             return
         if not is_program(frame):
             self.say(f"I understood '{frame.type}', but there is nothing for me to do with it now.")
@@ -140,11 +259,80 @@ class Session:
             self.say(err.message)
             return
         self.topic = topic_of(frame) or self.topic
-        self.root.push(tree, self.runtime)
+        self.push(tree)
+
+    def _cancel(self) -> None:
+        """Drop the innermost pending question or lesson ("never mind"), else stop everything."""
+        if self.listeners:
+            self.listeners[-1].cancel()
+            return
+        self.say(messages.stopped(self.root.cancel_all()))
+
+    def cancel_all(self) -> int:
+        """Stop every job and forget every pending question (the "stop" button of interfaces)."""
+        self.forgetting = None
+        n = self.root.cancel_all()
+        self.listeners.clear()
+        return n
+
+    def _start_forget(self, frame: f.Forget) -> None:
+        words = task_words(frame.task) if isinstance(frame.task, f.Task) else str(frame.task)
+        methods = explain.methods_for(frame.task, self)
+        if not methods:
+            self.say(messages.unknown_task(words))
+        elif any(m.primitive is not None for m in methods):
+            self.say(messages.cannot_forget_builtin(words))
+        else:
+            self.forgetting = (words, methods)
+            self.say(messages.confirm_forget(words))
+
+    def _confirm_forget(self, frame: f.Frame) -> bool:
+        assert self.forgetting is not None
+        words, methods = self.forgetting
+        self.forgetting = None
+        if isinstance(frame, (f.Negative, f.Cancel)):
+            self.say(messages.kept(words))
+            return True
+        if not isinstance(frame, f.Affirmative):
+            return False  # the person moved on: the question lapses
+        for label in sorted({m.label for m in methods}):
+            remaining = [m for m in self.methods.remove(label) if m not in methods]
+            for m in remaining:
+                self.methods.add(m)
+            if self.store is not None:
+                if remaining:
+                    self.store.save(label, remaining)
+                else:
+                    self.store.forget(label)
+        self.say(messages.forgot(words))
+        return True
 
     def _finished(self, job: py_trees.behaviour.Behaviour, status: Status) -> None:
         if status == Status.FAILURE:
             self.say(failure_message(job) or "I couldn't do that.")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "state": self.state,
+            "ticks": self.ticks,
+            "transcript": [line.to_dict() for line in self.transcript],
+        }
+
+
+def _own_parts(frame: f.Frame) -> f.Frame:
+    """ "your gripper" is the robot's own gripper: the parser keeps the possessor as an ``of``
+    relation to the agent, which no domain computes, so it is dropped here (everything the robot
+    can move is its own)."""
+    if isinstance(frame, f.ObjectFrame) and any(
+        r.preposition == "of" and isinstance(r.object, f.Agent) for r in frame.relations
+    ):
+        kept = tuple(
+            r
+            for r in frame.relations
+            if not (r.preposition == "of" and isinstance(r.object, f.Agent))
+        )
+        return replace(frame, relations=kept)
+    return frame
 
 
 def failure_message(job: py_trees.behaviour.Behaviour) -> str:

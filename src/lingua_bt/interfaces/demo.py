@@ -1,8 +1,9 @@
-"""``lingua demo``: the tabletop robot sorting blocks, from typed instructions."""
+"""``lingua demo``: the whole teaching dialogue of scenarios.md §1, played from an empty methods
+directory (a temporary one unless ``--methods`` names one): the robot learns pick_up, put_in and
+put_away by being told, then sorts the blocks that appear, and the world is shown as a table."""
 
 from __future__ import annotations
 
-import shutil
 import tempfile
 from importlib import resources
 from pathlib import Path
@@ -21,23 +22,32 @@ def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
     with tempfile.TemporaryDirectory(prefix="lingua-demo-") as tmp:
         if methods is None:
             methods = Path(tmp) / "methods"
-            shutil.copytree(str(EXAMPLES / "methods"), methods)
         session = Session.open(Tabletop(), methods)
         console.rule("[bold]lingua-bt demo: a robot arm sorts blocks")
-        script = (EXAMPLES / "scripts" / "sort.txt").read_text(encoding="utf-8").splitlines()
+        script = (EXAMPLES / "scripts" / "teach_sort.txt").read_text(encoding="utf-8").splitlines()
         for line in run_script(session, read_script(script)):
             colour = {"H": "cyan", "R": "green", "#": "dim"}[line.speaker]
             console.print(f"[bold {colour}]{line.speaker}:[/] {line.text}", highlight=False)
             if show_tree and line.speaker == "H":
                 console.print(session.tree_text(), markup=False)
-        table = Table(title=f"World after {session.ticks} ticks "
-                            f"({session.domain.clock.now():.1f} s simulated)")
+        table = Table(
+            title=f"World after {session.ticks} ticks "
+            f"({session.domain.clock.now():.1f} s simulated)"
+        )
         for column in ("block", "colour", "where"):
             table.add_column(column)
         kb = session.domain.kb
         for block in kb.things("block"):
-            where = next((p for p in ("bin", "box", "table") if kb.holds("in", block.id, p)
-                          or kb.holds("on", block.id, p)), "held")
+            where = next(
+                (
+                    p
+                    for p in ("bin", "box", "table")
+                    if kb.holds("in", block.id, p) or kb.holds("on", block.id, p)
+                ),
+                "held",
+            )
             table.add_row(block.id, str(block.attributes.get("color", "")), where)
         console.print(table)
+        learned = ", ".join(session.store.labels()) if session.store else "-"
+        console.print(f"Learned methods: {learned}", highlight=False)
     return 0

@@ -121,6 +121,11 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             raise Expansion(f"You told me not to {task_words(self.task)}.")
         method = rt.methods.lookup(label, [rt.kb[i].type for i in ids], rt.kb.types)
         if method is None:
+            # A known label but no overload for these types: the dialogue may learn one.
+            hook = rt.hooks.get("unknown_task")
+            node = hook(self) if hook else None
+            if node is not None:
+                return node
             names = " and ".join(rt.kb[i].describe() for i in ids)
             raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {names}.")
         self.method = method

@@ -1,0 +1,214 @@
+"""Explaining: the robot's answers to "how do you ...?" and "what are you doing?".
+
+Answers are made from the same data the robot runs: a stored method's body frame is put into words
+("To put a block away, I pick it up, then if it is red I put it in the bin, ..."), and the running
+task is read off the tree (the outermost running Subtree is what the person asked for, the innermost
+one what the arm is doing right now). Every sentence goes through ``messages``.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import py_trees
+from py_trees.common import Status
+
+from lingua_bt import messages
+from lingua_bt.language import frames as f
+from lingua_bt.language.inflect import gerund
+from lingua_bt.memory.method import Method
+from lingua_bt.trees.conditions import SENSING_VERBS
+from lingua_bt.trees.control import Trigger
+from lingua_bt.trees.disambiguate import Disambiguate
+from lingua_bt.trees.learning import LearnMethod
+from lingua_bt.trees.naming import task_words
+from lingua_bt.trees.subtree import Subtree
+from lingua_bt.world.grounding import ground
+
+if TYPE_CHECKING:
+    from lingua_bt.dialogue.session import Session
+
+
+def answer(question: f.Question, session: Session) -> str:
+    if question.kind == "how" and isinstance(question.task, f.Task):
+        return explain_task(question.task, session)
+    if question.kind == "what_doing":
+        return what_doing(session)
+    return messages.cannot_answer()
+
+
+# --- "how do you ...?" --------------------------------------------------------------------------
+def methods_for(task: f.Frame, session: Session) -> list[Method]:
+    """The methods a task names: the overload its arguments select, else all of its label's."""
+    if not isinstance(task, f.Task):
+        return []
+    probe = Subtree(task)
+    probe.runtime = session.runtime
+    label = probe.resolve_label(len(task.args))
+    if label is None:
+        return []
+    kb = session.domain.kb
+    groundings = [ground(a, kb) for a in task.args]
+    if all(g.candidates for g in groundings):
+        types = [kb[g.candidates[0]].type for g in groundings]
+        chosen = session.methods.lookup(label, types, kb.types)
+        if chosen is not None:
+            return [chosen]
+    return [m for m in session.methods.overloads(label) if len(m.params) == len(task.args)]
+
+
+def explain_task(task: f.Task, session: Session) -> str:
+    words = task_words(task)
+    methods = methods_for(task, session)
+    if not methods:
+        return messages.unknown_task(words)
+    method = methods[0]
+    if method.body is None:
+        return messages.explain_primitive(words, method.doc)
+    return messages.explain_method(title(method, task), describe(method.body, method))
+
+
+def title(method: Method, task: f.Task) -> str:
+    """The task with its parameters as kinds: "put a block away", "put a block in a container"."""
+    args = tuple(f.ObjectFrame(p.type, text=_a(p.type.replace("_", " "))) for p in method.params)
+    return verb_phrase(
+        f.Task(
+            task.name if task.name == method.label else method.label, task.verb, task.particle, args
+        ),
+        method,
+    )
+
+
+def _a(noun: str) -> str:
+    return f"an {noun}" if noun[:1] in "aeiou" else f"a {noun}"
+
+
+def describe(frame: f.Frame, method: Method | None = None) -> str:
+    """A body frame in words, the robot speaking in the first person."""
+    if isinstance(frame, f.Sequence):
+        return ", then ".join(describe(c, method) for c in frame.children)
+    if isinstance(frame, f.Selector):
+        return " or ".join(describe(c, method) for c in frame.children)
+    if isinstance(frame, f.If):
+        out = f"if {condition(frame.condition, method)} {describe(frame.then, method)}"
+        return out + (f", otherwise {describe(frame.else_, method)}" if frame.else_ else "")
+    if isinstance(frame, f.When):
+        word = "whenever" if frame.persistent else "when"
+        return f"{word} {condition(frame.condition, method)} {describe(frame.body, method)}"
+    if isinstance(frame, f.While):
+        return f"while {condition(frame.condition, method)} {describe(frame.body, method)}"
+    if isinstance(frame, f.Until):
+        return f"{describe(frame.body, method)} until {condition(frame.condition, method)}"
+    if isinstance(frame, f.Repeat):
+        times = "again and again" if frame.times is None else f"{frame.times} times"
+        return f"{describe(frame.body, method)} {times}"
+    if isinstance(frame, f.ForDuration):
+        return f"{describe(frame.body, method)} for {frame.seconds:g} seconds"
+    if isinstance(frame, f.Not) and isinstance(frame.child, f.Task):
+        return f"I don't {verb_phrase(frame.child, method)}"
+    if isinstance(frame, (f.Task, f.Statement)):
+        if isinstance(frame, f.Statement):
+            frame = f.Task(frame.name, "be", None, frame.args, text=frame.text)
+        return f"I {verb_phrase(frame, method)}"
+    return str(frame)
+
+
+def mention(frame: f.Frame, method: Method | None) -> str:
+    """An argument as the robot says it: a lone parameter is "it", others "the <kind>"."""
+    if isinstance(frame, f.Param):
+        if method is not None and len(method.params) == 1:
+            return "it"
+        kind = (
+            next((p.type for p in method.params if p.name == frame.name), frame.noun)
+            if method is not None
+            else frame.noun
+        )
+        return f"the {kind.replace('_', ' ')}"
+    if isinstance(frame, f.ObjectFrame):
+        if frame.determiner == "your":
+            return f"my {frame.noun}"
+        return frame.text or f"the {frame.noun}"
+    if isinstance(frame, f.Anaphora):
+        return mention(frame.resolved, method) if frame.resolved is not None else frame.word
+    if isinstance(frame, f.Ref):
+        return f"the {frame.noun}"
+    if isinstance(frame, f.Agent):
+        return "myself"
+    if isinstance(frame, f.Speaker):
+        return "you"
+    if isinstance(frame, f.SetFrame):
+        return f" {frame.connective} ".join(mention(i, method) for i in frame.items)
+    return str(frame)
+
+
+def verb_phrase(task: f.Task, method: Method | None = None) -> str:
+    """ "pick it up", "move to the bin", "put the block in the container"."""
+    parts = task.name.split("_")
+    verb, rest = parts[0], parts[1:]
+    particle = [rest.pop(0)] if task.particle and rest and rest[0] == task.particle else []
+    args = [mention(a, method) for a in task.args]
+    if not args:
+        words = [verb, *particle, *rest]
+    elif len(args) == 1 and rest:
+        words = [verb, *particle, " ".join(rest), args[0]]
+    else:
+        words = [verb, args[0], *particle, " ".join(rest), *args[1:]]
+    return " ".join(w for w in words if w)
+
+
+def condition(frame: f.Frame, method: Method | None) -> str:
+    if isinstance(frame, f.Not):
+        return f"not ({condition(frame.child, method)})"
+    if isinstance(frame, f.Assertion):
+        subject = mention(frame.subject, method)
+        be = "is not" if frame.negated else "is"
+        prop = frame.property
+        if "adjective" in prop:
+            return f"{subject} {be} {prop['adjective']}"
+        return f"{subject} {be} {prop['preposition']} {mention(prop['object'], method)}"
+    if isinstance(frame, f.Task) and frame.verb in SENSING_VERBS:
+        return f"I {verb_phrase(frame, method)}"
+    return str(frame)
+
+
+# --- "what are you doing?" ----------------------------------------------------------------------
+def what_doing(session: Session) -> str:
+    if session.listeners:
+        top = session.listeners[-1]
+        if isinstance(top, LearnMethod) and top.waiting_for_person:
+            return messages.learning_now(top.words)
+        if isinstance(top, Disambiguate) and top.asking:
+            return messages.waiting_for_answer(top.asking)
+    job = next(
+        (
+            c
+            for c in session.root.children
+            if c.status == Status.RUNNING and not getattr(c, "waiting", False)
+        ),
+        None,
+    )
+    if job is None:
+        trigger = next((c for c in session.root.children if isinstance(c, Trigger)), None)
+        if trigger is not None:
+            return messages.waiting_for(condition(trigger.condition, None))
+        return messages.doing_nothing()
+    running = [n for n in _running_path(job) if isinstance(n, Subtree)]
+    if not running:
+        return messages.doing(gerund_phrase(job.name))
+    outer, inner = running[0], running[-1]
+    return messages.doing(
+        gerund_phrase(task_words(outer.task)), gerund_phrase(task_words(inner.task))
+    )
+
+
+def _running_path(node: py_trees.behaviour.Behaviour) -> list[py_trees.behaviour.Behaviour]:
+    path = []
+    while node is not None and node.status == Status.RUNNING:
+        path.append(node)
+        node = next((c for c in node.children if c.status == Status.RUNNING), None)
+    return path
+
+
+def gerund_phrase(words: str) -> str:
+    verb, _, rest = words.partition(" ")
+    return f"{gerund(verb)} {rest}".strip()

@@ -1,0 +1,111 @@
+"""The dialogues of scenarios.md, run as the shipped scripts (library and ``lingua run``)."""
+
+from __future__ import annotations
+
+import json
+from importlib import resources
+from pathlib import Path
+
+import pytest
+
+from lingua_bt.dialogue.script import read_script, run_script
+from lingua_bt.dialogue.session import Session
+from lingua_bt.domains import DOMAINS
+from lingua_bt.domains.tabletop import Tabletop
+from lingua_bt.interfaces.cli import main
+
+EXAMPLES = resources.files("lingua_bt") / "examples"
+
+
+def script(domain: str, name: str) -> list[str]:
+    return (EXAMPLES / domain / "scripts" / name).read_text(encoding="utf-8").splitlines()
+
+
+def sorted_correctly(state: dict) -> bool:
+    where = {r[1]: r[2] for r in state["relations"] if r[0] == "in"}
+    blocks = [o for o in state["objects"] if o["type"] == "block"]
+    target = {"red": "bin", "blue": "box"}
+    return bool(blocks) and all(
+        where.get(b["id"]) == target[b["attributes"]["color"]] for b in blocks
+    )
+
+
+def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -> None:
+    session = Session.open(Tabletop(), tmp_path)
+    lines = [
+        str(line) for line in run_script(session, read_script(script("tabletop", "teach_sort.txt")))
+    ]
+    assert "R: How do I put the blue block away?" in lines
+    assert sorted_correctly(session.domain.state())
+    assert sum(1 for b in session.domain.state()["objects"] if b["type"] == "block") == 6
+    assert sorted(p.name for p in tmp_path.glob("*.yaml")) == [
+        "pick_up.yaml",
+        "put_away.yaml",
+        "put_in.yaml",
+    ]
+    restarted = Session.open(Tabletop(), tmp_path)
+    list(run_script(restarted, read_script(script("tabletop", "sort_again.txt"))))
+    assert sorted_correctly(restarted.domain.state())
+    assert not any(line.text.startswith("How do I") for line in restarted.transcript)
+
+
+def test_lingua_run_plays_the_scripts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    scripts = Path(str(EXAMPLES / "tabletop" / "scripts"))
+    state = tmp_path / "state.json"
+    assert main(["run", "--methods", str(tmp_path / "m"), str(scripts / "teach_sort.txt")]) == 0
+    assert (
+        main(
+            [
+                "run",
+                "--methods",
+                str(tmp_path / "m"),
+                str(scripts / "sort_again.txt"),
+                "--state-json",
+                str(state),
+            ]
+        )
+        == 0
+    )
+    assert sorted_correctly(json.loads(state.read_text()))
+    assert "R: Did I finish the task?" in capsys.readouterr().out.replace("\x1b", "")
+
+
+def test_ambiguity_script_asks_one_question(tmp_path: Path) -> None:
+    session = Session.open(Tabletop(), Path(str(EXAMPLES / "tabletop" / "methods")))
+    session.store = None  # never write into the shipped examples
+    lines = list(run_script(session, read_script(script("tabletop", "ambiguity.txt"))))
+    asked = [line.text for line in lines if line.speaker == "R" and line.text.endswith("?")]
+    assert asked == ["Which block: the red one or the blue one?"]
+    assert session.domain.kb.holds("in", "block_1", "box")
+
+
+@pytest.mark.skipif("patrol" not in DOMAINS, reason="patrol domain not built yet")
+def test_go_to_is_taught_as_a_synonym_of_drive_to(tmp_path: Path) -> None:
+    from lingua_bt.world.kb import Thing
+
+    session = Session.open(DOMAINS["patrol"](), tmp_path)
+    kb = session.domain.kb
+    kb.add(Thing("kitchen", "place", position=(2.0, 2.0, 0.0)))
+    kb.add(Thing("lounge", "place", position=(2.0, 4.8, 0.0)))
+    for text in ("go to the lounge", "drive to the lounge", "try", "yes", "go to the kitchen"):
+        session.hear(text)
+        session.run_until_idle(5000)
+    assert session.said_since(0)[0] == "How do I go to the lounge?"
+    assert kb.holds("at", "robot", "kitchen")
+    assert [str(p) for p in session.methods.overloads("go_to")[0].params] == ["x: place"]
+
+
+def test_demo_plays_the_whole_lesson_from_an_empty_methods_dir() -> None:
+    import io
+
+    from rich.console import Console
+
+    from lingua_bt.interfaces.demo import run_demo
+
+    out = io.StringIO()
+    assert run_demo(Console(file=out, width=120), None, show_tree=False) == 0
+    text = out.getvalue()
+    assert (
+        "How do I pick up the block?" in text
+        and "Learned methods: pick_up, put_away, put_in" in text
+    )
