@@ -48,8 +48,12 @@ def test_grasp_carry_and_release_into_the_bin(rig) -> None:  # type: ignore[no-u
     kb = rig.domain.kb
     rig.domain.directive("@spawn block color=red on=table")
     assert kb.holds("on", "block_1", "table") and kb.holds("visible", "block_1")
-    for primitive, arg in [("move_to", "block_1"), ("close", "gripper"), ("move_to", "bin"),
-                           ("open", "gripper")]:
+    for primitive, arg in [
+        ("move_to", "block_1"),
+        ("close", "gripper"),
+        ("move_to", "bin"),
+        ("open", "gripper"),
+    ]:
         action = start(rig, primitive, arg)
         while tick(rig, action) == Status.RUNNING:
             if primitive == "move_to" and arg == "bin":
@@ -68,8 +72,10 @@ def test_state_json_lists_relations_and_time() -> None:
     assert state["time_s"] == 0
 
 
-@pytest.mark.parametrize("line", ["@spawn", "@spawn cube", "@spawn block on=moon", "@fly",
-                                  "@spawn block at=x", "@advance soon"])
+@pytest.mark.parametrize(
+    "line",
+    ["@spawn", "@spawn cube", "@spawn block on=moon", "@fly", "@spawn block at=x", "@advance soon"],
+)
 def test_bad_directives_are_usage_errors(line: str) -> None:
     with pytest.raises(UsageError):
         Tabletop().directive(line)

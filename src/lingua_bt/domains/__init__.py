@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 from lingua_bt.domains.base import Domain
+from lingua_bt.domains.bell import Bell
+from lingua_bt.domains.patrol import Patrol
 from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.errors import UsageError
 
-DOMAINS: dict[str, type[Domain]] = {"tabletop": Tabletop}
+DOMAINS: dict[str, type[Domain]] = {
+    "tabletop": Tabletop, "patrol": Patrol, "bell": Bell,
+}
 
 
 def make_domain(name: str) -> Domain:

@@ -52,8 +52,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("script", help="script file (one turn per line)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
-    demo.add_argument("--methods", metavar="DIR", help="methods directory (default: a fresh copy "
-                      "of the shipped examples)")
+    demo.add_argument("--methods", metavar="DIR", help="methods directory (default: a fresh, "
+                      "empty temporary one, so the whole lesson is played)")
     demo.add_argument("--show-tree", action="store_true")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
     serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
@@ -63,6 +63,17 @@ def build_parser() -> argparse.ArgumentParser:
                        "127.0.0.1: this machine only)")
     serve.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
     serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
+    bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
+    benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
+    planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
+    planner.add_argument("--out", metavar="DIR", default="bench-results",
+                         help="where to write planner.csv (default ./bench-results)")
+    planner.add_argument("--quick", action="store_true", help="small problems only")
+    planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
+    planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
+    from lingua_bt.interfaces import methods_cli
+
+    methods_cli.add_parser(sub)
     return p
 
 
@@ -193,7 +204,26 @@ def _print_line(console: Console, line: object) -> None:
     console.print(text, markup=False, style="dim" if speaker == "#" else None)
 
 
-COMMANDS = {"parse": cmd_parse, "run": cmd_run, "chat": cmd_chat, "demo": cmd_demo,
+def cmd_bench(args: argparse.Namespace, console: Console) -> int:
+    if args.bench_command == "planner":
+        from lingua_bt.bench import planner
+
+        rows = planner.run(Path(args.out), quick=args.quick, repeat=max(1, args.repeat),
+                           compare=not args.no_compare)
+        console.print(planner.table(rows))
+        console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
+        return EXIT_OK
+    raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
+
+
+def cmd_methods(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import methods_cli
+
+    return methods_cli.run(args, console)
+
+
+COMMANDS = {"methods": cmd_methods, "bench": cmd_bench,
+            "parse": cmd_parse, "run": cmd_run, "chat": cmd_chat, "demo": cmd_demo,
             "serve": cmd_serve}
 
 

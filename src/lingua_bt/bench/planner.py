@@ -1,0 +1,317 @@
+"""``lingua bench planner``: how plan search time grows with plan length and with the methods known.
+
+Synthetic problems are built from real ``Method`` declarations and a real ``KnowledgeBase`` (so the
+whole path is measured: instantiation over typed objects, evaluating the initial state through
+``kb.holds``, simplification and search):
+
+* ``chain``: N locks in a row; unlocking lock i needs lock i-1 open (a static ``after`` relation
+  orders them) and k distractor methods can relock any lock (relevant: they make ``locked`` true,
+  which unlocking needs), so the search really has to tell moves apart. Plan length N.
+* ``grid``: a W × H grid of rooms; ``drive(a, b)`` between adjacent rooms, from one corner to the
+  other. Plan length W + H - 2; k distractor methods ``wander_j(a, b)`` also move between adjacent
+  rooms but leave a mark behind, so each adds a full set of ground actions.
+
+For each problem it reports plan length, ground actions (before and after simplification), states
+expanded and the time (median of ``repeat`` runs, cache off). If ``pyperplan`` is installed the
+same problems, written as PDDL, are solved by its breadth-first search and the ratio is reported.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import statistics
+import tempfile
+import time
+from collections.abc import Iterator
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from lingua_bt.domains.base import primitive
+from lingua_bt.memory.method import Condition, Method
+from lingua_bt.planning.problem import Problem, instantiate, kb_holds
+from lingua_bt.planning.search import Bounds, Search
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
+
+
+@dataclass(frozen=True)
+class Case:
+    family: str
+    size: str
+    methods: list[Method]
+    kb: KnowledgeBase
+    goal: list[Condition]
+
+
+@dataclass
+class Row:
+    family: str
+    size: str
+    methods: int
+    plan_length: int
+    ground_actions: int
+    relevant_actions: int
+    expanded: int
+    ms: float
+    pyperplan_ms: float | None = None
+    pyperplan_plan: int | None = None  # its plan length: must equal ours (both are shortest)
+
+    @property
+    def ratio(self) -> float | None:
+        return None if self.pyperplan_ms is None else self.pyperplan_ms / self.ms
+
+
+def chain_case(n: int, k: int) -> Case:
+    kb = KnowledgeBase(TypeHierarchy({"lock": "thing"}))
+    for i in range(n + 1):
+        kb.add(Thing(f"l{i}", "lock"))
+        if i:
+            kb.assert_fact("locked", f"l{i}")
+            kb.assert_fact("after", f"l{i}", f"l{i - 1}")
+    methods = [
+        primitive(
+            "unlock",
+            "l: lock, p: lock",
+            pre=["after(?l, ?p)", "locked(?l)", "not locked(?p)"],
+            eff=["not locked(?l)"],
+        )
+    ]
+    methods += [
+        primitive(
+            f"relock_{j}", "l: lock", pre=[f"ready_{j}(?l)"] if j % 2 else [], eff=["locked(?l)"]
+        )
+        for j in range(k)
+    ]
+    for j in range(1, k, 2):
+        for i in range(n + 1):
+            kb.assert_fact(f"ready_{j}", f"l{i}")
+    return Case("chain", f"n={n} k={k}", methods, kb, [Condition.parse(f"not locked(l{n})")])
+
+
+def grid_case(w: int, h: int, k: int) -> Case:
+    kb = KnowledgeBase(TypeHierarchy({"room": "thing"}))
+    kb.add(Thing("robot", "robot"))
+    for x in range(w):
+        for y in range(h):
+            kb.add(Thing(f"r{x}_{y}", "room"))
+    for x in range(w):
+        for y in range(h):
+            for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                if 0 <= x + dx < w and 0 <= y + dy < h:
+                    kb.assert_fact("adjacent", f"r{x}_{y}", f"r{x + dx}_{y + dy}")
+    kb.assert_fact("at", "robot", "r0_0")
+    move = ["at(robot, ?a)", "adjacent(?a, ?b)"]
+    methods = [
+        primitive("drive", "a: room, b: room", pre=move, eff=["at(robot, ?b)", "not at(robot, ?a)"])
+    ]
+    methods += [
+        primitive(
+            f"wander_{j}",
+            "a: room, b: room",
+            pre=move,
+            eff=["at(robot, ?b)", "not at(robot, ?a)", f"marked_{j}(?a)"],
+        )
+        for j in range(k)
+    ]
+    return Case(
+        "grid", f"{w}x{h} k={k}", methods, kb, [Condition.parse(f"at(robot, r{w - 1}_{h - 1})")]
+    )
+
+
+def cases(quick: bool = False) -> Iterator[Case]:
+    lengths = [1, 2, 4] if quick else [1, 2, 3, 4, 6, 8, 10]
+    for n in lengths:
+        for k in [0, 4] if quick else [0, 4, 19]:
+            yield chain_case(n, k)
+    grids = (
+        [(2, 1), (2, 2), (3, 3)]
+        if quick
+        else [(2, 1), (2, 2), (3, 2), (3, 3), (4, 4), (5, 5), (6, 6)]
+    )
+    for w, h in grids:
+        for k in [0, 2] if quick else [0, 2, 6]:
+            yield grid_case(w, h, k)
+
+
+def solve(case: Case, bounds: Bounds) -> tuple[Problem, object]:
+    actions = instantiate(case.methods, case.kb)
+    from lingua_bt.planning.problem import Goal
+
+    problem = Problem.build(actions, kb_holds(case.kb), Goal.of(case.goal))
+    result = Search(problem, bounds).advance()
+    return problem, result
+
+
+def measure(case: Case, bounds: Bounds, repeat: int) -> Row:
+    times, result, problem = [], None, None
+    for _ in range(repeat):
+        began = time.perf_counter()
+        problem, result = solve(case, bounds)
+        times.append((time.perf_counter() - began) * 1000)
+    assert result is not None and problem is not None
+    return Row(
+        case.family,
+        case.size,
+        len(case.methods),
+        len(result.steps) if result.found else -1,  # type: ignore[attr-defined]
+        problem.ground_actions,
+        len(problem.actions),
+        result.expanded,
+        statistics.median(times),
+    )  # type: ignore[attr-defined]
+
+
+# --- pyperplan, side by side -------------------------------------------------------------------
+def to_pddl(case: Case) -> tuple[str, str]:
+    """The case as a PDDL domain and problem. pyperplan is plain STRIPS, so a negative
+    precondition ``not p`` is compiled to a complement predicate ``not_p`` kept up to date by
+    every effect on ``p`` (the standard compilation)."""
+    negated = {c.predicate for m in case.methods for c in m.preconditions if c.negated}
+    negated |= {c.predicate for c in case.goal if c.negated}
+
+    def atom(c: Condition, pre: bool) -> str:
+        inner = f"({c.predicate} {' '.join(c.terms)})".replace(" )", ")")
+        if not c.negated:
+            return inner
+        if pre:
+            return inner.replace(f"({c.predicate}", f"(not_{c.predicate}", 1)
+        return f"(not {inner})"
+
+    def effect(c: Condition) -> str:
+        out = atom(c, pre=False)
+        if c.predicate in negated:
+            twin = f"(not_{c.predicate} {' '.join(c.terms)})".replace(" )", ")")
+            out += f" {twin}" if c.negated else f" (not {twin})"
+        return out
+
+    predicates: dict[str, int] = {}
+    for m in case.methods:
+        for c in (*m.preconditions, *m.effects):
+            predicates[c.predicate] = len(c.terms)
+    for c in case.goal:
+        predicates[c.predicate] = len(c.terms)
+    for name in list(negated):
+        predicates[f"not_{name}"] = predicates[name]
+    constants = {
+        t
+        for m in case.methods
+        for c in (*m.preconditions, *m.effects)
+        for t in c.terms
+        if not t.startswith("?")
+    }
+    types = sorted(
+        {p.type for m in case.methods for p in m.params} | {t.type for t in case.kb.things()}
+    )
+    actions = []
+    for m in case.methods:
+        params = " ".join(f"?{p.name} - {p.type}" for p in m.params)
+        pre = " ".join(atom(c, pre=True) for c in m.preconditions)
+        eff = " ".join(effect(c) for c in m.effects)
+        actions.append(
+            f"(:action {m.label} :parameters ({params})\n"
+            f"  :precondition (and {pre}) :effect (and {eff}))"
+        )
+    things = case.kb.things()
+    preds = " ".join(
+        f"({p} {' '.join(f'?x{i}' for i in range(n))})".replace(" )", ")")
+        for p, n in sorted(predicates.items())
+    )
+    const = " ".join(f"{t.id} - {t.type}" for t in things if t.id in constants)
+    domain = (
+        "(define (domain synth) (:requirements :strips :typing)\n"
+        f"(:types {' '.join(types)} - object)\n"
+        f"{f'(:constants {const})' if const else ''}\n(:predicates {preds})\n"
+        + "\n".join(actions)
+        + ")"
+    )
+    facts = set(case.kb.facts())
+    init = [f"({' '.join(fact)})" for fact in sorted(facts)]
+    for name in sorted(negated):  # the complement holds of every tuple the predicate does not
+        arity = predicates[name]
+        for ids in itertools.product([t.id for t in things], repeat=arity):
+            if (name, *ids) not in facts:
+                init.append(f"(not_{name} {' '.join(ids)})")
+    objs = " ".join(f"{t.id} - {t.type}" for t in things if t.id not in constants)
+    goal = " ".join(atom(c, pre=True) for c in case.goal)
+    problem = (
+        f"(define (problem p) (:domain synth) (:objects {objs})\n(:init {' '.join(init)})\n"
+        f"(:goal (and {goal})))"
+    )
+    return domain, problem
+
+
+def pyperplan_ms(case: Case, repeat: int) -> tuple[float, int] | None:
+    """pyperplan's median time (parse, ground, breadth-first search) and its plan length."""
+    try:
+        from pyperplan.grounding import ground
+        from pyperplan.pddl.parser import Parser
+        from pyperplan.search import breadth_first_search
+    except ImportError:
+        return None
+    domain, problem = to_pddl(case)
+    with tempfile.TemporaryDirectory() as tmp:
+        dpath, ppath = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        dpath.write_text(domain)
+        ppath.write_text(problem)
+        times = []
+        for _ in range(repeat):
+            began = time.perf_counter()
+            parser = Parser(str(dpath), str(ppath))
+            task = ground(parser.parse_problem(parser.parse_domain()))
+            plan = breadth_first_search(task)
+            times.append((time.perf_counter() - began) * 1000)
+    return statistics.median(times), len(plan) if plan is not None else -1
+
+
+def run(out_dir: Path, quick: bool = False, repeat: int = 5, compare: bool = True) -> list[Row]:
+    import logging
+
+    logging.getLogger().setLevel(logging.WARNING)  # pyperplan logs every search at INFO
+    bounds = Bounds(max_depth=12, time_limit=30.0)
+    rows = []
+    for case in cases(quick):
+        row = measure(case, bounds, repeat)
+        other = pyperplan_ms(case, max(1, repeat // 2)) if compare else None
+        if other is not None:
+            row.pyperplan_ms, row.pyperplan_plan = other
+        rows.append(row)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    with (out_dir / "planner.csv").open("w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=[*asdict(rows[0]), "ratio"])
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({**asdict(row), "ratio": row.ratio})
+    return rows
+
+
+def table(rows: list[Row]):  # type: ignore[no-untyped-def]
+    from rich.table import Table
+
+    t = Table(title="Planner: plan search (median ms, cache off)")
+    for column in (
+        "problem",
+        "size",
+        "methods",
+        "plan",
+        "ground",
+        "relevant",
+        "expanded",
+        "ms",
+        "pyperplan ms",
+        "ratio",
+    ):
+        t.add_column(column, justify="left" if column in ("problem", "size") else "right")
+    for r in rows:
+        t.add_row(
+            r.family,
+            r.size,
+            str(r.methods),
+            str(r.plan_length),
+            str(r.ground_actions),
+            str(r.relevant_actions),
+            str(r.expanded),
+            f"{r.ms:.2f}",
+            "-" if r.pyperplan_ms is None else f"{r.pyperplan_ms:.1f}",
+            "-" if r.ratio is None else f"{r.ratio:.1f}×",
+        )
+    return t

@@ -1,0 +1,150 @@
+"""The turtlebot of the paper's Stage simulation: brakes, a bell, and preconditions to repair.
+
+The patrol robot's map and driving, plus brakes (locked at the start) and a bell at a known
+position. ``drive_to`` requires ``not locked(brakes)``; ``unlock(brakes)`` and ``lock(brakes)`` are
+slow actuators (``BRAKE_SECONDS`` of simulated time); ``ring(bell)`` needs ``at(robot, bell)`` and
+leaves ``rung(bell)`` true (the state JSON shows ``["rung", "bell"]``; ``rings`` counts the rings).
+Told only "ring the bell", the robot must plan ``unlock(brakes)`` then ``drive_to(bell)`` itself.
+
+Directives: ``@place robot|bell X Y`` (a bell off the map, e.g. ``@place bell 30 30``, cannot be
+reached), ``@unlock brakes`` / ``@lock brakes`` (set by hand, at once), ``@jam brakes`` (the brakes
+will not unlock any more), ``@advance 60s``.
+"""
+
+from __future__ import annotations
+
+from py_trees.common import Status
+
+from lingua_bt.domains.base import primitive
+from lingua_bt.domains.patrol import DriveTo, Patrol
+from lingua_bt.errors import UsageError
+from lingua_bt.memory.method import Method
+from lingua_bt.trees.actions import Action
+from lingua_bt.world.kb import Thing
+
+BRAKE_SECONDS = 3.0
+BELL_POSITION = (6.0, 5.0, 0.0)
+
+
+class Bell(Patrol):
+    name = "bell"
+    tick_seconds = 0.5
+    description = "a small robot with brakes (locked) that can drive to a bell and ring it"
+
+    def type_parents(self) -> dict[str, str]:
+        return {
+            **super().type_parents(),
+            "brakes": "thing",
+            "fixture": "location",
+            "bell": "fixture",
+        }
+
+    def build(self) -> None:
+        super().build()
+        kb = self.kb
+        kb.add(Thing("brakes", "brakes", {"locked": True, "jammed": False}))
+        kb.add(Thing("bell", "bell", {"rings": 0}, BELL_POSITION))
+        kb.register_relation(
+            "locked",
+            lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("locked") is True,
+        )
+        kb.register_relation(
+            "rung", lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("rings", 0) > 0
+        )
+        for name in ("lock", "unlock", "jam"):
+            self.directives[name] = self._brakes_directive(name)
+
+    def primitives(self) -> list[Method]:
+        return [
+            *super().primitives(),
+            primitive(
+                "unlock",
+                "b: brakes",
+                eff=["not locked(?b)"],
+                doc="Release the brakes (takes a few seconds).",
+            ),
+            primitive(
+                "lock",
+                "b: brakes",
+                eff=["locked(?b)"],
+                doc="Apply the brakes (takes a few seconds).",
+            ),
+            primitive(
+                "ring",
+                "b: bell",
+                pre=["at(robot, ?b)"],
+                eff=["rung(?b)"],
+                doc="Ring the bell (the robot must be at it).",
+            ),
+        ]
+
+    def drive_preconditions(self) -> list[str]:
+        return [*super().drive_preconditions(), "not locked(brakes)"]
+
+    def action_classes(self) -> dict[str, type[Action]]:
+        return {
+            **super().action_classes(),
+            "drive_to": BrakedDrive,
+            "unlock": Unlock,
+            "lock": Lock,
+            "ring": Ring,
+        }
+
+    def _brakes_directive(self, name: str):  # type: ignore[no-untyped-def]
+        def handler(args: list[str], options: dict[str, str]) -> str | None:
+            if args != ["brakes"]:
+                raise UsageError(f"Usage: @{name} brakes")
+            brakes = self.kb["brakes"].attributes
+            if name == "jam":
+                brakes["jammed"] = True
+                return "(the brakes are jammed)"
+            brakes["locked"] = name == "lock"
+            return f"(the brakes are {name}ed by hand)"
+
+        return handler
+
+
+class BrakedDrive(DriveTo):
+    """Driving, which the brakes prevent."""
+
+    def blocked(self) -> str:
+        return "my brakes are locked" if self.rt.kb.holds("locked", "brakes") else ""
+
+
+class _Brakes(Action):
+    """A slow actuator: RUNNING for ``BRAKE_SECONDS`` of simulated time, then done (or stuck)."""
+
+    locks = True
+
+    def start(self) -> None:
+        self.until = self.rt.clock.now() + BRAKE_SECONDS
+
+    def step(self) -> Status:
+        if self.rt.clock.now() < self.until - 1e-9:
+            return Status.RUNNING
+        brakes = self.rt.kb[self.args[0]].attributes
+        if brakes.get("jammed"):
+            return self.fail(f"the brakes won't {self.primitive}")
+        brakes["locked"] = self.locks
+        return Status.SUCCESS
+
+
+class Unlock(_Brakes):
+    primitive = "unlock"
+    locks = False
+
+
+class Lock(_Brakes):
+    primitive = "lock"
+    locks = True
+
+
+class Ring(Action):
+    primitive = "ring"
+
+    def step(self) -> Status:
+        kb = self.rt.kb
+        if not kb.holds("at", "robot", self.args[0]):
+            return self.fail(f"I can't reach the {kb[self.args[0]].describe()} from here")
+        kb[self.args[0]].attributes["rings"] += 1
+        return Status.SUCCESS

@@ -1,0 +1,194 @@
+"""The mobile robot (the paper's Adept Guiabot): driving between places the person has named.
+
+World (metres): a flat 10 × 10 m map, the robot's pose, and named places. "this is the kitchen" is
+the primitive ``is(this, kitchen)``: it stores the robot's current position under the name, as a new
+``place`` (or moves the place of that name). "this" / "here" is a ``spot`` thing that always stands
+where the robot is, so it grounds like any other noun. ``drive_to(place)`` is a timed motion at a
+fixed speed (several ticks, cancellable: the robot stops where it is). Relations come from geometry:
+``at(robot, x)`` holds within ``AT_RADIUS`` of x, ``reachable(x)`` for anything inside the map.
+
+Directives: ``@place robot X Y`` (the robot was pushed there by hand; also ``@place <thing> X Y``),
+``@advance 60s``. One tick is one simulated second, so "patrol for 30 minutes" takes 1800 ticks.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from py_trees.common import Status
+
+from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.errors import UsageError
+from lingua_bt.memory.method import Method
+from lingua_bt.trees.actions import Action
+from lingua_bt.world.kb import KnowledgeBase, Thing
+
+SPEED = 0.5  # m/s
+AT_RADIUS = 0.25  # m
+MAP_SIZE = 10.0  # the map is [0, MAP_SIZE] in x and y
+
+
+def distance(kb: KnowledgeBase, a: str, b: str) -> float:
+    (ax, ay, _), (bx, by, _) = kb[a].position, kb[b].position
+    return math.hypot(ax - bx, ay - by)
+
+
+def in_map(x: float, y: float) -> bool:
+    return 0.0 <= x <= MAP_SIZE and 0.0 <= y <= MAP_SIZE
+
+
+class Patrol(Domain):
+    name = "patrol"
+    tick_seconds = 1.0
+    description = "a mobile robot on a 10 × 10 m map that drives between places you name"
+
+    def type_parents(self) -> dict[str, str]:
+        return {"robot": "thing", "location": "thing", "place": "location", "spot": "thing"}
+
+    def build(self) -> None:
+        kb = self.kb
+        kb.add(Thing("robot", "robot", {"moving": False}, (1.0, 1.0, 0.0)))
+        kb.add(Thing("here", "spot", position=(1.0, 1.0, 0.0), names=("this", "here")))
+        kb.register_relation("at", _at)
+        kb.register_relation(
+            "reachable",
+            lambda kb, a, b: (
+                b is None
+                and a in kb
+                and kb.types.is_a(kb[a].type, "location")
+                and in_map(*kb[a].position[:2])
+            ),
+        )
+        self.directives["place"] = self._place
+
+    def primitives(self) -> list[Method]:
+        return [
+            primitive(
+                "is",
+                "x: spot, name: thing",
+                doc="Name the robot's current position: 'this is the kitchen'.",
+            ),
+            primitive(
+                "drive_to",
+                "target: location",
+                pre=self.drive_preconditions(),
+                eff=["at(robot, ?target)"],
+                doc="Drive to a place at a fixed speed.",
+            ),
+            primitive("stop", doc="Stop moving."),
+        ]
+
+    def drive_preconditions(self) -> list[str]:
+        return ["reachable(?target)"]
+
+    def action_classes(self) -> dict[str, type[Action]]:
+        return {"is": NamePlace, "drive_to": DriveTo, "stop": Stop}
+
+    def physics(self, dt: float) -> None:
+        self.kb["here"].position = self.kb["robot"].position  # "this" is wherever the robot is
+
+    def _place(self, args: list[str], options: dict[str, str]) -> str | None:
+        """``@place robot 2 4.8``: something was moved there by hand."""
+        if len(args) != 3:
+            raise UsageError("Usage: @place <thing> X Y, e.g. @place robot 2 4.8")
+        thing_id, xs, ys = args
+        if thing_id not in self.kb:
+            known = ", ".join(t.id for t in self.kb.things() if t.id != "here")
+            raise UsageError(f"@place: there is no {thing_id!r} (known: {known}).")
+        try:
+            x, y = float(xs), float(ys)
+        except ValueError:
+            raise UsageError(f"@place: bad position {xs} {ys} (try @place robot 2 4.8).") from None
+        self.kb[thing_id].position = (x, y, 0.0)
+        self.physics(0.0)
+        return None
+
+
+def _at(kb: KnowledgeBase, a: str, b: str | None) -> bool:
+    return (
+        a == "robot"
+        and b is not None
+        and b in kb
+        and b != "here"
+        and kb.types.is_a(kb[b].type, "location")
+        and distance(kb, a, b) <= AT_RADIUS
+    )
+
+
+class NamePlace(Action):
+    """``is(this, kitchen)``: the robot's position becomes (or moves) the place of that name."""
+
+    primitive = "is"
+
+    def step(self) -> Status:
+        kb = self.rt.kb
+        name = self.args[-1]
+        existing = kb.get(name)
+        if existing is not None and not kb.types.is_a(existing.type, "place"):
+            return self.fail(f"The {existing.describe()} is not a place I can move.")
+        position = kb["robot"].position
+        if existing is None:
+            kb.add(Thing(name, "place", position=position))
+        else:
+            existing.position = position
+        return Status.SUCCESS
+
+
+class DriveTo(Action):
+    """Drive straight to a location at ``SPEED``; RUNNING until within reach."""
+
+    primitive = "drive_to"
+
+    def __init__(self, args: Sequence[str] = (), name: str | None = None) -> None:
+        super().__init__(args, name)
+        self.last = 0.0
+
+    @property
+    def robot(self) -> Thing:
+        return self.rt.kb["robot"]
+
+    def start(self) -> None:
+        self.last = self.rt.clock.now()
+        self.robot.attributes["moving"] = True
+
+    def blocked(self) -> str:
+        """Why the robot cannot move now ("" when it can); the bell robot checks its brakes."""
+        return ""
+
+    def step(self) -> Status:
+        kb, target = self.rt.kb, self.args[-1]
+        if target not in kb:
+            return self.stopped(self.fail(f"I don't know where the {target} is any more."))
+        why = self.blocked()
+        if why:
+            return self.stopped(self.fail(why))
+        now = self.rt.clock.now()
+        budget, self.last = SPEED * (now - self.last), now
+        (x, y, z), (tx, ty, _) = self.robot.position, kb[target].position
+        if not in_map(tx, ty):
+            return self.stopped(self.fail(f"The {kb[target].describe()} is off my map."))
+        gap = math.hypot(tx - x, ty - y)
+        if gap <= budget or gap < 1e-9:
+            self.robot.position = (tx, ty, z)
+            return self.stopped(Status.SUCCESS)
+        f = budget / gap
+        self.robot.position = (x + (tx - x) * f, y + (ty - y) * f, z)
+        kb["here"].position = self.robot.position
+        return Status.RUNNING
+
+    def stopped(self, status: Status) -> Status:
+        self.robot.attributes["moving"] = False
+        self.rt.kb["here"].position = self.robot.position
+        return status
+
+    def cancel(self) -> None:
+        self.robot.attributes["moving"] = False
+
+
+class Stop(Action):
+    primitive = "stop"
+
+    def step(self) -> Status:
+        self.rt.kb["robot"].attributes["moving"] = False
+        return Status.SUCCESS

@@ -1,0 +1,240 @@
+"""Planning problems: ground actions from methods, the initial state from the knowledge base.
+
+A *fact* is a ground atom ``(predicate, term, term?)``; a *state* is the frozenset of facts that are
+true (closed world: an absent fact is false, which is what a negative precondition such as
+``not locked(brakes)`` tests). Every method of the registry that declares (or has learned) effects
+becomes ground actions by binding its parameters to every object whose type is the parameter's type
+or a subtype of it (``TypeHierarchy.is_a``), through ``Condition.bind`` — structured substitution,
+never string replacement.
+
+Most relations of a domain are computed (``on``/``in`` from geometry, ``at`` from distance), so the
+initial state is not a list of stored facts: it is obtained by asking ``kb.holds`` about exactly the
+atoms the ground actions and the goal mention. ``Problem.build`` then simplifies, as classical
+planners do, without changing which plans exist or how short the shortest is:
+
+* *static atoms* (no action adds or deletes them) are decided once: an action whose static
+  precondition is false can never run and is dropped, and static atoms leave the state;
+* *relevance*: working back from the goal, only actions that achieve a needed literal (add a fact
+  needed true, delete one needed false) can be part of a shortest plan; the others are dropped, and
+  effects on atoms nothing tests are forgotten, so irrelevant changes never multiply states.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from lingua_bt.memory.method import Condition, Method
+from lingua_bt.world.kb import Fact, KnowledgeBase
+
+State = frozenset[Fact]
+
+
+@dataclass(frozen=True)
+class Step:
+    """One call of a plan: a method label and the ids of the objects it is called with."""
+
+    label: str
+    args: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return f"{self.label}({', '.join(self.args)})"
+
+    def to_dict(self) -> dict[str, object]:
+        return {"label": self.label, "args": list(self.args)}
+
+
+@dataclass(frozen=True)
+class GroundAction:
+    """A method with every parameter bound: STRIPS with negative preconditions and effects."""
+
+    step: Step
+    pre: frozenset[Fact] = frozenset()
+    pre_not: frozenset[Fact] = frozenset()
+    add: frozenset[Fact] = frozenset()
+    delete: frozenset[Fact] = frozenset()
+
+    def applicable(self, state: State) -> bool:
+        return self.pre <= state and self.pre_not.isdisjoint(state)
+
+    def apply(self, state: State) -> State:
+        # Deletes first, then adds (as in PDDL): deleting and adding one fact leaves it true.
+        return (state - self.delete) | self.add
+
+    def atoms(self) -> set[Fact]:
+        return set(self.pre | self.pre_not | self.add | self.delete)
+
+    def __str__(self) -> str:
+        return str(self.step)
+
+
+def fact(condition: Condition) -> Fact:
+    return (condition.predicate, *condition.terms)
+
+
+def ground_method(method: Method, objects: Sequence[Sequence[str]]) -> Iterable[GroundAction]:
+    """The ground actions of one method, for each combination of candidate objects per parameter."""
+    for ids in itertools.product(*objects):
+        binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
+        pre = [c.bind(binding) for c in method.preconditions]
+        eff = [c.bind(binding) for c in method.effects]
+        if any(t.startswith("?") for c in (*pre, *eff) for t in c.terms):
+            continue  # a condition names a parameter the method does not have: cannot be grounded
+        yield GroundAction(
+            Step(method.label, tuple(ids)),
+            pre=frozenset(fact(c) for c in pre if not c.negated),
+            pre_not=frozenset(fact(c) for c in pre if c.negated),
+            add=frozenset(fact(c) for c in eff if not c.negated),
+            delete=frozenset(fact(c) for c in eff if c.negated),
+        )
+
+
+def instantiate(methods: Iterable[Method], kb: KnowledgeBase) -> list[GroundAction]:
+    """Every method with effects, bound over the objects of matching types in ``kb``."""
+    actions: list[GroundAction] = []
+    for method in methods:
+        if not method.effects:
+            continue  # achieves nothing the planner could want
+        objects = [[t.id for t in kb.things(p.type)] for p in method.params]
+        actions.extend(ground_method(method, objects))
+    return actions
+
+
+@dataclass(frozen=True)
+class Goal:
+    """A conjunction of ground literals to make true."""
+
+    true: frozenset[Fact] = frozenset()
+    false: frozenset[Fact] = frozenset()
+
+    @staticmethod
+    def of(conditions: Iterable[Condition]) -> Goal:
+        conds = list(conditions)
+        return Goal(
+            frozenset(fact(c) for c in conds if not c.negated),
+            frozenset(fact(c) for c in conds if c.negated),
+        )
+
+    def satisfied(self, state: State) -> bool:
+        return self.true <= state and self.false.isdisjoint(state)
+
+    def atoms(self) -> set[Fact]:
+        return set(self.true | self.false)
+
+    def __str__(self) -> str:
+        parts = [_atom(f) for f in sorted(self.true)] + [
+            f"not {_atom(f)}" for f in sorted(self.false)
+        ]
+        return ", ".join(parts)
+
+
+def _atom(f: Fact) -> str:
+    return f"{f[0]}({', '.join(f[1:])})"
+
+
+Holds = Callable[[Fact], bool]
+
+
+def kb_holds(kb: KnowledgeBase) -> Holds:
+    """Ask the knowledge base about one atom (stored or computed); unknown objects are false."""
+
+    def holds(f: Fact) -> bool:
+        if len(f) not in (2, 3) or any(term not in kb for term in f[1:]):
+            return False
+        return kb.holds(f[0], f[1], f[2] if len(f) == 3 else None)
+
+    return holds
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A simplified planning problem: fluent initial state, goal, and the actions that matter."""
+
+    initial: State
+    goal: Goal
+    actions: tuple[GroundAction, ...]
+    ground_actions: int = 0  # before simplification, for reports
+    unreachable: tuple[Fact, ...] = ()  # goal literals no action can ever achieve
+
+    @staticmethod
+    def build(actions: Sequence[GroundAction], holds: Holds, goal: Goal) -> Problem:
+        """Evaluate the mentioned atoms with ``holds`` and simplify (see the module docstring)."""
+        mentioned = goal.atoms().union(*(a.atoms() for a in actions))
+        truth = {f: holds(f) for f in mentioned}
+        changed = set().union(*(a.add | a.delete for a in actions))
+
+        def possible(a: GroundAction) -> bool:
+            return all(f in changed or truth[f] for f in a.pre) and all(
+                f in changed or not truth[f] for f in a.pre_not
+            )
+
+        live = [a for a in actions if possible(a)]
+        relevant, needed_true, needed_false = _relevant(live, goal)
+        tested = (needed_true | needed_false) & changed  # static atoms are decided already
+        simplified = tuple(
+            GroundAction(
+                a.step, a.pre & tested, a.pre_not & tested, a.add & tested, a.delete & tested
+            )
+            for a in relevant
+        )
+        initial = frozenset(f for f in tested if truth[f])
+        achievable_true = set().union(*(a.add for a in relevant))
+        achievable_false = set().union(*(a.delete for a in relevant))
+        unreachable = tuple(
+            sorted(
+                {f for f in goal.true if not truth[f] and f not in achievable_true}
+                | {f for f in goal.false if truth[f] and f not in achievable_false}
+            )
+        )
+        fluent_goal = Goal(goal.true & changed, goal.false & changed)
+        return Problem(initial, fluent_goal, simplified, len(actions), unreachable)
+
+    @property
+    def key(self) -> tuple[object, ...]:
+        """Cache key: the goal, the relevant initial state and the actions that matter."""
+        return (self.initial, self.goal, self.actions, self.unreachable)
+
+
+def _relevant(
+    actions: Sequence[GroundAction], goal: Goal
+) -> tuple[list[GroundAction], set[Fact], set[Fact]]:
+    """Actions that can contribute to the goal, found backwards to a fixed point."""
+    need_true, need_false = set(goal.true), set(goal.false)
+    chosen: dict[int, GroundAction] = {}
+    grew = True
+    while grew:
+        grew = False
+        for index, a in enumerate(actions):
+            if index in chosen:
+                continue
+            if not need_true.isdisjoint(a.add) or not need_false.isdisjoint(a.delete):
+                chosen[index] = a
+                need_true |= a.pre
+                need_false |= a.pre_not
+                grew = True
+    return [chosen[i] for i in sorted(chosen)], need_true, need_false
+
+
+def problem_for(methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Condition]) -> Problem:
+    """The planning problem of making ``goal`` true in the world ``kb`` describes."""
+    return Problem.build(instantiate(methods, kb), kb_holds(kb), Goal.of(goal))
+
+
+def blockers(
+    actions: Sequence[GroundAction], holds: Holds, goal_fact: Fact, want: bool = True
+) -> list[tuple[Fact, bool]]:
+    """Why a goal literal is out of reach: the preconditions of its achievers that are false and
+    that no action can change, each as ``(fact, truth it needs)``; empty if nothing achieves it."""
+    changed = set().union(*(a.add | a.delete for a in actions))
+    found: dict[tuple[Fact, bool], None] = {}
+    for a in actions:
+        if goal_fact not in (a.add if want else a.delete):
+            continue
+        for f in sorted(a.pre):
+            if f not in changed and not holds(f):
+                found[(f, True)] = None
+        for f in sorted(a.pre_not):
+            if f not in changed and holds(f):
+                found[(f, False)] = None
+    return list(found)

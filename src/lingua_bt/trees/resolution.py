@@ -1,0 +1,285 @@
+"""Precondition repair inside the running tree: Preconditions, Resolution and Planner nodes.
+
+A Subtree whose method declares preconditions P expands to ``Sequence(Preconditions(P), body)``.
+``Preconditions`` ticks its conditions; the first time they fail it inserts a ``Resolution`` in
+front of them::
+
+    Preconditions                          Preconditions
+      Holds(at(robot, bell))      ──▶        Resolution
+                                               Planner(at(robot, bell))
+                                             Holds(at(robot, bell))
+
+The ``Planner`` leaf searches a little on every tick (``planning.Search.advance`` with a small time
+slice), so a hard problem never stalls the tick loop. When it has a plan, the Resolution replaces it
+with the plan's steps in a memory Sequence, each step a normal Subtree (so its own preconditions are
+checked, and repaired, in turn)::
+
+      Resolution
+        Sequence
+          Subtree("unlock", "brakes")
+          Subtree("drive_to", "bell")
+
+When the plan has run the conditions are ticked again. A step that fails, no plan, or conditions
+still false after the plan make the node fail with a sentence saying what could not be achieved and
+why ("I can't find a way to get to the bell: the brakes won't unlock."). Repairs nest at most
+``MAX_NESTING`` deep, so a world that keeps undoing the robot's work cannot recurse for ever.
+
+``install_planning(runtime)`` sets the Subtree hook that builds these nodes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+
+import py_trees
+from py_trees.common import Status
+
+from lingua_bt import messages
+from lingua_bt.language.frames import Ref, Task
+from lingua_bt.memory.method import Condition
+from lingua_bt.planning import problem as planning
+from lingua_bt.planning import search
+from lingua_bt.trees.conditions import Holds
+from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
+from lingua_bt.trees.subtree import Subtree
+from lingua_bt.world.kb import Fact, KnowledgeBase
+
+MAX_NESTING = 3
+SLICE_SECONDS = 0.004  # search time per tick
+
+
+def install_planning(runtime: Runtime, bounds: search.Bounds | None = None) -> None:
+    """Let Subtrees repair their unmet preconditions by planning (called by the Session)."""
+    runtime.hooks["planner"] = search.Planner(bounds or search.Bounds())
+    runtime.hooks["preconditions"] = Preconditions
+
+
+# --- words ---------------------------------------------------------------------------------
+def _name(kb: KnowledgeBase, term: str) -> str:
+    if term == "robot" or term not in kb:
+        return term
+    return kb[term].describe()
+
+
+def goal_words(kb: KnowledgeBase, atoms: Sequence[Condition]) -> str:
+    """What making the atoms true is called: "get to the bell and unlock the brakes"."""
+    return messages.achieve_all(
+        [messages.achieve(a.predicate, [_name(kb, t) for t in a.terms], a.negated) for a in atoms]
+    )
+
+
+def fact_words(kb: KnowledgeBase, f: Fact, true: bool) -> str:
+    """A fact as a statement: ``(locked, brakes)`` true is "the brakes are locked"."""
+    return messages.state(f[0], [_name(kb, t) for t in f[1:]], negated=not true)
+
+
+def failure_reason(node: py_trees.behaviour.Behaviour) -> str:
+    """Why a finished tree failed: the message of the deepest node on the path of the child that
+    failed last (a Selector's expected failures, such as unmet effects, come before it)."""
+    for child in reversed(node.children):
+        if child.status == Status.FAILURE:
+            reason = failure_reason(child)
+            if reason:
+                return reason
+    return str(node.feedback_message or "")
+
+
+def report_up(node: py_trees.behaviour.Behaviour, message: str) -> None:
+    """Give the reason to the plain py_trees composites between a node and its Subtree, which keep
+    no messages of their own, so the Subtree (and the person) hear why it failed."""
+    parent = node.parent
+    while parent is not None and not isinstance(parent, Subtree):
+        if not parent.feedback_message:
+            parent.feedback_message = message
+        parent = parent.parent
+
+
+# --- nodes ---------------------------------------------------------------------------------
+class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
+    """Leaf: searches for a plan that makes the atoms true, a slice per tick. SUCCESS with
+    ``result`` holding the plan; FAILURE with the reason there is none."""
+
+    def __init__(self, atoms: Sequence[Condition]) -> None:
+        super().__init__(name=f"Planner({', '.join(map(str, atoms))})")
+        self.atoms = tuple(atoms)
+        self.search: search.Search | None = None
+        self.result: search.PlanResult | None = None
+        self.actions: list[planning.GroundAction] = []
+
+    def notation(self) -> str:
+        return "Planner(" + ", ".join(f'"{a}"' for a in self.atoms) + ")"
+
+    def initialise(self) -> None:
+        rt = self.rt
+        planner = rt.hooks.setdefault("planner", search.Planner())
+        self.actions = planning.instantiate(rt.methods, rt.kb)
+        problem = planning.Problem.build(
+            self.actions, planning.kb_holds(rt.kb), planning.Goal.of(self.atoms)
+        )
+        self.search, self.result = planner.search(problem), None
+        self.feedback_message = ""
+
+    def update(self) -> Status:
+        assert self.search is not None
+        self.result = self.search.advance(SLICE_SECONDS)
+        if self.result is None:
+            self.feedback_message = f"searching ({self.search.expanded} situations so far)"
+            return Status.RUNNING
+        if self.result.found:
+            self.feedback_message = f"plan: {' ; '.join(map(str, self.result.steps))}"
+            return Status.SUCCESS
+        self.feedback_message = self.why_not(self.result)
+        return Status.FAILURE
+
+    def why_not(self, result: search.PlanResult) -> str:
+        kb = self.rt.kb
+        if result.status == "unsolvable" and result.unreachable:
+            holds = planning.kb_holds(kb)
+            for f in result.unreachable:
+                want = f in planning.Goal.of(self.atoms).true
+                blocking = planning.blockers(self.actions, holds, f, want)
+                if blocking:
+                    return messages.blocked_by(
+                        [fact_words(kb, b, not true) for b, true in blocking]
+                    )
+                words = messages.achieve(f[0], [_name(kb, t) for t in f[1:]], not want)
+                return messages.nothing_achieves(words)
+        if result.status == "unsolvable":
+            return messages.no_plan_from_here(result.bounds.max_depth)
+        why = {
+            "depth_limit": f"no plan of up to {result.bounds.max_depth} steps",
+            "time_limit": f"out of time after {result.seconds:.1f} s",
+            "state_limit": "too many situations to consider",
+        }[result.status]
+        return messages.plan_gave_up(why, result.expanded)
+
+    def terminate(self, new_status: Status) -> None:
+        if new_status == Status.INVALID:
+            self.search = None
+
+
+class PlanStep(Subtree):
+    """One step of a plan: a normal Subtree that keeps why it failed when it clears its
+    expansion (the Resolution reports that reason)."""
+
+    def terminate(self, new_status: Status) -> None:
+        if new_status == Status.FAILURE:
+            self.feedback_message = failure_reason(self) or self.feedback_message
+        super().terminate(new_status)
+
+
+def plan_step(step: planning.Step, kb: KnowledgeBase) -> PlanStep:
+    args = tuple(Ref((i,), kb[i].describe() if i in kb else i) for i in step.args)
+    return PlanStep(Task(step.label, step.label.partition("_")[0], None, args))
+
+
+class Resolution(UsesRuntime, py_trees.composites.Composite):
+    """Holds a Planner, then the plan it found (a memory Sequence of PlanSteps)."""
+
+    def __init__(self, atoms: Sequence[Condition]) -> None:
+        super().__init__(name="Resolution")
+        self.atoms = tuple(atoms)
+        self.add_child(Planner(self.atoms))
+        self.plan: tuple[planning.Step, ...] | None = None
+
+    def notation(self) -> str:
+        from lingua_bt.trees.render import notation
+
+        return f"Resolution({notation(self.children[0])})"
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        while True:
+            child = self.children[0]
+            yield from child.tick()
+            if child.status == Status.SUCCESS and isinstance(child, Planner):
+                assert child.result is not None
+                self.plan = child.result.steps
+                steps = [plan_step(s, self.rt.kb) for s in self.plan]
+                sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)
+                self.remove_all_children()
+                self.add_child(sequence)
+                bind(sequence, self.runtime)
+                continue  # start the plan in this same tick
+            break
+        if child.status == Status.FAILURE:
+            self.feedback_message = failure_reason(child)
+        if child.status != Status.RUNNING:
+            self.stop(child.status)
+        self.status = child.status
+        yield self
+
+
+class Preconditions(UsesRuntime, py_trees.composites.Composite):
+    """Checks a method's (ground) preconditions and repairs them once by planning."""
+
+    def __init__(self, atoms: Sequence[Condition]) -> None:
+        super().__init__(name=f"Preconditions({', '.join(map(str, atoms))})")
+        self.atoms = tuple(atoms)
+        self.check = Holds("holds", self.atoms)
+        self.add_child(self.check)
+        self.resolution: Resolution | None = None
+
+    def notation(self) -> str:
+        from lingua_bt.trees.render import notation
+
+        atoms = ", ".join(f'"{a}"' for a in self.atoms)
+        if self.resolution is None:
+            return f"Preconditions({atoms})"
+        return f"Preconditions({notation(self.resolution)}, {atoms})"
+
+    def initialise(self) -> None:
+        if self.resolution is not None:
+            self.remove_child(self.resolution)
+        self.resolution = None
+        self.feedback_message = ""
+
+    def nesting(self) -> int:
+        depth, node = 0, self.parent
+        while node is not None:
+            depth += isinstance(node, Resolution)
+            node = node.parent
+        return depth
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        if self.status != Status.RUNNING:
+            self.initialise()
+        resolution = self.resolution
+        if resolution is not None and resolution.status in (Status.RUNNING, Status.INVALID):
+            yield from resolution.tick()
+            if resolution.status == Status.RUNNING:
+                self.status = Status.RUNNING
+                yield self
+                return
+            if resolution.status == Status.FAILURE:
+                yield from self._end(Status.FAILURE, resolution.feedback_message)
+                return
+        yield from self.check.tick()  # the first check, or the re-check after the plan
+        if self.check.status == Status.SUCCESS:
+            yield from self._end(Status.SUCCESS)
+        elif self.resolution is not None:
+            unmet = "; ".join(
+                fact_words(self.rt.kb, planning.fact(a), a.negated) for a in self.check.unmet
+            )
+            yield from self._end(Status.FAILURE, messages.still_unmet(unmet))
+        elif self.nesting() >= MAX_NESTING:
+            yield from self._end(Status.FAILURE, messages.too_deep())
+        else:
+            self.resolution = Resolution(self.atoms)
+            self.insert_child(self.resolution, 0)
+            bind(self.resolution, self.runtime)
+            yield from self.tick_resolution()
+
+    def tick_resolution(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        """Tick a freshly inserted Resolution (the same path as later ticks)."""
+        self.status = Status.RUNNING
+        yield from self.tick()
+
+    def _end(self, status: Status, why: str = "") -> Iterator[py_trees.behaviour.Behaviour]:
+        if status == Status.FAILURE:
+            self.feedback_message = messages.cannot_achieve(
+                goal_words(self.rt.kb, self.atoms), messages.step_failed_in_plan(why)
+            )
+            report_up(self, self.feedback_message)
+        self.stop(status)
+        self.status = status
+        yield self

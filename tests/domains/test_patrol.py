@@ -1,0 +1,67 @@
+"""The patrol robot: naming places, timed driving, and a 30-minute patrol in simulated time."""
+
+from __future__ import annotations
+
+import time
+
+from py_trees.common import Status
+
+from lingua_bt.dialogue.session import Session
+from lingua_bt.domains.patrol import Patrol
+from lingua_bt.language import frames as f
+
+
+def name_here(session: Session, name: str) -> None:
+    """Run the ``is(this, <name>)`` primitive where the robot stands."""
+    action = session.domain.action("is", ["here", name])
+    action.setup(runtime=session.runtime)
+    action.tick_once()
+    assert action.status == Status.SUCCESS
+
+
+def two_places() -> Session:
+    session = Session(Patrol())
+    session.domain.directive("@place robot 2 2")
+    name_here(session, "kitchen")
+    session.domain.directive("@place robot 2 4.8")
+    name_here(session, "lounge")
+    return session
+
+
+def drive(place: str) -> f.Task:
+    return f.Task("drive_to", "drive", None, (f.ObjectFrame(place, determiner="the"),))
+
+
+def test_naming_stores_the_current_pose() -> None:
+    session = two_places()
+    kb = session.domain.kb
+    assert kb["kitchen"].position == (2.0, 2.0, 0.0) and kb["lounge"].position == (2.0, 4.8, 0.0)
+    assert kb.holds("at", "robot", "lounge") and not kb.holds("at", "robot", "kitchen")
+
+
+def test_drive_is_a_timed_motion() -> None:
+    session = two_places()
+    session.respond(drive("kitchen"))
+    ticks = session.run_until_idle()
+    assert session.domain.kb.holds("at", "robot", "kitchen")
+    assert ticks >= 2.8 / 0.5  # 2.8 m at 0.5 m/s, one simulated second per tick
+
+
+def test_patrol_for_30_minutes_runs_in_simulated_time() -> None:
+    session = two_places()
+    lap = f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge"))))
+    session.respond(f.ForDuration(1800.0, lap))
+    began = time.perf_counter()
+    session.run_until_idle()
+    wall = time.perf_counter() - began
+    clock = session.domain.clock.now()
+    assert 1800.0 <= clock <= 1802.0 and session.root.idle
+    assert wall < 10.0  # a generous bound; the benchmark reports the real figure
+
+
+def test_this_grounds_to_where_the_robot_is() -> None:
+    session = two_places()
+    session.domain.directive("@place robot 3 3")
+    session.hear("this is the lounge")  # the lounge exists: naming it again moves it here
+    session.run_until_idle()
+    assert session.domain.kb["lounge"].position == (3.0, 3.0, 0.0)

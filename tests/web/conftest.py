@@ -1,0 +1,91 @@
+"""Fixtures for the web viewer: a served tabletop robot with a temp copy of the example methods."""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("starlette", reason="the web extra is not installed (pip install '.[web]')")
+
+from starlette.testclient import TestClient
+
+from lingua_bt.dialogue.session import Session
+from lingua_bt.domains.tabletop import Tabletop
+from lingua_bt.interfaces.web.app import RateLimiter, create_app
+from lingua_bt.interfaces.web.robot import ServedRobot
+
+EXAMPLE_METHODS = (
+    Path(__file__).resolve().parents[2] / "src" / "lingua_bt" / "examples" / "tabletop" / "methods"
+)
+
+# The block-sorting dialogue typed into the viewer (one constant, shared by the API, server and
+# browser tests). With the shipped example methods pick_up and put_in are already known; when
+# learning lands this becomes the full teaching dialogue of scenarios.md section 1.
+SORTING_DIALOGUE = (
+    "@spawn block color=red on=table",
+    "@spawn block color=blue on=table",
+    "pick up the red block and put it in the bin",
+    "put the blue block in the box",
+)
+
+
+def sorted_blocks(world: dict) -> bool:
+    """Every red block in the bin and every blue one in the box (from a /api/world document)."""
+    colour = {
+        o["id"]: o["attributes"].get("color") for o in world["objects"] if o["type"] == "block"
+    }
+    held = {(r[1], r[2]) for r in world["relations"] if r[0] == "in"}
+    want = {"red": "bin", "blue": "box"}
+    return bool(colour) and all((b, want[c]) in held for b, c in colour.items() if c in want)
+
+
+@pytest.fixture
+def methods_dir(tmp_path: Path) -> Path:
+    target = tmp_path / "methods"
+    shutil.copytree(EXAMPLE_METHODS, target)
+    return target
+
+
+@pytest.fixture
+def robot(methods_dir: Path) -> ServedRobot:
+    return ServedRobot(Session.open(Tabletop(), methods_dir), rate_hz=20.0, timeline_length=50)
+
+
+@pytest.fixture
+def client(robot: ServedRobot) -> Iterator[TestClient]:
+    """In-process client; the tick loop does not run: tests step the robot by hand."""
+    app = create_app(robot, run_loop=False, limiter=RateLimiter(per_second=1000, burst=1000))
+    with TestClient(app) as c:
+        yield c
+
+
+@pytest.fixture
+def dialogue() -> tuple[str, ...]:
+    return SORTING_DIALOGUE
+
+
+@pytest.fixture
+def is_sorted():  # type: ignore[no-untyped-def]
+    return sorted_blocks
+
+
+def play(robot: ServedRobot, client: TestClient, lines: tuple[str, ...], ticks: int = 2000) -> int:
+    """Post each line as the page would, stepping the robot until idle after each; returns ticks."""
+    used = 0
+    for line in lines:
+        path = "/api/directive" if line.startswith("@") else "/api/say"
+        assert client.post(path, json={"text": line}).status_code in (200, 202)
+        robot.step()
+        used += 1
+        while robot.session.busy and used < ticks:
+            robot.step()
+            used += 1
+    return used
+
+
+@pytest.fixture
+def player():  # type: ignore[no-untyped-def]
+    return play

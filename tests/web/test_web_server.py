@@ -1,0 +1,75 @@
+"""One real uvicorn server on an ephemeral loopback port, its tick loop running in real time."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import threading
+import time
+from collections.abc import Iterator
+
+import httpx
+import pytest
+import uvicorn
+
+from lingua_bt.interfaces.web.app import allowed_hosts_for, create_app
+from lingua_bt.interfaces.web.robot import ServedRobot
+
+
+class ServerThread:
+    """uvicorn in a thread on 127.0.0.1:0; ``url`` once it is up, stopped by ``stop``."""
+
+    def __init__(self, app) -> None:  # type: ignore[no-untyped-def]
+        config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", lifespan="on")
+        self.server = uvicorn.Server(config)
+        self.thread = threading.Thread(target=lambda: asyncio.run(self.server.serve()), daemon=True)
+
+    def start(self, timeout: float = 10.0) -> str:
+        self.thread.start()
+        deadline = time.monotonic() + timeout
+        while not self.server.started:
+            if time.monotonic() > deadline or not self.thread.is_alive():
+                raise RuntimeError("the server did not start")
+            time.sleep(0.02)
+        port = self.server.servers[0].sockets[0].getsockname()[1]
+        return f"http://127.0.0.1:{port}"
+
+    def stop(self) -> None:
+        self.server.should_exit = True
+        self.thread.join(timeout=10)
+
+
+@pytest.fixture
+def live_server(robot: ServedRobot) -> Iterator[str]:
+    # a fast tick rate keeps the test short; the loop is the real one
+    robot.period = 1.0 / 200
+    server = ServerThread(create_app(robot, allowed_hosts=allowed_hosts_for("127.0.0.1")))
+    url = server.start()
+    try:
+        yield url
+    finally:
+        server.stop()
+    assert not server.thread.is_alive()
+
+
+def test_real_server_sorts_blocks_and_streams(
+    live_server: str, robot: ServedRobot, dialogue, is_sorted
+) -> None:  # type: ignore[no-untyped-def]
+    with httpx.Client(base_url=live_server, timeout=5) as http:
+        assert http.get("/").status_code == 200
+        # a watcher tab that goes away must not stop the robot
+        with http.stream("GET", "/api/events") as events:
+            first = next(line for line in events.iter_lines() if line.startswith("data: "))
+            assert json.loads(first[6:])["domain"] == "tabletop"
+        for line in dialogue:
+            path = "/api/directive" if line.startswith("@") else "/api/say"
+            assert http.post(path, json={"text": line}).status_code in (200, 202)
+        deadline = time.monotonic() + 20
+        while not is_sorted(http.get("/api/world").json()):
+            assert time.monotonic() < deadline, http.get("/api/transcript").json()
+            time.sleep(0.05)
+        health = http.get("/api/health").json()
+        assert health["ticks"] > 50 and health["achieved_hz"] > 20
+        bad = http.post("/api/say", content=b"{oops", headers={"content-type": "application/json"})
+        assert bad.status_code == 400 and bad.json()["error"]["kind"] == "MalformedJSON"
+        assert http.get("/api/state").status_code == 200  # still serving after the bad post
