@@ -71,6 +71,13 @@ def build_parser() -> argparse.ArgumentParser:
     planner.add_argument("--quick", action="store_true", help="small problems only")
     planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
     planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
+    veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
+    veil.add_argument("--data", metavar="DIR", help="VEIL-500 folder (default "
+                      "../shared/data/veil500)")
+    veil.add_argument("--out", metavar="DIR", default="bench-results",
+                      help="where to write the CSVs and the chart (default ./bench-results)")
+    veil.add_argument("--limit", type=int, help="a random sample of N sentences")
+    veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
     from lingua_bt.interfaces import methods_cli
 
     methods_cli.add_parser(sub)
@@ -213,6 +220,11 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         console.print(planner.table(rows))
         console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
         return EXIT_OK
+    if args.bench_command == "veil":
+        from lingua_bt.bench import veil
+
+        data = Path(args.data) if args.data else None
+        return veil.run(console, data, Path(args.out), args.limit, args.seed)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 

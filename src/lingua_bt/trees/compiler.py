@@ -100,6 +100,8 @@ def _task(task: f.Task) -> Behaviour:
     if task.negated:
         return Prohibit(f.Task(task.name, task.verb, task.particle, task.args, text=task.text))
     for index, arg in enumerate(task.args):
+        if isinstance(arg, f.Anaphora) and isinstance(arg.resolved, f.SetFrame):
+            arg = arg.resolved  # "put them in the sink": them = the cups, plates and mugs
         if isinstance(arg, f.SetFrame):
             calls = []
             for item in arg.items:
