@@ -1,9 +1,9 @@
 """The project's one error family.
 
-User and data problems (a word we do not know, an ambiguous reference, a broken method file...) are
-``LinguaError`` subclasses. They carry a ``kind`` (the JSON ``error.kind``), a message for a person and,
-where it helps, a character span of the input. Programming bugs raise built-in exceptions and are never
-caught by the dialogue or the interfaces.
+User and data problems (a word we do not know, an ambiguous reference, a broken method file...)
+are ``LinguaError`` subclasses. They carry a ``kind`` (the JSON ``error.kind``), a message for a
+person and, where it helps, a character span of the input. Programming bugs raise built-in
+exceptions and are never caught by the dialogue or the interfaces.
 """
 
 from __future__ import annotations
@@ -23,8 +23,11 @@ class LinguaError(Exception):
         self.details = details
 
     def to_dict(self) -> dict[str, Any]:
-        return {"kind": self.kind, "message": self.message,
-                "span": list(self.span) if self.span else None}
+        return {
+            "kind": self.kind,
+            "message": self.message,
+            "span": list(self.span) if self.span else None,
+        }
 
 
 class UnknownWord(LinguaError):

@@ -12,9 +12,13 @@ import pytest
 
 from lingua_bt.interfaces.cli import main
 
-SCHEMA = json.loads((Path(__file__).resolve().parents[3] / "shared" / "docs" /
-                     "frames.schema.json").read_text()) if (
-    Path(__file__).resolve().parents[3] / "shared" / "docs" / "frames.schema.json").is_file() else None
+SCHEMA = (
+    json.loads(
+        (Path(__file__).resolve().parents[3] / "shared" / "docs" / "frames.schema.json").read_text()
+    )
+    if (Path(__file__).resolve().parents[3] / "shared" / "docs" / "frames.schema.json").is_file()
+    else None
+)
 
 SORT = """\
 # two blocks, sorted with the example methods
@@ -71,7 +75,9 @@ def test_parse_failure_is_a_typed_error_with_exit_1(capsys: pytest.CaptureFixtur
     assert obj["error"]["kind"] == "UnknownWord" and "frobnicate" in obj["error"]["message"]
 
 
-def test_jsonl_keeps_going_past_bad_lines(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_jsonl_keeps_going_past_bad_lines(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     src = tmp_path / "in.txt"
     src.write_text("pick up the block\n\x00\x01 ???\n\nput it in the bin\n", encoding="utf-8")
     code, out, _ = run_cli(capsys, "parse", "--jsonl", str(src))
@@ -83,22 +89,41 @@ def test_jsonl_keeps_going_past_bad_lines(tmp_path: Path, capsys: pytest.Capture
     assert rows[3]["frame"]["args"][0]["resolved"] is None  # each line has an empty context
 
 
-def test_run_sorts_the_blocks(tmp_path: Path, methods_dir: Path,
-                              capsys: pytest.CaptureFixture[str]) -> None:
+def test_run_sorts_the_blocks(
+    tmp_path: Path, methods_dir: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     script, state = tmp_path / "sort.txt", tmp_path / "state.json"
     script.write_text(SORT, encoding="utf-8")
-    code, out, _ = run_cli(capsys, "run", "--domain", "tabletop", "--methods", str(methods_dir),
-                           str(script), "--state-json", str(state))
+    code, out, _ = run_cli(
+        capsys,
+        "run",
+        "--domain",
+        "tabletop",
+        "--methods",
+        str(methods_dir),
+        str(script),
+        "--state-json",
+        str(state),
+    )
     assert code == 0
     assert "H: pick up the red block and put it in the bin" in out
     relations = json.loads(state.read_text())["relations"]
     assert ["in", "block_1", "bin"] in relations and ["in", "block_2", "box"] in relations
 
 
-@pytest.mark.parametrize("args", [["run", "--domain", "moon", "x.txt"], ["run", "nope.txt"],
-                                  ["parse"], ["frobnicate"], ["run", "--max-ticks", "many", "x"]])
-def test_usage_errors_are_one_line_with_exit_2(args: list[str],
-                                               capsys: pytest.CaptureFixture[str]) -> None:
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["run", "--domain", "moon", "x.txt"],
+        ["run", "nope.txt"],
+        ["parse"],
+        ["frobnicate"],
+        ["run", "--max-ticks", "many", "x"],
+    ],
+)
+def test_usage_errors_are_one_line_with_exit_2(
+    args: list[str], capsys: pytest.CaptureFixture[str]
+) -> None:
     code, out, err = run_cli(capsys, *args)
     assert code == 2
     assert err.startswith("lingua: ") and len(err.strip().splitlines()) == 1
@@ -108,8 +133,21 @@ def test_usage_errors_are_one_line_with_exit_2(args: list[str],
 def test_real_process_run(tmp_path: Path, methods_dir: Path) -> None:
     script, state = tmp_path / "sort.txt", tmp_path / "state.json"
     script.write_text(SORT, encoding="utf-8")
-    done = subprocess.run([sys.executable, "-m", "lingua_bt.interfaces.cli", "run", "--methods",
-                           str(methods_dir), str(script), "--state-json", str(state)],
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "lingua_bt.interfaces.cli",
+            "run",
+            "--methods",
+            str(methods_dir),
+            str(script),
+            "--state-json",
+            str(state),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 0, done.stderr
     assert ["in", "block_2", "box"] in json.loads(state.read_text())["relations"]

@@ -156,9 +156,9 @@ def measure(case: Case, bounds: Bounds, repeat: int) -> Row:
         len(result.steps) if result.found else -1,  # type: ignore[attr-defined]
         problem.ground_actions,
         len(problem.actions),
-        result.expanded,
+        result.expanded,  # type: ignore[attr-defined]
         statistics.median(times),
-    )  # type: ignore[attr-defined]
+    )
 
 
 # --- pyperplan, side by side -------------------------------------------------------------------

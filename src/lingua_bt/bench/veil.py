@@ -15,7 +15,6 @@ from __future__ import annotations
 import csv
 import json
 import random
-import statistics
 import subprocess
 import sys
 import time
@@ -32,8 +31,14 @@ from lingua_bt.language.parser import parse
 from lingua_bt.pipeline import tree_notation
 
 OUTCOMES = ("tree", "parse only", "failed")
-TARGETS = {"tree_valid": 97.0, "gold": 90.0, "median_ms": 3.0, "p99_ms": 25.0, "max_ms": 100.0,
-           "cold_s": 1.0}
+TARGETS = {
+    "tree_valid": 97.0,
+    "gold": 90.0,
+    "median_ms": 3.0,
+    "p99_ms": 25.0,
+    "max_ms": 100.0,
+    "cold_s": 1.0,
+}
 
 
 @dataclass(frozen=True)
@@ -80,10 +85,12 @@ def load_corpus(data: Path) -> list[Sentence]:
     with sentences_csv.open(encoding="utf-8") as fh:
         for row in csv.DictReader(fh):
             key = (int(row["Sample ID"]), int(row["Sentence ID"]))
-            original = ("tree" if row["Tree"] == "1" else
-                        "parse only" if row["Parsed"] == "1" else "failed")
-            out.append(Sentence(*key, row["Sentence"], row["Valid"] != "0", original,
-                                baseline.get(key)))
+            original = (
+                "tree" if row["Tree"] == "1" else "parse only" if row["Parsed"] == "1" else "failed"
+            )
+            out.append(
+                Sentence(*key, row["Sentence"], row["Valid"] != "0", original, baseline.get(key))
+            )
     return out
 
 
@@ -98,16 +105,25 @@ def run_one(sentence: Sentence) -> Result:
     tree = tree_notation(result)
     total = (time.perf_counter() - start) * 1000
     outcome = "tree" if tree else "parse only" if result.frame is not None else "failed"
-    return Result(sentence, outcome, result.parse_ms, total, tree,
-                  result.frame.to_dict() if result.frame is not None else None,
-                  result.error.message if result.error is not None else "")
+    return Result(
+        sentence,
+        outcome,
+        result.parse_ms,
+        total,
+        tree,
+        result.frame.to_dict() if result.frame is not None else None,
+        result.error.message if result.error is not None else "",
+    )
 
 
 def cold_start_seconds() -> float:
     """Wall time of a fresh ``lingua parse`` process (import, load, first parse)."""
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "lingua_bt.interfaces.cli", "parse", "pick up the block"],
-                   check=False, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "lingua_bt.interfaces.cli", "parse", "pick up the block"],
+        check=False,
+        capture_output=True,
+    )
     return time.perf_counter() - start
 
 
@@ -141,8 +157,10 @@ def run(console: Console, data: Path | None, out: Path, limit: int | None, seed:
             fh.write(json.dumps(row) + "\n")
     print_tables(console, summary)
     chart = save_chart(out / "veil_outcomes.png", summary)
-    console.print(f"Wrote {out / 'veil_sentences.csv'}, {out / 'veil_summary.csv'}"
-                  + (f" and {chart}" if chart else " (no chart: install the 'bench' extra)"))
+    console.print(
+        f"Wrote {out / 'veil_sentences.csv'}, {out / 'veil_summary.csv'}"
+        + (f" and {chart}" if chart else " (no chart: install the 'bench' extra)")
+    )
     return 0
 
 
@@ -154,8 +172,12 @@ def gold_accuracy(gold: list[dict]) -> dict[str, object]:  # type: ignore[type-a
         if got != g["tree"]:
             wrong.append({"sentence": g["sentence"], "gold": g["tree"], "got": got})
     right = len(annotated) - len(wrong)
-    return {"n": len(annotated), "right": right, "wrong": wrong,
-            "pct": 100.0 * right / len(annotated) if annotated else float("nan")}
+    return {
+        "n": len(annotated),
+        "right": right,
+        "wrong": wrong,
+        "pct": 100.0 * right / len(annotated) if annotated else float("nan"),
+    }
 
 
 def summarise(results: list[Result], gold: dict[str, object], cold: float) -> dict[str, object]:
@@ -168,12 +190,19 @@ def summarise(results: list[Result], gold: dict[str, object], cold: float) -> di
     theirs_ms = [r.sentence.openccg_ms for r in results if r.sentence.openccg_ms is not None]
     lost = [r.sentence.text for r in valid if r.sentence.original == "tree" and r.outcome != "tree"]
     return {
-        "n": len(results), "n_valid": len(valid),
-        "ours_valid": counts(valid, False), "orig_valid": counts(valid, True),
-        "ours_all": counts(results, False), "orig_all": counts(results, True),
+        "n": len(results),
+        "n_valid": len(valid),
+        "ours_valid": counts(valid, False),
+        "orig_valid": counts(valid, True),
+        "ours_all": counts(results, False),
+        "orig_all": counts(results, True),
         "ours_parsed": sum(1 for r in results if r.outcome != "failed"),
         "orig_parsed": sum(1 for r in results if r.sentence.original != "failed"),
-        "ours_ms": ours_ms, "theirs_ms": theirs_ms, "total_ms": [r.total_ms for r in results], "cold_s": cold, "gold": gold,
+        "ours_ms": ours_ms,
+        "theirs_ms": theirs_ms,
+        "total_ms": [r.total_ms for r in results],
+        "cold_s": cold,
+        "gold": gold,
         "lost": lost,
     }
 
@@ -185,12 +214,22 @@ def _pct(part: int, whole: int) -> str:
 def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
     n, nv = s["n"], s["n_valid"]
     table = Table(title=f"VEIL-500 outcomes ({nv} valid / {n} sentences)")
-    for column in ("outcome", "lingua-bt, valid", "original, valid", "lingua-bt, all",
-                   "original, all"):
+    for column in (
+        "outcome",
+        "lingua-bt, valid",
+        "original, valid",
+        "lingua-bt, all",
+        "original, all",
+    ):
         table.add_column(column, justify="right")
     for o in OUTCOMES:
-        table.add_row(o, _pct(s["ours_valid"][o], nv), _pct(s["orig_valid"][o], nv),
-                      _pct(s["ours_all"][o], n), _pct(s["orig_all"][o], n))
+        table.add_row(
+            o,
+            _pct(s["ours_valid"][o], nv),
+            _pct(s["orig_valid"][o], nv),
+            _pct(s["ours_all"][o], n),
+            _pct(s["orig_all"][o], n),
+        )
     table.add_row("parse rate", "", "", _pct(s["ours_parsed"], n), _pct(s["orig_parsed"], n))
     console.print(table)
 
@@ -198,30 +237,59 @@ def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
     speed = Table(title="Parse time per sentence (ms; OpenCCG: warm JVM, same sentences)")
     for column in ("", "median", "p90", "p99", "max", "cold start"):
         speed.add_column(column, justify="right")
-    speed.add_row("lingua-bt", *(f"{percentile(ours, q):.2f}" for q in (50, 90, 99, 100)),
-                  f"{s['cold_s']:.2f} s")
-    speed.add_row("lingua-bt, parse + compile",
-                  *(f"{percentile(s['total_ms'], q):.2f}" for q in (50, 90, 99, 100)), "")
-    speed.add_row("OpenCCG", *(f"{percentile(theirs, q):.2f}" for q in (50, 90, 99, 100)),
-                  "6.7 s")
+    speed.add_row(
+        "lingua-bt",
+        *(f"{percentile(ours, q):.2f}" for q in (50, 90, 99, 100)),
+        f"{s['cold_s']:.2f} s",
+    )
+    speed.add_row(
+        "lingua-bt, parse + compile",
+        *(f"{percentile(s['total_ms'], q):.2f}" for q in (50, 90, 99, 100)),
+        "",
+    )
+    speed.add_row("OpenCCG", *(f"{percentile(theirs, q):.2f}" for q in (50, 90, 99, 100)), "6.7 s")
     console.print(speed)
 
     gold = s["gold"]
     tv = 100.0 * s["ours_valid"]["tree"] / nv if nv else 0.0
     checks = [
-        ("tree generated, valid", f"{tv:.1f}%", f"≥ {TARGETS['tree_valid']}%",
-         tv >= TARGETS["tree_valid"]),
+        (
+            "tree generated, valid",
+            f"{tv:.1f}%",
+            f"≥ {TARGETS['tree_valid']}%",
+            tv >= TARGETS["tree_valid"],
+        ),
         ("original's trees kept", f"{len(s['lost'])} lost", "0 lost", not s["lost"]),
-        ("gold exact match", f"{gold['right']}/{gold['n']} = {gold['pct']:.1f}%",
-         f"≥ {TARGETS['gold']}%", gold["pct"] >= TARGETS["gold"]),
-        ("median", f"{percentile(ours, 50):.2f} ms", f"≤ {TARGETS['median_ms']} ms",
-         percentile(ours, 50) <= TARGETS["median_ms"]),
-        ("p99", f"{percentile(ours, 99):.2f} ms", f"≤ {TARGETS['p99_ms']} ms",
-         percentile(ours, 99) <= TARGETS["p99_ms"]),
-        ("max", f"{percentile(ours, 100):.2f} ms", f"≤ {TARGETS['max_ms']} ms",
-         percentile(ours, 100) <= TARGETS["max_ms"]),
-        ("cold start", f"{s['cold_s']:.2f} s", f"≤ {TARGETS['cold_s']} s",
-         s["cold_s"] <= TARGETS["cold_s"]),
+        (
+            "gold exact match",
+            f"{gold['right']}/{gold['n']} = {gold['pct']:.1f}%",
+            f"≥ {TARGETS['gold']}%",
+            gold["pct"] >= TARGETS["gold"],
+        ),
+        (
+            "median",
+            f"{percentile(ours, 50):.2f} ms",
+            f"≤ {TARGETS['median_ms']} ms",
+            percentile(ours, 50) <= TARGETS["median_ms"],
+        ),
+        (
+            "p99",
+            f"{percentile(ours, 99):.2f} ms",
+            f"≤ {TARGETS['p99_ms']} ms",
+            percentile(ours, 99) <= TARGETS["p99_ms"],
+        ),
+        (
+            "max",
+            f"{percentile(ours, 100):.2f} ms",
+            f"≤ {TARGETS['max_ms']} ms",
+            percentile(ours, 100) <= TARGETS["max_ms"],
+        ),
+        (
+            "cold start",
+            f"{s['cold_s']:.2f} s",
+            f"≤ {TARGETS['cold_s']} s",
+            s["cold_s"] <= TARGETS["cold_s"],
+        ),
     ]
     targets = Table(title="Targets")
     for column in ("measure", "lingua-bt", "target", "met"):
@@ -234,13 +302,40 @@ def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
 def write_sentences(path: Path, results: list[Result]) -> None:
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow(["sample_id", "sentence_id", "valid", "sentence", "outcome", "original",
-                    "parse_ms", "total_ms", "openccg_ms", "tree", "error", "frame"])
+        w.writerow(
+            [
+                "sample_id",
+                "sentence_id",
+                "valid",
+                "sentence",
+                "outcome",
+                "original",
+                "parse_ms",
+                "total_ms",
+                "openccg_ms",
+                "tree",
+                "error",
+                "frame",
+            ]
+        )
         for r in results:
             s = r.sentence
-            w.writerow([s.sample_id, s.sentence_id, int(s.valid), s.text, r.outcome, s.original,
-                        f"{r.ms:.3f}", f"{r.total_ms:.3f}", "" if s.openccg_ms is None else s.openccg_ms,
-                        r.tree or "", r.error, json.dumps(r.frame) if r.frame else ""])
+            w.writerow(
+                [
+                    s.sample_id,
+                    s.sentence_id,
+                    int(s.valid),
+                    s.text,
+                    r.outcome,
+                    s.original,
+                    f"{r.ms:.3f}",
+                    f"{r.total_ms:.3f}",
+                    "" if s.openccg_ms is None else s.openccg_ms,
+                    r.tree or "",
+                    r.error,
+                    json.dumps(r.frame) if r.frame else "",
+                ]
+            )
 
 
 def write_summary(path: Path, s: dict) -> None:  # type: ignore[type-arg]
@@ -251,8 +346,13 @@ def write_summary(path: Path, s: dict) -> None:  # type: ignore[type-arg]
             for o in OUTCOMES:
                 w.writerow([f"{o} ({scope})", s[f"ours_{scope}"][o], s[f"orig_{scope}"][o]])
         for q in (50, 90, 99, 100):
-            w.writerow([f"ms p{q}", f"{percentile(s['ours_ms'], q):.3f}",
-                        f"{percentile(s['theirs_ms'], q):.3f}"])
+            w.writerow(
+                [
+                    f"ms p{q}",
+                    f"{percentile(s['ours_ms'], q):.3f}",
+                    f"{percentile(s['theirs_ms'], q):.3f}",
+                ]
+            )
         w.writerow(["cold start s", f"{s['cold_s']:.3f}", "6.7"])
         w.writerow(["gold exact match %", f"{s['gold']['pct']:.2f}", ""])
 
@@ -271,9 +371,9 @@ def save_chart(path: Path, s: dict) -> Path | None:  # type: ignore[type-arg]
     orig = [s["orig_valid"][o] for o in OUTCOMES]
     ax.bar([x - width / 2 for x in xs], orig, width, label="Lingua (2021)", color="#9aa5b1")
     ax.bar([x + width / 2 for x in xs], ours, width, label="lingua-bt", color="#2f7ed8")
-    for x, v in zip(xs, orig):
+    for x, v in zip(xs, orig, strict=False):
         ax.text(x - width / 2, v, str(v), ha="center", va="bottom", fontsize=8)
-    for x, v in zip(xs, ours):
+    for x, v in zip(xs, ours, strict=False):
         ax.text(x + width / 2, v, str(v), ha="center", va="bottom", fontsize=8)
     ax.set_xticks(list(xs), [o.capitalize() for o in OUTCOMES])
     ax.set_ylabel("instructions")

@@ -34,16 +34,23 @@ def build_parser() -> argparse.ArgumentParser:
     parse = sub.add_parser("parse", help="parse an instruction and print its tree")
     parse.add_argument("text", nargs="*", help="the instruction")
     parse.add_argument("--json", action="store_true", help="print the frame as JSON")
-    parse.add_argument("--jsonl", metavar="FILE", help="parse one utterance per line of FILE "
-                       "('-' for stdin), print one JSON object per line")
+    parse.add_argument(
+        "--jsonl",
+        metavar="FILE",
+        help="parse one utterance per line of FILE ('-' for stdin), print one JSON object per line",
+    )
 
     def robot(cmd: argparse.ArgumentParser) -> None:
         cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-        cmd.add_argument("--methods", metavar="DIR", help="methods directory (default "
-                         "$LINGUA_METHODS or the user data directory)")
+        cmd.add_argument(
+            "--methods",
+            metavar="DIR",
+            help="methods directory (default $LINGUA_METHODS or the user data directory)",
+        )
         cmd.add_argument("--show-tree", action="store_true", help="print the tree after each turn")
-        cmd.add_argument("--max-ticks", type=int, default=20_000,
-                         help="tick budget per turn (default 20000)")
+        cmd.add_argument(
+            "--max-ticks", type=int, default=20_000, help="tick budget per turn (default 20000)"
+        )
 
     chat = sub.add_parser("chat", help="talk to a simulated robot")
     robot(chat)
@@ -52,30 +59,49 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("script", help="script file (one turn per line)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
-    demo.add_argument("--methods", metavar="DIR", help="methods directory (default: a fresh, "
-                      "empty temporary one, so the whole lesson is played)")
+    demo.add_argument(
+        "--methods",
+        metavar="DIR",
+        help="methods directory (default: a fresh, "
+        "empty temporary one, so the whole lesson is played)",
+    )
     demo.add_argument("--show-tree", action="store_true")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
     serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-    serve.add_argument("--methods", metavar="DIR", help="methods directory (default "
-                       "$LINGUA_METHODS or the user data directory)")
-    serve.add_argument("--host", default="127.0.0.1", help="address to listen on (default "
-                       "127.0.0.1: this machine only)")
+    serve.add_argument(
+        "--methods",
+        metavar="DIR",
+        help="methods directory (default $LINGUA_METHODS or the user data directory)",
+    )
+    serve.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="address to listen on (default 127.0.0.1: this machine only)",
+    )
     serve.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
     serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
     bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
     benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
     planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
-    planner.add_argument("--out", metavar="DIR", default="bench-results",
-                         help="where to write planner.csv (default ./bench-results)")
+    planner.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write planner.csv (default ./bench-results)",
+    )
     planner.add_argument("--quick", action="store_true", help="small problems only")
     planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
     planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
-    veil.add_argument("--data", metavar="DIR", help="VEIL-500 folder (default "
-                      "../shared/data/veil500)")
-    veil.add_argument("--out", metavar="DIR", default="bench-results",
-                      help="where to write the CSVs and the chart (default ./bench-results)")
+    veil.add_argument(
+        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
+    )
+    veil.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write the CSVs and the chart (default ./bench-results)",
+    )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
     from lingua_bt.interfaces import methods_cli
@@ -106,7 +132,7 @@ def cmd_parse(args: argparse.Namespace, console: Console) -> int:
             print(json.dumps(parse_json(line.rstrip("\n")), ensure_ascii=False), flush=False)
         return EXIT_OK
     if not args.text:
-        raise UsageError("lingua parse: give an instruction, e.g. lingua parse \"pick up the block\"")
+        raise UsageError('lingua parse: give an instruction, e.g. lingua parse "pick up the block"')
     out = parse_json(" ".join(args.text))
     if args.json:
         print(json.dumps(out, ensure_ascii=False))
@@ -149,8 +175,10 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_chat(args: argparse.Namespace, console: Console) -> int:
     session = _session(args)
-    console.print(f"[bold]lingua chat[/] — {session.domain.description}. "
-                  "Type an instruction; @directives work too; Ctrl-D to quit.")
+    console.print(
+        f"[bold]lingua chat[/] — {session.domain.description}. "
+        "Type an instruction; @directives work too; Ctrl-D to quit."
+    )
     for line in session.transcript:
         _print_line(console, line)
     seen = len(session.transcript)
@@ -189,16 +217,21 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
     try:
         from lingua_bt.interfaces.web.app import serve
     except ImportError as err:
-        raise UsageError(f"lingua serve needs the web extra ({err.name} is missing): "
-                         "pip install 'lingua-bt[web]'") from None
+        raise UsageError(
+            f"lingua serve needs the web extra ({err.name} is missing): "
+            "pip install 'lingua-bt[web]'"
+        ) from None
     if not 0 <= args.port <= 65535:
         raise UsageError(f"lingua serve: bad port {args.port}")
     if not 0 < args.rate <= 1000:
         raise UsageError("lingua serve: --rate must be between 0 and 1000 ticks per second")
     session = _session(args)
     shown = f"[{args.host}]" if ":" in args.host else args.host
-    console.print(f"[bold]lingua serve[/] — {session.domain.description}: "
-                  f"http://{shown}:{args.port}/  (Ctrl-C to stop)", highlight=False)
+    console.print(
+        f"[bold]lingua serve[/] — {session.domain.description}: "
+        f"http://{shown}:{args.port}/  (Ctrl-C to stop)",
+        highlight=False,
+    )
     serve(session, host=args.host, port=args.port, rate_hz=args.rate)
     return EXIT_OK
 
@@ -215,8 +248,12 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     if args.bench_command == "planner":
         from lingua_bt.bench import planner
 
-        rows = planner.run(Path(args.out), quick=args.quick, repeat=max(1, args.repeat),
-                           compare=not args.no_compare)
+        rows = planner.run(
+            Path(args.out),
+            quick=args.quick,
+            repeat=max(1, args.repeat),
+            compare=not args.no_compare,
+        )
         console.print(planner.table(rows))
         console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
         return EXIT_OK
@@ -234,9 +271,15 @@ def cmd_methods(args: argparse.Namespace, console: Console) -> int:
     return methods_cli.run(args, console)
 
 
-COMMANDS = {"methods": cmd_methods, "bench": cmd_bench,
-            "parse": cmd_parse, "run": cmd_run, "chat": cmd_chat, "demo": cmd_demo,
-            "serve": cmd_serve}
+COMMANDS = {
+    "methods": cmd_methods,
+    "bench": cmd_bench,
+    "parse": cmd_parse,
+    "run": cmd_run,
+    "chat": cmd_chat,
+    "demo": cmd_demo,
+    "serve": cmd_serve,
+}
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -99,8 +99,8 @@ def _import(store: MethodStore, args: argparse.Namespace, console: Console) -> i
         except MethodFileError as err:
             errors.append(err)
     if errors:  # import all or nothing: a half-imported set of methods is hard to reason about
-        for err in errors:
-            console.print(f"[red]{err.message}[/]", highlight=False)
+        for problem in errors:
+            console.print(f"[red]{problem.message}[/]", highlight=False)
         return EXIT_USAGE
     for label, methods in loaded:
         store.save(label, methods)
