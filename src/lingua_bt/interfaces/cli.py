@@ -174,6 +174,8 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
 
 
 def cmd_chat(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.dialogue.script import read_script, run_script
+
     session = _session(args)
     console.print(
         f"[bold]lingua chat[/] — {session.domain.description}. "
@@ -181,28 +183,24 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
     )
     for line in session.transcript:
         _print_line(console, line)
-    seen = len(session.transcript)
+    piped = not sys.stdin.isatty()
     while True:
         try:
             text = console.input("[bold cyan]H:[/] ").strip()
         except EOFError:
             console.print()
             return EXIT_OK
+        if piped:
+            console.print(text, markup=False)  # echo what was read, so the transcript reads well
         if not text:
             continue
-        try:
-            if text.startswith("@"):
-                session.domain.directive(text)
-            else:
-                session.hear(text)
-            session.run_until_idle(args.max_ticks)
+        try:  # one line, handled exactly as a line of a script
+            for line in run_script(session, read_script([text]), args.max_ticks):
+                if line.speaker != "H":
+                    _print_line(console, line)
         except UsageError as err:
             console.print(err.message, markup=False)
             continue
-        for line in session.transcript[seen:]:
-            if line.speaker != "H":
-                _print_line(console, line)
-        seen = len(session.transcript)
         if args.show_tree:
             console.print(session.tree_text(), markup=False)
 

@@ -1,0 +1,41 @@
+"""``lingua chat`` as a person uses it: a real process reading typed lines."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+TYPED = """\
+@spawn block color=red on=table
+@spawn block color=blue on=table
+pick up the block
+the red one
+@fly
+frobnicate the block
+"""
+
+
+def chat(methods: Path, *flags: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "lingua_bt.interfaces.cli", "chat", "--methods", str(methods),
+         *flags],
+        input=TYPED, capture_output=True, text=True, timeout=120,
+        env={"COLUMNS": "200", "PATH": "/usr/bin:/bin"},
+    )
+
+
+def test_chat_asks_answers_and_explains_bad_input(methods_dir: Path) -> None:
+    done = chat(methods_dir)
+    out = done.stdout
+    assert done.returncode == 0, done.stderr
+    assert "(a red block appears on the table)" in out
+    assert "R: Which block: the red one or the blue one?" in out
+    assert "Unknown directive @fly" in out
+    assert "R: Sorry, I don't know the word 'frobnicate'." in out
+    assert "Traceback" not in out + done.stderr
+
+
+def test_chat_shows_the_tree_after_each_turn(methods_dir: Path) -> None:
+    out = chat(methods_dir, "--show-tree").stdout
+    assert "--> Lingua" in out and 'Subtree("pick_up", "block")' in out
