@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gzip
+import os
 import subprocess
 import sys
 import time
@@ -18,6 +19,7 @@ GENERATOR = REPO / "tools" / "gen_lexicon.py"
 WORDNET = Path("/usr/share/wordnet")
 LICENCE = Path("/usr/share/doc/wordnet-base/copyright")
 DATA = files("lingua_bt.language.data")
+CODES = {"noun": "n", "verb": "v", "adj": "a", "adv": "r"}
 
 
 @pytest.fixture(scope="module")
@@ -176,16 +178,71 @@ def test_data_file_format() -> None:
     lines = gzip.decompress(raw).decode("ascii").splitlines()
     rows = [line.split("\t") for line in lines]
     assert all(len(row) == 5 for row in rows)
-    assert {row[1] for row in rows} == {"n", "v", "a", "r", "n-exc", "v-exc", "a-exc", "r-exc"}
+    assert {row[1] for row in rows} == {"n", "v", "a", "r", "f", "in", "iv", "ia", "ir"}
     assert rows == sorted(rows, key=lambda row: (row[1], row[0], row[2]))
-    assert "coffee table\tn" in {f"{row[0]}\t{row[1]}" for row in rows}
+    keys = {f"{row[0]}\t{row[1]}" for row in rows}
+    assert {"coffee table\tn", "went\tf", "go\tiv"} <= keys
+    assert "picks\tf" not in keys  # regular forms are derived by rule, not stored
     assert all(not row[4] for row in rows if row[1] != "v")
+    assert all(not row[3] for row in rows if row[1] not in ("n", "v", "a", "r"))
     assert "derived from WordNet 3.0" in DATA.joinpath("WORDNET-LICENSE.txt").read_text()
 
 
+HAVE_WORDNET = (WORDNET / "index.noun").exists() and LICENCE.exists()
+
+
+def test_parse_never_loads_lemminflect() -> None:
+    code = (
+        "import sys\n"
+        "from lingua_bt.language.parser import parse\n"
+        "from lingua_bt.messages import count\n"  # plural() of the robot's sentences
+        "for text in ('pick up the blocks', 'when the water boils pour it into the mugs',"
+        " 'the knives went running'):\n"
+        "    parse(text)\n"
+        "print(count(2, 'box'))\n"
+        "assert 'lemminflect' not in sys.modules and 'numpy' not in sys.modules\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "two boxes"
+
+
+@pytest.mark.skipif(not HAVE_WORDNET, reason="WordNet database (wordnet-base) not installed")
+def test_rules_plus_stored_forms_equal_the_lemminflect_reference(lexicon: Lexicon) -> None:
+    """The run-time analysis matches the generator's lemminflect reference on a word sample."""
+    sys.path.insert(0, str(REPO / "tools"))
+    try:
+        from gen_lexicon import POS_FILES, read_exceptions, read_index
+        from gen_morphology import Reference
+    finally:
+        sys.path.pop(0)
+    lemmas = {code: set(lexicon._rows[code]) for code in POS_FILES}
+    exceptions: dict[str, dict[str, tuple[str, ...]]] = {}
+    for code, name in POS_FILES.items():
+        index = read_index(WORDNET / f"index.{name}")
+        exc: dict[str, tuple[str, ...]] = {}
+        for inflected, _, base, _, _ in read_exceptions(WORDNET / f"{name}.exc", index, code):
+            exc[inflected] = (*exc.get(inflected, ()), base)
+        exceptions[code] = exc
+    reference = Reference(lemmas, exceptions)
+    verbs = sorted(w for w in lemmas["v"] if " " not in w)[::40]
+    nouns = sorted(w for w in lemmas["n"] if " " not in w)[::400]
+    adjectives = sorted(w for w in lemmas["a"] if " " not in w)[::200]
+    words = {"put", "went", "knives", "sheep", "bosses", "redder", "running", "stopped", "pulps"}
+    for lemma in verbs + nouns + adjectives:
+        words.add(lemma)
+        for tag in ("NNS", "VBZ", "VBD", "VBG", "JJR", "JJS"):
+            words.add(lexicon.inflect(lemma, tag))
+            words.add(lemma + tag[-1].lower())  # near misses: "pickd", "redr"
+    for word in sorted(words):
+        got = {(CODES[r.pos], r.lemma, r.form) for r in lexicon.readings(word)}
+        want = {(code, lemma, tag) for code, lemma, tag in reference.readings(word)}
+        assert got == want, word
+
+
 @pytest.mark.skipif(
-    not (WORDNET / "index.noun").exists() or not LICENCE.exists(),
-    reason="WordNet database (Debian wordnet-base) not installed",
+    not HAVE_WORDNET or not os.environ.get("LINGUA_SLOW_TESTS"),
+    reason="needs WordNet (wordnet-base) and LINGUA_SLOW_TESTS=1 (about 2.5 minutes)",
 )
 def test_generator_is_deterministic_and_matches_committed_data(tmp_path: Path) -> None:
     outputs = []

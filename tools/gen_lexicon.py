@@ -134,15 +134,40 @@ def build_rows(wordnet: Path) -> list[Row]:
     """All lexicon rows, sorted by part of speech, then lemma (the loader relies on it)."""
     rows: list[Row] = []
     tag_counts = read_tag_counts(wordnet / "cntlist.rev")
+    lemma_sets: dict[str, set[str]] = {}
+    exceptions: dict[str, dict[str, tuple[str, ...]]] = {}
     for pos, name in POS_FILES.items():
         lemmas = read_index(wordnet / f"index.{name}")
+        lemma_sets[pos] = set(lemmas)
         frames = read_verb_frames(wordnet / "data.verb") if pos == "v" else {}
         for lemma, senses in lemmas.items():
             tagged = tag_counts.get((lemma, pos), 0)
             frame_list = ",".join(str(f) for f in sorted(frames.get(lemma, ())))
             rows.append((lemma, pos, str(senses), str(tagged), frame_list))
-        rows.extend(read_exceptions(wordnet / f"{name}.exc", lemmas, pos))
+        exc: dict[str, tuple[str, ...]] = {}
+        for inflected, _, base, _, _ in read_exceptions(wordnet / f"{name}.exc", lemmas, pos):
+            exc[inflected] = (*exc.get(inflected, ()), base)
+        exceptions[pos] = exc
+    rows.extend(morphology_rows(lemma_sets, exceptions))
     return sorted(set(rows), key=lambda row: (row[1], row[0], row[2]))
+
+
+def morphology_rows(
+    lemmas: dict[str, set[str]], exceptions: dict[str, dict[str, tuple[str, ...]]]
+) -> list[Row]:
+    """The ``f`` and ``i`` rows: where lemminflect's morphology differs from the regular rules."""
+    from gen_morphology import Reference  # the lemminflect-based analysis (generation time only)
+
+    reference = Reference(lemmas, exceptions)
+    rows: list[Row] = []
+    for word in sorted(reference.surface_words()):
+        exact = reference.readings(word)
+        if exact != reference.regular_readings(word):
+            cell = "|".join(f"{code}/{lemma}/{tag}" for code, lemma, tag in sorted(exact))
+            rows.append((word, "f", cell, "", ""))
+    for code, lemma, cell in reference.irregular_inflections():
+        rows.append((lemma, f"i{code}", cell, "", ""))
+    return rows
 
 
 def write_lexicon(rows: list[Row], out: Path) -> Path:

@@ -14,8 +14,9 @@ Default scores, used alone or behind the dialogue's AttachmentScorer, come from:
   table",
   "from the fridge" to the object, but still take "to ...";
 - the lexicon's verb frames (takes_pp, transitivity);
-- general preferences: "of" binds to the noun before it; a verb rarely takes two PPs unless they are
-  a source and a destination.
+- general preferences: "of" binds to the noun before it; a verb rarely takes two PPs; with a source
+  and a destination the verb takes the destination and the source describes the object
+  (docs/notation.md); a with-verb's "with" phrase is its argument, not a modifier of the object.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from lingua_bt.language.tagging import closed_class
 
 MAX_CHAIN = 3
 _SOURCE_OR_GOAL = frozenset({"to", "from", "out_of", "off", "off_of", "for"})
+_SOURCES = frozenset({"from", "out_of", "off_of"})
 VERB = -1  # target of a PP attached to the verb
 
 
@@ -114,10 +116,17 @@ def score(task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon)
     )
     total = 0.0
     verb_preps = [chain.pps[j].prep for j, t in enumerate(targets) if t == VERB]
+    goal_to_verb = any(
+        p not in _SOURCES and p in cls["directional_prepositions"] for p in verb_preps
+    )
     for j, t in enumerate(targets):
         prep = chain.pps[j].prep
         if t != VERB:
             total += 3.0 if prep == "of" else 0.0
+            if prep == "with" and verb in cls["with_verbs"]:
+                total -= 1.0  # "fill the kettle with water ...": the content is the verb's
+            if prep in _SOURCES and goal_to_verb:
+                total += 1.5  # source and destination: the source describes the object
             # a modifier of the noun just before reads more naturally than a far one
             total -= 0.3 if (j > 0 and t == 0) else 0.0
             continue

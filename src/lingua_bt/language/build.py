@@ -200,6 +200,10 @@ class Builder:
             verb_pps.append(PP("with", t.using, t.end, t.end))
         previous = [m for m in self.mentions if m.direct and m.clause != t.start]
         self.clause = t.start
+        if previous and _particle_is_destination(t):
+            # "take pot, fill it, put on burner": after an object was named, a destination verb's
+            # "on"/"in" starts a destination (the object unsaid), not a phrasal verb "put on"
+            self.penalty += 1.0
         if len(t.objs) > 1 and isinstance(t.objs[0], NP) and t.objs[0].kind == "object":
             self.penalty += 1.5  # "give me the cup" is usual; "give the dog a bone" is rarer
         args: list[F.Frame] = [self.obj(o) for o in t.objs]
@@ -323,6 +327,20 @@ class Builder:
                 if not want or _is_plural(m.frame) == plural:
                     return F.Anaphora(word, _resolved(m.frame))
         return F.Anaphora(word, self.topic)
+
+
+def _particle_is_destination(t: TaskD) -> bool:
+    """A destination verb read as verb + particle + object, the particle also a preposition."""
+    data = closed_class().data
+    return (
+        len(t.particles) == 1
+        and not t.pps
+        and len(t.objs) == 1
+        and t.verb in data["pp_verbs"]
+        and t.verb not in data["complete_object_verbs"]  # "turn on the tv" is phrasal
+        and t.particles[0] in data["prepositions"]
+        and t.particles[0] in data["directional_prepositions"]
+    )
 
 
 def _resolved(frame: F.Frame) -> F.Frame | None:

@@ -2,17 +2,24 @@
 
 Frames are what the parser produces and what the compiler, the dialogue and the method store consume
 (the JSON contract is ``shared/docs/frames.md``). Every frame is a frozen dataclass with a ``type``
-tag, ``to_dict`` and a matching ``frame_from_dict``; tuples stand for lists so frames hash and compare
-by value.
+tag, ``to_dict`` and a matching ``frame_from_dict``; tuples stand for lists so frames hash and
+compare by value.
 
-Two frame types are internal and never produced by the parser: ``param`` (a method parameter inside a
-stored method body) and ``ref`` (an argument already grounded to object ids when a method expands).
+Two frame types are internal and never produced by the parser: ``param`` (a method parameter
+inside a stored method body) and ``ref`` (an argument already grounded to object ids when a
+method expands).
+
+Three dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
+they serialise as the contract type closest in meaning, marked by a ``"dialogue"`` key that
+``frame_from_dict`` reads back to rebuild the internal class: ``Cancel`` is the task ``stop``;
+``Question`` a statement ``ask_how`` (its task as the one argument), ``ask_what_doing`` or ``ask``
+(the text kept in ``"text"``); ``Forget`` the statement ``forget`` with its task as argument.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, replace
-from typing import Any, ClassVar, Union
+from typing import Any, ClassVar
 
 Json = dict[str, Any]
 
@@ -99,7 +106,7 @@ class Anaphora(Frame):
 
 @dataclass(frozen=True)
 class Agent(Frame):
-    """"you": the robot."""
+    """ "you": the robot."""
 
     type: ClassVar[str] = "agent"
 
@@ -109,7 +116,7 @@ class Agent(Frame):
 
 @dataclass(frozen=True)
 class Speaker(Frame):
-    """"me" / "us": the person."""
+    """ "me" / "us": the person."""
 
     type: ClassVar[str] = "speaker"
 
@@ -194,12 +201,22 @@ class Assertion(Frame):
         prop = dict(self.property)
         if isinstance(prop.get("object"), Frame):
             prop["object"] = prop["object"].to_dict()
-        return {"type": self.type, "subject": self.subject.to_dict(), "property": prop,
-                "negated": self.negated, "told": self.told}
+        return {
+            "type": self.type,
+            "subject": self.subject.to_dict(),
+            "property": prop,
+            "negated": self.negated,
+            "told": self.told,
+        }
 
     def __hash__(self) -> int:
-        return hash((self.subject, tuple(sorted((k, str(v)) for k, v in self.property.items())),
-                     self.negated))
+        return hash(
+            (
+                self.subject,
+                tuple(sorted((k, str(v)) for k, v in self.property.items())),
+                self.negated,
+            )
+        )
 
 
 @dataclass(frozen=True)
@@ -280,7 +297,7 @@ class Negative(Frame):
 
 @dataclass(frozen=True)
 class Terminal(Frame):
-    """"try", "done", "that's it": end of a lesson."""
+    """ "try", "done", "that's it": end of a lesson."""
 
     type: ClassVar[str] = "terminal"
 
@@ -294,34 +311,91 @@ class Question(Frame):
     task: Frame | None = None
     text: str = ""
 
+    def to_dict(self) -> Json:
+        name = {"how": "ask_how", "what_doing": "ask_what_doing"}.get(self.kind, "ask")
+        args = [self.task.to_dict()] if self.task is not None else []
+        return {
+            "type": "statement",
+            "name": name,
+            "args": args,
+            "text": self.text,
+            "dialogue": "question",
+        }
+
 
 @dataclass(frozen=True)
 class Forget(Frame):
-    """"forget how to put the block away"."""
+    """ "forget how to put the block away"."""
 
     type: ClassVar[str] = "forget"
     task: Frame
 
+    def to_dict(self) -> Json:
+        return {
+            "type": "statement",
+            "name": "forget",
+            "args": [self.task.to_dict()],
+            "dialogue": "forget",
+        }
+
 
 @dataclass(frozen=True)
 class Cancel(Frame):
-    """"stop", "never mind": cancel what is running or being asked."""
+    """ "stop", "never mind": cancel what is running or being asked."""
 
     type: ClassVar[str] = "cancel"
 
+    def to_dict(self) -> Json:
+        return {
+            "type": "task",
+            "name": "stop",
+            "verb": "stop",
+            "particle": None,
+            "args": [],
+            "negated": False,
+            "dialogue": "cancel",
+        }
 
-FrameLike = Union[Frame, None]
+
+FrameLike = Frame | None
 
 FRAME_TYPES: dict[str, type[Frame]] = {
     cls.type: cls
-    for cls in (ObjectFrame, Anaphora, Agent, Speaker, SetFrame, Param, Ref, Task, Statement,
-                Assertion, Not, Sequence, Selector, If, When, While, Until, Repeat, ForDuration,
-                Affirmative, Negative, Terminal, Question, Forget, Cancel)
+    for cls in (
+        ObjectFrame,
+        Anaphora,
+        Agent,
+        Speaker,
+        SetFrame,
+        Param,
+        Ref,
+        Task,
+        Statement,
+        Assertion,
+        Not,
+        Sequence,
+        Selector,
+        If,
+        When,
+        While,
+        Until,
+        Repeat,
+        ForDuration,
+        Affirmative,
+        Negative,
+        Terminal,
+        Question,
+        Forget,
+        Cancel,
+    )
 }
 
 
 def frame_from_dict(d: Json) -> Frame:
     """Rebuild a frame from its ``to_dict`` form (used by the method store and tests)."""
+    dialogue = d.get("dialogue")
+    if dialogue is not None:
+        return _dialogue_from_dict(dialogue, d)
     cls = FRAME_TYPES[d["type"]]
     kwargs: dict[str, Any] = {}
     for f in fields(cls):  # type: ignore[arg-type]
@@ -330,6 +404,19 @@ def frame_from_dict(d: Json) -> Frame:
             continue
         kwargs[f.name] = _decode(f.name, d[key])
     return cls(**kwargs)
+
+
+def _dialogue_from_dict(marker: str, d: Json) -> Frame:
+    """The internal dialogue frame behind a contract-typed dict (see the module docstring)."""
+    args = [frame_from_dict(a) for a in d.get("args", ())]
+    if marker == "cancel":
+        return Cancel()
+    if marker == "forget":
+        return Forget(args[0])
+    if marker == "question":
+        kind = {"ask_how": "how", "ask_what_doing": "what_doing"}.get(d.get("name", ""), "other")
+        return Question(kind, args[0] if args else None, d.get("text", ""))
+    raise ValueError(f"unknown dialogue frame marker {marker!r}")
 
 
 def _decode(name: str, value: Any) -> Any:
@@ -383,7 +470,7 @@ def _map_value(value: Any, fn) -> Any:  # type: ignore[no-untyped-def]
         return value if obj is value.object else Relation(value.preposition, obj)
     if isinstance(value, tuple):
         items = tuple(_map_value(v, fn) for v in value)
-        return value if all(a is b for a, b in zip(items, value)) else items
+        return value if all(a is b for a, b in zip(items, value, strict=True)) else items
     if isinstance(value, dict) and isinstance(value.get("object"), Frame):
         obj = map_frames(value["object"], fn)
         return value if obj is value["object"] else {**value, "object": obj}

@@ -1,23 +1,23 @@
-"""Inflection helpers shared by the language stage and the robot's sentences (via lemminflect)."""
+"""Inflection helpers shared by the language stage and the robot's sentences.
+
+They use the lexicon's stored irregular forms and regular rules (``lexicon.py``), so
+importing this module, or saying "two blocks", never loads lemminflect.
+"""
 
 from __future__ import annotations
 
 from functools import lru_cache
 
-from lemminflect import getInflection
+from lingua_bt.language.lexicon import default_lexicon
 
 
 @lru_cache(maxsize=4096)
 def plural(noun: str) -> str:
-    """"block" -> "blocks", "box" -> "boxes"; compounds inflect their last word."""
-    head, _, last = noun.rpartition(" ")
-    forms = getInflection(last, tag="NNS")
-    out = forms[0] if forms else last + "s"
-    return f"{head} {out}" if head else out
+    """ "block" -> "blocks", "box" -> "boxes"; compounds inflect their last word."""
+    return default_lexicon().inflect(noun, "NNS")
 
 
 @lru_cache(maxsize=4096)
 def gerund(verb: str) -> str:
-    """"boil" -> "boiling"."""
-    forms = getInflection(verb, tag="VBG")
-    return forms[0] if forms else verb + "ing"
+    """ "boil" -> "boiling"."""
+    return default_lexicon().inflect(verb, "VBG")

@@ -1,24 +1,31 @@
 """The open-class lexicon: nouns, verbs, adjectives and adverbs from WordNet 3.0.
 
 The data file ``data/lexicon.tsv.gz`` is generated once by ``tools/gen_lexicon.py``;
-nothing here touches WordNet, NLTK or the network.  Each line is
-``lemma, pos, senses, tagged, frames`` (``pos`` in ``n v a r``), or an irregular form
-``inflected, n-exc|v-exc|a-exc|r-exc, lemma, "", ""``, sorted by ``pos`` first.
+nothing here touches WordNet, NLTK, lemminflect or the network.  Each line has five
+tab-separated columns, sorted by the second (the section) first:
 
-Loading is built for speed (well under 0.3 s): the whole file is split into one flat
-list of fields, each column is a slice of it, and because every part of speech is a
-contiguous block, one dict per part of speech maps a lemma to its row number.  The
-counts stay strings until a word is looked up; no per-entry objects are made at load
+* ``lemma, n|v|a|r, senses, tagged, frames``: a WordNet lemma of a part of speech;
+* ``word, f, readings, "", ""``: a surface word whose readings the regular rules get
+  wrong, with its exact readings ``code/lemma/tag|...`` (empty: the word has none);
+* ``lemma, in|iv|ia|ir, TAG=form|..., "", ""``: a lemma's preferred inflections where
+  they are not the regular ones ("go" ``VBD=went``, "sheep" ``NNS=sheep``).
+
+Morphology without lemminflect at run time.  A surface word is analysed, per part of
+speech, as the word itself when it is a lemma (its base tag) plus every lemma whose
+*regular* inflection (``morphology.py``: +s/+es/ies, +ed, +ing, +er/+est, e-dropping,
+one-syllable consonant doubling) is the word.  The generator computed the reference
+analysis with lemminflect and WordNet's exception lists (``tools/gen_morphology.py``) for
+every word either analysis can say anything about, and stored the words where they
+differ, so rule analysis + stored differences equals the reference for every word, at a
+fraction of the size (about 23,000 words of some 300,000 forms) and with no model to
+load.  ``inflect`` likewise uses the stored irregular forms, else the regular rule; only
+a lemma WordNet does not have falls back to lemminflect, imported on first use.
+
+Loading is built for speed (about 0.2 s): the whole file is split into one flat list of
+fields, each column is a slice of it, and because every section is a contiguous block,
+one dict per part of speech maps a lemma to its row number.  The counts and stored
+readings stay strings until a word is looked up; no per-entry objects are made at load
 time.  Multi-word compounds are indexed on the first call of :meth:`Lexicon.compounds`.
-
-A surface word is mapped to WordNet lemmas by, per part of speech: the word itself;
-lemminflect's dictionary (``getAllLemmas``); WordNet's exception lists ("knives" ->
-"knife"); and, only for words lemminflect does not know, WordNet's Morphy suffix rules.
-A candidate counts only if it is a WordNet lemma of that part of speech (unknown
-words give no readings).  The Penn tag of the surface form is found by comparing it
-with ``getInflection(lemma, tag)`` (a word equal to its lemma must be the *preferred*
-form, so "pick" is not read as a plural); a dictionary or exception-list candidate
-that matches no tag gets the tag its ending suggests, a Morphy candidate must match.
 
 Weight of a reading: ``log(1 + tagged) + 0.1 * log(1 + senses)`` for its lemma and
 part of speech, where ``tagged`` is how often the lemma's senses were tagged in
@@ -29,6 +36,7 @@ their lemma's weight, so weights compare across parts of speech for one word.
 
 from __future__ import annotations
 
+import gc
 import gzip
 import math
 from bisect import bisect_left, bisect_right
@@ -37,33 +45,14 @@ from functools import lru_cache
 from importlib.resources import files
 from pathlib import Path
 
-from lemminflect import getAllLemmas, getInflection
+from lingua_bt.language.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
 
 POS_NAMES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
 _POS_CODES = {name: code for code, name in POS_NAMES.items()}
 _POS_RANK = {name: rank for rank, name in enumerate(POS_NAMES.values())}
-_UPOS = {"NOUN": "n", "VERB": "v", "AUX": "v", "ADJ": "a", "ADV": "r"}
-_BASE_TAG = {"n": "NN", "v": "VB", "a": "JJ", "r": "RB"}
-# Inflected tags per pos; VBP matters only where it differs from VB ("am", "are").
-_INFLECTED_TAGS = {
-    "n": ("NNS",),
-    "v": ("VBP", "VBZ", "VBD", "VBN", "VBG"),
-    "a": ("JJR", "JJS"),
-    "r": ("RBR", "RBS"),
-}
-_ALL_TAGS = [tag for code, base in _BASE_TAG.items() for tag in (base, *_INFLECTED_TAGS[code])]
+_ALL_TAGS = [tag for code, base in BASE_TAG.items() for tag in (base, *INFLECTED_TAGS[code])]
 _TAG_ORDER = {tag: i for i, tag in enumerate(_ALL_TAGS)}
-# Morphy's detachment rules (WordNet morphy(7WN)): (suffix, replacement).
-# fmt: off
-_DETACH = {
-    "n": (("s", ""), ("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
-          ("men", "man"), ("ies", "y")),
-    "v": (("s", ""), ("ies", "y"), ("es", "e"), ("es", ""), ("ed", "e"), ("ed", ""),
-          ("ing", "e"), ("ing", "")),
-    "a": (("er", ""), ("est", ""), ("er", "e"), ("est", "e")),
-    "r": (),
-}
-# fmt: on
+_TAG_POS = {"N": "n", "V": "v", "J": "a", "R": "r"}  # first letter of a Penn tag -> pos code
 
 # WordNet's 35 generic verb frames (wninput(5WN)), grouped by what follows the verb.
 # No noun-phrase object -> intransitive:
@@ -115,22 +104,13 @@ class VerbInfo:
     takes_pp: bool
 
 
-def _guessed_tag(code: str, word: str) -> str:
-    """The Penn tag a known irregular form most likely has, judged by its ending."""
-    if code == "n":
-        return "NNS"
-    if code == "v":
-        return "VBG" if word.endswith("ing") else "VBZ" if word.endswith("s") else "VBD"
-    return ("JJ" if code == "a" else "RB") + ("S" if word.endswith("st") else "R")
-
-
 def _section(pos_column: list[str], pos: str) -> range:
     """The rows of one part of speech in the (pos-sorted) data file."""
     return range(bisect_left(pos_column, pos), bisect_right(pos_column, pos))
 
 
 class Lexicon:
-    """WordNet lemmas with their counts and verb frames, plus lemminflect morphology."""
+    """WordNet lemmas with their counts, verb frames and morphology (see the module docstring)."""
 
     def __init__(self, path: Path | None = None) -> None:
         """Load the lexicon from ``path`` (default: the packaged ``lexicon.tsv.gz``)."""
@@ -143,14 +123,23 @@ class Lexicon:
         lemmas, pos_column = fields[0::5], fields[1::5]
         self._senses, self._tagged, self._frames = fields[2::5], fields[3::5], fields[4::5]
         self._rows: dict[str, dict[str, int]] = {}  # pos code -> lemma -> row
-        self._exceptions: dict[str, dict[str, tuple[str, ...]]] = {}  # -> inflected -> lemmas
+        self._irregular: dict[str, dict[str, str]] = {}  # pos code -> lemma -> "TAG=form|..."
         for code in POS_NAMES:
             rows = _section(pos_column, code)
             self._rows[code] = dict(zip(lemmas[rows.start : rows.stop], rows, strict=True))
-            exc: dict[str, tuple[str, ...]] = {}
-            for row in _section(pos_column, f"{code}-exc"):  # inflected, pos, lemma, "", ""
-                exc[lemmas[row]] = (*exc.get(lemmas[row], ()), self._senses[row])
-            self._exceptions[code] = exc
+            rows = _section(pos_column, f"i{code}")
+            self._irregular[code] = dict(
+                zip(
+                    lemmas[rows.start : rows.stop],
+                    self._senses[rows.start : rows.stop],
+                    strict=True,
+                )
+            )
+        rows = _section(pos_column, "f")
+        # surface word -> its exact readings, where the regular rules would be wrong
+        self._forms = dict(
+            zip(lemmas[rows.start : rows.stop], self._senses[rows.start : rows.stop], strict=True)
+        )
         self._compounds: dict[str, dict[str, tuple[tuple[str, ...], ...]]] = {}
         self._memo: dict[str, tuple[Reading, ...]] = {}  # a session's vocabulary is small
 
@@ -159,49 +148,25 @@ class Lexicon:
         row = self._rows[code][lemma]
         return math.log1p(int(self._tagged[row])) + 0.1 * math.log1p(int(self._senses[row]))
 
-    def _candidates(
-        self, code: str, word: str, proposed: dict[str, tuple[str, ...]]
-    ) -> dict[str, bool]:
-        """Known lemmas ``word`` may be a form of; True marks a Morphy guess, to be verified."""
-        known = self._rows[code]
-        candidates = {word: False} if word in known else {}
-        dictionary = [
-            lemma for upos, found in proposed.items() if _UPOS.get(upos) == code for lemma in found
-        ]
-        for lemma in (*dictionary, *self._exceptions[code].get(word, ())):
-            if lemma in known:
-                candidates.setdefault(lemma, False)
-        if not dictionary:
-            for suffix, replacement in _DETACH[code]:
-                if word.endswith(suffix) and (lemma := word[: -len(suffix)] + replacement) in known:
-                    candidates.setdefault(lemma, True)
-        return candidates
-
-    def _tags(self, code: str, lemma: str, word: str, strict: bool) -> list[str]:
-        """The Penn tags under which ``word`` is a form of ``lemma``."""
-        if word == lemma:  # "put" VBD, "sheep" NNS; but not "pick" NNS or VBP
-            tags = [_BASE_TAG[code]]
-            tags += [
-                tag
-                for tag in _INFLECTED_TAGS[code]
-                if tag != "VBP" and getInflection(lemma, tag)[:1] == (word,)
-            ]
-        else:
-            tags = [tag for tag in _INFLECTED_TAGS[code] if word in getInflection(lemma, tag)]
-        if not tags and not strict:
-            tags.append(_guessed_tag(code, word))
-        return tags
+    def _analysis(self, word: str) -> list[tuple[str, str, str]]:
+        """(pos code, lemma, Penn tag) triples of a surface word: stored, else regular rules."""
+        stored = self._forms.get(word)
+        if stored is not None:
+            return [tuple(cell.split("/")) for cell in stored.split("|") if cell]  # type: ignore[misc]
+        out = []
+        for code, known in self._rows.items():
+            if word in known:
+                out.append((code, word, BASE_TAG[code]))
+            out.extend((code, lemma, tag) for lemma, tag in analyse(word, code) if lemma in known)
+        return out
 
     def readings(self, word: str) -> tuple[Reading, ...]:
         """All open-class readings of one surface word (lower-cased), most likely first."""
         word = word.lower()
         if word not in self._memo:
-            proposed = getAllLemmas(word)
             found = [
                 Reading(POS_NAMES[code], lemma, tag, self._weight(code, lemma))
-                for code in POS_NAMES
-                for lemma, strict in self._candidates(code, word, proposed).items()
-                for tag in self._tags(code, lemma, word, strict)
+                for code, lemma, tag in self._analysis(word)
             ]
             found.sort(key=lambda r: (-r.weight, _POS_RANK[r.pos], r.lemma, _TAG_ORDER[r.form]))
             self._memo[word] = tuple(found)
@@ -249,10 +214,24 @@ class Lexicon:
         """A lemma's surface form for a Penn tag: verbs inflect the first word, others the last."""
         words = lemma.split(" ")
         head = 0 if tag.startswith("V") else len(words) - 1
-        forms = getInflection(words[head], tag) if tag in _TAG_ORDER else ()
-        if forms:
-            words[head] = forms[0]
+        if tag in _TAG_ORDER:
+            words[head] = self._inflect_word(words[head].lower(), tag)
         return " ".join(words)
+
+    def _inflect_word(self, word: str, tag: str) -> str:
+        code = _TAG_POS[tag[0]]
+        if tag == BASE_TAG[code]:
+            return word
+        if word in self._rows[code]:
+            for cell in self._irregular[code].get(word, "").split("|"):
+                if cell.startswith(tag + "="):
+                    return cell[len(tag) + 1 :]
+            return word if tag == "VBP" else regular_form(word, tag) or word
+        # not a WordNet lemma of that part of speech ("xbox"): lemminflect's rules, loaded now
+        from lemminflect import getInflection
+
+        forms = getInflection(word, tag)
+        return forms[0] if forms else word
 
     def singular(self, noun: str) -> str:
         """The singular lemma of a noun surface form (lower-cased), or the word if unknown."""
@@ -267,5 +246,12 @@ class Lexicon:
 
 @lru_cache(maxsize=1)
 def default_lexicon() -> Lexicon:
-    """The packaged lexicon, loaded once."""
-    return Lexicon()
+    """The packaged lexicon, loaded once.
+
+    Its columns are lists of about a million strings; ``gc.freeze`` moves them out of the
+    collector's generations so a full collection during a parse does not walk them (that
+    alone cost 10-30 ms on an unlucky utterance).
+    """
+    lexicon = Lexicon()
+    gc.freeze()
+    return lexicon

@@ -14,9 +14,10 @@ Besides the lattice, the search may insert a GLUE token (a missing conjunction: 
 it
 into the bowl") before a word that can be a verb, at a cost.
 
-The work is bounded twice: at most ``max_results`` complete parses and at most ``max_expansions``
-node
-expansions, so no utterance can explode; the caller scores the complete parses it gets.
+The work is bounded three times: at most ``max_results`` complete parses, at most ``max_expansions``
+node expansions, and, before the first parse, at most ``STALL_EXPANSIONS`` expansions without any
+reading getting further into the sentence (failing input is cheap); the caller scores the complete
+parses it gets.
 """
 
 from __future__ import annotations
@@ -31,6 +32,10 @@ from lark.parsers.lalr_analysis import Shift
 from lingua_bt.language.tagging import Alt
 
 GLUE_COST = 1.6
+# Give up when no reading has got further into the sentence for this many expansions and no parse
+# has been found: the search is stuck before a word it cannot fit (a failing sentence would
+# otherwise spend the whole budget re-ordering readings of the words before it).
+STALL_EXPANSIONS = 300
 
 
 @dataclass(frozen=True)
@@ -119,11 +124,15 @@ class LatticeParser:
         parses: list[Parse] = []
         furthest = 0
         expansions = 0
+        advanced_at = 0  # expansion count when ``furthest`` last grew
         table = self._states
         while heap and expansions < max_expansions and len(parses) < max_results:
+            if not parses and expansions - advanced_at > STALL_EXPANSIONS:
+                break
             cost, _, _, pos, states, values, glued = heapq.heappop(heap)
             expansions += 1
-            furthest = max(furthest, pos)
+            if pos > furthest:
+                furthest, advanced_at = pos, expansions
             if pos == n:
                 end = self._feed(list(states), list(values), Token("$END", "", 0, 0, 0), True)
                 if end is not None and end[2] is not None:

@@ -15,6 +15,7 @@ from typing import Any
 
 from lark import Token, Transformer
 
+from lingua_bt.language.conditions import ConditionRules, _end, _pos
 from lingua_bt.language.drafts import (
     NP,
     PP,
@@ -32,7 +33,7 @@ from lingua_bt.language.drafts import (
 from lingua_bt.language.tagging import Alt, closed_class
 
 
-class Semantics(Transformer[Token, Any]):
+class Semantics(ConditionRules, Transformer[Token, Any]):
     """Builds drafts; ``lattice`` and ``words`` are those of the utterance being parsed."""
 
     def __init__(self, lattice: list[list[Alt]], words: list[str]) -> None:
@@ -250,68 +251,6 @@ class Semantics(Transformer[Token, Any]):
             return body
 
         return add
-
-    # ---- conditions ----------------------------------------------------------------------------
-
-    def _negated(self, c: list[Any]) -> bool:
-        return any(isinstance(t, Token) and t.type == "NOT" for t in c)
-
-    def cond_be(self, c: list[Any]) -> Cond:
-        return Cond("be", c[0], c[-1], negated=self._negated(c))
-
-    def cond_be_np(self, c: list[Any]) -> Cond:
-        np = c[-1]
-        return Cond(
-            "be",
-            c[0],
-            Pred("adjective", np.text if isinstance(np, NP) else "thing"),
-            negated=self._negated(c),
-        )
-
-    def cond_verb(self, c: list[Any]) -> Cond:
-        verb = self.alt(c[1]).value
-        return Cond("verb", c[0], Pred("verb", verb, args=c[2]))
-
-    def cond_do_not(self, c: list[Any]) -> Cond:
-        return Cond("verb", c[0], Pred("verb", self.alt(c[3]).value, args=c[4]), negated=True)
-
-    def cond_have(self, c: list[Any]) -> Cond:
-        return Cond("verb", c[0], Pred("verb", "have", args=c[2]))
-
-    def cond_you(self, c: list[Any]) -> Cond:
-        return Cond(
-            "task", None, Pred("verb", self.alt(c[1]).value, args=c[2]), task=self._task(c[1], c[2])
-        )
-
-    def cond_there(self, c: list[Any]) -> Cond:
-        return Cond("there", c[-1], Pred("adjective", "present"), negated=self._negated(c))
-
-    def cond_bare(self, c: list[Any]) -> Cond:
-        verb = self.alt(c[0]).value
-        if c[1].objs or c[1].pps:  # "after cleaning the plates": the speaker's own earlier step
-            return Cond("task", None, Pred("verb", verb), task=self._task(c[0], c[1]))
-        return Cond("be", None, Pred("adjective", self.words[_pos(c[0])]))
-
-    def pred(self, c: list[Any]) -> Pred:
-        return c[0]  # type: ignore[no-any-return]
-
-    def pred_adj(self, c: list[Token]) -> Pred:
-        return Pred("adjective", " ".join(t.value for t in c), end=_end(c[-1]))
-
-    def pred_ing(self, c: list[Any]) -> Pred:
-        return Pred("adjective", self.words[_pos(c[0])], args=c[1], end=max(_end(c[0]), c[1].end))
-
-    def pred_done(self, c: list[Any]) -> Pred:
-        return Pred("adjective", self.words[_pos(c[0])], args=c[1], end=max(_end(c[0]), c[1].end))
-
-    def pred_pp(self, c: list[Any]) -> Pred:
-        return Pred("preposition", self.alt(c[0]).value, obj=c[1], end=c[1].end)
-
-    def pred_part(self, c: list[Token]) -> Pred:
-        return Pred("adjective", c[0].value, end=_end(c[0]))
-
-    def pred_measure(self, c: list[Token]) -> Pred:
-        return Pred("adjective", c[2].value, measure=f"{c[0].value} {c[1].value}", end=_end(c[2]))
 
     # ---- tasks ---------------------------------------------------------------------------------
 
@@ -533,16 +472,6 @@ _DET_CARD.update(
         "the": ("exact", 1),
     }
 )
-
-
-def _pos(tok: Token) -> int:
-    """The lattice position of a token."""
-    return int(tok.start_pos or 0)
-
-
-def _end(tok: Token) -> int:
-    """The lattice position after a token (kept in ``line``)."""
-    return int(tok.line or 0)
 
 
 def _wait(seconds: float, pos: int) -> Control:

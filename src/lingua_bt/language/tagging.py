@@ -30,6 +30,7 @@ from lingua_bt.language.tokens import Token
 
 UNKNOWN_NOUN_COST = 2.5
 FALLBACK_NOUN_COST = 3.5
+MIN_ADJ_WEIGHT = 1.0  # log(1 + tagged): tagged at least about twice
 _FORM_TERMS = {
     "NN": "NOUN",
     "NNS": "NOUN",
@@ -263,6 +264,8 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
         if not alts and word[0].isalnum():
             alts.append(Alt("NOUN", 1, word, "NN", UNKNOWN_NOUN_COST, unknown=True))
         _contextual(alts, i, words, lattice)
+        if _noun_may_follow(nxt, lexicon, cc):
+            _prefer_adjective_modifier(alts, lexicon.readings(word))
         lattice[i] = _dedupe(alts)
     return lattice
 
@@ -288,7 +291,7 @@ def _closed_alts(
         term = "DNUM"
     if term == "DIALOG":
         # alone, "stop"/"try"/"done" are dialogue words; inside a longer utterance ordinary words
-        cost += 1.0 if len(words) > length else -1.0
+        cost += 1.0 if sum(1 for w in words if w[0].isalnum()) > length else -1.0
     if term in ("AND", "NPAND", "OR", "NPOR", "COMMA", "NPCOMMA"):
         verb_next = _likely_verb(nxt, lexicon)
         wants_task = term in ("AND", "OR", "COMMA")
@@ -407,6 +410,32 @@ def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Al
             alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 0.3, a.info, a.unknown)
         elif after_det and a.term in ("VERB", "VERBZ"):
             alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.5, a.info)
+
+
+def _noun_may_follow(word: str, lexicon: Lexicon, cc: ClosedClass) -> bool:
+    """Whether ``word`` can head a noun phrase: a noun reading, or unknown (a name)."""
+    if not word or not word[0].isalnum() or _is_number(word):
+        return False
+    readings = lexicon.readings(word)
+    if readings:
+        return any(r.pos == "noun" for r in readings)
+    return word not in cc.by_first
+
+
+def _prefer_adjective_modifier(alts: list[Alt], readings: tuple[Any, ...]) -> None:
+    """Before a possible noun, a word with an adjective reading modifies it as an adjective.
+
+    "instant ramen", "front right burner": WordNet's noun senses ("an instant", "the front")
+    are likelier in general, but before another noun the attributive adjective is the usual
+    reading; a real noun-noun compound in WordNet ("coffee table") is a multi-word entry and
+    unaffected.  Only an adjective attested in WordNet's concordance counts (``MIN_ADJ_WEIGHT``):
+    "vanilla syrup" stays a compound.
+    """
+    if not any(r.pos == "adj" and r.weight >= MIN_ADJ_WEIGHT for r in readings):
+        return
+    for k, a in enumerate(alts):
+        if a.term == "NOUN" and a.length == 1:
+            alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.0, a.info, a.unknown)
 
 
 def _verb_first(lemma: str, word: str, before: list[Alt]) -> bool:

@@ -82,6 +82,7 @@ prepositions:
   toward: to
   from: "from"
   out of: "out_of"
+  over to: to
   "off": "off"
   "off of": "off_of"
   with: "with"
@@ -116,7 +117,7 @@ prepositions:
   before: "before"
 
 # Particles of phrasal verbs ("pick up", "throw out", "turn on", "put away").
-particles: [up, down, "on", "off", in, out, away, back, over, around, aside, together, apart, through, along]
+particles: [up, down, "on", "off", in, out, away, back, over, around, aside, apart, through, along, outside]
 
 conjunctions:
   and: and
@@ -251,7 +252,8 @@ fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply,
           "i want you to", "i would like you to", "you should", "you need to", "you must", "try to",
           "make sure to", "be sure to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",
-          "all the way", "right away", "by yourself", "neatly", "evenly", "properly"]
+          "all the way", "right away", "by yourself", "neatly", "evenly", "properly",
+          "together", "one at a time", "one by one"]
 
 # Time units in seconds.
 time_units:
@@ -306,6 +308,10 @@ dialogue:
   i am done: terminal
   finished: terminal
   stop: cancel
+  stop everything: cancel
+  stop it: cancel
+  stop that: cancel
+  cancel that: cancel
   never mind: cancel
   nevermind: cancel
   cancel: cancel
