@@ -40,6 +40,11 @@ def cannot_see(noun: str) -> str:
     return f"I can't see {_a(noun)}."
 
 
+def gone(thing: str) -> str:
+    """A thing the robot was working with is no longer there."""
+    return f"The {thing} has gone: I can't see it any more."
+
+
 def dont_know_referent(word: str) -> str:
     return f"I don't know what '{word}' refers to."
 
@@ -226,6 +231,16 @@ def nothing_to_try() -> str:
 
 def stopped(n: int) -> str:
     return "Stopped." if n else "I'm not doing anything."
+
+
+def stopped_what(activities: Sequence[str]) -> str:
+    """ "stop": what was cancelled ("Stopped putting the red block in the box and waiting until
+    I see a blue block.")."""
+    return f"Stopped {_and_list(activities)}." if activities else stopped(0)
+
+
+def waiting_phrase(condition: str) -> str:
+    return f"waiting until {condition}"
 
 
 def doing(task: str, now: str | None = None) -> str:

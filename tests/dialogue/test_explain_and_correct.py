@@ -60,16 +60,29 @@ def test_cancel_stops_everything_running(example_session: Session) -> None:
     session = _busy_session(example_session)
     start = len(session.transcript)
     session.respond(f.Cancel())
-    assert session.said_since(start) == ["Stopped."]
-    assert session.root.children == [] and not session.busy
+    assert session.said_since(start) == [
+        "Stopped putting the red block in the box and waiting until I see a blue block."
+    ]
+    assert session.root.children == [] and not session.busy  # the waiting trigger is gone too
     assert not session.domain.kb["gripper"].attributes["moving"]
 
 
-@pytest.mark.xfail(reason="parser reads 'stop' as Task(stop), not Cancel (frames.md)", strict=True)
+@pytest.mark.xfail(
+    reason="parser: with the world scorer 'stop' reads as Task(stop) (a known primitive), not "
+    "Cancel (frames.md); plain parse gives Cancel",
+    strict=True,
+)
 def test_saying_stop_cancels_everything_running(example_session: Session) -> None:
     session = _busy_session(example_session)
-    assert talk(session, "stop") == ["Stopped."]
+    assert talk(session, "stop") == [
+        "Stopped putting the red block in the box and waiting until I see a blue block."
+    ]
     assert session.root.children == []
+
+
+def test_stop_with_nothing_running_says_so(example_session: Session) -> None:
+    example_session.respond(f.Cancel())
+    assert example_session.said_since(0) == ["I'm not doing anything."]
 
 
 def test_forget_asks_first_then_removes_the_method_and_its_file(example_session: Session) -> None:

@@ -79,20 +79,78 @@ def test_ambiguity_script_asks_one_question(tmp_path: Path) -> None:
     assert session.domain.kb.holds("in", "block_1", "box")
 
 
-@pytest.mark.skipif("patrol" not in DOMAINS, reason="patrol domain not built yet")
+def stopped_on_the_patrol_route(state: dict) -> bool:
+    """At the end of "patrol for 30 minutes" the robot stands still at the kitchen (2, 2), at the
+    lounge (2, 4.8) or between them: the duration is a deadline, so it stops where it is then."""
+    robot = next(o for o in state["objects"] if o["id"] == "robot")
+    x, y, _ = robot["position"]
+    return not robot["attributes"]["moving"] and x == 2.0 and 2.0 <= y <= 4.8
+
+
 def test_go_to_is_taught_as_a_synonym_of_drive_to(tmp_path: Path) -> None:
-    from lingua_bt.world.kb import Thing
+    session = Session.open(DOMAINS["patrol"](), tmp_path)
+    lines = [str(x) for x in run_script(session, read_script(script("patrol", "go_to.txt")))]
+    assert "R: How do I go to the lounge?" in lines
+    assert not any("can't see" in line for line in lines), lines  # the places were named
+    assert session.domain.kb.holds("at", "robot", "kitchen")  # the lesson was given with the lounge
+    assert [str(p) for p in session.methods.overloads("go_to")[0].params] == ["x: place"]
+    assert (tmp_path / "go_to.yaml").exists()
+
+
+def test_patrol_dialogue_with_the_lesson_step_given_as_a_frame(tmp_path: Path) -> None:
+    """The §2 dialogue through the library, the one lesson step handed over as the frame the parser
+    should give for "repeatedly drive to the kitchen and the lounge" (so this runs whatever the
+    parser does today; the script test below checks the words)."""
+    from lingua_bt.language import frames as f
+
+    def drive(place: str) -> f.Task:
+        return f.Task("drive_to", "drive", None, (f.ObjectFrame(place, determiner="the"),))
 
     session = Session.open(DOMAINS["patrol"](), tmp_path)
-    kb = session.domain.kb
-    kb.add(Thing("kitchen", "place", position=(2.0, 2.0, 0.0)))
-    kb.add(Thing("lounge", "place", position=(2.0, 4.8, 0.0)))
-    for text in ("go to the lounge", "drive to the lounge", "try", "yes", "go to the kitchen"):
-        session.hear(text)
-        session.run_until_idle(5000)
-    assert session.said_since(0)[0] == "How do I go to the lounge?"
-    assert kb.holds("at", "robot", "kitchen")
-    assert [str(p) for p in session.methods.overloads("go_to")[0].params] == ["x: place"]
+    turns = [
+        "@place robot 2 2",
+        "this is the kitchen",
+        "@place robot 2 4.8",
+        "this is the lounge",
+        "drive to the kitchen",
+        "patrol",
+    ]
+    list(run_script(session, read_script(turns)))
+    assert session.said_since(0) == ["How do I patrol?"]
+    session.respond(f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge")))))
+    list(run_script(session, read_script(["try", "yes", "patrol for 30 minutes"])))
+    state = session.domain.state()
+    assert "Did I finish the task?" in session.said_since(0)
+    assert 1800 <= state["time_s"] <= 1900 and session.root.idle
+    assert stopped_on_the_patrol_route(state)
+
+
+def test_patrol_script_via_the_library(tmp_path: Path) -> None:
+    session = Session.open(DOMAINS["patrol"](), tmp_path)
+    lines = [str(x) for x in run_script(session, read_script(script("patrol", "patrol.txt")))]
+    assert "R: How do I patrol?" in lines and "R: Did I finish the task?" in lines, lines
+    state = session.domain.state()
+    assert state["time_s"] >= 1800 and session.root.idle
+    assert stopped_on_the_patrol_route(state)
+
+
+def test_patrol_script_via_lingua_run(tmp_path: Path) -> None:
+    scripts = Path(str(EXAMPLES / "patrol" / "scripts"))
+    state = tmp_path / "state.json"
+    args = [
+        "run",
+        "--domain",
+        "patrol",
+        "--methods",
+        str(tmp_path / "m"),
+        str(scripts / "patrol.txt"),
+        "--state-json",
+        str(state),
+    ]
+    assert main(args) == 0
+    doc = json.loads(state.read_text())
+    assert doc["time_s"] >= 1800 and stopped_on_the_patrol_route(doc)
+    assert (tmp_path / "m" / "patrol.yaml").exists()
 
 
 def test_demo_plays_the_whole_lesson_from_an_empty_methods_dir() -> None:

@@ -65,3 +65,34 @@ def test_this_grounds_to_where_the_robot_is() -> None:
     session.hear("this is the lounge")  # the lounge exists: naming it again moves it here
     session.run_until_idle()
     assert session.domain.kb["lounge"].position == (3.0, 3.0, 0.0)
+
+
+def test_saying_this_is_names_a_new_place_where_the_robot_stands() -> None:
+    session = Session(Patrol())
+    session.domain.directive("@place robot 3 7")
+    session.hear("this is the kitchen")
+    session.run_until_idle()
+    assert session.said_since(0) == []  # no "I can't see a kitchen."
+    kitchen = session.domain.kb["kitchen"]
+    assert kitchen.type == "place" and kitchen.position == (3.0, 7.0, 0.0)
+
+
+def test_a_name_argument_is_passed_through_ungrounded() -> None:
+    """The Subtree does not ground an argument of a ``name`` parameter: the noun becomes the id."""
+    session = Session(Patrol())
+    task = f.Task("is", "be", None, (f.ObjectFrame("this"), f.ObjectFrame("living room")))
+    session.respond(task)
+    session.run_until_idle()
+    kb = session.domain.kb
+    assert kb["living_room"].position == kb["robot"].position
+    session.domain.directive("@place robot 8 8")
+    session.respond(drive("living room"))
+    session.run_until_idle()
+    assert kb.holds("at", "robot", "living_room")
+
+
+def test_naming_a_thing_that_is_not_a_place_fails_clearly() -> None:
+    session = Session(Patrol())
+    session.respond(f.Task("is", "be", None, (f.ObjectFrame("this"), f.ObjectFrame("robot"))))
+    session.run_until_idle()
+    assert session.said_since(0) == ["The robot is not a place I can move."]

@@ -79,3 +79,18 @@ def test_state_json_lists_relations_and_time() -> None:
 def test_bad_directives_are_usage_errors(line: str) -> None:
     with pytest.raises(UsageError):
         Tabletop().directive(line)
+
+
+def test_open_your_gripper_end_to_end() -> None:
+    """The possessive grounds through the domain's ``of(gripper, robot)`` fact."""
+    from lingua_bt.dialogue.session import Session
+
+    session = Session(Tabletop())
+    gripper = session.domain.kb["gripper"]
+    gripper.attributes["open"] = False
+    session.hear("open your gripper")
+    session.run_until_idle(100)
+    assert session.said_since(0) == [] and gripper.attributes["open"] is True
+    session.hear("close your bin")  # not the robot's: no such thing
+    session.run_until_idle(100)
+    assert session.said_since(0) == ["I can't see a bin."]

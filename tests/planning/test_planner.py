@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from lingua_bt.domains.base import primitive
 from lingua_bt.memory.method import Condition
 from lingua_bt.planning import Bounds, Goal, GroundAction, Planner, Problem, Step, problem_for
-from lingua_bt.planning.problem import instantiate
+from lingua_bt.planning.problem import instantiate, kb_holds
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 
@@ -78,7 +78,7 @@ def test_substitution_is_structured_not_textual() -> None:
     # a parameter named "b" must not rewrite the "b" inside "bell" or "robot"
     kb, _ = bell_world()
     method = primitive("fetch", "b: bell", pre=["at(robot, bell)"], eff=["held(robot, ?b)"])
-    (action,) = instantiate([method], kb)
+    (action,) = instantiate([method], kb, prune_static=False)  # at(...) is static and false here
     assert action.pre == {("at", "robot", "bell")} and action.add == {("held", "robot", "bell")}
 
 
@@ -208,3 +208,26 @@ def test_plans_are_valid_and_shortest(case) -> None:  # type: ignore[no-untyped-
         assert result.found and len(result.steps) == shortest
         end = simulate(actions, initial, result.steps)
         assert end is not None and target.satisfied(end)
+
+
+def test_static_preconditions_prune_bindings_without_changing_plans() -> None:
+    """drive(a, b) is only bound over adjacent rooms (adjacent is static), and the simplified
+    problem, hence every plan, is the same as with all typed pairs grounded."""
+    from lingua_bt.bench.planner import grid_case
+
+    case = grid_case(3, 3, 2)
+    pruned = instantiate(case.methods, case.kb)
+    full = instantiate(case.methods, case.kb, prune_static=False)
+    assert len(full) == 3 * 9 * 9 and len(pruned) == 3 * 24  # 24 adjacent ordered pairs
+    assert all(("adjacent", *a.step.args) in a.pre for a in pruned)
+    goal = Goal.of(case.goal)
+    holds = kb_holds(case.kb)
+    assert Problem.build(pruned, holds, goal).key == Problem.build(full, holds, goal).key
+    result = Planner().plan(Problem.build(pruned, holds, goal))
+    assert result.found and len(result.steps) == 4
+
+
+def test_a_false_constant_static_precondition_grounds_nothing() -> None:
+    kb, _ = bell_world()
+    method = primitive("fetch", "b: bell", pre=["at(robot, bell)"], eff=["held(robot, ?b)"])
+    assert instantiate([method], kb) == []

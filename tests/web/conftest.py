@@ -12,24 +12,23 @@ pytest.importorskip("starlette", reason="the web extra is not installed (pip ins
 
 from starlette.testclient import TestClient
 
+from lingua_bt.dialogue.script import read_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.interfaces.web.app import RateLimiter, create_app
 from lingua_bt.interfaces.web.robot import ServedRobot
 
-EXAMPLE_METHODS = (
-    Path(__file__).resolve().parents[2] / "src" / "lingua_bt" / "examples" / "tabletop" / "methods"
-)
+EXAMPLES = Path(__file__).resolve().parents[2] / "src" / "lingua_bt" / "examples"
+EXAMPLE_METHODS = EXAMPLES / "tabletop" / "methods"
 
 # The block-sorting dialogue typed into the viewer (one constant, shared by the API, server and
-# browser tests). With the shipped example methods pick_up and put_in are already known; when
-# learning lands this becomes the full teaching dialogue of scenarios.md section 1.
-SORTING_DIALOGUE = (
-    "@spawn block color=red on=table",
-    "@spawn block color=blue on=table",
-    "pick up the red block and put it in the bin",
-    "put the blue block in the box",
+# browser tests): the whole teaching dialogue of scenarios.md section 1, the shipped script, played
+# to a robot that starts with an EMPTY methods directory (the ``learner`` fixture).
+TEACH_SORT = EXAMPLES / "tabletop" / "scripts" / "teach_sort.txt"
+SORTING_DIALOGUE = tuple(
+    turn.text for turn in read_script(TEACH_SORT.read_text(encoding="utf-8").splitlines())
 )
+LEARNED = ("pick_up", "put_in", "put_away")
 
 
 def sorted_blocks(world: dict) -> bool:
@@ -55,6 +54,14 @@ def robot(methods_dir: Path) -> ServedRobot:
 
 
 @pytest.fixture
+def learner(tmp_path: Path) -> ServedRobot:
+    """A served tabletop robot that knows only its primitives (it learns the rest by dialogue)."""
+    return ServedRobot(
+        Session.open(Tabletop(), tmp_path / "empty-methods"), rate_hz=20.0, timeline_length=200
+    )
+
+
+@pytest.fixture
 def client(robot: ServedRobot) -> Iterator[TestClient]:
     """In-process client; the tick loop does not run: tests step the robot by hand."""
     app = create_app(robot, run_loop=False, limiter=RateLimiter(per_second=1000, burst=1000))
@@ -72,8 +79,9 @@ def is_sorted():  # type: ignore[no-untyped-def]
     return sorted_blocks
 
 
-def play(robot: ServedRobot, client: TestClient, lines: tuple[str, ...], ticks: int = 2000) -> int:
-    """Post each line as the page would, stepping the robot until idle after each; returns ticks."""
+def play(robot: ServedRobot, client: TestClient, lines: tuple[str, ...], ticks: int = 5000) -> int:
+    """Post each line as the page would, stepping the robot until idle (or waiting for the person)
+    after each, as a person waits for the robot; returns the ticks used."""
     used = 0
     for line in lines:
         path = "/api/directive" if line.startswith("@") else "/api/say"

@@ -46,11 +46,20 @@ def test_every_view_has_a_json_twin(client: TestClient) -> None:
 
 
 def test_sorting_dialogue_through_the_api(
-    client: TestClient, robot: ServedRobot, dialogue, is_sorted, player
+    learner: ServedRobot, dialogue, is_sorted, player
 ) -> None:  # type: ignore[no-untyped-def]
+    app = create_app(learner, run_loop=False, limiter=RateLimiter(per_second=1000, burst=1000))
+    with TestClient(app) as client:
+        _teach_and_sort(client, learner, dialogue, is_sorted, player)
+
+
+def _teach_and_sort(client, robot, dialogue, is_sorted, player) -> None:  # type: ignore[no-untyped-def]
     assert not is_sorted(client.get("/api/world").json())
+    assert not [m for m in client.get("/api/methods").json()["methods"] if m.get("learned")]
     player(robot, client, dialogue)
     assert is_sorted(client.get("/api/world").json())
+    learned = {m["label"] for m in client.get("/api/methods").json()["methods"] if m["learned"]}
+    assert learned == {"pick_up", "put_in", "put_away"}
     lines = client.get("/api/transcript").json()["lines"]
     said = [line["text"] for line in lines if line["speaker"] == "H"]
     assert said == [d for d in dialogue if not d.startswith("@")]

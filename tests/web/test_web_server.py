@@ -12,7 +12,7 @@ import httpx
 import pytest
 import uvicorn
 
-from lingua_bt.interfaces.web.app import allowed_hosts_for, create_app
+from lingua_bt.interfaces.web.app import RateLimiter, allowed_hosts_for, create_app
 from lingua_bt.interfaces.web.robot import ServedRobot
 
 
@@ -40,10 +40,16 @@ class ServerThread:
 
 
 @pytest.fixture
-def live_server(robot: ServedRobot) -> Iterator[str]:
+def live_server(learner: ServedRobot) -> Iterator[str]:
     # a fast tick rate keeps the test short; the loop is the real one
-    robot.period = 1.0 / 200
-    server = ServerThread(create_app(robot, allowed_hosts=allowed_hosts_for("127.0.0.1")))
+    learner.period = 1.0 / 200
+    # the test types faster than a person: the post rate limit (tested in process) is lifted
+    app = create_app(
+        learner,
+        allowed_hosts=allowed_hosts_for("127.0.0.1"),
+        limiter=RateLimiter(per_second=1000, burst=1000),
+    )
+    server = ServerThread(app)
     url = server.start()
     try:
         yield url
@@ -52,9 +58,19 @@ def live_server(robot: ServedRobot) -> Iterator[str]:
     assert not server.thread.is_alive()
 
 
-def test_real_server_sorts_blocks_and_streams(
-    live_server: str, robot: ServedRobot, dialogue, is_sorted
-) -> None:  # type: ignore[no-untyped-def]
+def wait_idle(http: httpx.Client, after_tick: int, timeout: float = 10.0) -> None:
+    """Wait, as a person would, until the robot has handled what was posted (a snapshot newer than
+    ``after_tick``) and is idle or waiting for an answer."""
+    deadline = time.monotonic() + timeout
+    while True:
+        state = http.get("/api/state").json()
+        if state["tick"] > after_tick and not state["busy"] and not state["pending"]:
+            return
+        assert time.monotonic() < deadline, http.get("/api/transcript").json()
+        time.sleep(0.02)
+
+
+def test_real_server_sorts_blocks_and_streams(live_server: str, dialogue, is_sorted) -> None:  # type: ignore[no-untyped-def]
     with httpx.Client(base_url=live_server, timeout=5) as http:
         assert http.get("/").status_code == 200
         # a watcher tab that goes away must not stop the robot
@@ -63,7 +79,9 @@ def test_real_server_sorts_blocks_and_streams(
             assert json.loads(first[6:])["domain"] == "tabletop"
         for line in dialogue:
             path = "/api/directive" if line.startswith("@") else "/api/say"
-            assert http.post(path, json={"text": line}).status_code in (200, 202)
+            posted = http.post(path, json={"text": line})
+            assert posted.status_code in (200, 202)
+            wait_idle(http, posted.json()["tick"])
         deadline = time.monotonic() + 20
         while not is_sorted(http.get("/api/world").json()):
             assert time.monotonic() < deadline, http.get("/api/transcript").json()

@@ -11,8 +11,9 @@ from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 @pytest.fixture
 def kb() -> KnowledgeBase:
-    kb = KnowledgeBase(TypeHierarchy({"object": "thing", "block": "object", "ball": "object",
-                                      "table": "thing"}))
+    kb = KnowledgeBase(
+        TypeHierarchy({"object": "thing", "block": "object", "ball": "object", "table": "thing"})
+    )
     kb.add(Thing("table", "table"))
     kb.add(Thing("block_1", "block", {"color": "red"}))
     kb.add(Thing("block_2", "block", {"color": "blue"}))
@@ -21,8 +22,13 @@ def kb() -> KnowledgeBase:
     return kb
 
 
-def obj(noun: str, *adjectives: str, det: str | None = "the", card: Cardinality | None = None,
-        relations: tuple[Relation, ...] = ()) -> ObjectFrame:
+def obj(
+    noun: str,
+    *adjectives: str,
+    det: str | None = "the",
+    card: Cardinality | None = None,
+    relations: tuple[Relation, ...] = (),
+) -> ObjectFrame:
     return ObjectFrame(noun, adjectives, det, card or Cardinality(), relations)
 
 
@@ -78,3 +84,24 @@ def test_pronoun_follows_its_antecedent_or_reports_it_is_unresolved(kb: Knowledg
 def test_set_of_descriptions(kb: KnowledgeBase) -> None:
     g = ground(SetFrame((obj("ball"), obj("block", "blue"))), kb)
     assert g.status == "ok" and g.chosen == ("ball_1", "block_2")
+
+
+def test_possessives_ground_through_of_facts() -> None:
+    """ "your gripper" is ``of`` the Agent (the robot); "the pot's lid" is ``of`` the pot."""
+    from lingua_bt.language.frames import Agent
+
+    kb = KnowledgeBase(
+        TypeHierarchy({"gripper": "thing", "robot": "thing", "pot": "thing", "lid": "thing"})
+    )
+    kb.add(Thing("robot", "robot"))
+    kb.add(Thing("gripper_1", "gripper"))
+    kb.add(Thing("gripper_2", "gripper"))  # someone else's
+    kb.add(Thing("pot", "pot"))
+    kb.add(Thing("lid_1", "lid"))
+    kb.add(Thing("lid_2", "lid"))
+    kb.assert_fact("of", "gripper_1", "robot")
+    kb.assert_fact("of", "lid_2", "pot")
+    assert ground(obj("gripper"), kb).status == "ambiguous"
+    assert ground(obj("gripper", relations=(Relation("of", Agent()),)), kb).chosen == ("gripper_1",)
+    assert ground(obj("lid", relations=(Relation("of", obj("pot")),)), kb).chosen == ("lid_2",)
+    assert ground(obj("pot", relations=(Relation("of", Agent()),)), kb).status == "none"

@@ -201,7 +201,32 @@ def what_doing(session: Session) -> str:
     )
 
 
-def _running_path(node: py_trees.behaviour.Behaviour) -> list[py_trees.behaviour.Behaviour]:
+def activity(job: py_trees.behaviour.Behaviour) -> str:
+    """What one job of the Lingua root is about, as a gerund phrase ("putting the red block in the
+    box", "waiting until I see a blue block"), for saying what "stop" stopped."""
+    if isinstance(job, Trigger) and job.waiting:
+        return messages.waiting_phrase(condition(job.condition, None))
+    running = [n for n in _running_path(job) if isinstance(n, Subtree)]
+    outer = running[0] if running else _first_subtree(job)
+    if outer is not None:
+        return gerund_phrase(task_words(outer.task))
+    return gerund_phrase(job.name)
+
+
+def _first_subtree(node: py_trees.behaviour.Behaviour) -> Subtree | None:
+    """The outermost Subtree under ``node`` (breadth first), if any."""
+    queue = [node]
+    while queue:
+        current = queue.pop(0)
+        if isinstance(current, Subtree):
+            return current
+        queue.extend(current.children)
+    return None
+
+
+def _running_path(
+    node: py_trees.behaviour.Behaviour | None,
+) -> list[py_trees.behaviour.Behaviour]:
     path = []
     while node is not None and node.status == Status.RUNNING:
         path.append(node)

@@ -25,7 +25,7 @@ the last instruction (or the thing a "which one?" question settled on).
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -45,6 +45,7 @@ from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Disambiguate, Listener
+from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.learning import LearnMethod
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.render import notation, unicode_tree
@@ -230,7 +231,6 @@ class Session:
 
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
-        frame = f.map_frames(frame, _own_parts)
         if isinstance(frame, f.Question):
             self.say(explain.answer(frame, self))
             return
@@ -266,7 +266,10 @@ class Session:
         if self.listeners:
             self.listeners[-1].cancel()
             return
-        self.say(messages.stopped(self.root.cancel_all()))
+        # Say what is being stopped before the jobs (and their running paths) are gone.
+        activities = [explain.activity(job) for job in self.root.children]
+        self.root.cancel_all()  # running work and waiting triggers alike
+        self.say(messages.stopped_what(activities))
 
     def cancel_all(self) -> int:
         """Stop every job and forget every pending question (the "stop" button of interfaces)."""
@@ -309,7 +312,7 @@ class Session:
 
     def _finished(self, job: py_trees.behaviour.Behaviour, status: Status) -> None:
         if status == Status.FAILURE:
-            self.say(failure_message(job) or "I couldn't do that.")
+            self.say(failure_reason(job) or "I couldn't do that.")
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -317,27 +320,3 @@ class Session:
             "ticks": self.ticks,
             "transcript": [line.to_dict() for line in self.transcript],
         }
-
-
-def _own_parts(frame: f.Frame) -> f.Frame:
-    """ "your gripper" is the robot's own gripper: the parser keeps the possessor as an ``of``
-    relation to the agent, which no domain computes, so it is dropped here (everything the robot
-    can move is its own)."""
-    if isinstance(frame, f.ObjectFrame) and any(
-        r.preposition == "of" and isinstance(r.object, f.Agent) for r in frame.relations
-    ):
-        kept = tuple(
-            r
-            for r in frame.relations
-            if not (r.preposition == "of" and isinstance(r.object, f.Agent))
-        )
-        return replace(frame, relations=kept)
-    return frame
-
-
-def failure_message(job: py_trees.behaviour.Behaviour) -> str:
-    """The most specific message of a failed tree (the deepest failed node that has one)."""
-    for node in job.iterate():  # children before parents
-        if node.status == Status.FAILURE and node.feedback_message:
-            return str(node.feedback_message)
-    return ""

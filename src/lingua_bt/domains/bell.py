@@ -43,6 +43,7 @@ class Bell(Patrol):
         super().build()
         kb = self.kb
         kb.add(Thing("brakes", "brakes", {"locked": True, "jammed": False}))
+        kb.assert_fact("of", "brakes", "robot")  # "your brakes"
         kb.add(Thing("bell", "bell", {"rings": 0}, BELL_POSITION))
         kb.register_relation(
             "locked",

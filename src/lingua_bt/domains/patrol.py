@@ -1,11 +1,13 @@
 """The mobile robot (the paper's Adept Guiabot): driving between places the person has named.
 
 World (metres): a flat 10 × 10 m map, the robot's pose, and named places. "this is the kitchen" is
-the primitive ``is(this, kitchen)``: it stores the robot's current position under the name, as a new
-``place`` (or moves the place of that name). "this" / "here" is a ``spot`` thing that always stands
-where the robot is, so it grounds like any other noun. ``drive_to(place)`` is a timed motion at a
-fixed speed (several ticks, cancellable: the robot stops where it is). Relations come from geometry:
-``at(robot, x)`` holds within ``AT_RADIUS`` of x, ``reachable(x)`` for anything inside the map.
+the primitive ``is(x: spot, name: name)``: "kitchen" fills a ``name`` parameter, so it is passed on
+as a new id rather than grounded (there is no kitchen yet). It stores the robot's current position
+under the name, as a new ``place`` (or moves the place of that name). "this" / "here" is a
+``spot`` thing that always stands where the robot is, so it grounds like any other noun.
+``drive_to(place)`` is a timed motion at a fixed speed (several ticks, cancellable: the robot stops
+where it is). Relations come from geometry: ``at(robot, x)`` holds within ``AT_RADIUS`` of x,
+``reachable(x)`` for anything inside the map.
 
 Directives: ``@place robot X Y`` (the robot was pushed there by hand; also ``@place <thing> X Y``),
 ``@advance 60s``. One tick is one simulated second, so "patrol for 30 minutes" takes 1800 ticks.
@@ -66,7 +68,7 @@ class Patrol(Domain):
         return [
             primitive(
                 "is",
-                "x: spot, name: thing",
+                "x: spot, name: name",
                 doc="Name the robot's current position: 'this is the kitchen'.",
             ),
             primitive(
@@ -129,7 +131,9 @@ class NamePlace(Action):
             return self.fail(f"The {existing.describe()} is not a place I can move.")
         position = kb["robot"].position
         if existing is None:
-            kb.add(Thing(name, "place", position=position))
+            spoken = name.replace("_", " ")  # "living room" is the place living_room
+            names = (spoken,) if spoken != name else ()
+            kb.add(Thing(name, "place", position=position, names=names))
         else:
             existing.position = position
         return Status.SUCCESS

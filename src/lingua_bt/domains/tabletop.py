@@ -14,6 +14,7 @@ from collections.abc import Sequence
 
 from py_trees.common import Status
 
+from lingua_bt import messages
 from lingua_bt.domains.base import Domain, primitive
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
@@ -35,45 +36,97 @@ class Tabletop(Domain):
     description = "a robot arm at a table with a bin and a box, sorting coloured blocks"
 
     def type_parents(self) -> dict[str, str]:
-        return {"object": "thing", "block": "object", "place": "thing", "container": "place",
-                "surface": "place", "bin": "container", "box": "container", "table": "surface",
-                "gripper": "thing", "robot": "thing"}
+        return {
+            "object": "thing",
+            "block": "object",
+            "place": "thing",
+            "container": "place",
+            "surface": "place",
+            "bin": "container",
+            "box": "container",
+            "table": "surface",
+            "gripper": "thing",
+            "robot": "thing",
+        }
 
     def build(self) -> None:
         kb = self.kb
         kb.add(Thing("table", "table", position=(0.0, 0.0, 0.0), names=("home",)))
         kb.add(Thing("bin", "bin", position=(0.9, 0.35, -0.2)))
         kb.add(Thing("box", "box", position=(0.9, -0.35, -0.1)))
-        kb.add(Thing("gripper", "gripper", {"open": True, "holding": None, "moving": False}, (0.0, 0.0, HOVER)))
+        kb.add(
+            Thing(
+                "gripper",
+                "gripper",
+                {"open": True, "holding": None, "moving": False},
+                (0.0, 0.0, HOVER),
+            )
+        )
         kb.add(Thing("robot", "robot"))
+        kb.assert_fact("of", "gripper", "robot")  # "your gripper": the robot's own part
         kb.register_relation("on", _on)
         kb.register_relation("in", _in)
         kb.register_relation("holding", _holding)
-        kb.register_relation("empty", lambda kb, a, b: b is None and a == "gripper"
-                             and kb["gripper"].attributes["holding"] is None)
-        kb.register_relation("open", lambda kb, a, b: b is None and kb[a].attributes.get("open")
-                             is True)
-        kb.register_relation("at", lambda kb, a, b: b is not None and a == "gripper"
-                             and _distance(kb[a].position, target_position(kb, b)) < 1e-6)
-        kb.register_relation("visible", lambda kb, a, b: b is None and kb[a].type == "block"
-                             and not kb["gripper"].attributes["moving"] and _on(kb, a, "table"))
+        kb.register_relation(
+            "empty",
+            lambda kb, a, b: (
+                b is None and a == "gripper" and kb["gripper"].attributes["holding"] is None
+            ),
+        )
+        kb.register_relation(
+            "open", lambda kb, a, b: b is None and kb[a].attributes.get("open") is True
+        )
+        kb.register_relation(
+            "at",
+            lambda kb, a, b: (
+                b is not None
+                and a == "gripper"
+                and _distance(kb[a].position, target_position(kb, b)) < 1e-6
+            ),
+        )
+        kb.register_relation(
+            "visible",
+            lambda kb, a, b: (
+                b is None
+                and kb[a].type == "block"
+                and not kb["gripper"].attributes["moving"]
+                and _on(kb, a, "table")
+            ),
+        )
         self.directives["spawn"] = self._spawn
 
     def primitives(self) -> list[Method]:
         return [
-            primitive("open", "g: gripper", eff=["open(?g)", "empty(?g)"],
-                      doc="Open the gripper, releasing what it holds."),
-            primitive("close", "g: gripper", eff=["not open(?g)"],
-                      doc="Close the gripper, grasping what is under it."),
-            primitive("move_to", "target: thing", eff=["at(gripper, ?target)"],
-                      doc="Move the gripper above a thing or place."),
+            primitive(
+                "open",
+                "g: gripper",
+                eff=["open(?g)", "empty(?g)"],
+                doc="Open the gripper, releasing what it holds.",
+            ),
+            primitive(
+                "close",
+                "g: gripper",
+                eff=["not open(?g)"],
+                doc="Close the gripper, grasping what is under it.",
+            ),
+            primitive(
+                "move_to",
+                "target: thing",
+                eff=["at(gripper, ?target)"],
+                doc="Move the gripper above a thing or place.",
+            ),
             primitive("see", "x: thing", doc="Succeed while a matching thing is visible."),
             primitive("stop", doc="Stop moving."),
         ]
 
     def action_classes(self) -> dict[str, type[Action]]:
-        return {"open": OpenGripper, "close": CloseGripper, "move_to": MoveTo, "see": See,
-                "stop": Stop}
+        return {
+            "open": OpenGripper,
+            "close": CloseGripper,
+            "move_to": MoveTo,
+            "see": See,
+            "stop": Stop,
+        }
 
     def physics(self, dt: float) -> None:
         held = self.kb["gripper"].attributes["holding"]
@@ -161,14 +214,20 @@ class MoveTo(TabletopAction):
     def __init__(self, args: Sequence[str] = (), name: str | None = None) -> None:
         super().__init__(args, name)
         self.target: Position = (0.0, 0.0, 0.0)
+        self.what = ""
         self.last = 0.0
 
     def start(self) -> None:
-        self.target = target_position(self.rt.kb, self.args[-1])
+        target = self.rt.kb.get(self.args[-1])
+        self.what = target.describe() if target is not None else self.args[-1]
+        self.target = target_position(self.rt.kb, self.args[-1]) if target else self.target
         self.last = self.rt.clock.now()
         self.gripper.attributes["moving"] = True
 
     def step(self) -> Status:
+        if self.args[-1] not in self.rt.kb:  # taken away while the arm was on its way
+            self.gripper.attributes["moving"] = False
+            return self.fail(messages.gone(self.what))
         now = self.rt.clock.now()
         budget, self.last = SPEED * (now - self.last), now
         pos = self.gripper.position
@@ -178,7 +237,7 @@ class MoveTo(TabletopAction):
             self.gripper.attributes["moving"] = False
             return Status.SUCCESS
         f = budget / gap
-        x, y, z = (p + (t - p) * f for p, t in zip(pos, self.target))
+        x, y, z = (p + (t - p) * f for p, t in zip(pos, self.target, strict=True))
         self.gripper.position = (x, y, z)
         return Status.RUNNING
 
@@ -221,8 +280,11 @@ class CloseGripper(_Timed):
     def finish(self) -> Status:
         gripper = self.gripper
         if gripper.attributes["holding"] is None:
-            under = [b for b in self.rt.kb.things("block")
-                     if _distance(target_position(self.rt.kb, b.id), gripper.position) < 0.03]
+            under = [
+                b
+                for b in self.rt.kb.things("block")
+                if _distance(target_position(self.rt.kb, b.id), gripper.position) < 0.03
+            ]
             gripper.attributes["holding"] = under[0].id if under else None
         gripper.attributes["open"] = False
         return Status.SUCCESS

@@ -5,8 +5,8 @@ description serves the compiler (expanding a Subtree), the planner (precondition
 method store (files) and the viewer. A *primitive* method is carried out by a domain action; a
 *composite* method's body is a frame whose ``param`` frames stand for its parameters.
 
-Conditions are ground-able atoms ``(predicate, term, term?)`` where a term starting with ``?`` names a
-parameter (``("at", "robot", "?place")``) and any other term is a constant object id.
+Conditions are ground-able atoms ``(predicate, term, term?)`` where a term starting with ``?``
+names a parameter (``("at", "robot", "?place")``) and any other term is a constant object id.
 """
 
 from __future__ import annotations
@@ -26,11 +26,19 @@ from lingua_bt.language.frames import (
 
 FORMAT = 1
 
+# A parameter of this type takes a *new name* ("this is the kitchen"), not a thing in the world:
+# the Subtree passes the noun through ungrounded and the type lookup lets it match.
+NAME_TYPE = "name"
+
 
 @dataclass(frozen=True)
 class Parameter:
     name: str
     type: str = "thing"
+
+    @property
+    def is_name(self) -> bool:
+        return self.type == NAME_TYPE
 
     def __str__(self) -> str:
         return f"{self.name}: {self.type}"
@@ -50,9 +58,7 @@ class Condition:
 
     def bind(self, binding: dict[str, str]) -> Condition:
         """Replace ``?param`` terms by the object ids they are bound to."""
-        terms = tuple(
-            binding.get(t[1:], t) if t.startswith("?") else t for t in self.terms
-        )
+        terms = tuple(binding.get(t[1:], t) if t.startswith("?") else t for t in self.terms)
         return Condition(self.predicate, terms, self.negated)
 
     def to_dict(self) -> Any:
@@ -93,9 +99,7 @@ class Method:
 
     def __post_init__(self) -> None:
         if (self.body is None) == (self.primitive is None):
-            raise ValueError(
-                f"method {self.label!r} needs exactly one of body and primitive"
-            )
+            raise ValueError(f"method {self.label!r} needs exactly one of body and primitive")
 
     @property
     def signature(self) -> str:
@@ -109,9 +113,7 @@ class Method:
         if self.body is None:
             return []
         steps = getattr(self.body, "children", None) or (self.body,)
-        return [
-            sorted({f.name for f in walk(s) if isinstance(f, Param)}) for s in steps
-        ]
+        return [sorted({f.name for f in walk(s) if isinstance(f, Param)}) for s in steps]
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -133,18 +135,14 @@ class Method:
 
     @staticmethod
     def from_dict(d: dict[str, Any]) -> Method:
-        params = tuple(
-            Parameter(p["name"], p.get("type", "thing")) for p in d.get("params", [])
-        )
+        params = tuple(Parameter(p["name"], p.get("type", "thing")) for p in d.get("params", []))
         body = frame_from_dict(d["body"]) if d.get("body") is not None else None
         if body is None and d.get("steps"):
             body = steps_body(d["steps"], {p.name: p.type for p in params})
         return Method(
             label=d["label"],
             params=params,
-            preconditions=tuple(
-                Condition.from_dict(c) for c in d.get("preconditions", [])
-            ),
+            preconditions=tuple(Condition.from_dict(c) for c in d.get("preconditions", [])),
             effects=tuple(Condition.from_dict(c) for c in d.get("effects", [])),
             body=body,
             primitive=d.get("primitive"),

@@ -2,14 +2,16 @@
 
 Lookup takes the label and, for each argument, the types of the objects it grounded to; a method
 matches when each argument's type is its parameter's type or a subtype of it (so ``drive_to(place)``
-and ``drive_to(thing)`` can share a label). Among matches the most specific wins.
+and ``drive_to(thing)`` can share a label). Among matches the most specific wins. A parameter of
+type ``name`` (``is(x: spot, name: name)``) takes a word that names nothing yet: its argument is
+passed with the type ``name`` and matches only such a parameter.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from lingua_bt.memory.method import Method
+from lingua_bt.memory.method import NAME_TYPE, Method
 from lingua_bt.world.kb import TypeHierarchy
 
 
@@ -44,20 +46,26 @@ class MethodRegistry:
         for label in self.labels():
             yield from self._by_label[label]
 
-    def lookup(self, label: str, arg_types: Sequence[str | None],
-               types: TypeHierarchy) -> Method | None:
+    def lookup(
+        self, label: str, arg_types: Sequence[str | None], types: TypeHierarchy
+    ) -> Method | None:
         """The most specific method of ``label`` whose parameters accept the argument types.
 
-        An argument type of ``None`` (not grounded yet) matches any parameter.
+        An argument type of ``None`` (not grounded yet) matches any parameter; the type ``name``
+        (a new name, see ``name_slots``) matches exactly the parameters of type ``name``.
         """
         best: tuple[int, Method] | None = None
         for method in self._by_label.get(label, []):
             if len(method.params) != len(arg_types):
                 continue
             score = 0
-            for param, arg in zip(method.params, arg_types):
+            for param, arg in zip(method.params, arg_types, strict=True):
                 if arg is None:
                     continue
+                if param.is_name or arg == NAME_TYPE:
+                    if param.is_name and arg == NAME_TYPE:
+                        continue
+                    break
                 chain = types.ancestors(arg)
                 if param.type not in chain:
                     break
@@ -66,6 +74,17 @@ class MethodRegistry:
                 if best is None or score > best[0]:
                     best = (score, method)
         return best[1] if best else None
+
+    def name_slots(self, label: str, arity: int) -> set[int]:
+        """Argument positions that take a new name in some method of ``label`` with ``arity``
+        parameters (they are not grounded: "kitchen" in "this is the kitchen" names nothing yet)."""
+        return {
+            index
+            for m in self._by_label.get(label, [])
+            if len(m.params) == arity
+            for index, p in enumerate(m.params)
+            if p.is_name
+        }
 
     def arities(self, label: str) -> set[int]:
         return {len(m.params) for m in self._by_label.get(label, [])}

@@ -21,8 +21,7 @@ planners do, without changing which plans exist or how short the shortest is:
 
 from __future__ import annotations
 
-import itertools
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 from lingua_bt.memory.method import Condition, Method
@@ -73,31 +72,125 @@ def fact(condition: Condition) -> Fact:
     return (condition.predicate, *condition.terms)
 
 
-def ground_method(method: Method, objects: Sequence[Sequence[str]]) -> Iterable[GroundAction]:
-    """The ground actions of one method, for each combination of candidate objects per parameter."""
-    for ids in itertools.product(*objects):
-        binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
-        pre = [c.bind(binding) for c in method.preconditions]
-        eff = [c.bind(binding) for c in method.effects]
-        if any(t.startswith("?") for c in (*pre, *eff) for t in c.terms):
-            continue  # a condition names a parameter the method does not have: cannot be grounded
+Template = tuple[str, tuple[tuple[bool, str], ...], bool]  # predicate, (is_param, term)s, negated
+
+
+def _template(c: Condition) -> Template:
+    return (
+        c.predicate,
+        tuple((t.startswith("?"), t[1:] if t.startswith("?") else t) for t in c.terms),
+        c.negated,
+    )
+
+
+def _ground(template: Template, binding: dict[str, str]) -> Fact:
+    predicate, terms, _ = template
+    return (predicate, *(binding[v] if is_param else v for is_param, v in terms))
+
+
+def ground_method(
+    method: Method,
+    objects: Sequence[Sequence[str]],
+    static: Sequence[Condition] = (),
+    holds: Holds | None = None,
+    shared: dict[tuple[object, ...], list[str]] | None = None,
+) -> Iterable[GroundAction]:
+    """The ground actions of one method, for each combination of candidate objects per parameter.
+
+    ``static`` preconditions (predicates no action changes) are tested with ``holds`` as soon as
+    the parameters they mention are bound, so combinations that could never run are cut while
+    binding instead of being built and dropped later (``drive(a, b)`` only over adjacent rooms).
+    Conditions are compiled once to templates, so binding is a tuple lookup per term, and the
+    candidates that pass a parameter's checks are kept in ``shared`` (keyed by the candidate list,
+    which ``instantiate`` shares per type, the checks with parameters numbered by position, and the
+    objects bound before), so overloads and distractors with the same static preconditions test
+    each fact once.
+    """
+    index = {p.name: i for i, p in enumerate(method.params)}
+    conditions = (*method.preconditions, *method.effects)
+    if any(t.startswith("?") and t[1:] not in index for c in conditions for t in c.terms):
+        return  # a condition names a parameter the method does not have: cannot be grounded
+    checks: list[list[Template]] = [[] for _ in method.params]
+    for c in static if holds is not None else ():
+        used = [index[t[1:]] for t in c.terms if t.startswith("?")]
+        if not used:
+            if holds is not None and holds(fact(c)) == c.negated:
+                return  # a constant static precondition is false: the method can never run
+            continue
+        checks[max(used)].append(_template(c))
+    cache = shared if shared is not None else {}
+    keys: list[tuple[int, tuple[object, ...], tuple[int, ...]]] = []
+    for i in range(len(method.params)):
+        used = sorted({index[v] for t in checks[i] for is_param, v in t[1] if is_param} - {i})
+        numbered = tuple(
+            (t[0], tuple((p, str(index[v]) if p else v) for p, v in t[1]), t[2]) for t in checks[i]
+        )
+        keys.append((id(objects[i]), numbered, tuple(used)))
+    pre = [_template(c) for c in method.preconditions]
+    eff = [_template(c) for c in method.effects]
+    names = [p.name for p in method.params]
+    binding: dict[str, str] = {}
+
+    def bindings(i: int) -> Iterator[tuple[str, ...]]:
+        if i == len(names):
+            yield tuple(binding[n] for n in names)
+            return
+        candidates, numbered, used = keys[i]
+        key = (candidates, numbered, tuple(binding[names[u]] for u in used))
+        passing = cache.get(key)
+        if passing is None:
+            passing = []
+            for candidate in objects[i]:
+                binding[names[i]] = candidate
+                if holds is None or all(holds(_ground(t, binding)) != t[2] for t in checks[i]):
+                    passing.append(candidate)
+            cache[key] = passing
+        for candidate in passing:
+            binding[names[i]] = candidate
+            yield from bindings(i + 1)
+
+    for ids in bindings(0):
+        binding.update(zip(names, ids, strict=True))
         yield GroundAction(
-            Step(method.label, tuple(ids)),
-            pre=frozenset(fact(c) for c in pre if not c.negated),
-            pre_not=frozenset(fact(c) for c in pre if c.negated),
-            add=frozenset(fact(c) for c in eff if not c.negated),
-            delete=frozenset(fact(c) for c in eff if c.negated),
+            Step(method.label, ids),
+            pre=frozenset(_ground(t, binding) for t in pre if not t[2]),
+            pre_not=frozenset(_ground(t, binding) for t in pre if t[2]),
+            add=frozenset(_ground(t, binding) for t in eff if not t[2]),
+            delete=frozenset(_ground(t, binding) for t in eff if t[2]),
         )
 
 
-def instantiate(methods: Iterable[Method], kb: KnowledgeBase) -> list[GroundAction]:
-    """Every method with effects, bound over the objects of matching types in ``kb``."""
+def instantiate(
+    methods: Iterable[Method], kb: KnowledgeBase, prune_static: bool = True
+) -> list[GroundAction]:
+    """Every method with effects, bound over the objects of matching types in ``kb``.
+
+    A precondition whose predicate no method's effects mention is *static*: its truth cannot change
+    during a plan, so it is decided while binding (see ``ground_method``). ``Problem.build`` would
+    drop the same actions afterwards, so the plans (and the shortest one) are unchanged. Explaining
+    why there is no plan needs the actions that can never run too (``prune_static=False``).
+    """
+    useful = [m for m in methods if m.effects]  # the others achieve nothing the planner wants
+    fluent = {c.predicate for m in useful for c in m.effects}
+    ask = kb_holds(kb)
+    known: dict[Fact, bool] = {}  # methods often share static preconditions (adjacent(a, b))
+    shared: dict[tuple[object, ...], list[str]] = {}
+    by_type: dict[str, list[str]] = {}  # one list per type: the key of ``shared``
+
+    def holds(f: Fact) -> bool:
+        value = known.get(f)
+        if value is None:
+            value = known[f] = ask(f)
+        return value
+
     actions: list[GroundAction] = []
-    for method in methods:
-        if not method.effects:
-            continue  # achieves nothing the planner could want
-        objects = [[t.id for t in kb.things(p.type)] for p in method.params]
-        actions.extend(ground_method(method, objects))
+    for method in useful:
+        objects = [
+            by_type.get(p.type) or by_type.setdefault(p.type, [t.id for t in kb.things(p.type)])
+            for p in method.params
+        ]
+        static = [c for c in method.preconditions if prune_static and c.predicate not in fluent]
+        actions.extend(ground_method(method, objects, static, holds, shared))
     return actions
 
 

@@ -15,16 +15,15 @@ from py_trees.common import Status
 from lingua_bt.language.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import condition_notation, evaluate
 from lingua_bt.trees.naming import arg_text
-from lingua_bt.trees.runtime import UsesRuntime, bind
+from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
 
 
 def _tick_child(node: py_trees.composites.Composite) -> Iterator[py_trees.behaviour.Behaviour]:
-    for n in node.children[0].tick():
-        yield n
+    yield from node.children[0].tick()
 
 
-class DynamicComposite(UsesRuntime, py_trees.composites.Composite):
+class DynamicComposite(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """A composite whose (single) child is created while it runs."""
 
     def set_child(self, child: py_trees.behaviour.Behaviour | None) -> None:
@@ -103,7 +102,9 @@ class Trigger(DynamicComposite):
         yield self
 
 
-def compile_bound(body: Frame, condition: Frame, referent: str | None) -> py_trees.behaviour.Behaviour:
+def compile_bound(
+    body: Frame, condition: Frame, referent: str | None
+) -> py_trees.behaviour.Behaviour:
     """Compile a trigger's body with the condition's description bound to what fired it."""
     from lingua_bt.trees.compiler import compile_frame
 
@@ -115,8 +116,9 @@ def compile_bound(body: Frame, condition: Frame, referent: str | None) -> py_tre
     def bind_referent(frame: Frame) -> Frame:
         if frame == described:
             return ref
-        if isinstance(frame, Anaphora) and (frame.resolved is None or frame.resolved == described
-                                            or frame.resolved == ref):
+        if isinstance(frame, Anaphora) and (
+            frame.resolved is None or frame.resolved == described or frame.resolved == ref
+        ):
             return ref
         return frame
 
@@ -145,8 +147,13 @@ class Loop(UsesRuntime, py_trees.decorators.Decorator):
     most, so a body that succeeds at once cannot spin inside a tick). While a lesson is tried
     (``Runtime.training``) an endless loop runs once."""
 
-    def __init__(self, child: py_trees.behaviour.Behaviour, kind: str,
-                 condition: Frame | None = None, times: int | None = None) -> None:
+    def __init__(
+        self,
+        child: py_trees.behaviour.Behaviour,
+        kind: str,
+        condition: Frame | None = None,
+        times: int | None = None,
+    ) -> None:
         super().__init__(name=kind.capitalize(), child=child)
         self.kind, self.condition, self.times = kind, condition, times
         self.done = 0
@@ -179,8 +186,7 @@ class Loop(UsesRuntime, py_trees.decorators.Decorator):
             self.status = Status.SUCCESS
             yield self
             return
-        for node in self.decorated.tick():
-            yield node
+        yield from self.decorated.tick()
         child = self.decorated.status
         if child == Status.FAILURE:
             self.feedback_message = self.decorated.feedback_message
@@ -223,8 +229,7 @@ class ForDuration(UsesRuntime, py_trees.decorators.Decorator):
             self.status = Status.SUCCESS
             yield self
             return
-        for node in self.decorated.tick():
-            yield node
+        yield from self.decorated.tick()
         if self.decorated.status == Status.FAILURE:
             self.feedback_message = self.decorated.feedback_message
             self.stop(Status.FAILURE)

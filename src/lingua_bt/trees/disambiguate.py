@@ -25,7 +25,7 @@ from lingua_bt import messages
 from lingua_bt.language import frames as f
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.naming import task_words
-from lingua_bt.trees.runtime import UsesRuntime, bind
+from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.world.grounding import Grounding, distinguishing, ground
 from lingua_bt.world.kb import KnowledgeBase
 
@@ -75,7 +75,7 @@ def question(noun: str, kb: KnowledgeBase, candidates: tuple[str, ...], wanted: 
     return None
 
 
-class Disambiguate(UsesRuntime, py_trees.composites.Composite):
+class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Ask which of the candidates an argument means, then run the task with the answer."""
 
     def __init__(self, task: f.Task, index: int, grounding: Grounding, port: Port) -> None:

@@ -34,7 +34,7 @@ from lingua_bt.memory.method import Method
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Port
 from lingua_bt.trees.naming import task_words
-from lingua_bt.trees.runtime import UsesRuntime, bind
+from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree, bind_parameters
 from lingua_bt.world.kb import Fact
 
@@ -47,7 +47,7 @@ COLLECTING, TRYING, CONFIRMING, DONE, DROPPED = (
 )
 
 
-class LearnMethod(UsesRuntime, py_trees.composites.Composite):
+class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Learn the method of ``task`` (whose arguments grounded to ``arg_ids``) from the person."""
 
     def __init__(

@@ -40,7 +40,8 @@ from lingua_bt.memory.method import Condition
 from lingua_bt.planning import problem as planning
 from lingua_bt.planning import search
 from lingua_bt.trees.conditions import Holds
-from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
+from lingua_bt.trees.failure import failure_reason
+from lingua_bt.trees.runtime import FollowsRunningChild, Runtime, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
@@ -71,27 +72,6 @@ def goal_words(kb: KnowledgeBase, atoms: Sequence[Condition]) -> str:
 def fact_words(kb: KnowledgeBase, f: Fact, true: bool) -> str:
     """A fact as a statement: ``(locked, brakes)`` true is "the brakes are locked"."""
     return messages.state(f[0], [_name(kb, t) for t in f[1:]], negated=not true)
-
-
-def failure_reason(node: py_trees.behaviour.Behaviour) -> str:
-    """Why a finished tree failed: the message of the deepest node on the path of the child that
-    failed last (a Selector's expected failures, such as unmet effects, come before it)."""
-    for child in reversed(node.children):
-        if child.status == Status.FAILURE:
-            reason = failure_reason(child)
-            if reason:
-                return reason
-    return str(node.feedback_message or "")
-
-
-def report_up(node: py_trees.behaviour.Behaviour, message: str) -> None:
-    """Give the reason to the plain py_trees composites between a node and its Subtree, which keep
-    no messages of their own, so the Subtree (and the person) hear why it failed."""
-    parent = node.parent
-    while parent is not None and not isinstance(parent, Subtree):
-        if not parent.feedback_message:
-            parent.feedback_message = message
-        parent = parent.parent
 
 
 # --- nodes ---------------------------------------------------------------------------------
@@ -135,9 +115,11 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
         kb = self.rt.kb
         if result.status == "unsolvable" and result.unreachable:
             holds = planning.kb_holds(kb)
+            # the actions that can never run were cut while binding: they are what blocks the goal
+            everything = planning.instantiate(self.rt.methods, kb, prune_static=False)
             for f in result.unreachable:
                 want = f in planning.Goal.of(self.atoms).true
-                blocking = planning.blockers(self.actions, holds, f, want)
+                blocking = planning.blockers(everything, holds, f, want)
                 if blocking:
                     return messages.blocked_by(
                         [fact_words(kb, b, not true) for b, true in blocking]
@@ -158,22 +140,13 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
             self.search = None
 
 
-class PlanStep(Subtree):
-    """One step of a plan: a normal Subtree that keeps why it failed when it clears its
-    expansion (the Resolution reports that reason)."""
-
-    def terminate(self, new_status: Status) -> None:
-        if new_status == Status.FAILURE:
-            self.feedback_message = failure_reason(self) or self.feedback_message
-        super().terminate(new_status)
-
-
-def plan_step(step: planning.Step, kb: KnowledgeBase) -> PlanStep:
+def plan_step(step: planning.Step, kb: KnowledgeBase) -> Subtree:
+    """One step of a plan: a normal Subtree (it keeps why it failed, see ``trees.failure``)."""
     args = tuple(Ref((i,), kb[i].describe() if i in kb else i) for i in step.args)
-    return PlanStep(Task(step.label, step.label.partition("_")[0], None, args))
+    return Subtree(Task(step.label, step.label.partition("_")[0], None, args))
 
 
-class Resolution(UsesRuntime, py_trees.composites.Composite):
+class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Holds a Planner, then the plan it found (a memory Sequence of PlanSteps)."""
 
     def __init__(self, atoms: Sequence[Condition]) -> None:
@@ -209,7 +182,7 @@ class Resolution(UsesRuntime, py_trees.composites.Composite):
         yield self
 
 
-class Preconditions(UsesRuntime, py_trees.composites.Composite):
+class Preconditions(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Checks a method's (ground) preconditions and repairs them once by planning."""
 
     def __init__(self, atoms: Sequence[Condition]) -> None:
@@ -279,7 +252,6 @@ class Preconditions(UsesRuntime, py_trees.composites.Composite):
             self.feedback_message = messages.cannot_achieve(
                 goal_words(self.rt.kb, self.atoms), messages.step_failed_in_plan(why)
             )
-            report_up(self, self.feedback_message)
         self.stop(status)
         self.status = status
         yield self

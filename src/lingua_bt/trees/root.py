@@ -2,10 +2,11 @@
 
 A one-shot selector over *jobs*, newest first:
 
-* a new job pre-empts older ones: while it is RUNNING the older ones are not ticked (they are paused,
-  not cancelled, and resume when the newer work is done);
+* a new job pre-empts older ones: while it is RUNNING the older ones are not ticked (they are
+  paused, not cancelled, and resume when the newer work is done);
 * a job that succeeds or fails is popped (its outcome goes to the ``on_finish`` callback, which the
-  session uses to speak);
+  session uses to speak; a failed job keeps the reason ``trees.failure`` finds in its
+  ``feedback_message``);
 * triggers that are waiting for their condition do not hold older work up, and persistent ones
   ("whenever ...") stay for ever.
 
@@ -20,6 +21,7 @@ from collections.abc import Callable, Iterator
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
 
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
@@ -53,13 +55,14 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         self.busy = False
         for job in list(self.children):
-            for node in job.tick():
-                yield node
+            yield from job.tick()
             if job.status == Status.RUNNING:
                 if getattr(job, "waiting", False):
                     continue  # a trigger still waiting: let older work go on
                 self.busy = True
                 break
+            if job.status == Status.FAILURE:
+                job.feedback_message = failure_reason(job)  # kept when the job is popped
             self.remove_child(job)
             if self.on_finish is not None:
                 self.on_finish(job, job.status)
@@ -69,8 +72,11 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
         yield self
 
     def tip(self) -> py_trees.behaviour.Behaviour | None:
-        running = [c for c in self.children if c.status == Status.RUNNING
-                   and not getattr(c, "waiting", False)]
+        running = [
+            c
+            for c in self.children
+            if c.status == Status.RUNNING and not getattr(c, "waiting", False)
+        ]
         return running[0].tip() if running else self
 
     def notation(self) -> str:

@@ -11,6 +11,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
+from py_trees.common import Status
+
 from lingua_bt.execution.clock import Clock
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.world.kb import KnowledgeBase
@@ -41,6 +43,21 @@ def bind(node: py_trees.behaviour.Behaviour, runtime: Runtime | None) -> None:
     """Set up a node and all its descendants with the runtime (used when trees grow at run time)."""
     for n in node.iterate():
         n.setup(runtime=runtime)
+
+
+class FollowsRunningChild:
+    """Mixin for our composites: ``tip()`` (the node doing the work now, which the renderers and
+    the viewer's running path use) goes down through the RUNNING child. py_trees' own ``tip``
+    follows ``current_child``, which only its built-in composites keep."""
+
+    children: list[py_trees.behaviour.Behaviour]
+    status: Status
+
+    def tip(self) -> py_trees.behaviour.Behaviour | None:
+        for child in self.children:
+            if child.status == Status.RUNNING:
+                return child.tip()
+        return self if self.status != Status.INVALID else None  # type: ignore[return-value]
 
 
 class UsesRuntime:

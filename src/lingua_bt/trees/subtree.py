@@ -7,7 +7,9 @@ argument types, binds the parameters and expands to::
     Sequence(Preconditions(P), body)                           # preconditions only
     body                                                       # neither
 
-so work whose effects already hold is skipped. ``body`` is the domain action of a primitive or the
+so work whose effects already hold is skipped. An argument whose parameter is of type ``name``
+(``is(x: spot, name: name)``: "this is the kitchen") is not grounded: the noun is passed on as the
+id of the thing it is about to name. ``body`` is the domain action of a primitive or the
 compiled body of a composite method. An argument that grounds to several objects where the method
 takes one expands into one call per object. The children are cleared at ``terminate``, so every run
 expands afresh against the world as it is then.
@@ -25,9 +27,10 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.language.frames import Frame, Param, Ref, Task, map_frames
-from lingua_bt.memory.method import Method
+from lingua_bt.language.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
+from lingua_bt.memory.method import NAME_TYPE, Method
 from lingua_bt.trees.conditions import Holds
+from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import UsesRuntime, bind
 from lingua_bt.world.grounding import Grounding, ground
@@ -75,11 +78,11 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             yield self
             return
         child = self.children[0]
-        for node in child.tick():
-            yield node
+        yield from child.tick()
         new_status = child.status
         if new_status == Status.FAILURE:
-            self.feedback_message = child.feedback_message or self.feedback_message
+            # Follow the failed path now: the expansion is cleared when this node stops.
+            self.feedback_message = failure_reason(child) or self.feedback_message
         if new_status != Status.RUNNING:
             self.stop(new_status)
         self.status = new_status
@@ -104,7 +107,11 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             if node is not None:
                 return node
             raise Expansion(messages.unknown_task(task_words(self.task)))
-        groundings = [ground(a, rt.kb) for a in self.task.args]
+        names = rt.methods.name_slots(label, len(self.task.args))
+        groundings = [
+            name_grounding(a) if i in names else ground(a, rt.kb)
+            for i, a in enumerate(self.task.args)
+        ]
         for index, grounding in enumerate(groundings):
             if not grounding.ok:
                 hook = rt.hooks.get("grounding")
@@ -119,15 +126,16 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         key = (label, tuple(ids))
         if key in rt.prohibited or (label, ()) in rt.prohibited:
             raise Expansion(f"You told me not to {task_words(self.task)}.")
-        method = rt.methods.lookup(label, [rt.kb[i].type for i in ids], rt.kb.types)
+        types = [NAME_TYPE if n in names else rt.kb[i].type for n, i in enumerate(ids)]
+        method = rt.methods.lookup(label, types, rt.kb.types)
         if method is None:
             # A known label but no overload for these types: the dialogue may learn one.
             hook = rt.hooks.get("unknown_task")
             node = hook(self) if hook else None
             if node is not None:
                 return node
-            names = " and ".join(rt.kb[i].describe() for i in ids)
-            raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {names}.")
+            things = " and ".join(rt.kb[i].describe() if i in rt.kb else i for i in ids)
+            raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {things}.")
         self.method = method
         return self.method_tree(method, ids)
 
@@ -137,9 +145,13 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         methods = self.rt.methods
         if arity in methods.arities(self.task.name):
             return self.task.name
-        extended = [label for label in methods.labels()
-                    if label.startswith(self.task.name + "_") and arity in methods.arities(label)
-                    and label.count("_") == self.task.name.count("_") + 1]
+        extended = [
+            label
+            for label in methods.labels()
+            if label.startswith(self.task.name + "_")
+            and arity in methods.arities(label)
+            and label.count("_") == self.task.name.count("_") + 1
+        ]
         return extended[0] if len(extended) == 1 else None
 
     def one_call_each(self, index: int, grounding: Grounding) -> py_trees.behaviour.Behaviour:
@@ -147,14 +159,23 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         for thing_id in grounding.chosen:
             args = list(self.task.args)
             args[index] = Ref((thing_id,), self.rt.kb[thing_id].describe())
-            calls.append(Subtree(Task(self.task.name, self.task.verb, self.task.particle,
-                                      tuple(args), text=self.task.text)))
+            calls.append(
+                Subtree(
+                    Task(
+                        self.task.name,
+                        self.task.verb,
+                        self.task.particle,
+                        tuple(args),
+                        text=self.task.text,
+                    )
+                )
+            )
         return py_trees.composites.Sequence("Sequence", memory=True, children=calls)
 
     def method_tree(self, method: Method, ids: list[str]) -> py_trees.behaviour.Behaviour:
         from lingua_bt.trees.compiler import compile_frame  # bodies hold Subtrees: mutual recursion
 
-        binding = {p.name: i for p, i in zip(method.params, ids)}
+        binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
         if method.primitive is not None:
             body = self.rt.actions(method.primitive, ids)
         else:
@@ -168,9 +189,21 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             check = hook(preconditions) if hook else Holds("preconditions", preconditions)
             work = py_trees.composites.Sequence("Sequence", memory=True, children=[check, body])
         if effects:
-            return py_trees.composites.Selector("Selector", memory=False,
-                                                children=[Holds("effects", effects), work])
+            return py_trees.composites.Selector(
+                "Selector", memory=False, children=[Holds("effects", effects), work]
+            )
         return work
+
+
+def name_grounding(frame: Frame) -> Grounding:
+    """The argument of a ``name`` parameter: the noun itself is the id of the thing it is about to
+    name ("the kitchen" stands for ``kitchen``; "the living room" for ``living_room``). Something
+    already bound (a Ref) keeps its id; a frame of another kind names nothing."""
+    if isinstance(frame, ObjectFrame):
+        return Grounding(frame.noun, (frame.noun.replace(" ", "_"),), 1)
+    if isinstance(frame, Ref):
+        return Grounding(frame.noun, frame.ids, len(frame.ids))
+    return Grounding(str(frame), (), 1)
 
 
 def bind_parameters(body: Frame, binding: dict[str, str], kb: KnowledgeBase) -> Frame:
@@ -194,5 +227,6 @@ def grounding_problem(grounding: Grounding) -> str:
         return messages.cannot_see(grounding.noun)
     if grounding.status == "too_few":
         return messages.too_few(grounding.noun, len(grounding.candidates), grounding.wanted or 0)
-    return messages.ambiguous_plain(grounding.noun, len(grounding.candidates),
-                                    grounding.wanted or 1)
+    return messages.ambiguous_plain(
+        grounding.noun, len(grounding.candidates), grounding.wanted or 1
+    )

@@ -3,6 +3,10 @@
 ``ground`` is a pure function of a frame and a knowledge base. It returns a ``Grounding`` value that
 says which things match and whether that is the number the description asks for; an ambiguous or
 empty result is data the caller acts on (the dialogue asks, a tree node fails with a message).
+
+Possessives are relations too: the parser reads "your gripper" as ``gripper`` with the relation
+``of`` to the ``Agent`` (who grounds to the robot) and "the pot's lid" as ``of`` to the pot, so a
+domain states which parts belong to what with ``of(part, whole)`` facts.
 """
 
 from __future__ import annotations
@@ -23,12 +27,32 @@ from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 # Prepositions of the language mapped to the relation predicates domains compute.
 PREPOSITIONS = {
-    "on": "on", "onto": "on", "on top of": "on", "upon": "on",
-    "in": "in", "into": "in", "inside": "in", "inside of": "in", "within": "in",
-    "near": "near", "next to": "near", "beside": "near", "by": "near", "close to": "near",
-    "at": "at", "under": "under", "below": "under", "beneath": "under",
-    "in front of": "in_front_of", "behind": "behind", "between": "between",
-    "from": "from", "off": "on", "off of": "on", "with": "with", "of": "of",
+    "on": "on",
+    "onto": "on",
+    "on top of": "on",
+    "upon": "on",
+    "in": "in",
+    "into": "in",
+    "inside": "in",
+    "inside of": "in",
+    "within": "in",
+    "near": "near",
+    "next to": "near",
+    "beside": "near",
+    "by": "near",
+    "close to": "near",
+    "at": "at",
+    "under": "under",
+    "below": "under",
+    "beneath": "under",
+    "in front of": "in_front_of",
+    "behind": "behind",
+    "between": "between",
+    "from": "from",
+    "off": "on",
+    "off of": "on",
+    "with": "with",
+    "of": "of",
 }
 # Determiners that let the robot pick any matching thing rather than asking which.
 INDEFINITE = {"a", "an", "some", "any", "another", None}
@@ -70,14 +94,17 @@ class Grounding:
         return self.candidates[: self.wanted]
 
     def narrowed(self, keep: set[str]) -> Grounding:
-        return Grounding(self.noun, tuple(c for c in self.candidates if c in keep), self.wanted,
-                         self.indefinite)
+        return Grounding(
+            self.noun, tuple(c for c in self.candidates if c in keep), self.wanted, self.indefinite
+        )
 
 
 def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
     """What ``frame`` refers to in ``kb``."""
     if isinstance(frame, Ref):
-        return Grounding(frame.noun or "thing", frame.ids, len(frame.ids))
+        # Already grounded, but the world may have changed since: a thing taken away is gone.
+        present = tuple(i for i in frame.ids if i in kb)
+        return Grounding(frame.noun or "thing", present, len(frame.ids))
     if isinstance(frame, Anaphora):
         if frame.resolved is None:
             return Grounding(frame.word or "it", (), 1, unresolved=frame.word or "it")
@@ -92,8 +119,12 @@ def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
     if isinstance(frame, SetFrame):
         parts = [ground(i, kb) for i in frame.items]
         found = tuple(dict.fromkeys(c for p in parts for c in p.chosen))
-        return Grounding(frame.items[0].__str__(), found, len(found) if frame.connective == "and"
-                         else 1, indefinite=frame.connective == "or")
+        return Grounding(
+            frame.items[0].__str__(),
+            found,
+            len(found) if frame.connective == "and" else 1,
+            indefinite=frame.connective == "or",
+        )
     if isinstance(frame, Param):
         raise ValueError(f"parameter {frame.name!r} must be bound before grounding")
     if not isinstance(frame, ObjectFrame):
@@ -104,8 +135,9 @@ def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
 def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
     matches = [t for t in kb.things() if noun_matches(frame.noun, t, kb.types)]
     matches = [t for t in matches if all(has_property(kb, t, a) for a in frame.adjectives)]
-    matches = [t for t in matches if not any(has_property(kb, t, a)
-                                             for a in frame.negated_adjectives)]
+    matches = [
+        t for t in matches if not any(has_property(kb, t, a) for a in frame.negated_adjectives)
+    ]
     for relation in frame.relations:
         predicate = PREPOSITIONS.get(relation.preposition, relation.preposition)
         others = ground(relation.object, kb).candidates
@@ -132,7 +164,8 @@ def noun_matches(noun: str, thing: Thing, types: TypeHierarchy) -> bool:
 
 
 def has_property(kb: KnowledgeBase, thing: Thing, adjective: str) -> bool:
-    """An adjective holds of a thing as an attribute value ("red"), a true flag or a fact ("open")."""
+    """An adjective holds of a thing as an attribute value ("red"), a true flag or a fact
+    ("open")."""
     for key, value in thing.attributes.items():
         if value == adjective or (value is True and key == adjective):
             return True

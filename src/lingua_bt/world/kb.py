@@ -1,9 +1,10 @@
 """The knowledge base: what the robot believes about its world.
 
-Objects have an id, a type from a ``TypeHierarchy`` (a query for ``object`` finds blocks), attributes
-(colour...) and a position. Relations are either stored facts (``locked(brakes)``) or computed by
-callbacks registered per predicate (``on``/``in``/``near`` from geometry), so they never go stale
-while things move. Domains own a knowledge base and keep it up to date; everything else only reads it.
+Objects have an id, a type from a ``TypeHierarchy`` (a query for ``object`` finds blocks),
+attributes (colour...) and a position. Relations are either stored facts (``locked(brakes)``) or
+computed by callbacks registered per predicate (``on``/``in``/``near`` from geometry), so they never
+go stale while things move. Domains own a knowledge base and keep it up to date; everything else
+only reads it.
 """
 
 from __future__ import annotations
@@ -66,8 +67,12 @@ class Thing:
     names: tuple[str, ...] = ()  # extra nouns it answers to ("home" for the table)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"id": self.id, "type": self.type, "attributes": dict(self.attributes),
-                "position": [round(c, 4) for c in self.position]}
+        return {
+            "id": self.id,
+            "type": self.type,
+            "attributes": dict(self.attributes),
+            "position": [round(c, 4) for c in self.position],
+        }
 
     def describe(self) -> str:
         """A short phrase for people: "red block"."""
@@ -132,6 +137,10 @@ class KnowledgeBase:
     def holds(self, predicate: str, subject: str, obj: str | None = None) -> bool:
         fn = self._computed.get(predicate)
         if fn is not None:
+            # Nothing holds of a thing that is not (or no longer) in the world: a block taken
+            # away mid-task makes its relations false instead of breaking every callback.
+            if subject not in self._things or (obj is not None and obj not in self._things):
+                return False
             return fn(self, subject, obj)
         fact = (predicate, subject) if obj is None else (predicate, subject, obj)
         return fact in self._facts
@@ -154,6 +163,7 @@ class KnowledgeBase:
 
     def snapshot(self) -> dict[str, Any]:
         """Plain-data state: objects and facts (the ``--state-json`` shape, without time)."""
-        return {"objects": [t.to_dict() for t in self._things.values()],
-                "relations": [list(f) for f in self.facts()]}
-
+        return {
+            "objects": [t.to_dict() for t in self._things.values()],
+            "relations": [list(f) for f in self.facts()],
+        }
