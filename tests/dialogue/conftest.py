@@ -1,4 +1,4 @@
-"""Shared helpers of the dialogue tests: sessions over the simulated tabletop, and a talk helper."""
+"""Fixtures of the dialogue tests: sessions over the simulated tabletop."""
 
 from __future__ import annotations
 
@@ -12,22 +12,6 @@ from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
 
 EXAMPLES = resources.files("lingua_bt") / "examples" / "tabletop"
-
-
-def talk(session: Session, *utterances: str, max_ticks: int = 5000) -> list[str]:
-    """Say each utterance, run until idle, and return what the robot said meanwhile."""
-    start = len(session.transcript)
-    for text in utterances:
-        if text.startswith("@"):
-            session.domain.directive(text)
-        else:
-            session.hear(text)
-        session.run_until_idle(max_ticks)
-    return session.said_since(start)
-
-
-def questions(lines: list[str]) -> list[str]:
-    return [line for line in lines if line.endswith("?")]
 
 
 @pytest.fixture

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from conftest import questions, talk
+from talking import questions, talk
+
 from lingua_bt.dialogue.session import Session
 
 TWO = ("@spawn block color=red on=table", "@spawn block color=blue on=table")

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from talking import talk
 
-from conftest import talk
 from lingua_bt.dialogue.session import Session
 from lingua_bt.language import frames as f
 

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import yaml
+from talking import questions, talk
 
-from conftest import questions, talk
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
 

@@ -206,9 +206,15 @@ class Session:
         return Disambiguate(subtree.task, index, grounding, self)
 
     def _on_unknown_task(self, subtree: Subtree) -> py_trees.behaviour.Behaviour | None:
-        ids = [ground(a, self.domain.kb).chosen for a in subtree.task.args]
-        if self.learning(subtree.task.name) or not all(ids):
-            return None  # asked to do what is being taught (recursion), or arguments unusable
+        if self.learning(subtree.task.name):
+            return None  # asked to do what is being taught (recursion)
+        groundings = [ground(a, self.domain.kb) for a in subtree.task.args]
+        for index, grounding in enumerate(groundings):
+            if grounding.status == "ambiguous":  # learn with the very object meant: ask first
+                return Disambiguate(subtree.task, index, grounding, self)
+        ids = [g.chosen for g in groundings]
+        if not all(ids):
+            return None  # arguments unusable: the Subtree fails with the default message
         return LearnMethod(subtree.task, ids, self)
 
     # --- understanding ------------------------------------------------------------------

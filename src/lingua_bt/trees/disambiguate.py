@@ -133,7 +133,7 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
                 self.task.verb,
                 self.task.particle,
                 tuple(args),
-                text="",
+                text=self.task.text,  # the person's words: "How do I put the block away?"
                 adverbs=self.task.adverbs,
             )
         )
