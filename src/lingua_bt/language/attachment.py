@@ -27,7 +27,7 @@ from itertools import product
 
 from lingua_bt.language.drafts import NP, PP, NPList, TaskD
 from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.tagging import closed_class
+from lingua_bt.language.wordclass import closed_class
 
 MAX_CHAIN = 3
 _SOURCE_OR_GOAL = frozenset({"to", "from", "out_of", "off", "off_of", "for"})

@@ -34,7 +34,7 @@ from lingua_bt.language.drafts import (
     TaskD,
 )
 from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.tagging import closed_class
+from lingua_bt.language.wordclass import closed_class
 
 _DIALOGUE = {
     "affirmative": F.Affirmative,
@@ -180,6 +180,10 @@ class Builder:
                 prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
         else:
             prop = {"adjective": pred.value}
+        items = _resolved(subject) if isinstance(subject, F.Anaphora) else subject
+        if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
+            checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in items.items)
+            return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
         return F.Assertion(subject, prop, negated=c.negated, told=c.told)
 
     # ---- tasks ---------------------------------------------------------------------------------
@@ -209,7 +213,8 @@ class Builder:
         args: list[F.Frame] = [self.obj(o) for o in t.objs]
         for frame in args:
             self.mentions.append(Mention(frame, t.start, True))
-        if not t.objs and self._elliptic(t, bool(previous)):
+        prepositional = bool(verb_pps) and verb_pps[0].prep == "of"  # "dispose of X" has no object
+        if not t.objs and not prepositional and self._elliptic(t, bool(previous)):
             antecedent = _resolved(previous[-1].frame) if previous else self.topic
             args.insert(0, F.Anaphora("", antecedent))
         for pp in verb_pps:

@@ -35,8 +35,9 @@ from lingua_bt.language.drafts import NP, NPList
 from lingua_bt.language.lexicon import Lexicon, default_lexicon
 from lingua_bt.language.search import LatticeParser
 from lingua_bt.language.semantics import Semantics
-from lingua_bt.language.tagging import Alt, prepare, tag
+from lingua_bt.language.tagging import Alt, tag
 from lingua_bt.language.tokens import Token, tokenize
+from lingua_bt.language.wordclass import prepare
 
 SCORER_WEIGHT = 10.0
 FRAGMENT_PENALTY = 3.0

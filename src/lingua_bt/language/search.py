@@ -14,10 +14,11 @@ Besides the lattice, the search may insert a GLUE token (a missing conjunction: 
 it
 into the bowl") before a word that can be a verb, at a cost.
 
-The work is bounded three times: at most ``max_results`` complete parses, at most ``max_expansions``
-node expansions, and, before the first parse, at most ``STALL_EXPANSIONS`` expansions without any
-reading getting further into the sentence (failing input is cheap); the caller scores the complete
-parses it gets.
+The work is bounded three times: at most ``max_results`` complete parses, at most
+``max_expansions`` node expansions (by default growing with the length), and, before the first
+parse, at most a stall budget (``STALL_EXPANSIONS`` plus ``STALL_PER_WORD`` per word) of expansions
+without any reading getting further into the sentence (failing input is cheap); the caller scores
+the complete parses it gets.
 """
 
 from __future__ import annotations
@@ -36,6 +37,11 @@ GLUE_COST = 1.6
 # has been found: the search is stuck before a word it cannot fit (a failing sentence would
 # otherwise spend the whole budget re-ordering readings of the words before it).
 STALL_EXPANSIONS = 300
+# ... plus this many per word: a long utterance has more readings of its earlier clauses to try
+# before the best one gets past a hard spot, and failing short input stays cheap.
+STALL_PER_WORD = 10
+BASE_EXPANSIONS = 500  # the total budget, likewise growing with the length
+EXPANSIONS_PER_WORD = 30
 
 
 @dataclass(frozen=True)
@@ -112,7 +118,7 @@ class LatticeParser:
         self,
         lattice: list[list[Alt]],
         max_results: int = 4,
-        max_expansions: int = 700,
+        max_expansions: int | None = None,
         glue_before: set[int] | None = None,
     ) -> SearchOutcome:
         """Best-first search for up to ``max_results`` complete parses of the lattice."""
@@ -126,8 +132,11 @@ class LatticeParser:
         expansions = 0
         advanced_at = 0  # expansion count when ``furthest`` last grew
         table = self._states
+        stall = STALL_EXPANSIONS + STALL_PER_WORD * n
+        if max_expansions is None:
+            max_expansions = BASE_EXPANSIONS + EXPANSIONS_PER_WORD * n
         while heap and expansions < max_expansions and len(parses) < max_results:
-            if not parses and expansions - advanced_at > STALL_EXPANSIONS:
+            if not parses and expansions - advanced_at > stall:
                 break
             cost, _, _, pos, states, values, glued = heapq.heappop(heap)
             expansions += 1

@@ -7,26 +7,34 @@ normalised value the semantics needs (lemma, canonical preposition, number, card
 (lower = likelier). The parser's search walks the lattice best-first, so tagging never commits to a
 reading; it only orders them.
 
-Sources, in this order: hand-written closed-class words (``data/closed_class.yaml``), then the
-WordNet
-lexicon's open-class readings, then a noun fallback for unknown words (costly: a name like "xbox" is
-only accepted where the grammar wants a noun). Costs come from the lexicon's weights plus a few
-contextual preferences that need only the neighbouring words (a verb is likely at the start of a
-clause, a noun after a determiner, "and" before a verb joins tasks rather than nouns).
+Sources, in this order: hand-written closed-class words (``wordclass.py`` over
+``data/closed_class.yaml``), then the WordNet lexicon's open-class readings, then a noun fallback
+for unknown words (costly: a name like "xbox" is only accepted where the grammar wants a noun).
+Costs come from the lexicon's weights plus contextual preferences that need only the neighbouring
+words: a verb is likely at the start of a clause, a noun after a determiner, "and" before a verb
+joins tasks rather than nouns, "of" after a clause-initial verb is that verb's preposition, "by"
+before an -ing verb starts a means clause, a serial "go" before a verb may be skipped.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from functools import lru_cache
-from importlib.resources import files
 from typing import Any
-
-import yaml
 
 from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.tokens import Token
+from lingua_bt.language.wordclass import (
+    BE_AFTER,
+    BREAK_WORDS,
+    ClosedClass,
+    clause_verb_before,
+    closed_class,
+    duration_ahead,
+    is_number,
+    likely_verb,
+    number_value,
+    verb_before,
+)
 
 UNKNOWN_NOUN_COST = 2.5
 FALLBACK_NOUN_COST = 3.5
@@ -48,7 +56,6 @@ _FORM_TERMS = {
     "RBR": "ADV",
     "RBS": "ADV",
 }
-_BE_AFTER = {"it", "that", "there", "what", "here", "where", "who", "he", "she", "this", "which"}
 _CLAUSE_BREAK = {
     "COMMA",
     "AND",
@@ -107,6 +114,19 @@ _ALSO_OPEN = {
     "lastly",
 }
 
+_SERIAL_VERBS = {"go", "come"}
+# Prepositions that also stand alone as adverbs of place ("the ice cream inside").
+_LOCATIVE_ADVERBS = {
+    "inside",
+    "outside",
+    "underneath",
+    "beneath",
+    "below",
+    "above",
+    "behind",
+    "near",
+}
+STRANDED_COST = 2.0
 # Prepositions/particles that can also be adjectives ("the off button", "the tv is off").
 _ADJ_ONLY = {"on", "off", "out", "down", "up", "inside", "outside", "over"}
 
@@ -122,101 +142,6 @@ class Alt:
     cost: float
     info: Any = None  # cardinality (kind, n), number value, seconds per time unit...
     unknown: bool = False
-
-
-@dataclass(frozen=True)
-class ClosedClass:
-    """The closed-class data, indexed by first word: entry -> [(terminal, value, form, info)]."""
-
-    entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]]
-    by_first: dict[str, list[tuple[str, ...]]]
-    data: dict[str, Any]
-
-    def words(self, section: str) -> set[str]:
-        value = self.data.get(section) or ()
-        return set(value)
-
-
-@lru_cache(maxsize=1)
-def closed_class() -> ClosedClass:
-    """Load ``closed_class.yaml`` once."""
-    text = files("lingua_bt.language.data").joinpath("closed_class.yaml").read_text("utf-8")
-    data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]] = {}
-
-    def add(phrase: str, term: str | None, value: str, form: str, info: Any = None) -> None:
-        key = tuple(str(phrase).split())
-        entries.setdefault(key, []).append((term, value, form, info))
-
-    for word, card in data["determiners"].items():
-        add(word, "DET", word, "determiner", tuple(card))
-    for word, det in data["pronoun_nouns"].items():
-        add(word, "PN", word, "pronoun_noun", det)
-    for word in data["pronouns"]:
-        add(
-            word,
-            "PRON",
-            {"they": "them", "themselves": "them", "itself": "it"}.get(word, word),
-            "pronoun",
-        )
-    for word, kind in data["possessives"].items():
-        add(word, "POSS", word, "possessive", kind)
-    for word in data["you"]:
-        add(word, "YOU", "you", "you")
-    for word in data["speaker"]:
-        add(word, "ME", "me", "speaker")
-    for word, canon in data["prepositions"].items():
-        add(word, "OF" if word == "of" else "PREP", canon, "preposition")
-    for word in data["particles"]:
-        add(word, "PART", word, "particle")
-    for word, kind in data["conjunctions"].items():
-        term = "AND" if kind == "and" else "OR"
-        add(word, term, kind, "conjunction")
-        add(word, "NP" + term, kind, "conjunction")
-    for word in data["then_words"]:
-        add(word, "THEN", "then", "then")
-    for word, n in data["numbers"].items():
-        add(word, "NUM", str(n), "number", n)
-    for word, n in data["frequencies"].items():
-        add(word, "FREQ", str(n), "frequency", n)
-    for word, term in data["control"].items():
-        add(word, term, str(word), "control")
-        if term == "COMMA":
-            add(word, "NPCOMMA", ",", "control")
-    for word in data["fillers"]:
-        add(word, None, str(word), "filler")
-    for word, seconds in data["time_units"].items():
-        add(word, "TIMEUNIT", str(word), "time_unit", seconds)
-    for word, kind in data["dialogue"].items():
-        add(word, "DIALOG", kind, "dialogue")
-    by_first: dict[str, list[tuple[str, ...]]] = {}
-    for key in entries:
-        by_first.setdefault(key[0], []).append(key)
-    for keys in by_first.values():
-        keys.sort(key=len, reverse=True)
-    return ClosedClass(entries, by_first, data)
-
-
-def prepare(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
-    """Join ("re-arrange" -> "rearrange") or split ("x-box" -> "x" "box") unknown hyphenated."""
-    out: list[Token] = []
-    for tok in tokens:
-        word = tok.text
-        if word == "'s" and out and out[-1].text in _BE_AFTER:
-            out.append(Token("is", tok.start, tok.end))
-            continue
-        if "-" in word and not lexicon.is_word(word) and word not in closed_class().by_first:
-            joined = word.replace("-", "")
-            if lexicon.is_word(joined):
-                out.append(Token(joined, tok.start, tok.end))
-                continue
-            pos = tok.start
-            for part in word.split("-"):
-                out.append(Token(part, pos, pos + len(part)))
-                pos += len(part) + 1
-            continue
-        out.append(tok)
-    return out
 
 
 def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
@@ -238,14 +163,14 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
             for term, value, form, info in cc.entries[key]:
                 alts.extend(_closed_alts(term, value, form, info, key, i, words, lexicon, bonus))
         if word == "'s":
-            if prev in _BE_AFTER:
+            if prev in BE_AFTER:
                 alts.append(Alt("BE", 1, "is", "control", 0.0))
             else:
                 alts.append(Alt("GEN", 1, "'s", "genitive", 0.0))
                 alts.append(Alt("PLURAL_S", 1, "s", "plural", 0.8))
                 alts.append(Alt("BE", 1, "is", "control", 1.5))
-        elif _is_number(word):
-            number = _number(word)
+        elif is_number(word):
+            number = number_value(word)
             term = (
                 "TNUM"
                 if nxt in ("times", "time")
@@ -258,9 +183,15 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
             alts.extend(
                 a for a in _open_alts(word, i, words, lexicon, penalty=1.5) if a.term == "ADJ"
             )
-        elif (not closed_here or word in _ALSO_OPEN) and not _is_number(word):
+        elif (not closed_here or word in _ALSO_OPEN) and not is_number(word):
             alts.extend(_open_alts(word, i, words, lexicon, penalty=1.0 if closed_here else 0.0))
             alts.extend(_compound_alts(i, words, lexicon))
+        if closed_here and (not nxt or nxt in BREAK_WORDS) and word in _LOCATIVE_ADVERBS:
+            # "grab the ice cream inside": a preposition with no object says where, already known
+            alts.append(Alt(None, 1, word, "stranded", STRANDED_COST))
+        if word in _SERIAL_VERBS and nxt not in cc.by_first and likely_verb(nxt, lexicon):
+            # "go get the cup": the serial "go" with no destination is not a task of its own
+            alts.append(Alt(None, 1, word, "serial", 0.3))
         if not alts and word[0].isalnum():
             alts.append(Alt("NOUN", 1, word, "NN", UNKNOWN_NOUN_COST, unknown=True))
         _contextual(alts, i, words, lattice)
@@ -293,7 +224,7 @@ def _closed_alts(
         # alone, "stop"/"try"/"done" are dialogue words; inside a longer utterance ordinary words
         cost += 1.0 if sum(1 for w in words if w[0].isalnum()) > length else -1.0
     if term in ("AND", "NPAND", "OR", "NPOR", "COMMA", "NPCOMMA"):
-        verb_next = _likely_verb(nxt, lexicon)
+        verb_next = likely_verb(nxt, lexicon)
         wants_task = term in ("AND", "OR", "COMMA")
         cost += 0.0 if wants_task == verb_next else 0.6
         if key[0] in ("and", "or") and i >= 2 and words[i - 2] == ",":
@@ -304,26 +235,33 @@ def _closed_alts(
     if term == "PN" and key == ("that",):
         cost += 0.2
     if term == "PART" or (term == "PREP" and key[0] in closed_class().words("particles")):
-        verb = _verb_before(words, i, lexicon)
+        verb = verb_before(words, i, lexicon)
         phrasal = verb is not None and lexicon.phrasal(verb, key[0])
         if term == "PART":
             cost += 0.0 if phrasal else (1.0 if verb is not None else 3.0)
-        elif phrasal and words[i - 1 : i] and _verb_before(words, i, lexicon, 1):
+        elif phrasal and words[i - 1 : i] and verb_before(words, i, lexicon, 1):
             cost += 0.3
     out = [Alt(term, length, value, form, cost, info)]
-    if key == ("to",) and _likely_verb(nxt, lexicon):
+    if key == ("to",) and likely_verb(nxt, lexicon):
         # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
         out.append(Alt("TOV", 1, "to", "control", 0.8))
+    if key == ("of",) and clause_verb_before(words, i, lexicon):
+        # "dispose of the cans and bottles": "of" after a clause-initial verb is that verb's
+        # preposition, taking a whole list, not a noun's "of" ("a bag of chips")
+        out.append(Alt("PREP", 1, "of", "preposition", 0.3))
+    if key == ("by",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
+        # "open it by pulling the handle": a means clause, done first
+        out.append(Alt("BY", 1, "by", "control", 0.0))
     if key == ("and",) and term == "AND":
         out.append(Alt("CAND", 1, "and", "conjunction", 0.5))
     if (
         key in (("after",), ("in",), ("within",))
         and term in ("WHEN", "PREP")
-        and _duration_ahead(words, i + 1)
+        and duration_ahead(words, i + 1)
     ):
         out.append(Alt("DELAY", 1, key[0], "control", -0.5))
     if key == ("for",):
-        ahead = _duration_ahead(words, i + 1)
+        ahead = duration_ahead(words, i + 1)
         if term == "FOR":
             out = [Alt("FOR", 1, "for", "control", 0.0 if ahead else 3.0)]
         elif term == "PREP" and ahead:
@@ -414,7 +352,7 @@ def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Al
 
 def _noun_may_follow(word: str, lexicon: Lexicon, cc: ClosedClass) -> bool:
     """Whether ``word`` can head a noun phrase: a noun reading, or unknown (a name)."""
-    if not word or not word[0].isalnum() or _is_number(word):
+    if not word or not word[0].isalnum() or is_number(word):
         return False
     readings = lexicon.readings(word)
     if readings:
@@ -455,45 +393,3 @@ def _dedupe(alts: list[Alt]) -> list[Alt]:
         if key not in best or a.cost < best[key].cost:
             best[key] = a
     return sorted(best.values(), key=lambda a: a.cost)
-
-
-def _likely_verb(word: str, lexicon: Lexicon) -> bool:
-    """Whether a word's likeliest open-class reading (near the top) is a base-form verb."""
-    if not word:
-        return False
-    readings = lexicon.readings(word)
-    if not readings:
-        return False
-    top = readings[0].weight
-    return any(r.form in ("VB", "VBP") and r.weight >= top - 0.7 for r in readings)
-
-
-def _verb_before(words: list[str], i: int, lexicon: Lexicon, window: int = 5) -> str | None:
-    """The lemma of the nearest word before ``i`` (within ``window``) that can be a base verb."""
-    for j in range(i - 1, max(-1, i - 1 - window), -1):
-        for r in lexicon.readings(words[j]):
-            if r.pos == "verb" and r.form in ("VB", "VBP", "VBG"):
-                return r.lemma
-        if words[j] in (",", "and", "then", "or"):
-            return None
-    return None
-
-
-def _duration_ahead(words: list[str], j: int) -> bool:
-    """True when "for" starts a duration: "for 30 minutes", "for an hour", "for half a minute"."""
-    units = closed_class().data["time_units"]
-    return any(w in units for w in words[j : j + 4])
-
-
-def _is_number(word: str) -> bool:
-    return word[:1].isdigit() and all(c.isdigit() or c in "./" for c in word)
-
-
-def _number(word: str) -> float:
-    try:
-        if "/" in word:
-            a, b = word.split("/", 1)
-            return float(a) / float(b)
-        return float(word)
-    except (ValueError, ZeroDivisionError):
-        return math.nan

@@ -81,6 +81,9 @@ prepositions:
   towards: to
   toward: to
   from: "from"
+  from inside: "from"
+  from inside of: "from"
+  from within: "from"
   out of: "out_of"
   over to: to
   "off": "off"
@@ -245,10 +248,13 @@ control:
   check if: ENSURE
   be sure that: ENSURE
   using: USING
+  so that: PURPOSE
+  so: PURPOSE
+  in order that: PURPOSE
 
 # Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
 fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
-          "robot", "okay now", "go ahead and", "can you", "could you", "would you", "will you",
+          "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
           "i want you to", "i would like you to", "you should", "you need to", "you must", "try to",
           "make sure to", "be sure to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",

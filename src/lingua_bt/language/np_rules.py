@@ -1,0 +1,221 @@
+"""Semantics of noun phrases: the grammar rules ``obj``, ``np``, ``core``, ``det``, ``head``...
+
+Mixed into ``Semantics`` like ``ConditionRules``. A noun phrase becomes an ``NP`` draft with its
+span, head lemma (compound nouns joined), adjectives, determiner and cardinality, possessor, and
+its prepositional phrases and relative clauses still unattached (``build.py`` and
+``attachment.py`` decide where each PP belongs). Several noun phrases joined by "and"/"or" become an
+``NPList``. A pronoun-like noun ("this", "all", "both") standing alone is an object whose
+determiner says how many are meant.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lark import Token
+
+from lingua_bt.language.conditions import _end, _pos
+from lingua_bt.language.drafts import NP, PP, NPList, Pred
+from lingua_bt.language.tagging import Alt
+from lingua_bt.language.wordclass import closed_class
+
+
+class NounPhraseRules:
+    """Transformer methods for noun phrases; the host class provides ``alt`` and ``text``."""
+
+    words: list[str]
+
+    def alt(self, tok: Token) -> Alt:
+        raise NotImplementedError
+
+    def text(self, start: int, end: int) -> str:
+        raise NotImplementedError
+
+    def _negated(self, c: list[Any]) -> bool:
+        return any(isinstance(t, Token) and t.type == "NOT" for t in c)
+
+    # ---- noun phrases --------------------------------------------------------------------------
+
+    def obj(self, c: list[Any]) -> NP | NPList:
+        items = [x for x in c if isinstance(x, NP)]
+        if len(items) == 1:
+            return items[0]
+        conns = [x for x in c if isinstance(x, str)]
+        connective = "or" if "or" in conns else "and"
+        start, end = items[0].start, items[-1].end
+        return NPList(items, connective, start, end, self.text(start, end))
+
+    def npconj(self, c: list[Token]) -> str:
+        return "or" if any(t.type == "NPOR" for t in c) else "and"
+
+    def np(self, c: list[Any]) -> NP:
+        np: NP = c[0]
+        np.core_end = np.end
+        for x in c[1:]:
+            if isinstance(x, PP):
+                np.pps.append(x)
+                np.end = max(np.end, x.end)
+            elif isinstance(x, tuple):  # relative clause
+                negated, pred = x
+                np.rels.append((negated, pred))
+                np.end = max(np.end, pred.end)
+        np.text = self.text(np.start, np.end)
+        return np
+
+    def core(self, c: list[Any]) -> NP:
+        det = c[0] if isinstance(c[0], dict) else None
+        mods = [x for x in c if isinstance(x, Token)]
+        head: NP = c[-1]
+        if head.kind == "pn" and not det and not mods:
+            return self._pron_noun(head)
+        if head.kind == "pn":
+            head.kind = "object"
+        if det:
+            head.det, head.card, head.number = det["det"], det["card"], det["number"]
+        head.adjectives = [self._adjective(t) for t in mods] + head.adjectives
+        head.start = min(
+            [head.start, *(_pos(t) for t in mods), det["start"] if det else head.start]
+        )
+        head.text = self.text(head.start, head.end)
+        return head
+
+    def _adjective(self, tok: Token) -> str:
+        if tok.type == "ADJ":
+            return str(self.alt(tok).value)
+        return self.words[_pos(tok)]
+
+    def genitive(self, c: list[Any]) -> NP:
+        owner: NP = c[0]
+        head: NP = c[-1]
+        head.adjectives = [self._adjective(t) for t in c[2:-1] if isinstance(t, Token)]
+        head.possessor = owner
+        head.start = owner.start
+        head.det = owner.det if owner.det in ("the", "a", "an", "this", "that") else head.det
+        head.text = self.text(head.start, head.end)
+        return head
+
+    def possessive(self, c: list[Any]) -> NP:
+        tok: Token = c[0]
+        head: NP = c[-1]
+        head.adjectives = [self._adjective(t) for t in c[1:-1] if isinstance(t, Token)]
+        kind = self.alt(tok).info
+        word = tok.value
+        if kind == "agent":
+            head.possessor = NP("you", _pos(tok), _end(tok), word="you")
+        elif kind == "speaker":
+            head.possessor = NP("me", _pos(tok), _end(tok), word="me")
+        else:
+            head.possessor = NP("pronoun", _pos(tok), _end(tok), word=word)
+        head.det = word
+        head.start = _pos(tok)
+        head.text = self.text(head.start, head.end)
+        return head
+
+    def pronoun(self, c: list[Token]) -> NP:
+        t = c[0]
+        return NP("pronoun", _pos(t), _end(t), word=t.value, text=self.words[_pos(t)])
+
+    def you(self, c: list[Token]) -> NP:
+        return NP("you", _pos(c[0]), _end(c[0]), word="you", text="you")
+
+    def me(self, c: list[Token]) -> NP:
+        return NP("me", _pos(c[0]), _end(c[0]), word="me", text=self.words[_pos(c[0])])
+
+    def _pron_noun(self, head: NP) -> NP:
+        word = head.lemma
+        if word in ("that", "it"):
+            return NP("pronoun", head.start, head.end, word=word, text=word)
+        det = head.det
+        np = NP(
+            "object",
+            head.start,
+            head.end,
+            nouns=[word],
+            lemma=word,
+            text=word,
+            det=word if word in ("this", "these", "those", "all", "both", "some", "any") else None,
+        )
+        np.card = _DET_CARD.get(str(det))
+        np.det = np.det if np.det is not None else None
+        return np
+
+    def det(self, c: list[Token]) -> dict[str, Any]:
+        dets = [t for t in c if t.type in ("DET", "PN")]
+        nums = [t for t in c if t.type == "NUM"]
+        det = dets[0].value if dets else None
+        number = _int(self.alt(nums[0]).info) if nums else None
+        card = tuple(self.alt(dets[0]).info) if dets and self.alt(dets[0]).info else None
+        if number is not None and (det is None or det in ("the", "these", "those", "all")):
+            card = ("count" if det is None else "exact", number)
+        return {"det": det, "card": card, "number": number, "start": _pos(c[0])}
+
+    def head(self, c: list[Token]) -> NP:
+        nouns = [t for t in c if t.type == "NOUN"]
+        plural = any(t.type == "PLURAL_S" for t in c) or self.alt(nouns[-1]).form == "NNS"
+        surface = [
+            self.words[_pos(t)] if self.alt(t).length == 1 else self.alt(t).value
+            for t in nouns[:-1]
+        ]
+        lemma = " ".join([*surface, str(self.alt(nouns[-1]).value)])
+        start, end = _pos(nouns[0]), max(_end(t) for t in c)
+        unknown = any(self.alt(t).unknown for t in nouns)
+        return NP(
+            "object",
+            start,
+            end,
+            nouns=[str(self.alt(t).value) for t in nouns],
+            lemma=lemma,
+            plural=plural,
+            text=self.text(start, end),
+            unknown=unknown,
+        )
+
+    def head_pn(self, c: list[Token]) -> NP:
+        t = c[0]
+        return NP(
+            "pn",
+            _pos(t),
+            _end(t),
+            nouns=[t.value],
+            lemma=t.value,
+            text=t.value,
+            plural=t.value.endswith("s"),
+            det=self.alt(t).info,
+        )
+
+    def rel_be(self, c: list[Any]) -> tuple[bool, Pred]:
+        pred: Pred = c[-1]
+        return (self._negated(c), pred)
+
+    def rel_verb(self, c: list[Any]) -> tuple[bool, Pred]:
+        return (False, Pred("verb", self.alt(c[1]).value, args=c[2], end=c[2].end or _end(c[1])))
+
+    def rel_do_not(self, c: list[Any]) -> tuple[bool, Pred]:
+        return (True, Pred("verb", self.alt(c[3]).value, args=c[4], end=c[4].end or _end(c[3])))
+
+
+_DET_CARD: dict[str, tuple[str, int | None]] = {
+    k: tuple(v)
+    for k, v in closed_class().data["determiners"].items()  # type: ignore[misc]
+}
+_DET_CARD.update(
+    {
+        "all": ("all", None),
+        "any": ("any", None),
+        "both": ("exact", 2),
+        "this": ("exact", 1),
+        "that": ("exact", 1),
+        "these": ("all", None),
+        "those": ("all", None),
+        "one": ("exact", 1),
+        "the": ("exact", 1),
+    }
+)
+
+
+def _int(value: Any) -> int | None:
+    try:
+        n = int(float(value))
+    except (TypeError, ValueError):
+        return None
+    return n if n >= 0 else None

@@ -1,0 +1,196 @@
+"""Closed-class words and word-level tests: what the tagger knows besides the lexicon.
+
+``closed_class()`` loads the hand-written ``data/closed_class.yaml`` once and indexes its entries
+(single words and phrases: "next to", "as soon as") by their first word, each with the grammar
+terminal it stands for. ``prepare`` repairs tokens before tagging (hyphenation, "'s" after a
+pronoun, fused phrasal verbs such as "pickup"). The small predicates at the end answer questions
+about a neighbouring word ("is it likely a verb?", "does a duration follow?") so the tagger can
+adjust a reading's cost from its context without committing to anything.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
+from typing import Any
+
+import yaml
+
+from lingua_bt.language.lexicon import Lexicon
+from lingua_bt.language.tokens import Token
+
+# Words after which a clause may start (a fused phrasal verb is split only there).
+BREAK_WORDS = {",", "and", "then", "or", ";", "."}
+# "'s" after these is "is", not a genitive.
+BE_AFTER = {"it", "that", "there", "what", "here", "where", "who", "he", "she", "this", "which"}
+
+
+@dataclass(frozen=True)
+class ClosedClass:
+    """The closed-class data, indexed by first word: entry -> [(terminal, value, form, info)]."""
+
+    entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]]
+    by_first: dict[str, list[tuple[str, ...]]]
+    data: dict[str, Any]
+
+    def words(self, section: str) -> set[str]:
+        value = self.data.get(section) or ()
+        return set(value)
+
+
+@lru_cache(maxsize=1)
+def closed_class() -> ClosedClass:
+    """Load ``closed_class.yaml`` once."""
+    text = files("lingua_bt.language.data").joinpath("closed_class.yaml").read_text("utf-8")
+    data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    entries: dict[tuple[str, ...], list[tuple[str | None, str, str, Any]]] = {}
+
+    def add(phrase: str, term: str | None, value: str, form: str, info: Any = None) -> None:
+        key = tuple(str(phrase).split())
+        entries.setdefault(key, []).append((term, value, form, info))
+
+    for word, card in data["determiners"].items():
+        add(word, "DET", word, "determiner", tuple(card))
+    for word, det in data["pronoun_nouns"].items():
+        add(word, "PN", word, "pronoun_noun", det)
+    for word in data["pronouns"]:
+        add(
+            word,
+            "PRON",
+            {"they": "them", "themselves": "them", "itself": "it"}.get(word, word),
+            "pronoun",
+        )
+    for word, kind in data["possessives"].items():
+        add(word, "POSS", word, "possessive", kind)
+    for word in data["you"]:
+        add(word, "YOU", "you", "you")
+    for word in data["speaker"]:
+        add(word, "ME", "me", "speaker")
+    for word, canon in data["prepositions"].items():
+        add(word, "OF" if word == "of" else "PREP", canon, "preposition")
+    for word in data["particles"]:
+        add(word, "PART", word, "particle")
+    for word, kind in data["conjunctions"].items():
+        term = "AND" if kind == "and" else "OR"
+        add(word, term, kind, "conjunction")
+        add(word, "NP" + term, kind, "conjunction")
+    for word in data["then_words"]:
+        add(word, "THEN", "then", "then")
+    for word, n in data["numbers"].items():
+        add(word, "NUM", str(n), "number", n)
+    for word, n in data["frequencies"].items():
+        add(word, "FREQ", str(n), "frequency", n)
+    for word, term in data["control"].items():
+        add(word, term, str(word), "control")
+        if term == "COMMA":
+            add(word, "NPCOMMA", ",", "control")
+    for word in data["fillers"]:
+        add(word, None, str(word), "filler")
+    for word, seconds in data["time_units"].items():
+        add(word, "TIMEUNIT", str(word), "time_unit", seconds)
+    for word, kind in data["dialogue"].items():
+        add(word, "DIALOG", kind, "dialogue")
+    by_first: dict[str, list[tuple[str, ...]]] = {}
+    for key in entries:
+        by_first.setdefault(key[0], []).append(key)
+    for keys in by_first.values():
+        keys.sort(key=len, reverse=True)
+    return ClosedClass(entries, by_first, data)
+
+
+def prepare(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
+    """Join ("re-arrange" -> "rearrange") or split ("x-box" -> "x" "box") unknown hyphenated."""
+    out: list[Token] = []
+    for tok in tokens:
+        word = tok.text
+        if word == "'s" and out and out[-1].text in BE_AFTER:
+            out.append(Token("is", tok.start, tok.end))
+            continue
+        split = _fused_phrasal(word, lexicon) if not out or out[-1].text in BREAK_WORDS else None
+        if split is not None:  # "pickup books": a clause-initial fused phrasal verb
+            verb, particle = split
+            cut = tok.start + len(verb)
+            out.extend((Token(verb, tok.start, cut), Token(particle, cut, tok.end)))
+            continue
+        if "-" in word and not lexicon.is_word(word) and word not in closed_class().by_first:
+            joined = word.replace("-", "")
+            if lexicon.is_word(joined):
+                out.append(Token(joined, tok.start, tok.end))
+                continue
+            pos = tok.start
+            for part in word.split("-"):
+                out.append(Token(part, pos, pos + len(part)))
+                pos += len(part) + 1
+            continue
+        out.append(tok)
+    return out
+
+
+def _fused_phrasal(word: str, lexicon: Lexicon) -> tuple[str, str] | None:
+    """ "pickup" -> ("pick", "up"): a word with no verb reading that is a phrasal verb run together.
+
+    Only where a clause starts (the caller checks), where an imperative verb is expected; the
+    noun "pickup" elsewhere ("the pickup truck") is left alone."""
+    if any(r.pos == "verb" for r in lexicon.readings(word)):
+        return None
+    for particle in closed_class().data["particles"]:
+        verb = word[: -len(particle)]
+        if (
+            word.endswith(particle)
+            and len(verb) >= 2
+            and any(r.pos == "verb" and r.form == "VB" for r in lexicon.readings(verb))
+            and lexicon.phrasal(verb, particle)
+        ):
+            return verb, particle
+    return None
+
+
+def likely_verb(word: str, lexicon: Lexicon) -> bool:
+    """Whether a word's likeliest open-class reading (near the top) is a base-form verb."""
+    if not word:
+        return False
+    readings = lexicon.readings(word)
+    if not readings:
+        return False
+    top = readings[0].weight
+    return any(r.form in ("VB", "VBP") and r.weight >= top - 0.7 for r in readings)
+
+
+def verb_before(words: list[str], i: int, lexicon: Lexicon, window: int = 5) -> str | None:
+    """The lemma of the nearest word before ``i`` (within ``window``) that can be a base verb."""
+    for j in range(i - 1, max(-1, i - 1 - window), -1):
+        for r in lexicon.readings(words[j]):
+            if r.pos == "verb" and r.form in ("VB", "VBP", "VBG"):
+                return r.lemma
+        if words[j] in (",", "and", "then", "or"):
+            return None
+    return None
+
+
+def clause_verb_before(words: list[str], i: int, lexicon: Lexicon) -> bool:
+    """Whether the word before ``i`` starts a clause and is likeliest a base-form verb."""
+    if i == 0 or (i >= 2 and words[i - 2] not in BREAK_WORDS):
+        return False
+    return likely_verb(words[i - 1], lexicon)
+
+
+def duration_ahead(words: list[str], j: int) -> bool:
+    """True when "for" starts a duration: "for 30 minutes", "for an hour", "for half a minute"."""
+    units = closed_class().data["time_units"]
+    return any(w in units for w in words[j : j + 4])
+
+
+def is_number(word: str) -> bool:
+    return word[:1].isdigit() and all(c.isdigit() or c in "./" for c in word)
+
+
+def number_value(word: str) -> float:
+    try:
+        if "/" in word:
+            a, b = word.split("/", 1)
+            return float(a) / float(b)
+        return float(word)
+    except (ValueError, ZeroDivisionError):
+        return math.nan
