@@ -61,6 +61,11 @@ CASES: dict[str, f.Frame] = {
                                task("pick_up", the("block"), particle="up")),
     "told": f.Assertion(the("block"), {"adjective": "red"}, told=True),
     "statement": f.Statement("is", (f.ObjectFrame("this", determiner="this"), the("kitchen"))),
+    "goal": f.Assertion(the("xbox"), {"preposition": "next_to", "object": the("tv")}),
+    "conjoined condition": f.If(
+        f.Sequence((f.Assertion(f.Anaphora("it"), {"adjective": "disposable"}, negated=True),
+                    f.Assertion(f.Anaphora("it"), {"preposition": "on", "object": the("floor")}))),
+        task("put_on", f.Anaphora("it"), the("table"))),
 }
 
 

@@ -14,6 +14,7 @@ while / until / n×   ``Loop``
 for 30 minutes       ``ForDuration``
 statement            ``Subtree`` of the statement's method ("is")
 told assertion       ``Tell``
+goal assertion       ``Check`` ("make sure the tv is on")
 ===================  =============================================================
 
 Compiling is pure: nothing here touches a robot; nodes bind to one at ``setup``.
@@ -55,8 +56,9 @@ def compile_frame(frame: f.Frame) -> Behaviour:
         return Loop(compile_frame(frame.body), "repeat", times=frame.times)
     if isinstance(frame, f.ForDuration):
         return ForDuration(compile_frame(frame.body), frame.seconds)
-    if isinstance(frame, f.Assertion) and frame.told:
-        return Tell(frame)
+    if isinstance(frame, f.Assertion):
+        # said as a fact, the robot believes it; as a goal ("make sure C"), it checks it
+        return Tell(frame) if frame.told else Check(frame)
     if isinstance(frame, f.Not) and isinstance(frame.child, f.Task):
         return Prohibit(frame.child)
     raise Unparseable(f"I understood that, but it is not something I can do: {frame.type}.")
@@ -66,8 +68,7 @@ def is_program(frame: f.Frame) -> bool:
     """Whether a frame compiles to a tree (dialogue words, questions and bare objects do not)."""
     return not isinstance(frame, (f.ObjectFrame, f.Anaphora, f.Affirmative, f.Negative,
                                   f.Terminal, f.Question, f.Forget, f.Cancel, f.SetFrame,
-                                  f.Agent, f.Speaker)) and not (
-        isinstance(frame, f.Assertion) and not frame.told)
+                                  f.Agent, f.Speaker))
 
 
 def _sequence(children: list[Behaviour]) -> Behaviour:
