@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -19,7 +18,6 @@ from lingua_bt.interfaces.web.app import RateLimiter, create_app
 from lingua_bt.interfaces.web.robot import ServedRobot
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "src" / "lingua_bt" / "examples"
-EXAMPLE_METHODS = EXAMPLES / "tabletop" / "methods"
 
 # The block-sorting dialogue typed into the viewer (one constant, shared by the API, server and
 # browser tests): the whole teaching dialogue of scenarios.md section 1, the shipped script, played
@@ -39,13 +37,6 @@ def sorted_blocks(world: dict) -> bool:
     held = {(r[1], r[2]) for r in world["relations"] if r[0] == "in"}
     want = {"red": "bin", "blue": "box"}
     return bool(colour) and all((b, want[c]) in held for b, c in colour.items() if c in want)
-
-
-@pytest.fixture
-def methods_dir(tmp_path: Path) -> Path:
-    target = tmp_path / "methods"
-    shutil.copytree(EXAMPLE_METHODS, target)
-    return target
 
 
 @pytest.fixture
