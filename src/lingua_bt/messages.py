@@ -151,6 +151,11 @@ def achieve_all(goals: Sequence[str]) -> str:
     return _and_list(goals)
 
 
+def plan_found(goal: str, steps: Sequence[str]) -> str:
+    """ "I need to get to the bell first: I'll unlock the brakes, then drive to the bell." """
+    return f"I need to {goal} first: I'll {', then '.join(steps)}."
+
+
 def step_failed_in_plan(why: str) -> str:
     return why if why.endswith((".", "!", "?")) else why + "."
 

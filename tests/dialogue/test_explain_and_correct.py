@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import pytest
 from talking import talk
 
 from lingua_bt.dialogue.session import Session
@@ -67,11 +66,6 @@ def test_cancel_stops_everything_running(example_session: Session) -> None:
     assert not session.domain.kb["gripper"].attributes["moving"]
 
 
-@pytest.mark.xfail(
-    reason="parser: with the world scorer 'stop' reads as Task(stop) (a known primitive), not "
-    "Cancel (frames.md); plain parse gives Cancel",
-    strict=True,
-)
 def test_saying_stop_cancels_everything_running(example_session: Session) -> None:
     session = _busy_session(example_session)
     assert talk(session, "stop") == [

@@ -55,6 +55,31 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
     assert sorted_correctly(restarted.domain.state())
     assert not any(line.text.startswith("How do I") for line in restarted.transcript)
 
+    # The learned put_in used up "holding the block" in its demonstration, so that is its
+    # precondition: told to put a block that is not held in the box, the robot plans to pick it
+    # up first (with the learned pick_up), and the other block it was holding stays out.
+    planner = Session.open(Tabletop(), tmp_path)
+    said = [
+        line.text
+        for line in run_script(
+            planner,
+            read_script(
+                [
+                    "@spawn block color=red on=table",
+                    "@spawn block color=blue on=table",
+                    "pick up the blue block",
+                    "put the red block in the box",
+                ]
+            ),
+        )
+        if line.speaker == "R"
+    ]
+    assert said == [
+        "I need to get to the red block and hold the red block first: I'll pick up the red block."
+    ]
+    relations = planner.domain.state()["relations"]
+    assert ["in", "block_1", "box"] in relations and ["in", "block_2", "box"] not in relations
+
 
 def test_lingua_run_plays_the_scripts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     scripts = Path(str(EXAMPLES / "tabletop" / "scripts"))

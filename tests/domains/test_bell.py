@@ -14,18 +14,19 @@ from lingua_bt.interfaces.cli import main
 
 SCRIPTS = Path(__file__).parents[2] / "src" / "lingua_bt" / "examples" / "bell" / "scripts"
 
-EXPECTED = {  # script: (rings, robot ends at the bell, last thing the robot said)
-    "ring.txt": (1, True, None),
-    "ring_unlocked.txt": (1, True, None),
+PLAN = "I need to get to the bell first: I'll unlock the brakes, then drive to the bell."
+EXPECTED = {  # script: (rings, robot ends at the bell, what the robot said)
+    "ring.txt": (1, True, [PLAN]),
+    "ring_unlocked.txt": (1, True, ["I need to get to the bell first: I'll drive to the bell."]),
     "ring_unreachable.txt": (
         0,
         False,
-        "I can't find a way to get to the bell: the bell is not reachable.",
+        ["I can't find a way to get to the bell: the bell is not reachable."],
     ),
     "ring_jammed.txt": (
         0,
         False,
-        "I can't find a way to get to the bell: the brakes won't unlock.",
+        [PLAN, "I can't find a way to get to the bell: the brakes won't unlock."],
     ),
 }
 
@@ -39,7 +40,7 @@ def test_script_through_the_library(script: str) -> None:
     assert kb["bell"].attributes["rings"] == rings
     assert kb.holds("at", "robot", "bell") == at_bell
     robot = [line.text for line in lines if line.speaker == "R"]
-    assert robot == ([said] if said else [])
+    assert robot == said
 
 
 @pytest.mark.parametrize("script", ["ring.txt", "ring_unreachable.txt"])

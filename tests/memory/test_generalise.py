@@ -4,7 +4,12 @@ from __future__ import annotations
 
 from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.language import frames as f
-from lingua_bt.memory.generalise import generalise, infer_effects, infer_preconditions
+from lingua_bt.memory.generalise import (
+    consumed_facts,
+    generalise,
+    infer_effects,
+    infer_preconditions,
+)
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 
@@ -116,3 +121,8 @@ def test_preconditions_are_those_no_earlier_step_establishes() -> None:
     assert infer_preconditions(body, {"x": "block_1"}, registry, kb) == (
         Condition("empty", ("gripper",)),
     )
+
+
+def test_facts_a_demonstration_used_up_become_preconditions() -> None:
+    effects = (Condition("in", ("?x", "?y")), Condition("holding", ("gripper", "?x"), True))
+    assert consumed_facts(effects) == (Condition("holding", ("gripper", "?x")),)

@@ -18,7 +18,7 @@ grounded to when the lesson began, and the steps the person gave. ``generalise``
 ``infer_effects`` and ``infer_preconditions`` fill in what the planner needs: effects are what
 changed in the world during the demonstration, restricted to facts about the arguments and lifted
 to ``?params``; preconditions are the preconditions of the leading steps that no earlier step
-establishes. Everything here is pure: it reads the knowledge base and the registry, never writes.
+establishes, and the facts about the arguments that the demonstration used up. Everything here is pure: it reads the knowledge base and the registry, never writes.
 """
 
 from __future__ import annotations
@@ -272,6 +272,13 @@ def infer_preconditions(
                 needed.append(pre)
         established |= {c.bind(step_binding) for c in method.effects}
     return tuple(lift_atom(c, ids_to_params) for c in needed)
+
+
+def consumed_facts(effects: Iterable[Condition]) -> tuple[Condition, ...]:
+    """Facts about the arguments that the demonstration used up (true before, false after), as
+    preconditions: a method that ends ``not holding(gripper, ?x)`` needs the block held to begin
+    with, so the planner knows to pick it up first (STRIPS: what an action deletes, it requires)."""
+    return tuple(Condition(e.predicate, e.terms) for e in effects if e.negated)
 
 
 def _lookup(

@@ -29,7 +29,12 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.errors import LinguaError
 from lingua_bt.language import frames as f
-from lingua_bt.memory.generalise import generalise, infer_effects, infer_preconditions
+from lingua_bt.memory.generalise import (
+    consumed_facts,
+    generalise,
+    infer_effects,
+    infer_preconditions,
+)
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Port
@@ -233,6 +238,7 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         )
         bound = bind_parameters(method.body, binding, self.rt.kb)
         preconditions = infer_preconditions(bound, binding, self.rt.methods, self.rt.kb)
+        preconditions += tuple(c for c in consumed_facts(effects) if c not in preconditions)
         self.method = Method(
             method.label,
             method.params,

@@ -63,6 +63,8 @@ def task_words(task: Task) -> str:
         words = [verb, *args[:1]]
     if rest and len(args) > 1:
         words += [" ".join(rest), *args[1:]]
+    elif rest and len(args) == 1:  # "drive_to(bell)": drive to the bell; "pick_up(x)": pick up x
+        words = [verb, " ".join(rest), args[0]]
     else:
         words += args[1:]
     return " ".join(w for w in words if w)

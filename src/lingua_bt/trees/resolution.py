@@ -41,6 +41,7 @@ from lingua_bt.planning import problem as planning
 from lingua_bt.planning import search
 from lingua_bt.trees.conditions import Holds
 from lingua_bt.trees.failure import failure_reason
+from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, Runtime, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.kb import Fact, KnowledgeBase
@@ -168,6 +169,8 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
                 assert child.result is not None
                 self.plan = child.result.steps
                 steps = [plan_step(s, self.rt.kb) for s in self.plan]
+                self.rt.say(messages.plan_found(goal_words(self.rt.kb, self.atoms),
+                                                [task_words(s.task) for s in steps]))
                 sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)
                 self.remove_all_children()
                 self.add_child(sequence)
