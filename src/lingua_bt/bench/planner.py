@@ -315,3 +315,60 @@ def table(rows: list[Row]):  # type: ignore[no-untyped-def]
             "-" if r.ratio is None else f"{r.ratio:.1f}×",
         )
     return t
+
+
+def targets(rows: list[Row]):  # type: ignore[no-untyped-def]
+    """The issue's targets and how time grows, from the measured rows."""
+    from rich.table import Table
+
+    t = Table(title="Planner: targets and growth")
+    for column in ("measure", "lingua-bt", "target", "met"):
+        t.add_column(column)
+
+    def verdict(ok: bool) -> str:
+        return "[green]yes[/]" if ok else "[red]no[/]"
+
+    paper = [r for r in rows if r.methods <= 20 and 0 < r.plan_length <= 4]
+    if paper:
+        worst = max(r.ms for r in paper)
+        t.add_row(
+            "paper scale (≤ 20 methods, plan ≤ 4), slowest",
+            f"{worst:.2f} ms",
+            "≤ 10 ms",
+            verdict(worst <= 10),
+        )
+    long = [r for r in rows if r.plan_length >= 8 and r.ground_actions >= 200]
+    if long:
+        worst = max(r.ms for r in long)
+        t.add_row(
+            "plan ≥ 8 over ≥ 200 ground actions, slowest",
+            f"{worst:.1f} ms",
+            "≤ 1000 ms",
+            verdict(worst <= 1000),
+        )
+    for family in sorted({r.family for r in rows}):
+        mine = sorted(
+            (r for r in rows if r.family == family and r.plan_length > 0),
+            key=lambda r: (r.methods, r.plan_length),
+        )
+        most = max((r.methods for r in mine), default=0)
+        by_length = [r for r in mine if r.methods == most]
+        if len(by_length) > 1:
+            a, b = by_length[0], by_length[-1]
+            t.add_row(
+                f"{family}: plan length {a.plan_length} → {b.plan_length} ({most} methods)",
+                f"{a.ms:.2f} → {b.ms:.2f} ms",
+                "",
+                "",
+            )
+        longest = max((r.plan_length for r in mine), default=0)
+        by_methods = sorted((r for r in mine if r.plan_length == longest), key=lambda r: r.methods)
+        if len(by_methods) > 1:
+            a, b = by_methods[0], by_methods[-1]
+            t.add_row(
+                f"{family}: methods {a.methods} → {b.methods} (plan {longest})",
+                f"{a.ms:.2f} → {b.ms:.2f} ms",
+                "",
+                "",
+            )
+    return t

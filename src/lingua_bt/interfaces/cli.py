@@ -111,7 +111,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    console = Console(highlight=False)
+    # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
+    console = Console(highlight=False, width=None if sys.stdout.isatty() else 160)
     try:
         args = build_parser().parse_args(argv)
         return COMMANDS[args.command](args, console)
@@ -253,6 +254,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             compare=not args.no_compare,
         )
         console.print(planner.table(rows))
+        console.print(planner.targets(rows))
         console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
         return EXIT_OK
     if args.bench_command == "veil":

@@ -1,0 +1,44 @@
+"""The benchmark commands run, print their tables and write their files (no timing asserts)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from lingua_bt.bench.veil import default_data_dir
+from lingua_bt.interfaces.cli import main
+
+
+def test_bench_planner_quick(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert (
+        main(
+            ["bench", "planner", "--quick", "--no-compare", "--repeat", "1", "--out", str(tmp_path)]
+        )
+        == 0
+    )
+    out = capsys.readouterr().out
+    assert "Planner: targets and growth" in out and "paper scale" in out
+    rows = list(csv.DictReader((tmp_path / "planner.csv").open()))
+    assert rows and all(int(r["plan_length"]) >= 1 for r in rows)
+
+
+@pytest.mark.skipif(
+    not (default_data_dir() / "sentences.csv").is_file(),
+    reason="the VEIL-500 corpus (../shared/data/veil500) is not beside the repo",
+)
+def test_bench_veil_sample(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "veil", "--limit", "25", "--seed", "3", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "VEIL-500 outcomes" in out and "gold exact match" in out
+    rows = list(csv.DictReader((tmp_path / "veil_sentences.csv").open()))
+    assert len(rows) == 25 and {r["outcome"] for r in rows} <= {"tree", "parse only", "failed"}
+    assert (tmp_path / "veil_summary.csv").is_file()
+
+
+def test_bench_veil_names_a_missing_corpus(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["bench", "veil", "--data", str(tmp_path / "nowhere")]) == 2
+    assert "No VEIL-500 corpus" in capsys.readouterr().err
