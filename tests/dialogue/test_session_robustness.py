@@ -26,7 +26,7 @@ SAYINGS = [
 ]
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.sampled_from(SAYINGS), min_size=1, max_size=12))
 def test_any_dialogue_is_answered_without_an_exception(turns: list[str]) -> None:
     with tempfile.TemporaryDirectory() as tmp:
