@@ -14,7 +14,7 @@ from typing import Any
 import py_trees
 
 from lingua_bt.errors import UsageError
-from lingua_bt.execution.clock import SimClock
+from lingua_bt.execution.clock import Clock, SimClock
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.trees.actions import Action
 from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
@@ -40,8 +40,10 @@ class Domain:
     tick_seconds = 0.1  # simulated time per tick
     description = ""
 
-    def __init__(self) -> None:
-        self.clock = SimClock()
+    def __init__(self, clock: Clock | None = None) -> None:
+        # Simulated time by default (a tick is ``tick_seconds``); any Clock, e.g. RealClock for a
+        # robot in the world, can be injected: actions only ever read time from it.
+        self.clock: Clock = clock if clock is not None else SimClock()
         self.kb = KnowledgeBase(TypeHierarchy(self.type_parents()))
         self.directives: dict[str, Directive] = {"advance": self._advance}
         self.build()
@@ -99,6 +101,8 @@ class Domain:
         """``@advance 60s``: let simulated time pass (things that move by themselves move)."""
         if not args:
             raise UsageError("@advance needs a duration, e.g. @advance 60s")
+        if not isinstance(self.clock, SimClock):
+            raise UsageError("@advance only works in simulated time.")
         seconds = parse_duration(args[0])
         steps = int(seconds / self.tick_seconds)
         for _ in range(steps):

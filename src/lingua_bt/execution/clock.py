@@ -9,6 +9,10 @@ from typing import Protocol
 class Clock(Protocol):
     def now(self) -> float: ...
 
+    def advance(self, seconds: float) -> None:
+        """Called once per tick with the tick's length (simulated clocks move, real ones don't)."""
+        ...
+
 
 class SimClock:
     """Simulated time: advances only when told (by the tick loop or an ``@advance`` directive)."""

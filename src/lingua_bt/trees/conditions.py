@@ -14,7 +14,8 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.language.frames import Assertion, Frame, Not, Selector, Sequence, Task
+from lingua_bt.language import frames as f
+from lingua_bt.language.frames import Assertion, Frame, Not, Task
 from lingua_bt.memory.method import Condition
 from lingua_bt.trees.naming import arg_text
 from lingua_bt.trees.runtime import UsesRuntime
@@ -43,9 +44,9 @@ def evaluate(frame: Frame, kb: KnowledgeBase) -> Outcome:
         return _negate(outcome) if frame.negated else outcome
     if isinstance(frame, Assertion):
         return _assertion(frame, kb)
-    if isinstance(frame, (Sequence, Selector)):  # "C and D" / "C or D"
+    if isinstance(frame, (f.Sequence, f.Selector)):  # "C and D" / "C or D"
         parts = [evaluate(c, kb) for c in frame.children]
-        combine = all if isinstance(frame, Sequence) else any
+        combine = all if isinstance(frame, f.Sequence) else any
         holds = combine(p.holds for p in parts)
         referents = tuple(dict.fromkeys(r for p in parts for r in p.referents))
         return Outcome(holds, referents, next((p.why for p in parts if not p.holds), ""))
@@ -83,8 +84,8 @@ def condition_notation(frame: Frame) -> str:
     """The compact notation of a condition frame (see docs/notation.md)."""
     if isinstance(frame, Not):
         return f"Inverter({condition_notation(frame.child)})"
-    if isinstance(frame, (Sequence, Selector)):
-        kind = "Sequence" if isinstance(frame, Sequence) else "Selector"
+    if isinstance(frame, (f.Sequence, f.Selector)):
+        kind = "Sequence" if isinstance(frame, f.Sequence) else "Selector"
         return f"{kind}(" + ", ".join(condition_notation(c) for c in frame.children) + ")"
     if isinstance(frame, Assertion):
         prop = frame.property
