@@ -14,9 +14,20 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "lingua_bt"
 LAYERS = {
-    "errors": 0, "language": 1, "messages": 1.5, "world": 2, "memory": 3, "planning": 4,
-    "execution": 4, "trees": 5, "domains": 6, "pipeline": 6, "dialogue": 7, "bench": 8,
-    "interfaces": 9, "examples": 0,
+    "errors": 0,
+    "language": 1,
+    "messages": 1.5,
+    "world": 2,
+    "memory": 3,
+    "planning": 4,
+    "execution": 4,
+    "trees": 5,
+    "domains": 6,
+    "pipeline": 6,
+    "dialogue": 7,
+    "bench": 8,
+    "interfaces": 9,
+    "examples": 0,
 }
 
 
@@ -59,8 +70,7 @@ def test_dependencies_point_one_way() -> None:
                 continue
             if other not in LAYERS:
                 bad.append(f"{path.relative_to(PACKAGE)} imports unknown part {imported}")
-            elif LAYERS[other] > LAYERS[name] or (LAYERS[other] == LAYERS[name]
-                                                  and other != name):
+            elif LAYERS[other] > LAYERS[name] or (LAYERS[other] == LAYERS[name] and other != name):
                 bad.append(f"{path.relative_to(PACKAGE)} ({name}) imports {imported}")
     assert not bad, "\n".join(bad)
 

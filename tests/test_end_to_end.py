@@ -20,7 +20,9 @@ def test_sorting_script_through_the_library(methods_dir: Path) -> None:
     session = Session.open(Tabletop(), methods_dir)
     lines = list(run_script(session, read_script(SCRIPT.splitlines())))
     assert [str(line) for line in lines if line.speaker == "H"] == [
-        "H: pick up the red block and put it in the bin", "H: put the blue block in the box"]
+        "H: pick up the red block and put it in the bin",
+        "H: put the blue block in the box",
+    ]
     relations = session.domain.state()["relations"]
     assert ["in", "block_1", "bin"] in relations and ["in", "block_2", "box"] in relations
     assert session.ticks > 40  # each motion took several ticks of RUNNING

@@ -7,14 +7,22 @@ sample_id, sentence_id, sentence.
 
 Usage: python3 tools/select_gold.py [path/to/sentences.csv]
 """
+
 import csv
 import json
 import os
 import random
 import sys
 
-DEFAULT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                       "shared", "data", "veil500", "sentences.csv")
+DEFAULT = os.path.join(
+    os.path.dirname(os.path.abspath(__file__)),
+    "..",
+    "..",
+    "shared",
+    "data",
+    "veil500",
+    "sentences.csv",
+)
 SEED = 500
 COUNT = 340
 
@@ -25,9 +33,15 @@ def main():
         rows = [r for r in csv.DictReader(f) if r["Valid"].strip() != "0"]
     random.Random(SEED).shuffle(rows)
     for r in rows[:COUNT]:
-        print(json.dumps({"sample_id": int(r["Sample ID"]),
-                          "sentence_id": int(r["Sentence ID"]),
-                          "sentence": r["Sentence"]}))
+        print(
+            json.dumps(
+                {
+                    "sample_id": int(r["Sample ID"]),
+                    "sentence_id": int(r["Sentence ID"]),
+                    "sentence": r["Sentence"],
+                }
+            )
+        )
 
 
 if __name__ == "__main__":

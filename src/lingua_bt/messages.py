@@ -50,7 +50,7 @@ def dont_know_referent(word: str) -> str:
 
 
 def ambiguous(noun: str, options: Sequence[str], wanted: int = 1) -> str:
-    """"I can see two balls: the red one or the green one?"."""
+    """ "I can see two balls: the red one or the green one?"."""
     lead = f"I can see {count(len(options), noun)}"
     if wanted == 1:
         return f"Which {noun}: {_or_list([f'the {o} one' for o in options])}?"
@@ -117,13 +117,19 @@ def _be(name: str) -> str:
 
 # What making an atom true (or false) is called: at(robot, bell) is "get to the bell".
 _ACHIEVE = {
-    ("at", False): "get to {1}", ("at", True): "leave {1}",
-    ("locked", False): "lock {0}", ("locked", True): "unlock {0}",
-    ("open", False): "open {0}", ("open", True): "close {0}",
-    ("empty", False): "empty {0}", ("empty", True): "fill {0}",
-    ("holding", False): "hold {1}", ("holding", True): "let go of {1}",
+    ("at", False): "get to {1}",
+    ("at", True): "leave {1}",
+    ("locked", False): "lock {0}",
+    ("locked", True): "unlock {0}",
+    ("open", False): "open {0}",
+    ("open", True): "close {0}",
+    ("empty", False): "empty {0}",
+    ("empty", True): "fill {0}",
+    ("holding", False): "hold {1}",
+    ("holding", True): "let go of {1}",
     ("rung", False): "ring {0}",
-    ("in", False): "get {0} into {1}", ("on", False): "get {0} onto {1}",
+    ("in", False): "get {0} into {1}",
+    ("on", False): "get {0} onto {1}",
 }
 
 

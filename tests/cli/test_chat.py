@@ -18,9 +18,19 @@ frobnicate the block
 
 def chat(methods: Path, *flags: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "lingua_bt.interfaces.cli", "chat", "--methods", str(methods),
-         *flags],
-        input=TYPED, capture_output=True, text=True, timeout=120,
+        [
+            sys.executable,
+            "-m",
+            "lingua_bt.interfaces.cli",
+            "chat",
+            "--methods",
+            str(methods),
+            *flags,
+        ],
+        input=TYPED,
+        capture_output=True,
+        text=True,
+        timeout=120,
         env={"COLUMNS": "200", "PATH": "/usr/bin:/bin"},
     )
 

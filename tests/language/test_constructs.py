@@ -131,3 +131,66 @@ def test_conjoined_subjects_and_purpose_clauses_build_one_check_per_item() -> No
     # "make sure" of a single subject stays one goal assertion
     frame = parse("make sure the lamp is next to the sofa").frame
     assert isinstance(frame, F.Assertion) and frame.property["preposition"] == "next_to"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # an aspect verb ("begin", "start") or "learn how to" wraps the task: only the task
+        ("start washing the dishes", 'Subtree("wash", "dish")'),
+        ("learn how to sit on the sofa", 'Subtree("sit_on", "sofa")'),
+        ("start the blender", 'Subtree("start", "blender")'),  # still an ordinary verb
+        # "in the middle of" is one preposition
+        ("set the vase in the middle of the desk", 'Subtree("set_in_middle_of", "vase", "desk")'),
+        # a WordNet compound whose first word is not a noun is adjective + noun: the head only
+        ("eat the fried egg", 'Subtree("eat", "egg")'),
+        # a gerund right before its noun is a noun modifier (a compound)
+        ("wipe the dining table", 'Subtree("wipe", "dining table")'),
+        ("put the mug on the serving tray", 'Subtree("put_on", "mug", "serving tray")'),
+    ],
+)
+def test_wrappers_multiword_prepositions_and_modifiers(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a reduced passive relative describes its noun; a following PP is still the verb's
+        (
+            "put the jar filled with beans on the shelf",
+            'Subtree("put_on", "jar", "shelf")',
+        ),
+        (
+            "move the box marked with tape and the lamp to the door",
+            'Sequence(Subtree("move_to", "box", "door"), Subtree("move_to", "lamp", "door"))',
+        ),
+        # "wait for X to V": wait until the event holds
+        (
+            "wait for the soup to cool",
+            'Until(Assert("soup", "cooling"), Subtree("wait"))',
+        ),
+        ("wait for the bus", 'Subtree("wait_for", "bus")'),
+        # a floating quantifier after a pronoun is not a second object
+        (
+            "take the plates and stack them all in the sink",
+            'Sequence(Subtree("take", "plate"), Subtree("stack_in", "plate", "sink"))',
+        ),
+    ],
+)
+def test_reduced_relatives_awaited_events_and_floating_quantifiers(
+    text: str, expected: str
+) -> None:
+    assert tree(text) == expected
+
+
+def test_a_dialogue_word_is_not_outscored_by_a_task_reading() -> None:
+    from lingua_bt.language import frames as F
+    from lingua_bt.language.parser import ParseContext, parse
+
+    def likes_tasks(frame: F.Frame) -> float:
+        return 5.0 if isinstance(frame, F.Task) else 0.0
+
+    assert isinstance(parse("stop", ParseContext(scorer=likes_tasks)).frame, F.Cancel)
+    kettle = parse("stop the kettle", ParseContext(scorer=likes_tasks)).frame
+    assert isinstance(kettle, F.Task) and kettle.verb == "stop"

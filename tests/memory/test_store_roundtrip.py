@@ -19,19 +19,39 @@ words = st.text(string.ascii_letters + " éü'\"-:#", max_size=20)
 @st.composite
 def methods(draw: st.DrawFn) -> Method:
     label = draw(names)
-    params = tuple(Parameter(n, draw(names)) for n in draw(st.lists(names, max_size=3,
-                                                                   unique=True)))
+    params = tuple(
+        Parameter(n, draw(names)) for n in draw(st.lists(names, max_size=3, unique=True))
+    )
     terms = [f"?{p.name}" for p in params] or ["gripper"]
-    conds = st.builds(Condition, names, st.lists(st.sampled_from(terms), min_size=1, max_size=2)
-                      .map(tuple), st.booleans())
-    steps = [f.Task(draw(names), "v", None,
-                    tuple(f.Param(p.name, p.type) for p in params[: draw(st.integers(0, 3))])
-                    + (f.ObjectFrame(draw(names), (draw(words),), "the", text=draw(words)),))
-             for _ in range(draw(st.integers(1, 3)))]
+    conds = st.builds(
+        Condition,
+        names,
+        st.lists(st.sampled_from(terms), min_size=1, max_size=2).map(tuple),
+        st.booleans(),
+    )
+    steps = [
+        f.Task(
+            draw(names),
+            "v",
+            None,
+            (
+                *tuple(f.Param(p.name, p.type) for p in params[: draw(st.integers(0, 3))]),
+                f.ObjectFrame(draw(names), (draw(words),), "the", text=draw(words)),
+            ),
+        )
+        for _ in range(draw(st.integers(1, 3)))
+    ]
     body = f.Sequence(tuple(steps)) if len(steps) > 1 else steps[0]
-    return Method(label, params, tuple(draw(st.lists(conds, max_size=2))),
-                  tuple(draw(st.lists(conds, max_size=2))), body=body, doc=draw(words),
-                  learned=True, words=draw(words))
+    return Method(
+        label,
+        params,
+        tuple(draw(st.lists(conds, max_size=2))),
+        tuple(draw(st.lists(conds, max_size=2))),
+        body=body,
+        doc=draw(words),
+        learned=True,
+        words=draw(words),
+    )
 
 
 @settings(max_examples=60, deadline=None)
@@ -46,7 +66,8 @@ def test_save_then_load_gives_the_same_methods(tmp_path_factory, batch: list[Met
     loaded = store.load()
     assert not loaded.errors
     assert sorted(map(repr, loaded.methods)) == sorted(
-        repr(m) for group in by_label.values() for m in group)
+        repr(m) for group in by_label.values() for m in group
+    )
 
 
 def test_a_broken_file_is_reported_by_name_and_the_rest_still_load(tmp_path: Path) -> None:
@@ -58,7 +79,9 @@ def test_a_broken_file_is_reported_by_name_and_the_rest_still_load(tmp_path: Pat
     report = store.load()
     assert report.methods == [good]
     assert sorted(e.details["path"].rsplit("/", 1)[-1] for e in report.errors) == [
-        "broken.yaml", "empty.yaml"]
+        "broken.yaml",
+        "empty.yaml",
+    ]
     assert all(e.message.startswith(("I can't read", "The method file")) for e in report.errors)
 
 

@@ -30,42 +30,69 @@ def task(name: str, *args: f.Frame, particle: str | None = None) -> f.Task:
 
 RED = f.Assertion(f.Anaphora("it"), {"adjective": "red"})
 CASES: dict[str, f.Frame] = {
-    "conjunction": f.Sequence((task("pick_up", the("block"), particle="up"),
-                               task("put_in", f.Anaphora("it", the("block")), the("bin")))),
-    "nested sequences flatten": f.Sequence((f.Sequence((task("open", the("gripper")),
-                                                        task("close", the("gripper")))),
-                                            task("move", the("home")))),
-    "object set": task("throw_out", f.SetFrame((the("bottle"), the("can"), the("chip"))),
-                       particle="out"),
+    "conjunction": f.Sequence(
+        (
+            task("pick_up", the("block"), particle="up"),
+            task("put_in", f.Anaphora("it", the("block")), the("bin")),
+        )
+    ),
+    "nested sequences flatten": f.Sequence(
+        (
+            f.Sequence((task("open", the("gripper")), task("close", the("gripper")))),
+            task("move", the("home")),
+        )
+    ),
+    "object set": task(
+        "throw_out", f.SetFrame((the("bottle"), the("can"), the("chip"))), particle="out"
+    ),
     "alternatives": task("get", f.SetFrame((the("cup"), the("mug")), "or")),
     "selector": f.Selector((task("open", the("door")), task("ring", the("bell")))),
     "if": f.If(RED, task("put_in", f.Anaphora("it"), the("bin"))),
-    "if else": f.If(RED, task("put_in", f.Anaphora("it"), the("bin")),
-                    task("put_in", f.Anaphora("it"), the("box"))),
-    "when": f.When(task("see", f.ObjectFrame("block", determiner="a")),
-                   task("put_away", f.Anaphora("it"), particle="away")),
-    "whenever": f.When(f.Assertion(the("water"), {"adjective": "boiling"}),
-                       task("turn_off", the("stove"), particle="off"), persistent=True),
-    "until": f.Until(f.Assertion(the("bowl"), {"adjective": "full"}, negated=False),
-                     task("pour_in", the("water"), the("bowl"))),
-    "while not": f.While(f.Assertion(the("cup"), {"adjective": "full"}, negated=True),
-                         task("pour_in", the("water"), the("cup"))),
+    "if else": f.If(
+        RED,
+        task("put_in", f.Anaphora("it"), the("bin")),
+        task("put_in", f.Anaphora("it"), the("box")),
+    ),
+    "when": f.When(
+        task("see", f.ObjectFrame("block", determiner="a")),
+        task("put_away", f.Anaphora("it"), particle="away"),
+    ),
+    "whenever": f.When(
+        f.Assertion(the("water"), {"adjective": "boiling"}),
+        task("turn_off", the("stove"), particle="off"),
+        persistent=True,
+    ),
+    "until": f.Until(
+        f.Assertion(the("bowl"), {"adjective": "full"}, negated=False),
+        task("pour_in", the("water"), the("bowl")),
+    ),
+    "while not": f.While(
+        f.Assertion(the("cup"), {"adjective": "full"}, negated=True),
+        task("pour_in", the("water"), the("cup")),
+    ),
     "repeat": f.Repeat(3, task("ring", the("bell"))),
-    "forever": f.Repeat(None, f.Sequence((task("drive_to", the("kitchen")),
-                                          task("drive_to", the("lounge"))))),
+    "forever": f.Repeat(
+        None, f.Sequence((task("drive_to", the("kitchen")), task("drive_to", the("lounge"))))
+    ),
     "duration": f.ForDuration(1800, task("patrol")),
     "negation": f.Task("touch", "touch", None, (the("block", "red"),), negated=True),
     "ditransitive": task("give", f.Speaker(), the("cup")),
-    "relation condition": f.If(f.Assertion(the("block"), {"preposition": "on",
-                                                          "object": the("table")}),
-                               task("pick_up", the("block"), particle="up")),
+    "relation condition": f.If(
+        f.Assertion(the("block"), {"preposition": "on", "object": the("table")}),
+        task("pick_up", the("block"), particle="up"),
+    ),
     "told": f.Assertion(the("block"), {"adjective": "red"}, told=True),
     "statement": f.Statement("is", (f.ObjectFrame("this", determiner="this"), the("kitchen"))),
     "goal": f.Assertion(the("xbox"), {"preposition": "next_to", "object": the("tv")}),
     "conjoined condition": f.If(
-        f.Sequence((f.Assertion(f.Anaphora("it"), {"adjective": "disposable"}, negated=True),
-                    f.Assertion(f.Anaphora("it"), {"preposition": "on", "object": the("floor")}))),
-        task("put_on", f.Anaphora("it"), the("table"))),
+        f.Sequence(
+            (
+                f.Assertion(f.Anaphora("it"), {"adjective": "disposable"}, negated=True),
+                f.Assertion(f.Anaphora("it"), {"preposition": "on", "object": the("floor")}),
+            )
+        ),
+        task("put_on", f.Anaphora("it"), the("table")),
+    ),
 }
 
 

@@ -68,8 +68,11 @@ def test_failed_jobs_are_popped_and_reported() -> None:
 
 def test_waiting_trigger_stays_and_does_not_block_older_work(rig) -> None:  # type: ignore[no-untyped-def]
     block = ObjectFrame("block", determiner="a", text="a block")
-    trigger = Trigger(Assertion(block, {"adjective": "red"}),
-                      Task("pick_up", "pick", "up", (block,)), persistent=True)
+    trigger = Trigger(
+        Assertion(block, {"adjective": "red"}),
+        Task("pick_up", "pick", "up", (block,)),
+        persistent=True,
+    )
     work = Work("A", 3)
     rig.root.push(work)
     rig.root.push(trigger)
@@ -81,8 +84,9 @@ def test_waiting_trigger_stays_and_does_not_block_older_work(rig) -> None:  # ty
 def test_root_embeds_in_a_larger_tree() -> None:
     root = LinguaRoot()
     root.push(Work("A", 2))
-    outer = py_trees.composites.Sequence("Mine", memory=True,
-                                         children=[py_trees.behaviours.Success("Ready"), root])
+    outer = py_trees.composites.Sequence(
+        "Mine", memory=True, children=[py_trees.behaviours.Success("Ready"), root]
+    )
     tree = py_trees.trees.BehaviourTree(outer)
     tree.tick()
     assert outer.status == Status.RUNNING

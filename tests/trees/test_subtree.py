@@ -16,9 +16,16 @@ def the(noun: str, *adjectives: str) -> ObjectFrame:
 def test_pick_up_then_put_in_sorts_a_block(rig) -> None:  # type: ignore[no-untyped-def]
     rig.domain.directive("@spawn block color=red on=table")
     red = the("block", "red")
-    rig.root.push(compile_frame(Sequence((Task("pick_up", "pick", "up", (red,)),
-                                          Task("put_in", "put", None, (Anaphora("it", red),
-                                                                       the("bin")))))))
+    rig.root.push(
+        compile_frame(
+            Sequence(
+                (
+                    Task("pick_up", "pick", "up", (red,)),
+                    Task("put_in", "put", None, (Anaphora("it", red), the("bin"))),
+                )
+            )
+        )
+    )
     rig.tick()
     job = rig.root.children[0]
     first = job.children[0]
@@ -45,8 +52,10 @@ def test_all_blocks_expand_into_one_call_each(rig) -> None:  # type: ignore[no-u
     rig.root.push(compile_frame(Task("put_in", "put", None, (blocks, the("box")))))
     rig.tick()
     calls = [n.name for n in rig.root.children[0].children[0].children]
-    assert calls == ['Subtree("put_in", "red block", "box")',
-                     'Subtree("put_in", "blue block", "box")']
+    assert calls == [
+        'Subtree("put_in", "red block", "box")',
+        'Subtree("put_in", "blue block", "box")',
+    ]
     rig.run()
     assert all(rig.domain.kb.holds("in", b, "box") for b in ("block_1", "block_2"))
 

@@ -9,7 +9,9 @@ from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.errors import UsageError
 
 DOMAINS: dict[str, type[Domain]] = {
-    "tabletop": Tabletop, "patrol": Patrol, "bell": Bell,
+    "tabletop": Tabletop,
+    "patrol": Patrol,
+    "bell": Bell,
 }
 
 
@@ -17,4 +19,5 @@ def make_domain(name: str) -> Domain:
     try:
         return DOMAINS[name]()
     except KeyError:
-        raise UsageError(f"Unknown domain {name!r} (known: {', '.join(sorted(DOMAINS))}).") from None
+        known = ", ".join(sorted(DOMAINS))
+        raise UsageError(f"Unknown domain {name!r} (known: {known}).") from None

@@ -22,15 +22,23 @@ from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
 Directive = Callable[[list[str], dict[str, str]], str | None]
 
 
-def primitive(label: str, params: str = "", pre: Sequence[str] = (), eff: Sequence[str] = (),
-              doc: str = "") -> Method:
-    """Declare a primitive: ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``."""
+def primitive(
+    label: str, params: str = "", pre: Sequence[str] = (), eff: Sequence[str] = (), doc: str = ""
+) -> Method:
+    """Declare a primitive, e.g.
+    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``."""
     parameters = []
     for part in (p.strip() for p in params.split(",") if p.strip()):
         name, _, type_ = part.partition(":")
         parameters.append(Parameter(name.strip(), type_.strip() or "thing"))
-    return Method(label, tuple(parameters), tuple(Condition.parse(c) for c in pre),
-                  tuple(Condition.parse(c) for c in eff), primitive=label, doc=doc)
+    return Method(
+        label,
+        tuple(parameters),
+        tuple(Condition.parse(c) for c in pre),
+        tuple(Condition.parse(c) for c in eff),
+        primitive=label,
+        doc=doc,
+    )
 
 
 class Domain:
@@ -88,7 +96,9 @@ class Domain:
         handler = self.directives.get(name)
         if handler is None:
             known = ", ".join("@" + d for d in sorted(self.directives))
-            raise UsageError(f"Unknown directive @{name} for the {self.name} domain (known: {known}).")
+            raise UsageError(
+                f"Unknown directive @{name} for the {self.name} domain (known: {known})."
+            )
         positional = [w for w in rest if "=" not in w]
         options = dict(w.split("=", 1) for w in rest if "=" in w)
         return handler(positional, options)

@@ -66,6 +66,13 @@ class NounPhraseRules:
         det = c[0] if isinstance(c[0], dict) else None
         mods = [x for x in c if isinstance(x, Token)]
         head: NP = c[-1]
+        while mods and self._gerund_noun(mods[-1], head):
+            # "serving area", "cutting board": a gerund right before the head is a noun
+            # modifier (a compound), not a participle describing the thing
+            g = mods.pop()
+            head.nouns.insert(0, self.words[_pos(g)])
+            head.lemma = f"{self.words[_pos(g)]} {head.lemma}"
+            head.start = _pos(g)
         if head.kind == "pn" and not det and not mods:
             return self._pron_noun(head)
         if head.kind == "pn":
@@ -78,6 +85,20 @@ class NounPhraseRules:
         )
         head.text = self.text(head.start, head.end)
         return head
+
+    def _gerund_noun(self, tok: Token, head: NP) -> bool:
+        lattice: list[list[Alt]] = getattr(self, "lattice", [])
+        pos = _pos(tok)
+        return (
+            tok.type == "VING"
+            and head.kind == "object"
+            and _end(tok) == head.start
+            and pos < len(lattice)
+            and any(
+                a.term == "NOUN" and a.form == "NN" and a.length == 1 and not a.unknown
+                for a in lattice[pos]
+            )
+        )
 
     def _adjective(self, tok: Token) -> str:
         if tok.type == "ADJ":
@@ -189,6 +210,15 @@ class NounPhraseRules:
 
     def rel_verb(self, c: list[Any]) -> tuple[bool, Pred]:
         return (False, Pred("verb", self.alt(c[1]).value, args=c[2], end=c[2].end or _end(c[1])))
+
+    def rel_part(self, c: list[Any]) -> tuple[bool, Pred]:
+        """'the bowl filled with chips': a reduced passive relative describes the noun.
+
+        Kept as the relation its preposition names (the participle itself is not written, like
+        an adjective); only one noun phrase follows, so a list after it ("and bag of chips")
+        stays a list of the verb's objects."""
+        obj: NP = c[2]
+        return (False, Pred("preposition", str(self.alt(c[1]).value), obj=obj, end=obj.end))
 
     def rel_do_not(self, c: list[Any]) -> tuple[bool, Pred]:
         return (True, Pred("verb", self.alt(c[3]).value, args=c[4], end=c[4].end or _end(c[3])))

@@ -43,6 +43,7 @@ SCORER_WEIGHT = 10.0
 FRAGMENT_PENALTY = 3.0
 ELLIPSIS_PENALTY = 0.5  # across parses: prefer a reading that does not assume an unsaid object
 MAX_SCORER_CALLS = 40
+_DIALOGUE = (F.Affirmative, F.Negative, F.Terminal, F.Cancel)
 _QUESTION_WORDS = {
     "what",
     "where",
@@ -80,6 +81,7 @@ _NO_GLUE_BEFORE = {
     "NEVER",
     "DO",
     "KEEP",
+    "BEGIN",
     "FOREVER",
     "STOP",
 }
@@ -163,7 +165,7 @@ class Parser:
         outcome = self._search.search(lattice, glue_before=_glue_positions(lattice))
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)
-        best: tuple[float, Any, F.Frame, Builder] | None = None
+        readings: list[tuple[float, Any, F.Frame, Builder]] = []
         for parse in outcome.parses:
             draft = Semantics(lattice, words).transform(parse.tree)
             builder = Builder(self.lexicon, words, context.topic)
@@ -171,11 +173,12 @@ class Parser:
             score = -parse.cost - ELLIPSIS_PENALTY * _ellipses(frame) - builder.penalty
             if isinstance(draft, (NP, NPList)):
                 score -= FRAGMENT_PENALTY
-            if context.scorer is not None:
-                score += SCORER_WEIGHT * context.scorer(frame)
-            if best is None or score > best[0]:
-                best = (score, parse.tree, frame, builder)
-        assert best is not None
+            readings.append((score, parse.tree, frame, builder))
+        if context.scorer is not None:
+            readings = _scored(readings, context.scorer)
+        best = max(readings, key=lambda r: r[0])
+        if isinstance(best[2], _DIALOGUE):
+            return best[2]
         if isinstance(best[3].root, (NP, NPList)):
             _check_fragment(best[3].root, tokens)
         if context.scorer is not None:
@@ -234,6 +237,23 @@ class Parser:
             f"Sorry, I could not understand that from '{tok.text}' (character {tok.start + 1}) on.",
             (tok.start, tok.end),
         )
+
+
+def _scored(
+    readings: list[tuple[float, Any, F.Frame, Builder]], scorer: AttachmentScorer
+) -> list[tuple[float, Any, F.Frame, Builder]]:
+    """Add the world scorer's opinion to each reading.
+
+    A dialogue word ("stop", "yes", "done") is not a task, so the scorer (which knows method
+    signatures and groundings) has no opinion on it; a task reading of the same word ("stop" is
+    also a known primitive) must not outscore it just because the scorer likes tasks. A dialogue
+    reading therefore gets the best scorer term of the competing readings."""
+    terms = [0.0 if isinstance(r[2], _DIALOGUE) else scorer(r[2]) for r in readings]
+    top = max(terms)
+    return [
+        (r[0] + SCORER_WEIGHT * (top if isinstance(r[2], _DIALOGUE) else t), *r[1:])
+        for r, t in zip(readings, terms, strict=True)
+    ]
 
 
 def _default(builder: Builder, choices: dict[int, int]) -> float:

@@ -25,6 +25,7 @@ from lingua_bt.language.drafts import (
     Control,
     Dialogue,
     NPList,
+    Pred,
     QuestionD,
     Seq,
     StatementD,
@@ -159,6 +160,19 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         for post in c[3:]:
             body = post(body)
         return Control("repeat", None, body, times=None)
+
+    def begin_ing(self, c: list[Any]) -> Any:
+        """'begin cooking the ramen': the aspect verb wraps the task it starts (gold README)."""
+        return self.plain([self._task(c[1], c[2]), *c[3:]])
+
+    def await_event(self, c: list[Any]) -> Any:
+        """'wait for the water to boil': wait (no argument) until the event holds (gold README).
+
+        The tagger offers AWAIT for "for" only after "wait" with a "to" ahead, so "wait for the
+        bus" stays wait_for(bus)."""
+        wait = self._task(c[0], TaskD(verb=""))
+        event = Cond("verb", c[2], Pred("verb", self.alt(c[4]).value, args=c[5]))
+        return self.plain([Control("until", event, Seq([wait], []), post=True), *c[6:]])
 
     def ensure(self, c: list[Any]) -> Cond:
         return c[1]  # type: ignore[no-any-return]
@@ -295,6 +309,12 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return draft
 
     def objs(self, c: list[Any]) -> list[Any]:
+        if len(c) == 2 and _floating_quantifier(c[0], c[1]):
+            # "put them all on the desk": "all" quantifies "them", not a second object; its
+            # phrases belong to the pronoun (and are re-attached like any object's)
+            c[0].pps.extend(c[1].pps)
+            c[0].end = c[1].end
+            return [c[0]]
         return list(c)
 
     def using(self, c: list[Any]) -> PP:
@@ -305,6 +325,17 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def of_pp(self, c: list[Any]) -> PP:
         return PP("of", c[1], _pos(c[0]), c[1].end)
+
+
+def _floating_quantifier(first: Any, second: Any) -> bool:
+    """Whether ``second`` is "all"/"both"/"each" standing after a pronoun ("them all")."""
+    return (
+        isinstance(first, NP)
+        and first.kind == "pronoun"
+        and isinstance(second, NP)
+        and second.kind == "object"
+        and second.lemma in ("all", "both", "each")
+    )
 
 
 def _wait(seconds: float, pos: int) -> Control:

@@ -33,6 +33,7 @@ from lingua_bt.language.wordclass import (
     is_number,
     likely_verb,
     number_value,
+    reduced_relative,
     verb_before,
 )
 
@@ -72,6 +73,9 @@ _CLAUSE_BREAK = {
 # Control words that are also ordinary words and keep their lexicon readings.
 _ALSO_OPEN = {
     "keep",
+    "begin",
+    "start",
+    "continue",
     "time",
     "once",
     "after",
@@ -192,6 +196,10 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
         if word in _SERIAL_VERBS and nxt not in cc.by_first and likely_verb(nxt, lexicon):
             # "go get the cup": the serial "go" with no destination is not a task of its own
             alts.append(Alt(None, 1, word, "serial", 0.3))
+        if i and reduced_relative(word, nxt, {a.term for a in lattice[i - 1]}, lexicon, cc):
+            # "the bowl filled with chips", "everything related to the xbox": a past participle
+            # after a noun and before its preposition describes the noun
+            alts.append(Alt("VPART", 1, word, "VBN", 0.6))
         if not alts and word[0].isalnum():
             alts.append(Alt("NOUN", 1, word, "NN", UNKNOWN_NOUN_COST, unknown=True))
         _contextual(alts, i, words, lattice)
@@ -260,6 +268,10 @@ def _closed_alts(
         and duration_ahead(words, i + 1)
     ):
         out.append(Alt("DELAY", 1, key[0], "control", -0.5))
+    if key == ("for",) and i and words[i - 1] in ("wait", "waits") and "to" in words[i + 2 : i + 6]:
+        # "wait for the water to boil": the object is the subject of an awaited event
+        out.append(Alt("AWAIT", 1, "for", "control", -0.5))
+        return out
     if key == ("for",):
         ahead = duration_ahead(words, i + 1)
         if term == "FOR":
@@ -312,6 +324,10 @@ def _compound_alts(i: int, words: list[str], lexicon: Lexicon) -> list[Alt]:
             continue
         last = span[-1]
         if last != parts[-1] and lexicon.singular(last) != parts[-1]:
+            continue
+        if any(not any(r.pos == "noun" for r in lexicon.readings(w)) for w in span[:-1]):
+            # "hot water", "boiled egg": an adjective or participle modifying a noun, not a
+            # noun-noun compound (docs/notation.md writes only the head noun)
             continue
         out.append(Alt("NOUN", k, " ".join(parts), "NNS" if last != parts[-1] else "NN", -0.2))
         break

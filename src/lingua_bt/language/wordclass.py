@@ -194,3 +194,17 @@ def number_value(word: str) -> float:
         return float(word)
     except (ValueError, ZeroDivisionError):
         return math.nan
+
+
+def reduced_relative(
+    word: str, nxt: str, before: set[str | None], lexicon: Lexicon, cc: ClosedClass
+) -> bool:
+    """Whether ``word`` may be a past participle heading a reduced relative clause.
+
+    "the bowl filled with chips": after a possible noun (``before`` holds the previous
+    position's terminals), a word with a VBN reading, followed by a preposition."""
+    if not before & {"NOUN", "PN", "PLURAL_S"}:
+        return False
+    if not any(r.form == "VBN" for r in lexicon.readings(word)):
+        return False
+    return any(entry[0] == "PREP" for key in cc.by_first.get(nxt, ()) for entry in cc.entries[key])

@@ -18,7 +18,8 @@ grounded to when the lesson began, and the steps the person gave. ``generalise``
 ``infer_effects`` and ``infer_preconditions`` fill in what the planner needs: effects are what
 changed in the world during the demonstration, restricted to facts about the arguments and lifted
 to ``?params``; preconditions are the preconditions of the leading steps that no earlier step
-establishes, and the facts about the arguments that the demonstration used up. Everything here is pure: it reads the knowledge base and the registry, never writes.
+establishes, and the facts about the arguments that the demonstration used up. Everything here is
+pure: it reads the knowledge base and the registry, never writes.
 """
 
 from __future__ import annotations

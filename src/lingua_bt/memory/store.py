@@ -1,7 +1,8 @@
 """The method store: methods as human-readable, versioned YAML files, one file per label.
 
-Writes are atomic (temporary file in the same directory, then ``os.replace``) so a crash never leaves
-half a method behind. Loading reports each unreadable file by name and still loads the others.
+Writes are atomic (temporary file in the same directory, then ``os.replace``) so a crash never
+leaves half a method behind. Loading reports each unreadable file by name and still loads the
+others.
 """
 
 from __future__ import annotations
@@ -90,18 +91,23 @@ def read_file(path: Path) -> list[Method]:
     try:
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
-        raise MethodFileError(f"I can't read the method file {path.name}: {_first_line(err)}",
-                              path=str(path)) from None
+        raise MethodFileError(
+            f"I can't read the method file {path.name}: {_first_line(err)}", path=str(path)
+        ) from None
     if not isinstance(doc, dict) or "methods" not in doc:
         raise MethodFileError(f"The method file {path.name} has no 'methods' list.", path=str(path))
     if doc.get("format", FORMAT) > FORMAT:
-        raise MethodFileError(f"The method file {path.name} is format {doc['format']}; "
-                              f"I only know formats up to {FORMAT}.", path=str(path))
+        raise MethodFileError(
+            f"The method file {path.name} is format {doc['format']}; "
+            f"I only know formats up to {FORMAT}.",
+            path=str(path),
+        )
     try:
         return [Method.from_dict(m) for m in doc["methods"]]
     except (KeyError, TypeError, ValueError, IndexError, AttributeError) as err:
-        raise MethodFileError(f"The method file {path.name} is broken: {_first_line(err)}",
-                              path=str(path)) from None
+        raise MethodFileError(
+            f"The method file {path.name} is broken: {_first_line(err)}", path=str(path)
+        ) from None
 
 
 def _first_line(err: BaseException) -> str:

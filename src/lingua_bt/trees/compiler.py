@@ -39,7 +39,8 @@ def compile_frame(frame: f.Frame) -> Behaviour:
         return _sequence([compile_frame(c) for c in frame.children])
     if isinstance(frame, f.Selector):
         return py_trees.composites.Selector(
-            "Selector", memory=True, children=[compile_frame(c) for c in frame.children])
+            "Selector", memory=True, children=[compile_frame(c) for c in frame.children]
+        )
     if isinstance(frame, f.If):
         return _conditional(frame)
     if isinstance(frame, f.Task):
@@ -66,9 +67,22 @@ def compile_frame(frame: f.Frame) -> Behaviour:
 
 def is_program(frame: f.Frame) -> bool:
     """Whether a frame compiles to a tree (dialogue words, questions and bare objects do not)."""
-    return not isinstance(frame, (f.ObjectFrame, f.Anaphora, f.Affirmative, f.Negative,
-                                  f.Terminal, f.Question, f.Forget, f.Cancel, f.SetFrame,
-                                  f.Agent, f.Speaker))
+    return not isinstance(
+        frame,
+        (
+            f.ObjectFrame,
+            f.Anaphora,
+            f.Affirmative,
+            f.Negative,
+            f.Terminal,
+            f.Question,
+            f.Forget,
+            f.Cancel,
+            f.SetFrame,
+            f.Agent,
+            f.Speaker,
+        ),
+    )
 
 
 def _sequence(children: list[Behaviour]) -> Behaviour:
@@ -91,10 +105,12 @@ def _conditional(frame: f.If) -> Behaviour:
     if frame.else_ is None:
         guard = py_trees.decorators.Inverter("Inverter", child=Check(frame.condition))
         return py_trees.composites.Selector("Selector", memory=True, children=[guard, then])
-    branch = py_trees.composites.Sequence("Sequence", memory=True,
-                                          children=[Check(frame.condition), then])
-    return py_trees.composites.Selector("Selector", memory=True,
-                                        children=[branch, compile_frame(frame.else_)])
+    branch = py_trees.composites.Sequence(
+        "Sequence", memory=True, children=[Check(frame.condition), then]
+    )
+    return py_trees.composites.Selector(
+        "Selector", memory=True, children=[branch, compile_frame(frame.else_)]
+    )
 
 
 def _task(task: f.Task) -> Behaviour:
@@ -108,8 +124,18 @@ def _task(task: f.Task) -> Behaviour:
             for item in arg.items:
                 args = list(task.args)
                 args[index] = item
-                calls.append(_task(f.Task(task.name, task.verb, task.particle, tuple(args),
-                                          text=task.text, adverbs=task.adverbs)))
+                calls.append(
+                    _task(
+                        f.Task(
+                            task.name,
+                            task.verb,
+                            task.particle,
+                            tuple(args),
+                            text=task.text,
+                            adverbs=task.adverbs,
+                        )
+                    )
+                )
             if arg.connective == "or":
                 return py_trees.composites.Selector("Selector", memory=True, children=calls)
             return _sequence(calls)

@@ -64,14 +64,18 @@ def _assertion(frame: Assertion, kb: KnowledgeBase) -> Outcome:
     else:
         predicate = str(PREPOSITIONS.get(prop["preposition"], prop["preposition"]))
         others = ground(prop["object"], kb).candidates
-        true_of = tuple(c for c in subject.candidates
-                        if any(kb.holds(predicate, c, o) for o in others))
+        true_of = tuple(
+            c for c in subject.candidates if any(kb.holds(predicate, c, o) for o in others)
+        )
     # "the blocks are red" needs all of them; "a block is red" / "it is red" needs one.
     if subject.wanted is None:
         holds = bool(subject.candidates) and len(true_of) == len(subject.candidates)
     else:
-        holds = bool(true_of) and (subject.indefinite or len(subject.candidates) <= subject.wanted
-                                   or len(true_of) >= subject.wanted)
+        holds = bool(true_of) and (
+            subject.indefinite
+            or len(subject.candidates) <= subject.wanted
+            or len(true_of) >= subject.wanted
+        )
     outcome = Outcome(holds, true_of)
     return _negate(outcome) if frame.negated else outcome
 
@@ -92,8 +96,10 @@ def condition_notation(frame: Frame) -> str:
         if "adjective" in prop:
             inner = f'Assert("{arg_text(frame.subject)}", "{prop["adjective"]}")'
         else:
-            inner = (f'Assert("{arg_text(frame.subject)}", "{prop["preposition"]}", '
-                     f'"{arg_text(prop["object"])}")')
+            inner = (
+                f'Assert("{arg_text(frame.subject)}", "{prop["preposition"]}", '
+                f'"{arg_text(prop["object"])}")'
+            )
         return f"Inverter({inner})" if frame.negated else inner
     if isinstance(frame, Task):
         inner = f'Subtree("{frame.name}"' + "".join(f', "{arg_text(a)}"' for a in frame.args) + ")"
@@ -139,4 +145,4 @@ class Holds(UsesRuntime, py_trees.behaviour.Behaviour):
         return Status.FAILURE if self.unmet else Status.SUCCESS
 
     def notation(self) -> str:
-        return f'{self.role.capitalize()}(' + ", ".join(f'"{a}"' for a in self.atoms) + ")"
+        return f"{self.role.capitalize()}(" + ", ".join(f'"{a}"' for a in self.atoms) + ")"

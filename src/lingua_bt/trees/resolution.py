@@ -169,8 +169,11 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
                 assert child.result is not None
                 self.plan = child.result.steps
                 steps = [plan_step(s, self.rt.kb) for s in self.plan]
-                self.rt.say(messages.plan_found(goal_words(self.rt.kb, self.atoms),
-                                                [task_words(s.task) for s in steps]))
+                self.rt.say(
+                    messages.plan_found(
+                        goal_words(self.rt.kb, self.atoms), [task_words(s.task) for s in steps]
+                    )
+                )
                 sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)
                 self.remove_all_children()
                 self.add_child(sequence)

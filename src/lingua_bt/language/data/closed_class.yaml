@@ -95,6 +95,9 @@ prepositions:
   beside: "beside"
   next to: "next_to"
   in front of: "in_front_of"
+  in the middle of: "in_middle_of"
+  in the center of: "in_center_of"
+  in the centre of: "in_center_of"
   behind: "behind"
   under: "under"
   underneath: "underneath"
@@ -192,6 +195,9 @@ control:
   time: TIMES
   keep: KEEP
   keep on: KEEP
+  begin: BEGIN
+  start: BEGIN
+  continue: BEGIN
   repeatedly: FOREVER
   continuously: FOREVER
   continually: FOREVER
@@ -256,7 +262,7 @@ control:
 fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
           "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
           "i want you to", "i would like you to", "you should", "you need to", "you must", "try to",
-          "make sure to", "be sure to", "lets", "let's", "first", "firstly", "second", "secondly",
+          "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",
           "all the way", "right away", "by yourself", "neatly", "evenly", "properly",
           "together", "one at a time", "one by one"]
