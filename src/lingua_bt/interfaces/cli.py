@@ -17,6 +17,7 @@ from rich.console import Console
 
 from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
+from lingua_bt.interfaces.transcript import print_line
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 
@@ -166,7 +167,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     script = _open(args.script)
     session = _session(args)
     for line in run_script(session, read_script(script), args.max_ticks):
-        _print_line(console, line)
+        print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
     if args.state_json:
@@ -183,7 +184,7 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
         "Type an instruction; @directives work too; Ctrl-D to quit."
     )
     for line in session.transcript:
-        _print_line(console, line)
+        print_line(console, line)
     piped = not sys.stdin.isatty()
     while True:
         try:
@@ -198,7 +199,7 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
         try:  # one line, handled exactly as a line of a script
             for line in run_script(session, read_script([text]), args.max_ticks):
                 if line.speaker != "H":
-                    _print_line(console, line)
+                    print_line(console, line)
         except UsageError as err:
             console.print(err.message, markup=False)
             continue
@@ -233,14 +234,6 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
     )
     serve(session, host=args.host, port=args.port, rate_hz=args.rate)
     return EXIT_OK
-
-
-def _print_line(console: Console, line: object) -> None:
-    speaker = getattr(line, "speaker", "")
-    text = getattr(line, "text", str(line))
-    style = {"H": "bold cyan", "R": "bold green", "#": "dim"}.get(speaker, "")
-    console.print(f"[{style}]{speaker}:[/] " if speaker != "#" else "", end="")
-    console.print(text, markup=False, style="dim" if speaker == "#" else None)
 
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:

@@ -14,6 +14,7 @@ from rich.table import Table
 from lingua_bt.dialogue.script import read_script, run_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
+from lingua_bt.interfaces.transcript import print_line
 
 EXAMPLES = resources.files("lingua_bt") / "examples" / "tabletop"
 
@@ -26,13 +27,13 @@ def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
         console.rule("[bold]lingua-bt demo: a robot arm sorts blocks")
         script = (EXAMPLES / "scripts" / "teach_sort.txt").read_text(encoding="utf-8").splitlines()
         for line in run_script(session, read_script(script)):
-            colour = {"H": "cyan", "R": "green", "#": "dim"}[line.speaker]
-            console.print(f"[bold {colour}]{line.speaker}:[/] {line.text}", highlight=False)
+            print_line(console, line)
             if show_tree and line.speaker == "H":
                 console.print(session.tree_text(), markup=False)
         table = Table(
-            title=f"World after {session.ticks} ticks "
-            f"({session.domain.clock.now():.1f} s simulated)"
+            title="The world at the end",
+            min_width=44,
+            caption=f"{session.domain.clock.now():.1f} simulated seconds, {session.ticks} ticks",
         )
         for column in ("block", "colour", "where"):
             table.add_column(column)
