@@ -286,6 +286,14 @@ def cannot_answer() -> str:
     return "I can't answer that kind of question yet."
 
 
+def yes() -> str:
+    return "Yes."
+
+
+def no() -> str:
+    return "No."
+
+
 def confirm_forget(words: str) -> str:
     return f"Do you want me to forget how to {words}?"
 

@@ -93,3 +93,21 @@ def test_forget_asks_first_then_removes_the_method_and_its_file(example_session:
     assert talk(example_session, "forget how to open the gripper") == [
         "I can't forget how to open the gripper: it is one of my basic skills."
     ]
+
+
+def test_yes_no_questions_are_answered_from_the_world(example_session) -> None:  # type: ignore[no-untyped-def]
+    from lingua_bt.dialogue import explain
+    from lingua_bt.language import frames as f
+
+    session = example_session
+    session.domain.directive("@spawn block color=red on=table")
+    block = f.ObjectFrame("block", determiner="the")
+
+    def ask(prop: dict) -> str:  # type: ignore[type-arg]
+        return explain.answer(f.Question("yesno", f.Assertion(block, prop)), session)
+
+    assert ask({"adjective": "red"}) == "Yes."
+    assert ask({"adjective": "blue"}) == "No."
+    assert ask({"preposition": "on", "object": f.ObjectFrame("table", determiner="the")}) == "Yes."
+    ball = f.Assertion(f.ObjectFrame("ball", determiner="the"), {"adjective": "red"})
+    assert explain.answer(f.Question("yesno", ball), session) == "I can't see a ball."

@@ -1,4 +1,4 @@
-"""Explaining: the robot's answers to "how do you ...?" and "what are you doing?".
+"""Explaining: the robot's answers to "how do you ...?", "what are you doing?" and "is it red?".
 
 Answers are made from the same data the robot runs: a stored method's body frame is put into words
 ("To put a block away, I pick it up, then if it is red I put it in the bin, ..."), and the running
@@ -17,7 +17,7 @@ from lingua_bt import messages
 from lingua_bt.language import frames as f
 from lingua_bt.language.inflect import gerund
 from lingua_bt.memory.method import Method
-from lingua_bt.trees.conditions import SENSING_VERBS
+from lingua_bt.trees.conditions import SENSING_VERBS, evaluate
 from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.learning import LearnMethod
@@ -34,7 +34,21 @@ def answer(question: f.Question, session: Session) -> str:
         return explain_task(question.task, session)
     if question.kind == "what_doing":
         return what_doing(session)
+    if question.kind == "yesno" and question.task is not None:
+        return yes_or_no(question.task, session)
     return messages.cannot_answer()
+
+
+def yes_or_no(condition: f.Frame, session: Session) -> str:
+    """ "is the block red?": the condition tested against the world, as the trees test it."""
+    if isinstance(condition, f.Assertion):
+        subject = ground(condition.subject, session.domain.kb)
+        if not subject.candidates and subject.unresolved is None:
+            return messages.cannot_see(subject.noun)
+    outcome = evaluate(condition, session.domain.kb)
+    if outcome.why and not outcome.holds:
+        return outcome.why  # "I can't see a ball.", "I don't know what 'it' refers to."
+    return messages.yes() if outcome.holds else messages.no()
 
 
 # --- "how do you ...?" --------------------------------------------------------------------------
