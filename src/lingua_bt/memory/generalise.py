@@ -66,7 +66,12 @@ def generalise(
         Parameter(param_name(i), parameter_type(kb, ids[0]) if ids else "thing")
         for i, ids in enumerate(arg_ids)
     )
-    nouns = [_noun(a) for a in task.args]
+    # a parameter is named by the noun the person used, or by its object's type when the argument
+    # was settled by a question ("the blue one" names one block; the method is about blocks)
+    nouns = [
+        kb[a.ids[0]].type if isinstance(a, f.Ref) and a.ids and a.ids[0] in kb else _noun(a)
+        for a in task.args
+    ]
     slots = [
         _Slot(a, tuple(ids), f.Param(p.name, nouns[i]))
         for i, (a, ids, p) in enumerate(zip(task.args, arg_ids, params, strict=True))
