@@ -92,3 +92,18 @@ def test_saving_is_atomic_and_leaves_no_temporary_files(tmp_path: Path) -> None:
     store.save("wave", [method])
     assert sorted(p.name for p in tmp_path.iterdir()) == ["wave.yaml"]
     assert "format: 1" in (tmp_path / "wave.yaml").read_text()
+
+
+def test_replaced_and_forgotten_methods_are_kept_in_the_history(tmp_path: Path) -> None:
+    store = MethodStore(tmp_path)
+    first = Method("wave", (), body=f.Task("open", "open", None, ()), words="wave")
+    second = Method("wave", (), body=f.Task("close", "close", None, ()), words="wave again")
+    store.save("wave", [first])
+    store.save("wave", [first])  # unchanged: nothing to keep
+    store.save("wave", [second])
+    assert store.forget("wave") and not store.forget("wave")
+    kept = sorted(p.name for p in (tmp_path / ".history").iterdir())
+    assert kept == ["wave.1.yaml", "wave.2.yaml"]
+    assert "open" in (tmp_path / ".history" / "wave.1.yaml").read_text()
+    assert "close" in (tmp_path / ".history" / "wave.2.yaml").read_text()
+    assert store.load().methods == [] and store.labels() == []

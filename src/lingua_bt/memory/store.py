@@ -1,13 +1,15 @@
 """The method store: methods as human-readable, versioned YAML files, one file per label.
 
 Writes are atomic (temporary file in the same directory, then ``os.replace``) so a crash never
-leaves half a method behind. Loading reports each unreadable file by name and still loads the
-others.
+leaves half a method behind, and nothing taught is ever lost: the version a new lesson replaces, or
+a method the person tells the robot to forget, is kept in ``.history/``. Loading reports each
+unreadable file by name and still loads the others.
 """
 
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,6 +20,7 @@ from lingua_bt.errors import MethodFileError
 from lingua_bt.memory.method import FORMAT, Method
 
 SUFFIX = ".yaml"
+HISTORY = ".history"  # earlier versions of re-taught and forgotten methods (never loaded)
 
 
 def default_methods_dir() -> Path:
@@ -61,6 +64,8 @@ class MethodStore:
         doc = {"format": FORMAT, "label": label, "methods": [m.to_dict() for m in methods]}
         text = yaml.safe_dump(doc, sort_keys=False, allow_unicode=True, width=100)
         target = self.path(label)
+        if target.exists() and target.read_text(encoding="utf-8") != text:
+            self.keep(target)  # re-taught: the earlier version stays in the history
         fd, tmp = tempfile.mkstemp(dir=self.directory, prefix=f".{label}.", suffix=".tmp")
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as fh:
@@ -74,11 +79,32 @@ class MethodStore:
         return target
 
     def forget(self, label: str) -> bool:
+        """Remove a label's file; it moves to the history, so it can still be restored by hand."""
         path = self.path(label)
         if path.exists():
+            self.keep(path)
             path.unlink()
             return True
         return False
+
+    @property
+    def history(self) -> Path:
+        return self.directory / HISTORY
+
+    def keep(self, path: Path) -> Path:
+        """Copy a method file into the history as ``<label>.<n>.yaml`` (n counts up)."""
+        self.history.mkdir(exist_ok=True)
+        n = 1 + max(
+            (
+                int(p.suffixes[-2][1:])
+                for p in self.history.glob(f"{path.stem}.*{SUFFIX}")
+                if len(p.suffixes) >= 2 and p.suffixes[-2][1:].isdigit()
+            ),
+            default=0,
+        )
+        kept = self.history / f"{path.stem}.{n}{SUFFIX}"
+        shutil.copy2(path, kept)
+        return kept
 
     def labels(self) -> list[str]:
         if not self.directory.is_dir():
