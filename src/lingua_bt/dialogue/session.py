@@ -1,9 +1,9 @@
 """The session: one conversation with one robot, and the single facade every interface drives.
 
 The CLI, the web viewer, the demo and the tests all do the same thing: ``hear`` what the person
-says,
-``tick`` (or ``run_until_idle``) and read what the robot said in the ``transcript``. Utterances are
-queued and handled between ticks, so a tree is never changed while it is being ticked.
+says, ``tick`` (or ``run_until_idle``) and read what the robot said in the ``transcript``.
+Utterances are queued and handled between ticks, so a tree is never changed while it is being
+ticked.
 
 Turn state. The session routes each understood frame by what the dialogue is waiting for:
 
