@@ -271,3 +271,12 @@ def test_generator_is_deterministic_and_matches_committed_data(tmp_path: Path) -
     # compare contents: another zlib build may compress the same text to other bytes
     assert gzip.decompress(generated) == gzip.decompress(committed)
     assert licence == DATA.joinpath("WORDNET-LICENSE.txt").read_text()
+
+
+def test_counts_give_senses_and_concordance_tags(lexicon: Lexicon) -> None:
+    # WordNet 3.0: "hot dog" has three noun senses, "hot water" one; "living room" was tagged
+    assert lexicon.counts("hot dog")[0] == 3
+    assert lexicon.counts("hot water") == (1, 0)
+    assert lexicon.counts("living room")[1] > 0
+    assert lexicon.counts("no such lemma") == (0, 0)
+    assert lexicon.counts("boil", "verb")[0] > 1

@@ -194,3 +194,141 @@ def test_a_dialogue_word_is_not_outscored_by_a_task_reading() -> None:
     assert isinstance(parse("stop", ParseContext(scorer=likes_tasks)).frame, F.Cancel)
     kettle = parse("stop the kettle", ParseContext(scorer=likes_tasks)).frame
     assert isinstance(kettle, F.Task) and kettle.verb == "stop"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a bare clause of a word that is a noun as much as a verb is one more list item
+        (
+            "throw out the milk and coke",
+            'Sequence(Subtree("throw_out", "milk"), Subtree("throw_out", "coke"))',
+        ),
+        (
+            "throw away the can and waste",
+            'Sequence(Subtree("throw_away", "can"), Subtree("throw_away", "waste"))',
+        ),
+        # a destination verb wants its destination: the list runs on to it
+        (
+            "place the mugs , plates , and chip bowl on the shelf",
+            'Sequence(Subtree("place_on", "mug", "shelf"), Subtree("place_on", "plate", "shelf"),'
+            ' Subtree("place_on", "chip bowl", "shelf"))',
+        ),
+        # a clause-final word after a PP is a new task with its object unsaid
+        (
+            "pour the soup into the pot and boil",
+            'Sequence(Subtree("pour_in", "soup", "pot"), Subtree("boil", "soup"))',
+        ),
+        (
+            "set the bread on the tray and toast",
+            'Sequence(Subtree("set_on", "bread", "tray"), Subtree("toast", "bread"))',
+        ),
+        # right-node raising: a bare transitive verb shares the next clause's object ...
+        (
+            "rinse and dry the glasses",
+            'Sequence(Subtree("rinse", "glass"), Subtree("dry", "glass"))',
+        ),
+        # ... but waiting and control words take none
+        (
+            "wait and pick up the cup",
+            'Sequence(Subtree("wait"), Subtree("pick_up", "cup"))',
+        ),
+        ("stop and pick up the cup", 'Sequence(Subtree("stop"), Subtree("pick_up", "cup"))'),
+    ],
+)
+def test_noun_or_verb_after_and_and_shared_objects(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a distance before a place phrase refines the place and is dropped
+        (
+            "move the lamp 3 feet in front of the sofa",
+            'Subtree("move_in_front_of", "lamp", "sofa")',
+        ),
+        ("push the chair two inches behind the desk", 'Subtree("push_behind", "chair", "desk")'),
+        # a bound before a duration is dropped, the duration kept
+        (
+            "stir the soup for no more than 2 minutes",
+            'ForDuration("120", Subtree("stir", "soup"))',
+        ),
+        ("bake the bread for at least 10 minutes", 'ForDuration("600", Subtree("bake", "bread"))'),
+    ],
+)
+def test_distances_and_duration_bounds(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # an apparatus verb's pronoun is where the last clause put things ...
+        (
+            "put the bread in the toaster and start it",
+            'Sequence(Subtree("put_in", "bread", "toaster"), Subtree("start", "toaster"))',
+        ),
+        # ... not a source, and other verbs keep the direct object
+        (
+            "take the book from the shelf and open it",
+            'Sequence(Subtree("take_from", "book", "shelf"), Subtree("open", "book"))',
+        ),
+        (
+            "put the cup on the table and fill it with water",
+            'Sequence(Subtree("put_on", "cup", "table"), Subtree("fill_with", "cup", "water"))',
+        ),
+        # an amount ("three spoons of sugar") is "it" too
+        (
+            "put three spoons of sugar into the mug , then pour milk over it",
+            'Sequence(Subtree("put_in", "sugar", "mug"), Subtree("pour_over", "milk", "sugar"))',
+        ),
+        # a bare "some"/"any" refers like a pronoun
+        (
+            "take the rice out of the bag and scoop some into the pot",
+            'Sequence(Subtree("take_out_of", "rice", "bag"), Subtree("scoop_in", "rice", "pot"))',
+        ),
+        ("get some", 'Subtree("get", "some")'),
+        # a bare "both" is the two objects the last clause named
+        (
+            "plug the lamp into the socket and switch both on",
+            'Sequence(Subtree("plug_in", "lamp", "socket"), Subtree("switch_on", "lamp"),'
+            ' Subtree("switch_on", "socket"))',
+        ),
+        (
+            "pick up the cup and the plate and wash both",
+            'Sequence(Subtree("pick_up", "cup"), Subtree("pick_up", "plate"),'
+            ' Subtree("wash", "cup"), Subtree("wash", "plate"))',
+        ),
+        ("take both", 'Subtree("take", "both")'),
+    ],
+)
+def test_pronouns_amounts_and_partitives(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # "switched on" is the state "on"; other participles stay themselves
+        ("make sure the lamp is switched on", 'Assert("lamp", "on")'),
+        (
+            "if the cup is picked up , put it down",
+            'Selector(Inverter(Assert("cup", "picked")), Subtree("put_down", "cup"))',
+        ),
+        # a chain of modifiers after a determiner; a noun-noun compound stays
+        ("switch off the back right lamp", 'Subtree("switch_off", "lamp")'),
+        ("arrange the food on the center table", 'Subtree("arrange_on", "food", "center table")'),
+        # a particle right after a verb that takes no destination is phrasal
+        (
+            "after the pasta is boiling , toggle off the left burner",
+            'When(Assert("pasta", "boiling"), Subtree("toggle_off", "burner"))',
+        ),
+        # adjective + noun: the head alone, unless WordNet knows the whole as its own word
+        ("fill the pot with hot water", 'Subtree("fill_with", "pot", "water")'),
+        ("pour cold water into the glass", 'Subtree("pour_in", "water", "glass")'),
+        ("grill the hot dog", 'Subtree("grill", "hot dog")'),
+    ],
+)
+def test_states_modifier_chains_phrasal_particles_and_compounds(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -1,14 +1,12 @@
 """Build frames from drafts: attachment choice, method names, anaphora and ellipsis, control.
 
-Drafts are read in sentence order, so a pronoun sees exactly the objects mentioned before it:
-"get a pot and fill it with water" resolves "it" to the pot. An antecedent is looked for among
-earlier
-clauses' direct objects first (most recent first), then any earlier object, with number agreement
-("them" prefers a plural or a set); the same clause's own objects are not candidates. With no
-antecedent
-the ParseContext topic is used, else the anaphora stays unresolved. A missing object (ellipsis,
-"take the
-cup and place in the sink") is the previous clause's object.
+Drafts are read in sentence order; which earlier object a pronoun means is ``anaphora.py``'s
+(the same clause's own objects are not candidates; with no antecedent the ParseContext topic is
+used, else the anaphora stays unresolved). A missing object (ellipsis, "take the cup and place in
+the sink") is the previous clause's object. The parser compares whole parses, so the builder also
+charges a ``penalty`` for readings that build implausible tasks: a destination verb with no
+destination ("put the cans" + "bottles in the bin" instead of "put the cans and bottles in the
+bin"), or a bare clause of a word that is a noun as much as a verb ("throw away beer and coke").
 
 ``choices`` selects an attachment candidate per clause (by clause start position); absent means the
 best by default score. The parser varies it when an AttachmentScorer is given.
@@ -20,6 +18,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lingua_bt.language import frames as F
+from lingua_bt.language.anaphora import (
+    PARTITIVES,
+    Mention,
+    both,
+    resolve,
+    resolved,
+    share_objects,
+)
 from lingua_bt.language.attachment import VERB, Attachment, candidates, flatten
 from lingua_bt.language.drafts import (
     NP,
@@ -36,19 +42,16 @@ from lingua_bt.language.drafts import (
 from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.wordclass import closed_class
 
+BARE_NOUN_VERB_PENALTY = 1.5
+GOAL_MISSING_PENALTY = 1.0
+NOUN_VERB_MARGIN = 2.0  # log-frequency: "waste", "sink" are nouns too; "wait", "stop" hardly
+
 _DIALOGUE = {
     "affirmative": F.Affirmative,
     "negative": F.Negative,
     "terminal": F.Terminal,
     "cancel": F.Cancel,
 }
-
-
-@dataclass
-class Mention:
-    frame: F.Frame
-    clause: int  # start token of the clause it belongs to
-    direct: bool  # a direct object or a condition's subject
 
 
 @dataclass
@@ -60,6 +63,7 @@ class Builder:
     options: dict[int, list[Attachment]] = field(default_factory=dict)
     mentions: list[Mention] = field(default_factory=list)
     clause: int = -1
+    verb: str = ""  # the verb of the clause being built (pronouns read it)
     root: Any = None
     penalty: float = 0.0  # implausible choices the parse forced (compared across parses)
 
@@ -97,6 +101,7 @@ class Builder:
     # ---- control -------------------------------------------------------------------------------
 
     def seq(self, s: Seq) -> F.Frame:
+        share_objects(s, self.words, self.lexicon)
         groups: list[list[F.Frame]] = [[]]
         for k, item in enumerate(s.items):
             if k and s.conns[k - 1] in ("seq", "tov"):
@@ -180,7 +185,7 @@ class Builder:
                 prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
         else:
             prop = {"adjective": pred.value}
-        items = _resolved(subject) if isinstance(subject, F.Anaphora) else subject
+        items = resolved(subject) if isinstance(subject, F.Anaphora) else subject
         if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
             checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in items.items)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
@@ -204,6 +209,7 @@ class Builder:
             verb_pps.append(PP("with", t.using, t.end, t.end))
         previous = [m for m in self.mentions if m.direct and m.clause != t.start]
         self.clause = t.start
+        self.verb = t.verb
         if previous and _particle_is_destination(t):
             # "take pot, fill it, put on burner": after an object was named, a destination verb's
             # "on"/"in" starts a destination (the object unsaid), not a phrasal verb "put on"
@@ -215,16 +221,31 @@ class Builder:
             self.mentions.append(Mention(frame, t.start, True))
         prepositional = bool(verb_pps) and verb_pps[0].prep == "of"  # "dispose of X" has no object
         if not t.objs and not prepositional and self._elliptic(t, bool(previous)):
-            antecedent = _resolved(previous[-1].frame) if previous else self.topic
+            antecedent = resolved(previous[-1].frame) if previous else self.topic
             args.insert(0, F.Anaphora("", antecedent))
         for pp in verb_pps:
             frame = self.obj(pp.np)
             args.append(frame)
-            self.mentions.append(Mention(frame, t.start, False))
+            self.mentions.append(Mention(frame, t.start, False, pp.prep))
+        data = closed_class().data
+        if t.verb in data["goal_verbs"] and not t.particles and not verb_pps and t.objs:
+            self.penalty += GOAL_MISSING_PENALTY  # "put the cans, bottles and chip bag in ..."
+        if not args and not t.particles and self._noun_too(t):
+            # "throw away the beer and coke": a bare clause of a word that is also a noun is
+            # rather one more item of the list before it (instructions hardly end on "and coke"
+            # meaning "and turn into coke"); "wait" and other plain intransitives are verbs first
+            self.penalty += BARE_NOUN_VERB_PENALTY
         preps = [_canon(pp.prep) for pp in verb_pps]
         name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
         particle = "_".join(t.particles) or None
         return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, tuple(t.adverbs))
+
+    def _noun_too(self, t: TaskD) -> bool:
+        """Whether the clause's verb word has a noun reading not far below its verb one."""
+        readings = self.lexicon.readings(self.words[t.start]) if t.start < len(self.words) else ()
+        nouns = [r.weight for r in readings if r.pos == "noun"]
+        verbs = [r.weight for r in readings if r.pos == "verb"]
+        return bool(nouns and verbs) and max(nouns) >= max(verbs) - NOUN_VERB_MARGIN
 
     def _elliptic(self, t: TaskD, has_antecedent: bool) -> bool:
         """Whether a clause without an object leaves its object unsaid (not intransitive)."""
@@ -254,7 +275,13 @@ class Builder:
             return F.Speaker()
         if x.kind == "pronoun":
             return self.anaphora(x.word)
-        return self.object_frame(x)
+        bare = x.det == x.lemma and not (x.adjectives or x.pps or x.rels or x.nouns[:-1])
+        if bare and x.lemma in PARTITIVES and any(m.clause != self.clause for m in self.mentions):
+            # "take out the ice cream and scoop some onto a plate", "if you find any": a bare
+            # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
+            return self.anaphora(x.lemma)
+        pair = both(self.mentions, self.clause) if bare and x.lemma == "both" else None
+        return pair if pair is not None else self.object_frame(x)
 
     def object_frame(self, x: NP) -> F.Frame:
         data = closed_class().data
@@ -322,16 +349,7 @@ class Builder:
         )
 
     def anaphora(self, word: str) -> F.Anaphora:
-        plural = word in ("them", "they", "these", "those")
-        earlier = [m for m in self.mentions if m.clause != self.clause]
-        ranked = [m for m in reversed(earlier) if m.direct] + [
-            m for m in reversed(earlier) if not m.direct
-        ]
-        for want in (True, False):
-            for m in ranked:
-                if not want or _is_plural(m.frame) == plural:
-                    return F.Anaphora(word, _resolved(m.frame))
-        return F.Anaphora(word, self.topic)
+        return resolve(word, self.mentions, self.clause, self.verb, self.topic)
 
 
 def _particle_is_destination(t: TaskD) -> bool:
@@ -346,19 +364,6 @@ def _particle_is_destination(t: TaskD) -> bool:
         and t.particles[0] in data["prepositions"]
         and t.particles[0] in data["directional_prepositions"]
     )
-
-
-def _resolved(frame: F.Frame) -> F.Frame | None:
-    return frame.resolved if isinstance(frame, F.Anaphora) else frame
-
-
-def _is_plural(frame: F.Frame) -> bool:
-    frame = _resolved(frame) or frame
-    if isinstance(frame, F.SetFrame):
-        return True
-    if isinstance(frame, F.ObjectFrame):
-        return frame.cardinality.kind == "all" or (frame.cardinality.n or 1) > 1
-    return False
 
 
 def _card(x: NP) -> tuple[str, int | None]:

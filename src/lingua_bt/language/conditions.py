@@ -80,7 +80,17 @@ class ConditionRules:
         return Pred("adjective", self.words[_pos(c[0])], args=c[1], end=max(_end(c[0]), c[1].end))
 
     def pred_done(self, c: list[Any]) -> Pred:
-        return Pred("adjective", self.words[_pos(c[0])], args=c[1], end=max(_end(c[0]), c[1].end))
+        args = c[1]
+        end = max(_end(c[0]), args.end)
+        if (
+            isinstance(args, TaskD)
+            and args.particles in (["on"], ["off"])
+            and not (args.objs or args.pps)
+        ):
+            # "the lights are turned on", "the tv is switched off": the particle is the device's
+            # state; "the cup is picked up" stays "picked" (being up is not what was meant)
+            return Pred("adjective", args.particles[0], end=end)
+        return Pred("adjective", self.words[_pos(c[0])], args=args, end=end)
 
     def pred_pp(self, c: list[Any]) -> Pred:
         return Pred("preposition", self.alt(c[0]).value, obj=c[1], end=c[1].end)

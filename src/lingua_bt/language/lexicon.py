@@ -148,6 +148,13 @@ class Lexicon:
         row = self._rows[code][lemma]
         return math.log1p(int(self._tagged[row])) + 0.1 * math.log1p(int(self._senses[row]))
 
+    def counts(self, lemma: str, pos: str = "noun") -> tuple[int, int]:
+        """(senses, tagged) of a lemma in a part of speech; (0, 0) when WordNet lacks it."""
+        row = self._rows[_POS_CODES[pos]].get(lemma)
+        if row is None:
+            return (0, 0)
+        return (int(self._senses[row]), int(self._tagged[row]))
+
     def _analysis(self, word: str) -> list[tuple[str, str, str]]:
         """(pos code, lemma, Penn tag) triples of a surface word: stored, else regular rules."""
         stored = self._forms.get(word)

@@ -21,15 +21,20 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from lingua_bt.language.compounds import noun_compound
 from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.tokens import Token
 from lingua_bt.language.wordclass import (
+    ALSO_OPEN,
     BE_AFTER,
     BREAK_WORDS,
     ClosedClass,
     clause_verb_before,
     closed_class,
+    distance_before_place,
     duration_ahead,
+    duration_bound,
+    final_verb_after_pp,
     is_number,
     likely_verb,
     number_value,
@@ -70,53 +75,6 @@ _CLAUSE_BREAK = {
     "UNTIL",
     "WHILE",
 }
-# Control words that are also ordinary words and keep their lexicon readings.
-_ALSO_OPEN = {
-    "keep",
-    "begin",
-    "start",
-    "continue",
-    "time",
-    "once",
-    "after",
-    "forget",
-    "there",
-    "done",
-    "finished",
-    "stop",
-    "try",
-    "cancel",
-    "right",
-    "correct",
-    "sure",
-    "ok",
-    "okay",
-    "back",
-    "away",
-    "aside",
-    "together",
-    "apart",
-    "one",
-    "left",
-    "while",
-    "wrong",
-    "set",
-    "can",
-    "have",
-    "has",
-    "does",
-    "do",
-    "using",
-    "rest",
-    "more",
-    "other",
-    "few",
-    "half",
-    "first",
-    "next",
-    "last",
-    "lastly",
-}
 
 _SERIAL_VERBS = {"go", "come"}
 # Prepositions that also stand alone as adverbs of place ("the ice cream inside").
@@ -131,6 +89,7 @@ _LOCATIVE_ADVERBS = {
     "near",
 }
 STRANDED_COST = 2.0
+DET_ADJ_COST = 0.8
 # Prepositions/particles that can also be adjectives ("the off button", "the tv is off").
 _ADJ_ONLY = {"on", "off", "out", "down", "up", "inside", "outside", "over"}
 
@@ -183,11 +142,16 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
                 else "NUM"
             )
             alts.append(Alt(term, 1, word, "number", 0.0, number))
+            if distance_before_place(words, i):
+                alts.append(Alt(None, 2, word, "distance", 0.0))
+        bound = duration_bound(words, i)
+        if bound:
+            alts.append(Alt(None, bound, word, "bound", 0.0))  # "for no more than 3 minutes"
         if closed_here and word in _ADJ_ONLY:
             alts.extend(
                 a for a in _open_alts(word, i, words, lexicon, penalty=1.5) if a.term == "ADJ"
             )
-        elif (not closed_here or word in _ALSO_OPEN) and not is_number(word):
+        elif (not closed_here or word in ALSO_OPEN) and not is_number(word):
             alts.extend(_open_alts(word, i, words, lexicon, penalty=1.0 if closed_here else 0.0))
             alts.extend(_compound_alts(i, words, lexicon))
         if closed_here and (not nxt or nxt in BREAK_WORDS) and word in _LOCATIVE_ADVERBS:
@@ -202,7 +166,7 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
             alts.append(Alt("VPART", 1, word, "VBN", 0.6))
         if not alts and word[0].isalnum():
             alts.append(Alt("NOUN", 1, word, "NN", UNKNOWN_NOUN_COST, unknown=True))
-        _contextual(alts, i, words, lattice)
+        _contextual(alts, i, words, lattice, lexicon)
         if _noun_may_follow(nxt, lexicon, cc):
             _prefer_adjective_modifier(alts, lexicon.readings(word))
         lattice[i] = _dedupe(alts)
@@ -232,9 +196,10 @@ def _closed_alts(
         # alone, "stop"/"try"/"done" are dialogue words; inside a longer utterance ordinary words
         cost += 1.0 if sum(1 for w in words if w[0].isalnum()) > length else -1.0
     if term in ("AND", "NPAND", "OR", "NPOR", "COMMA", "NPCOMMA"):
-        verb_next = likely_verb(nxt, lexicon)
+        final_verb = key == ("and",) and final_verb_after_pp(words, i, lexicon)
+        verb_next = likely_verb(nxt, lexicon) or final_verb
         wants_task = term in ("AND", "OR", "COMMA")
-        cost += 0.0 if wants_task == verb_next else 0.6
+        cost += 0.0 if wants_task == verb_next else (1.2 if final_verb else 0.6)
         if key[0] in ("and", "or") and i >= 2 and words[i - 2] == ",":
             # "X , Y and Z": the last item of a list of nouns
             cost += 0.8 if wants_task else -0.3
@@ -247,9 +212,15 @@ def _closed_alts(
         phrasal = verb is not None and lexicon.phrasal(verb, key[0])
         if term == "PART":
             cost += 0.0 if phrasal else (1.0 if verb is not None else 3.0)
+            if not phrasal and verb is not None and _bare_verb_before(words, i, verb, lexicon):
+                # "toggle off the burner": WordNet lacks the phrasal verb, but a verb that takes
+                # no destination, followed at once by the particle, is likelier phrasal
+                cost -= 0.6
         elif phrasal and words[i - 1 : i] and verb_before(words, i, lexicon, 1):
             cost += 0.3
     out = [Alt(term, length, value, form, cost, info)]
+    if term == "NUM" and length == 1 and distance_before_place(words, i):
+        out.append(Alt(None, 2, value, "distance", 0.0))  # "two feet in front of"
     if key == ("to",) and likely_verb(nxt, lexicon):
         # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
         out.append(Alt("TOV", 1, "to", "control", 0.8))
@@ -314,27 +285,16 @@ def _plain_alts(readings: tuple[Any, ...]) -> list[Alt]:
 
 def _compound_alts(i: int, words: list[str], lexicon: Lexicon) -> list[Alt]:
     """WordNet noun compounds spelled out over several tokens ("living room", "garbage can")."""
-    out: list[Alt] = []
-    for parts in lexicon.compounds(words[i], "noun"):
-        k = len(parts)
-        if k < 2 or k > 3 or i + k > len(words):
-            continue
-        span = words[i : i + k]
-        if list(parts[:-1]) != span[:-1]:
-            continue
-        last = span[-1]
-        if last != parts[-1] and lexicon.singular(last) != parts[-1]:
-            continue
-        if any(not any(r.pos == "noun" for r in lexicon.readings(w)) for w in span[:-1]):
-            # "hot water", "boiled egg": an adjective or participle modifying a noun, not a
-            # noun-noun compound (docs/notation.md writes only the head noun)
-            continue
-        out.append(Alt("NOUN", k, " ".join(parts), "NNS" if last != parts[-1] else "NN", -0.2))
-        break
-    return out
+    found = noun_compound(i, words, lexicon)
+    if found is None:
+        return []
+    length, lemma, form = found
+    return [Alt("NOUN", length, lemma, form, -0.2)]
 
 
-def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Alt]]) -> None:
+def _contextual(
+    alts: list[Alt], i: int, words: list[str], lattice: list[list[Alt]], lexicon: Lexicon
+) -> None:
     """Prefer verbs at the start of a clause and nouns after a determiner."""
     if not alts:
         return
@@ -344,6 +304,10 @@ def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Al
         or any(a.term is None for a in lattice[i - 1])
     )
     after_det = i > 0 and any(a.term in ("DET", "POSS", "NUM") for a in lattice[i - 1])
+    # "the back left burner": a chain of modifiers (the next word an adjective too)
+    modifier_next = i + 1 < len(words) and any(
+        r.pos == "adj" for r in lexicon.readings(words[i + 1])
+    )
     for k, a in enumerate(alts):
         if starts_clause and a.term == "VERB":
             alts[k] = Alt(a.term, a.length, a.value, a.form, min(a.cost, 1.0) - 0.2, a.info)
@@ -364,6 +328,20 @@ def _contextual(alts: list[Alt], i: int, words: list[str], lattice: list[list[Al
             alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 0.3, a.info, a.unknown)
         elif after_det and a.term in ("VERB", "VERBZ"):
             alts[k] = Alt(a.term, a.length, a.value, a.form, a.cost + 1.5, a.info)
+        elif after_det and a.term == "ADJ" and a.cost > DET_ADJ_COST and modifier_next:
+            # "the back left burner": between a determiner and another modifier a word is a
+            # modifier before it is a particle or a rarer noun ("the back"); "the center table"
+            # stays a compound
+            alts[k] = Alt(a.term, a.length, a.value, a.form, DET_ADJ_COST, a.info)
+
+
+def _bare_verb_before(words: list[str], i: int, verb: str, lexicon: Lexicon) -> bool:
+    """Whether the word before ``i`` is ``verb`` itself, a verb without destinations."""
+    return (
+        i > 0
+        and verb not in closed_class().data["pp_verbs"]
+        and any(r.lemma == verb and r.pos == "verb" for r in lexicon.readings(words[i - 1]))
+    )
 
 
 def _noun_may_follow(word: str, lexicon: Lexicon, cc: ClosedClass) -> bool:

@@ -26,6 +26,54 @@ BREAK_WORDS = {",", "and", "then", "or", ";", "."}
 # "'s" after these is "is", not a genitive.
 BE_AFTER = {"it", "that", "there", "what", "here", "where", "who", "he", "she", "this", "which"}
 
+# Control words that are also ordinary words and keep their lexicon readings.
+ALSO_OPEN = {
+    "keep",
+    "begin",
+    "start",
+    "continue",
+    "time",
+    "once",
+    "after",
+    "forget",
+    "there",
+    "done",
+    "finished",
+    "stop",
+    "try",
+    "cancel",
+    "right",
+    "correct",
+    "sure",
+    "ok",
+    "okay",
+    "back",
+    "away",
+    "aside",
+    "together",
+    "apart",
+    "one",
+    "left",
+    "while",
+    "wrong",
+    "set",
+    "can",
+    "have",
+    "has",
+    "does",
+    "do",
+    "using",
+    "rest",
+    "more",
+    "other",
+    "few",
+    "half",
+    "first",
+    "next",
+    "last",
+    "lastly",
+}
+
 
 @dataclass(frozen=True)
 class ClosedClass:
@@ -179,7 +227,19 @@ def clause_verb_before(words: list[str], i: int, lexicon: Lexicon) -> bool:
 def duration_ahead(words: list[str], j: int) -> bool:
     """True when "for" starts a duration: "for 30 minutes", "for an hour", "for half a minute"."""
     units = closed_class().data["time_units"]
-    return any(w in units for w in words[j : j + 4])
+    k = duration_bound(words, j)
+    return any(w in units for w in words[j + k : j + k + 4])
+
+
+def duration_bound(words: list[str], j: int) -> int:
+    """The length of a bound ("no more than", "at most") at ``j`` before a duration, else 0."""
+    for bound in closed_class().data["duration_bounds"]:
+        parts = bound.split()
+        if words[j : j + len(parts)] == parts:
+            units = closed_class().data["time_units"]
+            if any(w in units for w in words[j + len(parts) : j + len(parts) + 4]):
+                return len(parts)
+    return 0
 
 
 def is_number(word: str) -> bool:
@@ -208,3 +268,38 @@ def reduced_relative(
     if not any(r.form == "VBN" for r in lexicon.readings(word)):
         return False
     return any(entry[0] == "PREP" for key in cc.by_first.get(nxt, ()) for entry in cc.entries[key])
+
+
+def final_verb_after_pp(words: list[str], i: int, lexicon: Lexicon) -> bool:
+    """Whether the "and" at ``i`` joins a clause-final verb to a clause ending in a PP.
+
+    "add the water to the cup and microwave", "place it in the oven and heat": a bare word
+    that can be a verb, last in its clause, after a prepositional phrase is rather a new task
+    whose object is unsaid than one more destination ("to the cup and microwave"); after a
+    direct object ("throw away the beer and coke") the list reading stays likelier.
+    """
+    nxt = i + 1
+    if nxt >= len(words) or not any(r.pos == "verb" for r in lexicon.readings(words[nxt])):
+        return False
+    if nxt + 1 < len(words) and words[nxt + 1] not in BREAK_WORDS:
+        return False
+    preps = closed_class().words("prepositions")
+    for j in range(i - 1, -1, -1):
+        if words[j] in BREAK_WORDS:
+            return False
+        if words[j] in preps and j > 0:
+            return True
+    return False
+
+
+def distance_before_place(words: list[str], i: int) -> bool:
+    """Whether a number at ``i`` starts a distance ("4 feet") just before a place phrase.
+
+    "place the couch 4 feet in front of the tv": the distance refines the place, which the
+    notation keeps alone, so the tagger may skip number and unit together.
+    """
+    cc = closed_class()
+    if i + 2 >= len(words) or words[i + 1] not in cc.words("length_units"):
+        return False
+    after = words[i + 2]
+    return after in cc.by_first or after.endswith("er")  # a preposition, or "closer"/"further"

@@ -340,6 +340,20 @@ pp_verbs: [put, place, pour, move, bring, take, set, add, transfer, drop, dump, 
            hang, plug, connect, attach, remove, get, turn, switch, wipe, clean, cover, top, walk, go, come,
            replace, keep, leave, store, organize, organise, gather, collect, fetch, grab, pick, discard,
            dispose, open, close, change, set, hook, line, seat, shift, relocate, drag, rotate, face, look]
+# Bounds before a duration ("for no more than 3 minutes"): the duration is kept, the bound dropped.
+duration_bounds: ["no more than", "not more than", "no longer than", "at most", "at least", "up to",
+                  "less than", "more than", "about", "around", "roughly", "approximately"]
+# A distance before a preposition or comparative ("4 feet in front of", "two inches closer to")
+# only refines the place; the notation keeps the place and drops the distance.
+length_units: [foot, feet, inch, inches, meter, meters, metre, metres, centimeter, centimeters, cm,
+               yard, yards, step, steps]
+# Verbs that act on an apparatus or container, not on what was put in it: after "put the disc in the
+# tray", "close it" closes the tray; "connect it", "turn it on" after "in the xbox"/"on the stove" too.
+apparatus_verbs: [close, shut, open, connect, plug, unplug, lock, unlock, seal, start, switch, turn,
+                  power, activate, run, preheat]
+# These verbs need a destination: "put the cup" alone leaves out where (the parse that finds one,
+# "put the cup and plate in the sink", is preferred over "put the cup" + "plate in the sink").
+goal_verbs: [put, place, lay, position]
 # After these verbs the object is complete: a following "on the table"/"from the fridge" describes it.
 complete_object_verbs: [pick, grab, get, take, fetch, find, grasp, hold, lift, collect, gather, remove,
                         open, close, clean, wash, use, see, choose, select, turn, switch, toggle, start,

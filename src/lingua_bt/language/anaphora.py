@@ -1,0 +1,126 @@
+"""Pronouns, bare quantifiers and shared objects: which earlier object a clause refers to.
+
+Drafts are read in sentence order, so a pronoun sees exactly the objects mentioned before it
+(``Mention``): "get a pot and fill it with water" resolves "it" to the pot. Earlier clauses'
+direct objects come first (most recent first), then their PP objects, with number agreement
+("them" prefers a plural or a set; an amount such as "two scoops of ice cream" agrees with
+both). Two refinements:
+
+- a verb acting on an apparatus or container (``apparatus_verbs``: close, connect, turn...)
+  looks first at where the last clause put things: "put the disc in the tray and close it"
+  closes the tray (a source, "take the book from the shelf and open it", is not such a place);
+- a bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.
+
+``share_objects`` handles the forward case, right-node raising: "peel and throw out the shell".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lingua_bt.language import frames as F
+from lingua_bt.language.drafts import Seq, TaskD
+from lingua_bt.language.lexicon import Lexicon
+from lingua_bt.language.wordclass import closed_class
+
+PARTITIVES = frozenset({"some", "any"})
+# A verb's PP objects that are not places things were put in.
+SOURCE_PREPS = frozenset({"from", "out_of", "off", "off_of", "with", "for"})
+
+
+@dataclass
+class Mention:
+    """An object a clause mentioned, as a candidate antecedent."""
+
+    frame: F.Frame
+    clause: int  # start token of the clause it belongs to
+    direct: bool  # a direct object or a condition's subject
+    prep: str = ""  # the verb's preposition for a PP object
+
+
+def resolve(
+    word: str, mentions: list[Mention], clause: int, verb: str, topic: F.Frame | None
+) -> F.Anaphora:
+    """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``."""
+    plural = word in ("them", "they", "these", "those")
+    earlier = [m for m in mentions if m.clause != clause]
+    ranked = [m for m in reversed(earlier) if m.direct] + [
+        m for m in reversed(earlier) if not m.direct
+    ]
+    if earlier and verb in closed_class().data["apparatus_verbs"]:
+        # "put the disc in the tray and close it": the place the last clause put things in
+        last = earlier[-1].clause
+        places = [
+            m
+            for m in reversed(earlier)
+            if m.clause == last and not m.direct and m.prep not in SOURCE_PREPS
+        ]
+        ranked = places + [m for m in ranked if m not in places]
+    for want in (False,) if word in PARTITIVES else (True, False):  # "some": any number
+        for m in ranked:
+            if not want or _agrees(m.frame, plural):
+                return F.Anaphora(word, resolved(m.frame))
+    return F.Anaphora(word, topic)
+
+
+def both(mentions: list[Mention], clause: int) -> F.SetFrame | None:
+    """A bare "both": the two objects the last clause before named, if it named exactly two.
+
+    "connect the xbox to the tv and turn both on" turns on the xbox and the tv.
+    """
+    earlier = [m for m in mentions if m.clause != clause]
+    if not earlier:
+        return None
+    last = [m for m in earlier if m.clause == earlier[-1].clause]
+    frames = [resolved(m.frame) or m.frame for m in last]
+    if len(frames) == 1 and isinstance(frames[0], F.SetFrame):
+        frames = list(frames[0].items)  # "pick up the cup and the plate and wash both"
+    if len(frames) != 2 or any(isinstance(f, F.SetFrame) for f in frames):
+        return None
+    return F.SetFrame(tuple(frames), "and")
+
+
+def share_objects(s: Seq, words: list[str], lexicon: Lexicon) -> None:
+    """Right-node raising: "peel and throw out the shell" peels the shell too.
+
+    A bare transitive verb joined by just "and" to a clause with an object shares that
+    object (ellipsis otherwise looks back, and there is nothing before the first clause to
+    look at). Verbs of motion or waiting and control words keep no object: "wait and pick up the
+    cup", "stop and pick up the cup".
+    """
+    data = closed_class().data
+    for k in range(len(s.items) - 1):
+        bare, nxt = s.items[k], s.items[k + 1]
+        if not (isinstance(bare, TaskD) and isinstance(nxt, TaskD)) or s.conns[k] != "seq":
+            continue
+        if bare.objs or bare.pps or bare.particles or bare.using is not None or not nxt.objs:
+            continue
+        if nxt.start - bare.end > 1 or words[bare.end : nxt.start] not in ([], ["and"]):
+            continue
+        info = lexicon.verb(bare.verb)
+        if info is None or not info.transitive or bare.verb in data["motion_verbs"]:
+            continue
+        if bare.verb in data["sensing_verbs"] or words[bare.start] in closed_class().by_first:
+            continue  # "stop and pick up the cup": a control/dialogue word, not "stop the cup"
+        bare.objs = [nxt.objs[0]]
+
+
+def resolved(frame: F.Frame) -> F.Frame | None:
+    return frame.resolved if isinstance(frame, F.Anaphora) else frame
+
+
+def _agrees(frame: F.Frame, plural: bool) -> bool:
+    """Number agreement; an amount ("two scoops of ice cream") is "it" as well as "them"."""
+    target = resolved(frame) or frame
+    if isinstance(target, F.ObjectFrame) and target.amount is not None:
+        return True
+    return _is_plural(frame) == plural
+
+
+def _is_plural(frame: F.Frame) -> bool:
+    frame = resolved(frame) or frame
+    if isinstance(frame, F.SetFrame):
+        return True
+    if isinstance(frame, F.ObjectFrame):
+        return frame.cardinality.kind == "all" or (frame.cardinality.n or 1) > 1
+    return False

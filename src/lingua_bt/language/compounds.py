@@ -1,0 +1,58 @@
+"""Multi-word nouns: when a WordNet compound spelled over several tokens is one noun.
+
+"living room", "garbage can", "ice cream" are nouns of their own. A compound whose first word
+is an adjective or participle before it is a noun ("hot water", "boiled egg", "cold water") is
+usually the literal description, adjective + head, which docs/notation.md writes as the head
+alone; WordNet lists such phrases mostly for an idiomatic sense ("hot water": trouble). The
+exception is a compound WordNet knows as a word of its own (``lexicalised``): several senses,
+as "hot dog" (a sausage, a sandwich, a show-off), whose meaning is not the head's.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lingua_bt.language.lexicon import Lexicon
+
+
+def noun_compound(i: int, words: list[str], lexicon: Lexicon) -> tuple[int, str, str] | None:
+    """The WordNet noun compound starting at token ``i``: (tokens, lemma, Penn tag), or None."""
+    for parts in lexicon.compounds(words[i], "noun"):
+        k = len(parts)
+        if k < 2 or k > 3 or i + k > len(words):
+            continue
+        span = words[i : i + k]
+        if list(parts[:-1]) != span[:-1]:
+            continue
+        last = span[-1]
+        if last != parts[-1] and lexicon.singular(last) != parts[-1]:
+            continue
+        lemma = " ".join(parts)
+        modified = any(_modifier_first(lexicon.readings(w)) for w in span[:-1])
+        if modified and not lexicalised(lexicon.counts(lemma)):
+            # "hot water", "boiled egg": an adjective or participle modifying a noun, not a
+            # noun-noun compound (docs/notation.md writes only the head noun) -- unless WordNet
+            # knows the whole as a word of its own: "hot dog" (a sausage, a sandwich, a show-off)
+            continue
+        return (k, lemma, "NNS" if last != parts[-1] else "NN")
+    return None
+
+
+def _modifier_first(readings: tuple[Any, ...]) -> bool:
+    """Whether a word is an adjective (or participle) before it is a noun: "hot", "cold"."""
+    nouns = [r.weight for r in readings if r.pos == "noun"]
+    others = [r.weight for r in readings if r.pos in ("adj", "verb") and r.form != "VB"]
+    return not nouns or (bool(others) and max(others) > max(nouns))
+
+
+def lexicalised(counts: tuple[int, int]) -> bool:
+    """Whether an adjective + noun compound is a word of its own, not a literal description.
+
+    WordNet lists many adjective + noun phrases with a single, idiomatic sense ("hot water":
+    trouble, "cold water": disparagement) that an instruction does not mean; the literal
+    phrase then is adjective + head. A compound with several senses of its own ("hot dog": 3,
+    "sweet potato": 3) is lexicalised: its meaning is not the head's ("dog"). Concordance
+    counts do not decide: "fried egg" was tagged once and is still an egg that was fried.
+    """
+    senses, _tagged = counts
+    return senses >= 2
