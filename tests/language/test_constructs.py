@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import pytest
 
+from lingua_bt.language import frames as F
+from lingua_bt.language.parser import parse
 from lingua_bt.pipeline import parse_json
 
 
@@ -332,3 +334,40 @@ def test_pronouns_amounts_and_partitives(text: str, expected: str) -> None:
 )
 def test_states_modifier_chains_phrasal_particles_and_compounds(text: str, expected: str) -> None:
     assert tree(text) == expected
+
+
+# --- yes/no questions and polite requests ----------------------------------------------------
+def _frame(text: str) -> F.Frame:
+    result = parse(text)
+    assert result.frame is not None, result.error
+    return result.frame
+
+
+def test_inverted_copula_is_a_yes_no_question_about_the_assertion() -> None:
+    for text, prop in [
+        ("is the box red?", {"adjective": "red"}),
+        ("are the cups full", {"adjective": "full"}),
+    ]:
+        q = _frame(text)
+        assert isinstance(q, F.Question) and q.kind == "yesno"
+        assert isinstance(q.task, F.Assertion) and not q.task.told and q.task.property == prop
+    q = _frame("is the cup on the shelf?")
+    assert isinstance(q, F.Question) and q.task.property["preposition"] == "on"  # type: ignore[union-attr]
+
+
+def test_do_you_see_asks_whether_the_sensing_task_succeeds() -> None:
+    q = _frame("do you see a ball?")
+    assert isinstance(q, F.Question) and q.kind == "yesno"
+    assert isinstance(q.task, F.Task) and q.task.verb == "see"
+
+
+def test_can_you_is_a_polite_request() -> None:
+    task = _frame("can you pick up the ball?")
+    assert isinstance(task, F.Task) and task.name == "pick_up"
+    assert not isinstance(_frame("do the same to the cup"), F.Question)
+
+
+def test_yes_no_questions_round_trip_through_the_contract() -> None:
+    q = _frame("is the box red?")
+    assert F.frame_from_dict(q.to_dict()) == q
+    assert q.to_dict()["name"] == "ask_yes_no"

@@ -10,8 +10,9 @@ actions, conditions, control structures and dialogue frames, and the JSON decodi
 Three dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
 they serialise as the contract type closest in meaning, marked by a ``"dialogue"`` key that
 ``frame_from_dict`` reads back to rebuild the internal class: ``Cancel`` is the task ``stop``;
-``Question`` a statement ``ask_how`` (its task as the one argument), ``ask_what_doing`` or ``ask``
-(the text kept in ``"text"``); ``Forget`` the statement ``forget`` with its task as argument.
+``Question`` a statement ``ask_how`` (its task as the one argument), ``ask_yes_no`` (its condition
+as the one argument), ``ask_what_doing`` or ``ask`` (the text kept in ``"text"``); ``Forget`` the
+statement ``forget`` with its task as argument.
 """
 
 from __future__ import annotations
@@ -175,17 +176,20 @@ class Terminal(Frame):
     type: ClassVar[str] = "terminal"
 
 
+QUESTION_NAMES = {"how": "ask_how", "what_doing": "ask_what_doing", "yesno": "ask_yes_no"}
+
+
 @dataclass(frozen=True)
 class Question(Frame):
     """A question to the robot: "how do you put the block away?", "what are you doing?"."""
 
     type: ClassVar[str] = "question"
-    kind: str  # how | what_doing | other
+    kind: str  # how | what_doing | yesno | other
     task: Frame | None = None
     text: str = ""
 
     def to_dict(self) -> Json:
-        name = {"how": "ask_how", "what_doing": "ask_what_doing"}.get(self.kind, "ask")
+        name = QUESTION_NAMES.get(self.kind, "ask")
         args = [self.task.to_dict()] if self.task is not None else []
         return {
             "type": "statement",
@@ -287,7 +291,8 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
     if marker == "forget":
         return Forget(args[0])
     if marker == "question":
-        kind = {"ask_how": "how", "ask_what_doing": "what_doing"}.get(d.get("name", ""), "other")
+        kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
+        kind = kinds.get(d.get("name", ""), "other")
         return Question(kind, args[0] if args else None, d.get("text", ""))
     raise ValueError(f"unknown dialogue frame marker {marker!r}")
 

@@ -33,6 +33,7 @@ from lingua_bt.language import frames as F
 from lingua_bt.language.build import Builder
 from lingua_bt.language.drafts import NP, NPList
 from lingua_bt.language.lexicon import Lexicon, default_lexicon
+from lingua_bt.language.questions import inverted
 from lingua_bt.language.search import LatticeParser
 from lingua_bt.language.semantics import Semantics
 from lingua_bt.language.tagging import Alt, tag
@@ -160,8 +161,11 @@ class Parser:
         tokens = prepare(tokenize(text), self.lexicon)
         if not any(t.text[0].isalnum() for t in tokens):
             raise Unparseable("I did not hear any words.", None)
-        lattice = tag(tokens, self.lexicon)
         words = [t.text for t in tokens]
+        question = inverted(words, lambda t: self.parse(t, context).frame)
+        if question is not None:
+            return question
+        lattice = tag(tokens, self.lexicon)
         outcome = self._search.search(lattice, glue_before=_glue_positions(lattice))
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)

@@ -1,0 +1,47 @@
+"""Yes/no questions and polite requests, by undoing subject-auxiliary inversion.
+
+"is the block red?" is the question of whether "the block is red": the copula is moved back after
+each possible end of the subject and the first declarative that parses as an assertion is the
+question's content. "do you see a block?" asks whether the sensing task "you see a block" succeeds.
+"can you pick up the block?" is not a question about ability but a request: the task itself. The
+number of re-parses is bounded by the sentence length (at most ``MAX_WORDS``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+
+from lingua_bt.language import frames as F
+
+COPULAS = {"is", "are"}
+DO = {"do", "does"}
+MODALS = {"can", "could", "would", "will"}
+SENSING = {"see", "notice", "detect", "spot", "find", "observe", "sense"}
+MAX_WORDS = 12
+
+Declarative = Callable[[str], "F.Frame | None"]
+
+
+def inverted(words: list[str], declarative: Declarative) -> F.Frame | None:
+    """The question or request an inverted utterance stands for, or None if it is not one."""
+    asked = words[-1] == "?"
+    body = [w for w in words if w != "?"]
+    if len(body) < 3 or len(body) > MAX_WORDS:
+        return None
+    first, rest = body[0], body[1:]
+    text = " ".join(body)
+    if (first in COPULAS and asked) or (first in COPULAS and len(body) <= 6):
+        for end in range(1, len(rest)):
+            frame = declarative(" ".join([*rest[:end], first, *rest[end:]]))
+            if isinstance(frame, F.Assertion):
+                return F.Question("yesno", replace(frame, told=False), text)
+        return None
+    if rest[0] != "you" or first not in DO | MODALS:
+        return None
+    frame = declarative(" ".join(rest[1:]))  # "(do|can) you see X" asks about "see X"
+    if isinstance(frame, F.Task) and frame.verb in SENSING:
+        return F.Question("yesno", frame, text)
+    if first in MODALS and frame is not None and not isinstance(frame, F.Question):
+        return frame  # "can you pick up the block?": please do
+    return None
