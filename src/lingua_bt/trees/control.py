@@ -142,9 +142,48 @@ def _frame_notation(frame: Frame) -> str:
     return notation(compile_frame(frame))
 
 
-class Loop(UsesRuntime, py_trees.decorators.Decorator):
-    """``while C A``, ``A until C``, ``A n times`` and ``repeatedly A`` (one iteration per tick at
-    most, so a body that succeeds at once cannot spin inside a tick). While a lesson is tried
+class Repeating(UsesRuntime, py_trees.decorators.Decorator):
+    """Runs its body again and again until ``finished()``; a failed run fails it.
+
+    At most one run ends per tick, so a body that succeeds at once cannot spin inside a tick. A
+    repeating node that ``interrupts`` checks ``finished()`` even while a run is under way (a
+    deadline stops the robot mid-drive); the others only between runs.
+    """
+
+    interrupts = False
+
+    def finished(self) -> bool:
+        raise NotImplementedError
+
+    def run_ended(self) -> None:
+        """Called after each successful run of the body."""
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        if self.status != Status.RUNNING:
+            self.initialise()
+        between_runs = self.decorated.status != Status.RUNNING
+        if (self.interrupts or between_runs) and self.finished():
+            self.stop(Status.SUCCESS)
+            self.status = Status.SUCCESS
+            yield self
+            return
+        yield from self.decorated.tick()
+        if self.decorated.status == Status.FAILURE:
+            self.feedback_message = self.decorated.feedback_message
+            self.stop(Status.FAILURE)
+            self.status = Status.FAILURE
+        else:
+            if self.decorated.status == Status.SUCCESS:
+                self.run_ended()
+            self.status = Status.RUNNING
+        yield self
+
+    def update(self) -> Status:  # pragma: no cover - tick() is overridden
+        return self.status
+
+
+class Loop(Repeating):
+    """``while C A``, ``A until C``, ``A n times`` and ``repeatedly A``. While a lesson is tried
     (``Runtime.training``) an endless loop runs once."""
 
     def __init__(
@@ -170,6 +209,9 @@ class Loop(UsesRuntime, py_trees.decorators.Decorator):
     def initialise(self) -> None:
         self.done = 0
 
+    def run_ended(self) -> None:
+        self.done += 1
+
     def finished(self) -> bool:
         if self.kind == "repeat":
             limit = 1 if self.times is None and self.rt.training else self.times
@@ -178,32 +220,11 @@ class Loop(UsesRuntime, py_trees.decorators.Decorator):
         holds = evaluate(self.condition, self.rt.kb).holds
         return holds if self.kind == "until" else not holds
 
-    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
-            self.initialise()
-        if self.decorated.status != Status.RUNNING and self.finished():
-            self.stop(Status.SUCCESS)
-            self.status = Status.SUCCESS
-            yield self
-            return
-        yield from self.decorated.tick()
-        child = self.decorated.status
-        if child == Status.FAILURE:
-            self.feedback_message = self.decorated.feedback_message
-            self.stop(Status.FAILURE)
-            self.status = Status.FAILURE
-        else:
-            if child == Status.SUCCESS:
-                self.done += 1
-            self.status = Status.RUNNING
-        yield self
 
-    def update(self) -> Status:  # pragma: no cover - tick() is overridden
-        return self.status
-
-
-class ForDuration(UsesRuntime, py_trees.decorators.Decorator):
+class ForDuration(Repeating):
     """Run the body (again and again) for a span of the runtime's clock, then succeed."""
+
+    interrupts = True
 
     def __init__(self, child: py_trees.behaviour.Behaviour, seconds: float) -> None:
         super().__init__(name=f"ForDuration({seconds:g}s)", child=child)
@@ -221,25 +242,8 @@ class ForDuration(UsesRuntime, py_trees.decorators.Decorator):
     def elapsed(self) -> float:
         return self.rt.clock.now() - self.started
 
-    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
-            self.initialise()
-        if self.elapsed() >= self.seconds:
-            self.stop(Status.SUCCESS)
-            self.status = Status.SUCCESS
-            yield self
-            return
-        yield from self.decorated.tick()
-        if self.decorated.status == Status.FAILURE:
-            self.feedback_message = self.decorated.feedback_message
-            self.stop(Status.FAILURE)
-            self.status = Status.FAILURE
-        else:
-            self.status = Status.RUNNING
-        yield self
-
-    def update(self) -> Status:  # pragma: no cover - tick() is overridden
-        return self.status
+    def finished(self) -> bool:
+        return self.elapsed() >= self.seconds
 
 
 class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
