@@ -4,7 +4,9 @@ Every sentence is parsed with an empty dialogue context (as ``lingua parse --jso
 classified like the paper's figure: *tree generated* (a frame that compiles to a tree), *parse only*
 (a frame but no tree) or *failed*. The original system's outcome per sentence comes from
 ``sentences.csv`` and OpenCCG's parse time from ``baselines/openccg_veil.csv``. Correctness is the
-exact match of the tree notation against the hand-annotated gold set shipped in ``bench/data``.
+exact match of the tree notation against the hand-annotated gold set shipped in ``bench/data``,
+and, as an honest measure of generalisation, against a second hand-annotated set that was never
+used to tune the parser (reported, when present, beside the first).
 
 Writes ``veil_sentences.csv`` (one row per sentence), ``veil_summary.csv`` and ``veil_outcomes.png``
 into the output directory, and prints the tables.
@@ -94,8 +96,15 @@ def load_corpus(data: Path) -> list[Sentence]:
     return out
 
 
-def load_gold() -> list[dict]:  # type: ignore[type-arg]
-    path = resources.files("lingua_bt.bench") / "data" / "veil_gold.jsonl"
+GOLD = "veil_gold.jsonl"  # annotated by hand; its mismatches guided the parser's construct fixes
+HELD_OUT = "veil_gold_heldout.jsonl"  # annotated by hand and never used for tuning
+
+
+def load_gold(name: str = GOLD) -> list[dict]:  # type: ignore[type-arg]
+    """A gold set shipped in ``bench/data`` (empty if it is not there)."""
+    path = resources.files("lingua_bt.bench") / "data" / name
+    if not path.is_file():
+        return []
     return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line]
 
 
@@ -147,14 +156,20 @@ def run(console: Console, data: Path | None, out: Path, limit: int | None, seed:
             results.append(run_one(sentence))
             progress.advance(job)
     gold = gold_accuracy(load_gold())
+    held_out = gold_accuracy(load_gold(HELD_OUT))
     cold = cold_start_seconds()
     out.mkdir(parents=True, exist_ok=True)
     write_sentences(out / "veil_sentences.csv", results)
     summary = summarise(results, gold, cold)
+    summary["held_out"] = held_out
     write_summary(out / "veil_summary.csv", summary)
-    with (out / "veil_gold_mismatches.jsonl").open("w", encoding="utf-8") as fh:
-        for row in gold["wrong"]:  # type: ignore[attr-defined]
-            fh.write(json.dumps(row) + "\n")
+    for name, scored in (
+        ("veil_gold_mismatches.jsonl", gold),
+        ("veil_heldout_mismatches.jsonl", held_out),
+    ):
+        with (out / name).open("w", encoding="utf-8") as fh:
+            for row in scored["wrong"]:  # type: ignore[attr-defined]
+                fh.write(json.dumps(row) + "\n")
     print_tables(console, summary)
     chart = save_chart(out / "veil_outcomes.png", summary)
     console.print(
@@ -296,6 +311,14 @@ def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
         targets.add_column(column)
     for name, value, target, met in checks:
         targets.add_row(name, value, target, "[green]yes[/]" if met else "[red]no[/]")
+    held = s.get("held_out")
+    if held and held["n"]:
+        targets.add_row(
+            "held-out gold exact match (never tuned on)",
+            f"{held['right']}/{held['n']} = {held['pct']:.1f}%",
+            "reported",
+            "",
+        )
     console.print(targets)
 
 
@@ -355,6 +378,9 @@ def write_summary(path: Path, s: dict) -> None:  # type: ignore[type-arg]
             )
         w.writerow(["cold start s", f"{s['cold_s']:.3f}", "6.7"])
         w.writerow(["gold exact match %", f"{s['gold']['pct']:.2f}", ""])
+        held = s.get("held_out")
+        if held and held["n"]:
+            w.writerow(["held-out gold exact match %", f"{held['pct']:.2f}", ""])
 
 
 def save_chart(path: Path, s: dict) -> Path | None:  # type: ignore[type-arg]
