@@ -69,6 +69,14 @@ class Domain:
     def action_classes(self) -> dict[str, type[Action]]:
         return {}
 
+    def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
+        """Named areas of the world, ``name: ((cx, cy), (half_x, half_y), height)``, for pictures."""
+        return {}
+
+    def bounds(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """The extent of the map, ``((x0, y0), (x1, y1))``, when the world has one."""
+        return None
+
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
 

@@ -48,6 +48,9 @@ class Patrol(Domain):
     def type_parents(self) -> dict[str, str]:
         return {"robot": "thing", "location": "thing", "place": "location", "spot": "thing"}
 
+    def bounds(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        return (0.0, 0.0), (MAP_SIZE, MAP_SIZE)
+
     def build(self) -> None:
         kb = self.kb
         kb.add(Thing("robot", "robot", {"moving": False}, (1.0, 1.0, 0.0)))

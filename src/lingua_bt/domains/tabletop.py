@@ -128,6 +128,9 @@ class Tabletop(Domain):
             "stop": Stop,
         }
 
+    def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
+        return dict(REGIONS)
+
     def physics(self, dt: float) -> None:
         held = self.kb["gripper"].attributes["holding"]
         if held is not None and held in self.kb:

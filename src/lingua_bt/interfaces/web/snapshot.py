@@ -104,21 +104,12 @@ def count_nodes(tree: Json) -> int:
 
 # --- the world ----------------------------------------------------------------------------------
 def regions(domain: Domain) -> dict[str, Json]:
-    """Drawable areas of the world: ``{name: {"center": [x, y], "half": [hx, hy]}}``.
-
-    A domain may say so itself (a ``regions`` attribute in the tabletop's shape); the tabletop's
-    module constant is read directly, since it is exactly the geometry its relations test against.
-    """
-    table = getattr(domain, "regions", None)
-    if table is None and domain.name == "tabletop":
-        from lingua_bt.domains import tabletop
-
-        table = tabletop.REGIONS
-    out: dict[str, Json] = {}
-    for name, spec in (table or {}).items():
-        (cx, cy), (hx, hy), *rest = spec
-        out[name] = {"center": [cx, cy], "half": [hx, hy], "height": rest[0] if rest else 0.0}
-    return out
+    """Drawable areas of the world: ``{name: {"center": [x, y], "half": [hx, hy]}}`` (the same
+    geometry the domain's relations test against)."""
+    return {
+        name: {"center": [cx, cy], "half": [hx, hy], "height": height}
+        for name, ((cx, cy), (hx, hy), height) in domain.regions().items()
+    }
 
 
 def world_json(domain: Domain) -> Json:
@@ -128,6 +119,7 @@ def world_json(domain: Domain) -> Json:
         "description": domain.description,
         **domain.state(),
         "regions": regions(domain),
+        "bounds": domain.bounds(),
     }
 
 

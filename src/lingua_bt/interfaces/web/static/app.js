@@ -273,9 +273,15 @@ function drawWorld(w) {
     xs.push(r.center[0] - r.half[0], r.center[0] + r.half[0]);
     ys.push(r.center[1] - r.half[1], r.center[1] + r.half[1]);
   }
-  const drawn = w.objects.filter((o) => !(o.id in regions) && o.type !== "robot" ||
-                                        (!Object.keys(regions).length));
+  // parts of the robot (its brakes) go where the robot goes: not drawn as things of the map
+  const parts = new Set(w.relations.filter((r) => r[0] === "of" && r[2] === "robot")
+    .map((r) => r[1]));
+  // and "here" (a spot that is wherever the robot is) is the robot's own position
+  const drawn = w.objects.filter((o) => (o.type === "gripper" || !parts.has(o.id)) &&
+    o.type !== "spot" &&
+    (!(o.id in regions) && o.type !== "robot" || !Object.keys(regions).length));
   for (const o of drawn) { xs.push(o.position[0]); ys.push(o.position[1]); }
+  if (w.bounds) { xs.push(w.bounds[0][0], w.bounds[1][0]); ys.push(w.bounds[0][1], w.bounds[1][1]); }
   if (!xs.length) { xs.push(-1, 1); ys.push(-1, 1); }
   const pad = 0.15, W = 380, H = 250;
   const x0 = Math.min(...xs) - pad, x1 = Math.max(...xs) + pad;
@@ -326,7 +332,7 @@ function drawThing(g, o, X, Y, k) {
   if (o.type === "robot") {
     const r = 11;
     g.append(sv("circle", { cx: X(x), cy: Y(y), r, fill: "#2f6fe4", "data-id": o.id }));
-    g.append(sv("text", { x: X(x) + r + 3, y: Y(y) + 4 }, o.id));
+    g.append(sv("text", { x: X(x) - r, y: Y(y) - r - 4 }, o.id)); // above: places label right
     return;
   }
   const bell = o.type === "bell";
