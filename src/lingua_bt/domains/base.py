@@ -70,7 +70,7 @@ class Domain:
         return {}
 
     def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
-        """Named areas of the world, ``name: ((cx, cy), (half_x, half_y), height)``, for pictures."""
+        """Named areas, ``name: ((cx, cy), (half_x, half_y), height)``, for pictures."""
         return {}
 
     def bounds(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
