@@ -13,10 +13,14 @@ Default scores, used alone or behind the dialogue's AttachmentScorer, come from:
   directional PP as argument; complete-object verbs (pick up, take, grab, get...) leave "on the
   table",
   "from the fridge" to the object, but still take "to ...";
+- creation verbs (make, prepare...) take the PP right after their object: what is made is not yet
+  anywhere, so the PP cannot describe it;
 - the lexicon's verb frames (takes_pp, transitivity);
-- general preferences: "of" binds to the noun before it; a verb rarely takes two PPs; with a source
-  and a destination the verb takes the destination and the source describes the object
-  (docs/notation.md); a with-verb's "with" phrase is its argument, not a modifier of the object.
+- general preferences: "of" binds to the noun before it; a bare number ("to 50") goes to the verb;
+  a verb rarely takes two PPs; with a source and a destination the verb takes the destination
+  and the source describes the object (docs/notation.md), and so does a place before a "to" goal
+  ("everything on the floor to the shelf"); a with-verb's "with" phrase is its argument, not a
+  modifier of the object.
 """
 
 from __future__ import annotations
@@ -60,6 +64,7 @@ def _classes() -> dict[str, frozenset[str]]:
         "motion_verbs",
         "directional_prepositions",
         "with_verbs",
+        "creation_verbs",
     )
     return {k: frozenset(data[k]) for k in keys}
 
@@ -119,6 +124,7 @@ def score(task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon)
     goal_to_verb = any(
         p not in _SOURCES and p in cls["directional_prepositions"] for p in verb_preps
     )
+    instrument = task.using is not None  # "using X" already names the instrument
     for j, t in enumerate(targets):
         prep = chain.pps[j].prep
         if t != VERB:
@@ -127,12 +133,18 @@ def score(task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon)
                 total -= 1.0  # "fill the kettle with water ...": the content is the verb's
             if prep in _SOURCES and goal_to_verb:
                 total += 1.5  # source and destination: the source describes the object
+            elif prep in cls["directional_prepositions"] and _goal_after(chain, targets, j):
+                total += 1.5  # "move everything on the floor to the shelf": where it is now
+            if _is_value(chain.pps[j].np):
+                total -= 2.0  # "increase the volume to 50": a value is where the verb goes
             # a modifier of the noun just before reads more naturally than a far one
             total -= 0.3 if (j > 0 and t == 0) else 0.0
             continue
         s = 0.0
         directional = prep in cls["directional_prepositions"]
-        if prep == "with":
+        if verb in cls["creation_verbs"] and has_obj and j == 0 and not instrument:
+            s += 1.5  # "make eggs on the stove": a thing being made is not yet anywhere
+        elif prep == "with":
             s += 1.5 if verb in cls["with_verbs"] else -0.5
         elif verb in cls["complete_object_verbs"] and has_obj:
             # "take the mug from the microwave" names a source; "on the table" describes the mug
@@ -149,3 +161,15 @@ def score(task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon)
     if len(verb_preps) > 1:
         total -= 2.5 * (len(verb_preps) - 1)
     return total
+
+
+def _is_value(np: NP | NPList) -> bool:
+    """A bare number ("to 50"): a setting or amount, never a thing another noun is near."""
+    return isinstance(np, NP) and np.kind == "object" and np.lemma.replace(".", "", 1).isdigit()
+
+
+def _goal_after(chain: Chain, targets: tuple[int, ...], j: int) -> bool:
+    """Whether a later PP is the verb's "to" goal: PP ``j``, a place, is then where it starts."""
+    return chain.pps[j].prep != "to" and any(
+        chain.pps[k].prep == "to" and targets[k] == VERB for k in range(j + 1, len(targets))
+    )

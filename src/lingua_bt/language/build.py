@@ -108,6 +108,8 @@ class Builder:
                 groups.append([])
             groups[-1].append(self.build(item))
         parts = [g[0] if len(g) == 1 else F.Selector(tuple(g)) for g in groups if g]
+        if s.last_first and len(parts) > 1:
+            parts.insert(0, parts.pop())
         if len(parts) == 1:
             return parts[0]
         flat: list[F.Frame] = []
@@ -174,7 +176,7 @@ class Builder:
                 subject = F.ObjectFrame(**{**subject.__dict__, "relations": subject.relations[1:]})
                 prop = {"preposition": rel.preposition, "object": rel.object}
             else:
-                prop = {"adjective": "present"}
+                prop = {"adjective": "existing"}  # "there is X": X exists
         elif pred.kind == "preposition" and pred.obj is not None:
             prop = {"preposition": pred.value, "object": self.obj(pred.obj)}
         elif pred.kind == "verb":

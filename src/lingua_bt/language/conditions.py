@@ -62,7 +62,7 @@ class ConditionRules:
         )
 
     def cond_there(self, c: list[Any]) -> Cond:
-        return Cond("there", c[-1], Pred("adjective", "present"), negated=self._negated(c))
+        return Cond("there", c[-1], Pred("adjective", "existing"), negated=self._negated(c))
 
     def cond_bare(self, c: list[Any]) -> Cond:
         verb = self.alt(c[0]).value
@@ -99,7 +99,12 @@ class ConditionRules:
         return Pred("adjective", c[0].value, end=_end(c[0]))
 
     def pred_measure(self, c: list[Token]) -> Pred:
-        return Pred("adjective", c[2].value, measure=f"{c[0].value} {c[1].value}", end=_end(c[2]))
+        # "the cup is 3 inches tall" tests the adjective; with none ("the water is 100 degrees
+        # celsius") the measure itself is the property, written as said
+        measure = " ".join(self.words[_pos(t)] for t in c if t.type != "ADJ")
+        if c[-1].type == "ADJ":
+            return Pred("adjective", c[-1].value, measure=measure, end=_end(c[-1]))
+        return Pred("adjective", measure, measure=measure, end=_end(c[-1]))
 
 
 def _pos(tok: Token) -> int:

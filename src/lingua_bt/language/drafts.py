@@ -105,6 +105,8 @@ class Seq:
 
     items: list[Any]
     conns: list[str]
+    # "A after B-ing": items stay in sentence order (pronouns resolve in it), B runs first
+    last_first: bool = False
 
 
 @dataclass

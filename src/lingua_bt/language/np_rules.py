@@ -10,12 +10,14 @@ determiner says how many are meant.
 
 from __future__ import annotations
 
+from itertools import pairwise
 from typing import Any
 
 from lark import Token
 
 from lingua_bt.language.conditions import _end, _pos
 from lingua_bt.language.drafts import NP, PP, NPList, Pred
+from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.tagging import Alt
 from lingua_bt.language.wordclass import closed_class
 
@@ -42,8 +44,52 @@ class NounPhraseRules:
             return items[0]
         conns = [x for x in c if isinstance(x, str)]
         connective = "or" if "or" in conns else "and"
+        for a, b in reversed(list(pairwise(items))):
+            self._share_head(a, b)
         start, end = items[0].start, items[-1].end
         return NPList(items, connective, start, end, self.text(start, end))
+
+    def _share_head(self, a: NP, b: NP) -> None:
+        """Coordinated modifiers share a head: "red and blue blocks" are red and blue blocks.
+
+        ``a`` is a bare word right before the connective, ``b`` a phrase with a modifier before its
+        head. ``a`` is a modifier of the same kind as ``b``'s when it is mostly an adjective ("red"
+        before "blue blocks"), or can be an adjective at all before a noun modifier ("vanilla"
+        before "chocolate syrup"). A plain noun stays a thing of its own: "salt and black pepper",
+        "coffee and chocolate syrup", "bread and peanut butter" (one compound noun: no modifier).
+        """
+        if (
+            a.kind != "object"
+            or b.kind != "object"
+            or len(a.nouns) != 1
+            or a.adjectives
+            or a.pps
+            or a.rels
+            or a.possessor is not None
+            or a.plural
+            or b.det is not None  # "stereo or other music source": b is a whole noun phrase
+            or b.start - a.end > 2
+        ):
+            return
+        lexicon: Lexicon | None = getattr(self, "lexicon", None)
+        if lexicon is None:
+            return
+        word = self.words[a.start + (1 if a.det else 0)]
+        head = b.lemma.split()  # a compound noun ("chocolate syrup") has its modifier inside
+        modifier = b.adjectives[0] if b.adjectives else head[0] if len(head) > 1 else None
+        if modifier is None or not _can_modify(
+            word, lexicon, mostly=_adjectival(modifier, lexicon)
+        ):
+            return
+        if b.adjectives:
+            a.adjectives = [word]
+            a.nouns, a.lemma = list(b.nouns), b.lemma
+        else:
+            a.lemma = " ".join([a.lemma, *head[1:]])
+            a.nouns = [a.lemma]
+        a.plural = b.plural
+        if a.det is None:
+            a.card = b.card
 
     def npconj(self, c: list[Token]) -> str:
         return "or" if any(t.type == "NPOR" for t in c) else "and"
@@ -249,3 +295,22 @@ def _int(value: Any) -> int | None:
     except (TypeError, ValueError):
         return None
     return n if n >= 0 else None
+
+
+def _weights(word: str, lexicon: Lexicon) -> dict[str, float]:
+    """The strongest reading's weight per part of speech."""
+    out: dict[str, float] = {}
+    for r in lexicon.readings(word):
+        out[r.pos] = max(out.get(r.pos, 0.0), r.weight)
+    return out
+
+
+def _adjectival(word: str, lexicon: Lexicon) -> bool:
+    """Whether ``word`` is mostly an adjective ("red"), not a noun ("chocolate", "salt")."""
+    w = _weights(word, lexicon)
+    return "adj" in w and w["adj"] >= w.get("noun", 0.0)
+
+
+def _can_modify(word: str, lexicon: Lexicon, mostly: bool) -> bool:
+    """Whether a bare ``word`` can be a modifier like one that is ``mostly`` an adjective or not."""
+    return _adjectival(word, lexicon) if mostly else "adj" in _weights(word, lexicon)

@@ -157,12 +157,20 @@ class Parser:
             )
         return ParseResult(text, frame, error, (time.perf_counter() - t0) * 1000.0)
 
-    def _parse(self, text: str, context: ParseContext) -> F.Frame:
+    def _declarative(self, text: str, context: ParseContext) -> F.Frame | None:
+        """The un-inverted reading of a question: parsed as a statement, never inverted again
+        (a candidate that starts with a copula too, "is is ...", would otherwise recurse)."""
+        try:
+            return self._parse(text, context, questions=False)
+        except Exception:
+            return None
+
+    def _parse(self, text: str, context: ParseContext, questions: bool = True) -> F.Frame:
         tokens = prepare(tokenize(text), self.lexicon)
         if not any(t.text[0].isalnum() for t in tokens):
             raise Unparseable("I did not hear any words.", None)
         words = [t.text for t in tokens]
-        question = inverted(words, lambda t: self.parse(t, context).frame)
+        question = inverted(words, lambda t: self._declarative(t, context)) if questions else None
         if question is not None:
             return question
         lattice = tag(tokens, self.lexicon)
@@ -171,7 +179,7 @@ class Parser:
             return self._fallback(text, tokens, lattice, outcome.furthest)
         readings: list[tuple[float, Any, F.Frame, Builder]] = []
         for parse in outcome.parses:
-            draft = Semantics(lattice, words).transform(parse.tree)
+            draft = Semantics(lattice, words, self.lexicon).transform(parse.tree)
             builder = Builder(self.lexicon, words, context.topic)
             frame = builder.build(draft)
             score = -parse.cost - ELLIPSIS_PENALTY * _ellipses(frame) - builder.penalty
@@ -208,7 +216,7 @@ class Parser:
                     return frame
                 trial = {**choices, clause: k}
                 b = Builder(self.lexicon, words, context.topic, choices=trial)
-                f = b.build(Semantics(lattice, words).transform(tree))
+                f = b.build(Semantics(lattice, words, self.lexicon).transform(tree))
                 calls += 1
                 s = context.scorer(f) * SCORER_WEIGHT + _default(b, trial)
                 if s > current:

@@ -32,6 +32,7 @@ from lingua_bt.language.drafts import (
     TaskD,
     span_of,
 )
+from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.np_rules import NounPhraseRules, _int
 from lingua_bt.language.tagging import Alt
 
@@ -39,10 +40,13 @@ from lingua_bt.language.tagging import Alt
 class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     """Builds drafts; ``lattice`` and ``words`` are those of the utterance being parsed."""
 
-    def __init__(self, lattice: list[list[Alt]], words: list[str]) -> None:
+    def __init__(
+        self, lattice: list[list[Alt]], words: list[str], lexicon: Lexicon | None = None
+    ) -> None:
         super().__init__()
         self.lattice = lattice
         self.words = words
+        self.lexicon = lexicon  # word readings for decisions the lattice leaves open
 
     def alt(self, tok: Token) -> Alt:
         return self.lattice[_pos(tok)][tok.column]  # type: ignore[index]
@@ -124,6 +128,10 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         means = self._task(c[1], c[2])  # "A by B-ing": B is how A is done, so B comes first
         return lambda body: Seq([means, body], ["seq"])
 
+    def before_ing(self, c: list[Any]) -> Any:
+        step = self._task(c[1], c[2])  # "A before B-ing": B is the next step
+        return lambda body: Seq([body, step], ["seq"])
+
     def _pre(self, kind: str, c: list[Any], **extra: Any) -> Control:
         cond = next(x for x in c if isinstance(x, Cond))
         body = next(x for x in c if isinstance(x, Seq))
@@ -138,8 +146,13 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         ctl.cond.negated = not ctl.cond.negated
         return ctl
 
-    def when_pre(self, c: list[Any]) -> Control:
-        return self._pre("when", c)
+    def when_pre(self, c: list[Any]) -> Control | Seq:
+        ctl = self._pre("when", c)
+        if ctl.cond is not None and ctl.cond.kind == "task" and ctl.cond.task is not None:
+            # "after rinsing the cups , dry them": one of the robot's own steps is not an event
+            # to wait for but the step before, in execution order
+            return Seq([ctl.cond.task, ctl.body], ["seq"])
+        return ctl
 
     def whenever_pre(self, c: list[Any]) -> Control:
         return self._pre("whenever", c)
@@ -245,6 +258,9 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def _post(self, kind: str, c: list[Any], negate: bool = False) -> Any:
         cond = next(x for x in c if isinstance(x, Cond))
+        step = cond.task
+        if kind == "when" and cond.kind == "task" and step is not None:
+            return lambda body: Seq([body, step], ["seq"], last_first=True)  # B-ing first
         if negate:
             cond.negated = not cond.negated
         return lambda body: Control(kind, cond, Seq([body], []), post=True)

@@ -38,8 +38,10 @@ from lingua_bt.language.wordclass import (
     is_number,
     likely_verb,
     number_value,
+    place_preposition_at,
     reduced_relative,
     verb_before,
+    vocative,
 )
 
 UNKNOWN_NOUN_COST = 2.5
@@ -89,6 +91,8 @@ _LOCATIVE_ADVERBS = {
     "near",
 }
 STRANDED_COST = 2.0
+VOCATIVE_COST = 0.5
+NUMBER_NOUN_COST = 0.5
 DET_ADJ_COST = 0.8
 # Prepositions/particles that can also be adjectives ("the off button", "the tv is off").
 _ADJ_ONLY = {"on", "off", "out", "down", "up", "inside", "outside", "over"}
@@ -144,6 +148,10 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
             alts.append(Alt(term, 1, word, "number", 0.0, number))
             if distance_before_place(words, i):
                 alts.append(Alt(None, 2, word, "distance", 0.0))
+            if prev in cc.data["prepositions"] and (not nxt or nxt in BREAK_WORDS):
+                # "turn the volume up to 50", "set the oven to 350": a number alone after a
+                # preposition is a value, the whole noun phrase
+                alts.append(Alt("NOUN", 1, word, "CD", NUMBER_NOUN_COST, number))
         bound = duration_bound(words, i)
         if bound:
             alts.append(Alt(None, bound, word, "bound", 0.0))  # "for no more than 3 minutes"
@@ -160,6 +168,9 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
         if word in _SERIAL_VERBS and nxt not in cc.by_first and likely_verb(nxt, lexicon):
             # "go get the cup": the serial "go" with no destination is not a task of its own
             alts.append(Alt(None, 1, word, "serial", 0.3))
+        if i == 0 and vocative(words, lexicon):
+            # "dave , take the cup": a name set off before an imperative addresses the robot
+            alts.append(Alt(None, 2, word, "vocative", VOCATIVE_COST))
         if i and reduced_relative(word, nxt, {a.term for a in lattice[i - 1]}, lexicon, cc):
             # "the bowl filled with chips", "everything related to the xbox": a past participle
             # after a noun and before its preposition describes the noun
@@ -224,6 +235,9 @@ def _closed_alts(
     if key == ("to",) and likely_verb(nxt, lexicon):
         # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
         out.append(Alt("TOV", 1, "to", "control", 0.8))
+    if key == ("to",) and term == "PREP" and place_preposition_at(words, i + 1):
+        # "move the couch to in front of the tv": the goal "to" before a place is redundant
+        out.append(Alt(None, 1, "to", "redundant", 0.3))
     if key == ("of",) and clause_verb_before(words, i, lexicon):
         # "dispose of the cans and bottles": "of" after a clause-initial verb is that verb's
         # preposition, taking a whole list, not a noun's "of" ("a bag of chips")
@@ -231,6 +245,9 @@ def _closed_alts(
     if key == ("by",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
         # "open it by pulling the handle": a means clause, done first
         out.append(Alt("BY", 1, "by", "control", 0.0))
+    if key == ("before",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
+        # "wait a minute before serving it": the -ing clause is the next step
+        out.append(Alt("BEFORE", 1, "before", "control", 0.0))
     if key == ("and",) and term == "AND":
         out.append(Alt("CAND", 1, "and", "conjunction", 0.5))
     if (

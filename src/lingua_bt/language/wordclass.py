@@ -134,6 +134,8 @@ def closed_class() -> ClosedClass:
         add(word, term, str(word), "control")
         if term == "COMMA":
             add(word, "NPCOMMA", ",", "control")
+    for word in data["clause_separators"]:
+        add(word, "COMMA", ",", "control")
     for word in data["fillers"]:
         add(word, None, str(word), "filler")
     for word, seconds in data["time_units"].items():
@@ -303,3 +305,26 @@ def distance_before_place(words: list[str], i: int) -> bool:
         return False
     after = words[i + 2]
     return after in cc.by_first or after.endswith("er")  # a preposition, or "closer"/"further"
+
+
+def place_preposition_at(words: list[str], j: int) -> bool:
+    """Whether a preposition of place (not "to" itself) starts at ``words[j]``."""
+    cc = closed_class()
+    return any(
+        tuple(words[j : j + len(key)]) == key and key != ("to",)
+        for key in cc.by_first.get(words[j] if j < len(words) else "", ())
+        if any(entry[0] == "PREP" for entry in cc.entries[key])
+    )
+
+
+def vocative(words: list[str], lexicon: Lexicon) -> bool:
+    """Whether the utterance opens with a name and a comma before a verb ("dave , take it").
+
+    Only a word that cannot itself be the verb (unknown, or noun only) is a candidate, so "stir ,
+    then pour" keeps its first task.
+    """
+    if len(words) < 3 or words[1] != "," or not likely_verb(words[2], lexicon):
+        return False
+    if words[0] in closed_class().by_first:
+        return False
+    return all(r.pos == "noun" for r in lexicon.readings(words[0]))

@@ -94,6 +94,7 @@ prepositions:
   near: "near"
   beside: "beside"
   next to: "next_to"
+  close to: "close_to"
   in front of: "in_front_of"
   in the middle of: "in_middle_of"
   in the center of: "in_center_of"
@@ -242,7 +243,6 @@ control:
   "?": QMARK
   ",": COMMA
   ".": STOP
-  ";": STOP
   "!": STOP
   ":": COMMA
   forget: FORGET
@@ -258,6 +258,10 @@ control:
   so: PURPOSE
   in order that: PURPOSE
 
+# A semicolon joins two clauses ("take the bowl; throw away the bag"): a task connective like ",",
+# never a separator of nouns, and harmless at the end of the utterance (a trailing connective).
+clause_separators: [";"]
+
 # Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
 fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
           "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
@@ -265,7 +269,9 @@ fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply,
           "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",
           "all the way", "right away", "by yourself", "neatly", "evenly", "properly",
-          "together", "one at a time", "one by one"]
+          "together", "one at a time", "one by one",
+          # verbless conditions that only say the task is optional ("turn it off if needed")
+          "if needed", "if necessary", "if possible", "if required", "as needed", "as necessary"]
 
 # Time units in seconds.
 time_units:
@@ -358,12 +364,17 @@ goal_verbs: [put, place, lay, position]
 complete_object_verbs: [pick, grab, get, take, fetch, find, grasp, hold, lift, collect, gather, remove,
                         open, close, clean, wash, use, see, choose, select, turn, switch, toggle, start,
                         play, watch, eat, drink, cook, boil, heat, prepare, make]
+# Verbs of creation: their object does not exist yet, so it cannot already be somewhere; a place,
+# instrument or beneficiary after it belongs to the verb ("make eggs on the stove", "make a playlist
+# with rock songs", "prepare food for me").
+creation_verbs: [make, prepare, brew, bake, build, create, assemble]
 # The prepositions that usually begin a destination/source for those verbs despite the default above.
-directional_prepositions: [to, in, into, "on", onto, next_to, in_front_of, from, out_of, "off", under,
+directional_prepositions: [to, in, into, "on", onto, next_to, close_to, in_front_of, from, out_of, "off", under,
                            underneath, beneath, off_of, behind, near, beside, by, over, for, inside, toward, towards, against,
                            on_top_of, above, across, around, through, between, among, at, along]
-# Verbs whose "with" phrase is an argument (content or instrument): fill_with, mix_with.
+# Verbs whose "with" phrase is an argument (content, instrument or partner): fill_with, connect_with.
 with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, replace, rinse, scrub, feed,
-             garnish, sprinkle, open, cut, hit, tie, wrap, combine, pair, load, stuff, decorate]
+             garnish, sprinkle, open, cut, hit, tie, wrap, combine, pair, load, stuff, decorate,
+             connect, hook, link, sync, match, set]
 # Sensing verbs: a clause with one of these can be a condition ("you see a block").
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe]
