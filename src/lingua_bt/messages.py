@@ -308,3 +308,8 @@ def kept(words: str) -> str:
 
 def cannot_forget_builtin(words: str) -> str:
     return f"I can't forget how to {words}: it is one of my basic skills."
+
+
+def told_not_to(words: str) -> str:
+    """Refusing a task that breaks a "do not ..." the person said: "touch the red block"."""
+    return f"You told me not to {words}."

@@ -164,7 +164,7 @@ class Tabletop(Domain):
         for i in range(64):
             x = cx - hx + 0.1 + (i % 4) * 0.2
             y = cy - hy + 0.1 + (i // 4) * 0.15
-            if all(_distance((x, y, 0), (p[0], p[1], 0)) > 0.08 for p in taken):
+            if _clear(x, y, taken):
                 return round(x, 3), round(y, 3)
         return cx, cy
 
@@ -272,7 +272,7 @@ class OpenGripper(_Timed):
         held = gripper.attributes["holding"]
         if held is not None and held in self.rt.kb:
             x, y, _ = gripper.position
-            self.rt.kb[held].position = (x, y, _surface_below(x, y))
+            self.rt.kb[held].position = _landing(self.rt.kb, held, x, y)
         gripper.attributes.update(open=True, holding=None)
         return Status.SUCCESS
 
@@ -283,12 +283,12 @@ class CloseGripper(_Timed):
     def finish(self) -> Status:
         gripper = self.gripper
         if gripper.attributes["holding"] is None:
-            under = [
-                b
+            reach = {
+                b.id: _distance(target_position(self.rt.kb, b.id), gripper.position)
                 for b in self.rt.kb.things("block")
-                if _distance(target_position(self.rt.kb, b.id), gripper.position) < 0.03
-            ]
-            gripper.attributes["holding"] = under[0].id if under else None
+            }
+            under = sorted((d, b) for b, d in reach.items() if d < 0.03)
+            gripper.attributes["holding"] = under[0][1] if under else None
         gripper.attributes["open"] = False
         return Status.SUCCESS
 
@@ -307,6 +307,36 @@ class Stop(TabletopAction):
 
     def step(self) -> Status:
         return Status.SUCCESS
+
+
+def _clear(x: float, y: float, taken: Sequence[Position]) -> bool:
+    """No block stands within a block's width of (x, y) (heights ignored: blocks do not stack)."""
+    return all(_distance((x, y, 0), (p[0], p[1], 0)) > 0.08 for p in taken)
+
+
+def _landing(kb: KnowledgeBase, held: str, x: float, y: float) -> Position:
+    """Where a released block comes to rest: below the gripper, or, when another block is already
+    there, at the nearest clear spot of the same container (blocks slide off each other and settle
+    side by side). Without this, every block dropped into the bin shares one point and the grasp
+    cannot tell them apart, so "take the green one out" could lift the red one."""
+    taken = [b.position for b in kb.things("block") if b.id != held]
+    surface = _surface_below(x, y)
+    if _clear(x, y, taken):
+        return (x, y, surface)
+    for (cx, cy), (hx, hy), level in REGIONS.values():
+        if level == surface and abs(x - cx) <= hx and abs(y - cy) <= hy:
+            steps = [i * 0.03 for i in range(-10, 11)]
+            spots = [
+                (cx + dx, cy + dy)
+                for dx in steps
+                for dy in steps
+                if abs(dx) <= hx - 0.02 and abs(dy) <= hy - 0.02
+            ]
+            free = [s for s in spots if _clear(s[0], s[1], taken)]
+            if free:
+                sx, sy = min(free, key=lambda s: _distance((x, y, 0), (s[0], s[1], 0)))
+                return (round(sx, 3), round(sy, 3), surface)
+    return (x, y, surface)  # a full container: the block rests where it fell
 
 
 def _surface_below(x: float, y: float) -> float:

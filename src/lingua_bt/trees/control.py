@@ -12,10 +12,11 @@ from collections.abc import Iterator
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import messages
 from lingua_bt.language.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import condition_notation, evaluate
-from lingua_bt.trees.naming import arg_text
-from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
+from lingua_bt.trees.naming import arg_text, task_words
+from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
 
 
@@ -263,7 +264,12 @@ class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
         groundings = [ground(a, self.rt.kb) for a in self.task.args]
         if all(g.ok for g in groundings):
             ids = tuple(c for g in groundings for c in g.chosen[:1])
-        self.rt.prohibited.add((self.task.name, ids))
+        label = self.task.name
+        if not self.rt.methods.arities(label) and ids:
+            label = ANY_TASK  # no task of that name: "do not touch X" leaves X alone altogether
+        words = task_words(self.task)
+        self.rt.prohibited[(label, ids)] = words
+        self.rt.say(messages.dropped(words))
         return Status.SUCCESS
 
 

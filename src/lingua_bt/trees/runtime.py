@@ -27,6 +27,9 @@ class ActionFactory(Protocol):
     def __call__(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour: ...
 
 
+ANY_TASK = "*"  # a prohibition on a verb the robot has no task for: "do not touch the red block"
+
+
 @dataclass
 class Runtime:
     kb: KnowledgeBase
@@ -35,8 +38,22 @@ class Runtime:
     actions: ActionFactory
     say: Callable[[str], None] = lambda text: None
     training: bool = False  # endless loops run one iteration while a lesson is tried
-    prohibited: set[tuple[str, tuple[str, ...]]] = field(default_factory=set)
+    # "do not A": (task label or ANY_TASK, grounded ids) -> the person's words, for the refusal
+    prohibited: dict[tuple[str, tuple[str, ...]], str] = field(default_factory=dict)
     hooks: dict[str, Any] = field(default_factory=dict)  # extension points (planner, dialogue)
+
+
+def forbidden(rt: Runtime, label: str, ids: Sequence[str]) -> str | None:
+    """The words of the prohibition a call breaks, if any: the same task on the same things (or on
+    anything), or a verb with no task of its own on any of the things (a block one must not touch
+    is off limits to every task)."""
+    for key in ((label, tuple(ids)), (label, ())):
+        if key in rt.prohibited:
+            return rt.prohibited[key]
+    for (name, things), words in rt.prohibited.items():
+        if name == ANY_TASK and set(things) & set(ids):
+            return words
+    return None
 
 
 def bind(node: py_trees.behaviour.Behaviour, runtime: Runtime | None) -> None:

@@ -32,7 +32,7 @@ from lingua_bt.memory.method import NAME_TYPE, Method
 from lingua_bt.trees.conditions import Holds
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
-from lingua_bt.trees.runtime import UsesRuntime, bind
+from lingua_bt.trees.runtime import UsesRuntime, bind, forbidden
 from lingua_bt.world.grounding import Grounding, ground
 from lingua_bt.world.kb import KnowledgeBase
 
@@ -123,9 +123,9 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             if len(grounding.chosen) > 1:
                 return self.one_call_each(index, grounding)
         ids = [g.chosen[0] for g in groundings]
-        key = (label, tuple(ids))
-        if key in rt.prohibited or (label, ()) in rt.prohibited:
-            raise Expansion(f"You told me not to {task_words(self.task)}.")
+        broken = forbidden(rt, label, ids)
+        if broken is not None:
+            raise Expansion(messages.told_not_to(broken))
         types = [NAME_TYPE if n in names else rt.kb[i].type for n, i in enumerate(ids)]
         method = rt.methods.lookup(label, types, rt.kb.types)
         if method is None:
