@@ -35,14 +35,10 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
     lines = [
         str(line) for line in run_script(session, read_script(script("tabletop", "teach_sort.txt")))
     ]
-    # "the block" is ambiguous when put_away is taught (one in the bin, one on the table): the
-    # robot asks which, then learns with the person's own words
+    # when put_away is taught one block is in the bin and one on the table: "the block" is the one
+    # in view, so the robot asks no question and learns with the person's own words
     at = lines.index("H: put the block away")
-    assert lines[at + 1 : at + 4] == [
-        "R: Which block: the red one or the blue one?",
-        "H: the blue one",
-        "R: How do I put the block away?",
-    ]
+    assert lines[at + 1] == "R: How do I put the block away?"
     assert sorted_correctly(session.domain.state())
     assert sum(1 for b in session.domain.state()["objects"] if b["type"] == "block") == 6
     assert sorted(p.name for p in tmp_path.glob("*.yaml")) == [

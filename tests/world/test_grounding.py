@@ -105,3 +105,15 @@ def test_possessives_ground_through_of_facts() -> None:
     assert ground(obj("gripper", relations=(Relation("of", Agent()),)), kb).chosen == ("gripper_1",)
     assert ground(obj("lid", relations=(Relation("of", obj("pot")),)), kb).chosen == ("lid_2",)
     assert ground(obj("pot", relations=(Relation("of", Agent()),)), kb).status == "none"
+
+
+def test_a_definite_description_refers_to_what_is_in_view() -> None:
+    kb = KnowledgeBase(TypeHierarchy({"block": "thing"}))
+    for n in range(1, 5):
+        kb.add(Thing(f"block_{n}", "block"))
+    kb.assert_fact("visible", "block_1")
+    kb.assert_fact("visible", "block_2")
+    both = ground(obj("block", det="both", card=Cardinality("exact", 2)), kb)
+    assert both.status == "ok" and both.chosen == ("block_1", "block_2")
+    the = ground(obj("block"), kb)  # two in view, one wanted: still ambiguous
+    assert the.status == "ambiguous" and len(the.candidates) == 2

@@ -145,6 +145,12 @@ def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
     card = frame.cardinality
     wanted: int | None = None if card.kind == "all" else (card.n or 1)
     indefinite = card.kind == "any" or frame.determiner in INDEFINITE
+    if wanted is not None and not indefinite and len(matches) > wanted:
+        # "the block" / "both blocks" refer to what is in view when enough of it is (and a
+        # question, if one is still needed, offers only those)
+        in_view = [t for t in matches if kb.holds("visible", t.id)]
+        if len(in_view) >= wanted:
+            matches = in_view
     return Grounding(frame.noun, tuple(t.id for t in matches), wanted, indefinite)
 
 
