@@ -91,3 +91,25 @@ def test_move_home_uses_move_to(rig) -> None:  # type: ignore[no-untyped-def]
     rig.root.push(job)
     rig.run()
     assert job.status == Status.SUCCESS and rig.domain.kb.holds("at", "gripper", "table")
+
+
+def test_one_call_each_goes_on_past_a_failure_and_reports_it(rig) -> None:  # type: ignore[no-untyped-def]
+    from lingua_bt.memory.method import Condition, Method, Parameter
+
+    # "reach" moves the arm to a block, but only to red ones (a precondition no plan can repair)
+    rig.runtime.methods.add(
+        Method(
+            "reach", (Parameter("x", "block"),), (Condition("red", ("?x",)),), primitive="move_to"
+        )
+    )
+    for colour in ("blue", "red"):
+        rig.domain.directive(f"@spawn block color={colour} on=table")
+    rig.domain.kb.assert_fact("red", "block_2")
+    blocks = ObjectFrame("block", determiner="all", cardinality=Cardinality("all", None))
+    job = compile_frame(Task("reach", "reach", None, (blocks,)))
+    rig.root.push(job)
+    rig.tick()
+    assert type(job.children[0]).__name__ == "ForEach"
+    rig.run()
+    assert rig.domain.kb.holds("at", "gripper", "block_2")  # the red one was reached after all
+    assert job.status == Status.FAILURE and "red" in job.feedback_message

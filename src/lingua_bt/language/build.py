@@ -35,6 +35,7 @@ from lingua_bt.language.drafts import (
     Dialogue,
     NPList,
     QuestionD,
+    SceneD,
     Seq,
     StatementD,
     TaskD,
@@ -44,6 +45,7 @@ from lingua_bt.language.wordclass import closed_class
 
 BARE_NOUN_VERB_PENALTY = 1.5
 GOAL_MISSING_PENALTY = 1.0
+GAP_PENALTY = 5.0
 NOUN_VERB_MARGIN = 2.0  # log-frequency: "waste", "sink" are nouns too; "wait", "stop" hardly
 
 _DIALOGUE = {
@@ -106,6 +108,9 @@ class Builder:
         for k, item in enumerate(s.items):
             if k and s.conns[k - 1] in ("seq", "tov"):
                 groups.append([])
+            if isinstance(item, SceneD):  # "there is coffee in the pot": mentioned, not done
+                self.mentions.append(Mention(self.obj(item.obj), item.obj.start, True))
+                continue
             groups[-1].append(self.build(item))
         parts = [g[0] if len(g) == 1 else F.Selector(tuple(g)) for g in groups if g]
         if s.last_first and len(parts) > 1:
@@ -196,6 +201,8 @@ class Builder:
     # ---- tasks ---------------------------------------------------------------------------------
 
     def task(self, t: TaskD) -> F.Frame:
+        if t.gap:
+            self.penalty += GAP_PENALTY  # a verbless clause with no task before it to repeat
         chain = flatten(t)
         options = candidates(t, chain, self.lexicon)
         self.options[t.start] = options

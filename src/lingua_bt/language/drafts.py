@@ -70,6 +70,7 @@ class TaskD:
     start: int = 0
     end: int = 0
     text: str = ""
+    gap: bool = False  # a verbless clause of phrases, the task before it repeated (gapping)
 
 
 @dataclass
@@ -131,6 +132,13 @@ class QuestionD:
     kind: str  # how | what_doing | forget
     body: Seq | None
     text: str
+
+
+@dataclass
+class SceneD:
+    """ "there is X": objects introduced before an instruction, for its pronouns; no task."""
+
+    obj: NP | NPList
 
 
 @dataclass

@@ -27,11 +27,13 @@ from lingua_bt.language.drafts import (
     NPList,
     Pred,
     QuestionD,
+    SceneD,
     Seq,
     StatementD,
     TaskD,
     span_of,
 )
+from lingua_bt.language.gapping import ungap
 from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.np_rules import NounPhraseRules, _int
 from lingua_bt.language.tagging import Alt
@@ -57,7 +59,14 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     # ---- top level -----------------------------------------------------------------------------
 
     def start(self, c: list[Any]) -> Any:
-        return next(x for x in c if not isinstance(x, (Token, str)) or isinstance(x, Dialogue))
+        parts = [x for x in c if not isinstance(x, (Token, str)) or isinstance(x, Dialogue)]
+        if len(parts) == 2 and isinstance(parts[0], SceneD):
+            # the scene first, so the instruction's pronouns see its objects
+            return Seq([parts[0], parts[1]], ["seq"])
+        return parts[0]
+
+    def scene(self, c: list[Any]) -> SceneD:
+        return SceneD(c[-1])
 
     def lead(self, c: list[Any]) -> str:
         return "lead"
@@ -99,9 +108,18 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
             if isinstance(x, str):
                 if len(items) > len(conns):
                     conns.append(x)
+            elif items:
+                items.append(ungap(x, items[-1]))
             else:
                 items.append(x)
         return Seq(items, conns[: len(items) - 1])
+
+    def gap(self, c: list[Any]) -> Any:
+        """'... and near the counter': the phrases of a task whose verb and objects are unsaid."""
+        pps = [x for x in c if isinstance(x, PP)]
+        draft = TaskD(verb="", pps=pps, start=pps[0].start, end=pps[-1].end, gap=True)
+        draft.text = self.text(draft.start, draft.end)
+        return self.plain([draft, *(x for x in c if not isinstance(x, PP))])
 
     def conn(self, c: list[Token]) -> str:
         types = {t.type for t in c}
@@ -112,6 +130,8 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         if types == {"TOV"} or types == {"COMMA", "TOV"}:
             return "tov"
         return "seq"
+
+    gapconn = conn
 
     def plain(self, c: list[Any]) -> Any:
         body = c[0]
@@ -186,6 +206,18 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         wait = self._task(c[0], TaskD(verb=""))
         event = Cond("verb", c[2], Pred("verb", self.alt(c[4]).value, args=c[5]))
         return self.plain([Control("until", event, Seq([wait], []), post=True), *c[6:]])
+
+    def await_event_timed(self, c: list[Any]) -> Any:
+        """'wait a few minutes for it to cook': the awaited event, bounded by the duration.
+
+        The same reading as 'wait for it to cook for a few minutes' (the duration as a post). The
+        rule starts from the whole task (not the verb) so the grammar stays LALR: the duration is
+        an ordinary post of the "wait" task, and AWAIT (tagged only after "wait" and a duration)
+        decides."""
+        at = next(k for k, x in enumerate(c) if isinstance(x, Token) and x.type == "AWAIT")
+        event = Cond("verb", c[at + 1], Pred("verb", self.alt(c[at + 3]).value, args=c[at + 4]))
+        wait = Control("until", event, Seq([c[0]], []), post=True)
+        return self.plain([wait, *c[1:at], *c[at + 5 :]])
 
     def ensure(self, c: list[Any]) -> Cond:
         return c[1]  # type: ignore[no-any-return]

@@ -29,6 +29,7 @@ from lingua_bt.language.wordclass import (
     BE_AFTER,
     BREAK_WORDS,
     ClosedClass,
+    awaits_event,
     clause_verb_before,
     closed_class,
     distance_before_place,
@@ -171,6 +172,9 @@ def tag(tokens: list[Token], lexicon: Lexicon) -> list[list[Alt]]:
         if i == 0 and vocative(words, lexicon):
             # "dave , take the cup": a name set off before an imperative addresses the robot
             alts.append(Alt(None, 2, word, "vocative", VOCATIVE_COST))
+        if i == 0 and word == "there":
+            # "there is coffee in the pot ; take that": a scene set before the instruction
+            alts.append(Alt("EXIST", 1, "there", "control", 0.0))
         if i and reduced_relative(word, nxt, {a.term for a in lattice[i - 1]}, lexicon, cc):
             # "the bowl filled with chips", "everything related to the xbox": a past participle
             # after a noun and before its preposition describes the noun
@@ -256,7 +260,7 @@ def _closed_alts(
         and duration_ahead(words, i + 1)
     ):
         out.append(Alt("DELAY", 1, key[0], "control", -0.5))
-    if key == ("for",) and i and words[i - 1] in ("wait", "waits") and "to" in words[i + 2 : i + 6]:
+    if key == ("for",) and awaits_event(words, i):
         # "wait for the water to boil": the object is the subject of an awaited event
         out.append(Alt("AWAIT", 1, "for", "control", -0.5))
         return out

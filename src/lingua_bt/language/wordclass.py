@@ -150,13 +150,29 @@ def closed_class() -> ClosedClass:
     return ClosedClass(entries, by_first, data)
 
 
+_FREE_RELATIVES = frozenset({"whoever", "whomever", "whosoever"})
+
+
 def prepare(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
-    """Join ("re-arrange" -> "rearrange") or split ("x-box" -> "x" "box") unknown hyphenated."""
+    """Join ("re-arrange" -> "rearrange") or split ("x-box" -> "x" "box") unknown hyphenated;
+    spell a free relative out ("whoever" -> "person who")."""
     out: list[Token] = []
-    for tok in tokens:
+    for k, tok in enumerate(tokens):
         word = tok.text
         if word == "'s" and out and out[-1].text in BE_AFTER:
             out.append(Token("is", tok.start, tok.end))
+            continue
+        clause_next = k + 1 < len(tokens) and tokens[k + 1].text not in BREAK_WORDS
+        if clause_next and (
+            word in _FREE_RELATIVES
+            or (word == "who" and out and out[-1].text in closed_class().words("prepositions"))
+        ):
+            # "give it to whoever wants it", "... to who wants it": a free relative names a
+            # person by what they do: "a person who" (the relative clause rules apply)
+            out.extend((Token("person", tok.start, tok.end), Token("who", tok.start, tok.end)))
+            continue
+        if word in _FREE_RELATIVES:  # "serve it to whomever": the clause left unsaid
+            out.append(Token("person", tok.start, tok.end))
             continue
         split = _fused_phrasal(word, lexicon) if not out or out[-1].text in BREAK_WORDS else None
         if split is not None:  # "pickup books": a clause-initial fused phrasal verb
@@ -231,6 +247,23 @@ def duration_ahead(words: list[str], j: int) -> bool:
     units = closed_class().data["time_units"]
     k = duration_bound(words, j)
     return any(w in units for w in words[j + k : j + k + 4])
+
+
+def awaits_event(words: list[str], i: int) -> bool:
+    """Whether "for" at ``i`` introduces an awaited event: "wait (a few minutes) for X to V".
+
+    The "for" follows "wait" at once or after a duration ("wait a minute for it to cool"), and a
+    "to" follows its subject within a few words ("wait for the bus" stays an ordinary object).
+    """
+    if "to" not in words[i + 2 : i + 6]:
+        return False
+    waits = ("wait", "waits")
+    if i and words[i - 1] in waits:
+        return True
+    units = closed_class().data["time_units"]
+    if not i or words[i - 1] not in units:
+        return False
+    return any(words[j] in waits and j + 1 < i for j in range(max(0, i - 5), i - 1))
 
 
 def duration_bound(words: list[str], j: int) -> int:

@@ -7,7 +7,7 @@ firing puts away the one block it saw, never "all blocks".
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 
 import py_trees
 from py_trees.common import Status
@@ -15,6 +15,7 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.language.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import condition_notation, evaluate
+from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
@@ -303,3 +304,41 @@ class Tell(UsesRuntime, py_trees.behaviour.Behaviour):
             else:
                 self.rt.kb.assert_fact(*fact)
         return Status.SUCCESS
+
+
+class ForEach(py_trees.composites.Composite):
+    """One call per object ("put all the blocks in the bin"): every call is tried, in order, even
+    after one fails, so one unreachable block does not stop the others; it fails at the end, with
+    the reasons, if any call failed."""
+
+    def __init__(self, calls: Sequence[py_trees.behaviour.Behaviour]) -> None:
+        super().__init__(name="ForEach", children=list(calls))
+        self.next = 0
+        self.reasons: list[str] = []
+
+    def initialise(self) -> None:
+        self.next, self.reasons = 0, []
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        if self.status != Status.RUNNING:
+            self.initialise()
+        while self.next < len(self.children):
+            child = self.children[self.next]
+            yield from child.tick()
+            if child.status == Status.RUNNING:
+                self.status = Status.RUNNING
+                yield self
+                return
+            if child.status == Status.FAILURE:
+                self.reasons.append(failure_reason(child))
+            self.next += 1
+        status = Status.FAILURE if self.reasons else Status.SUCCESS
+        self.feedback_message = " ".join(dict.fromkeys(r for r in self.reasons if r))
+        self.stop(status)
+        self.status = status
+        yield self
+
+    def tip(self) -> py_trees.behaviour.Behaviour | None:
+        if self.next < len(self.children):
+            return self.children[self.next].tip()
+        return self

@@ -30,6 +30,7 @@ from lingua_bt import messages
 from lingua_bt.language.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
 from lingua_bt.memory.method import NAME_TYPE, Method
 from lingua_bt.trees.conditions import Holds
+from lingua_bt.trees.control import ForEach
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import UsesRuntime, bind, forbidden
@@ -170,7 +171,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
                     )
                 )
             )
-        return py_trees.composites.Sequence("Sequence", memory=True, children=calls)
+        return ForEach(calls)
 
     def method_tree(self, method: Method, ids: list[str]) -> py_trees.behaviour.Behaviour:
         from lingua_bt.trees.compiler import compile_frame  # bodies hold Subtrees: mutual recursion

@@ -208,6 +208,12 @@ control:
   for: FOR
   not: NOT
   never: NEVER
+  # "no need to move it": the instruction not to do something, like "do not"
+  no need to: NEVER
+  there is no need to: NEVER
+  there 's no need to: NEVER
+  you do not need to: NEVER
+  do not need to: NEVER
   do: DO
   does: DO
   did: DO
@@ -252,6 +258,20 @@ control:
   ensure that: ENSURE
   check that: ENSURE
   check if: ENSURE
+  # sensing wrappers around a condition: "look to see if / where ...", "check whether ..."
+  check whether: ENSURE
+  check where: ENSURE
+  check to see if: ENSURE
+  check to see whether: ENSURE
+  check to see where: ENSURE
+  look to see if: ENSURE
+  look to see whether: ENSURE
+  look to see where: ENSURE
+  look and see if: ENSURE
+  look and see whether: ENSURE
+  look and see where: ENSURE
+  see if: ENSURE
+  see whether: ENSURE
   be sure that: ENSURE
   using: USING
   so that: PURPOSE
