@@ -116,7 +116,15 @@ def read_file(path: Path) -> list[Method]:
     """The methods of one file, or a MethodFileError naming the file and what is wrong."""
     try:
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" near line {mark.line + 1}" if mark is not None else ""
+        raise MethodFileError(
+            f"I can't read the method file {path.name}: it is not valid YAML{where}; "
+            "I left it alone and loaded the others.",
+            path=str(path),
+        ) from None
+    except (OSError, UnicodeDecodeError) as err:
         raise MethodFileError(
             f"I can't read the method file {path.name}: {_first_line(err)}", path=str(path)
         ) from None
