@@ -7,16 +7,10 @@ must not fire.
 from __future__ import annotations
 
 import pytest
+from compact import tree
 
 from lingua_bt.language import frames as F
 from lingua_bt.language.parser import ParseContext, Parser, parse
-from lingua_bt.pipeline import parse_json
-
-
-def tree(text: str) -> str:
-    out = parse_json(text)
-    assert out["ok"], (text, out["error"])
-    return str(out["tree"])
 
 
 @pytest.mark.parametrize(
