@@ -168,3 +168,36 @@ def test_a_scene_is_only_at_the_start() -> None:
     # "once there is ..." is a condition; it must not become a scene that drops the condition
     out = parse_json("once there is steam and smoke , turn off the stove")
     assert not out["ok"] or "When" in str(out["tree"])
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # after "and", a WordNet noun compound outweighs a barely attested verb reading of its
+        # first word ("to ginger": to spice up): the compound continues the list of objects
+        (
+            "bring the lemonade and ginger beer to the desk",
+            'Sequence(Subtree("bring_to", "lemonade", "desk"), '
+            'Subtree("bring_to", "ginger beer", "desk"))',
+        ),
+        (
+            "put the cookies and ginger snaps in the jar",
+            'Sequence(Subtree("put_in", "cookie", "jar"), Subtree("put_in", "ginger snap", "jar"))',
+        ),
+        (
+            "grab the bowl or ginger ale",
+            'Selector(Subtree("grab", "bowl"), Subtree("grab", "ginger ale"))',
+        ),
+        # counter-examples: a verb attested in use keeps its own clause, compound or not
+        (
+            "put the pot down and water plants",
+            'Sequence(Subtree("put_down", "pot"), Subtree("water", "plant"))',
+        ),
+        (
+            "open the door and jam the window",
+            'Sequence(Subtree("open", "door"), Subtree("jam", "window"))',
+        ),
+    ],
+)
+def test_a_compound_continues_a_list_over_a_rare_verb(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -56,3 +56,24 @@ def lexicalised(counts: tuple[int, int]) -> bool:
     """
     senses, _tagged = counts
     return senses >= 2
+
+
+# A verb reading tagged less than about twice in WordNet's concordance (log(1 + tagged))
+RARE_VERB_WEIGHT = 1.0
+
+
+def compound_over_rare_verb(i: int, words: list[str], lexicon: Lexicon) -> bool:
+    """Whether token ``i`` starts a noun compound rather than a clause with a rare verb.
+
+    "give the tea and ginger ale to the man": "ginger" has a verb sense (to spice, to liven
+    up) but WordNet's concordance barely attests it, while "ginger ale" is a noun of its own;
+    after "and" the compound continues the list of objects. A verb attested in use keeps its
+    clause ("put the pot down and water plants", "take the soap and hand cream"): the rule
+    needs both the compound and a verb reading too rare to outweigh it.
+    """
+    if i >= len(words) or noun_compound(i, words, lexicon) is None:
+        return False
+    readings = lexicon.readings(words[i])
+    verbs = [r.weight for r in readings if r.pos == "verb"]
+    nouns = [r.weight for r in readings if r.pos == "noun"]
+    return bool(nouns) and (not verbs or max(verbs) < min(RARE_VERB_WEIGHT, max(nouns)))

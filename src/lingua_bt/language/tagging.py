@@ -21,7 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from lingua_bt.language.compounds import noun_compound
+from lingua_bt.language.compounds import compound_over_rare_verb, noun_compound
 from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.tokens import Token
 from lingua_bt.language.wordclass import (
@@ -212,7 +212,9 @@ def _closed_alts(
         cost += 1.0 if sum(1 for w in words if w[0].isalnum()) > length else -1.0
     if term in ("AND", "NPAND", "OR", "NPOR", "COMMA", "NPCOMMA"):
         final_verb = key == ("and",) and final_verb_after_pp(words, i, lexicon)
-        verb_next = likely_verb(nxt, lexicon) or final_verb
+        # "and ginger ale": a compound noun outweighs a barely attested verb reading
+        compound_next = compound_over_rare_verb(i + length, words, lexicon)
+        verb_next = (likely_verb(nxt, lexicon) and not compound_next) or final_verb
         wants_task = term in ("AND", "OR", "COMMA")
         cost += 0.0 if wants_task == verb_next else (1.2 if final_verb else 0.6)
         if key[0] in ("and", "or") and i >= 2 and words[i - 2] == ",":
