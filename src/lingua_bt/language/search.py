@@ -24,6 +24,7 @@ the complete parses it gets.
 from __future__ import annotations
 
 import heapq
+import itertools
 from dataclasses import dataclass
 from typing import Any
 
@@ -125,8 +126,12 @@ class LatticeParser:
         n = len(lattice)
         glue_before = glue_before or set()
         heap: list[tuple[float, int, int, int, list[Any], list[Any], bool]] = []
-        counter = 0
-        heapq.heappush(heap, (0.0, 0, counter, 0, [self._start], [], False))
+        ticket = itertools.count()  # ties on cost and progress go first-in, first-out
+
+        def push(cost: float, pos: int, states: list[Any], values: list[Any], glued: bool) -> None:
+            heapq.heappush(heap, (cost, -pos, next(ticket), pos, states, values, glued))
+
+        push(0.0, 0, [self._start], [], False)
         parses: list[Parse] = []
         furthest = 0
         expansions = 0
@@ -150,19 +155,7 @@ class LatticeParser:
             accepted = table[states[-1]]
             for k, alt in enumerate(lattice[pos]):
                 if alt.term is None:
-                    counter += 1
-                    heapq.heappush(
-                        heap,
-                        (
-                            cost + alt.cost,
-                            -(pos + alt.length),
-                            counter,
-                            pos + alt.length,
-                            states,
-                            values,
-                            False,
-                        ),
-                    )
+                    push(cost + alt.cost, pos + alt.length, states, values, False)
                     continue
                 if alt.term not in accepted:
                     continue
@@ -170,26 +163,11 @@ class LatticeParser:
                 fed = self._feed(list(states), list(values), tok, False)
                 if fed is None:
                     continue
-                counter += 1
-                heapq.heappush(
-                    heap,
-                    (
-                        cost + alt.cost,
-                        -(pos + alt.length),
-                        counter,
-                        pos + alt.length,
-                        fed[0],
-                        fed[1],
-                        False,
-                    ),
-                )
+                push(cost + alt.cost, pos + alt.length, fed[0], fed[1], False)
             if pos in glue_before and not glued and "GLUE" in accepted:
                 fed = self._feed(
                     list(states), list(values), Token("GLUE", "", start_pos=pos), False
                 )
                 if fed is not None:
-                    counter += 1
-                    heapq.heappush(
-                        heap, (cost + GLUE_COST, -pos, counter, pos, fed[0], fed[1], True)
-                    )
+                    push(cost + GLUE_COST, pos, fed[0], fed[1], True)
         return SearchOutcome(parses, furthest, expansions)
