@@ -328,24 +328,23 @@ def targets(rows: list[Row]):  # type: ignore[no-untyped-def]
     def verdict(ok: bool) -> str:
         return "[green]yes[/]" if ok else "[red]no[/]"
 
-    paper = [r for r in rows if r.methods <= 20 and 0 < r.plan_length <= 4]
-    if paper:
-        worst = max(r.ms for r in paper)
-        t.add_row(
+    limits = [  # (measure, which problems, the slowest may take ms)
+        (
             "paper scale (≤ 20 methods, plan ≤ 4), slowest",
-            f"{worst:.2f} ms",
-            "≤ 10 ms",
-            verdict(worst <= 10),
-        )
-    long = [r for r in rows if r.plan_length >= 8 and r.ground_actions >= 200]
-    if long:
-        worst = max(r.ms for r in long)
-        t.add_row(
+            lambda r: r.methods <= 20 and 0 < r.plan_length <= 4,
+            10.0,
+        ),
+        (
             "plan ≥ 8 over ≥ 200 ground actions, slowest",
-            f"{worst:.1f} ms",
-            "≤ 1000 ms",
-            verdict(worst <= 1000),
-        )
+            lambda r: r.plan_length >= 8 and r.ground_actions >= 200,
+            1000.0,
+        ),
+    ]
+    for measure, selected, limit in limits:
+        chosen = [r for r in rows if selected(r)]
+        if chosen:
+            worst = max(r.ms for r in chosen)
+            t.add_row(measure, f"{worst:.2f} ms", f"≤ {limit:g} ms", verdict(worst <= limit))
     for family in sorted({r.family for r in rows}):
         mine = sorted(
             (r for r in rows if r.family == family and r.plan_length > 0),
