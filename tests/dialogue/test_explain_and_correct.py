@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from talking import talk
 
+from lingua_bt import frames as f
 from lingua_bt.dialogue.session import Session
-from lingua_bt.language import frames as f
 
 TEACH = (
     "@spawn block color=red on=table",
@@ -96,8 +96,8 @@ def test_forget_asks_first_then_removes_the_method_and_its_file(example_session:
 
 
 def test_yes_no_questions_are_answered_from_the_world(example_session) -> None:  # type: ignore[no-untyped-def]
+    from lingua_bt import frames as f
     from lingua_bt.dialogue import explain
-    from lingua_bt.language import frames as f
 
     session = example_session
     session.domain.directive("@spawn block color=red on=table")

@@ -129,7 +129,7 @@ def test_patrol_dialogue_with_the_lesson_step_given_as_a_frame(tmp_path: Path) -
     """The §2 dialogue through the library, the one lesson step handed over as the frame the parser
     should give for "repeatedly drive to the kitchen and the lounge" (so this runs whatever the
     parser does today; the script test below checks the words)."""
-    from lingua_bt.language import frames as f
+    from lingua_bt import frames as f
 
     def drive(place: str) -> f.Task:
         return f.Task("drive_to", "drive", None, (f.ObjectFrame(place, determiner="the"),))

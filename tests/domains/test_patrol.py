@@ -6,9 +6,9 @@ import time
 
 from py_trees.common import Status
 
+from lingua_bt import frames as f
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.patrol import Patrol
-from lingua_bt.language import frames as f
 
 
 def name_here(session: Session, name: str) -> None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 from compact import tree
 
-from lingua_bt.language import frames as F
+from lingua_bt import frames as F
 from lingua_bt.language.parser import parse
 
 
@@ -106,7 +106,7 @@ def test_prepositional_verbs_serial_verbs_and_means(text: str, expected: str | N
 
 
 def test_conjoined_subjects_and_purpose_clauses_build_one_check_per_item() -> None:
-    from lingua_bt.language import frames as F
+    from lingua_bt import frames as F
     from lingua_bt.language.parser import parse
 
     frame = parse("if the jar and the tin are empty , refill them").frame
@@ -181,7 +181,7 @@ def test_reduced_relatives_awaited_events_and_floating_quantifiers(
 
 
 def test_a_dialogue_word_is_not_outscored_by_a_task_reading() -> None:
-    from lingua_bt.language import frames as F
+    from lingua_bt import frames as F
     from lingua_bt.language.parser import ParseContext, parse
 
     def likes_tasks(frame: F.Frame) -> float:

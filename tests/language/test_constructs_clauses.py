@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 from compact import tree
 
-from lingua_bt.language import frames as F
+from lingua_bt import frames as F
 from lingua_bt.language.parser import ParseContext, Parser, parse
 
 

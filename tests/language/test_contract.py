@@ -13,8 +13,8 @@ from pathlib import Path
 import jsonschema
 import pytest
 
+from lingua_bt import frames as F
 from lingua_bt.interfaces.cli import main
-from lingua_bt.language import frames as F
 from lingua_bt.language.parser import parse
 
 SCHEMA_PATH = Path(__file__).resolve().parents[3] / "shared" / "docs" / "frames.schema.json"

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from lingua_bt.language import frames as F
+from lingua_bt import frames as F
 from lingua_bt.language.parser import ParseContext, Parser, ParseResult, parse
 
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from lingua_bt import frames as f
 from lingua_bt.domains.tabletop import Tabletop
-from lingua_bt.language import frames as f
 from lingua_bt.memory.generalise import (
     consumed_facts,
     generalise,

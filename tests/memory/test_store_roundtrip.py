@@ -8,7 +8,7 @@ from pathlib import Path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from lingua_bt.language import frames as f
+from lingua_bt import frames as f
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.memory.store import MethodStore
 

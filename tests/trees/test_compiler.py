@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
+from lingua_bt import frames as f
 from lingua_bt.errors import Unparseable
-from lingua_bt.language import frames as f
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.render import notation, unicode_tree
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from lingua_bt.language import frames as f
+from lingua_bt import frames as f
 from lingua_bt.trees.conditions import evaluate
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 

@@ -10,7 +10,7 @@ from py_trees.common import Status
 
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
-from lingua_bt.language.frames import ObjectFrame, Ref, Task
+from lingua_bt.frames import ObjectFrame, Ref, Task
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.world.grounding import ground
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import py_trees
 from py_trees.common import Status
 
-from lingua_bt.language.frames import Assertion, ObjectFrame, Task
+from lingua_bt.frames import Assertion, ObjectFrame, Task
 from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.root import LinguaRoot
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from lingua_bt.language.frames import Anaphora, Cardinality, ObjectFrame, Sequence, Task
+from lingua_bt.frames import Anaphora, Cardinality, ObjectFrame, Sequence, Task
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.render import notation
 

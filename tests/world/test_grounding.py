@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from lingua_bt.language.frames import Anaphora, Cardinality, ObjectFrame, Relation, SetFrame
+from lingua_bt.frames import Anaphora, Cardinality, ObjectFrame, Relation, SetFrame
 from lingua_bt.world.grounding import distinguishing, ground
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
@@ -88,7 +88,7 @@ def test_set_of_descriptions(kb: KnowledgeBase) -> None:
 
 def test_possessives_ground_through_of_facts() -> None:
     """ "your gripper" is ``of`` the Agent (the robot); "the pot's lid" is ``of`` the pot."""
-    from lingua_bt.language.frames import Agent
+    from lingua_bt.frames import Agent
 
     kb = KnowledgeBase(
         TypeHierarchy({"gripper": "thing", "robot": "thing", "pot": "thing", "lid": "thing"})

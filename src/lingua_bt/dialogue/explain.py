@@ -13,8 +13,8 @@ from typing import TYPE_CHECKING
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.language import frames as f
 from lingua_bt.language.inflect import gerund
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.conditions import SENSING_VERBS, evaluate

@@ -7,7 +7,7 @@ objects ground in the current world with the cardinality they ask for.
 
 from __future__ import annotations
 
-from lingua_bt.language import frames as f
+from lingua_bt import frames as f
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.world.grounding import ground
 from lingua_bt.world.kb import KnowledgeBase

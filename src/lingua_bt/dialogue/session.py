@@ -32,13 +32,13 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import topic_of
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, MethodFileError
-from lingua_bt.language import frames as f
 from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry

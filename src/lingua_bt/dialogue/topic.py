@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from lingua_bt.language import frames as f
+from lingua_bt import frames as f
 
 
 def topic_of(frame: f.Frame) -> f.Frame | None:

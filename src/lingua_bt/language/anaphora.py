@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from lingua_bt.language import frames as F
+from lingua_bt import frames as F
 from lingua_bt.language.drafts import Seq, TaskD
 from lingua_bt.language.lexicon import Lexicon
 from lingua_bt.language.wordclass import closed_class

@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from lingua_bt.language import frames as F
+from lingua_bt import frames as F
 from lingua_bt.language.anaphora import (
     PARTITIVES,
     Mention,

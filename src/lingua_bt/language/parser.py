@@ -28,8 +28,8 @@ from typing import Any, Protocol
 
 from lark import Lark
 
+from lingua_bt import frames as F
 from lingua_bt.errors import LinguaError, UnknownWord, Unparseable
-from lingua_bt.language import frames as F
 from lingua_bt.language.build import Builder
 from lingua_bt.language.drafts import NP, NPList
 from lingua_bt.language.lexicon import Lexicon, default_lexicon

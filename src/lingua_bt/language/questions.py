@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import replace
 
-from lingua_bt.language import frames as F
+from lingua_bt import frames as F
 
 COPULAS = {"is", "are"}
 DO = {"do", "does"}

@@ -27,7 +27,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
-from lingua_bt.language import frames as f
+from lingua_bt import frames as f
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.world.grounding import ground, noun_matches

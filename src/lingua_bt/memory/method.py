@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from lingua_bt.language.frames import (
+from lingua_bt.frames import (
     Frame,
     ObjectFrame,
     Param,

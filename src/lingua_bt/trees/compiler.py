@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import py_trees
 
+from lingua_bt import frames as f
 from lingua_bt.errors import Unparseable
-from lingua_bt.language import frames as f
 from lingua_bt.trees.conditions import Check
 from lingua_bt.trees.control import ForDuration, Loop, Prohibit, Tell, Trigger
 from lingua_bt.trees.subtree import Subtree

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.language import frames as f
-from lingua_bt.language.frames import Assertion, Frame, Not, Task
+from lingua_bt.frames import Assertion, Frame, Not, Task
 from lingua_bt.memory.method import Condition
 from lingua_bt.trees.naming import arg_text
 from lingua_bt.trees.runtime import UsesRuntime

@@ -13,7 +13,7 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.language.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
+from lingua_bt.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import condition_notation, evaluate
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words

@@ -21,8 +21,8 @@ from typing import Protocol
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.language import frames as f
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind

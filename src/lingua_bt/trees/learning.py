@@ -26,9 +26,9 @@ from collections.abc import Iterator
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.errors import LinguaError
-from lingua_bt.language import frames as f
 from lingua_bt.memory.generalise import (
     consumed_facts,
     generalise,

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from lingua_bt.language.frames import (
+from lingua_bt.frames import (
     Agent,
     Anaphora,
     Frame,

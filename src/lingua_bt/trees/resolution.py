@@ -35,7 +35,7 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.language.frames import Ref, Task
+from lingua_bt.frames import Ref, Task
 from lingua_bt.memory.method import Condition
 from lingua_bt.planning import problem as planning
 from lingua_bt.planning import search

@@ -27,7 +27,7 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.language.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
+from lingua_bt.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
 from lingua_bt.memory.method import NAME_TYPE, Method
 from lingua_bt.trees.conditions import Holds
 from lingua_bt.trees.control import ForEach

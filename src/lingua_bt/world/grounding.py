@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from lingua_bt.language.frames import (
+from lingua_bt.frames import (
     Agent,
     Anaphora,
     Frame,

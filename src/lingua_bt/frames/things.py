@@ -1,8 +1,7 @@
 """Frames for things, and the base of every frame: objects, pronouns, the robot, the person, sets.
 
-Split from ``frames.py`` (which re-exports every name here, so ``frames.ObjectFrame`` stays the
-public spelling): this module holds ``Frame`` with its generic ``to_dict`` and the frames that
-stand for things an action is about. ``Param`` and ``Ref`` are internal: a method parameter inside
+This module holds ``Frame`` with its generic ``to_dict`` and the frames that stand for things an
+action is about. ``Param`` and ``Ref`` are internal: a method parameter inside
 a stored method body, and an argument already grounded to object ids.
 """
 

@@ -1,0 +1,87 @@
+"""Semantic frames: the plain-data meaning of an utterance.
+
+Frames are what the parser produces and what the compiler, the dialogue, the planner and the
+method store consume (the JSON contract is ``shared/docs/frames.md``). Every frame is a frozen
+dataclass with a ``type`` tag, ``to_dict`` and a matching ``frame_from_dict``; tuples stand for
+lists so frames hash and compare by value. ``things`` holds the base class and the frames for
+things (objects, pronouns, sets, and the internal ``param``/``ref``), ``program`` the actions,
+conditions, control structures and dialogue frames, ``codec`` the JSON decoding and traversal.
+Everything is re-exported here: ``from lingua_bt import frames as f`` then ``f.Task``.
+
+The frames sit below every stage (language builds them, everything else reads them), so this
+package imports nothing of the project but itself.
+"""
+
+from lingua_bt.frames.codec import FRAME_TYPES, FrameLike, frame_from_dict, map_frames, walk
+from lingua_bt.frames.program import (
+    QUESTION_NAMES,
+    Affirmative,
+    Assertion,
+    Cancel,
+    ForDuration,
+    Forget,
+    If,
+    Negative,
+    Not,
+    Question,
+    Repeat,
+    Selector,
+    Sequence,
+    Statement,
+    Task,
+    Terminal,
+    Until,
+    When,
+    While,
+)
+from lingua_bt.frames.things import (
+    Agent,
+    Anaphora,
+    Cardinality,
+    Frame,
+    Json,
+    ObjectFrame,
+    Param,
+    Ref,
+    Relation,
+    SetFrame,
+    Speaker,
+)
+
+__all__ = [
+    "FRAME_TYPES",
+    "QUESTION_NAMES",
+    "Affirmative",
+    "Agent",
+    "Anaphora",
+    "Assertion",
+    "Cancel",
+    "Cardinality",
+    "ForDuration",
+    "Forget",
+    "Frame",
+    "FrameLike",
+    "If",
+    "Json",
+    "Negative",
+    "Not",
+    "ObjectFrame",
+    "Param",
+    "Question",
+    "Ref",
+    "Relation",
+    "Repeat",
+    "Selector",
+    "Sequence",
+    "SetFrame",
+    "Speaker",
+    "Statement",
+    "Task",
+    "Terminal",
+    "Until",
+    "When",
+    "While",
+    "frame_from_dict",
+    "map_frames",
+    "walk",
+]

@@ -1,0 +1,161 @@
+"""Decoding frames from JSON, and walking and rebuilding frame trees."""
+
+from __future__ import annotations
+
+from dataclasses import fields, replace
+from typing import Any
+
+from lingua_bt.frames.program import (
+    QUESTION_NAMES,
+    Affirmative,
+    Assertion,
+    Cancel,
+    ForDuration,
+    Forget,
+    If,
+    Negative,
+    Not,
+    Question,
+    Repeat,
+    Selector,
+    Sequence,
+    Statement,
+    Task,
+    Terminal,
+    Until,
+    When,
+    While,
+)
+from lingua_bt.frames.things import (
+    Agent,
+    Anaphora,
+    Cardinality,
+    Frame,
+    Json,
+    ObjectFrame,
+    Param,
+    Ref,
+    Relation,
+    SetFrame,
+    Speaker,
+)
+
+FrameLike = Frame | None
+
+FRAME_TYPES: dict[str, type[Frame]] = {
+    cls.type: cls
+    for cls in (
+        ObjectFrame,
+        Anaphora,
+        Agent,
+        Speaker,
+        SetFrame,
+        Param,
+        Ref,
+        Task,
+        Statement,
+        Assertion,
+        Not,
+        Sequence,
+        Selector,
+        If,
+        When,
+        While,
+        Until,
+        Repeat,
+        ForDuration,
+        Affirmative,
+        Negative,
+        Terminal,
+        Question,
+        Forget,
+        Cancel,
+    )
+}
+
+
+def frame_from_dict(d: Json) -> Frame:
+    """Rebuild a frame from its ``to_dict`` form (used by the method store and tests)."""
+    dialogue = d.get("dialogue")
+    if dialogue is not None:
+        return _dialogue_from_dict(dialogue, d)
+    cls = FRAME_TYPES[d["type"]]
+    kwargs: dict[str, Any] = {}
+    for f in fields(cls):  # type: ignore[arg-type]
+        key = f.name.rstrip("_")
+        if key not in d:
+            continue
+        kwargs[f.name] = _decode(f.name, d[key])
+    return cls(**kwargs)
+
+
+def _dialogue_from_dict(marker: str, d: Json) -> Frame:
+    """The internal dialogue frame behind a contract-typed dict (see the module docstring)."""
+    args = [frame_from_dict(a) for a in d.get("args", ())]
+    if marker == "cancel":
+        return Cancel()
+    if marker == "forget":
+        return Forget(args[0])
+    if marker == "question":
+        kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
+        kind = kinds.get(d.get("name", ""), "other")
+        return Question(kind, args[0] if args else None, d.get("text", ""))
+    raise ValueError(f"unknown dialogue frame marker {marker!r}")
+
+
+def _decode(name: str, value: Any) -> Any:
+    if name == "cardinality":
+        return Cardinality.from_dict(value)
+    if name == "relations":
+        return tuple(Relation(r["preposition"], frame_from_dict(r["object"])) for r in value)
+    if name == "property":
+        prop = dict(value)
+        if isinstance(prop.get("object"), dict):
+            prop["object"] = frame_from_dict(prop["object"])
+        return prop
+    if isinstance(value, dict) and "type" in value:
+        return frame_from_dict(value)
+    if isinstance(value, list):
+        return tuple(_decode(name, v) for v in value)
+    return value
+
+
+def walk(frame: Frame):  # type: ignore[no-untyped-def]
+    """Yield a frame and every frame inside it, depth first."""
+    yield frame
+    for f in fields(frame):  # type: ignore[arg-type]
+        value = getattr(frame, f.name)
+        for item in value if isinstance(value, tuple) else (value,):
+            if isinstance(item, Frame):
+                yield from walk(item)
+            elif isinstance(item, Relation):
+                yield from walk(item.object)
+        if isinstance(value, dict) and isinstance(value.get("object"), Frame):
+            yield from walk(value["object"])
+
+
+def map_frames(frame: Frame, fn) -> Frame:  # type: ignore[no-untyped-def]
+    """Rebuild a frame bottom-up, replacing each sub-frame ``x`` by ``fn(x)``."""
+    changes: dict[str, Any] = {}
+    for f in fields(frame):  # type: ignore[arg-type]
+        value = getattr(frame, f.name)
+        new = _map_value(value, fn)
+        if new is not value:
+            changes[f.name] = new
+    rebuilt = replace(frame, **changes) if changes else frame  # type: ignore[type-var]
+    return fn(rebuilt)
+
+
+def _map_value(value: Any, fn) -> Any:  # type: ignore[no-untyped-def]
+    if isinstance(value, Frame):
+        return map_frames(value, fn)
+    if isinstance(value, Relation):
+        obj = map_frames(value.object, fn)
+        return value if obj is value.object else Relation(value.preposition, obj)
+    if isinstance(value, tuple):
+        items = tuple(_map_value(v, fn) for v in value)
+        return value if all(a is b for a, b in zip(items, value, strict=True)) else items
+    if isinstance(value, dict) and isinstance(value.get("object"), Frame):
+        obj = map_frames(value["object"], fn)
+        return value if obj is value["object"] else {**value, "object": obj}
+    return value

@@ -1,0 +1,216 @@
+"""Frames for what to do: actions, conditions, control structures and dialogue words.
+
+Three dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
+they serialise as the contract type closest in meaning, marked by a ``"dialogue"`` key that
+``frame_from_dict`` reads back to rebuild the internal class: ``Cancel`` is the task ``stop``;
+``Question`` a statement ``ask_how`` (its task as the one argument), ``ask_yes_no`` (its condition
+as the one argument), ``ask_what_doing`` or ``ask`` (the text kept in ``"text"``); ``Forget`` the
+statement ``forget`` with its task as argument.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from lingua_bt.frames.things import Frame, Json
+
+
+@dataclass(frozen=True)
+class Task(Frame):
+    """One action to do, matched to a method by ``name`` and argument types."""
+
+    type: ClassVar[str] = "task"
+    name: str
+    verb: str
+    particle: str | None = None
+    args: tuple[Frame, ...] = ()
+    negated: bool = False
+    text: str = ""
+    adverbs: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return self.text or " ".join([self.name, *map(str, self.args)])
+
+
+@dataclass(frozen=True)
+class Statement(Frame):
+    """A fact told to the robot ("this is the kitchen"); compiled like a task."""
+
+    type: ClassVar[str] = "statement"
+    name: str
+    args: tuple[Frame, ...] = ()
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Assertion(Frame):
+    """A condition on the world: "it is red", "the block is on the table"."""
+
+    type: ClassVar[str] = "assertion"
+    subject: Frame
+    property: Json  # {"adjective": "red"} or {"preposition": "on", "object": Frame}
+    negated: bool = False
+    told: bool = False  # said as a fact ("the block is red") rather than tested
+
+    def to_dict(self) -> Json:
+        prop = dict(self.property)
+        if isinstance(prop.get("object"), Frame):
+            prop["object"] = prop["object"].to_dict()
+        return {
+            "type": self.type,
+            "subject": self.subject.to_dict(),
+            "property": prop,
+            "negated": self.negated,
+            "told": self.told,
+        }
+
+    def __hash__(self) -> int:
+        return hash(
+            (
+                self.subject,
+                tuple(sorted((k, str(v)) for k, v in self.property.items())),
+                self.negated,
+            )
+        )
+
+
+@dataclass(frozen=True)
+class Not(Frame):
+    """Negation of a condition or a task ("do not touch ...")."""
+
+    type: ClassVar[str] = "not"
+    child: Frame
+
+
+@dataclass(frozen=True)
+class Sequence(Frame):
+    type: ClassVar[str] = "sequence"
+    children: tuple[Frame, ...]
+
+
+@dataclass(frozen=True)
+class Selector(Frame):
+    type: ClassVar[str] = "selector"
+    children: tuple[Frame, ...]
+
+
+@dataclass(frozen=True)
+class If(Frame):
+    type: ClassVar[str] = "if"
+    condition: Frame
+    then: Frame
+    else_: Frame | None = None
+
+
+@dataclass(frozen=True)
+class When(Frame):
+    """A trigger: one-shot (when/once) or persistent (whenever/every time)."""
+
+    type: ClassVar[str] = "when"
+    condition: Frame
+    body: Frame
+    persistent: bool = False
+
+
+@dataclass(frozen=True)
+class While(Frame):
+    type: ClassVar[str] = "while"
+    condition: Frame
+    body: Frame
+
+
+@dataclass(frozen=True)
+class Until(Frame):
+    type: ClassVar[str] = "until"
+    condition: Frame
+    body: Frame
+
+
+@dataclass(frozen=True)
+class Repeat(Frame):
+    type: ClassVar[str] = "repeat"
+    times: int | None
+    body: Frame
+
+
+@dataclass(frozen=True)
+class ForDuration(Frame):
+    type: ClassVar[str] = "for_duration"
+    seconds: float
+    body: Frame
+
+
+@dataclass(frozen=True)
+class Affirmative(Frame):
+    type: ClassVar[str] = "affirmative"
+
+
+@dataclass(frozen=True)
+class Negative(Frame):
+    type: ClassVar[str] = "negative"
+
+
+@dataclass(frozen=True)
+class Terminal(Frame):
+    """ "try", "done", "that's it": end of a lesson."""
+
+    type: ClassVar[str] = "terminal"
+
+
+QUESTION_NAMES = {"how": "ask_how", "what_doing": "ask_what_doing", "yesno": "ask_yes_no"}
+
+
+@dataclass(frozen=True)
+class Question(Frame):
+    """A question to the robot: "how do you put the block away?", "what are you doing?"."""
+
+    type: ClassVar[str] = "question"
+    kind: str  # how | what_doing | yesno | other
+    task: Frame | None = None
+    text: str = ""
+
+    def to_dict(self) -> Json:
+        name = QUESTION_NAMES.get(self.kind, "ask")
+        args = [self.task.to_dict()] if self.task is not None else []
+        return {
+            "type": "statement",
+            "name": name,
+            "args": args,
+            "text": self.text,
+            "dialogue": "question",
+        }
+
+
+@dataclass(frozen=True)
+class Forget(Frame):
+    """ "forget how to put the block away"."""
+
+    type: ClassVar[str] = "forget"
+    task: Frame
+
+    def to_dict(self) -> Json:
+        return {
+            "type": "statement",
+            "name": "forget",
+            "args": [self.task.to_dict()],
+            "dialogue": "forget",
+        }
+
+
+@dataclass(frozen=True)
+class Cancel(Frame):
+    """ "stop", "never mind": cancel what is running or being asked."""
+
+    type: ClassVar[str] = "cancel"
+
+    def to_dict(self) -> Json:
+        return {
+            "type": "task",
+            "name": "stop",
+            "verb": "stop",
+            "particle": None,
+            "args": [],
+            "negated": False,
+            "dialogue": "cancel",
+        }
