@@ -224,8 +224,52 @@ def yes_or_no(question: str) -> str:
     return f"Please say yes or no: {question}"
 
 
-def try_failed(why: str) -> str:
-    return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+def try_failed(why: str, step: str = "") -> str:
+    """A try failed (at a step): what the person can do about it."""
+    if not step:
+        return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+    return (
+        f"That didn't work at '{step}': {why} Tell me a step to do before it, change it "
+        "('no, ...'), drop it ('scratch that'), or say 'try' again."
+    )
+
+
+def replaced_step(old: str, new: str) -> str:
+    return f"OK, not '{old}' but '{new}'."
+
+
+def dropped_step(old: str) -> str:
+    return f"OK, I've dropped '{old}'."
+
+
+def start_again(words: str) -> str:
+    return f"OK, let's start again. How do I {words}?"
+
+
+def nothing_to_correct() -> str:
+    return "There's no step to change: I'm not learning anything right now."
+
+
+def no_steps_to_correct(words: str) -> str:
+    return f"You haven't told me any steps of how to {words} yet."
+
+
+def step_before(new: str, failed: str) -> str:
+    return f"OK, I'll {new} before '{failed}'."
+
+
+def ask_when_there(words: str) -> str:
+    """A step uses a task the robot does not know, which it will be taught when the try gets
+    there (not now: the steps before it have not run yet)."""
+    return f"I don't know how to {words} yet: I'll ask you when I get to that step."
+
+
+def recursive_step(step: str, words: str) -> str:
+    return (
+        f"I can't make '{step}' a step of how to {words}: I'd have to {words} again inside "
+        "itself and would never finish. To repeat steps, say 'repeatedly ...' or "
+        "'... until ...'."
+    )
 
 
 def learned(words: str) -> str:

@@ -51,9 +51,10 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
     assert sorted_correctly(restarted.domain.state())
     assert not any(line.text.startswith("How do I") for line in restarted.transcript)
 
-    # The learned put_in used up "holding the block" in its demonstration, so that is its
-    # precondition: told to put a block that is not held in the box, the robot plans to pick it
-    # up first (with the learned pick_up), and the other block it was holding stays out.
+    # The learned put_in puts the block in by opening the gripper over the container, which drops
+    # the block only if the gripper holds it: by regression that is its precondition. Told to put
+    # a block that is not held in the box, the robot plans to pick it up first (with the learned
+    # pick_up), and the other block it was holding stays out.
     planner = Session.open(Tabletop(), tmp_path)
     said = [
         line.text
@@ -70,9 +71,7 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
         )
         if line.speaker == "R"
     ]
-    assert said == [
-        "I need to get to the red block and hold the red block first: I'll pick up the red block."
-    ]
+    assert said == ["I need to hold the red block first: I'll pick up the red block."]
     relations = planner.domain.state()["relations"]
     assert ["in", "block_1", "box"] in relations and ["in", "block_2", "box"] not in relations
 

@@ -15,7 +15,7 @@ import py_trees
 
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
-from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.trees.actions import Action
 from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
 
@@ -23,21 +23,42 @@ Directive = Callable[[list[str], dict[str, str]], str | None]
 
 
 def primitive(
-    label: str, params: str = "", pre: Sequence[str] = (), eff: Sequence[str] = (), doc: str = ""
+    label: str,
+    params: str = "",
+    pre: Sequence[str] = (),
+    eff: Sequence[str] = (),
+    doc: str = "",
+    when: Sequence[ConditionalEffect] = (),
 ) -> Method:
     """Declare a primitive, e.g.
-    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``."""
-    parameters = []
-    for part in (p.strip() for p in params.split(",") if p.strip()):
-        name, _, type_ = part.partition(":")
-        parameters.append(Parameter(name.strip(), type_.strip() or "thing"))
+    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``; ``when`` lists its
+    conditional effects (see ``when``)."""
     return Method(
         label,
-        tuple(parameters),
+        parameters(params),
         tuple(Condition.parse(c) for c in pre),
         tuple(Condition.parse(c) for c in eff),
         primitive=label,
         doc=doc,
+        conditional_effects=tuple(when),
+    )
+
+
+def parameters(text: str) -> tuple[Parameter, ...]:
+    """``"g: gripper, b: block"`` to typed parameters."""
+    out = []
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        name, _, type_ = part.partition(":")
+        out.append(Parameter(name.strip(), type_.strip() or "thing"))
+    return tuple(out)
+
+
+def when(conditions: str, effects: str, forall: str = "") -> ConditionalEffect:
+    """A conditional effect of a primitive, e.g. opening the gripper drops what it holds into the
+    container below: ``when("holding(?g, ?b), at(?g, ?c)", "in(?b, ?c)", "b: block,
+    c: container")`` (``forall`` types the variables that are not parameters)."""
+    return ConditionalEffect(
+        Condition.parse_all(conditions), Condition.parse_all(effects), parameters(forall)
     )
 
 

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.domains.base import Domain, primitive, when
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.actions import Action
@@ -102,12 +102,18 @@ class Tabletop(Domain):
                 "g: gripper",
                 eff=["open(?g)", "empty(?g)"],
                 doc="Open the gripper, releasing what it holds.",
+                when=[
+                    when("", "not holding(?g, ?b)", "b: block"),
+                    when("holding(?g, ?b), at(?g, ?c)", "in(?b, ?c)", "b: block, c: container"),
+                    when("holding(?g, ?b), at(?g, ?s)", "on(?b, ?s)", "b: block, s: surface"),
+                ],
             ),
             primitive(
                 "close",
                 "g: gripper",
                 eff=["not open(?g)"],
                 doc="Close the gripper, grasping what is under it.",
+                when=[when("at(?g, ?b), empty(?g)", "holding(?g, ?b), not empty(?g)", "b: block")],
             ),
             primitive(
                 "move_to",

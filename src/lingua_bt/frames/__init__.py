@@ -14,15 +14,19 @@ package imports nothing of the project but itself.
 
 from lingua_bt.frames.codec import FRAME_TYPES, FrameLike, frame_from_dict, map_frames, walk
 from lingua_bt.frames.program import (
+    CORRECTION_KINDS,
+    FORGET_WHAT,
     QUESTION_NAMES,
     Affirmative,
     Assertion,
     Cancel,
+    Correction,
     ForDuration,
     Forget,
     If,
     Negative,
     Not,
+    Permit,
     Question,
     Repeat,
     Selector,
@@ -49,6 +53,8 @@ from lingua_bt.frames.things import (
 )
 
 __all__ = [
+    "CORRECTION_KINDS",
+    "FORGET_WHAT",
     "FRAME_TYPES",
     "QUESTION_NAMES",
     "Affirmative",
@@ -57,6 +63,7 @@ __all__ = [
     "Assertion",
     "Cancel",
     "Cardinality",
+    "Correction",
     "ForDuration",
     "Forget",
     "Frame",
@@ -67,6 +74,7 @@ __all__ = [
     "Not",
     "ObjectFrame",
     "Param",
+    "Permit",
     "Question",
     "Ref",
     "Relation",

@@ -10,11 +10,13 @@ from lingua_bt.frames.program import (
     Affirmative,
     Assertion,
     Cancel,
+    Correction,
     ForDuration,
     Forget,
     If,
     Negative,
     Not,
+    Permit,
     Question,
     Repeat,
     Selector,
@@ -70,6 +72,8 @@ FRAME_TYPES: dict[str, type[Frame]] = {
         Question,
         Forget,
         Cancel,
+        Correction,
+        Permit,
     )
 }
 
@@ -95,7 +99,13 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
     if marker == "cancel":
         return Cancel()
     if marker == "forget":
-        return Forget(args[0])
+        return Forget(args[0] if args else None, d.get("what", "how"))
+    if marker == "correction":
+        return Correction(
+            d.get("kind", "replace"), args[0] if args else None, bool(d.get("says_no", False))
+        )
+    if marker == "permit":
+        return Permit(args[0])
     if marker == "question":
         kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
         kind = kinds.get(d.get("name", ""), "other")

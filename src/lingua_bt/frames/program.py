@@ -1,11 +1,13 @@
 """Frames for what to do: actions, conditions, control structures and dialogue words.
 
-Three dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
+The dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
 they serialise as the contract type closest in meaning, marked by a ``"dialogue"`` key that
 ``frame_from_dict`` reads back to rebuild the internal class: ``Cancel`` is the task ``stop``;
 ``Question`` a statement ``ask_how`` (its task as the one argument), ``ask_yes_no`` (its condition
 as the one argument), ``ask_what_doing`` or ``ask`` (the text kept in ``"text"``); ``Forget`` the
-statement ``forget`` with its task as argument.
+statement ``forget`` with its task as argument (none, and ``"what"``, for "forget that");
+``Correction`` the statement ``correct`` (``"kind"``, and the new step as argument); ``Permit``
+the statement ``permit`` with the task it allows again.
 """
 
 from __future__ import annotations
@@ -182,19 +184,78 @@ class Question(Frame):
         }
 
 
+FORGET_WHAT = ("how", "that", "lesson", "rule")
+
+
 @dataclass(frozen=True)
 class Forget(Frame):
-    """ "forget how to put the block away"."""
+    """ "forget how to put the block away" (``what="how"``, with the task), or forget what was
+    taught last: "forget that" (``that``: the last lesson, place or rule), "forget the last
+    lesson" (``lesson``), "forget that rule" (``rule``: the last prohibition)."""
 
     type: ClassVar[str] = "forget"
+    task: Frame | None = None
+    what: str = "how"
+
+    def __post_init__(self) -> None:
+        if self.what not in FORGET_WHAT or (self.task is None) == (self.what == "how"):
+            raise ValueError(f"Forget needs a task exactly when what is 'how' (got {self.what!r})")
+
+    def to_dict(self) -> Json:
+        out: Json = {
+            "type": "statement",
+            "name": "forget",
+            "args": [self.task.to_dict()] if self.task is not None else [],
+            "dialogue": "forget",
+        }
+        if self.what != "how":
+            out["what"] = self.what
+        return out
+
+
+CORRECTION_KINDS = ("replace", "drop", "restart")
+
+
+@dataclass(frozen=True)
+class Correction(Frame):
+    """A correction of the lesson being taught: "no, move to the bin" / "that's wrong, ..."
+    (``replace`` the last step by ``step``), "undo that" / "scratch that" (``drop`` it), "start
+    again" (``restart``: forget every step so far). ``says_no`` marks a correction that begins
+    with "no", which also answers a yes/no question ("Did I finish the task?" "No, move home")."""
+
+    type: ClassVar[str] = "correction"
+    kind: str
+    step: Frame | None = None
+    says_no: bool = False
+
+    def __post_init__(self) -> None:
+        if self.kind not in CORRECTION_KINDS or (self.step is None) == (self.kind == "replace"):
+            raise ValueError(f"a {self.kind!r} correction takes a step exactly when replacing")
+
+    def to_dict(self) -> Json:
+        return {
+            "type": "statement",
+            "name": "correct",
+            "args": [self.step.to_dict()] if self.step is not None else [],
+            "kind": self.kind,
+            "says_no": self.says_no,
+            "dialogue": "correction",
+        }
+
+
+@dataclass(frozen=True)
+class Permit(Frame):
+    """ "you can touch the red block now": lift the prohibition of ``task``."""
+
+    type: ClassVar[str] = "permit"
     task: Frame
 
     def to_dict(self) -> Json:
         return {
             "type": "statement",
-            "name": "forget",
+            "name": "permit",
             "args": [self.task.to_dict()],
-            "dialogue": "forget",
+            "dialogue": "permit",
         }
 
 

@@ -15,28 +15,22 @@ grounded to when the lesson began, and the steps the person gave. ``generalise``
   generalises to its parent type: "put the block in the bin" gives
   ``put_in(x: block, y: container)``.
 
-``infer_effects`` and ``infer_preconditions`` fill in what the planner needs: effects are what
-changed in the world during the demonstration, restricted to facts about the arguments and lifted
-to ``?params``; preconditions are the preconditions of the leading steps that no earlier step
-establishes, and the facts about the arguments that the demonstration used up. Everything here is
-pure: it reads the knowledge base and the registry, never writes.
+What the method needs and achieves (its preconditions and effects) comes from the declared models
+of its steps, in ``memory.models``. Everything here is pure: it reads the knowledge base, never
+writes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 
 from lingua_bt import frames as f
-from lingua_bt.memory.method import Condition, Method, Parameter
-from lingua_bt.memory.registry import MethodRegistry
-from lingua_bt.world.grounding import ground, noun_matches
-from lingua_bt.world.kb import Fact, KnowledgeBase
+from lingua_bt.memory.method import Method, Parameter
+from lingua_bt.world.grounding import ground
+from lingua_bt.world.kb import KnowledgeBase
 
 PARAM_NAMES = ("x", "y", "z", "w")
-# Frames whose sub-frames only run when a condition says so (effects seen under them are not
-# unconditional effects of the method).
-CONDITIONAL = (f.If, f.Selector, f.When, f.While, f.Until)
 
 
 def param_name(index: int) -> str:
@@ -60,12 +54,39 @@ def generalise(
     steps: Sequence[f.Frame],
     kb: KnowledgeBase,
     label: str | None = None,
+    words: str = "",
 ) -> Method:
-    """The method taught by ``steps`` for ``task`` (argument i grounded to ``arg_ids[i]``)."""
-    params = tuple(
+    """The method taught by ``steps`` for ``task`` (argument i grounded to ``arg_ids[i]``);
+    ``words`` are how the person said the task (by default its text, or its label)."""
+    params = parameters(task, arg_ids, kb)
+    body_steps = lift_steps(task, arg_ids, steps, kb)
+    body = body_steps[0] if len(body_steps) == 1 else f.Sequence(tuple(body_steps))
+    words = words or task.text or task.name.replace("_", " ")
+    return Method(
+        label or task.name,
+        params,
+        body=body,
+        learned=True,
+        words=words,
+        doc=f"Learned from the person: {words}.",
+    )
+
+
+def parameters(
+    task: f.Task, arg_ids: Sequence[tuple[str, ...]], kb: KnowledgeBase
+) -> tuple[Parameter, ...]:
+    """One parameter per argument of the taught task, typed by what it grounded to."""
+    return tuple(
         Parameter(param_name(i), parameter_type(kb, ids[0]) if ids else "thing")
         for i, ids in enumerate(arg_ids)
     )
+
+
+def lift_steps(
+    task: f.Task, arg_ids: Sequence[tuple[str, ...]], steps: Sequence[f.Frame], kb: KnowledgeBase
+) -> list[f.Frame]:
+    """Each step with the task's arguments replaced by parameters (see ``lift_step``)."""
+    params = parameters(task, arg_ids, kb)
     # a parameter is named by the noun the person used, or by its object's type when the argument
     # was settled by a question ("the blue one" names one block; the method is about blocks)
     nouns = [
@@ -76,17 +97,7 @@ def generalise(
         _Slot(a, tuple(ids), f.Param(p.name, nouns[i]))
         for i, (a, ids, p) in enumerate(zip(task.args, arg_ids, params, strict=True))
     ]
-    body_steps = tuple(lift_step(s, slots, kb) for s in steps)
-    body = body_steps[0] if len(body_steps) == 1 else f.Sequence(body_steps)
-    words = task.text or task.name.replace("_", " ")
-    return Method(
-        label or task.name,
-        params,
-        body=body,
-        learned=True,
-        words=words,
-        doc=f"Learned from the person: {words}.",
-    )
+    return [lift_step(s, slots, kb) for s in steps]
 
 
 class _Slot:
@@ -157,146 +168,3 @@ def _same_description(a: f.Frame, b: f.Frame) -> bool:
     return set(a.adjectives) <= set(b.adjectives) and (
         not a.relations or a.relations == b.relations
     )
-
-
-# --- effects and preconditions ------------------------------------------------------------------
-def lift_atom(
-    fact: Fact | Condition, ids_to_params: dict[str, str], negated: bool = False
-) -> Condition:
-    terms = fact.terms if isinstance(fact, Condition) else fact[1:]
-    predicate = fact.predicate if isinstance(fact, Condition) else fact[0]
-    neg = fact.negated if isinstance(fact, Condition) else negated
-    return Condition(
-        predicate, tuple("?" + ids_to_params[t] if t in ids_to_params else t for t in terms), neg
-    )
-
-
-def infer_effects(
-    before: Iterable[Fact],
-    after: Iterable[Fact],
-    binding: dict[str, str],
-    body: f.Frame,
-    kb: KnowledgeBase,
-) -> tuple[Condition, ...]:
-    """What the demonstration changed about the arguments, lifted to parameters.
-
-    A change involving a constant that the body only mentions under a condition ("if it is blue put
-    it in the box") is one branch's outcome, not an effect of the method. Then the other changes
-    cannot be trusted to mean "done" either (after "pick it up" the block is off the table, but not
-    yet put away, and a Subtree skips a method whose effects hold), so such a method gets no
-    effects at all: its outcome depends on the branch taken.
-    """
-    ids_to_params = {thing: name for name, thing in binding.items()}
-    old, new = set(before), set(after)
-    changes = [(fact, False) for fact in sorted(new - old)]
-    changes += [(fact, True) for fact in sorted(old - new)]
-    only_conditional = conditional_nouns(body)
-    out: list[Condition] = []
-    for fact, negated in changes:
-        terms = fact[1:]
-        if not any(t in ids_to_params for t in terms):
-            continue
-        constants = [t for t in terms if t not in ids_to_params]
-        if any(_described_by(kb, t, only_conditional) for t in constants):
-            return ()
-        out.append(lift_atom(fact, ids_to_params, negated))
-    return tuple(out)
-
-
-def conditional_nouns(body: f.Frame) -> set[str]:
-    """Nouns the body mentions only inside conditional parts."""
-    everywhere = {x.noun for x in f.walk(body) if isinstance(x, f.ObjectFrame)}
-    return everywhere - _unconditional_nouns(body)
-
-
-def _unconditional_nouns(frame: f.Frame) -> set[str]:
-    if isinstance(frame, CONDITIONAL):
-        return set()
-    if isinstance(frame, f.ObjectFrame):
-        return {frame.noun} | {n for r in frame.relations for n in _unconditional_nouns(r.object)}
-    out: set[str] = set()
-    for child in _children(frame):
-        out |= _unconditional_nouns(child)
-    return out
-
-
-def _children(frame: f.Frame) -> list[f.Frame]:
-    if isinstance(frame, f.Sequence):
-        return list(frame.children)
-    if isinstance(frame, (f.Repeat, f.ForDuration)):
-        return [frame.body]
-    if isinstance(frame, (f.Task, f.Statement)):
-        return list(frame.args)
-    if isinstance(frame, f.Anaphora) and frame.resolved is not None:
-        return [frame.resolved]
-    return []
-
-
-def _described_by(kb: KnowledgeBase, thing_id: str, nouns: set[str]) -> bool:
-    thing = kb.get(thing_id)
-    return thing is not None and any(noun_matches(n, thing, kb.types) for n in nouns)
-
-
-def leading_tasks(body: f.Frame) -> list[f.Task]:
-    """The tasks the body certainly starts with, in order, up to its first conditional step."""
-    out: list[f.Task] = []
-    for step in body.children if isinstance(body, f.Sequence) else (body,):
-        if isinstance(step, f.Sequence):
-            inner = leading_tasks(step)
-            out.extend(inner)
-            if len(inner) != len(step.children):
-                break
-        elif isinstance(step, f.Task) and not step.negated:
-            out.append(step)
-        else:
-            break
-    return out
-
-
-def infer_preconditions(
-    bound_body: f.Frame, binding: dict[str, str], registry: MethodRegistry, kb: KnowledgeBase
-) -> tuple[Condition, ...]:
-    """Preconditions of the leading steps that no earlier step establishes, lifted to parameters.
-
-    ``bound_body`` is the generalised body with parameters bound (as it ran in the try), so each
-    step's method is looked up with real argument types, as the Subtree did.
-    """
-    ids_to_params = {thing: name for name, thing in binding.items()}
-    established: set[Condition] = set()
-    needed: list[Condition] = []
-    for task in leading_tasks(bound_body):
-        groundings = [ground(a, kb) for a in task.args]
-        if not all(g.ok and g.chosen for g in groundings):
-            break
-        ids = [g.chosen[0] for g in groundings]
-        method = _lookup(registry, task.name, ids, kb)
-        if method is None:
-            break
-        step_binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
-        for pre in (c.bind(step_binding) for c in method.preconditions):
-            if pre not in established and pre not in needed:
-                needed.append(pre)
-        established |= {c.bind(step_binding) for c in method.effects}
-    return tuple(lift_atom(c, ids_to_params) for c in needed)
-
-
-def consumed_facts(effects: Iterable[Condition]) -> tuple[Condition, ...]:
-    """Facts about the arguments that the demonstration used up (true before, false after), as
-    preconditions: a method that ends ``not holding(gripper, ?x)`` needs the block held to begin
-    with, so the planner knows to pick it up first (STRIPS: what an action deletes, it requires)."""
-    return tuple(Condition(e.predicate, e.terms) for e in effects if e.negated)
-
-
-def _lookup(
-    registry: MethodRegistry, label: str, ids: list[str], kb: KnowledgeBase
-) -> Method | None:
-    types = [kb[i].type for i in ids]
-    found = registry.lookup(label, types, kb.types)
-    if found is not None:
-        return found
-    extended = [
-        lb
-        for lb in registry.labels()
-        if lb.startswith(label + "_") and lb.count("_") == label.count("_") + 1
-    ]
-    return registry.lookup(extended[0], types, kb.types) if len(extended) == 1 else None

@@ -7,10 +7,17 @@ method store (files) and the viewer. A *primitive* method is carried out by a do
 
 Conditions are ground-able atoms ``(predicate, term, term?)`` where a term starting with ``?``
 names a parameter (``("at", "robot", "?place")``) and any other term is a constant object id.
+A method's ``effects`` hold after it whatever happens; its ``conditional_effects`` happen only when
+their ``when`` conditions hold in the state it starts in (one per branch of "if it is red put it
+in the bin, if it is blue put it in the box"), possibly for every binding of typed variables of
+their own (``forall``: opening the gripper drops *whatever* block it holds into the container it
+is over), as PDDL's ``(forall (?b - block) (when ... ...))``.
 """
 
 from __future__ import annotations
 
+import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -82,6 +89,56 @@ class Condition:
         terms = tuple(t.strip() for t in rest.rstrip(")").split(",") if t.strip())
         return Condition(name.strip(), terms, negated)
 
+    @staticmethod
+    def parse_all(text: str) -> tuple[Condition, ...]:
+        """``"holding(?g, ?b), not open(?g)"`` to its conditions, in order."""
+        return tuple(Condition.parse(m.group(0)) for m in _ATOM.finditer(text))
+
+
+_ATOM = re.compile(r"(not\s+)?[\w-]+\([^()]*\)")
+
+
+@dataclass(frozen=True)
+class ConditionalEffect:
+    """Effects that happen when every ``when`` condition holds in the state the method starts in,
+    for every binding of the ``forall`` variables (terms ``?v`` that are not parameters)."""
+
+    when: tuple[Condition, ...]
+    effects: tuple[Condition, ...]
+    forall: tuple[Parameter, ...] = ()
+
+    def __str__(self) -> str:
+        head = f"for every {', '.join(map(str, self.forall))}: " if self.forall else ""
+        when = f"when {', '.join(map(str, self.when))}: " if self.when else ""
+        return head + when + ", ".join(map(str, self.effects))
+
+    def bind(self, binding: dict[str, str]) -> ConditionalEffect:
+        """Bind the method's parameters (the ``forall`` variables stay free)."""
+        free = {p.name for p in self.forall}
+        params = {k: v for k, v in binding.items() if k not in free}
+        return ConditionalEffect(
+            tuple(c.bind(params) for c in self.when),
+            tuple(c.bind(params) for c in self.effects),
+            self.forall,
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "when": [c.to_dict() for c in self.when],
+            "effects": [c.to_dict() for c in self.effects],
+        }
+        if self.forall:
+            out["forall"] = [{"name": p.name, "type": p.type} for p in self.forall]
+        return out
+
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> ConditionalEffect:
+        return ConditionalEffect(
+            tuple(Condition.from_dict(c) for c in d.get("when", [])),
+            tuple(Condition.from_dict(c) for c in d.get("effects", [])),
+            tuple(Parameter(p["name"], p.get("type", "thing")) for p in d.get("forall", [])),
+        )
+
 
 @dataclass(frozen=True)
 class Method:
@@ -96,6 +153,7 @@ class Method:
     doc: str = ""
     learned: bool = False
     words: str = ""  # how the person first said it: "put the block away"
+    conditional_effects: tuple[ConditionalEffect, ...] = ()
 
     def __post_init__(self) -> None:
         if (self.body is None) == (self.primitive is None):
@@ -107,6 +165,20 @@ class Method:
 
     def __str__(self) -> str:
         return self.signature
+
+    def effects_now(
+        self, binding: dict[str, str], holds: Callable[[Condition], bool]
+    ) -> list[Condition]:
+        """The effects that tell this call is done, with ``binding``, in the world ``holds``
+        tests: the unconditional ones and those of each conditional effect whose conditions hold
+        now (a red block is put away when it is in the bin). Effects for every binding of free
+        variables are not included: they describe what happens to other things."""
+        out = [c.bind(binding) for c in self.effects]
+        for clause in self.conditional_effects:
+            bound = clause.bind(binding)
+            if not clause.forall and all(holds(c) for c in bound.when):
+                out += [c for c in bound.effects if c not in out]
+        return out
 
     def step_parameters(self) -> list[list[str]]:
         """For each top-level step of the body, the parameters it uses."""
@@ -126,6 +198,8 @@ class Method:
         }
         if self.words:
             out["words"] = self.words
+        if self.conditional_effects:
+            out["conditional_effects"] = [c.to_dict() for c in self.conditional_effects]
         if self.primitive is not None:
             out["primitive"] = self.primitive
         if self.body is not None:
@@ -149,6 +223,9 @@ class Method:
             doc=d.get("doc", ""),
             learned=bool(d.get("learned", False)),
             words=d.get("words", ""),
+            conditional_effects=tuple(
+                ConditionalEffect.from_dict(c) for c in d.get("conditional_effects", [])
+            ),
         )
 
 

@@ -2,7 +2,9 @@
 
 A *fact* is a ground atom ``(predicate, term, term?)``; a *state* is the frozenset of facts that are
 true (closed world: an absent fact is false, which is what a negative precondition such as
-``not locked(brakes)`` tests). Every method of the registry that declares (or has learned) effects
+``not locked(brakes)`` tests). A method's conditional effects become ``Clause``s of its ground
+actions, decided in the state the action starts in (PDDL's ``when``; ``forall`` variables are bound
+to every object of their type). Every method of the registry that declares (or has learned) effects
 becomes ground actions by binding its parameters to every object whose type is the parameter's type
 or a subtype of it (``TypeHierarchy.is_a``), through ``Condition.bind`` — structured substitution,
 never string replacement.
@@ -21,6 +23,7 @@ planners do, without changing which plans exist or how short the shortest is:
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
@@ -45,24 +48,56 @@ class Step:
 
 
 @dataclass(frozen=True)
+class Clause:
+    """A ground conditional effect: ``add``/``delete`` happen when ``pre`` holds and ``pre_not``
+    does not, in the state the action starts in."""
+
+    pre: frozenset[Fact] = frozenset()
+    pre_not: frozenset[Fact] = frozenset()
+    add: frozenset[Fact] = frozenset()
+    delete: frozenset[Fact] = frozenset()
+
+    def fires(self, state: State) -> bool:
+        return self.pre <= state and self.pre_not.isdisjoint(state)
+
+    def atoms(self) -> set[Fact]:
+        return set(self.pre | self.pre_not | self.add | self.delete)
+
+
+@dataclass(frozen=True)
 class GroundAction:
-    """A method with every parameter bound: STRIPS with negative preconditions and effects."""
+    """A method with every parameter bound: STRIPS with negative preconditions and effects, and
+    conditional effects (``clauses``)."""
 
     step: Step
     pre: frozenset[Fact] = frozenset()
     pre_not: frozenset[Fact] = frozenset()
     add: frozenset[Fact] = frozenset()
     delete: frozenset[Fact] = frozenset()
+    clauses: tuple[Clause, ...] = ()
 
     def applicable(self, state: State) -> bool:
         return self.pre <= state and self.pre_not.isdisjoint(state)
 
     def apply(self, state: State) -> State:
         # Deletes first, then adds (as in PDDL): deleting and adding one fact leaves it true.
-        return (state - self.delete) | self.add
+        if not self.clauses:
+            return (state - self.delete) | self.add
+        fired = [c for c in self.clauses if c.fires(state)]  # decided before anything changes
+        delete = self.delete.union(*(c.delete for c in fired))
+        return (state - delete) | self.add.union(*(c.add for c in fired))
+
+    def changes(self) -> tuple[frozenset[Fact], frozenset[Fact]]:
+        """Every fact it may add and may delete (its clauses' too)."""
+        return (
+            self.add.union(*(c.add for c in self.clauses)),
+            self.delete.union(*(c.delete for c in self.clauses)),
+        )
 
     def atoms(self) -> set[Fact]:
-        return set(self.pre | self.pre_not | self.add | self.delete)
+        return set(self.pre | self.pre_not | self.add | self.delete).union(
+            *(c.atoms() for c in self.clauses)
+        )
 
     def __str__(self) -> str:
         return str(self.step)
@@ -94,6 +129,7 @@ def ground_method(
     static: Sequence[Condition] = (),
     holds: Holds | None = None,
     shared: dict[tuple[object, ...], list[str]] | None = None,
+    objects_of: Callable[[str], Sequence[str]] | None = None,
 ) -> Iterable[GroundAction]:
     """The ground actions of one method, for each combination of candidate objects per parameter.
 
@@ -104,7 +140,8 @@ def ground_method(
     candidates that pass a parameter's checks are kept in ``shared`` (keyed by the candidate list,
     which ``instantiate`` shares per type, the checks with parameters numbered by position, and the
     objects bound before), so overloads and distractors with the same static preconditions test
-    each fact once.
+    each fact once. ``objects_of(type)`` lists the objects a conditional effect's ``forall``
+    variables range over (without it, such effects are left out).
     """
     index = {p.name: i for i, p in enumerate(method.params)}
     conditions = (*method.preconditions, *method.effects)
@@ -157,7 +194,30 @@ def ground_method(
             pre_not=frozenset(_ground(t, binding) for t in pre if t[2]),
             add=frozenset(_ground(t, binding) for t in eff if not t[2]),
             delete=frozenset(_ground(t, binding) for t in eff if t[2]),
+            clauses=tuple(_clauses(method, binding, objects_of)),
         )
+
+
+def _clauses(
+    method: Method, binding: dict[str, str], objects_of: Callable[[str], Sequence[str]] | None
+) -> Iterator[Clause]:
+    """The ground clauses of a method's conditional effects, for one binding of its parameters."""
+    for effect in method.conditional_effects:
+        if effect.forall and objects_of is None:
+            continue
+        choices = [objects_of(v.type) if objects_of else () for v in effect.forall]
+        for combo in itertools.product(*choices):
+            full = {**binding, **{v.name: o for v, o in zip(effect.forall, combo, strict=True)}}
+            when = [_template(c) for c in effect.when]
+            then = [_template(c) for c in effect.effects]
+            if any(is_param and v not in full for t in when + then for is_param, v in t[1]):
+                continue  # names a variable it does not declare: cannot be grounded
+            yield Clause(
+                frozenset(_ground(t, full) for t in when if not t[2]),
+                frozenset(_ground(t, full) for t in when if t[2]),
+                frozenset(_ground(t, full) for t in then if not t[2]),
+                frozenset(_ground(t, full) for t in then if t[2]),
+            )
 
 
 def instantiate(
@@ -170,8 +230,13 @@ def instantiate(
     drop the same actions afterwards, so the plans (and the shortest one) are unchanged. Explaining
     why there is no plan needs the actions that can never run too (``prune_static=False``).
     """
-    useful = [m for m in methods if m.effects]  # the others achieve nothing the planner wants
-    fluent = {c.predicate for m in useful for c in m.effects}
+    # the others achieve nothing the planner wants
+    useful = [m for m in methods if m.effects or m.conditional_effects]
+    fluent = {
+        c.predicate
+        for m in useful
+        for c in (*m.effects, *(e for clause in m.conditional_effects for e in clause.effects))
+    }
     ask = kb_holds(kb)
     known: dict[Fact, bool] = {}  # methods often share static preconditions (adjacent(a, b))
     shared: dict[tuple[object, ...], list[str]] = {}
@@ -183,14 +248,14 @@ def instantiate(
             value = known[f] = ask(f)
         return value
 
+    def objects_of(type_: str) -> list[str]:
+        return by_type.get(type_) or by_type.setdefault(type_, [t.id for t in kb.things(type_)])
+
     actions: list[GroundAction] = []
     for method in useful:
-        objects = [
-            by_type.get(p.type) or by_type.setdefault(p.type, [t.id for t in kb.things(p.type)])
-            for p in method.params
-        ]
+        objects = [objects_of(p.type) for p in method.params]
         static = [c for c in method.preconditions if prune_static and c.predicate not in fluent]
-        actions.extend(ground_method(method, objects, static, holds, shared))
+        actions.extend(ground_method(method, objects, static, holds, shared, objects_of))
     return actions
 
 
@@ -255,7 +320,7 @@ class Problem:
         """Evaluate the mentioned atoms with ``holds`` and simplify (see the module docstring)."""
         mentioned = goal.atoms().union(*(a.atoms() for a in actions))
         truth = {f: holds(f) for f in mentioned}
-        changed = set().union(*(a.add | a.delete for a in actions))
+        changed: set[Fact] = set().union(*(a | d for a, d in (x.changes() for x in actions)))
 
         def possible(a: GroundAction) -> bool:
             return all(f in changed or truth[f] for f in a.pre) and all(
@@ -267,13 +332,18 @@ class Problem:
         tested = (needed_true | needed_false) & changed  # static atoms are decided already
         simplified = tuple(
             GroundAction(
-                a.step, a.pre & tested, a.pre_not & tested, a.add & tested, a.delete & tested
+                a.step,
+                a.pre & tested,
+                a.pre_not & tested,
+                a.add & tested,
+                a.delete & tested,
+                _simplified(a.clauses, truth, changed, tested),
             )
             for a in relevant
         )
         initial = frozenset(f for f in tested if truth[f])
-        achievable_true = set().union(*(a.add for a in relevant))
-        achievable_false = set().union(*(a.delete for a in relevant))
+        achievable_true = set().union(*(a.changes()[0] for a in relevant))
+        achievable_false = set().union(*(a.changes()[1] for a in relevant))
         unreachable = tuple(
             sorted(
                 {f for f in goal.true if not truth[f] and f not in achievable_true}
@@ -289,22 +359,53 @@ class Problem:
         return (self.initial, self.goal, self.actions, self.unreachable)
 
 
+def _simplified(
+    clauses: Sequence[Clause], truth: dict[Fact, bool], changed: set[Fact], tested: set[Fact]
+) -> tuple[Clause, ...]:
+    """Clauses with their static conditions decided (a clause that can never fire is dropped)
+    and only the atoms that matter kept."""
+    out = []
+    for c in clauses:
+        if any(f not in changed and not truth[f] for f in c.pre) or any(
+            f not in changed and truth[f] for f in c.pre_not
+        ):
+            continue
+        kept = Clause(c.pre & changed, c.pre_not & changed, c.add & tested, c.delete & tested)
+        if kept.add or kept.delete:
+            out.append(kept)
+    return tuple(out)
+
+
 def _relevant(
     actions: Sequence[GroundAction], goal: Goal
 ) -> tuple[list[GroundAction], set[Fact], set[Fact]]:
-    """Actions that can contribute to the goal, found backwards to a fixed point."""
+    """Actions that can contribute to the goal, found backwards to a fixed point (an action
+    contributing through a conditional effect needs that effect's conditions too)."""
     need_true, need_false = set(goal.true), set(goal.false)
     chosen: dict[int, GroundAction] = {}
+    conditions_needed: set[tuple[int, int]] = set()  # (action, clause) whose conditions count
+
+    def achieves(add: frozenset[Fact], delete: frozenset[Fact]) -> bool:
+        return not need_true.isdisjoint(add) or not need_false.isdisjoint(delete)
+
     grew = True
     while grew:
         grew = False
         for index, a in enumerate(actions):
-            if index in chosen:
-                continue
-            if not need_true.isdisjoint(a.add) or not need_false.isdisjoint(a.delete):
+            useful = [
+                (k, c)
+                for k, c in enumerate(a.clauses)
+                if (index, k) not in conditions_needed and achieves(c.add, c.delete)
+            ]
+            if index not in chosen and (achieves(a.add, a.delete) or useful):
                 chosen[index] = a
                 need_true |= a.pre
                 need_false |= a.pre_not
+                grew = True
+            for k, c in useful:
+                conditions_needed.add((index, k))
+                need_true |= c.pre
+                need_false |= c.pre_not
                 grew = True
     return [chosen[i] for i in sorted(chosen)], need_true, need_false
 

@@ -78,6 +78,8 @@ def is_program(frame: f.Frame) -> bool:
             f.Question,
             f.Forget,
             f.Cancel,
+            f.Correction,
+            f.Permit,
             f.SetFrame,
             f.Agent,
             f.Speaker,

@@ -5,23 +5,34 @@ where its expansion would go. The node is a small state machine driven by the pe
 (handed to it between ticks by the session, see ``disambiguate.Port``):
 
 ``collecting``  it asked "How do I put the block away?"; each instruction is added as a step, not
-                executed. A step that uses another unknown task starts a nested lesson at once
-                (a new job on the Lingua root, whose own LearnMethod listens on top of this one);
-``trying``      after "try" / "done" / "that's it" the steps not tried yet run once, generalised
-                and bound to this lesson's objects, in training mode (endless loops do one
-                iteration);
+                executed. Corrections edit the steps and say what changed: "no, ..." / "that's
+                wrong, ..." replace the last step, "undo that" / "scratch that" drop it, "start
+                again" drops them all. After a failed try they act on the step that failed, and a
+                new step goes in front of it;
+``trying``      after "try" / "done" / "that's it" the steps not run yet run once, generalised and
+                bound to this lesson's objects, in training mode (endless loops do one
+                iteration). A step that fails ends the try there; the steps before it count as
+                done, and the next "try" goes on from the failed step;
 ``confirming``  it asked "Did I finish the task?": "yes" stores the method, "no" (or another
                 instruction) goes back to collecting.
 
-The stored method comes from ``memory.generalise`` (parameters, types, step parameters), with its
-effects inferred from what changed in the world between the first try and the last, and its
-preconditions from its leading steps. While collecting, the node's child is the compiled lesson so
-far, shown by the tree view but never ticked.
+Nested lessons happen only for steps that actually run. A step that uses another unknown task is
+taught at once when it is the next step to run and reaches the task unconditionally (the paper's
+"How do I pick it up?"); otherwise the task is taught when the try gets to it, in the world as it
+is then, so a step under a condition that is false in the demonstration ("if it is red put it in
+the bin", shown a blue block) is recorded, not run, and asks nothing. A step that would run the
+task being taught is refused with an explanation (it could never finish).
+
+The stored method comes from ``memory.generalise`` (parameters, types, step parameters) and
+``memory.models`` (preconditions and effects by regression and progression over the steps'
+declared models). While collecting, the node's child is the compiled lesson so far, shown by the
+tree view but never ticked.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 
 import py_trees
 from py_trees.common import Status
@@ -29,19 +40,14 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.errors import LinguaError
-from lingua_bt.memory.generalise import (
-    consumed_facts,
-    generalise,
-    infer_effects,
-    infer_preconditions,
-)
+from lingua_bt.memory.generalise import generalise, lift_steps
 from lingua_bt.memory.method import Method
+from lingua_bt.memory.models import learned_model
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Port
-from lingua_bt.trees.naming import task_words
+from lingua_bt.trees.naming import step_words, task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree, bind_parameters
-from lingua_bt.world.kb import Fact
 
 COLLECTING, TRYING, CONFIRMING, DONE, DROPPED = (
     "collecting",
@@ -52,19 +58,30 @@ COLLECTING, TRYING, CONFIRMING, DONE, DROPPED = (
 )
 
 
+def lesson_task(task: f.Task) -> f.Task:
+    """The task as a lesson is about it: one thing per argument (a lesson for "go to the garage,
+    the office and the hallway" is taught on the garage; the others then use it), and the person's
+    words kept only when they are in the base form ("going to the garage" is asked as "go to the
+    garage")."""
+    args = tuple(a.items[0] if isinstance(a, f.SetFrame) and a.items else a for a in task.args)
+    base = task.text.split()[:1] == [task.verb] and args == task.args
+    return replace(task, args=args, text=task.text if base else "")
+
+
 class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Learn the method of ``task`` (whose arguments grounded to ``arg_ids``) from the person."""
 
     def __init__(
         self, task: f.Task, arg_ids: list[tuple[str, ...]], port: Port, label: str | None = None
     ) -> None:
+        task = lesson_task(task)
         super().__init__(name=f'Learn("{label or task.name}")')
         self.task, self.arg_ids, self.port = task, arg_ids, port
         self.label = label or task.name
         self.words = task_words(task)
         self.steps: list[f.Frame] = []
-        self.tried = 0  # steps already run by earlier tries
-        self.before: list[Fact] | None = None
+        self.ran = 0  # how many leading steps have run (in a try, or in a nested lesson's try)
+        self.failed_at: int | None = None  # the step the last try failed at, until dealt with
         self.mode = COLLECTING
         self.was_training = False
         self.method: Method | None = None
@@ -86,16 +103,18 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
 
     @property
     def binding(self) -> dict[str, str]:
-        assert self.method is not None or self.arg_ids is not None
         method = self.generalised()
         return {p.name: ids[0] for p, ids in zip(method.params, self.arg_ids, strict=True) if ids}
 
     def generalised(self) -> Method:
-        return generalise(self.task, self.arg_ids, self.steps, self.rt.kb, self.label)
+        return generalise(
+            self.task, self.arg_ids, self.steps, self.rt.kb, self.label, words=self.words
+        )
 
     # --- lifecycle ---------------------------------------------------------------------------
     def initialise(self) -> None:
-        self.steps, self.tried, self.before, self.mode = [], 0, None, COLLECTING
+        self.steps, self.ran, self.failed_at = [], 0, None
+        self.mode = COLLECTING
         self.remove_all_children()
         self.port.listen(self)
         self.rt.say(messages.how_do_i(self.words))
@@ -114,12 +133,11 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
             yield from child.tick()
             if child.status == Status.SUCCESS:
                 self.end_try()
-                self.mode = CONFIRMING
+                self.ran, self.mode = len(self.steps), CONFIRMING
                 self.rt.say(messages.did_i_finish())
             elif child.status == Status.FAILURE:
                 self.end_try()
-                self.mode = COLLECTING
-                self.rt.say(messages.try_failed(_failure(child) or "something went wrong."))
+                self.failed(self.ran + _failed_index(child), _failure(child))
             self.status = Status.RUNNING
         else:
             self.status = Status.RUNNING
@@ -143,14 +161,22 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
                 self.mode = COLLECTING
                 self.rt.say(messages.what_else())
                 return True
-            if not is_program(frame):
+            if isinstance(frame, f.Correction) and frame.says_no and frame.step is not None:
+                self.mode = COLLECTING  # "No, move home": not finished, and this is a next step
+                self.add_step(frame.step)
+                return True
+            if not is_program(frame) and not isinstance(frame, f.Correction):
                 self.rt.say(messages.yes_or_no(messages.did_i_finish()))
                 return True
             self.mode = COLLECTING  # another instruction means "no, and also do this"
+        if self.mode == TRYING and isinstance(frame, f.Correction):
+            self.interrupt_try()
         if self.mode != COLLECTING:
             return False
         if isinstance(frame, f.Terminal):
             self.start_try()
+        elif isinstance(frame, f.Correction):
+            self.correct(frame)
         elif is_program(frame):
             self.add_step(frame)
         else:
@@ -167,29 +193,92 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
 
     # --- collecting ---------------------------------------------------------------------------
     def add_step(self, frame: f.Frame) -> None:
+        """A new step: at the end, or, after a failed try, just before the step that failed."""
+        if not self.admit(frame):
+            return
+        at = len(self.steps) if self.failed_at is None else self.failed_at
+        self.steps.insert(at, frame)
+        if self.failed_at is not None:
+            self.failed_at += 1
+            self.rt.say(messages.step_before(step_words(frame), step_words(self.steps[at + 1])))
+        self.show()
+        self.ask_nested(at)
+
+    def correct(self, correction: f.Correction) -> None:
+        """Edit the steps as the person says, and say what changed."""
+        if correction.kind == "restart":
+            self.steps, self.ran, self.failed_at = [], 0, None
+            self.show()
+            self.rt.say(messages.start_again(self.words))
+            return
+        if not self.steps:
+            self.rt.say(messages.no_steps_to_correct(self.words))
+            return
+        at = len(self.steps) - 1 if self.failed_at is None else self.failed_at
+        old = step_words(self.steps[at])
+        if correction.kind == "drop":
+            del self.steps[at]
+            if at < self.ran:
+                self.ran -= 1
+            self.failed_at = None
+            self.show()
+            self.rt.say(messages.dropped_step(old))
+            return
+        assert correction.step is not None
+        if not self.admit(correction.step):
+            return
+        self.steps[at] = correction.step
+        self.ran, self.failed_at = min(self.ran, at), None
+        self.show()
+        self.rt.say(messages.replaced_step(old, step_words(correction.step)))
+        self.ask_nested(at)
+
+    def admit(self, frame: f.Frame) -> bool:
+        """Can this be a step? It must compile, and must not run the task being taught (or one an
+        outer lesson is teaching): that method would start itself again for ever."""
         try:
             compile_frame(frame)  # a step that cannot be compiled is refused now, not at "try"
         except LinguaError as err:
             self.rt.say(err.message)
-            return
-        self.steps.append(frame)
-        self.show()
-        # Pushed in reverse so that the first unknown task is learned first (newest job runs).
-        for task in reversed(self.unknown_tasks(frame)):
-            self.port.push(Subtree(task))
+            return False
+        for task, _ in _action_tasks(frame):
+            if self.resolved_label(task) == self.label or self.port.learning(task.name):
+                self.rt.say(messages.recursive_step(step_words(frame), self.words))
+                return False
+        return True
 
-    def unknown_tasks(self, frame: f.Frame) -> list[f.Task]:
-        """Tasks in a step that the robot does not know (so it asks how, now)."""
-        out: list[f.Task] = []
-        for task in _action_tasks(frame):
+    def resolved_label(self, task: f.Task) -> str:
+        probe = Subtree(task)
+        probe.runtime = self.rt
+        return probe.resolve_label(len(task.args)) or task.name
+
+    def ask_nested(self, index: int) -> None:
+        """Teach the unknown tasks of step ``index`` now if it is the next step to run and
+        reaches them unconditionally; the others are taught when a try gets to them."""
+        now: list[tuple[f.Task, bool]] = []
+        later: list[tuple[f.Task, bool]] = []
+        for task, certain in self.unknown_tasks(self.steps[index]):
+            (now if certain and index == self.ran else later).append((task, certain))
+        # Pushed in reverse so that the first unknown task is learned first (newest job runs).
+        for task, _ in reversed(now):
+            self.port.push(Subtree(lesson_task(task)))
+        for task, certain in later:
+            if certain:  # a conditional one may never run: say nothing about it
+                self.rt.say(messages.ask_when_there(task_words(lesson_task(task))))
+
+    def unknown_tasks(self, frame: f.Frame) -> list[tuple[f.Task, bool]]:
+        """Tasks in a step that the robot does not know, each with whether the step certainly
+        reaches it."""
+        out: list[tuple[f.Task, bool]] = []
+        for task, certain in _action_tasks(frame):
             if task.name == self.label or self.port.learning(task.name):
                 continue
             probe = Subtree(task)
             probe.runtime = self.rt
             if probe.resolve_label(len(task.args)) is None and task.name not in (
-                t.name for t in out
+                t.name for t, _ in out
             ):
-                out.append(task)
+                out.append((task, certain))
         return out
 
     def show(self) -> None:
@@ -208,46 +297,55 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         if not self.steps:
             self.rt.say(messages.no_steps_yet(self.words))
             return
-        if self.tried >= len(self.steps):
-            self.tried = 0  # nothing new: try the whole lesson again
-        if self.before is None:
-            self.before = self.rt.kb.facts()
-        method = self.generalised()
-        assert method.body is not None
-        bound = bind_parameters(method.body, self.binding, self.rt.kb)
-        steps = bound.children if isinstance(bound, f.Sequence) else (bound,)
-        new = steps[self.tried :]
+        if self.ran >= len(self.steps):
+            self.ran = 0  # nothing new: try the whole lesson again
+        binding = self.binding
+        lifted = lift_steps(self.task, self.arg_ids, self.steps, self.rt.kb)
+        nodes = [compile_frame(bind_parameters(s, binding, self.rt.kb)) for s in lifted[self.ran :]]
         self.remove_all_children()
-        child = compile_frame(new[0] if len(new) == 1 else f.Sequence(tuple(new)))
+        child = py_trees.composites.Sequence("Try", memory=True, children=nodes)
         self.add_child(child)
         bind(child, self.runtime)
-        self.tried = len(self.steps)
+        self.failed_at = None
         self.was_training, self.rt.training = self.rt.training, True
         self.mode = TRYING
 
     def end_try(self) -> None:
         self.rt.training = self.was_training
 
+    def failed(self, index: int, why: str) -> None:
+        """The try failed at step ``index``: the steps before it are done."""
+        self.ran, self.failed_at, self.mode = index, index, COLLECTING
+        step = step_words(self.steps[index]) if index < len(self.steps) else ""
+        self.rt.say(messages.try_failed(why or "something went wrong.", step))
+
+    def interrupt_try(self) -> None:
+        """A correction while a try runs: stop at the running step, as if it had failed."""
+        child = self.children[0]
+        index = self.ran + _running_index(child)
+        child.stop(Status.INVALID)
+        self.end_try()
+        self.ran, self.failed_at, self.mode = index, index, COLLECTING
+
     # --- storing ------------------------------------------------------------------------------
     def store(self) -> None:
         method = self.generalised()
         assert method.body is not None
         binding = self.binding
-        effects = infer_effects(
-            self.before or [], self.rt.kb.facts(), binding, method.body, self.rt.kb
-        )
         bound = bind_parameters(method.body, binding, self.rt.kb)
-        preconditions = infer_preconditions(bound, binding, self.rt.methods, self.rt.kb)
-        preconditions += tuple(c for c in consumed_facts(effects) if c not in preconditions)
-        self.method = Method(
-            method.label,
-            method.params,
-            preconditions,
-            effects,
-            method.body,
-            doc=method.doc,
-            learned=True,
-            words=method.words,
+        model = learned_model(
+            method,
+            binding,
+            bound,
+            self.rt.methods,
+            self.rt.kb,
+            self.rt.kb.facts(),
+        )
+        self.method = replace(
+            method,
+            preconditions=model.preconditions,
+            effects=model.effects,
+            conditional_effects=model.conditional_effects,
         )
         self.port.learned(self.method)
         self.port.unlisten(self)
@@ -255,17 +353,34 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         self.mode = DONE
 
 
-def _action_tasks(frame: f.Frame) -> list[f.Task]:
-    """The tasks a frame would run (not those it only tests as conditions)."""
+def _action_tasks(frame: f.Frame, certain: bool = True) -> list[tuple[f.Task, bool]]:
+    """The tasks a frame would run (not those it only tests as conditions), each with whether
+    running the frame certainly reaches it (not only under a condition, or as an alternative)."""
     if isinstance(frame, f.Task):
-        return [] if frame.negated else [frame]
-    if isinstance(frame, (f.Sequence, f.Selector)):
-        return [t for c in frame.children for t in _action_tasks(c)]
+        return [] if frame.negated else [(frame, certain)]
+    if isinstance(frame, f.Sequence):
+        return [t for c in frame.children for t in _action_tasks(c, certain)]
+    if isinstance(frame, f.Selector):
+        return [
+            t for i, c in enumerate(frame.children) for t in _action_tasks(c, certain and not i)
+        ]
     if isinstance(frame, f.If):
-        return _action_tasks(frame.then) + (_action_tasks(frame.else_) if frame.else_ else [])
-    if isinstance(frame, (f.When, f.While, f.Until, f.Repeat, f.ForDuration)):
-        return _action_tasks(frame.body)
+        branches = [frame.then] + ([frame.else_] if frame.else_ else [])
+        return [t for b in branches for t in _action_tasks(b, False)]
+    if isinstance(frame, (f.Repeat, f.ForDuration)):
+        return _action_tasks(frame.body, certain)
+    if isinstance(frame, (f.When, f.While, f.Until)):
+        return _action_tasks(frame.body, False)
     return []
+
+
+def _failed_index(node: py_trees.behaviour.Behaviour) -> int:
+    """Which child of the try's sequence failed."""
+    return next((i for i, c in enumerate(node.children) if c.status == Status.FAILURE), 0)
+
+
+def _running_index(node: py_trees.behaviour.Behaviour) -> int:
+    return next((i for i, c in enumerate(node.children) if c.status == Status.RUNNING), 0)
 
 
 def _failure(node: py_trees.behaviour.Behaviour) -> str:

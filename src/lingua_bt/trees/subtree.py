@@ -7,12 +7,13 @@ argument types, binds the parameters and expands to::
     Sequence(Preconditions(P), body)                           # preconditions only
     body                                                       # neither
 
-so work whose effects already hold is skipped. An argument whose parameter is of type ``name``
-(``is(x: spot, name: name)``: "this is the kitchen") is not grounded: the noun is passed on as the
-id of the thing it is about to name. ``body`` is the domain action of a primitive or the
-compiled body of a composite method. An argument that grounds to several objects where the method
-takes one expands into one call per object. The children are cleared at ``terminate``, so every run
-expands afresh against the world as it is then.
+so work whose effects already hold is skipped (with those of its conditional effects whose
+conditions hold now: a red block is put away when it is in the bin). An argument whose parameter is
+of type ``name`` (``is(x: spot, name: name)``: "this is the kitchen") is not grounded: the noun is
+passed on as the id of the thing it is about to name. ``body`` is the domain action of a primitive
+or the compiled body of a composite method. An argument that grounds to several objects where the
+method takes one expands into one call per object. The children are cleared at ``terminate``, so
+every run expands afresh against the world as it is then.
 
 Problems (nothing to ground, an ambiguous reference, an unknown task) are reported as FAILURE with a
 ``feedback_message``, unless the session installed a hook that turns them into dialogue (a
@@ -183,7 +184,10 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             assert method.body is not None
             body = compile_frame(bind_parameters(method.body, binding, self.rt.kb))
         preconditions = [c.bind(binding) for c in method.preconditions]
-        effects = [c.bind(binding) for c in method.effects]
+        kb = self.rt.kb  # a conditional effect counts when its conditions hold now
+        effects = method.effects_now(
+            binding, lambda c: kb.holds(c.predicate, *c.terms[:2]) != c.negated
+        )
         work = body
         if preconditions:
             hook = self.rt.hooks.get("preconditions")

@@ -143,7 +143,14 @@ class KnowledgeBase:
                 return False
             return fn(self, subject, obj)
         fact = (predicate, subject) if obj is None else (predicate, subject, obj)
-        return fact in self._facts
+        if fact in self._facts:
+            return True
+        thing = self._things.get(subject) if obj is None else None
+        # "red(block_1)": a one-place predicate also holds as an attribute value or a true flag
+        return thing is not None and any(
+            value == predicate or (value is True and key == predicate)
+            for key, value in thing.attributes.items()
+        )
 
     def predicates(self) -> list[str]:
         return sorted({f[0] for f in self._facts} | set(self._computed))
