@@ -42,3 +42,11 @@ def test_bench_veil_names_a_missing_corpus(
 ) -> None:
     assert main(["bench", "veil", "--data", str(tmp_path / "nowhere")]) == 2
     assert "No VEIL-500 corpus" in capsys.readouterr().err
+
+
+def test_bench_veil_names_a_missing_gold_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["bench", "veil", "--gold", str(tmp_path / "nowhere")]) == 2
+    err = capsys.readouterr().err
+    assert "No VEIL gold sets" in err and "--gold DIR" in err

@@ -4,9 +4,8 @@ Every sentence is parsed with an empty dialogue context (as ``lingua parse --jso
 classified like the paper's figure: *tree generated* (a frame that compiles to a tree), *parse only*
 (a frame but no tree) or *failed*. The original system's outcome per sentence comes from
 ``sentences.csv`` and OpenCCG's parse time from ``baselines/openccg_veil.csv``. Correctness is the
-exact match of the tree notation against the hand-annotated gold set shipped in ``bench/data``,
-and, as an honest measure of generalisation, against a second hand-annotated set that was never
-used to tune the parser (reported, when present, beside the first).
+exact match of the tree notation against the hand-annotated gold sets in ``benchmarks/veil`` of
+the source checkout (benchmark data, not package data; ``--gold DIR`` names another folder).
 
 Writes ``veil_sentences.csv`` (one row per sentence), ``veil_summary.csv`` and ``veil_outcomes.png``
 into the output directory, and prints the tables.
@@ -21,7 +20,6 @@ import subprocess
 import sys
 import time
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 from rich.console import Console
@@ -89,14 +87,32 @@ def load_corpus(data: Path) -> list[Sentence]:
 
 GOLD = "veil_gold.jsonl"  # annotated by hand; its mismatches guided the parser's construct fixes
 HELD_OUT = "veil_gold_heldout.jsonl"  # annotated by hand and never used for tuning
+GOLD_SETS = (GOLD, HELD_OUT)
 
 
-def load_gold(name: str = GOLD) -> list[dict]:  # type: ignore[type-arg]
-    """A gold set shipped in ``bench/data`` (empty if it is not there)."""
-    path = resources.files("lingua_bt.bench") / "data" / name
-    if not path.is_file():
-        return []
-    return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line]
+def default_gold_dir() -> Path:
+    """``benchmarks/veil`` from the working directory, else in the checkout this source lives in."""
+    here = Path("benchmarks/veil")
+    if here.is_dir():
+        return here
+    return Path(__file__).resolve().parents[3] / "benchmarks" / "veil"
+
+
+def check_gold_dir(gold_dir: Path) -> None:
+    """Refuse a folder that lacks a gold set, naming what is missing and where it was looked for."""
+    missing = [name for name in GOLD_SETS if not (gold_dir / name).is_file()]
+    if missing:
+        raise UsageError(
+            f"No VEIL gold sets at {gold_dir} (missing {', '.join(missing)}); they are "
+            "benchmark data of the source checkout (benchmarks/veil): run from the checkout "
+            "or use --gold DIR."
+        )
+
+
+def load_gold(gold_dir: Path, name: str) -> list[dict]:  # type: ignore[type-arg]
+    """The rows of one hand-annotated gold set (JSONL)."""
+    text = (gold_dir / name).read_text(encoding="utf-8")
+    return [json.loads(line) for line in text.splitlines() if line]
 
 
 def run_one(sentence: Sentence) -> Result:
@@ -127,7 +143,16 @@ def cold_start_seconds() -> float:
     return time.perf_counter() - start
 
 
-def run(console: Console, data: Path | None, out: Path, limit: int | None, seed: int) -> int:
+def run(
+    console: Console,
+    data: Path | None,
+    out: Path,
+    limit: int | None,
+    seed: int,
+    gold_dir: Path | None = None,
+) -> int:
+    gold_dir = gold_dir or default_gold_dir()
+    check_gold_dir(gold_dir)
     corpus = load_corpus(data or default_data_dir())
     if limit:
         corpus = random.Random(seed).sample(corpus, min(limit, len(corpus)))
@@ -138,8 +163,8 @@ def run(console: Console, data: Path | None, out: Path, limit: int | None, seed:
         for sentence in corpus:
             results.append(run_one(sentence))
             progress.advance(job)
-    gold = gold_accuracy(load_gold())
-    held_out = gold_accuracy(load_gold(HELD_OUT))
+    gold = gold_accuracy(load_gold(gold_dir, GOLD))
+    held_out = gold_accuracy(load_gold(gold_dir, HELD_OUT))
     cold = cold_start_seconds()
     out.mkdir(parents=True, exist_ok=True)
     report.write_sentences(out / "veil_sentences.csv", results)

@@ -103,6 +103,11 @@ def build_parser() -> argparse.ArgumentParser:
         default="bench-results",
         help="where to write the CSVs and the chart (default ./bench-results)",
     )
+    veil.add_argument(
+        "--gold",
+        metavar="DIR",
+        help="folder of the hand-annotated gold sets (default benchmarks/veil of the checkout)",
+    )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
     from lingua_bt.interfaces import methods_cli
@@ -254,7 +259,8 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from lingua_bt.bench import veil
 
         data = Path(args.data) if args.data else None
-        return veil.run(console, data, Path(args.out), args.limit, args.seed)
+        gold = Path(args.gold) if args.gold else None
+        return veil.run(console, data, Path(args.out), args.limit, args.seed, gold)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
