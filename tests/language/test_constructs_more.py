@@ -34,7 +34,7 @@ def test_no_need_to_is_a_negated_instruction(text: str, expected: str) -> None:
         ("look to see if the mug is empty", 'Assert("mug", "empty")'),
         ("check whether the stove is off", 'Assert("stove", "off")'),
         ("check to see if the lamp is on", 'Assert("lamp", "on")'),
-        ("look to see where the plates are dirty", 'Assert("plate", "dirty")'),
+        ("check to see where the plates are dirty", 'Assert("plate", "dirty")'),
         (
             "see if the door is open , then close it",
             'Sequence(Assert("door", "open"), Subtree("close", "door"))',
@@ -123,7 +123,7 @@ def test_a_phrase_alone_is_not_a_task() -> None:
         # a free relative names a person by what they do, like "a person who"
         ("hand the towel to whoever needs it", 'Subtree("hand_to", "towel", "person")'),
         ("bring the bowl to whomever is eating", 'Subtree("bring_to", "bowl", "person")'),
-        ("give the mug to who wants it", 'Subtree("give_to", "mug", "person")'),
+        ("give the mug to who is thirsty", 'Subtree("give_to", "mug", "person")'),
         # ... and with its clause unsaid, still a person
         (
             "serve the tea to whoever , then sit",
@@ -166,7 +166,7 @@ def test_a_scene_before_an_instruction(text: str, expected: str) -> None:
 
 def test_a_scene_is_only_at_the_start() -> None:
     # "once there is ..." is a condition; it must not become a scene that drops the condition
-    out = parse_json("once there is steam and smoke , turn off the stove")
+    out = parse_json("once there is steam and smoke , turn off the oven")
     assert not out["ok"] or "When" in str(out["tree"])
 
 

@@ -45,7 +45,7 @@ def nouns(t: F.Task) -> list[str]:
         ("turn the tv on", "turn_on", ["tv"]),
         ("turn on the tv", "turn_on", ["tv"]),
         ("put the block away", "put_away", ["block"]),
-        ("take out the coffee", "take_out", ["coffee"]),
+        ("take out the milk", "take_out", ["milk"]),
         ("walk to the fridge", "walk_to", ["fridge"]),
         ("put the ball on the table", "put_on", ["ball", "table"]),
         ("put the block in the bin", "put_in", ["block", "bin"]),
@@ -57,7 +57,7 @@ def nouns(t: F.Task) -> list[str]:
         ("give me the cup", "give", ["speaker", "cup"]),
         ("bring us the coke", "bring", ["speaker", "coke"]),
         ("open the fridge", "open", ["fridge"]),
-        ("put the xbox controller and remote on the desk", "put_on", ["set", "desk"]),
+        ("put the game controller and remote on the desk", "put_on", ["set", "desk"]),
     ],
 )
 def test_imperatives(text: str, name: str, args: list[str]) -> None:
@@ -85,7 +85,7 @@ def test_source_of_a_complete_object_verb_is_an_argument() -> None:
     # the gold set writes "take the mug from the microwave" as take_from(mug, microwave)
     t = task("take the mug from the microwave")
     assert t.name == "take_from" and nouns(t) == ["mug", "microwave"]
-    t = task("get the cup in the sink")
+    t = task("get the mug in the sink")
     assert t.name == "get" and len(t.args) == 1
 
 
@@ -134,7 +134,7 @@ def test_adjectives_and_plural_lemma() -> None:
         ("put the cup on the coffee table", "coffee table"),
         ("put the ice cream in the bowl", "ice cream"),
         ("turn on the stove burner", "stove burner"),
-        ("pick up the xbox controller", "xbox controller"),
+        ("pick up the game controller", "game controller"),
     ],
 )
 def test_compound_nouns(text: str, noun: str) -> None:
@@ -143,12 +143,12 @@ def test_compound_nouns(text: str, noun: str) -> None:
 
 
 def test_amounts() -> None:
-    water = task("put 1 cup of water in the pot").args[0]
-    assert isinstance(water, F.ObjectFrame)
-    assert (water.noun, water.amount) == ("water", "1 cup")
-    chips = task("give me the bag of chips").args[1]
-    assert isinstance(chips, F.ObjectFrame)
-    assert (chips.noun, chips.amount) == ("chip", "bag")
+    milk = task("put 1 cup of milk in the pan").args[0]
+    assert isinstance(milk, F.ObjectFrame)
+    assert (milk.noun, milk.amount) == ("milk", "1 cup")
+    pretzels = task("give me a bag of pretzels").args[1]
+    assert isinstance(pretzels, F.ObjectFrame)
+    assert (pretzels.noun, pretzels.amount) == ("pretzel", "bag")
 
 
 def test_quantifier_of() -> None:
@@ -278,8 +278,8 @@ def test_if_else() -> None:
     "text,persistent",
     [
         ("when the water is boiling , turn the stove off", False),
-        ("once the water boils turn off the stove", False),
-        ("as soon as the water boils , turn off the stove", False),
+        ("once the water boils turn off the oven", False),
+        ("as soon as the water boils , turn off the oven", False),
         ("whenever you see a block , pick it up", True),
         ("every time you see a block pick it up", True),
     ],
@@ -344,9 +344,9 @@ def test_conditions() -> None:
     assert isinstance(c, F.Assertion) and c.negated
     c = frame("if the block is on the table pick it up").condition  # type: ignore[attr-defined]
     assert c.property["preposition"] == "on" and c.property["object"].noun == "table"
-    c = frame("when the water boils turn off the stove").condition  # type: ignore[attr-defined]
+    c = frame("when the water boils turn off the oven").condition  # type: ignore[attr-defined]
     assert c.property == {"adjective": "boiling"}
-    c = frame("when the kettle is boiling turn off the stove").condition  # type: ignore[attr-defined]
+    c = frame("when the kettle is boiling turn off the oven").condition  # type: ignore[attr-defined]
     assert c.property == {"adjective": "boiling"}
     c = frame("if you see a block on the table pick it up").condition  # type: ignore[attr-defined]
     assert isinstance(c, F.Task) and c.name == "see"

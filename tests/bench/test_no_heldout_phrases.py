@@ -1,0 +1,124 @@
+"""No text of ours quotes the fresh held-out set: a tripwire against tuning on it.
+
+The fresh held-out sentences (``benchmarks/veil/heldout_fresh.jsonl``) must never be read while
+fixing the parser. A rule, test or docstring written from one of them would usually quote it, so
+this test fails when any string of ``src/`` or ``tests/`` shares a run of 4 consecutive words with
+a fresh held-out sentence. It reads Python string literals (``ast``) and comments (``tokenize``),
+and the whole text of every other text file (data files, word lists, goldens, docs).
+
+Words are lower-cased runs of letters and digits: punctuation and spacing do not matter.
+
+One exemption, derived rather than chosen: a 4-word run that also occurs in a sentence of the
+tuning gold set (``veil_gold.jsonl``) proves nothing, since anyone may read and quote that set
+("put it in the", "fill it with water", "the bag of chips" are there). No hand-made allow-list of
+common phrases is kept.
+
+``PENDING`` lists collisions that predate the freeze in files this round may not edit (the
+``language/`` package is being restructured by issue 12 item 1). Each entry is to be reworded there
+and then deleted; a test fails as soon as an entry is no longer needed, so the list only shrinks.
+This file itself is not scanned: it quotes the pending runs.
+"""
+
+from __future__ import annotations
+
+import ast
+import io
+import json
+import re
+import tokenize
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+VEIL = REPO / "benchmarks" / "veil"
+ROOTS = ("src", "tests")
+BINARY = {".gz", ".png", ".ico", ".pyc"}
+WORD = re.compile(r"[a-z0-9]+")
+RUN = 4
+
+PENDING = {
+    ("src/lingua_bt/language/anaphora.py", "it to the pot"),
+    ("src/lingua_bt/language/build.py", "out the ice cream"),
+    ("src/lingua_bt/language/build.py", "take out the ice"),
+    ("src/lingua_bt/language/build.py", "the ice cream and"),
+    ("src/lingua_bt/language/compounds.py", "and ginger ale to"),
+    ("src/lingua_bt/language/data/closed_class.yaml", "look to see where"),
+    ("src/lingua_bt/language/search.py", "get the water pour"),
+    ("src/lingua_bt/language/semantics.py", "for a few minutes"),
+    ("src/lingua_bt/language/tagging.py", "move the couch to"),
+    ("src/lingua_bt/language/tagging.py", "place the ice cream"),
+    ("src/lingua_bt/language/wordclass.py", "to who wants it"),
+}
+
+
+def runs(text: str) -> set[str]:
+    words = WORD.findall(text.lower())
+    return {" ".join(words[i : i + RUN]) for i in range(len(words) - RUN + 1)}
+
+
+def sentences(name: str) -> list[str]:
+    lines = (VEIL / name).read_text(encoding="utf-8").splitlines()
+    return [json.loads(line)["sentence"] for line in lines if line]
+
+
+def python_texts(source: str) -> list[str]:
+    """The string literals and the comments of one Python file."""
+    texts = [
+        node.value
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.Constant) and isinstance(node.value, str)
+    ]
+    tokens = tokenize.generate_tokens(io.StringIO(source).readline)
+    texts += [tok.string for tok in tokens if tok.type == tokenize.COMMENT]
+    return texts
+
+
+def our_files() -> list[Path]:
+    out = []
+    for root in ROOTS:
+        for path in sorted((REPO / root).rglob("*")):
+            parts = path.relative_to(REPO).parts
+            if not path.is_file() or path.suffix in BINARY or path == Path(__file__).resolve():
+                continue
+            if any(p == "__pycache__" or p.endswith(".egg-info") for p in parts):
+                continue
+            out.append(path)
+    return out
+
+
+def collisions() -> set[tuple[str, str]]:
+    """(file, 4-word run) for every run a file shares with a fresh held-out sentence."""
+    tuning = set().union(*map(runs, sentences("veil_gold.jsonl")))
+    held_out = set().union(*map(runs, sentences("heldout_fresh.jsonl"))) - tuning
+    found = set()
+    for path in our_files():
+        text = path.read_text(encoding="utf-8")
+        texts = python_texts(text) if path.suffix == ".py" else [text]
+        for run in set().union(*map(runs, texts)) & held_out:
+            found.add((path.relative_to(REPO).as_posix(), run))
+    return found
+
+
+@pytest.fixture(scope="module")
+def found() -> set[tuple[str, str]]:
+    return collisions()
+
+
+def test_no_string_of_ours_shares_four_words_with_the_fresh_held_out_set(
+    found: set[tuple[str, str]],
+) -> None:
+    new = sorted(found - PENDING)
+    assert not new, "reword these (they quote the fresh held-out set):\n" + "\n".join(
+        f"  {path}: '{run}'" for path, run in new
+    )
+
+
+def test_pending_collisions_are_still_there(found: set[tuple[str, str]]) -> None:
+    stale = sorted(PENDING - found)
+    assert not stale, "reworded, so delete from PENDING:\n" + "\n".join(map(str, stale))
+
+
+def test_runs_ignore_case_and_punctuation() -> None:
+    assert runs("Put the Cup, then -- go!") == {"put the cup then", "the cup then go"}
+    assert runs("three words only") == set()
