@@ -31,10 +31,16 @@ def test_bench_planner_quick(tmp_path: Path, capsys: pytest.CaptureFixture[str])
 def test_bench_veil_sample(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["bench", "veil", "--limit", "25", "--seed", "3", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
-    assert "VEIL-500 outcomes" in out and "gold exact match" in out
+    assert "VEIL-500 outcomes" in out and "not a correctness measure" in out
+    # the figure that generalises leads, the partly tuned and the tuning sets follow
+    assert out.index("fresh held-out") < out.index("older held-out") < out.index("tuning gold")
     rows = list(csv.DictReader((tmp_path / "veil_sentences.csv").open()))
     assert len(rows) == 25 and {r["outcome"] for r in rows} <= {"tree", "parse only", "failed"}
-    assert (tmp_path / "veil_summary.csv").is_file()
+    summary = {
+        r["measure"]: r["lingua_bt"] for r in csv.DictReader((tmp_path / "veil_summary.csv").open())
+    }
+    assert int(summary["heldout_fresh items"]) == 200 and int(summary["tuning items"]) == 340
+    assert (tmp_path / "veil_heldout_fresh_mismatches.DO-NOT-READ-WHILE-FIXING.jsonl").is_file()
 
 
 def test_bench_veil_names_a_missing_corpus(

@@ -1,14 +1,15 @@
 """``lingua bench veil``: the language stage on the VEIL-500 corpus, side by side with the original.
 
-Every sentence is parsed with an empty dialogue context (as ``lingua parse --jsonl`` does) and
-classified like the paper's figure: *tree generated* (a frame that compiles to a tree), *parse only*
-(a frame but no tree) or *failed*. The original system's outcome per sentence comes from
-``sentences.csv`` and OpenCCG's parse time from ``baselines/openccg_veil.csv``. Correctness is the
-exact match of the tree notation against the hand-annotated gold sets in ``benchmarks/veil`` of
-the source checkout (benchmark data, not package data; ``--gold DIR`` names another folder).
+Correctness comes first: the exact match of the tree notation against the three hand-annotated
+gold sets of ``bench.veil_gold`` (the fresh held-out set leads; every item counts, "not a command"
+items included). Then every sentence of the corpus is parsed with an empty dialogue context (as
+``lingua parse --jsonl`` does) and classified like the paper's figure: *tree generated* (a frame
+that compiles to a tree, right or wrong: not a correctness measure), *parse only* (a frame but no
+tree) or *failed*. The original system's outcome per sentence comes from ``sentences.csv`` and
+OpenCCG's parse time from ``baselines/openccg_veil.csv``.
 
-Writes ``veil_sentences.csv`` (one row per sentence), ``veil_summary.csv`` and ``veil_outcomes.png``
-into the output directory, and prints the tables.
+Writes ``veil_sentences.csv`` (one row per sentence), ``veil_summary.csv``, one mismatch list per
+gold set and ``veil_outcomes.png`` into the output directory, and prints the tables.
 """
 
 from __future__ import annotations
@@ -26,6 +27,17 @@ from rich.console import Console
 from rich.progress import Progress
 
 from lingua_bt.bench import veil_report as report
+from lingua_bt.bench.veil_gold import (
+    GOLD_SETS,
+    GoldSet,
+    Output,
+    Score,
+    check_gold_dir,
+    default_gold_dir,
+    is_statement,
+    load_gold,
+    score,
+)
 from lingua_bt.bench.veil_report import OUTCOMES
 from lingua_bt.errors import UsageError
 from lingua_bt.language.parser import parse
@@ -51,6 +63,11 @@ class Result:
     tree: str | None
     frame: dict | None  # type: ignore[type-arg]
     error: str
+    statement: bool  # the utterance was read as a fact told, not an action
+
+    @property
+    def output(self) -> Output:
+        return Output(self.tree, self.statement)
 
 
 def default_data_dir() -> Path:
@@ -85,36 +102,6 @@ def load_corpus(data: Path) -> list[Sentence]:
     return out
 
 
-GOLD = "veil_gold.jsonl"  # annotated by hand; its mismatches guided the parser's construct fixes
-HELD_OUT = "veil_gold_heldout.jsonl"  # annotated by hand and never used for tuning
-GOLD_SETS = (GOLD, HELD_OUT)
-
-
-def default_gold_dir() -> Path:
-    """``benchmarks/veil`` from the working directory, else in the checkout this source lives in."""
-    here = Path("benchmarks/veil")
-    if here.is_dir():
-        return here
-    return Path(__file__).resolve().parents[3] / "benchmarks" / "veil"
-
-
-def check_gold_dir(gold_dir: Path) -> None:
-    """Refuse a folder that lacks a gold set, naming what is missing and where it was looked for."""
-    missing = [name for name in GOLD_SETS if not (gold_dir / name).is_file()]
-    if missing:
-        raise UsageError(
-            f"No VEIL gold sets at {gold_dir} (missing {', '.join(missing)}); they are "
-            "benchmark data of the source checkout (benchmarks/veil): run from the checkout "
-            "or use --gold DIR."
-        )
-
-
-def load_gold(gold_dir: Path, name: str) -> list[dict]:  # type: ignore[type-arg]
-    """The rows of one hand-annotated gold set (JSONL)."""
-    text = (gold_dir / name).read_text(encoding="utf-8")
-    return [json.loads(line) for line in text.splitlines() if line]
-
-
 def run_one(sentence: Sentence) -> Result:
     start = time.perf_counter()
     result = parse(sentence.text)
@@ -129,7 +116,26 @@ def run_one(sentence: Sentence) -> Result:
         tree,
         result.frame.to_dict() if result.frame is not None else None,
         result.error.message if result.error is not None else "",
+        is_statement(result.frame),
     )
+
+
+def output_of(text: str) -> Output:
+    result = parse(text)
+    return Output(tree_notation(result), is_statement(result.frame))
+
+
+def score_set(
+    gold_dir: Path, gold_set: GoldSet, known: dict[tuple[int, int], Output] | None = None
+) -> Score:
+    """One gold set scored; sentences already parsed (``known``) are not parsed again."""
+    gold = load_gold(gold_dir, gold_set)
+    known = known or {}
+    outputs = {}
+    for row in gold:
+        key = (row["sample_id"], row["sentence_id"])
+        outputs[key] = known[key] if key in known else output_of(row["sentence"])
+    return score(gold, outputs)
 
 
 def cold_start_seconds() -> float:
@@ -163,47 +169,35 @@ def run(
         for sentence in corpus:
             results.append(run_one(sentence))
             progress.advance(job)
-    gold = gold_accuracy(load_gold(gold_dir, GOLD))
-    held_out = gold_accuracy(load_gold(gold_dir, HELD_OUT))
+    known = {(r.sentence.sample_id, r.sentence.sentence_id): r.output for r in results}
+    scores = {s.key: score_set(gold_dir, s, known) for s in GOLD_SETS}
+    sets = {
+        (row["sample_id"], row["sentence_id"]): s.key
+        for s in GOLD_SETS
+        for row in load_gold(gold_dir, s)
+    }
     cold = cold_start_seconds()
     out.mkdir(parents=True, exist_ok=True)
-    report.write_sentences(out / "veil_sentences.csv", results)
-    summary = summarise(results, gold, cold)
-    summary["held_out"] = held_out
+    report.write_sentences(out / "veil_sentences.csv", results, sets)
+    summary = summarise(results, scores, cold)
     report.write_summary(out / "veil_summary.csv", summary)
-    for name, scored in (
-        ("veil_gold_mismatches.jsonl", gold),
-        ("veil_heldout_mismatches.jsonl", held_out),
-    ):
-        with (out / name).open("w", encoding="utf-8") as fh:
-            for row in scored["wrong"]:  # type: ignore[attr-defined]
+    for gold_set in GOLD_SETS:
+        with (out / gold_set.mismatches).open("w", encoding="utf-8") as fh:
+            for row in scores[gold_set.key].mismatches:
                 fh.write(json.dumps(row) + "\n")
     report.print_tables(console, summary)
     chart = report.save_chart(out / "veil_outcomes.png", summary)
     console.print(
-        f"Wrote {out / 'veil_sentences.csv'}, {out / 'veil_summary.csv'}"
+        f"Wrote {out / 'veil_sentences.csv'}, {out / 'veil_summary.csv'}, the mismatches of each "
+        "gold set"
         + (f" and {chart}" if chart else " (no chart: install the 'bench' extra)")
+        + f". Do not read {out / GOLD_SETS[0].mismatches} while fixing the parser.",
+        markup=False,
     )
     return 0
 
 
-def gold_accuracy(gold: list[dict]) -> dict[str, object]:  # type: ignore[type-arg]
-    annotated = [g for g in gold if g.get("tree")]
-    wrong = []
-    for g in annotated:
-        got = tree_notation(parse(g["sentence"]))
-        if got != g["tree"]:
-            wrong.append({"sentence": g["sentence"], "gold": g["tree"], "got": got})
-    right = len(annotated) - len(wrong)
-    return {
-        "n": len(annotated),
-        "right": right,
-        "wrong": wrong,
-        "pct": 100.0 * right / len(annotated) if annotated else float("nan"),
-    }
-
-
-def summarise(results: list[Result], gold: dict[str, object], cold: float) -> dict[str, object]:
+def summarise(results: list[Result], scores: dict[str, Score], cold: float) -> dict[str, object]:
     def counts(rows: list[Result], original: bool) -> dict[str, int]:
         key = (lambda r: r.sentence.original) if original else (lambda r: r.outcome)
         return {o: sum(1 for r in rows if key(r) == o) for o in OUTCOMES}
@@ -225,6 +219,6 @@ def summarise(results: list[Result], gold: dict[str, object], cold: float) -> di
         "theirs_ms": theirs_ms,
         "total_ms": [r.total_ms for r in results],
         "cold_s": cold,
-        "gold": gold,
+        "scores": scores,
         "lost": lost,
     }

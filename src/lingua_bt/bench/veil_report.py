@@ -13,13 +13,17 @@ from typing import TYPE_CHECKING
 from rich.console import Console
 from rich.table import Table
 
+from lingua_bt.bench.veil_gold import FRESH, GOLD_SETS, OLDER, TUNING, Score
+
 if TYPE_CHECKING:
     from lingua_bt.bench.veil import Result
 
 OUTCOMES = ("tree", "parse only", "failed")
 TARGETS = {
-    "tree_valid": 97.0,
-    "gold": 90.0,
+    "fresh": 90.0,
+    "tuning": 95.0,
+    "not_command": 80.0,
+    "tree_valid": 98.5,
     "median_ms": 3.0,
     "p99_ms": 25.0,
     "max_ms": 100.0,
@@ -40,9 +44,42 @@ def _pct(part: int, whole: int) -> str:
     return f"{part} ({100.0 * part / whole:.1f}%)" if whole else "0"
 
 
+def _ratio(part: int, whole: int) -> str:
+    return f"{part}/{whole} = {100.0 * part / whole:.1f}%" if whole else "none"
+
+
+def gold_table(scores: dict[str, Score]) -> Table:
+    """Exact match per gold set, the set that generalises first, with where the errors are."""
+    table = Table(
+        title="Exact match with hand-annotated gold: every item counts; 'not a command' is "
+        "right only if no tree is made or it is read as a statement"
+    )
+    for column in ("gold set", "exact match", "commands", "not a command"):
+        table.add_column(column, justify="left" if column == "gold set" else "right")
+    table.add_column("tree generated: right / wrong", justify="right")
+    table.add_column("no tree: right / wrong", justify="right")
+    for gold_set in GOLD_SETS:
+        sc = scores[gold_set.key]
+        table.add_row(
+            gold_set.label,
+            _ratio(sc.right, sc.items),
+            _ratio(sc.commands_right, sc.commands),
+            _ratio(sc.not_commands_right, sc.not_commands),
+            f"{sc.tree_right} / {sc.tree_wrong}",
+            f"{sc.no_tree_right} / {sc.no_tree_wrong}",
+        )
+    return table
+
+
 def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
+    scores: dict[str, Score] = s["scores"]
+    console.print(gold_table(scores))
+
     n, nv = s["n"], s["n_valid"]
-    table = Table(title=f"VEIL-500 outcomes ({nv} valid / {n} sentences)")
+    table = Table(
+        title=f"VEIL-500 outcomes ({nv} valid / {n} sentences); 'tree' counts every tree made, "
+        "right or wrong: it is not a correctness measure"
+    )
     for column in (
         "outcome",
         "lingua-bt, valid",
@@ -53,7 +90,7 @@ def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
         table.add_column(column, justify="right")
     for o in OUTCOMES:
         table.add_row(
-            o,
+            "tree (right or wrong)" if o == "tree" else o,
             _pct(s["ours_valid"][o], nv),
             _pct(s["orig_valid"][o], nv),
             _pct(s["ours_all"][o], n),
@@ -79,22 +116,37 @@ def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
     speed.add_row("OpenCCG", *(f"{percentile(theirs, q):.2f}" for q in (50, 90, 99, 100)), "6.7 s")
     console.print(speed)
 
-    gold = s["gold"]
+    fresh, tuning = scores[FRESH.key], scores[TUNING.key]
+    not_right = sum(sc.not_commands_right for sc in scores.values())
+    not_all = sum(sc.not_commands for sc in scores.values())
+    not_pct = 100.0 * not_right / not_all if not_all else float("nan")
     tv = 100.0 * s["ours_valid"]["tree"] / nv if nv else 0.0
     checks = [
         (
-            "tree generated, valid",
+            "fresh held-out exact match",
+            _ratio(fresh.right, fresh.items),
+            f"≥ {TARGETS['fresh']}%",
+            fresh.pct >= TARGETS["fresh"],
+        ),
+        (
+            "tuning gold exact match",
+            _ratio(tuning.right, tuning.items),
+            f"≥ {TARGETS['tuning']}%",
+            tuning.pct >= TARGETS["tuning"],
+        ),
+        (
+            "'not a command' handled right (all gold sets)",
+            _ratio(not_right, not_all),
+            f"≥ {TARGETS['not_command']}%",
+            not_pct >= TARGETS["not_command"],
+        ),
+        (
+            "tree generated, valid (not a correctness measure)",
             f"{tv:.1f}%",
             f"≥ {TARGETS['tree_valid']}%",
             tv >= TARGETS["tree_valid"],
         ),
         ("original's trees kept", f"{len(s['lost'])} lost", "0 lost", not s["lost"]),
-        (
-            "gold exact match",
-            f"{gold['right']}/{gold['n']} = {gold['pct']:.1f}%",
-            f"≥ {TARGETS['gold']}%",
-            gold["pct"] >= TARGETS["gold"],
-        ),
         (
             "median",
             f"{percentile(ours, 50):.2f} ms",
@@ -125,24 +177,26 @@ def print_tables(console: Console, s: dict) -> None:  # type: ignore[type-arg]
         targets.add_column(column)
     for name, value, target, met in checks:
         targets.add_row(name, value, target, "[green]yes[/]" if met else "[red]no[/]")
-    held = s.get("held_out")
-    if held and held["n"]:
-        targets.add_row(
-            "held-out gold exact match (never tuned on)",
-            f"{held['right']}/{held['n']} = {held['pct']:.1f}%",
-            "reported",
-            "",
-        )
+    older = scores[OLDER.key]
+    targets.add_row(
+        "older held-out exact match (partly tuned)",
+        _ratio(older.right, older.items),
+        "reported",
+        "",
+    )
     console.print(targets)
 
 
-def write_sentences(path: Path, results: list[Result]) -> None:
+def write_sentences(path: Path, results: list[Result], sets: dict[tuple[int, int], str]) -> None:
+    """One row per sentence; ``gold_set`` names the gold set a row is in (``heldout_fresh``: do
+    not read those rows while fixing the parser)."""
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(
             [
                 "sample_id",
                 "sentence_id",
+                "gold_set",
                 "valid",
                 "sentence",
                 "outcome",
@@ -161,6 +215,7 @@ def write_sentences(path: Path, results: list[Result]) -> None:
                 [
                     s.sample_id,
                     s.sentence_id,
+                    sets.get((s.sample_id, s.sentence_id), ""),
                     int(s.valid),
                     s.text,
                     r.outcome,
@@ -191,10 +246,22 @@ def write_summary(path: Path, s: dict) -> None:  # type: ignore[type-arg]
                 ]
             )
         w.writerow(["cold start s", f"{s['cold_s']:.3f}", "6.7"])
-        w.writerow(["gold exact match %", f"{s['gold']['pct']:.2f}", ""])
-        held = s.get("held_out")
-        if held and held["n"]:
-            w.writerow(["held-out gold exact match %", f"{held['pct']:.2f}", ""])
+        for gold_set in GOLD_SETS:
+            sc: Score = s["scores"][gold_set.key]
+            for measure, value in (
+                ("exact match %", f"{sc.pct:.2f}"),
+                ("right", sc.right),
+                ("items", sc.items),
+                ("commands right", sc.commands_right),
+                ("commands", sc.commands),
+                ("not a command right", sc.not_commands_right),
+                ("not a command", sc.not_commands),
+                ("tree right", sc.tree_right),
+                ("tree wrong", sc.tree_wrong),
+                ("no tree right", sc.no_tree_right),
+                ("no tree wrong", sc.no_tree_wrong),
+            ):
+                w.writerow([f"{gold_set.key} {measure}", value, ""])
 
 
 def save_chart(path: Path, s: dict) -> Path | None:  # type: ignore[type-arg]
