@@ -110,6 +110,18 @@ def build_parser() -> argparse.ArgumentParser:
     )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    golden = veil.add_mutually_exclusive_group()
+    golden.add_argument(
+        "--golden-diff",
+        action="store_true",
+        help="only compare every sentence's tree and frame with the corpus golden "
+        "(exit 1 if anything changed)",
+    )
+    golden.add_argument(
+        "--golden-update",
+        action="store_true",
+        help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
     from lingua_bt.interfaces import methods_cli
 
     methods_cli.add_parser(sub)
@@ -260,6 +272,17 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
 
         data = Path(args.data) if args.data else None
         gold = Path(args.gold) if args.gold else None
+        if args.golden_diff or args.golden_update:
+            from lingua_bt.bench import veil_golden
+
+            if args.limit:
+                raise UsageError("--limit does not apply to the golden: it covers every sentence.")
+            gold = gold or veil.default_gold_dir()
+            veil.check_gold_dir(gold)
+            data = data or veil.default_data_dir()
+            if args.golden_update:
+                return veil_golden.update(console, data, gold)
+            return veil_golden.diff(console, data, gold)
         return veil.run(console, data, Path(args.out), args.limit, args.seed, gold)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
