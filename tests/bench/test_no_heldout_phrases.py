@@ -13,9 +13,10 @@ tuning gold set (``veil_gold.jsonl``) proves nothing, since anyone may read and 
 ("put it in the", "fill it with water", "the bag of chips" are there). No hand-made allow-list of
 common phrases is kept.
 
-``PENDING`` lists collisions that predate the freeze in files this round may not edit (the
-``language/`` package is being restructured by issue 12 item 1). Each entry is to be reworded there
-and then deleted; a test fails as soon as an entry is no longer needed, so the list only shrinks.
+``PENDING`` lists runs that predate the freeze in docstrings, comments and a word list of
+``src/lingua_bt/language/``, which this round may not edit (it is being restructured by issue 12
+item 1, and its files may move): they are tolerated in the package only. Each is to be reworded
+and then deleted here; a test fails as soon as one no longer occurs, so the list only shrinks.
 This file itself is not scanned: it quotes the pending runs.
 """
 
@@ -37,18 +38,19 @@ BINARY = {".gz", ".png", ".ico", ".pyc"}
 WORD = re.compile(r"[a-z0-9]+")
 RUN = 4
 
+PACKAGE = "src/lingua_bt/"
 PENDING = {
-    ("src/lingua_bt/language/anaphora.py", "it to the pot"),
-    ("src/lingua_bt/language/build.py", "out the ice cream"),
-    ("src/lingua_bt/language/build.py", "take out the ice"),
-    ("src/lingua_bt/language/build.py", "the ice cream and"),
-    ("src/lingua_bt/language/compounds.py", "and ginger ale to"),
-    ("src/lingua_bt/language/data/closed_class.yaml", "look to see where"),
-    ("src/lingua_bt/language/search.py", "get the water pour"),
-    ("src/lingua_bt/language/semantics.py", "for a few minutes"),
-    ("src/lingua_bt/language/tagging.py", "move the couch to"),
-    ("src/lingua_bt/language/tagging.py", "place the ice cream"),
-    ("src/lingua_bt/language/wordclass.py", "to who wants it"),
+    "and ginger ale to",
+    "for a few minutes",
+    "get the water pour",
+    "it to the pot",
+    "look to see where",
+    "move the couch to",
+    "out the ice cream",
+    "place the ice cream",
+    "take out the ice",
+    "the ice cream and",
+    "to who wants it",
 }
 
 
@@ -87,6 +89,10 @@ def our_files() -> list[Path]:
     return out
 
 
+def tolerated(path: str, run: str) -> bool:
+    return run in PENDING and path.startswith(PACKAGE)
+
+
 def collisions() -> set[tuple[str, str]]:
     """(file, 4-word run) for every run a file shares with a fresh held-out sentence."""
     tuning = set().union(*map(runs, sentences("veil_gold.jsonl")))
@@ -108,14 +114,14 @@ def found() -> set[tuple[str, str]]:
 def test_no_string_of_ours_shares_four_words_with_the_fresh_held_out_set(
     found: set[tuple[str, str]],
 ) -> None:
-    new = sorted(found - PENDING)
+    new = sorted((path, run) for path, run in found if not tolerated(path, run))
     assert not new, "reword these (they quote the fresh held-out set):\n" + "\n".join(
         f"  {path}: '{run}'" for path, run in new
     )
 
 
 def test_pending_collisions_are_still_there(found: set[tuple[str, str]]) -> None:
-    stale = sorted(PENDING - found)
+    stale = sorted(PENDING - {run for path, run in found if tolerated(path, run)})
     assert not stale, "reworded, so delete from PENDING:\n" + "\n".join(map(str, stale))
 
 
