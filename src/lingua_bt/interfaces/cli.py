@@ -103,8 +103,25 @@ def build_parser() -> argparse.ArgumentParser:
         default="bench-results",
         help="where to write the CSVs and the chart (default ./bench-results)",
     )
+    veil.add_argument(
+        "--gold",
+        metavar="DIR",
+        help="folder of the hand-annotated gold sets (default benchmarks/veil of the checkout)",
+    )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    golden = veil.add_mutually_exclusive_group()
+    golden.add_argument(
+        "--golden-diff",
+        action="store_true",
+        help="only compare every sentence's tree and frame with the corpus golden "
+        "(exit 1 if anything changed)",
+    )
+    golden.add_argument(
+        "--golden-update",
+        action="store_true",
+        help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
     from lingua_bt.interfaces import methods_cli
 
     methods_cli.add_parser(sub)
@@ -254,7 +271,19 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from lingua_bt.bench import veil
 
         data = Path(args.data) if args.data else None
-        return veil.run(console, data, Path(args.out), args.limit, args.seed)
+        gold = Path(args.gold) if args.gold else None
+        if args.golden_diff or args.golden_update:
+            from lingua_bt.bench import veil_golden
+
+            if args.limit:
+                raise UsageError("--limit does not apply to the golden: it covers every sentence.")
+            gold = gold or veil.default_gold_dir()
+            veil.check_gold_dir(gold)
+            data = data or veil.default_data_dir()
+            if args.golden_update:
+                return veil_golden.update(console, data, gold)
+            return veil_golden.diff(console, data, gold)
+        return veil.run(console, data, Path(args.out), args.limit, args.seed, gold)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
