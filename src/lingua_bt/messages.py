@@ -196,6 +196,10 @@ def no_match(answer: str, noun: str) -> str:
     return f"None of them is {answer}."
 
 
+def not_that_many(noun: str, there: int, said: int) -> str:
+    return f"I can see {count(there, noun)}, not {NUMBER_WORDS[said] if said < 11 else said}."
+
+
 def look_alike(noun: str, n: int) -> str:
     return f"I can see {count(n, noun)} that look the same to me; I'll take the first one."
 
@@ -342,6 +346,46 @@ def confirm_forget(words: str) -> str:
     return f"Do you want me to forget how to {words}?"
 
 
+def confirm_forget_used(words: str, users: Sequence[str]) -> str:
+    """Forgetting a method other methods use: name them, and ask."""
+    return (
+        f"I use it to {_and_list(list(users))}, which would stop working. "
+        f"Do you want me to forget how to {words} anyway?"
+    )
+
+
+def confirm_forget_place(name: str) -> str:
+    return f"Do you want me to forget where the {name} is?"
+
+
+def kept_place(name: str) -> str:
+    return f"OK, I still know where the {name} is."
+
+
+def forgot_place(name: str) -> str:
+    return f"OK, I've forgotten where the {name} is."
+
+
+def nothing_taught() -> str:
+    return "You haven't taught me anything I could forget yet."
+
+
+def no_rule() -> str:
+    return "You haven't given me any rule to forget."
+
+
+def no_such_rule(words: str) -> str:
+    return f"You didn't tell me not to {words}."
+
+
+def permitted(words: str) -> str:
+    return f"OK, I may {words} again."
+
+
+def rule_lifted(words: str) -> str:
+    return f"OK, I've forgotten that I mustn't {words}." if words else "OK."
+
+
 def forgot(words: str) -> str:
     return f"OK, I've forgotten how to {words}."
 
@@ -352,6 +396,26 @@ def kept(words: str) -> str:
 
 def cannot_forget_builtin(words: str) -> str:
     return f"I can't forget how to {words}: it is one of my basic skills."
+
+
+def named_place(name: str) -> str:
+    return f"OK, this is the {name}."
+
+
+def move_place(name: str) -> str:
+    return f"I know the {name} already, somewhere else. Shall I move it here?"
+
+
+def rename_place(old: str, new: str) -> str:
+    return f"This is the {old}. Shall I call it the {new} instead?"
+
+
+def place_moved(name: str) -> str:
+    return f"OK, the {name} is here now."
+
+
+def place_kept(name: str) -> str:
+    return f"OK, the {name} stays as it was."
 
 
 def told_not_to(words: str) -> str:

@@ -143,7 +143,11 @@ def test_patrol_dialogue_with_the_lesson_step_given_as_a_frame(tmp_path: Path) -
         "patrol",
     ]
     list(run_script(session, read_script(turns)))
-    assert session.said_since(0) == ["How do I patrol?"]
+    assert session.said_since(0) == [
+        "OK, this is the kitchen.",
+        "OK, this is the lounge.",
+        "How do I patrol?",
+    ]
     session.respond(f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge")))))
     list(run_script(session, read_script(["try", "yes", "patrol for 30 minutes"])))
     state = session.domain.state()
@@ -194,3 +198,21 @@ def test_demo_plays_the_whole_lesson_from_an_empty_methods_dir() -> None:
         "How do I pick up the block?" in text
         and "Learned methods: pick_up, put_away, put_in" in text
     )
+
+
+def test_demo_on_a_methods_dir_that_knows_the_lesson_only_sorts(tmp_path: Path) -> None:
+    import io
+
+    from rich.console import Console
+
+    from lingua_bt.interfaces.demo import run_demo
+
+    runs = []
+    for _ in range(2):
+        out = io.StringIO()
+        assert run_demo(Console(file=out, width=120), tmp_path, show_tree=False) == 0
+        runs.append(out.getvalue())
+    assert "How do I pick up the block?" in runs[0]
+    assert "already knows pick_up, put_in, put_away" in runs[1]
+    assert "How do I" not in runs[1] and "Did I finish" not in runs[1]
+    assert "Learned methods: pick_up, put_away, put_in" in runs[1]

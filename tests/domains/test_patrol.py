@@ -62,8 +62,15 @@ def test_patrol_for_30_minutes_runs_in_simulated_time() -> None:
 def test_this_grounds_to_where_the_robot_is() -> None:
     session = two_places()
     session.domain.directive("@place robot 3 3")
-    session.hear("this is the lounge")  # the lounge exists: naming it again moves it here
+    start = len(session.transcript)
+    session.hear("this is the lounge")  # the lounge exists: naming it again moves it, if agreed
     session.run_until_idle()
+    assert session.said_since(start) == [
+        "I know the lounge already, somewhere else. Shall I move it here?"
+    ]
+    session.hear("yes")
+    session.run_until_idle()
+    assert session.said_since(start)[-1] == "OK, the lounge is here now."
     assert session.domain.kb["lounge"].position == (3.0, 3.0, 0.0)
 
 
@@ -72,7 +79,7 @@ def test_saying_this_is_names_a_new_place_where_the_robot_stands() -> None:
     session.domain.directive("@place robot 3 7")
     session.hear("this is the kitchen")
     session.run_until_idle()
-    assert session.said_since(0) == []  # no "I can't see a kitchen."
+    assert session.said_since(0) == ["OK, this is the kitchen."]  # not "I can't see a kitchen."
     kitchen = session.domain.kb["kitchen"]
     assert kitchen.type == "place" and kitchen.position == (3.0, 7.0, 0.0)
 

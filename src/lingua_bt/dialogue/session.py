@@ -15,11 +15,16 @@ Turn state. The session routes each understood frame by what the dialogue is wai
 * questions ("how do you ...?", "what are you doing?") are answered at any time without disturbing
   the turn; "never mind" / "stop" drops the innermost pending question or lesson, or, when nothing
   is pending, cancels everything running;
+* forgetting ("forget how to ...", "forget that", "forget the last lesson", "forget that rule")
+  and permitting ("you can touch the red block now") are ``dialogue.forgetting``'s;
 * anything else that is a program becomes a new job on the Lingua root.
 
 Waiting for the person counts as idle for ``run_until_idle``, so scripts move on to their next line.
-The topic for pronouns is the innermost lesson's argument while a lesson listens, else the object of
-the last instruction (or the thing a "which one?" question settled on).
+The topic for pronouns is the innermost lesson's argument while a lesson listens, else what the
+robot last acted on (``dialogue.topic``), or the thing a "which one?" question settled on.
+
+What the person taught about the world itself (named places, told facts) is kept beside the
+methods (``memory.facts``) and brought back when a session opens on the same directory.
 """
 
 from __future__ import annotations
@@ -34,20 +39,21 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain
+from lingua_bt.dialogue import explain, forgetting
+from lingua_bt.dialogue.forgetting import Lesson, Lessons, Pending
 from lingua_bt.dialogue.scoring import WorldScorer
-from lingua_bt.dialogue.topic import topic_of
+from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, MethodFileError
 from lingua_bt.language.parser import ParseContext, Parser
+from lingua_bt.memory.facts import FactStore, Taught
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
 from lingua_bt.trees.compiler import compile_frame, is_program
-from lingua_bt.trees.disambiguate import Disambiguate, Listener
+from lingua_bt.trees.disambiguate import Disambiguate, Listener, YesNo
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.learning import LearnMethod
-from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.render import notation, unicode_tree
 from lingua_bt.trees.resolution import install_planning
 from lingua_bt.trees.root import LinguaRoot
@@ -94,16 +100,26 @@ class Session:
             actions=self.domain.action,
             say=self.say,
         )
-        self.runtime.hooks["grounding"] = self._on_grounding
-        self.runtime.hooks["unknown_task"] = self._on_unknown_task
+        hooks = self.runtime.hooks
+        hooks["grounding"] = self._on_grounding
+        hooks["unknown_task"] = self._on_unknown_task
+        hooks["acted_on"] = self._acted_on
+        hooks["arrange"] = self.domain.arrange
+        hooks["ask"] = self._ask
+        hooks["remember"] = self._remember
         install_planning(self.runtime)  # unmet preconditions are repaired by planning
         self.root = LinguaRoot(on_finish=self._finished)
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()
         self.topic: f.Frame | None = None
         self.listeners: list[Listener] = []
-        self.forgetting: tuple[str, list[Method]] | None = None  # (words, methods) to confirm
+        self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
+        self.lessons = Lessons()  # what the person taught, for "forget that"
         self.ticks = 0
+        self.facts = FactStore(self.store.directory, self.domain.name) if self.store else None
+        self._built = self.domain.kb.stored_facts()  # the world's own facts, before any lesson
+        self._saved = Taught()
+        self._restore_taught()
         for err in self.load_errors:
             self.say(err.message)
 
@@ -132,6 +148,7 @@ class Session:
         self.root.tick_once()
         self.domain.step()
         self.ticks += 1
+        self._note_taught()
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
         """Tick until nothing runs but waiting triggers, or the robot waits for the person (or
@@ -161,7 +178,7 @@ class Session:
         if self.forgetting is not None:
             return "forgetting"
         top = self.listeners[-1] if self.listeners else None
-        if isinstance(top, Disambiguate):
+        if isinstance(top, (Disambiguate, YesNo)):
             return "answering"
         if isinstance(top, LearnMethod):
             return "confirming_lesson" if top.mode == "confirming" else "lesson"
@@ -193,11 +210,35 @@ class Session:
     def learned(self, method: Method) -> None:
         """A lesson ended with "yes": remember the method, on disk too when there is a store."""
         self.methods.add(method)
+        self.lessons.add(Lesson("method", method.label, method.words))
         if self.store is not None:
             own = [m for m in self.methods.overloads(method.label) if m.primitive is None]
             self.store.save(method.label, own)
 
-    # --- hooks of the Subtree ----------------------------------------------------------------
+    # --- hooks of primitives and of the Subtree ------------------------------------------------
+    def _ask(self, question: str) -> YesNo:
+        """A primitive asks the person yes or no ("Shall I move the kitchen here?")."""
+        asked = YesNo(question, self)
+        self.listen(asked)
+        self.say(question)
+        return asked
+
+    def _remember(self, kind: str, key: str) -> None:
+        """A primitive taught something about the world (a place was named): keep it."""
+        if kind == "place" and key in self.domain.kb:
+            self.lessons.add(Lesson("place", key, key.replace("_", " ")))
+        self._save_taught()
+
+    def _acted_on(self, subtree: Subtree, ids: list[str]) -> None:
+        """The outermost task of a job grounded its arguments: "it" is now what it acts on."""
+        node = subtree.parent
+        while node is not None:
+            if isinstance(node, (Subtree, LearnMethod, Disambiguate)):
+                return  # a step of a method, not what the person asked for
+            node = node.parent
+        if ids and ids[0] in self.domain.kb:
+            self.topic = acted_on(self.domain.kb, ids[0])
+
     def _on_grounding(
         self, subtree: Subtree, index: int, grounding: Grounding
     ) -> py_trees.behaviour.Behaviour | None:
@@ -233,7 +274,7 @@ class Session:
             assert result.error is not None
             self.say(result.error.message)
             return
-        self.respond(result.frame)
+        self.respond(resolve_other(result.frame, self.current_topic(), self.domain.kb))
 
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
@@ -248,10 +289,16 @@ class Session:
         if isinstance(frame, f.Forget):
             self._start_forget(frame)
             return
+        if isinstance(frame, f.Permit):
+            self.say(forgetting.permit(frame, self))
+            return
         if self.listeners and self.listeners[-1].hear(frame):
             return
         if isinstance(frame, f.Terminal):
             self.say(messages.nothing_to_try())
+            return
+        if isinstance(frame, f.Correction):
+            self.say(messages.nothing_to_correct())
             return
         if isinstance(frame, (f.Affirmative, f.Negative, f.ObjectFrame)):
             self.say(messages.nothing_pending())
@@ -285,36 +332,88 @@ class Session:
         return n
 
     def _start_forget(self, frame: f.Forget) -> None:
-        words = task_words(frame.task) if isinstance(frame.task, f.Task) else str(frame.task)
-        methods = explain.methods_for(frame.task, self)
-        if not methods:
-            self.say(messages.unknown_task(words))
-        elif any(m.primitive is not None for m in methods):
-            self.say(messages.cannot_forget_builtin(words))
+        asked = forgetting.forget(frame, self)
+        if isinstance(asked, str):
+            self.say(asked)
         else:
-            self.forgetting = (words, methods)
-            self.say(messages.confirm_forget(words))
+            self.forgetting = asked
+            self.say(asked.question)
 
     def _confirm_forget(self, frame: f.Frame) -> bool:
         assert self.forgetting is not None
-        words, methods = self.forgetting
-        self.forgetting = None
+        pending, self.forgetting = self.forgetting, None
         if isinstance(frame, (f.Negative, f.Cancel)):
-            self.say(messages.kept(words))
+            self.say(pending.kept)
             return True
         if not isinstance(frame, f.Affirmative):
             return False  # the person moved on: the question lapses
+        self.say(pending.forget())
+        return True
+
+    def forget_methods(self, words: str, methods: list[Method]) -> str:
+        """Remove these methods (from disk too); returns what to say."""
         for label in sorted({m.label for m in methods}):
             remaining = [m for m in self.methods.remove(label) if m not in methods]
             for m in remaining:
                 self.methods.add(m)
+            if not remaining:
+                self.lessons.drop("method", label)
             if self.store is not None:
                 if remaining:
                     self.store.save(label, remaining)
                 else:
                     self.store.forget(label)
-        self.say(messages.forgot(words))
-        return True
+        return messages.forgot(words)
+
+    def forget_place(self, name: str) -> str:
+        self.domain.kb.remove(name)
+        self.lessons.drop("place", name)
+        self._save_taught()
+        return messages.forgot_place(name.replace("_", " "))
+
+    # --- what the person taught about this world -----------------------------------------------
+    def _restore_taught(self) -> None:
+        if self.facts is None:
+            return
+        try:
+            taught = self.facts.load()
+        except MethodFileError as err:
+            self.load_errors.append(err)
+            return
+        self.domain.restore(taught.things)
+        for fact in taught.facts:
+            if all(t in self.domain.kb for t in fact[1:]):
+                self.domain.kb.assert_fact(*fact)
+        self._saved = self._taught()
+
+    def _taught(self) -> Taught:
+        """The places named and the facts told that a new session of this domain can use: facts
+        about the named places and the world's fixed things (not about blocks that come and go)."""
+        kb = self.domain.kb
+        things = self.domain.taught()
+        lasting = {t.id for t in things} | {t.id for t in kb.things() if t.id == t.type}
+        facts = sorted(
+            fact
+            for fact in kb.stored_facts() - self._built
+            if all(term in lasting for term in fact[1:])
+        )
+        return Taught(things, facts)
+
+    def _save_taught(self) -> None:
+        if self.facts is None:
+            return
+        taught = self._taught()
+        self.facts.save(taught)
+        self._saved = taught
+
+    def _note_taught(self) -> None:
+        """After a tick: log new rules ("do not ..."), and keep newly told facts."""
+        logged = {i.key for i in self.lessons.items if i.kind == "rule"}
+        for key, words in self.runtime.prohibited.items():
+            if key not in logged:
+                self.lessons.add(Lesson("rule", key, words))
+        if self.facts is not None and self._taught().facts != self._saved.facts:
+            self._save_taught()
 
     def _finished(self, job: py_trees.behaviour.Behaviour, status: Status) -> None:
         if status == Status.FAILURE:

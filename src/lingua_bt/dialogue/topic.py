@@ -1,8 +1,19 @@
-"""The topic of the dialogue: what "it" means in the next utterance."""
+"""The topic of the dialogue: what "it", "that" and "the other one" mean in the next utterance.
+
+The topic is the thing the robot last acted on (the session follows the outermost task of each job
+as it grounds its arguments), or, before anything ran, the object the last instruction was about.
+"The other one" / "the other block" is the one thing of the topic's kind that is not the topic.
+"""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from lingua_bt import frames as f
+from lingua_bt.world.grounding import GENERIC_NOUNS, ground
+from lingua_bt.world.kb import KnowledgeBase
+
+OTHER = "other"
 
 
 def topic_of(frame: f.Frame) -> f.Frame | None:
@@ -16,3 +27,38 @@ def topic_of(frame: f.Frame) -> f.Frame | None:
             if isinstance(first, (f.ObjectFrame, f.Ref, f.SetFrame)):
                 last = first
     return last
+
+
+def acted_on(kb: KnowledgeBase, thing_id: str) -> f.Ref:
+    """The topic after the robot acted on a thing: that very thing."""
+    return f.Ref((thing_id,), kb[thing_id].describe() if thing_id in kb else thing_id)
+
+
+def resolve_other(frame: f.Frame, topic: f.Frame | None, kb: KnowledgeBase) -> f.Frame:
+    """Replace "the other one" / "the other block" by what it means after ``topic``: the things
+    of the topic's kind (or of the noun) that the topic is not. Left as a plain description when
+    that is not exactly as many things as it asks for (the robot then asks which)."""
+    if topic is None:
+        return frame
+    try:
+        taken = set(ground(topic, kb).candidates)
+    except (TypeError, ValueError):
+        return frame
+    if not taken:
+        return frame
+
+    def other(node: f.Frame) -> f.Frame:
+        if not isinstance(node, f.ObjectFrame) or OTHER not in node.adjectives:
+            return node
+        noun = node.noun
+        if noun in GENERIC_NOUNS:
+            noun = kb[sorted(taken)[0]].type
+        plain = replace(node, noun=noun, adjectives=tuple(a for a in node.adjectives if a != OTHER))
+        found = ground(plain, kb)
+        rest = tuple(c for c in found.candidates if c not in taken)
+        wanted = found.wanted if found.wanted is not None else len(rest)
+        if rest and len(rest) == wanted:
+            return f.Ref(rest, kb[rest[0]].describe() if len(rest) == 1 else noun)
+        return plain
+
+    return f.map_frames(frame, other)

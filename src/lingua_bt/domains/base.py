@@ -7,6 +7,7 @@ physics a fixed step per tick, and understands ``@`` directives of dialogue scri
 
 from __future__ import annotations
 
+import math
 import shlex
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -17,9 +18,26 @@ from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
 from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.trees.actions import Action
-from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 Directive = Callable[[list[str], dict[str, str]], str | None]
+
+# Words that pick a thing by where it is: (what is compared, 1 for the smallest first: the
+# leftmost, the nearest; -1 for the largest first).
+POSITIONS = {
+    "left": ("side", 1),
+    "leftmost": ("side", 1),
+    "right": ("side", -1),
+    "rightmost": ("side", -1),
+    "middle": ("middle", 1),
+    "near": ("distance", 1),
+    "nearest": ("distance", 1),
+    "close": ("distance", 1),
+    "closest": ("distance", 1),
+    "far": ("distance", -1),
+    "farthest": ("distance", -1),
+    "furthest": ("distance", -1),
+}
 
 
 def primitive(
@@ -101,6 +119,21 @@ class Domain:
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
 
+    def viewpoint(self) -> str | None:
+        """The thing distances are measured from ("the nearest block"), if any."""
+        return None
+
+    def facing(self) -> tuple[float, float] | None:
+        """The direction the robot looks in on the map, when "left" and "right" mean something."""
+        return None
+
+    def taught(self) -> list[Thing]:
+        """Things the person added to this world (named places), to keep beside the methods."""
+        return []
+
+    def restore(self, things: Sequence[Thing]) -> None:
+        """Bring back things the person taught in an earlier session."""
+
     # --- provided -----------------------------------------------------------------------
     def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
         cls = self.action_classes().get(primitive)
@@ -131,6 +164,32 @@ class Domain:
         positional = [w for w in rest if "=" not in w]
         options = dict(w.split("=", 1) for w in rest if "=" in w)
         return handler(positional, options)
+
+    def arrange(self, word: str, ids: Sequence[str]) -> list[str] | None:
+        """``ids`` in the order ``word`` picks them ("left": the leftmost first), or None when the
+        word says nothing about position in this world (no viewpoint, or not a position word)."""
+        how = POSITIONS.get(word)
+        if how is None or any(i not in self.kb for i in ids):
+            return None
+        kind, sign = how
+        viewer, facing = self.viewpoint(), self.facing()
+        if kind == "distance" and viewer is not None:
+            vx, vy, vz = self.kb[viewer].position
+            return sorted(ids, key=lambda i: sign * math.dist((vx, vy, vz), self.kb[i].position))
+        if kind in ("side", "middle") and facing is not None:
+            fx, fy = facing  # to the right of the facing direction is (fy, -fx)
+
+            def rightwards(i: str) -> float:
+                x, y, _ = self.kb[i].position
+                return x * fy - y * fx
+
+            ordered = sorted(ids, key=lambda i: sign * rightwards(i))
+            if kind == "middle":
+                if len(ordered) % 2 == 0:
+                    return None  # no middle one
+                ordered.insert(0, ordered.pop(len(ordered) // 2))
+            return ordered
+        return None
 
     def state(self) -> dict[str, Any]:
         """The ``--state-json`` document."""

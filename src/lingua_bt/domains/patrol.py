@@ -3,10 +3,12 @@
 World (metres): a flat 10 × 10 m map, the robot's pose, and named places. "this is the kitchen" is
 the primitive ``is(x: spot, name: name)``: "kitchen" fills a ``name`` parameter, so it is passed on
 as a new id rather than grounded (there is no kitchen yet). It stores the robot's current position
-under the name, as a new ``place`` (or moves the place of that name). "this" / "here" is a
-``spot`` thing that always stands where the robot is, so it grounds like any other noun.
-``drive_to(place)`` is a timed motion at a fixed speed (several ticks, cancellable: the robot stops
-where it is). Relations come from geometry: ``at(robot, x)`` holds within ``AT_RADIUS`` of x,
+under the name, as a new ``place``, and answers "OK, this is the kitchen."; moving a known place or
+renaming one is asked first (``NamePlace``). Named places are what the person taught this world:
+``taught()`` lists them to be kept beside the methods, ``restore()`` brings them back. "this" /
+"here" is a ``spot`` thing that always stands where the robot is, so it grounds like any other
+noun. ``drive_to(place)`` is a timed motion at a fixed speed (several ticks, cancellable: the robot
+stops where it is). Relations come from geometry: ``at(robot, x)`` holds within ``AT_RADIUS`` of x,
 ``reachable(x)`` for anything inside the map.
 
 Directives: ``@place robot X Y`` (the robot was pushed there by hand; also ``@place <thing> X Y``),
@@ -16,14 +18,16 @@ Directives: ``@place robot X Y`` (the robot was pushed there by hand; also ``@pl
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from py_trees.common import Status
 
+from lingua_bt import messages
 from lingua_bt.domains.base import Domain, primitive
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.actions import Action
+from lingua_bt.trees.disambiguate import YesNo
 from lingua_bt.world.kb import KnowledgeBase, Thing
 
 SPEED = 0.5  # m/s
@@ -93,6 +97,17 @@ class Patrol(Domain):
     def physics(self, dt: float) -> None:
         self.kb["here"].position = self.kb["robot"].position  # "this" is wherever the robot is
 
+    def viewpoint(self) -> str:
+        return "robot"  # "the nearest place"; the map has no left or right
+
+    def taught(self) -> list[Thing]:
+        return list(self.kb.things("place"))
+
+    def restore(self, things: Sequence[Thing]) -> None:
+        for thing in things:
+            if thing.type == "place" and thing.id not in self.kb:
+                self.kb.add(thing)
+
     def _place(self, args: list[str], options: dict[str, str]) -> str | None:
         """``@place robot 2 4.8``: something was moved there by hand."""
         if len(args) != 3:
@@ -122,24 +137,90 @@ def _at(kb: KnowledgeBase, a: str, b: str | None) -> bool:
 
 
 class NamePlace(Action):
-    """``is(this, kitchen)``: the robot's position becomes (or moves) the place of that name."""
+    """``is(this, kitchen)``: the robot's position becomes the place of that name, and it says so
+    ("OK, this is the kitchen."). A name that is already a place elsewhere, or a spot that already
+    has another name, is changed only once the person agrees (``Runtime.hooks["ask"]``: "I know
+    the kitchen already, somewhere else. Shall I move it here?"); without a dialogue to ask, the
+    place is moved. What is named is reported to ``Runtime.hooks["remember"]`` to be kept."""
 
     primitive = "is"
 
+    def start(self) -> None:
+        self.asked: YesNo | None = None
+        self.change: Callable[[], str] | None = None
+        self.unchanged = ""  # what to say when the person says no
+
     def step(self) -> Status:
-        kb = self.rt.kb
-        name = self.args[-1]
+        kb, name = self.rt.kb, self.args[-1]
+        if self.asked is not None:
+            if self.asked.answer is None:
+                return Status.RUNNING  # waiting for yes or no
+            self.rt.say(self.change() if self.asked.answer and self.change else self.unchanged)
+            return Status.SUCCESS
         existing = kb.get(name)
         if existing is not None and not kb.types.is_a(existing.type, "place"):
             return self.fail(f"The {existing.describe()} is not a place I can move.")
-        position = kb["robot"].position
+        here = kb["robot"].position
+        other = next((t for t in self.places() if t.id != name and _near(t.position, here)), None)
+        if existing is not None and not _near(existing.position, here):
+            kept = messages.place_kept(_spoken(name))
+            return self.confirm(messages.move_place(_spoken(name)), self.move, kept)
+        if existing is None and other is not None:
+            old = other.id
+            question = messages.rename_place(_spoken(old), _spoken(name))
+            return self.confirm(question, lambda: self.rename(old), messages.place_kept(old))
         if existing is None:
-            spoken = name.replace("_", " ")  # "living room" is the place living_room
-            names = (spoken,) if spoken != name else ()
-            kb.add(Thing(name, "place", position=position, names=names))
-        else:
-            existing.position = position
+            self.add(name, here)
+        self.rt.say(messages.named_place(_spoken(name)))
         return Status.SUCCESS
+
+    def confirm(self, question: str, change: Callable[[], str], unchanged: str) -> Status:
+        ask = self.rt.hooks.get("ask")
+        if ask is None:
+            self.rt.say(change())
+            return Status.SUCCESS
+        self.change, self.unchanged, self.asked = change, unchanged, ask(question)
+        return Status.RUNNING
+
+    def places(self) -> list[Thing]:
+        return self.rt.kb.things("place")
+
+    def add(self, name: str, position: tuple[float, float, float]) -> None:
+        spoken = _spoken(name)  # "living room" is the place living_room
+        names = (spoken,) if spoken != name else ()
+        self.rt.kb.add(Thing(name, "place", position=position, names=names))
+        self.remember(name)
+
+    def move(self) -> str:
+        name = self.args[-1]
+        self.rt.kb[name].position = self.rt.kb["robot"].position
+        self.remember(name)
+        return messages.place_moved(_spoken(name))
+
+    def rename(self, old: str) -> str:
+        name = self.args[-1]
+        position = self.rt.kb[old].position
+        self.rt.kb.remove(old)
+        self.add(name, position)
+        self.remember(old)
+        return messages.named_place(_spoken(name))
+
+    def remember(self, name: str) -> None:
+        hook = self.rt.hooks.get("remember")
+        if hook is not None:
+            hook("place", name)
+
+    def cancel(self) -> None:
+        if self.asked is not None and self.asked.answer is None:
+            self.asked.cancel()
+
+
+def _spoken(name: str) -> str:
+    return name.replace("_", " ")
+
+
+def _near(a: tuple[float, float, float], b: tuple[float, float, float]) -> bool:
+    return math.hypot(a[0] - b[0], a[1] - b[1]) <= AT_RADIUS
 
 
 class DriveTo(Action):

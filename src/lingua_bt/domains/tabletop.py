@@ -3,8 +3,10 @@
 World (metres): a table (also called "home") centred at the origin, a bin and a box beside it, a
 gripper above the table, and blocks spawned on the table by ``@spawn block color=red on=table``.
 Motion is simulated at a fixed speed, so a move takes several ticks; relations come from geometry:
-``on(x, table)`` and ``in(x, bin|box)`` are region tests, ``visible(x)`` holds for a block on the
-table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp.
+``on(x, table)`` and ``in(x, bin|box)`` are region tests (the arm looks along +x, so the bin is on
+its left, +y, and the box on its right; "the nearest block" is nearest the gripper), ``visible(x)``
+holds for a block on the table while the arm stands still, ``holding(gripper, x)`` and
+``empty(gripper)`` follow the grasp.
 """
 
 from __future__ import annotations
@@ -136,6 +138,12 @@ class Tabletop(Domain):
 
     def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
         return dict(REGIONS)
+
+    def viewpoint(self) -> str:
+        return "gripper"
+
+    def facing(self) -> tuple[float, float]:
+        return (1.0, 0.0)  # the arm looks along +x, towards the bin and the box: left is +y
 
     def physics(self, dt: float) -> None:
         held = self.kb["gripper"].attributes["holding"]

@@ -1,6 +1,10 @@
 """``lingua demo``: the whole teaching dialogue of scenarios.md §1, played from an empty methods
-directory (a temporary one unless ``--methods`` names one): the robot learns pick_up, put_in and
-put_away by being told, then sorts the blocks that appear, and the world is shown as a table."""
+directory (a fresh temporary one unless ``--methods`` names one): the robot learns pick_up, put_in
+and put_away by being told, then sorts the blocks that appear, and the world is shown as a table.
+
+A ``--methods`` directory that already knows the lesson's tasks (a second ``lingua demo`` on the
+same directory) is not taught again, which would replay the lesson's steps as commands: the demo
+says so and only sorts, with what the robot knows."""
 
 from __future__ import annotations
 
@@ -17,6 +21,7 @@ from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.interfaces.transcript import print_line
 
 EXAMPLES = resources.files("lingua_bt") / "examples" / "tabletop"
+TAUGHT = ("pick_up", "put_in", "put_away")  # what teach_sort.txt teaches
 
 
 def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
@@ -25,7 +30,16 @@ def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
             methods = Path(tmp) / "methods"
         session = Session.open(Tabletop(), methods)
         console.rule("[bold]lingua-bt demo: a robot arm sorts blocks")
-        script = (EXAMPLES / "scripts" / "teach_sort.txt").read_text(encoding="utf-8").splitlines()
+        known = [label for label in TAUGHT if label in session.methods]
+        name = "teach_sort.txt"
+        if known:
+            console.print(
+                f"{methods} already knows {', '.join(known)}: I won't teach it again, "
+                "only let it sort with what it knows.",
+                highlight=False,
+            )
+            name = "sort_again.txt"
+        script = (EXAMPLES / "scripts" / name).read_text(encoding="utf-8").splitlines()
         for line in run_script(session, read_script(script)):
             print_line(console, line)
             if show_tree and line.speaker == "H":

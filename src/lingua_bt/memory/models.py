@@ -71,17 +71,23 @@ class Knowledge:
     def value(self, atom: Fact, path: Guard) -> bool | str | None:
         """The atom's value now, on the path ``path``: True/False, None when it depends on what
         is not known, ``"start"`` when no step touched it (its value is the start state's)."""
+        return self.deciding(atom, path)[1]
+
+    def deciding(self, atom: Fact, path: Guard) -> tuple[int | None, bool | str | None]:
+        """Which entry decides the atom's value on ``path`` (the latest that certainly applies,
+        when no later one that might apply says otherwise), and the value."""
         if self.havoc or atom in self.unknown:
-            return None
+            return None, None
         maybe: set[bool] = set()  # values of later changes that may or may not have happened
-        for entry in reversed(self.entries):
+        for index in range(len(self.entries) - 1, -1, -1):
+            entry = self.entries[index]
             if entry.atom != atom:
                 continue
             if entry.guard <= path:
-                return entry.value if maybe <= {entry.value} else None
+                return (index, entry.value) if maybe <= {entry.value} else (None, None)
             if self.consistent(entry.guard | path):
                 maybe.add(entry.value)
-        return None if maybe else "start"
+        return (None, None) if maybe else (None, "start")
 
     def consistent(self, literals: Iterable[Literal]) -> bool:
         """No atom both true and false, no attribute with two values ("red" and "blue")."""
@@ -165,18 +171,13 @@ def learned_model(
 
 
 def _final(known: Knowledge) -> list[Entry]:
-    """The entries still in force at the end, in step order: each entry whose atom keeps its
-    value on its own guard's path (no later step changed it, not even possibly)."""
-    seen: set[tuple[Fact, Guard]] = set()
-    out: list[Entry] = []
-    for entry in reversed(known.entries):
-        key = (entry.atom, entry.guard)
-        if key in seen or entry.atom in known.unknown or known.havoc:
-            continue
-        seen.add(key)
-        if known.value(entry.atom, entry.guard) == entry.value:
-            out.append(entry)
-    return out[::-1]
+    """The entries still in force at the end, in step order: each entry that still decides its
+    atom's value on its own guard's path (no later step changed it, not even possibly)."""
+    return [
+        entry
+        for index, entry in enumerate(known.entries)
+        if known.deciding(entry.atom, entry.guard)[0] == index
+    ]
 
 
 def _unique(conditions: Iterable[Condition]) -> tuple[Condition, ...]:

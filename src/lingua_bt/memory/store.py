@@ -60,13 +60,17 @@ class MethodStore:
 
     def save(self, label: str, methods: list[Method]) -> Path:
         """Write every overload of one label, atomically."""
-        self.directory.mkdir(parents=True, exist_ok=True)
         doc = {"format": FORMAT, "label": label, "methods": [m.to_dict() for m in methods]}
         text = yaml.safe_dump(doc, sort_keys=False, allow_unicode=True, width=100)
-        target = self.path(label)
+        return self.write(f"{label}{SUFFIX}", text)
+
+    def write(self, name: str, text: str) -> Path:
+        """Write one file of the directory atomically, keeping the version it replaces."""
+        self.directory.mkdir(parents=True, exist_ok=True)
+        target = self.directory / name
         if target.exists() and target.read_text(encoding="utf-8") != text:
             self.keep(target)  # re-taught: the earlier version stays in the history
-        fd, tmp = tempfile.mkstemp(dir=self.directory, prefix=f".{label}.", suffix=".tmp")
+        fd, tmp = tempfile.mkstemp(dir=self.directory, prefix=f".{target.stem}.", suffix=".tmp")
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as fh:
                 fh.write(text)

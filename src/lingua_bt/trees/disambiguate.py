@@ -2,11 +2,14 @@
 
 When an argument of a Subtree grounds to more things than the task wants, the session's grounding
 hook puts a ``Disambiguate`` node where the Subtree's expansion would go. It asks a question naming
-what tells the candidates apart, waits (RUNNING, but *waiting for the person*, which the session
-counts as idle), and narrows the candidates with each answer, a bare description such as "the red
-one": the answer is grounded and intersected with the candidates, and the question repeats until
-exactly the wanted number remain. Then it runs the task with that argument fixed to the chosen
-things (a ``Ref``), so the rest of the expansion goes on as if the reference had been clear.
+what tells the candidates apart (a property, or, for things that look alike, where they are:
+"the left one or the right one?"), waits (RUNNING, but *waiting for the person*, which the session
+counts as idle), and narrows the candidates with each answer until exactly the wanted number
+remain. An answer is a description ("the red one"), a bare property word ("red"), a position
+("the left one", "the nearest one", where the domain knows positions: ``Runtime.hooks["arrange"]``),
+a place in the question ("the first one", "the last one"), all of them ("both", "all of them") or
+any ("any of them": the robot chooses). Then it runs the task with that argument fixed to the
+chosen things (a ``Ref``), so the rest of the expansion goes on as if the reference had been clear.
 
 Nodes that need the person talk to the session through a ``Port`` (defined here, implemented by the
 dialogue layer, which sits above the trees): they ``listen`` while they wait, and the session hands
@@ -15,7 +18,8 @@ the person's next frame to the innermost listener between ticks, never during on
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import replace
 from typing import Protocol
 
 import py_trees
@@ -24,9 +28,16 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.memory.method import Method
-from lingua_bt.trees.naming import task_words
+from lingua_bt.trees.naming import phrase, task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
-from lingua_bt.world.grounding import Grounding, distinguishing, ground
+from lingua_bt.world.grounding import (
+    GENERIC_NOUNS,
+    Grounding,
+    distinguishing,
+    ground,
+    has_property,
+    noun_matches,
+)
 from lingua_bt.world.kb import KnowledgeBase
 
 
@@ -64,15 +75,63 @@ class Port(Protocol):
     def learning(self, label: str) -> bool: ...
 
 
-def question(noun: str, kb: KnowledgeBase, candidates: tuple[str, ...], wanted: int) -> str | None:
-    """A useful "which" question, or None when the candidates cannot be told apart."""
+ORDINALS = {"first": 0, "second": 1, "third": 2, "fourth": 3, "last": -1}
+Arrange = Callable[[str, Sequence[str]], "list[str] | None"]
+Offer = list[tuple[str, tuple[str, ...]]]  # what a question names: a word, the things it means
+
+
+def options(
+    kb: KnowledgeBase, candidates: tuple[str, ...], arrange: Arrange | None = None
+) -> Offer:
+    """What a "which" question offers, in order (empty when the candidates cannot be told
+    apart): one word per candidate, else the kinds, else, for things that look alike, where
+    they are (when the world knows left from right)."""
     words = distinguishing(kb, candidates)
     if words is not None:
-        return messages.ambiguous(noun, words, wanted)
-    kinds = sorted({kb[c].describe() for c in candidates})
+        return [(w, (c,)) for w, c in zip(words, candidates, strict=True)]
+    kinds: dict[str, list[str]] = {}
+    for c in candidates:
+        kinds.setdefault(kb[c].describe().rsplit(" ", 1)[0], []).append(c)
     if len(kinds) > 1:  # some differ: offer the kinds ("the red ones or the blue one")
-        return messages.ambiguous(noun, [k.rsplit(" ", 1)[0] for k in kinds], wanted)
-    return None
+        return [(k, tuple(ids)) for k, ids in sorted(kinds.items())]
+    if arrange is not None and len(candidates) in (2, 3):
+        sides = ["left", "right"] if len(candidates) == 2 else ["left", "middle", "right"]
+        picked = [(arrange(w, candidates) or [""])[0] for w in sides]
+        if all(picked) and len(set(picked)) == len(sides):
+            return [(w, (c,)) for w, c in zip(sides, picked, strict=True)]
+    return []
+
+
+class YesNo:
+    """A yes/no question a primitive asks through the dialogue (``Runtime.hooks["ask"]``): "I know
+    the kitchen already, somewhere else. Shall I move it here?". ``answer`` stays None until the
+    person says yes or no; anything else, or "never mind", counts as no and is handled as usual."""
+
+    def __init__(self, text: str, port: Port) -> None:
+        self.text, self.port = text, port
+        self.answer: bool | None = None
+
+    @property
+    def waiting_for_person(self) -> bool:
+        return self.answer is None
+
+    @property
+    def topic(self) -> f.Frame | None:
+        return None
+
+    def hear(self, frame: f.Frame) -> bool:
+        self.answer = isinstance(frame, f.Affirmative)
+        self.port.unlisten(self)
+        return isinstance(frame, (f.Affirmative, f.Negative))
+
+    def cancel(self) -> None:
+        self.answer = False
+        self.port.unlisten(self)
+
+
+def question(noun: str, offered: Offer, wanted: int) -> str | None:
+    """A useful "which" question, or None when there is nothing to offer."""
+    return messages.ambiguous(noun, [w for w, _ in offered], wanted) if offered else None
 
 
 class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
@@ -84,6 +143,7 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
         self.candidates = grounding.candidates
         self.wanted = grounding.wanted or 1
         self.asking = ""
+        self.offered: Offer = []  # what the last question named, in order
         self.questions = 0  # questions asked for this reference
         self.dropped = False
 
@@ -105,7 +165,8 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
         self.ask()
 
     def ask(self) -> None:
-        text = question(self.grounding.noun, self.rt.kb, self.candidates, self.wanted)
+        self.offered = options(self.rt.kb, self.candidates, self.rt.hooks.get("arrange"))
+        text = question(self.grounding.noun, self.offered, self.wanted)
         if text is None:  # indistinguishable: any of them will do, and asking cannot help
             self.rt.say(
                 messages.look_alike(self.rt.kb[self.candidates[0]].describe(), len(self.candidates))
@@ -174,19 +235,21 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
         if isinstance(frame, f.Negative):
             self.cancel()
             return True
+        if isinstance(frame, f.Correction) and frame.step is not None:
+            frame = frame.step  # "no, the blue one"
         if not isinstance(frame, (f.ObjectFrame, f.SetFrame, f.Ref, f.Anaphora)):
             self.cancel()  # the person moved on to something else: drop the question
             return False
-        try:
-            keep = set(ground(frame, self.rt.kb).candidates)
-        except (TypeError, ValueError):
-            keep = set()
-        narrowed = tuple(c for c in self.candidates if c in keep)
-        if len(narrowed) == self.wanted:
+        narrowed = self.answer(frame)
+        if narrowed is not None and (
+            len(narrowed) == self.wanted or (narrowed and _takes_all(frame))
+        ):
             self.choose(narrowed)
             return True
-        if not narrowed:
-            self.rt.say(messages.no_match(str(frame), self.grounding.noun))
+        if narrowed is None:
+            pass  # refused, and said why
+        elif not narrowed:
+            self.rt.say(messages.no_match(frame_words(frame), self.grounding.noun))
         elif len(narrowed) < self.wanted:
             self.rt.say(messages.too_few(self.grounding.noun, len(narrowed), self.wanted))
         else:
@@ -195,7 +258,75 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
         self.ask()
         return True
 
+    def answer(self, frame: f.Frame) -> tuple[str, ...] | None:
+        """The candidates an answer picks (None when it is refused, with the reason said)."""
+        if not isinstance(frame, f.ObjectFrame):
+            return tuple(self.ground_among(frame, list(self.candidates)))
+        if _takes_all(frame):
+            n = frame.cardinality.n if frame.determiner == "both" else None
+            if n is not None and n != len(self.candidates):
+                there = len(self.candidates)
+                self.rt.say(messages.not_that_many(self.grounding.noun, there, n))
+                return None
+            return self.candidates
+        if frame.cardinality.kind == "any":  # "any of them": the robot may choose
+            return self.candidates[: self.wanted]
+        frame = self.as_property(frame)
+        picked = list(self.candidates)
+        positional = [a for a in frame.adjectives if self.position(a, picked) is not None]
+        described = replace(
+            frame, adjectives=tuple(a for a in frame.adjectives if a not in positional)
+        )
+        picked = self.ground_among(described, picked)
+        for word in positional:
+            picked = (self.position(word, picked) or [])[: self.wanted]
+        return tuple(picked)
+
+    def ground_among(self, frame: f.Frame, among: list[str]) -> list[str]:
+        try:
+            keep = set(ground(frame, self.rt.kb).candidates)
+        except (TypeError, ValueError):
+            keep = set()
+        return [c for c in among if c in keep]
+
+    def position(self, word: str, among: list[str]) -> list[str] | None:
+        """``among`` in the order a word picks them: by place in the question ("the first one",
+        "the last one") or in the world ("the left one", "the nearest one"); None if the word
+        says nothing about order."""
+        if word in ORDINALS:
+            if not -len(self.offered) <= ORDINALS[word] < len(self.offered):
+                return None
+            chosen = self.offered[ORDINALS[word]][1]
+            return [c for c in chosen if c in among] + [c for c in among if c not in chosen]
+        arrange = self.rt.hooks.get("arrange")
+        return arrange(word, among) if arrange is not None else None
+
+    def as_property(self, frame: f.ObjectFrame) -> f.ObjectFrame:
+        """A bare word that names no thing but a property of the candidates ("red") describes
+        them, as "the red one" would."""
+        kb = self.rt.kb
+        if frame.adjectives or frame.noun in kb.types or frame.noun in GENERIC_NOUNS:
+            return frame
+        things = [kb[c] for c in self.candidates]
+        if any(noun_matches(frame.noun, t, kb.types) for t in things):
+            return frame
+        if not any(has_property(kb, t, frame.noun) for t in things):
+            return frame
+        return f.ObjectFrame("one", (frame.noun,), "the", text=f"the {frame.noun} one")
+
     def cancel(self) -> None:
         self.asking = ""
         self.port.unlisten(self)
         self.dropped = True
+
+
+def _takes_all(frame: f.Frame) -> bool:
+    """ "both", "all of them": every candidate, however many the task wanted."""
+    return isinstance(frame, f.ObjectFrame) and (
+        frame.cardinality.kind == "all" or frame.determiner == "both"
+    )
+
+
+def frame_words(frame: f.Frame) -> str:
+    """An answer as the person said it ("None of them is the green one.")."""
+    return frame.text if isinstance(frame, f.ObjectFrame) and frame.text else phrase(frame)

@@ -125,6 +125,9 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             if len(grounding.chosen) > 1:
                 return self.one_call_each(index, grounding)
         ids = [g.chosen[0] for g in groundings]
+        acted_on = rt.hooks.get("acted_on")  # the dialogue follows what is acted on ("it")
+        if acted_on is not None:
+            acted_on(self, ids)
         broken = forbidden(rt, label, ids)
         if broken is not None:
             raise Expansion(messages.told_not_to(broken))

@@ -152,6 +152,10 @@ class KnowledgeBase:
             for key, value in thing.attributes.items()
         )
 
+    def stored_facts(self) -> set[Fact]:
+        """The facts that were asserted (told or set by the domain), not computed ones."""
+        return set(self._facts)
+
     def predicates(self) -> list[str]:
         return sorted({f[0] for f in self._facts} | set(self._computed))
 
