@@ -50,11 +50,17 @@ def dont_know_referent(word: str) -> str:
 
 
 def ambiguous(noun: str, options: Sequence[str], wanted: int = 1) -> str:
-    """ "I can see two balls: the red one or the green one?"."""
-    lead = f"I can see {count(len(options), noun)}"
+    """ "Which ball: the red one or the green one?"; options are phrases ("the red one", "the
+    kitchen")."""
     if wanted == 1:
-        return f"Which {noun}: {_or_list([f'the {o} one' for o in options])}?"
-    return f"{lead}; which {wanted} do you mean: {_or_list([f'the {o} one' for o in options])}?"
+        return f"Which {noun}: {_or_list(list(options))}?"
+    lead = f"I can see {count(len(options), noun)}"
+    return f"{lead}; which {wanted} do you mean: {_or_list(list(options))}?"
+
+
+def one(word: str) -> str:
+    """An option named by a property: "the red one"."""
+    return f"the {word} one"
 
 
 def ambiguous_plain(noun: str, n: int, wanted: int = 1) -> str:
@@ -259,7 +265,7 @@ def no_steps_to_correct(words: str) -> str:
 
 
 def step_before(new: str, failed: str) -> str:
-    return f"OK, I'll {new} before '{failed}'."
+    return f"OK, first '{new}', then '{failed}'."
 
 
 def ask_when_there(words: str) -> str:

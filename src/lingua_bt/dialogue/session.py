@@ -274,10 +274,11 @@ class Session:
             assert result.error is not None
             self.say(result.error.message)
             return
-        self.respond(resolve_other(result.frame, self.current_topic(), self.domain.kb))
+        self.respond(result.frame)
 
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
+        frame = resolve_other(frame, self.current_topic(), self.domain.kb)
         if isinstance(frame, f.Question):
             self.say(explain.answer(frame, self))
             return

@@ -18,6 +18,7 @@ the person's next frame to the innermost listener between ticks, never during on
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from typing import Protocol
@@ -38,7 +39,7 @@ from lingua_bt.world.grounding import (
     has_property,
     noun_matches,
 )
-from lingua_bt.world.kb import KnowledgeBase
+from lingua_bt.world.kb import KnowledgeBase, Thing
 
 
 class Listener(Protocol):
@@ -83,23 +84,35 @@ Offer = list[tuple[str, tuple[str, ...]]]  # what a question names: a word, the 
 def options(
     kb: KnowledgeBase, candidates: tuple[str, ...], arrange: Arrange | None = None
 ) -> Offer:
-    """What a "which" question offers, in order (empty when the candidates cannot be told
-    apart): one word per candidate, else the kinds, else, for things that look alike, where
-    they are (when the world knows left from right)."""
+    """What a "which" question offers, in order, as phrases and the candidates each stands for
+    (empty when the candidates cannot be told apart): one property per candidate ("the red
+    one"), else the names of named things ("the kitchen"), else the kinds, else, for things that
+    look alike, where they are (when the world knows left from right)."""
     words = distinguishing(kb, candidates)
     if words is not None:
-        return [(w, (c,)) for w, c in zip(words, candidates, strict=True)]
+        return [(messages.one(w), (c,)) for w, c in zip(words, candidates, strict=True)]
+    names = [_name(kb[c]) for c in candidates]
+    if all(names) and len(set(names)) == len(names):  # named things: "the kitchen or the hall"
+        return [(f"the {n}", (c,)) for n, c in zip(names, candidates, strict=True)]
     kinds: dict[str, list[str]] = {}
     for c in candidates:
         kinds.setdefault(kb[c].describe().rsplit(" ", 1)[0], []).append(c)
     if len(kinds) > 1:  # some differ: offer the kinds ("the red ones or the blue one")
-        return [(k, tuple(ids)) for k, ids in sorted(kinds.items())]
+        return [(messages.one(k), tuple(ids)) for k, ids in sorted(kinds.items())]
     if arrange is not None and len(candidates) in (2, 3):
         sides = ["left", "right"] if len(candidates) == 2 else ["left", "middle", "right"]
         picked = [(arrange(w, candidates) or [""])[0] for w in sides]
         if all(picked) and len(set(picked)) == len(sides):
-            return [(w, (c,)) for w, c in zip(sides, picked, strict=True)]
+            return [(messages.one(w), (c,)) for w, c in zip(sides, picked, strict=True)]
     return []
+
+
+def _name(thing: Thing) -> str:
+    """The name a person gave a thing ("kitchen", "living room"), if it has one: its id is then
+    neither its type nor a generated ``<type>_<n>``."""
+    if thing.id == thing.type or re.fullmatch(rf"{re.escape(thing.type)}_\d+", thing.id):
+        return ""
+    return thing.names[0] if thing.names else thing.id.replace("_", " ")
 
 
 class YesNo:
