@@ -5,6 +5,10 @@
 
 A module may import its own package and any package of a lower layer, never a higher one; the
 language stage knows nothing of py_trees; nothing imports ``interfaces``.
+
+Inside ``language`` the stages are layered the same way:
+
+    data, config < lexicon < syntax < semantics < interpretation < parser
 """
 
 from __future__ import annotations
@@ -29,6 +33,18 @@ LAYERS = {
     "bench": 8,
     "interfaces": 9,
     "examples": 0,
+}
+
+
+# The stages of the language package (``language/<stage>/`` or ``language/<stage>.py``).
+LANGUAGE_LAYERS = {
+    "data": 0,
+    "config": 0,
+    "lexicon": 1,
+    "syntax": 2,
+    "semantics": 3,
+    "interpretation": 4,
+    "parser": 5,
 }
 
 
@@ -80,3 +96,52 @@ def test_language_knows_nothing_of_py_trees() -> None:
     for name, path in modules():
         if name in ("frames", "language", "world", "memory", "planning"):
             assert not any(i.startswith("py_trees") for i in imports(path)), path
+
+
+def stage(module: str) -> str | None:
+    """The language stage a dotted module name belongs to (None outside ``language``)."""
+    bits = module.split(".")
+    if bits[:2] != ["lingua_bt", "language"] or len(bits) < 3:
+        return None
+    return bits[2]
+
+
+def test_every_language_module_has_a_stage() -> None:
+    found = set()
+    for path in sorted((PACKAGE / "language").rglob("*.py")):
+        rel = path.relative_to(PACKAGE / "language")
+        if rel.parts != ("__init__.py",):
+            found.add(rel.parts[0].removesuffix(".py"))
+    assert found <= set(LANGUAGE_LAYERS), found - set(LANGUAGE_LAYERS)
+
+
+def test_language_stages_point_one_way() -> None:
+    bad = []
+    for path in sorted((PACKAGE / "language").rglob("*.py")):
+        rel = path.relative_to(PACKAGE / "language")
+        if rel.parts == ("__init__.py",):
+            continue
+        own = rel.parts[0].removesuffix(".py")
+        for imported in imports(path):
+            other = stage(imported)
+            if other is None or other == own:
+                continue
+            if other not in LANGUAGE_LAYERS:
+                bad.append(f"language/{rel} imports unknown stage {imported}")
+            elif LANGUAGE_LAYERS[other] >= LANGUAGE_LAYERS[own]:
+                bad.append(f"language/{rel} ({own}) imports {imported}")
+    assert not bad, "\n".join(bad)
+
+
+def test_nothing_outside_language_reaches_into_its_internals() -> None:
+    """Other packages use the parser, the lexicon and the configuration, not the stages' insides."""
+    public = {"parser", "config", "lexicon"}
+    bad = []
+    for name, path in modules():
+        if name == "language":
+            continue
+        for imported in imports(path):
+            other = stage(imported)
+            if other is not None and other not in public:
+                bad.append(f"{path.relative_to(PACKAGE)} imports {imported}")
+    assert not bad, "\n".join(bad)

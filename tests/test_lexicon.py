@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from lingua_bt.language.lexicon import Lexicon, Reading, default_lexicon
+from lingua_bt.language.lexicon.wordnet import Lexicon, Reading, default_lexicon
 
 REPO = Path(__file__).resolve().parents[1]
 GENERATOR = REPO / "tools" / "gen_lexicon.py"

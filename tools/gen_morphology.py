@@ -13,7 +13,7 @@ candidate that matches no tag gets the tag its ending suggests, a Morphy candida
 match.
 
 The generator stores only the words where this analysis differs from the run-time regular
-rules (``lingua_bt.language.morphology``), over every word either side could say anything
+rules (``lingua_bt.language.lexicon.morphology``), over every word either side could say anything
 about (:meth:`Reference.surface_words`), and the lemmas whose preferred inflection is not
 the regular one.
 """
@@ -24,7 +24,7 @@ from collections.abc import Iterator
 
 from lemminflect import Lemmatizer, getAllLemmas, getInflection
 
-from lingua_bt.language.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
+from lingua_bt.language.lexicon.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
 
 _UPOS = {"NOUN": "n", "VERB": "v", "AUX": "v", "ADJ": "a", "ADV": "r"}
 # Morphy's detachment rules (WordNet morphy(7WN)): (suffix, replacement).

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from lingua_bt.language.inflect import plural
+from lingua_bt.language.lexicon.inflect import plural
 
 
 def _a(noun: str) -> str:

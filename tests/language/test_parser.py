@@ -463,7 +463,7 @@ def test_to_dict_shape() -> None:
 
 
 def test_parser_instance_with_explicit_lexicon() -> None:
-    from lingua_bt.language.lexicon import default_lexicon
+    from lingua_bt.language.lexicon.wordnet import default_lexicon
 
     p = Parser(default_lexicon())
     assert p.parse("pick up the block").ok

@@ -15,7 +15,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.language.inflect import gerund
+from lingua_bt.language.lexicon.inflect import gerund
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.conditions import SENSING_VERBS, evaluate
 from lingua_bt.trees.control import Trigger

@@ -30,15 +30,15 @@ from lark import Lark
 
 from lingua_bt import frames as F
 from lingua_bt.errors import LinguaError, UnknownWord, Unparseable
-from lingua_bt.language.build import Builder
-from lingua_bt.language.drafts import NP, NPList
-from lingua_bt.language.lexicon import Lexicon, default_lexicon
-from lingua_bt.language.questions import inverted
-from lingua_bt.language.search import LatticeParser
-from lingua_bt.language.semantics import Semantics
-from lingua_bt.language.tagging import Alt, tag
-from lingua_bt.language.tokens import Token, tokenize
-from lingua_bt.language.wordclass import prepare
+from lingua_bt.language.interpretation.builder import Builder
+from lingua_bt.language.interpretation.questions import inverted
+from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
+from lingua_bt.language.semantics.drafts import NP, NPList
+from lingua_bt.language.semantics.transformer import Semantics
+from lingua_bt.language.syntax.prepare import prepare
+from lingua_bt.language.syntax.search import LatticeParser
+from lingua_bt.language.syntax.tagging import Alt, tag
+from lingua_bt.language.syntax.tokens import Token, tokenize
 
 SCORER_WEIGHT = 10.0
 FRAGMENT_PENALTY = 3.0
@@ -130,7 +130,7 @@ class ParseContext:
 
 @lru_cache(maxsize=1)
 def _grammar() -> Lark:
-    text = files("lingua_bt.language").joinpath("grammar.lark").read_text("utf-8")
+    text = files("lingua_bt.language.syntax").joinpath("grammar.lark").read_text("utf-8")
     return Lark(text, parser="lalr", lexer="basic", start="start", cache=True)
 
 

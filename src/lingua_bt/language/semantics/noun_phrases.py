@@ -15,11 +15,11 @@ from typing import Any
 
 from lark import Token
 
-from lingua_bt.language.conditions import _end, _pos
-from lingua_bt.language.drafts import NP, PP, NPList, Pred
-from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.tagging import Alt
-from lingua_bt.language.wordclass import closed_class
+from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.conditions import _end, _pos
+from lingua_bt.language.semantics.drafts import NP, PP, NPList, Pred
+from lingua_bt.language.syntax.tagging import Alt
 
 
 class NounPhraseRules:

@@ -17,8 +17,9 @@ from typing import Any
 
 from lark import Token, Transformer
 
-from lingua_bt.language.conditions import ConditionRules, _end, _pos
-from lingua_bt.language.drafts import (
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.conditions import ConditionRules, _end, _pos
+from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
     Cond,
@@ -33,10 +34,9 @@ from lingua_bt.language.drafts import (
     TaskD,
     span_of,
 )
-from lingua_bt.language.gapping import ungap
-from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.np_rules import NounPhraseRules, _int
-from lingua_bt.language.tagging import Alt
+from lingua_bt.language.semantics.gapping import ungap
+from lingua_bt.language.semantics.noun_phrases import NounPhraseRules, _int
+from lingua_bt.language.syntax.tagging import Alt
 
 
 class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import copy
 from typing import Any
 
-from lingua_bt.language.drafts import NP, Control, NPList, Seq, TaskD
+from lingua_bt.language.semantics.drafts import NP, Control, NPList, Seq, TaskD
 
 
 def ungap(gap: Any, before: Any) -> Any:

@@ -31,7 +31,7 @@ from typing import Any
 from lark import Lark, Token, Tree
 from lark.parsers.lalr_analysis import Shift
 
-from lingua_bt.language.tagging import Alt
+from lingua_bt.language.syntax.tagging import Alt
 
 GLUE_COST = 1.6
 # Give up when no reading has got further into the sentence for this many expansions and no parse

@@ -19,9 +19,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lingua_bt import frames as F
-from lingua_bt.language.drafts import Seq, TaskD
-from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.wordclass import closed_class
+from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.drafts import Seq, TaskD
 
 PARTITIVES = frozenset({"some", "any"})
 # A verb's PP objects that are not places things were put in.

@@ -29,9 +29,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from itertools import product
 
-from lingua_bt.language.drafts import NP, PP, NPList, TaskD
-from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.wordclass import closed_class
+from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.drafts import NP, PP, NPList, TaskD
 
 MAX_CHAIN = 3
 _SOURCE_OR_GOAL = frozenset({"to", "from", "out_of", "off", "off_of", "for"})

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from lingua_bt.language.lexicon import default_lexicon
+from lingua_bt.language.lexicon.wordnet import default_lexicon
 
 
 @lru_cache(maxsize=4096)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from lingua_bt.language.lexicon import Lexicon
+from lingua_bt.language.lexicon.wordnet import Lexicon
 
 
 def noun_compound(i: int, words: list[str], lexicon: Lexicon) -> tuple[int, str, str] | None:

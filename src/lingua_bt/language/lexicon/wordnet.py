@@ -45,7 +45,7 @@ from functools import lru_cache
 from importlib.resources import files
 from pathlib import Path
 
-from lingua_bt.language.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
+from lingua_bt.language.lexicon.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
 
 POS_NAMES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
 _POS_CODES = {name: code for code, name in POS_NAMES.items()}

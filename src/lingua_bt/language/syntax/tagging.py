@@ -7,7 +7,7 @@ normalised value the semantics needs (lemma, canonical preposition, number, card
 (lower = likelier). The parser's search walks the lattice best-first, so tagging never commits to a
 reading; it only orders them.
 
-Sources, in this order: hand-written closed-class words (``wordclass.py`` over
+Sources, in this order: hand-written closed-class words (``lexicon/closed_class.py`` over
 ``data/closed_class.yaml``), then the WordNet lexicon's open-class readings, then a noun fallback
 for unknown words (costly: a name like "xbox" is only accepted where the grammar wants a noun).
 Costs come from the lexicon's weights plus contextual preferences that need only the neighbouring
@@ -21,17 +21,18 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from lingua_bt.language.compounds import compound_over_rare_verb, noun_compound
-from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.tokens import Token
-from lingua_bt.language.wordclass import (
+from lingua_bt.language.lexicon.closed_class import (
     ALSO_OPEN,
     BE_AFTER,
     BREAK_WORDS,
     ClosedClass,
+    closed_class,
+)
+from lingua_bt.language.lexicon.compounds import compound_over_rare_verb, noun_compound
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.syntax.context import (
     awaits_event,
     clause_verb_before,
-    closed_class,
     distance_before_place,
     duration_ahead,
     duration_bound,
@@ -44,6 +45,7 @@ from lingua_bt.language.wordclass import (
     verb_before,
     vocative,
 )
+from lingua_bt.language.syntax.tokens import Token
 
 UNKNOWN_NOUN_COST = 2.5
 FALLBACK_NOUN_COST = 3.5

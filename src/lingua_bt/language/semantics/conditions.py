@@ -16,8 +16,8 @@ from typing import Any
 
 from lark import Token
 
-from lingua_bt.language.drafts import NP, Cond, Pred, TaskD
-from lingua_bt.language.tagging import Alt
+from lingua_bt.language.semantics.drafts import NP, Cond, Pred, TaskD
+from lingua_bt.language.syntax.tagging import Alt
 
 
 class ConditionRules:

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lingua_bt import frames as F
-from lingua_bt.language.anaphora import (
+from lingua_bt.language.interpretation.anaphora import (
     PARTITIVES,
     Mention,
     both,
@@ -26,8 +26,10 @@ from lingua_bt.language.anaphora import (
     resolved,
     share_objects,
 )
-from lingua_bt.language.attachment import VERB, Attachment, candidates, flatten
-from lingua_bt.language.drafts import (
+from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
+from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
     Cond,
@@ -40,8 +42,6 @@ from lingua_bt.language.drafts import (
     StatementD,
     TaskD,
 )
-from lingua_bt.language.lexicon import Lexicon
-from lingua_bt.language.wordclass import closed_class
 
 BARE_NOUN_VERB_PENALTY = 1.5
 GOAL_MISSING_PENALTY = 1.0

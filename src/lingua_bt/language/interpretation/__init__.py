@@ -1,0 +1,2 @@
+"""Frames from drafts: attachment of prepositional phrases, anaphora and ellipsis, conditions and
+control structures (``builder``), and yes/no questions by undoing inversion (``questions``)."""

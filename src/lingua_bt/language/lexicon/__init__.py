@@ -1,0 +1,3 @@
+"""The vocabulary: WordNet-generated open-class words (``wordnet``) with their morphology and
+inflection, multi-word nouns (``compounds``) and the hand-written closed-class words
+(``closed_class``)."""
