@@ -62,5 +62,11 @@ class MethodFileError(LinguaError):
     kind = "MethodFile"
 
 
+class ConfigError(LinguaError):
+    """A configuration that does not validate (names the file or ``--set`` and the field)."""
+
+    kind = "Config"
+
+
 class UsageError(LinguaError):
     kind = "Usage"

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from lingua_bt.errors import LinguaError
-from lingua_bt.language.parser import ParseContext, ParseResult, parse
+from lingua_bt.language.parser import ParseContext, Parser, ParseResult, default_parser
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.render import notation
 
@@ -20,9 +20,11 @@ def tree_notation(result: ParseResult) -> str | None:
         return None
 
 
-def parse_json(text: str, context: ParseContext | None = None) -> dict[str, Any]:
-    """One ``frames.md`` output object for an utterance."""
-    result = parse(text, context)
+def parse_json(
+    text: str, context: ParseContext | None = None, parser: Parser | None = None
+) -> dict[str, Any]:
+    """One ``frames.md`` output object for an utterance (with the default parser unless given)."""
+    result = (parser or default_parser()).parse(text, context)
     out = result.to_dict()
     out["tree"] = tree_notation(result)
     return out

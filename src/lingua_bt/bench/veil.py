@@ -20,6 +20,7 @@ import random
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -30,7 +31,7 @@ from rich.progress import Progress
 from lingua_bt.bench import veil_report as report
 from lingua_bt.bench.veil_report import OUTCOMES
 from lingua_bt.errors import UsageError
-from lingua_bt.language.parser import parse
+from lingua_bt.language.parser import Parser, default_parser
 from lingua_bt.pipeline import tree_notation
 
 
@@ -99,9 +100,9 @@ def load_gold(name: str = GOLD) -> list[dict]:  # type: ignore[type-arg]
     return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line]
 
 
-def run_one(sentence: Sentence) -> Result:
+def run_one(sentence: Sentence, parser: Parser) -> Result:
     start = time.perf_counter()
-    result = parse(sentence.text)
+    result = parser.parse(sentence.text)
     tree = tree_notation(result)
     total = (time.perf_counter() - start) * 1000
     outcome = "tree" if tree else "parse only" if result.frame is not None else "failed"
@@ -127,19 +128,31 @@ def cold_start_seconds() -> float:
     return time.perf_counter() - start
 
 
-def run(console: Console, data: Path | None, out: Path, limit: int | None, seed: int) -> int:
+def run(
+    console: Console,
+    data: Path | None,
+    out: Path,
+    limit: int | None,
+    seed: int,
+    parser: Parser | None = None,
+    overrides: Sequence[str] = (),
+) -> int:
+    """The benchmark, with ``parser`` (the default one unless given: ``--set`` builds one)."""
+    parser = parser or default_parser()
     corpus = load_corpus(data or default_data_dir())
     if limit:
         corpus = random.Random(seed).sample(corpus, min(limit, len(corpus)))
-    parse("warm up the parser")  # cold start is measured separately, in a fresh process
+    if overrides:
+        console.print(f"Settings changed: {', '.join(overrides)}", markup=False)
+    parser.parse("warm up the parser")  # cold start is measured separately, in a fresh process
     results: list[Result] = []
     with Progress(console=console, transient=True) as progress:
         job = progress.add_task("VEIL-500", total=len(corpus))
         for sentence in corpus:
-            results.append(run_one(sentence))
+            results.append(run_one(sentence, parser))
             progress.advance(job)
-    gold = gold_accuracy(load_gold())
-    held_out = gold_accuracy(load_gold(HELD_OUT))
+    gold = gold_accuracy(load_gold(), parser)
+    held_out = gold_accuracy(load_gold(HELD_OUT), parser)
     cold = cold_start_seconds()
     out.mkdir(parents=True, exist_ok=True)
     report.write_sentences(out / "veil_sentences.csv", results)
@@ -162,11 +175,11 @@ def run(console: Console, data: Path | None, out: Path, limit: int | None, seed:
     return 0
 
 
-def gold_accuracy(gold: list[dict]) -> dict[str, object]:  # type: ignore[type-arg]
+def gold_accuracy(gold: list[dict], parser: Parser) -> dict[str, object]:  # type: ignore[type-arg]
     annotated = [g for g in gold if g.get("tree")]
     wrong = []
     for g in annotated:
-        got = tree_notation(parse(g["sentence"]))
+        got = tree_notation(parser.parse(g["sentence"]))
         if got != g["tree"]:
             wrong.append({"sentence": g["sentence"], "gold": g["tree"], "got": got})
     right = len(annotated) - len(wrong)

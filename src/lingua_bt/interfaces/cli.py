@@ -12,6 +12,7 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 
@@ -19,12 +20,38 @@ from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
 from lingua_bt.interfaces.transcript import print_line
 
+if TYPE_CHECKING:
+    from lingua_bt.language.parser import Parser
+
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # type: ignore[override]
         raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+def settings(cmd: argparse.ArgumentParser) -> None:
+    """``--set``: change a parser setting for this run (language/data/costs.yaml and
+    closed_class.yaml list them)."""
+    cmd.add_argument(
+        "--set",
+        metavar="NAME=VALUE",
+        action="append",
+        default=[],
+        help="change a parser setting for this run, e.g. costs.fragment_penalty=0 "
+        "(repeatable; the names are in lingua_bt/language/data/costs.yaml)",
+    )
+
+
+def language_parser(overrides: Sequence[str]) -> Parser | None:
+    """A parser with the ``--set`` overrides (None: the default parser)."""
+    if not overrides:
+        return None
+    from lingua_bt.language.config import load_config
+    from lingua_bt.language.parser import Parser
+
+    return Parser(config=load_config(overrides))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -35,6 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     parse = sub.add_parser("parse", help="parse an instruction and print its tree")
     parse.add_argument("text", nargs="*", help="the instruction")
     parse.add_argument("--json", action="store_true", help="print the frame as JSON")
+    settings(parse)
     parse.add_argument(
         "--jsonl",
         metavar="FILE",
@@ -105,6 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    settings(veil)
     from lingua_bt.interfaces import methods_cli
 
     methods_cli.add_parser(sub)
@@ -128,14 +157,16 @@ def main(argv: Sequence[str] | None = None) -> int:
 def cmd_parse(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.pipeline import parse_json
 
+    parser = language_parser(args.set)
     if args.jsonl:
         source = sys.stdin if args.jsonl == "-" else _open(args.jsonl)
         for line in source:
-            print(json.dumps(parse_json(line.rstrip("\n")), ensure_ascii=False), flush=False)
+            out = parse_json(line.rstrip("\n"), parser=parser)
+            print(json.dumps(out, ensure_ascii=False), flush=False)
         return EXIT_OK
     if not args.text:
         raise UsageError('lingua parse: give an instruction, e.g. lingua parse "pick up the block"')
-    out = parse_json(" ".join(args.text))
+    out = parse_json(" ".join(args.text), parser=parser)
     if args.json:
         print(json.dumps(out, ensure_ascii=False))
     elif out["ok"]:
@@ -254,7 +285,8 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from lingua_bt.bench import veil
 
         data = Path(args.data) if args.data else None
-        return veil.run(console, data, Path(args.out), args.limit, args.seed)
+        parser = language_parser(args.set)
+        return veil.run(console, data, Path(args.out), args.limit, args.seed, parser, args.set)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 

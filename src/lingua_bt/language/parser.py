@@ -23,69 +23,23 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib.resources import files
 from typing import Any, Protocol
-
-from lark import Lark
 
 from lingua_bt import frames as F
 from lingua_bt.errors import LinguaError, UnknownWord, Unparseable
+from lingua_bt.language.config import LanguageConfig, default_config
 from lingua_bt.language.interpretation.builder import Builder
 from lingua_bt.language.interpretation.questions import inverted
+from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
 from lingua_bt.language.semantics.drafts import NP, NPList
 from lingua_bt.language.semantics.transformer import Semantics
 from lingua_bt.language.syntax.prepare import prepare
-from lingua_bt.language.syntax.search import LatticeParser
-from lingua_bt.language.syntax.tagging import Alt, tag
+from lingua_bt.language.syntax.search import LatticeParser, grammar
+from lingua_bt.language.syntax.tagging import Alt, Tagger
 from lingua_bt.language.syntax.tokens import Token, tokenize
 
-SCORER_WEIGHT = 10.0
-FRAGMENT_PENALTY = 3.0
-ELLIPSIS_PENALTY = 0.5  # across parses: prefer a reading that does not assume an unsaid object
-MAX_SCORER_CALLS = 40
 _DIALOGUE = (F.Affirmative, F.Negative, F.Terminal, F.Cancel)
-_QUESTION_WORDS = {
-    "what",
-    "where",
-    "which",
-    "who",
-    "why",
-    "how",
-    "can",
-    "could",
-    "is",
-    "are",
-    "do",
-    "does",
-    "will",
-    "would",
-    "should",
-    "did",
-    "whose",
-    "when",
-}
-_NO_GLUE_BEFORE = {
-    "AND",
-    "COMMA",
-    "THEN",
-    "OR",
-    "ELSE",
-    "TOV",
-    "IF",
-    "WHEN",
-    "WHENEVER",
-    "UNTIL",
-    "WHILE",
-    "UNLESS",
-    "NOT",
-    "NEVER",
-    "DO",
-    "KEEP",
-    "BEGIN",
-    "FOREVER",
-    "STOP",
-}
 
 
 @dataclass(frozen=True)
@@ -128,18 +82,17 @@ class ParseContext:
     scorer: AttachmentScorer | None = None
 
 
-@lru_cache(maxsize=1)
-def _grammar() -> Lark:
-    text = files("lingua_bt.language.syntax").joinpath("grammar.lark").read_text("utf-8")
-    return Lark(text, parser="lalr", lexer="basic", start="start", cache=True)
-
-
 class Parser:
     """Parses English instructions into frames (see the module docstring)."""
 
-    def __init__(self, lexicon: Lexicon | None = None) -> None:
+    def __init__(
+        self, lexicon: Lexicon | None = None, config: LanguageConfig | None = None
+    ) -> None:
         self.lexicon = lexicon or default_lexicon()
-        self._search = LatticeParser(_grammar())
+        self.config = config or default_config()
+        self.closed = ClosedClass.index(self.config.words)
+        self._tagger = Tagger(self.lexicon, self.closed, self.config.costs)
+        self._search = LatticeParser(grammar(), self.config.costs, self.config.limits)
 
     def parse(self, text: str, context: ParseContext | None = None) -> ParseResult:
         """Parse one utterance; never raises."""
@@ -166,28 +119,38 @@ class Parser:
             return None
 
     def _parse(self, text: str, context: ParseContext, questions: bool = True) -> F.Frame:
-        tokens = prepare(tokenize(text), self.lexicon)
+        tokens = prepare(tokenize(text), self.lexicon, self.closed)
         if not any(t.text[0].isalnum() for t in tokens):
             raise Unparseable("I did not hear any words.", None)
         words = [t.text for t in tokens]
-        question = inverted(words, lambda t: self._declarative(t, context)) if questions else None
+        question = (
+            inverted(
+                words,
+                lambda t: self._declarative(t, context),
+                self.config.words,
+                self.config.limits.question_words,
+            )
+            if questions
+            else None
+        )
         if question is not None:
             return question
-        lattice = tag(tokens, self.lexicon)
-        outcome = self._search.search(lattice, glue_before=_glue_positions(lattice))
+        lattice = self._tagger.tag(tokens)
+        outcome = self._search.search(lattice)
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)
+        costs = self.config.costs
         readings: list[tuple[float, Any, F.Frame, Builder]] = []
         for parse in outcome.parses:
-            draft = Semantics(lattice, words, self.lexicon).transform(parse.tree)
-            builder = Builder(self.lexicon, words, context.topic)
+            draft = self._semantics(lattice, words).transform(parse.tree)
+            builder = self._builder(words, context)
             frame = builder.build(draft)
-            score = -parse.cost - ELLIPSIS_PENALTY * _ellipses(frame) - builder.penalty
+            score = -parse.cost - costs.ellipsis_penalty * _ellipses(frame) - builder.penalty
             if isinstance(draft, (NP, NPList)):
-                score -= FRAGMENT_PENALTY
+                score -= costs.fragment_penalty
             readings.append((score, parse.tree, frame, builder))
         if context.scorer is not None:
-            readings = _scored(readings, context.scorer)
+            readings = _scored(readings, context.scorer, costs.scorer_weight)
         best = max(readings, key=lambda r: r[0])
         if isinstance(best[2], _DIALOGUE):
             return best[2]
@@ -206,29 +169,40 @@ class Parser:
     ) -> F.Frame:
         """Coordinate ascent over each clause's attachment candidates, judged by the scorer."""
         assert context.scorer is not None
+        weight = self.config.costs.scorer_weight
         _, tree, frame, builder = best
         choices: dict[int, int] = {}
-        current = context.scorer(frame) * SCORER_WEIGHT + _default(builder, choices)
+        current = context.scorer(frame) * weight + _default(builder, choices)
         calls = 0
         for clause, options in sorted(builder.options.items()):
             for k in range(1, len(options)):
-                if calls >= MAX_SCORER_CALLS:
+                if calls >= self.config.limits.max_scorer_calls:
                     return frame
                 trial = {**choices, clause: k}
-                b = Builder(self.lexicon, words, context.topic, choices=trial)
-                f = b.build(Semantics(lattice, words, self.lexicon).transform(tree))
+                b = self._builder(words, context, trial)
+                f = b.build(self._semantics(lattice, words).transform(tree))
                 calls += 1
-                s = context.scorer(f) * SCORER_WEIGHT + _default(b, trial)
+                s = context.scorer(f) * weight + _default(b, trial)
                 if s > current:
                     current, frame, choices = s, f, trial
         return frame
+
+    def _semantics(self, lattice: list[list[Alt]], words: list[str]) -> Semantics:
+        return Semantics(lattice, words, self.lexicon, self.closed)
+
+    def _builder(
+        self, words: list[str], context: ParseContext, choices: dict[int, int] | None = None
+    ) -> Builder:
+        return Builder(
+            self.lexicon, self.closed, self.config, words, context.topic, choices=choices or {}
+        )
 
     def _fallback(
         self, text: str, tokens: list[Token], lattice: list[list[Alt]], furthest: int
     ) -> F.Frame:
         """No parse: a question we cannot analyse, an unknown word, or a syntax error."""
         words = [t.text for t in tokens]
-        if (words and words[-1] == "?") or words[0] in _QUESTION_WORDS:
+        if (words and words[-1] == "?") or words[0] in self.config.words.question_words:
             return F.Question("other", None, " ".join(words))
         for i, alts in enumerate(lattice):
             if i <= furthest + 1 and alts and all(a.unknown for a in alts):
@@ -252,7 +226,7 @@ class Parser:
 
 
 def _scored(
-    readings: list[tuple[float, Any, F.Frame, Builder]], scorer: AttachmentScorer
+    readings: list[tuple[float, Any, F.Frame, Builder]], scorer: AttachmentScorer, weight: float
 ) -> list[tuple[float, Any, F.Frame, Builder]]:
     """Add the world scorer's opinion to each reading.
 
@@ -263,7 +237,7 @@ def _scored(
     terms = [0.0 if isinstance(r[2], _DIALOGUE) else scorer(r[2]) for r in readings]
     top = max(terms)
     return [
-        (r[0] + SCORER_WEIGHT * (top if isinstance(r[2], _DIALOGUE) else t), *r[1:])
+        (r[0] + weight * (top if isinstance(r[2], _DIALOGUE) else t), *r[1:])
         for r, t in zip(readings, terms, strict=True)
     ]
 
@@ -276,17 +250,6 @@ def _default(builder: Builder, choices: dict[int, int]) -> float:
 
 def _ellipses(frame: F.Frame) -> int:
     return sum(1 for f in F.walk(frame) if isinstance(f, F.Anaphora) and f.word == "")
-
-
-def _glue_positions(lattice: list[list[Alt]]) -> set[int]:
-    """Where a missing conjunction may be assumed: before a word that can be a verb."""
-    out: set[int] = set()
-    for i in range(1, len(lattice)):
-        if any(a.term == "VERB" for a in lattice[i]) and not any(
-            a.term in _NO_GLUE_BEFORE for a in lattice[i - 1]
-        ):
-            out.add(i)
-    return out
 
 
 def _check_fragment(draft: NP | NPList, tokens: list[Token]) -> None:

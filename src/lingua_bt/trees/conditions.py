@@ -16,13 +16,14 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.frames import Assertion, Frame, Not, Task
+from lingua_bt.language.config import default_config
 from lingua_bt.memory.method import Condition
 from lingua_bt.trees.naming import arg_text
 from lingua_bt.trees.runtime import UsesRuntime
 from lingua_bt.world.grounding import PREPOSITIONS, ground, has_property
 from lingua_bt.world.kb import KnowledgeBase
 
-SENSING_VERBS = {"see", "notice", "detect", "spot", "find", "observe", "sense", "perceive"}
+SENSING_VERBS = default_config().words.sensing_verbs  # one list with the parser's
 
 
 @dataclass(frozen=True)

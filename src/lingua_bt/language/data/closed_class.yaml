@@ -285,7 +285,7 @@ clause_separators: [";"]
 # Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
 fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
           "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
-          "i want you to", "i would like you to", "you should", "you need to", "you must", "try to",
+          "i want you to", "i would like you to", "you need to", "you must", "try to",
           "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",
           "all the way", "right away", "by yourself", "neatly", "evenly", "properly",
@@ -315,7 +315,7 @@ amount_words: [cup, cups, bag, bags, bottle, bottles, can, cans, box, boxes, bow
                slice, slices, pack, packs, packet, packets, carton, cartons, plate, plates, pot, pots,
                bunch, handful, pinch, dash, drop, drops, amount, bit, lot, lots, pair, pairs, couple,
                tablespoon, teaspoon, spoon, kettle, pitcher, serving, servings, portion, portions,
-               container, containers, bucket, tub, loaf, stack, pile, sack, case, cup-full, bit,
+               container, containers, bucket, tub, loaf, stack, pile, sack, case, cup-full,
                ounce, ounces, liter, liters, litre, gallon, quart, pint, quantity, half, third, thirds,
                quarter, kind, sort, type, package, packages]
 quantifier_words: [all, some, any, each, both, none, most, one, two, three, four, five, rest, few, many,
@@ -365,7 +365,7 @@ pp_verbs: [put, place, pour, move, bring, take, set, add, transfer, drop, dump, 
            scoop, sprinkle, spread, squeeze, drizzle, rinse, wash, mix, stir, heat, cook, boil, microwave,
            hang, plug, connect, attach, remove, get, turn, switch, wipe, clean, cover, top, walk, go, come,
            replace, keep, leave, store, organize, organise, gather, collect, fetch, grab, pick, discard,
-           dispose, open, close, change, set, hook, line, seat, shift, relocate, drag, rotate, face, look]
+           dispose, open, close, change, hook, line, seat, shift, relocate, drag, rotate, face, look]
 # Bounds before a duration ("for no more than 3 minutes"): the duration is kept, the bound dropped.
 duration_bounds: ["no more than", "not more than", "no longer than", "at most", "at least", "up to",
                   "less than", "more than", "about", "around", "roughly", "approximately"]
@@ -396,5 +396,43 @@ directional_prepositions: [to, in, into, "on", onto, next_to, close_to, in_front
 with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, replace, rinse, scrub, feed,
              garnish, sprinkle, open, cut, hit, tie, wrap, combine, pair, load, stuff, decorate,
              connect, hook, link, sync, match, set]
-# Sensing verbs: a clause with one of these can be a condition ("you see a block").
-sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe]
+# Sensing verbs: a clause with one of these can be a condition ("you see a block"), "do you ... ?"
+# with one is a yes/no question ("do you hear a bell?"), a bare one keeps no object ("look and see"),
+# and the trees test one against the world (trees/conditions.py). The one list for all of them.
+sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe, sense, perceive]
+
+# ---- word lists of the tagger, the builder and the question reader ------------------------------
+# Words after which a clause may start (a fused phrasal verb is split only there).
+break_words: [",", and, then, or, ";", "."]
+# "'s" after these is "is", not a genitive.
+be_after: [it, that, there, what, here, where, who, he, she, this, which]
+# Closed-class words that are also ordinary words and keep their lexicon readings.
+also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, stop, try,
+            cancel, right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
+            while, wrong, set, can, have, has, does, do, using, rest, more, other, few, half, first,
+            next, last, lastly]
+# Particles and prepositions that can also be adjectives ("the off button", "the tv is off").
+adjective_particles: ["on", "off", out, down, up, inside, outside, over]
+# Prepositions that also stand alone as adverbs of place ("the ice cream inside").
+locative_adverbs: [inside, outside, underneath, beneath, below, above, behind, near]
+# "go get the cup": a serial verb before another verb, with no destination, is no task of its own.
+serial_verbs: [go, come]
+# Free relatives name a person by what they do: "give it to whoever wants it" (a person who ...).
+free_relatives: [whoever, whomever, whosoever]
+# An utterance starting with one of these (or ending in "?") that does not parse is a question.
+question_words: [what, where, which, who, why, how, can, could, is, are, do, does, will, would,
+                 should, did, whose, when]
+# Subject-auxiliary inversion: "is the block red?", "do you see a block?", "can you take it?".
+copulas: [is, are]
+do_auxiliaries: [do, does]
+modals: [can, could, would, will]
+# A bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.
+partitives: [some, any]
+# Sources: with a destination on the verb, a source describes the object ("from the shelf").
+source_prepositions: [from, out_of, off_of]
+# A complete-object verb ("take", "get") takes these on the verb; other PPs describe the object.
+source_or_goal_prepositions: [to, from, out_of, "off", off_of, for]
+# A verb's PP objects that are not places things were put in ("close it" never means these).
+not_place_prepositions: [from, out_of, "off", off_of, with, for]
+# "wait (a minute) for the water to boil": the surface forms before an awaited event.
+await_verbs: [wait, waits]

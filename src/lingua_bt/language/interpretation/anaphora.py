@@ -19,13 +19,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lingua_bt import frames as F
-from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.config import Words
+from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.drafts import Seq, TaskD
-
-PARTITIVES = frozenset({"some", "any"})
-# A verb's PP objects that are not places things were put in.
-SOURCE_PREPS = frozenset({"from", "out_of", "off", "off_of", "with", "for"})
 
 
 @dataclass
@@ -39,7 +36,12 @@ class Mention:
 
 
 def resolve(
-    word: str, mentions: list[Mention], clause: int, verb: str, topic: F.Frame | None
+    word: str,
+    mentions: list[Mention],
+    clause: int,
+    verb: str,
+    topic: F.Frame | None,
+    words: Words,
 ) -> F.Anaphora:
     """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``."""
     plural = word in ("them", "they", "these", "those")
@@ -47,16 +49,16 @@ def resolve(
     ranked = [m for m in reversed(earlier) if m.direct] + [
         m for m in reversed(earlier) if not m.direct
     ]
-    if earlier and verb in closed_class().data["apparatus_verbs"]:
+    if earlier and verb in words.apparatus_verbs:
         # "put the disc in the tray and close it": the place the last clause put things in
         last = earlier[-1].clause
         places = [
             m
             for m in reversed(earlier)
-            if m.clause == last and not m.direct and m.prep not in SOURCE_PREPS
+            if m.clause == last and not m.direct and m.prep not in words.not_place_prepositions
         ]
         ranked = places + [m for m in ranked if m not in places]
-    for want in (False,) if word in PARTITIVES else (True, False):  # "some": any number
+    for want in (False,) if word in words.partitives else (True, False):  # "some": any number
         for m in ranked:
             if not want or _agrees(m.frame, plural):
                 return F.Anaphora(word, resolved(m.frame))
@@ -80,7 +82,7 @@ def both(mentions: list[Mention], clause: int) -> F.SetFrame | None:
     return F.SetFrame(tuple(frames), "and")
 
 
-def share_objects(s: Seq, words: list[str], lexicon: Lexicon) -> None:
+def share_objects(s: Seq, words: list[str], lexicon: Lexicon, closed: ClosedClass) -> None:
     """Right-node raising: "peel and throw out the shell" peels the shell too.
 
     A bare transitive verb joined by just "and" to a clause with an object shares that
@@ -88,7 +90,7 @@ def share_objects(s: Seq, words: list[str], lexicon: Lexicon) -> None:
     look at). Verbs of motion or waiting and control words keep no object: "wait and pick up the
     cup", "stop and pick up the cup".
     """
-    data = closed_class().data
+    classes = closed.words
     for k in range(len(s.items) - 1):
         bare, nxt = s.items[k], s.items[k + 1]
         if not (isinstance(bare, TaskD) and isinstance(nxt, TaskD)) or s.conns[k] != "seq":
@@ -98,9 +100,9 @@ def share_objects(s: Seq, words: list[str], lexicon: Lexicon) -> None:
         if nxt.start - bare.end > 1 or words[bare.end : nxt.start] not in ([], ["and"]):
             continue
         info = lexicon.verb(bare.verb)
-        if info is None or not info.transitive or bare.verb in data["motion_verbs"]:
+        if info is None or not info.transitive or bare.verb in classes.motion_verbs:
             continue
-        if bare.verb in data["sensing_verbs"] or words[bare.start] in closed_class().by_first:
+        if bare.verb in classes.sensing_verbs or words[bare.start] in closed.by_first:
             continue  # "stop and pick up the cup": a control/dialogue word, not "stop the cup"
         bare.objs = [nxt.objs[0]]
 

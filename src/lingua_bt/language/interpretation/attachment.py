@@ -5,10 +5,11 @@ clause
 are flattened back into a chain, in sentence order, and each PP gets a target: the verb (it becomes
 an argument and part of the method name: put_on) or a noun phrase before it (it describes that
 object: "the ball on the table"). Targets are limited to the verb, the clause's object and the noun
-phrase just before the PP (no crossing attachments), and the chain to ``MAX_CHAIN`` PPs (later ones
-stay with the noun before them), so a clause has at most 3**MAX_CHAIN candidates.
+phrase just before the PP (no crossing attachments), and the chain to ``limits.max_chain`` PPs
+(later ones stay with the noun before them), so a clause has at most 3**max_chain candidates.
 
-Default scores, used alone or behind the dialogue's AttachmentScorer, come from:
+Default scores (every number a named cost in ``data/costs.yaml``), used alone or behind the
+dialogue's AttachmentScorer, come from:
 - verb classes in closed_class.yaml: destination verbs (put, place, pour, move, bring...) take a
   directional PP as argument; complete-object verbs (pick up, take, grab, get...) leave "on the
   table",
@@ -26,16 +27,12 @@ Default scores, used alone or behind the dialogue's AttachmentScorer, come from:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 from itertools import product
 
-from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.config import LanguageConfig
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.drafts import NP, PP, NPList, TaskD
 
-MAX_CHAIN = 3
-_SOURCE_OR_GOAL = frozenset({"to", "from", "out_of", "off", "off_of", "for"})
-_SOURCES = frozenset({"from", "out_of", "off_of"})
 VERB = -1  # target of a PP attached to the verb
 
 
@@ -53,20 +50,6 @@ class Chain:
 
     pps: list[PP]
     anchors: list[NP | NPList | None]
-
-
-@lru_cache(maxsize=1)
-def _classes() -> dict[str, frozenset[str]]:
-    data = closed_class().data
-    keys = (
-        "pp_verbs",
-        "complete_object_verbs",
-        "motion_verbs",
-        "directional_prepositions",
-        "with_verbs",
-        "creation_verbs",
-    )
-    return {k: frozenset(data[k]) for k in keys}
 
 
 def flatten(task: TaskD) -> Chain:
@@ -91,13 +74,15 @@ def flatten(task: TaskD) -> Chain:
     return Chain(pps, [obj, *(p.np for p in pps)])
 
 
-def candidates(task: TaskD, chain: Chain, lexicon: Lexicon) -> list[Attachment]:
+def candidates(
+    task: TaskD, chain: Chain, lexicon: Lexicon, config: LanguageConfig
+) -> list[Attachment]:
     """All bounded attachments of the chain, best default score first."""
     options: list[list[int]] = []
     has_obj = chain.anchors[0] is not None
     for j, pp in enumerate(chain.pps):
         before = j if j > 0 else 0  # anchor just before PP j
-        if j >= MAX_CHAIN or pp.prep == "of":
+        if j >= config.limits.max_chain or pp.prep == "of":
             opts = [before] if (j > 0 or has_obj) else [VERB]
         else:
             opts = [VERB]
@@ -106,14 +91,16 @@ def candidates(task: TaskD, chain: Chain, lexicon: Lexicon) -> list[Attachment]:
             if j > 0 and has_obj and before != 0:
                 opts.append(0)
         options.append(opts)
-    out = [Attachment(t, score(task, chain, t, lexicon)) for t in product(*options)]
+    out = [Attachment(t, score(task, chain, t, lexicon, config)) for t in product(*options)]
     out.sort(key=lambda a: -a.score)
     return out or [Attachment((), 0.0)]
 
 
-def score(task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon) -> float:
+def score(
+    task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon, config: LanguageConfig
+) -> float:
     """Default plausibility of one attachment (higher is better)."""
-    cls = _classes()
+    w, c = config.words, config.costs
     verb = task.verb
     has_obj = bool(task.objs)
     info = lexicon.verb(f"{verb} {task.particles[0]}" if task.particles else verb) or lexicon.verb(
@@ -122,44 +109,48 @@ def score(task: TaskD, chain: Chain, targets: tuple[int, ...], lexicon: Lexicon)
     total = 0.0
     verb_preps = [chain.pps[j].prep for j, t in enumerate(targets) if t == VERB]
     goal_to_verb = any(
-        p not in _SOURCES and p in cls["directional_prepositions"] for p in verb_preps
+        p not in w.source_prepositions and p in w.directional_prepositions for p in verb_preps
     )
     instrument = task.using is not None  # "using X" already names the instrument
     for j, t in enumerate(targets):
         prep = chain.pps[j].prep
         if t != VERB:
-            total += 3.0 if prep == "of" else 0.0
-            if prep == "with" and verb in cls["with_verbs"]:
-                total -= 1.0  # "fill the kettle with water ...": the content is the verb's
-            if prep in _SOURCES and goal_to_verb:
-                total += 1.5  # source and destination: the source describes the object
-            elif prep in cls["directional_prepositions"] and _goal_after(chain, targets, j):
-                total += 1.5  # "move everything on the floor to the shelf": where it is now
+            total += c.of_to_noun if prep == "of" else 0.0
+            if prep == "with" and verb in w.with_verbs:
+                total -= c.with_content_to_noun  # "fill the kettle with water": the verb's content
+            if prep in w.source_prepositions and goal_to_verb:
+                total += c.source_to_noun  # source and destination: the source describes the object
+            elif prep in w.directional_prepositions and _goal_after(chain, targets, j):
+                total += c.place_before_goal  # "move everything on the floor to the shelf"
             if _is_value(chain.pps[j].np):
-                total -= 2.0  # "increase the volume to 50": a value is where the verb goes
+                total -= c.value_to_noun  # "increase the volume to 50": a value is the verb's
             # a modifier of the noun just before reads more naturally than a far one
-            total -= 0.3 if (j > 0 and t == 0) else 0.0
+            total -= c.far_noun if (j > 0 and t == 0) else 0.0
             continue
         s = 0.0
-        directional = prep in cls["directional_prepositions"]
-        if verb in cls["creation_verbs"] and has_obj and j == 0 and not instrument:
-            s += 1.5  # "make eggs on the stove": a thing being made is not yet anywhere
+        directional = prep in w.directional_prepositions
+        if verb in w.creation_verbs and has_obj and j == 0 and not instrument:
+            s += c.creation_verb_pp  # "make eggs on the stove": a thing made is not yet anywhere
         elif prep == "with":
-            s += 1.5 if verb in cls["with_verbs"] else -0.5
-        elif verb in cls["complete_object_verbs"] and has_obj:
+            s += c.with_verb if verb in w.with_verbs else -c.with_other_verb
+        elif verb in w.complete_object_verbs and has_obj:
             # "take the mug from the microwave" names a source; "on the table" describes the mug
-            s += 1.0 if prep in _SOURCE_OR_GOAL else -1.5
-        elif verb in cls["pp_verbs"] or verb in cls["motion_verbs"]:
-            s += 2.0 if directional else 0.3
+            s += (
+                c.complete_object_source
+                if prep in w.source_or_goal_prepositions
+                else -c.complete_object_other
+            )
+        elif verb in w.pp_verbs or verb in w.motion_verbs:
+            s += c.destination if directional else c.destination_other
         elif info is not None and info.takes_pp and prep in ("to", "in", "from", "toward"):
-            s += 0.5
+            s += c.takes_pp
         else:
-            s -= 0.5
+            s -= c.verb_pp_otherwise
         if not has_obj and j == 0:
-            s += 1.0
+            s += c.first_pp_without_object
         total += s
     if len(verb_preps) > 1:
-        total -= 2.5 * (len(verb_preps) - 1)
+        total -= c.extra_verb_pp * (len(verb_preps) - 1)
     return total
 
 

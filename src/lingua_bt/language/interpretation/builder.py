@@ -8,6 +8,7 @@ charges a ``penalty`` for readings that build implausible tasks: a destination v
 destination ("put the cans" + "bottles in the bin" instead of "put the cans and bottles in the
 bin"), or a bare clause of a word that is a noun as much as a verb ("throw away beer and coke").
 
+Penalties and word classes come from the configuration (``costs``, ``words``) the parser gives.
 ``choices`` selects an attachment candidate per clause (by clause start position); absent means the
 best by default score. The parser varies it when an AttachmentScorer is given.
 """
@@ -18,8 +19,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lingua_bt import frames as F
+from lingua_bt.language.config import LanguageConfig, Words
 from lingua_bt.language.interpretation.anaphora import (
-    PARTITIVES,
     Mention,
     both,
     resolve,
@@ -27,7 +28,7 @@ from lingua_bt.language.interpretation.anaphora import (
     share_objects,
 )
 from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
-from lingua_bt.language.lexicon.closed_class import closed_class
+from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.drafts import (
     NP,
@@ -43,11 +44,6 @@ from lingua_bt.language.semantics.drafts import (
     TaskD,
 )
 
-BARE_NOUN_VERB_PENALTY = 1.5
-GOAL_MISSING_PENALTY = 1.0
-GAP_PENALTY = 5.0
-NOUN_VERB_MARGIN = 2.0  # log-frequency: "waste", "sink" are nouns too; "wait", "stop" hardly
-
 _DIALOGUE = {
     "affirmative": F.Affirmative,
     "negative": F.Negative,
@@ -58,7 +54,11 @@ _DIALOGUE = {
 
 @dataclass
 class Builder:
+    """Builds the frames of one reading of one utterance (see the module docstring)."""
+
     lexicon: Lexicon
+    closed: ClosedClass
+    config: LanguageConfig
     words: list[str]
     topic: F.Frame | None = None
     choices: dict[int, int] = field(default_factory=dict)
@@ -103,7 +103,7 @@ class Builder:
     # ---- control -------------------------------------------------------------------------------
 
     def seq(self, s: Seq) -> F.Frame:
-        share_objects(s, self.words, self.lexicon)
+        share_objects(s, self.words, self.lexicon, self.closed)
         groups: list[list[F.Frame]] = [[]]
         for k, item in enumerate(s.items):
             if k and s.conns[k - 1] in ("seq", "tov"):
@@ -201,10 +201,11 @@ class Builder:
     # ---- tasks ---------------------------------------------------------------------------------
 
     def task(self, t: TaskD) -> F.Frame:
+        costs, classes = self.config.costs, self.config.words
         if t.gap:
-            self.penalty += GAP_PENALTY  # a verbless clause with no task before it to repeat
+            self.penalty += costs.gap  # a verbless clause with no task before it to repeat
         chain = flatten(t)
-        options = candidates(t, chain, self.lexicon)
+        options = candidates(t, chain, self.lexicon, self.config)
         self.options[t.start] = options
         chosen = options[min(self.choices.get(t.start, 0), len(options) - 1)]
         for j, target in enumerate(chosen.targets):
@@ -219,12 +220,13 @@ class Builder:
         previous = [m for m in self.mentions if m.direct and m.clause != t.start]
         self.clause = t.start
         self.verb = t.verb
-        if previous and _particle_is_destination(t):
+        if previous and _particle_is_destination(t, classes):
             # "take pot, fill it, put on burner": after an object was named, a destination verb's
             # "on"/"in" starts a destination (the object unsaid), not a phrasal verb "put on"
-            self.penalty += 1.0
+            self.penalty += costs.particle_as_destination
         if len(t.objs) > 1 and isinstance(t.objs[0], NP) and t.objs[0].kind == "object":
-            self.penalty += 1.5  # "give me the cup" is usual; "give the dog a bone" is rarer
+            # "give me the cup" is usual; "give the dog a bone" is rarer
+            self.penalty += costs.object_before_recipient
         args: list[F.Frame] = [self.obj(o) for o in t.objs]
         for frame in args:
             self.mentions.append(Mention(frame, t.start, True))
@@ -236,14 +238,13 @@ class Builder:
             frame = self.obj(pp.np)
             args.append(frame)
             self.mentions.append(Mention(frame, t.start, False, pp.prep))
-        data = closed_class().data
-        if t.verb in data["goal_verbs"] and not t.particles and not verb_pps and t.objs:
-            self.penalty += GOAL_MISSING_PENALTY  # "put the cans, bottles and chip bag in ..."
+        if t.verb in classes.goal_verbs and not t.particles and not verb_pps and t.objs:
+            self.penalty += costs.goal_missing  # "put the cans, bottles and chip bag in ..."
         if not args and not t.particles and self._noun_too(t):
             # "throw away the beer and coke": a bare clause of a word that is also a noun is
             # rather one more item of the list before it (instructions hardly end on "and coke"
             # meaning "and turn into coke"); "wait" and other plain intransitives are verbs first
-            self.penalty += BARE_NOUN_VERB_PENALTY
+            self.penalty += costs.bare_noun_verb
         preps = [_canon(pp.prep) for pp in verb_pps]
         name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
         particle = "_".join(t.particles) or None
@@ -254,17 +255,18 @@ class Builder:
         readings = self.lexicon.readings(self.words[t.start]) if t.start < len(self.words) else ()
         nouns = [r.weight for r in readings if r.pos == "noun"]
         verbs = [r.weight for r in readings if r.pos == "verb"]
-        return bool(nouns and verbs) and max(nouns) >= max(verbs) - NOUN_VERB_MARGIN
+        margin = self.config.costs.noun_verb_margin  # "waste", "sink" are nouns too; "wait" hardly
+        return bool(nouns and verbs) and max(nouns) >= max(verbs) - margin
 
     def _elliptic(self, t: TaskD, has_antecedent: bool) -> bool:
         """Whether a clause without an object leaves its object unsaid (not intransitive)."""
-        data = closed_class().data
-        if t.verb in data["motion_verbs"] or t.verb in data["sensing_verbs"]:
+        classes = self.config.words
+        if t.verb in classes.motion_verbs or t.verb in classes.sensing_verbs:
             return False
         info = self.lexicon.verb(t.verb)
         if info is None or not info.transitive:
             return False
-        if t.verb in data["pp_verbs"] or t.particles or t.using is not None:
+        if t.verb in classes.pp_verbs or t.particles or t.using is not None:
             return True
         return has_antecedent and not info.intransitive
 
@@ -285,7 +287,8 @@ class Builder:
         if x.kind == "pronoun":
             return self.anaphora(x.word)
         bare = x.det == x.lemma and not (x.adjectives or x.pps or x.rels or x.nouns[:-1])
-        if bare and x.lemma in PARTITIVES and any(m.clause != self.clause for m in self.mentions):
+        partitive = x.lemma in self.config.words.partitives
+        if bare and partitive and any(m.clause != self.clause for m in self.mentions):
             # "take out the ice cream and scoop some onto a plate", "if you find any": a bare
             # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
             return self.anaphora(x.lemma)
@@ -293,14 +296,14 @@ class Builder:
         return pair if pair is not None else self.object_frame(x)
 
     def object_frame(self, x: NP) -> F.Frame:
-        data = closed_class().data
+        classes = self.config.words
         pps = list(x.pps)
         amount: str | None = None
         if pps and pps[0].prep == "of" and isinstance(pps[0].np, NP) and pps[0].np.kind == "object":
             inner = pps[0].np
             head = x.lemma.split(" ")[-1]
-            if head in data["amount_words"] or (
-                x.nouns[-1:] and x.nouns[-1] in data["amount_words"]
+            if head in classes.amount_words or (
+                x.nouns[-1:] and x.nouns[-1] in classes.amount_words
             ):
                 amount = " ".join(
                     w for w in [str(x.number) if x.number is not None else "", x.lemma] if w
@@ -317,7 +320,7 @@ class Builder:
                 return F.ObjectFrame(
                     **{**frame.__dict__, "amount": amount, "text": x.text or frame.text}
                 )
-            if x.lemma in data["quantifier_words"] and not x.adjectives:
+            if x.lemma in classes.quantifier_words and not x.adjectives:
                 inner.pps.extend(pps[1:])
                 inner.det = x.lemma if x.lemma != "rest" else "the"
                 inner.card = _card(x) if x.lemma not in ("one",) else ("exact", 1)
@@ -358,20 +361,19 @@ class Builder:
         )
 
     def anaphora(self, word: str) -> F.Anaphora:
-        return resolve(word, self.mentions, self.clause, self.verb, self.topic)
+        return resolve(word, self.mentions, self.clause, self.verb, self.topic, self.config.words)
 
 
-def _particle_is_destination(t: TaskD) -> bool:
+def _particle_is_destination(t: TaskD, classes: Words) -> bool:
     """A destination verb read as verb + particle + object, the particle also a preposition."""
-    data = closed_class().data
     return (
         len(t.particles) == 1
         and not t.pps
         and len(t.objs) == 1
-        and t.verb in data["pp_verbs"]
-        and t.verb not in data["complete_object_verbs"]  # "turn on the tv" is phrasal
-        and t.particles[0] in data["prepositions"]
-        and t.particles[0] in data["directional_prepositions"]
+        and t.verb in classes.pp_verbs
+        and t.verb not in classes.complete_object_verbs  # "turn on the tv" is phrasal
+        and t.particles[0] in classes.prepositions
+        and t.particles[0] in classes.directional_prepositions
     )
 
 

@@ -15,8 +15,13 @@ from typing import Any
 from lingua_bt.language.lexicon.wordnet import Lexicon
 
 
-def noun_compound(i: int, words: list[str], lexicon: Lexicon) -> tuple[int, str, str] | None:
-    """The WordNet noun compound starting at token ``i``: (tokens, lemma, Penn tag), or None."""
+def noun_compound(
+    i: int, words: list[str], lexicon: Lexicon, lexicalised_senses: int
+) -> tuple[int, str, str] | None:
+    """The WordNet noun compound starting at token ``i``: (tokens, lemma, Penn tag), or None.
+
+    An adjective + noun compound counts only when lexicalised: with at least
+    ``lexicalised_senses`` senses of its own (see ``lexicalised``)."""
     for parts in lexicon.compounds(words[i], "noun"):
         k = len(parts)
         if k < 2 or k > 3 or i + k > len(words):
@@ -29,7 +34,7 @@ def noun_compound(i: int, words: list[str], lexicon: Lexicon) -> tuple[int, str,
             continue
         lemma = " ".join(parts)
         modified = any(_modifier_first(lexicon.readings(w)) for w in span[:-1])
-        if modified and not lexicalised(lexicon.counts(lemma)):
+        if modified and not lexicalised(lexicon.counts(lemma), lexicalised_senses):
             # "hot water", "boiled egg": an adjective or participle modifying a noun, not a
             # noun-noun compound (docs/notation.md writes only the head noun) -- unless WordNet
             # knows the whole as a word of its own: "hot dog" (a sausage, a sandwich, a show-off)
@@ -45,7 +50,7 @@ def _modifier_first(readings: tuple[Any, ...]) -> bool:
     return not nouns or (bool(others) and max(others) > max(nouns))
 
 
-def lexicalised(counts: tuple[int, int]) -> bool:
+def lexicalised(counts: tuple[int, int], min_senses: int) -> bool:
     """Whether an adjective + noun compound is a word of its own, not a literal description.
 
     WordNet lists many adjective + noun phrases with a single, idiomatic sense ("hot water":
@@ -55,25 +60,24 @@ def lexicalised(counts: tuple[int, int]) -> bool:
     counts do not decide: "fried egg" was tagged once and is still an egg that was fried.
     """
     senses, _tagged = counts
-    return senses >= 2
+    return senses >= min_senses
 
 
-# A verb reading tagged less than about twice in WordNet's concordance (log(1 + tagged))
-RARE_VERB_WEIGHT = 1.0
-
-
-def compound_over_rare_verb(i: int, words: list[str], lexicon: Lexicon) -> bool:
+def compound_over_rare_verb(
+    i: int, words: list[str], lexicon: Lexicon, rare_verb_weight: float, lexicalised_senses: int
+) -> bool:
     """Whether token ``i`` starts a noun compound rather than a clause with a rare verb.
 
     "give the tea and ginger ale to the man": "ginger" has a verb sense (to spice, to liven
     up) but WordNet's concordance barely attests it, while "ginger ale" is a noun of its own;
     after "and" the compound continues the list of objects. A verb attested in use keeps its
     clause ("put the pot down and water plants", "take the soap and hand cream"): the rule
-    needs both the compound and a verb reading too rare to outweigh it.
+    needs both the compound and a verb reading too rare to outweigh it: one weighing less than
+    ``rare_verb_weight`` (log(1 + tagged): tagged less than about twice).
     """
-    if i >= len(words) or noun_compound(i, words, lexicon) is None:
+    if i >= len(words) or noun_compound(i, words, lexicon, lexicalised_senses) is None:
         return False
     readings = lexicon.readings(words[i])
     verbs = [r.weight for r in readings if r.pos == "verb"]
     nouns = [r.weight for r in readings if r.pos == "noun"]
-    return bool(nouns) and (not verbs or max(verbs) < min(RARE_VERB_WEIGHT, max(nouns)))
+    return bool(nouns) and (not verbs or max(verbs) < min(rare_verb_weight, max(nouns)))

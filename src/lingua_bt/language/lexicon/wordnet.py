@@ -48,6 +48,7 @@ from pathlib import Path
 from lingua_bt.language.lexicon.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
 
 POS_NAMES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
+READINGS_CACHED = 16384  # surface words whose readings a lexicon keeps
 _POS_CODES = {name: code for code, name in POS_NAMES.items()}
 _POS_RANK = {name: rank for rank, name in enumerate(POS_NAMES.values())}
 _ALL_TAGS = [tag for code, base in BASE_TAG.items() for tag in (base, *INFLECTED_TAGS[code])]
@@ -141,7 +142,8 @@ class Lexicon:
             zip(lemmas[rows.start : rows.stop], self._senses[rows.start : rows.stop], strict=True)
         )
         self._compounds: dict[str, dict[str, tuple[tuple[str, ...], ...]]] = {}
-        self._memo: dict[str, tuple[Reading, ...]] = {}  # a session's vocabulary is small
+        # bounded, per lexicon: a long session meets many words, each looked up often
+        self._readings = lru_cache(maxsize=READINGS_CACHED)(self._analysed_readings)
 
     def _weight(self, code: str, lemma: str) -> float:
         """The weight of a lemma in a part of speech (see the module docstring)."""
@@ -169,15 +171,15 @@ class Lexicon:
 
     def readings(self, word: str) -> tuple[Reading, ...]:
         """All open-class readings of one surface word (lower-cased), most likely first."""
-        word = word.lower()
-        if word not in self._memo:
-            found = [
-                Reading(POS_NAMES[code], lemma, tag, self._weight(code, lemma))
-                for code, lemma, tag in self._analysis(word)
-            ]
-            found.sort(key=lambda r: (-r.weight, _POS_RANK[r.pos], r.lemma, _TAG_ORDER[r.form]))
-            self._memo[word] = tuple(found)
-        return self._memo[word]
+        return self._readings(word.lower())
+
+    def _analysed_readings(self, word: str) -> tuple[Reading, ...]:
+        found = [
+            Reading(POS_NAMES[code], lemma, tag, self._weight(code, lemma))
+            for code, lemma, tag in self._analysis(word)
+        ]
+        found.sort(key=lambda r: (-r.weight, _POS_RANK[r.pos], r.lemma, _TAG_ORDER[r.form]))
+        return tuple(found)
 
     def is_word(self, word: str) -> bool:
         """True when the surface word has at least one reading."""

@@ -4,10 +4,7 @@ A condition says something of a subject: "the cup is full" (be + adjective), "th
 table" (be + preposition), "the water boils" (a verb), "you see a block" (one of the robot's own
 tasks), "there is a cup". Each method builds a ``Cond`` draft with a ``Pred``; the builder
 (build.py) turns them into assertions, inflecting a verb into the adjective it tests ("boils" ->
-"boiling"). Kept apart from semantics.py so each module reads top to bottom.
-
-Tokens carry their lattice position in ``start_pos`` and their end in ``line`` (see search.py);
-``_pos``/``_end`` read them for every rule module.
+"boiling"). Kept apart from transformer.py so each module reads top to bottom.
 """
 
 from __future__ import annotations
@@ -17,22 +14,11 @@ from typing import Any
 from lark import Token
 
 from lingua_bt.language.semantics.drafts import NP, Cond, Pred, TaskD
-from lingua_bt.language.syntax.tagging import Alt
+from lingua_bt.language.semantics.rules import Rules, end_of, start_of
 
 
-class ConditionRules:
-    """Transformer methods for conditions; the host class provides ``alt``, ``words``, ``_task``."""
-
-    words: list[str]
-
-    def alt(self, tok: Token) -> Alt:
-        raise NotImplementedError
-
-    def _task(self, verb_tok: Token, args: TaskD) -> TaskD:
-        raise NotImplementedError
-
-    def _negated(self, c: list[Any]) -> bool:
-        return any(isinstance(t, Token) and t.type == "NOT" for t in c)
+class ConditionRules(Rules):
+    """Transformer methods for conditions."""
 
     def cond_be(self, c: list[Any]) -> Cond:
         return Cond("be", c[0], c[-1], negated=self._negated(c))
@@ -58,7 +44,10 @@ class ConditionRules:
 
     def cond_you(self, c: list[Any]) -> Cond:
         return Cond(
-            "task", None, Pred("verb", self.alt(c[1]).value, args=c[2]), task=self._task(c[1], c[2])
+            "task",
+            None,
+            Pred("verb", self.alt(c[1]).value, args=c[2]),
+            task=self.verb_task(c[1], c[2]),
         )
 
     def cond_there(self, c: list[Any]) -> Cond:
@@ -67,21 +56,23 @@ class ConditionRules:
     def cond_bare(self, c: list[Any]) -> Cond:
         verb = self.alt(c[0]).value
         if c[1].objs or c[1].pps:  # "after cleaning the plates": the speaker's own earlier step
-            return Cond("task", None, Pred("verb", verb), task=self._task(c[0], c[1]))
-        return Cond("be", None, Pred("adjective", self.words[_pos(c[0])]))
+            return Cond("task", None, Pred("verb", verb), task=self.verb_task(c[0], c[1]))
+        return Cond("be", None, Pred("adjective", self.words[start_of(c[0])]))
 
     def pred(self, c: list[Any]) -> Pred:
         return c[0]  # type: ignore[no-any-return]
 
     def pred_adj(self, c: list[Token]) -> Pred:
-        return Pred("adjective", " ".join(t.value for t in c), end=_end(c[-1]))
+        return Pred("adjective", " ".join(t.value for t in c), end=end_of(c[-1]))
 
     def pred_ing(self, c: list[Any]) -> Pred:
-        return Pred("adjective", self.words[_pos(c[0])], args=c[1], end=max(_end(c[0]), c[1].end))
+        return Pred(
+            "adjective", self.words[start_of(c[0])], args=c[1], end=max(end_of(c[0]), c[1].end)
+        )
 
     def pred_done(self, c: list[Any]) -> Pred:
         args = c[1]
-        end = max(_end(c[0]), args.end)
+        end = max(end_of(c[0]), args.end)
         if (
             isinstance(args, TaskD)
             and args.particles in (["on"], ["off"])
@@ -90,28 +81,18 @@ class ConditionRules:
             # "the lights are turned on", "the tv is switched off": the particle is the device's
             # state; "the cup is picked up" stays "picked" (being up is not what was meant)
             return Pred("adjective", args.particles[0], end=end)
-        return Pred("adjective", self.words[_pos(c[0])], args=args, end=end)
+        return Pred("adjective", self.words[start_of(c[0])], args=args, end=end)
 
     def pred_pp(self, c: list[Any]) -> Pred:
         return Pred("preposition", self.alt(c[0]).value, obj=c[1], end=c[1].end)
 
     def pred_part(self, c: list[Token]) -> Pred:
-        return Pred("adjective", c[0].value, end=_end(c[0]))
+        return Pred("adjective", c[0].value, end=end_of(c[0]))
 
     def pred_measure(self, c: list[Token]) -> Pred:
         # "the cup is 3 inches tall" tests the adjective; with none ("the water is 100 degrees
         # celsius") the measure itself is the property, written as said
-        measure = " ".join(self.words[_pos(t)] for t in c if t.type != "ADJ")
+        measure = " ".join(self.words[start_of(t)] for t in c if t.type != "ADJ")
         if c[-1].type == "ADJ":
-            return Pred("adjective", c[-1].value, measure=measure, end=_end(c[-1]))
-        return Pred("adjective", measure, measure=measure, end=_end(c[-1]))
-
-
-def _pos(tok: Token) -> int:
-    """The lattice position of a token."""
-    return int(tok.start_pos or 0)
-
-
-def _end(tok: Token) -> int:
-    """The lattice position after a token (kept in ``line``)."""
-    return int(tok.line or 0)
+            return Pred("adjective", c[-1].value, measure=measure, end=end_of(c[-1]))
+        return Pred("adjective", measure, measure=measure, end=end_of(c[-1]))

@@ -146,8 +146,3 @@ class StatementD:
     name: str
     subject: NP | NPList
     obj: NP | NPList
-
-
-def span_of(x: Any) -> tuple[int, int]:
-    """The token span of a draft, where it has one."""
-    return (getattr(x, "start", 0), getattr(x, "end", 0))

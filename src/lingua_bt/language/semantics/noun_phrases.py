@@ -15,26 +15,13 @@ from typing import Any
 
 from lark import Token
 
-from lingua_bt.language.lexicon.closed_class import closed_class
 from lingua_bt.language.lexicon.wordnet import Lexicon
-from lingua_bt.language.semantics.conditions import _end, _pos
 from lingua_bt.language.semantics.drafts import NP, PP, NPList, Pred
-from lingua_bt.language.syntax.tagging import Alt
+from lingua_bt.language.semantics.rules import Rules, end_of, start_of
 
 
-class NounPhraseRules:
-    """Transformer methods for noun phrases; the host class provides ``alt`` and ``text``."""
-
-    words: list[str]
-
-    def alt(self, tok: Token) -> Alt:
-        raise NotImplementedError
-
-    def text(self, start: int, end: int) -> str:
-        raise NotImplementedError
-
-    def _negated(self, c: list[Any]) -> bool:
-        return any(isinstance(t, Token) and t.type == "NOT" for t in c)
+class NounPhraseRules(Rules):
+    """Transformer methods for noun phrases."""
 
     # ---- noun phrases --------------------------------------------------------------------------
 
@@ -71,9 +58,7 @@ class NounPhraseRules:
             or b.start - a.end > 2
         ):
             return
-        lexicon: Lexicon | None = getattr(self, "lexicon", None)
-        if lexicon is None:
-            return
+        lexicon = self.lexicon
         word = self.words[a.start + (1 if a.det else 0)]
         head = b.lemma.split()  # a compound noun ("chocolate syrup") has its modifier inside
         modifier = b.adjectives[0] if b.adjectives else head[0] if len(head) > 1 else None
@@ -116,9 +101,9 @@ class NounPhraseRules:
             # "serving area", "cutting board": a gerund right before the head is a noun
             # modifier (a compound), not a participle describing the thing
             g = mods.pop()
-            head.nouns.insert(0, self.words[_pos(g)])
-            head.lemma = f"{self.words[_pos(g)]} {head.lemma}"
-            head.start = _pos(g)
+            head.nouns.insert(0, self.words[start_of(g)])
+            head.lemma = f"{self.words[start_of(g)]} {head.lemma}"
+            head.start = start_of(g)
         if head.kind == "pn" and not det and not mods:
             return self._pron_noun(head)
         if head.kind == "pn":
@@ -127,18 +112,18 @@ class NounPhraseRules:
             head.det, head.card, head.number = det["det"], det["card"], det["number"]
         head.adjectives = [self._adjective(t) for t in mods] + head.adjectives
         head.start = min(
-            [head.start, *(_pos(t) for t in mods), det["start"] if det else head.start]
+            [head.start, *(start_of(t) for t in mods), det["start"] if det else head.start]
         )
         head.text = self.text(head.start, head.end)
         return head
 
     def _gerund_noun(self, tok: Token, head: NP) -> bool:
-        lattice: list[list[Alt]] = getattr(self, "lattice", [])
-        pos = _pos(tok)
+        lattice = self.lattice
+        pos = start_of(tok)
         return (
             tok.type == "VING"
             and head.kind == "object"
-            and _end(tok) == head.start
+            and end_of(tok) == head.start
             and pos < len(lattice)
             and any(
                 a.term == "NOUN" and a.form == "NN" and a.length == 1 and not a.unknown
@@ -149,7 +134,7 @@ class NounPhraseRules:
     def _adjective(self, tok: Token) -> str:
         if tok.type == "ADJ":
             return str(self.alt(tok).value)
-        return self.words[_pos(tok)]
+        return self.words[start_of(tok)]
 
     def genitive(self, c: list[Any]) -> NP:
         owner: NP = c[0]
@@ -168,25 +153,25 @@ class NounPhraseRules:
         kind = self.alt(tok).info
         word = tok.value
         if kind == "agent":
-            head.possessor = NP("you", _pos(tok), _end(tok), word="you")
+            head.possessor = NP("you", start_of(tok), end_of(tok), word="you")
         elif kind == "speaker":
-            head.possessor = NP("me", _pos(tok), _end(tok), word="me")
+            head.possessor = NP("me", start_of(tok), end_of(tok), word="me")
         else:
-            head.possessor = NP("pronoun", _pos(tok), _end(tok), word=word)
+            head.possessor = NP("pronoun", start_of(tok), end_of(tok), word=word)
         head.det = word
-        head.start = _pos(tok)
+        head.start = start_of(tok)
         head.text = self.text(head.start, head.end)
         return head
 
     def pronoun(self, c: list[Token]) -> NP:
         t = c[0]
-        return NP("pronoun", _pos(t), _end(t), word=t.value, text=self.words[_pos(t)])
+        return NP("pronoun", start_of(t), end_of(t), word=t.value, text=self.words[start_of(t)])
 
     def you(self, c: list[Token]) -> NP:
-        return NP("you", _pos(c[0]), _end(c[0]), word="you", text="you")
+        return NP("you", start_of(c[0]), end_of(c[0]), word="you", text="you")
 
     def me(self, c: list[Token]) -> NP:
-        return NP("me", _pos(c[0]), _end(c[0]), word="me", text=self.words[_pos(c[0])])
+        return NP("me", start_of(c[0]), end_of(c[0]), word="me", text=self.words[start_of(c[0])])
 
     def _pron_noun(self, head: NP) -> NP:
         word = head.lemma
@@ -202,9 +187,15 @@ class NounPhraseRules:
             text=word,
             det=word if word in ("this", "these", "those", "all", "both", "some", "any") else None,
         )
-        np.card = _DET_CARD.get(str(det))
+        np.card = self._pronoun_cardinality(det)
         np.det = np.det if np.det is not None else None
         return np
+
+    def _pronoun_cardinality(self, det: str | None) -> tuple[str, int | None] | None:
+        """How many a pronoun noun means ("both": two), from its determiner; "one" is one."""
+        if det == "one":
+            return ("exact", 1)
+        return self.closed.words.determiners.get(str(det))
 
     def det(self, c: list[Token]) -> dict[str, Any]:
         dets = [t for t in c if t.type in ("DET", "PN")]
@@ -214,17 +205,17 @@ class NounPhraseRules:
         card = tuple(self.alt(dets[0]).info) if dets and self.alt(dets[0]).info else None
         if number is not None and (det is None or det in ("the", "these", "those", "all")):
             card = ("count" if det is None else "exact", number)
-        return {"det": det, "card": card, "number": number, "start": _pos(c[0])}
+        return {"det": det, "card": card, "number": number, "start": start_of(c[0])}
 
     def head(self, c: list[Token]) -> NP:
         nouns = [t for t in c if t.type == "NOUN"]
         plural = any(t.type == "PLURAL_S" for t in c) or self.alt(nouns[-1]).form == "NNS"
         surface = [
-            self.words[_pos(t)] if self.alt(t).length == 1 else self.alt(t).value
+            self.words[start_of(t)] if self.alt(t).length == 1 else self.alt(t).value
             for t in nouns[:-1]
         ]
         lemma = " ".join([*surface, str(self.alt(nouns[-1]).value)])
-        start, end = _pos(nouns[0]), max(_end(t) for t in c)
+        start, end = start_of(nouns[0]), max(end_of(t) for t in c)
         unknown = any(self.alt(t).unknown for t in nouns)
         return NP(
             "object",
@@ -241,8 +232,8 @@ class NounPhraseRules:
         t = c[0]
         return NP(
             "pn",
-            _pos(t),
-            _end(t),
+            start_of(t),
+            end_of(t),
             nouns=[t.value],
             lemma=t.value,
             text=t.value,
@@ -255,7 +246,7 @@ class NounPhraseRules:
         return (self._negated(c), pred)
 
     def rel_verb(self, c: list[Any]) -> tuple[bool, Pred]:
-        return (False, Pred("verb", self.alt(c[1]).value, args=c[2], end=c[2].end or _end(c[1])))
+        return (False, Pred("verb", self.alt(c[1]).value, args=c[2], end=c[2].end or end_of(c[1])))
 
     def rel_part(self, c: list[Any]) -> tuple[bool, Pred]:
         """'the bowl filled with chips': a reduced passive relative describes the noun.
@@ -267,26 +258,7 @@ class NounPhraseRules:
         return (False, Pred("preposition", str(self.alt(c[1]).value), obj=obj, end=obj.end))
 
     def rel_do_not(self, c: list[Any]) -> tuple[bool, Pred]:
-        return (True, Pred("verb", self.alt(c[3]).value, args=c[4], end=c[4].end or _end(c[3])))
-
-
-_DET_CARD: dict[str, tuple[str, int | None]] = {
-    k: tuple(v)
-    for k, v in closed_class().data["determiners"].items()  # type: ignore[misc]
-}
-_DET_CARD.update(
-    {
-        "all": ("all", None),
-        "any": ("any", None),
-        "both": ("exact", 2),
-        "this": ("exact", 1),
-        "that": ("exact", 1),
-        "these": ("all", None),
-        "those": ("all", None),
-        "one": ("exact", 1),
-        "the": ("exact", 1),
-    }
-)
+        return (True, Pred("verb", self.alt(c[3]).value, args=c[4], end=c[4].end or end_of(c[3])))
 
 
 def _int(value: Any) -> int | None:

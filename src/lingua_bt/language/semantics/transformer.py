@@ -1,14 +1,12 @@
 """Semantics: a lark Transformer, one method per grammar rule, building drafts from the parse tree.
 
 Drafts (``drafts.py``) are close to frames but keep what later decisions need: token spans, the
-prepositional phrases still unattached, unresolved pronouns. ``build.py`` turns drafts into frames
-(attachment scoring, anaphora, ellipsis). Keeping this step free of those decisions means a
-method here only has to say what its rule means locally. The rules of noun phrases
-(``np_rules.py``) and of conditions (``conditions.py``) are mixins, so this module holds the top
-level, control structures, post-modifiers and tasks.
-
-Tokens carry their lattice position in ``start_pos``, their end in ``line`` and the index of the
-chosen alternative in ``column``, so every method can find the tag's lemma and extra information.
+prepositional phrases still unattached, unresolved pronouns. ``interpretation/builder.py`` turns
+drafts into frames (attachment scoring, anaphora, ellipsis). Keeping this step free of those
+decisions means a method here only has to say what its rule means locally. The rules of noun
+phrases (``noun_phrases.py``) and of conditions (``conditions.py``) are mixins over ``Rules``
+(``rules.py``: the lattice, the words, the chosen reading of a token), so this module holds the
+top level, control structures, post-modifiers and tasks.
 """
 
 from __future__ import annotations
@@ -17,8 +15,7 @@ from typing import Any
 
 from lark import Token, Transformer
 
-from lingua_bt.language.lexicon.wordnet import Lexicon
-from lingua_bt.language.semantics.conditions import ConditionRules, _end, _pos
+from lingua_bt.language.semantics.conditions import ConditionRules
 from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
@@ -32,29 +29,14 @@ from lingua_bt.language.semantics.drafts import (
     Seq,
     StatementD,
     TaskD,
-    span_of,
 )
 from lingua_bt.language.semantics.gapping import ungap
 from lingua_bt.language.semantics.noun_phrases import NounPhraseRules, _int
-from lingua_bt.language.syntax.tagging import Alt
+from lingua_bt.language.semantics.rules import end_of, start_of
 
 
 class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
-    """Builds drafts; ``lattice`` and ``words`` are those of the utterance being parsed."""
-
-    def __init__(
-        self, lattice: list[list[Alt]], words: list[str], lexicon: Lexicon | None = None
-    ) -> None:
-        super().__init__()
-        self.lattice = lattice
-        self.words = words
-        self.lexicon = lexicon  # word readings for decisions the lattice leaves open
-
-    def alt(self, tok: Token) -> Alt:
-        return self.lattice[_pos(tok)][tok.column]  # type: ignore[index]
-
-    def text(self, start: int, end: int) -> str:
-        return " ".join(self.words[start:end])
+    """Builds drafts for one utterance (``Rules`` holds its lattice, words and vocabulary)."""
 
     # ---- top level -----------------------------------------------------------------------------
 
@@ -145,11 +127,11 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return Seq([body, c[-1]], ["seq"])
 
     def by_means(self, c: list[Any]) -> Any:
-        means = self._task(c[1], c[2])  # "A by B-ing": B is how A is done, so B comes first
+        means = self.verb_task(c[1], c[2])  # "A by B-ing": B is how A is done, so B comes first
         return lambda body: Seq([means, body], ["seq"])
 
     def before_ing(self, c: list[Any]) -> Any:
-        step = self._task(c[1], c[2])  # "A before B-ing": B is the next step
+        step = self.verb_task(c[1], c[2])  # "A before B-ing": B is the next step
         return lambda body: Seq([body, step], ["seq"])
 
     def _pre(self, kind: str, c: list[Any], **extra: Any) -> Control:
@@ -188,7 +170,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def keep_ing(self, c: list[Any]) -> Any:
         ving = c[1]
-        task = self._task(ving, c[2])
+        task = self.verb_task(ving, c[2])
         body: Any = task
         for post in c[3:]:
             body = post(body)
@@ -196,14 +178,14 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def begin_ing(self, c: list[Any]) -> Any:
         """'begin cooking the ramen': the aspect verb wraps the task it starts (gold README)."""
-        return self.plain([self._task(c[1], c[2]), *c[3:]])
+        return self.plain([self.verb_task(c[1], c[2]), *c[3:]])
 
     def await_event(self, c: list[Any]) -> Any:
         """'wait for the water to boil': wait (no argument) until the event holds (gold README).
 
         The tagger offers AWAIT for "for" only after "wait" with a "to" ahead, so "wait for the
         bus" stays wait_for(bus)."""
-        wait = self._task(c[0], TaskD(verb=""))
+        wait = self.verb_task(c[0], TaskD(verb=""))
         event = Cond("verb", c[2], Pred("verb", self.alt(c[4]).value, args=c[5]))
         return self.plain([Control("until", event, Seq([wait], []), post=True), *c[6:]])
 
@@ -236,11 +218,11 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def delay_pre(self, c: list[Any]) -> Seq:
         seconds = next(x for x in c if isinstance(x, float))
         body: Seq = c[-1]
-        return Seq([_wait(seconds, _pos(c[0])), body], ["seq"])
+        return Seq([_wait(seconds, start_of(c[0])), body], ["seq"])
 
     def delay_post(self, c: list[Any]) -> Any:
         seconds = c[1]
-        return lambda body: Seq([_wait(seconds, _pos(c[0])), body], ["seq"])
+        return lambda body: Seq([_wait(seconds, start_of(c[0])), body], ["seq"])
 
     def duration_post(self, c: list[Any]) -> Any:
         seconds = c[0]
@@ -328,14 +310,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     # ---- tasks ---------------------------------------------------------------------------------
 
     def task(self, c: list[Any]) -> TaskD:
-        return self._task(c[0], c[1])
-
-    def _task(self, verb_tok: Token, args: TaskD) -> TaskD:
-        args.verb = self.alt(verb_tok).value
-        args.start = _pos(verb_tok)  # type: ignore[assignment]
-        args.end = max(args.end, _end(verb_tok))  # type: ignore[type-var]
-        args.text = self.text(args.start, args.end)
-        return args
+        return self.verb_task(c[0], c[1])
 
     def args(self, c: list[Any]) -> TaskD:
         draft = TaskD(verb="")
@@ -343,7 +318,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         for x in c:
             if isinstance(x, Token):  # PART
                 draft.particles.append(x.value)
-                ends.append(_end(x))  # type: ignore[arg-type]
+                ends.append(end_of(x))  # type: ignore[arg-type]
             elif isinstance(x, list):  # objs
                 draft.objs.extend(x)
                 ends.extend(o.end for o in x)
@@ -366,13 +341,13 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return list(c)
 
     def using(self, c: list[Any]) -> PP:
-        return PP("using", c[1], _pos(c[0]), c[1].end)
+        return PP("using", c[1], start_of(c[0]), c[1].end)
 
     def pp(self, c: list[Any]) -> PP:
-        return PP(self.alt(c[0]).value, c[1], _pos(c[0]), c[1].end)
+        return PP(self.alt(c[0]).value, c[1], start_of(c[0]), c[1].end)
 
     def of_pp(self, c: list[Any]) -> PP:
-        return PP("of", c[1], _pos(c[0]), c[1].end)
+        return PP("of", c[1], start_of(c[0]), c[1].end)
 
 
 def _floating_quantifier(first: Any, second: Any) -> bool:
@@ -389,6 +364,3 @@ def _floating_quantifier(first: Any, second: Any) -> bool:
 def _wait(seconds: float, pos: int) -> Control:
     """ "after ten minutes": wait that long first."""
     return Control("for", None, TaskD("wait", start=pos, end=pos + 1, text="wait"), seconds=seconds)
-
-
-__all__ = ["Semantics", "span_of"]

@@ -14,11 +14,14 @@ Besides the lattice, the search may insert a GLUE token (a missing conjunction: 
 it
 into the bowl") before a word that can be a verb, at a cost.
 
-The work is bounded three times: at most ``max_results`` complete parses, at most
-``max_expansions`` node expansions (by default growing with the length), and, before the first
-parse, at most a stall budget (``STALL_EXPANSIONS`` plus ``STALL_PER_WORD`` per word) of expansions
-without any reading getting further into the sentence (failing input is cheap); the caller scores
-the complete parses it gets.
+The work is bounded three times (``config.Limits``): at most ``max_results`` complete parses, at
+most ``base_expansions`` plus ``expansions_per_word`` per word node expansions, and, before the
+first parse, at most a stall budget (``stall_expansions`` plus ``stall_per_word`` per word) of
+expansions without any reading getting further into the sentence: the search is stuck before a
+word it cannot fit, and a failing sentence would otherwise spend the whole budget re-ordering
+readings of the words before it (a long utterance has more readings of its earlier clauses to
+try before the best one gets past a hard spot, so the budget grows with the length). The caller
+scores the complete parses it gets.
 """
 
 from __future__ import annotations
@@ -26,23 +29,58 @@ from __future__ import annotations
 import heapq
 import itertools
 from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
 from typing import Any
 
 from lark import Lark, Token, Tree
 from lark.parsers.lalr_analysis import Shift
 
+from lingua_bt.language.config import Costs, Limits
 from lingua_bt.language.syntax.tagging import Alt
 
-GLUE_COST = 1.6
-# Give up when no reading has got further into the sentence for this many expansions and no parse
-# has been found: the search is stuck before a word it cannot fit (a failing sentence would
-# otherwise spend the whole budget re-ordering readings of the words before it).
-STALL_EXPANSIONS = 300
-# ... plus this many per word: a long utterance has more readings of its earlier clauses to try
-# before the best one gets past a hard spot, and failing short input stays cheap.
-STALL_PER_WORD = 10
-BASE_EXPANSIONS = 500  # the total budget, likewise growing with the length
-EXPANSIONS_PER_WORD = 30
+# Terminals before which no missing conjunction is assumed (they join or govern what follows).
+_NO_GLUE_AFTER = frozenset(
+    {
+        "AND",
+        "COMMA",
+        "THEN",
+        "OR",
+        "ELSE",
+        "TOV",
+        "IF",
+        "WHEN",
+        "WHENEVER",
+        "UNTIL",
+        "WHILE",
+        "UNLESS",
+        "NOT",
+        "NEVER",
+        "DO",
+        "KEEP",
+        "BEGIN",
+        "FOREVER",
+        "STOP",
+    }
+)
+
+
+@lru_cache(maxsize=1)
+def grammar() -> Lark:
+    """The compiled grammar (``grammar.lark``), built once."""
+    text = files("lingua_bt.language.syntax").joinpath("grammar.lark").read_text("utf-8")
+    return Lark(text, parser="lalr", lexer="basic", start="start", cache=True)
+
+
+def glue_positions(lattice: list[list[Alt]]) -> set[int]:
+    """Where a missing conjunction may be assumed: before a word that can be a verb."""
+    out: set[int] = set()
+    for i in range(1, len(lattice)):
+        if any(a.term == "VERB" for a in lattice[i]) and not any(
+            a.term in _NO_GLUE_AFTER for a in lattice[i - 1]
+        ):
+            out.add(i)
+    return out
 
 
 @dataclass(frozen=True)
@@ -81,7 +119,9 @@ def _non_mutating(callback: Any) -> Any:
 class LatticeParser:
     """Runs the best-first search for one compiled grammar."""
 
-    def __init__(self, lark: Lark) -> None:
+    def __init__(self, lark: Lark, costs: Costs, limits: Limits) -> None:
+        self._glue_cost = costs.glue
+        self._limits = limits
         conf = lark.parse_interactive("").parser_state.parse_conf
         self._states: dict[Any, dict[str, tuple[Any, Any]]] = conf.states
         self._callbacks = {rule: _non_mutating(cb) for rule, cb in conf.callbacks.items()}
@@ -115,16 +155,11 @@ class LatticeParser:
             if is_end and states[-1] == self._end:
                 return states, values, value
 
-    def search(
-        self,
-        lattice: list[list[Alt]],
-        max_results: int = 4,
-        max_expansions: int | None = None,
-        glue_before: set[int] | None = None,
-    ) -> SearchOutcome:
-        """Best-first search for up to ``max_results`` complete parses of the lattice."""
+    def search(self, lattice: list[list[Alt]]) -> SearchOutcome:
+        """Best-first search for up to ``limits.max_results`` complete parses of the lattice."""
+        limits = self._limits
         n = len(lattice)
-        glue_before = glue_before or set()
+        glue_before = glue_positions(lattice)
         heap: list[tuple[float, int, int, int, list[Any], list[Any], bool]] = []
         ticket = itertools.count()  # ties on cost and progress go first-in, first-out
 
@@ -137,10 +172,9 @@ class LatticeParser:
         expansions = 0
         advanced_at = 0  # expansion count when ``furthest`` last grew
         table = self._states
-        stall = STALL_EXPANSIONS + STALL_PER_WORD * n
-        if max_expansions is None:
-            max_expansions = BASE_EXPANSIONS + EXPANSIONS_PER_WORD * n
-        while heap and expansions < max_expansions and len(parses) < max_results:
+        stall = limits.stall_expansions + limits.stall_per_word * n
+        max_expansions = limits.base_expansions + limits.expansions_per_word * n
+        while heap and expansions < max_expansions and len(parses) < limits.max_results:
             if not parses and expansions - advanced_at > stall:
                 break
             cost, _, _, pos, states, values, glued = heapq.heappop(heap)
@@ -169,5 +203,5 @@ class LatticeParser:
                     list(states), list(values), Token("GLUE", "", start_pos=pos), False
                 )
                 if fed is not None:
-                    push(cost + GLUE_COST, pos, fed[0], fed[1], True)
+                    push(cost + self._glue_cost, pos, fed[0], fed[1], True)
         return SearchOutcome(parses, furthest, expansions)

@@ -1,0 +1,299 @@
+"""The parser's configuration: every hand-set cost, search limit and word list, typed and checked.
+
+One ``LanguageConfig`` is handed to the parser (``Parser(config=...)``); the stages read it from
+there, never from a module-level constant. It is loaded from package data, one file per section:
+
+- ``data/costs.yaml``: ``costs`` (the numbers that order readings) and ``limits`` (search bounds);
+- ``data/closed_class.yaml``: ``words``, the closed-class vocabulary and every word list.
+
+Each word list has this one source (the trees read ``sensing_verbs`` from it too). ``load_config``
+takes overrides ``"section.field=value"`` (the value is YAML: ``0``, ``[see, hear]``), which is how
+``lingua parse --set`` and ``lingua bench veil --set`` change or ablate a cost without editing
+code. Validation is strict (pydantic): an unknown name, a missing field, a wrong type or a word
+listed twice is a ``ConfigError`` naming the file (or the ``--set``) and the field.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+from importlib.resources import files
+from typing import TYPE_CHECKING, Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from lingua_bt.errors import ConfigError
+
+if TYPE_CHECKING:
+    from importlib.resources.abc import Traversable
+
+FORMAT = 1
+SOURCES = {"costs": "costs.yaml", "limits": "costs.yaml", "words": "closed_class.yaml"}
+
+Terminal = Annotated[str, Field(pattern=r"^[A-Z_]+$")]  # a terminal of grammar.lark
+Cardinality = tuple[Literal["exact", "any", "all", "count"], int | None]
+WordSet = frozenset[str]
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Costs(_Section):
+    """The numbers that order readings; data/costs.yaml says what each one is for."""
+
+    # tagging
+    unknown_noun: float
+    fallback_noun: float
+    multiword_bonus: float
+    genitive_plural: float
+    genitive_is: float
+    number_noun: float
+    closed_word_adjective: float
+    closed_word_open_reading: float
+    reading_weight_scale: float
+    reading_cost_cap: float
+    adverb_skipped: float
+    compound_noun_bonus: float
+    stranded_preposition: float
+    serial_verb: float
+    vocative: float
+    reduced_relative: float
+    dialogue_word_in_sentence: float
+    dialogue_word_alone: float
+    conjunction_mismatch: float
+    conjunction_final_verb: float
+    list_end_task: float
+    list_end_noun_bonus: float
+    relative_pronoun: float
+    that_pronoun: float
+    particle_not_phrasal: float
+    particle_without_verb: float
+    particle_after_bare_verb: float
+    preposition_of_phrasal: float
+    purpose_to: float
+    redundant_to: float
+    verb_preposition_of: float
+    condition_and: float
+    delay_bonus: float
+    await_bonus: float
+    for_without_duration: float
+    for_duration_preposition: float
+    clause_verb_cap: float
+    clause_verb_bonus: float
+    verb_after_noun: float
+    likely_verb_cost: float
+    likely_verb_margin: float
+    clause_initial_noun: float
+    noun_beside_adjective: float
+    verb_after_determiner: float
+    determiner_adjective: float
+    noun_before_noun: float
+    min_adjective_weight: float
+    rare_verb_weight: float
+    lexicalised_senses: int
+    # search
+    glue: float
+    # building frames
+    gap: float
+    goal_missing: float
+    bare_noun_verb: float
+    noun_verb_margin: float
+    particle_as_destination: float
+    object_before_recipient: float
+    # attachment
+    of_to_noun: float
+    with_content_to_noun: float
+    source_to_noun: float
+    place_before_goal: float
+    value_to_noun: float
+    far_noun: float
+    creation_verb_pp: float
+    with_verb: float
+    with_other_verb: float
+    complete_object_source: float
+    complete_object_other: float
+    destination: float
+    destination_other: float
+    takes_pp: float
+    verb_pp_otherwise: float
+    first_pp_without_object: float
+    extra_verb_pp: float
+    # choosing among readings
+    scorer_weight: float
+    fragment_penalty: float
+    ellipsis_penalty: float
+
+
+class Limits(_Section):
+    """Bounds on the work per utterance (data/costs.yaml)."""
+
+    max_results: int = Field(ge=1)
+    base_expansions: int = Field(ge=1)
+    expansions_per_word: int = Field(ge=0)
+    stall_expansions: int = Field(ge=1)
+    stall_per_word: int = Field(ge=0)
+    max_scorer_calls: int = Field(ge=0)
+    max_chain: int = Field(ge=0)
+    question_words: int = Field(ge=0)
+
+
+class Words(_Section):
+    """The closed-class vocabulary and the word lists (data/closed_class.yaml says what each is).
+
+    Sections that become tagger entries keep their order (a tuple or a mapping); lists only ever
+    tested for membership are sets."""
+
+    # entries of the tagger: surface form -> what it stands for
+    determiners: dict[str, Cardinality]
+    pronoun_nouns: dict[str, str]
+    pronouns: tuple[str, ...]
+    possessives: dict[str, Literal["anaphora", "agent", "speaker"]]
+    you: tuple[str, ...]
+    speaker: tuple[str, ...]
+    prepositions: dict[str, str]
+    particles: tuple[str, ...]
+    conjunctions: dict[str, Literal["and", "or"]]
+    then_words: tuple[str, ...]
+    numbers: dict[str, int | float]
+    frequencies: dict[str, int]
+    control: dict[str, Terminal]
+    clause_separators: tuple[str, ...]
+    fillers: tuple[str, ...]
+    time_units: dict[str, int]
+    dialogue: dict[str, Literal["affirmative", "negative", "terminal", "cancel"]]
+    duration_bounds: tuple[str, ...]
+    # word classes
+    amount_words: WordSet
+    quantifier_words: WordSet
+    length_units: WordSet
+    motion_verbs: WordSet
+    pp_verbs: WordSet
+    apparatus_verbs: WordSet
+    goal_verbs: WordSet
+    complete_object_verbs: WordSet
+    creation_verbs: WordSet
+    directional_prepositions: WordSet
+    with_verbs: WordSet
+    sensing_verbs: WordSet
+    break_words: WordSet
+    be_after: WordSet
+    also_open: WordSet
+    adjective_particles: WordSet
+    locative_adverbs: WordSet
+    serial_verbs: WordSet
+    free_relatives: WordSet
+    question_words: WordSet
+    copulas: WordSet
+    do_auxiliaries: WordSet
+    modals: WordSet
+    partitives: WordSet
+    source_prepositions: WordSet
+    source_or_goal_prepositions: WordSet
+    not_place_prepositions: WordSet
+    await_verbs: WordSet
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _each_word_once(cls, value: Any) -> Any:
+        if isinstance(value, list):
+            twice = [str(w) for w in dict.fromkeys(value) if value.count(w) > 1]
+            if twice:
+                raise ValueError(f"listed twice: {', '.join(twice)}")
+        return value
+
+
+class LanguageConfig(_Section):
+    """Everything the parser is configured with besides the lexicon."""
+
+    costs: Costs
+    limits: Limits
+    words: Words
+
+
+def load_config(
+    overrides: Sequence[str] = (), directory: Traversable | None = None
+) -> LanguageConfig:
+    """The configuration in ``directory`` (default: the packaged data) with ``overrides``
+    ("costs.glue=2", "words.modals=[can]")."""
+    directory = directory or files("lingua_bt.language.data")
+    raw: dict[str, Any] = {}
+    for name in dict.fromkeys(SOURCES.values()):
+        data = _read(directory, name)
+        if name == "closed_class.yaml":
+            raw["words"] = data
+        else:
+            raw.update(data)
+    overridden: dict[tuple[str, ...], str] = {}
+    for item in overrides:
+        path, value = _override(item)
+        _assign(raw, path, value, item)
+        overridden[path] = item
+    try:
+        return LanguageConfig.model_validate(raw)
+    except ValidationError as err:
+        raise ConfigError(_explain(err, overridden)) from None
+
+
+@lru_cache(maxsize=1)
+def default_config() -> LanguageConfig:
+    """The packaged configuration, loaded once (it is immutable)."""
+    return load_config()
+
+
+def _read(directory: Traversable, name: str) -> dict[str, Any]:
+    """One YAML file, without its ``format`` line (which must be the current one)."""
+    try:
+        text = directory.joinpath(name).read_text("utf-8")
+    except OSError as err:
+        raise ConfigError(f"{name}: cannot be read: {err.strerror or err}") from None
+    try:
+        data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{name}: not valid YAML: {err}") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise ConfigError(f"{name}: format: expected {FORMAT}")
+    return {k: v for k, v in data.items() if k != "format"}
+
+
+def _override(item: str) -> tuple[tuple[str, ...], Any]:
+    """Split "costs.glue=2" into its path and its (YAML) value."""
+    name, sep, text = item.partition("=")
+    path = tuple(name.strip().split("."))
+    if not sep or len(path) < 2 or not all(path) or path[0] not in SOURCES:
+        raise ConfigError(
+            f"--set {item}: expected SECTION.NAME=VALUE with SECTION one of "
+            f"{', '.join(SOURCES)} (e.g. costs.fragment_penalty=0)"
+        )
+    try:
+        return path, yaml.safe_load(text)
+    except yaml.YAMLError:
+        raise ConfigError(f"--set {item}: the value is not valid YAML") from None
+
+
+def _assign(raw: dict[str, Any], path: tuple[str, ...], value: Any, item: str) -> None:
+    node = raw
+    for key in path[:-1]:
+        node = node.get(key) if isinstance(node, dict) else None  # type: ignore[assignment]
+        if not isinstance(node, dict):
+            raise ConfigError(f"--set {item}: there is no setting {'.'.join(path)}")
+    if path[-1] not in node and len(path) == 2:
+        raise ConfigError(f"--set {item}: there is no setting {'.'.join(path)}")
+    node[path[-1]] = value
+
+
+def _explain(err: ValidationError, overridden: dict[tuple[str, ...], str]) -> str:
+    """One line per problem, naming where the value came from and the field."""
+    lines = []
+    for problem in err.errors():
+        loc = tuple(str(part) for part in problem["loc"])
+        item = next((i for path, i in overridden.items() if loc[: len(path)] == path), None)
+        if item is not None:
+            source, field = f"--set {item}", ".".join(loc)
+        else:  # closed_class.yaml is the ``words`` section itself
+            source = SOURCES.get(loc[0], "configuration")
+            field = ".".join(loc[1:] if loc[0] == "words" else loc)
+        message = "unknown setting" if problem["type"] == "extra_forbidden" else problem["msg"]
+        lines.append(f"{source}: {field}: {message}")
+    return "\n".join(lines)
