@@ -99,60 +99,66 @@ def _a(noun: str) -> str:
 
 def describe(frame: f.Frame, method: Method | None = None) -> str:
     """A body frame in words, the robot speaking in the first person."""
-    if isinstance(frame, f.Sequence):
-        return ", then ".join(describe(c, method) for c in frame.children)
-    if isinstance(frame, f.Selector):
-        return " or ".join(describe(c, method) for c in frame.children)
-    if isinstance(frame, f.If):
-        out = f"if {condition(frame.condition, method)} {describe(frame.then, method)}"
-        return out + (f", otherwise {describe(frame.else_, method)}" if frame.else_ else "")
-    if isinstance(frame, f.When):
-        word = "whenever" if frame.persistent else "when"
-        return f"{word} {condition(frame.condition, method)} {describe(frame.body, method)}"
-    if isinstance(frame, f.While):
-        return f"while {condition(frame.condition, method)} {describe(frame.body, method)}"
-    if isinstance(frame, f.Until):
-        return f"{describe(frame.body, method)} until {condition(frame.condition, method)}"
-    if isinstance(frame, f.Repeat):
-        times = "again and again" if frame.times is None else f"{frame.times} times"
-        return f"{describe(frame.body, method)} {times}"
-    if isinstance(frame, f.ForDuration):
-        return f"{describe(frame.body, method)} for {frame.seconds:g} seconds"
-    if isinstance(frame, f.Not) and isinstance(frame.child, f.Task):
-        return f"I don't {verb_phrase(frame.child, method)}"
-    if isinstance(frame, (f.Task, f.Statement)):
-        if isinstance(frame, f.Statement):
-            frame = f.Task(frame.name, "be", None, frame.args, text=frame.text)
-        return f"I {verb_phrase(frame, method)}"
-    return str(frame)
+    match frame:
+        case f.Sequence(children=children):
+            return ", then ".join(describe(c, method) for c in children)
+        case f.Selector(children=children):
+            return " or ".join(describe(c, method) for c in children)
+        case f.If(condition=cond, then=then, else_=other):
+            out = f"if {condition(cond, method)} {describe(then, method)}"
+            return out + (f", otherwise {describe(other, method)}" if other else "")
+        case f.When(condition=cond, body=body, persistent=persistent):
+            word = "whenever" if persistent else "when"
+            return f"{word} {condition(cond, method)} {describe(body, method)}"
+        case f.While(condition=cond, body=body):
+            return f"while {condition(cond, method)} {describe(body, method)}"
+        case f.Until(condition=cond, body=body):
+            return f"{describe(body, method)} until {condition(cond, method)}"
+        case f.Repeat(times=times, body=body):
+            again = "again and again" if times is None else f"{times} times"
+            return f"{describe(body, method)} {again}"
+        case f.ForDuration(seconds=seconds, body=body):
+            return f"{describe(body, method)} for {seconds:g} seconds"
+        case f.Not(child=f.Task() as task):
+            return f"I don't {verb_phrase(task, method)}"
+        case f.Task():
+            return f"I {verb_phrase(frame, method)}"
+        case f.Statement(name=name, args=args, text=text):
+            return f"I {verb_phrase(f.Task(name, 'be', None, args, text=text), method)}"
+        case f.Frame():
+            return str(frame)  # a condition or dialogue frame in a body: its notation
+    raise TypeError(f"not a frame: {frame!r}")
 
 
 def mention(frame: f.Frame, method: Method | None) -> str:
     """An argument as the robot says it: a lone parameter is "it", others "the <kind>"."""
-    if isinstance(frame, f.Param):
-        if method is not None and len(method.params) == 1:
-            return "it"
-        kind = (
-            next((p.type for p in method.params if p.name == frame.name), frame.noun)
-            if method is not None
-            else frame.noun
-        )
-        return f"the {kind.replace('_', ' ')}"
-    if isinstance(frame, f.ObjectFrame):
-        if frame.determiner == "your":
-            return f"my {frame.noun}"
-        return frame.text or f"the {frame.noun}"
-    if isinstance(frame, f.Anaphora):
-        return mention(frame.resolved, method) if frame.resolved is not None else frame.word
-    if isinstance(frame, f.Ref):
-        return f"the {frame.noun}"
-    if isinstance(frame, f.Agent):
-        return "myself"
-    if isinstance(frame, f.Speaker):
-        return "you"
-    if isinstance(frame, f.SetFrame):
-        return f" {frame.connective} ".join(mention(i, method) for i in frame.items)
-    return str(frame)
+    match frame:
+        case f.Param(name=name, noun=noun):
+            if method is not None and len(method.params) == 1:
+                return "it"
+            kind = (
+                next((p.type for p in method.params if p.name == name), noun)
+                if method is not None
+                else noun
+            )
+            return f"the {kind.replace('_', ' ')}"
+        case f.ObjectFrame(determiner="your", noun=noun):
+            return f"my {noun}"
+        case f.ObjectFrame(text=text, noun=noun):
+            return text or f"the {noun}"
+        case f.Anaphora(resolved=resolved, word=word):
+            return mention(resolved, method) if resolved is not None else word
+        case f.Ref(noun=noun):
+            return f"the {noun}"
+        case f.Agent():
+            return "myself"
+        case f.Speaker():
+            return "you"
+        case f.SetFrame(items=items, connective=connective):
+            return f" {connective} ".join(mention(i, method) for i in items)
+        case f.Frame():
+            return str(frame)
+    raise TypeError(f"not a frame: {frame!r}")
 
 
 def verb_phrase(task: f.Task, method: Method | None = None) -> str:
@@ -171,18 +177,19 @@ def verb_phrase(task: f.Task, method: Method | None = None) -> str:
 
 
 def condition(frame: f.Frame, method: Method | None) -> str:
-    if isinstance(frame, f.Not):
-        return f"not ({condition(frame.child, method)})"
-    if isinstance(frame, f.Assertion):
-        subject = mention(frame.subject, method)
-        be = "is not" if frame.negated else "is"
-        prop = frame.property
-        if "adjective" in prop:
-            return f"{subject} {be} {prop['adjective']}"
-        return f"{subject} {be} {prop['preposition']} {mention(prop['object'], method)}"
-    if isinstance(frame, f.Task) and frame.verb in SENSING_VERBS:
-        return f"I {verb_phrase(frame, method)}"
-    return str(frame)
+    match frame:
+        case f.Not(child=child):
+            return f"not ({condition(child, method)})"
+        case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
+            return f"{mention(subject, method)} {'is not' if negated else 'is'} {adjective}"
+        case f.Assertion(subject=subject, property=prop, negated=negated):
+            where = f"{prop['preposition']} {mention(prop['object'], method)}"
+            return f"{mention(subject, method)} {'is not' if negated else 'is'} {where}"
+        case f.Task(verb=verb) if verb in SENSING_VERBS:
+            return f"I {verb_phrase(frame, method)}"
+        case f.Frame():
+            return str(frame)
+    raise TypeError(f"not a frame: {frame!r}")
 
 
 # --- "what are you doing?" ----------------------------------------------------------------------

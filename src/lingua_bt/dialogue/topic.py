@@ -9,10 +9,11 @@ def topic_of(frame: f.Frame) -> f.Frame | None:
     """The object an utterance was about: the first argument of its last task."""
     last: f.Frame | None = None
     for node in f.walk(frame):
-        if isinstance(node, f.Task) and node.args:
-            first = node.args[0]
-            if isinstance(first, f.Anaphora):
-                first = first.resolved  # type: ignore[assignment]
-            if isinstance(first, (f.ObjectFrame, f.Ref, f.SetFrame)):
-                last = first
+        match node:
+            case f.Task(
+                args=(f.Anaphora(resolved=f.ObjectFrame() | f.Ref() | f.SetFrame() as it), *_)
+            ):
+                last = it
+            case f.Task(args=(f.ObjectFrame() | f.Ref() | f.SetFrame() as it, *_)):
+                last = it
     return last

@@ -79,7 +79,9 @@ def frame_from_dict(d: Json) -> Frame:
     dialogue = d.get("dialogue")
     if dialogue is not None:
         return _dialogue_from_dict(dialogue, d)
-    cls = FRAME_TYPES[d["type"]]
+    cls = FRAME_TYPES.get(d.get("type", ""))
+    if cls is None:
+        raise ValueError(f"unknown frame type {d.get('type')!r}")
     kwargs: dict[str, Any] = {}
     for f in fields(cls):  # type: ignore[arg-type]
         key = f.name.rstrip("_")
@@ -92,31 +94,32 @@ def frame_from_dict(d: Json) -> Frame:
 def _dialogue_from_dict(marker: str, d: Json) -> Frame:
     """The internal dialogue frame behind a contract-typed dict (see the module docstring)."""
     args = [frame_from_dict(a) for a in d.get("args", ())]
-    if marker == "cancel":
-        return Cancel()
-    if marker == "forget":
-        return Forget(args[0])
-    if marker == "question":
-        kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
-        kind = kinds.get(d.get("name", ""), "other")
-        return Question(kind, args[0] if args else None, d.get("text", ""))
+    match marker:
+        case "cancel":
+            return Cancel()
+        case "forget":
+            return Forget(args[0])
+        case "question":
+            kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
+            kind = kinds.get(d.get("name", ""), "other")
+            return Question(kind, args[0] if args else None, d.get("text", ""))
     raise ValueError(f"unknown dialogue frame marker {marker!r}")
 
 
 def _decode(name: str, value: Any) -> Any:
-    if name == "cardinality":
-        return Cardinality.from_dict(value)
-    if name == "relations":
-        return tuple(Relation(r["preposition"], frame_from_dict(r["object"])) for r in value)
-    if name == "property":
-        prop = dict(value)
-        if isinstance(prop.get("object"), dict):
-            prop["object"] = frame_from_dict(prop["object"])
-        return prop
-    if isinstance(value, dict) and "type" in value:
-        return frame_from_dict(value)
-    if isinstance(value, list):
-        return tuple(_decode(name, v) for v in value)
+    match name, value:
+        case "cardinality", _:
+            return Cardinality.from_dict(value)
+        case "relations", _:
+            return tuple(Relation(r["preposition"], frame_from_dict(r["object"])) for r in value)
+        case "property", {"object": dict() as obj}:
+            return {**value, "object": frame_from_dict(obj)}
+        case "property", _:
+            return dict(value)
+        case _, {"type": _}:
+            return frame_from_dict(value)
+        case _, list():
+            return tuple(_decode(name, v) for v in value)
     return value
 
 
@@ -126,12 +129,13 @@ def walk(frame: Frame):  # type: ignore[no-untyped-def]
     for f in fields(frame):  # type: ignore[arg-type]
         value = getattr(frame, f.name)
         for item in value if isinstance(value, tuple) else (value,):
-            if isinstance(item, Frame):
-                yield from walk(item)
-            elif isinstance(item, Relation):
-                yield from walk(item.object)
-        if isinstance(value, dict) and isinstance(value.get("object"), Frame):
-            yield from walk(value["object"])
+            match item:
+                case Frame():
+                    yield from walk(item)
+                case Relation(object=obj):
+                    yield from walk(obj)
+                case {"object": Frame() as obj}:  # an assertion's property
+                    yield from walk(obj)
 
 
 def map_frames(frame: Frame, fn) -> Frame:  # type: ignore[no-untyped-def]
@@ -147,15 +151,16 @@ def map_frames(frame: Frame, fn) -> Frame:  # type: ignore[no-untyped-def]
 
 
 def _map_value(value: Any, fn) -> Any:  # type: ignore[no-untyped-def]
-    if isinstance(value, Frame):
-        return map_frames(value, fn)
-    if isinstance(value, Relation):
-        obj = map_frames(value.object, fn)
-        return value if obj is value.object else Relation(value.preposition, obj)
-    if isinstance(value, tuple):
-        items = tuple(_map_value(v, fn) for v in value)
-        return value if all(a is b for a, b in zip(items, value, strict=True)) else items
-    if isinstance(value, dict) and isinstance(value.get("object"), Frame):
-        obj = map_frames(value["object"], fn)
-        return value if obj is value["object"] else {**value, "object": obj}
+    match value:
+        case Frame():
+            return map_frames(value, fn)
+        case Relation(preposition=preposition, object=old):
+            obj = map_frames(old, fn)
+            return value if obj is old else Relation(preposition, obj)
+        case tuple():
+            items = tuple(_map_value(v, fn) for v in value)
+            return value if all(a is b for a, b in zip(items, value, strict=True)) else items
+        case {"object": Frame() as old}:  # an assertion's property
+            obj = map_frames(old, fn)
+            return value if obj is old else {**value, "object": obj}
     return value

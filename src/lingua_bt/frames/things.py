@@ -41,14 +41,13 @@ class Frame:
 
 
 def _encode(value: Any) -> Any:
-    if isinstance(value, (Frame, Cardinality)):
-        return value.to_dict()
-    if isinstance(value, Relation):
-        return value.to_dict()
-    if isinstance(value, tuple):
-        return [_encode(v) for v in value]
-    if isinstance(value, dict):
-        return {k: _encode(v) for k, v in value.items()}
+    match value:
+        case Frame() | Cardinality() | Relation():
+            return value.to_dict()
+        case tuple():
+            return [_encode(v) for v in value]
+        case dict():
+            return {k: _encode(v) for k, v in value.items()}
     return value
 
 

@@ -120,9 +120,9 @@ def _agrees(frame: F.Frame, plural: bool) -> bool:
 
 
 def _is_plural(frame: F.Frame) -> bool:
-    frame = resolved(frame) or frame
-    if isinstance(frame, F.SetFrame):
-        return True
-    if isinstance(frame, F.ObjectFrame):
-        return frame.cardinality.kind == "all" or (frame.cardinality.n or 1) > 1
-    return False
+    match resolved(frame) or frame:
+        case F.SetFrame():
+            return True
+        case F.ObjectFrame(cardinality=card):
+            return card.kind == "all" or (card.n or 1) > 1
+    return False  # the robot, the person, a parameter: one thing

@@ -72,32 +72,29 @@ class Builder:
     # ---- entry ---------------------------------------------------------------------------------
 
     def build(self, draft: Any) -> F.Frame:
+        """The frame of a draft; a draft of an unknown type is a programming error."""
         if self.root is None:
             self.root = draft
-        if isinstance(draft, Seq):
-            return self.seq(draft)
-        if isinstance(draft, TaskD):
-            return self.task(draft)
-        if isinstance(draft, Control):
-            return self.control(draft)
-        if isinstance(draft, Cond):
-            return self.cond(draft)
-        if isinstance(draft, (NP, NPList)):
-            return self.obj(draft)
-        if isinstance(draft, Dialogue):
-            return _DIALOGUE[draft.kind]()
-        if isinstance(draft, QuestionD):
-            body = self.seq(draft.body) if draft.body is not None else None
-            if draft.kind == "forget":
-                assert body is not None
-                return F.Forget(body)
-            return F.Question(draft.kind, body, draft.text)
-        if isinstance(draft, StatementD):
-            return F.Statement(
-                draft.name,
-                (self.statement_arg(draft.subject), self.statement_arg(draft.obj)),
-                " ".join(self.words),
-            )
+        match draft:
+            case Seq():
+                return self.seq(draft)
+            case TaskD():
+                return self.task(draft)
+            case Control():
+                return self.control(draft)
+            case Cond():
+                return self.cond(draft)
+            case NP() | NPList():
+                return self.obj(draft)
+            case Dialogue(kind=kind):
+                return _DIALOGUE[kind]()
+            case QuestionD(kind="forget", body=Seq() as body):
+                return F.Forget(self.seq(body))
+            case QuestionD(kind=kind, body=body, text=text):
+                return F.Question(kind, self.seq(body) if body is not None else None, text)
+            case StatementD(name=name, subject=subject, obj=obj):
+                args = (self.statement_arg(subject), self.statement_arg(obj))
+                return F.Statement(name, args, " ".join(self.words))
         raise TypeError(f"no frame for draft {draft!r}")
 
     # ---- control -------------------------------------------------------------------------------
@@ -123,32 +120,35 @@ class Builder:
         return F.Sequence(tuple(flat))
 
     def control(self, c: Control) -> F.Frame:
-        if c.kind == "repeat":
-            return F.Repeat(c.times, self.build(c.body))
-        if c.kind == "for":
-            return F.ForDuration(float(c.seconds or 0.0), self.build(c.body))
-        if c.kind == "not":
-            return F.Not(self.build(c.body))
+        match c.kind:
+            case "repeat":
+                return F.Repeat(c.times, self.build(c.body))
+            case "for":
+                return F.ForDuration(float(c.seconds or 0.0), self.build(c.body))
+            case "not":
+                return F.Not(self.build(c.body))
         assert c.cond is not None
         if c.post:  # body first: its objects are mentioned before the condition's
             body = self.build(c.body)
             cond = self.cond(c.cond)
         else:
             cond = self.cond(c.cond)
-            body = None
-        if c.kind == "if":
-            if body is None and isinstance(c.body, Seq) and "else" in c.body.conns:
+            if c.kind == "if" and isinstance(c.body, Seq) and "else" in c.body.conns:
                 k = c.body.conns.index("else")
                 then = self.seq(Seq(c.body.items[: k + 1], c.body.conns[:k]))
                 other = self.seq(Seq(c.body.items[k + 1 :], c.body.conns[k + 1 :]))
                 return F.If(cond, then, other)
-            return F.If(cond, body if body is not None else self.build(c.body), None)
-        body = body if body is not None else self.build(c.body)
-        if c.kind in ("when", "whenever"):
-            return F.When(cond, body, persistent=c.kind == "whenever")
-        if c.kind == "until":
-            return F.Until(cond, body)
-        return F.While(cond, body)
+            body = self.build(c.body)
+        match c.kind:
+            case "if":
+                return F.If(cond, body, None)
+            case "when" | "whenever":
+                return F.When(cond, body, persistent=c.kind == "whenever")
+            case "until":
+                return F.Until(cond, body)
+            case "while":
+                return F.While(cond, body)
+        raise ValueError(f"no frame for control {c.kind!r}")
 
     def cond(self, c: Cond) -> F.Frame:
         if c.also:
@@ -278,14 +278,15 @@ class Builder:
         return self.obj(x)
 
     def obj(self, x: NP | NPList) -> F.Frame:
-        if isinstance(x, NPList):
-            return F.SetFrame(tuple(self.obj(i) for i in x.items), x.connective)
-        if x.kind == "you":
-            return F.Agent()
-        if x.kind == "me":
-            return F.Speaker()
-        if x.kind == "pronoun":
-            return self.anaphora(x.word)
+        match x:
+            case NPList(items=items, connective=connective):
+                return F.SetFrame(tuple(self.obj(i) for i in items), connective)
+            case NP(kind="you"):
+                return F.Agent()
+            case NP(kind="me"):
+                return F.Speaker()
+            case NP(kind="pronoun", word=word):
+                return self.anaphora(word)
         bare = x.det == x.lemma and not (x.adjectives or x.pps or x.rels or x.nouns[:-1])
         partitive = x.lemma in self.config.words.partitives
         if bare and partitive and any(m.clause != self.clause for m in self.mentions):

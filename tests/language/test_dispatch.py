@@ -1,0 +1,50 @@
+"""Dispatch on frame and draft types: an unknown type is an error, never silently something else."""
+
+from __future__ import annotations
+
+import pytest
+
+from lingua_bt import frames as f
+from lingua_bt.dialogue.explain import condition, describe, mention
+from lingua_bt.language.interpretation.builder import Builder
+from lingua_bt.language.parser import Parser
+from lingua_bt.language.semantics.drafts import Cond, Control, Pred, Seq, TaskD
+
+
+def builder() -> Builder:
+    parser = Parser()
+    return Builder(parser.lexicon, parser.closed, parser.config, ["wait"])
+
+
+def test_a_draft_of_no_known_type_has_no_frame() -> None:
+    with pytest.raises(TypeError, match="no frame for draft"):
+        builder().build(object())
+
+
+def test_a_control_of_no_known_kind_is_not_read_as_while() -> None:
+    wait = TaskD("wait", start=0, end=1, text="wait")
+    with pytest.raises(ValueError, match="no frame for control 'sometimes'"):
+        full = Cond("be", None, Pred("adjective", "full"))
+        builder().build(Control("sometimes", full, Seq([wait], [])))
+
+
+def test_an_unknown_frame_type_in_json_is_an_error() -> None:
+    with pytest.raises(ValueError, match="unknown frame type 'teleport'"):
+        f.frame_from_dict({"type": "teleport", "args": []})
+
+
+@pytest.mark.parametrize(
+    "say", [describe, lambda x: mention(x, None), lambda x: condition(x, None)]
+)
+def test_the_robot_does_not_describe_what_is_not_a_frame(say) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(TypeError, match="not a frame"):
+        say("pick up the block")
+
+
+def test_known_frames_are_described() -> None:
+    block = f.ObjectFrame("block", text="the block")
+    task = f.Task("pick_up", "pick", "up", (block,))
+    assert describe(f.Repeat(2, task)) == "I pick the block up 2 times"
+    assert describe(f.Not(task)) == "I don't pick the block up"
+    red = f.Assertion(block, {"adjective": "red"})
+    assert condition(f.Not(red), None) == "not (the block is red)"
