@@ -1,18 +1,19 @@
-"""Bounded best-first search over the tag lattice, driving lark's LALR parse table.
+"""Bounded best-first search over the tag lattice, driving lark's LALR parser.
 
 The grammar (grammar.lark) is LALR(1) over word categories; the tagger gives every word several
-categories with costs. A search node is an LALR stack (states and values) after a prefix of the
-lattice, with the total cost of the categories chosen so far. Nodes are expanded cheapest first
-(ties:
-deepest first, so the search behaves like a greedy parse until something fails). A category the LALR
-table does not accept in the node's state is rejected by one dictionary lookup, so dead readings
-cost
-almost nothing; an accepted one copies the two stacks (values are lark trees, shared, never
-mutated).
+categories with costs. A search node is one of lark's interactive parsers (its documented public
+API: ``choices``, ``copy``, ``feed_token``) after a prefix of the lattice, with the total cost of
+the categories chosen so far. Nodes are expanded cheapest first (ties: deepest first, so the search
+behaves like a greedy parse until something fails). A category the current LALR state does not
+accept (not in ``choices()``) is rejected by one dictionary lookup, so dead readings cost almost
+nothing; an accepted one is fed to a copy of the node's parser. Copies share the values on their
+stacks (``copy(deepcopy_values=False)``): lark's tree builder extends the children list of an
+inlined repetition node in place (an optimisation for left recursion), so the grammar is built
+with a tree class that hands out a copy of its children list instead (``_UnsharedTree``), and no
+path ever changes a tree another path holds.
 
 Besides the lattice, the search may insert a GLUE token (a missing conjunction: "get the water pour
-it
-into the bowl") before a word that can be a verb, at a cost.
+it into the bowl") before a word that can be a verb, at a cost.
 
 The work is bounded three times (``config.Limits``): at most ``max_results`` complete parses, at
 most ``base_expansions`` plus ``expansions_per_word`` per word node expansions, and, before the
@@ -33,8 +34,8 @@ from functools import lru_cache
 from importlib.resources import files
 from typing import Any
 
-from lark import Lark, Token, Tree
-from lark.parsers.lalr_analysis import Shift
+from lark import Lark, Token, Tree, UnexpectedToken
+from lark.parsers.lalr_interactive_parser import InteractiveParser
 
 from lingua_bt.language.config import Costs, Limits
 from lingua_bt.language.syntax.tagging import Alt
@@ -65,11 +66,30 @@ _NO_GLUE_AFTER = frozenset(
 )
 
 
+class _UnsharedTree(Tree[Token]):
+    """A lark tree whose ``children`` list is never shared: each read returns a copy.
+
+    lark's LALR tree builder takes an inlined repetition node's ``children`` and extends it in
+    place; search paths share the values on their stacks, so it must extend a copy. Only those
+    inlined nodes are read while parsing; the Transformer reads each tree's children once.
+    """
+
+    @property  # type: ignore[override]
+    def children(self) -> list[Any]:
+        return list(self._children)
+
+    @children.setter
+    def children(self, value: list[Any]) -> None:
+        self._children = value
+
+
 @lru_cache(maxsize=1)
 def grammar() -> Lark:
     """The compiled grammar (``grammar.lark``), built once."""
     text = files("lingua_bt.language.syntax").joinpath("grammar.lark").read_text("utf-8")
-    return Lark(text, parser="lalr", lexer="basic", start="start", cache=True)
+    return Lark(
+        text, parser="lalr", lexer="basic", start="start", cache=True, tree_class=_UnsharedTree
+    )
 
 
 def glue_positions(lattice: list[list[Alt]]) -> set[int]:
@@ -98,110 +118,67 @@ class SearchOutcome:
     expansions: int
 
 
-def _non_mutating(callback: Any) -> Any:
-    """Wrap a lark tree-builder callback so it never mutates a child tree.
-
-    lark's LALR tree builder extends the children list of an inlined repetition node in place (an
-    optimisation for left recursion). Search nodes share value stacks, so such a node may belong to
-    several paths; copying the list of inlined children first keeps every path's trees intact.
-    """
-
-    def call(children: list[Any]) -> Any:
-        safe = [
-            Tree(c.data, list(c.children)) if isinstance(c, Tree) and c.data.startswith("_") else c
-            for c in children
-        ]
-        return callback(safe)
-
-    return call
-
-
 class LatticeParser:
     """Runs the best-first search for one compiled grammar."""
 
     def __init__(self, lark: Lark, costs: Costs, limits: Limits) -> None:
         self._glue_cost = costs.glue
         self._limits = limits
-        conf = lark.parse_interactive("").parser_state.parse_conf
-        self._states: dict[Any, dict[str, tuple[Any, Any]]] = conf.states
-        self._callbacks = {rule: _non_mutating(cb) for rule, cb in conf.callbacks.items()}
-        self._start = conf.start_state
-        self._end = conf.end_state
-
-    def _feed(self, states: list[Any], values: list[Any], token: Token, is_end: bool) -> Any:
-        """Feed one token to (copies of) the stacks; return (states, values, result) or None."""
-        table = self._states
-        callbacks = self._callbacks
-        while True:
-            action = table[states[-1]].get(token.type)
-            if action is None:
-                return None
-            kind, arg = action
-            if kind is Shift:
-                states.append(arg)
-                values.append(token)
-                return states, values, None
-            size = len(arg.expansion)
-            if size:
-                children = values[-size:]
-                del states[-size:]
-                del values[-size:]
-            else:
-                children = []
-            value = callbacks[arg](children)
-            goto = table[states[-1]][arg.origin.name]
-            states.append(goto[1])
-            values.append(value)
-            if is_end and states[-1] == self._end:
-                return states, values, value
+        self._start = lark.parse_interactive()  # no text to lex: copies stay cheap
 
     def search(self, lattice: list[list[Alt]]) -> SearchOutcome:
         """Best-first search for up to ``limits.max_results`` complete parses of the lattice."""
         limits = self._limits
         n = len(lattice)
         glue_before = glue_positions(lattice)
-        heap: list[tuple[float, int, int, int, list[Any], list[Any], bool]] = []
+        heap: list[tuple[float, int, int, int, InteractiveParser, bool]] = []
         ticket = itertools.count()  # ties on cost and progress go first-in, first-out
 
-        def push(cost: float, pos: int, states: list[Any], values: list[Any], glued: bool) -> None:
-            heapq.heappush(heap, (cost, -pos, next(ticket), pos, states, values, glued))
+        def push(cost: float, pos: int, parser: InteractiveParser, glued: bool) -> None:
+            heapq.heappush(heap, (cost, -pos, next(ticket), pos, parser, glued))
 
-        push(0.0, 0, [self._start], [], False)
+        push(0.0, 0, self._start, False)
         parses: list[Parse] = []
         furthest = 0
         expansions = 0
         advanced_at = 0  # expansion count when ``furthest`` last grew
-        table = self._states
         stall = limits.stall_expansions + limits.stall_per_word * n
         max_expansions = limits.base_expansions + limits.expansions_per_word * n
         while heap and expansions < max_expansions and len(parses) < limits.max_results:
             if not parses and expansions - advanced_at > stall:
                 break
-            cost, _, _, pos, states, values, glued = heapq.heappop(heap)
+            cost, _, _, pos, parser, glued = heapq.heappop(heap)
             expansions += 1
             if pos > furthest:
                 furthest, advanced_at = pos, expansions
             if pos == n:
-                end = self._feed(list(states), list(values), Token("$END", "", 0, 0, 0), True)
-                if end is not None and end[2] is not None:
-                    parses.append(Parse(end[2], cost))
+                tree = _fed(parser, Token("$END", "", 0, 0, 0), end=True)
+                if isinstance(tree, Tree):
+                    parses.append(Parse(tree, cost))
                 continue
-            accepted = table[states[-1]]
+            accepted = parser.choices()
             for k, alt in enumerate(lattice[pos]):
                 if alt.term is None:
-                    push(cost + alt.cost, pos + alt.length, states, values, False)
+                    push(cost + alt.cost, pos + alt.length, parser, False)
                     continue
                 if alt.term not in accepted:
                     continue
                 tok = Token(alt.term, alt.value, start_pos=pos, line=pos + alt.length, column=k)
-                fed = self._feed(list(states), list(values), tok, False)
-                if fed is None:
-                    continue
-                push(cost + alt.cost, pos + alt.length, fed[0], fed[1], False)
+                fed = _fed(parser, tok)
+                if isinstance(fed, InteractiveParser):
+                    push(cost + alt.cost, pos + alt.length, fed, False)
             if pos in glue_before and not glued and "GLUE" in accepted:
-                fed = self._feed(
-                    list(states), list(values), Token("GLUE", "", start_pos=pos), False
-                )
-                if fed is not None:
-                    push(cost + self._glue_cost, pos, fed[0], fed[1], True)
+                fed = _fed(parser, Token("GLUE", "", start_pos=pos))
+                if isinstance(fed, InteractiveParser):
+                    push(cost + self._glue_cost, pos, fed, True)
         return SearchOutcome(parses, furthest, expansions)
+
+
+def _fed(parser: InteractiveParser, token: Token, end: bool = False) -> Any:
+    """A copy of ``parser`` that took ``token`` (for ``$END``: the finished tree), else None."""
+    copy = parser.copy(deepcopy_values=False)
+    try:
+        result = copy.feed_token(token)
+    except UnexpectedToken:
+        return None
+    return result if end else copy
