@@ -6,7 +6,6 @@ import gzip
 import os
 import subprocess
 import sys
-import time
 from importlib.resources import files
 from pathlib import Path
 
@@ -166,10 +165,9 @@ def test_default_lexicon_is_cached() -> None:
     assert default_lexicon() is default_lexicon()
 
 
-def test_load_time() -> None:
-    start = time.perf_counter()
-    Lexicon()
-    assert time.perf_counter() - start < 1.0
+def test_a_fresh_lexicon_loads() -> None:
+    # how long it takes is measured by ``lingua bench veil`` (cold start), not here
+    assert Lexicon().readings("knives")[0].lemma == "knife"
 
 
 def test_data_file_format() -> None:

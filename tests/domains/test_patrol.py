@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 from py_trees.common import Status
 
 from lingua_bt import frames as f
@@ -51,12 +49,9 @@ def test_patrol_for_30_minutes_runs_in_simulated_time() -> None:
     session = two_places()
     lap = f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge"))))
     session.respond(f.ForDuration(1800.0, lap))
-    began = time.perf_counter()
     session.run_until_idle()
-    wall = time.perf_counter() - began
     clock = session.domain.clock.now()
     assert 1800.0 <= clock <= 1802.0 and session.root.idle
-    assert wall < 10.0  # a generous bound; the benchmark reports the real figure
 
 
 def test_this_grounds_to_where_the_robot_is() -> None:

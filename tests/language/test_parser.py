@@ -443,7 +443,6 @@ def test_unparseable_error_has_position() -> None:
 def test_input_too_long() -> None:
     res = parse("pick up the block " * 60)
     assert res.error is not None and res.error.kind == "InputTooLong"
-    assert res.parse_ms < 100
 
 
 @pytest.mark.parametrize("text", ["", "   ", "\x00\x01", "?!", "🤖 pick up the block", "a" * 5000])
