@@ -1,6 +1,6 @@
 """Inflection helpers shared by the language stage and the robot's sentences.
 
-They use the lexicon's stored irregular forms and regular rules (``lexicon.py``), so
+They use the lexicon's stored irregular forms and regular rules (``wordnet.py``), so
 importing this module, or saying "two blocks", never loads lemminflect.
 """
 

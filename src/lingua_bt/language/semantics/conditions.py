@@ -3,8 +3,9 @@
 A condition says something of a subject: "the cup is full" (be + adjective), "the block is on the
 table" (be + preposition), "the water boils" (a verb), "you see a block" (one of the robot's own
 tasks), "there is a cup". Each method builds a ``Cond`` draft with a ``Pred``; the builder
-(build.py) turns them into assertions, inflecting a verb into the adjective it tests ("boils" ->
-"boiling"). Kept apart from transformer.py so each module reads top to bottom.
+(``interpretation/builder.py``) turns them into assertions, inflecting a verb into the adjective
+it tests ("boils" -> "boiling"). Kept apart from transformer.py so each module reads top to
+bottom.
 """
 
 from __future__ import annotations

@@ -1,7 +1,8 @@
 """Drafts: the mutable, span-carrying intermediate meaning between the parse tree and frames.
 
-The Transformer (semantics.py) builds them bottom-up; ``build.py`` reads them in sentence order to
-attach prepositional phrases and resolve pronouns, then emits frozen frames. Spans are token indices
+The Transformer (``transformer.py``) builds them bottom-up; ``interpretation/builder.py`` reads
+them in sentence order to attach prepositional phrases and resolve pronouns, then emits frozen
+frames. Spans are token indices
 ``[start, end)`` into the utterance.
 """
 

@@ -2,10 +2,10 @@
 
 Mixed into ``Semantics`` like ``ConditionRules``. A noun phrase becomes an ``NP`` draft with its
 span, head lemma (compound nouns joined), adjectives, determiner and cardinality, possessor, and
-its prepositional phrases and relative clauses still unattached (``build.py`` and
-``attachment.py`` decide where each PP belongs). Several noun phrases joined by "and"/"or" become an
-``NPList``. A pronoun-like noun ("this", "all", "both") standing alone is an object whose
-determiner says how many are meant.
+its prepositional phrases and relative clauses still unattached (``interpretation/builder.py``
+and ``interpretation/attachment.py`` decide where each PP belongs). Several noun phrases joined
+by "and"/"or" become an ``NPList``. A pronoun-like noun ("this", "all", "both") standing alone is
+an object whose determiner says how many are meant.
 """
 
 from __future__ import annotations
