@@ -153,3 +153,5 @@ def test_cli_parse_and_bench_take_set(capsys: pytest.CaptureFixture[str]) -> Non
     assert "there is no setting costs.nope" in capsys.readouterr().err
     assert main(["bench", "veil", "--set", "costs.nope=1"]) == 2
     assert "there is no setting costs.nope" in capsys.readouterr().err
+    assert main(["bench", "veil", "--golden-update", "--set", "costs.glue=2"]) == 2
+    assert "--set does not apply to --golden-update" in capsys.readouterr().err
