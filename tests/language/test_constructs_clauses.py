@@ -113,7 +113,7 @@ def _items(text: str) -> list[tuple[str, tuple[str, ...]]]:
         ("bring coffee and chocolate syrup", [("coffee", ()), ("chocolate syrup", ())]),
         ("put bread and peanut butter on the plate", [("bread", ()), ("peanut butter", ())]),
         # ... and so is a second phrase with its own determiner
-        ("go to the sofa or the other armchair", [("sofa", ()), ("armchair", ())]),
+        ("go to the sofa or the other armchair", [("sofa", ()), ("armchair", ("other",))]),
     ],
 )
 def test_shared_head_across_and(text: str, expected: list[tuple[str, tuple[str, ...]]]) -> None:

@@ -40,6 +40,11 @@ def cli_json(capsys: pytest.CaptureFixture[str], text: str) -> dict:  # type: ig
         ("what are you doing?", "statement", "ask_what_doing", "question"),
         ("why is the sky blue?", "statement", "ask", "question"),
         ("forget how to put the block away", "statement", "forget", "forget"),
+        ("forget that", "statement", "forget", "forget"),
+        ("forget the last lesson", "statement", "forget", "forget"),
+        ("no, move to the bin", "statement", "correct", "correction"),
+        ("scratch that", "statement", "correct", "correction"),
+        ("start again", "statement", "correct", "correction"),
     ],
 )
 def test_dialogue_frames_validate_against_the_schema(

@@ -26,6 +26,7 @@ if TYPE_CHECKING:
     from lingua_bt.dialogue.session import Session
 
 Rule = tuple[str, tuple[str, ...]]  # a key of ``Runtime.prohibited``
+PERMISSION = "may"  # the adverb the parser gives a task said as allowed ("you can touch it now")
 
 
 @dataclass(frozen=True)
@@ -132,21 +133,35 @@ def _label_words(method: Method) -> str:
 
 
 # --- rules -------------------------------------------------------------------------------------
-def permit(frame: f.Permit, session: Session) -> str:
-    """ "you can touch the red block now": lift the rules the task breaks."""
-    task = frame.task
-    if not isinstance(task, f.Task):
-        return messages.cannot_answer()
+def permission(frame: f.Frame, session: Session) -> f.Permit | None:
+    """A task said as allowed ("you can touch the red block now") that a rule forbids: lifting
+    the rule is what it means. Said of a task no rule forbids, it is an ordinary (polite)
+    instruction, and this is None."""
+    if isinstance(frame, f.Task) and PERMISSION in frame.adverbs and rules_against(frame, session):
+        return f.Permit(frame)
+    return None
+
+
+def rules_against(task: f.Task, session: Session) -> list[Rule]:
+    """The rules ("do not touch the red block") that this task would break."""
     kb = session.domain.kb
     ids: set[str] = set()
     for arg in task.args:
         found = ground(arg, kb)
         ids |= set(found.chosen if found.ok else found.candidates)
-    rules = [
+    return [
         key
         for key in session.runtime.prohibited
         if key[0] in (task.name, ANY_TASK) and (set(key[1]) & ids or (not key[1] and not ids))
     ]
+
+
+def permit(frame: f.Permit, session: Session) -> str:
+    """ "you can touch the red block now": lift the rules the task breaks."""
+    task = frame.task
+    if not isinstance(task, f.Task):
+        return messages.cannot_answer()
+    rules = rules_against(task, session)
     if not rules:
         return messages.no_such_rule(task_words(task))
     for key in rules:

@@ -279,6 +279,7 @@ class Session:
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
         frame = resolve_other(frame, self.current_topic(), self.domain.kb)
+        frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
             self.say(explain.answer(frame, self))
             return

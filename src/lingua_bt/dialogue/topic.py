@@ -37,24 +37,23 @@ def acted_on(kb: KnowledgeBase, thing_id: str) -> f.Ref:
 
 def resolve_other(frame: f.Frame, topic: f.Frame | None, kb: KnowledgeBase) -> f.Frame:
     """Replace "the other one" / "the other block" by what it means after ``topic``: the things
-    of the topic's kind (or of the noun) that the topic is not. Left as a plain description when
-    that is not exactly as many things as it asks for (the robot then asks which)."""
-    if topic is None:
-        return frame
+    of the topic's kind (or of the noun) that the topic is not. It is left a plain description
+    ("the block") when there is no topic, or when that is not exactly as many things as it asks
+    for (the robot then asks which)."""
     try:
-        taken = set(ground(topic, kb).candidates)
+        taken = set(ground(topic, kb).candidates) if topic is not None else set()
     except (TypeError, ValueError):
-        return frame
-    if not taken:
-        return frame
+        taken = set()
 
     def other(node: f.Frame) -> f.Frame:
         if not isinstance(node, f.ObjectFrame) or OTHER not in node.adjectives:
             return node
         noun = node.noun
-        if noun in GENERIC_NOUNS:
+        if noun in GENERIC_NOUNS and taken:
             noun = kb[sorted(taken)[0]].type
         plain = replace(node, noun=noun, adjectives=tuple(a for a in node.adjectives if a != OTHER))
+        if not taken:
+            return plain
         found = ground(plain, kb)
         rest = tuple(c for c in found.candidates if c not in taken)
         wanted = found.wanted if found.wanted is not None else len(rest)

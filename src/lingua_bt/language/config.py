@@ -163,6 +163,10 @@ class Words(_Section):
     fillers: tuple[str, ...]
     time_units: dict[str, int]
     dialogue: dict[str, Literal["affirmative", "negative", "terminal", "cancel"]]
+    permissions: tuple[str, ...]
+    corrections: dict[str, Literal["replace", "drop", "restart"]]
+    forget_last: dict[str, Literal["that", "lesson", "rule"]]
+    negating_prefixes: tuple[str, ...]
     duration_bounds: tuple[str, ...]
     # word classes
     amount_words: WordSet
@@ -193,6 +197,7 @@ class Words(_Section):
     source_or_goal_prepositions: WordSet
     not_place_prepositions: WordSet
     await_verbs: WordSet
+    adjective_determiners: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

@@ -49,6 +49,11 @@ pronoun_nouns:
   one: one
   ones: one
   rest: the
+  either: any
+  either one: any
+  either of them: any
+  whichever: any
+  whichever one: any
   everything else: all
   anything else: any
   something else: any
@@ -284,7 +289,7 @@ clause_separators: [";"]
 
 # Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
 fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
-          "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
+          "robot", "okay now", "go ahead and", "can you", "could you", "you could", "you should", "would you", "will you",
           "i want you to", "i would like you to", "you need to", "you must", "try to",
           "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",
@@ -292,6 +297,70 @@ fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply,
           "together", "one at a time", "one by one",
           # verbless conditions that only say the task is optional ("turn it off if needed")
           "if needed", "if necessary", "if possible", "if required", "as needed", "as necessary"]
+
+# Permission: "you can touch the red block now" lifts a rule against it ("do not touch the red
+# block"); with no such rule it is a polite instruction, as a filler would be. The task keeps the
+# adverb "may" (dialogue.forgetting.PERMISSION), so the tree is the same either way.
+permissions: ["you can", "you may", "you are allowed to", "you are free to", "feel free to",
+              "it is ok to", "it is okay to", "it is fine to"]
+
+# Corrections of the lesson being taught: replace the last step by the instruction that follows
+# ("that's wrong, put it in the bin"; "no, ..." says it with the dialogue word "no"; "put it in the
+# bin instead"), drop it ("undo that"), or drop every step ("start again").
+corrections:
+  that is wrong: replace
+  that was wrong: replace
+  that is not right: replace
+  that was not right: replace
+  that is not what i meant: replace
+  actually: replace
+  instead: replace
+  i meant: replace
+  i mean: replace
+  rather: replace
+  undo that: drop
+  undo it: drop
+  undo the last step: drop
+  undo the last one: drop
+  scratch that: drop
+  scratch the last step: drop
+  delete that: drop
+  delete the last step: drop
+  remove that step: drop
+  remove the last step: drop
+  drop that step: drop
+  drop the last step: drop
+  forget that step: drop
+  forget the last step: drop
+  start again: restart
+  start over: restart
+  begin again: restart
+  start from scratch: restart
+  start from the beginning: restart
+  start all over again: restart
+
+# Forgetting what was taught last: "forget that" (the last lesson, place or rule), "forget the last
+# lesson" (a method), "forget that rule" (a prohibition). "forget how to ..." names the task.
+forget_last:
+  forget that: that
+  forget this: that
+  forget about that: that
+  forget what i just taught you: lesson
+  forget what i just showed you: lesson
+  forget the last lesson: lesson
+  forget that lesson: lesson
+  forget the lesson: lesson
+  forget the last thing i taught you: lesson
+  forget that rule: rule
+  forget the rule: rule
+  forget the last rule: rule
+  forget about the rule: rule
+  forget about that rule: rule
+
+# "non-red": a prefix that negates the adjective after it ("the non-red block").
+negating_prefixes: ["non"]
+# Determiners that, after another determiner, describe rather than count: "the other one".
+adjective_determiners: [other]
 
 # Time units in seconds.
 time_units:
@@ -410,7 +479,7 @@ be_after: [it, that, there, what, here, where, who, he, she, this, which]
 also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, stop, try,
             cancel, right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
             while, wrong, set, can, have, has, does, do, using, rest, more, other, few, half, first,
-            next, last, lastly]
+            second, next, last, lastly, instead, rather, actually]
 # Particles and prepositions that can also be adjectives ("the off button", "the tv is off").
 adjective_particles: ["on", "off", out, down, up, inside, outside, over]
 # Prepositions that also stand alone as adverbs of place ("the ice cream inside").

@@ -35,7 +35,9 @@ from lingua_bt.language.semantics.drafts import (
     PP,
     Cond,
     Control,
+    CorrectionD,
     Dialogue,
+    ForgetD,
     NPList,
     QuestionD,
     SceneD,
@@ -90,6 +92,11 @@ class Builder:
                 return _DIALOGUE[kind]()
             case QuestionD(kind="forget", body=Seq() as body):
                 return F.Forget(self.seq(body))
+            case ForgetD(what=what):
+                return F.Forget(None, what)
+            case CorrectionD(kind=kind, body=body, says_no=says_no):
+                step = self.seq(body) if body is not None else None
+                return F.Correction(kind, step, says_no)
             case QuestionD(kind=kind, body=body, text=text):
                 return F.Question(kind, self.seq(body) if body is not None else None, text)
             case StatementD(name=name, subject=subject, obj=obj):

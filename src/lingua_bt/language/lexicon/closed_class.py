@@ -72,6 +72,14 @@ class ClosedClass:
             add(word, "TIMEUNIT", str(word), "time_unit", seconds)
         for word, reply in words.dialogue.items():
             add(word, "DIALOG", reply, "dialogue")
+        for word in words.permissions:
+            add(word, "PERMIT", "may", "permission")
+        for word, change in words.corrections.items():
+            add(word, "AMEND" if change == "replace" else "UNDO", change, "correction")
+        for word, what in words.forget_last.items():
+            add(word, "FORGETLAST", what, "forget")
+        for word in words.negating_prefixes:
+            add(word, "NON", word, "negation")
         by_first: dict[str, list[tuple[str, ...]]] = {}
         for key in entries:
             by_first.setdefault(key[0], []).append(key)

@@ -129,6 +129,29 @@ class Dialogue:
 
 
 @dataclass
+class CorrectionD:
+    """A correction of the lesson being taught: replace (with ``body``), drop or restart."""
+
+    kind: str
+    body: Seq | None = None
+    says_no: bool = False
+
+
+@dataclass
+class ForgetD:
+    """ "forget that" / "forget the last lesson" / "forget that rule"."""
+
+    what: str
+
+
+@dataclass
+class NegatedAdjective:
+    """ "non-red": an adjective the thing must not have."""
+
+    value: str
+
+
+@dataclass
 class QuestionD:
     kind: str  # how | what_doing | forget
     body: Seq | None

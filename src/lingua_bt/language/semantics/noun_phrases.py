@@ -16,7 +16,7 @@ from typing import Any
 from lark import Token
 
 from lingua_bt.language.lexicon.wordnet import Lexicon
-from lingua_bt.language.semantics.drafts import NP, PP, NPList, Pred
+from lingua_bt.language.semantics.drafts import NP, PP, NegatedAdjective, NPList, Pred
 from lingua_bt.language.semantics.rules import Rules, end_of, start_of
 
 
@@ -93,10 +93,16 @@ class NounPhraseRules(Rules):
         np.text = self.text(np.start, np.end)
         return np
 
+    def negated_modifier(self, c: list[Token]) -> NegatedAdjective:
+        """ "non-red", "non-food": what the thing is not."""
+        return NegatedAdjective(str(self.alt(c[-1]).value))
+
     def core(self, c: list[Any]) -> NP:
         det = c[0] if isinstance(c[0], dict) else None
         mods = [x for x in c if isinstance(x, Token)]
         head: NP = c[-1]
+        for negated in (x for x in c if isinstance(x, NegatedAdjective)):  # "the non-red block"
+            head.rels.append((True, Pred("adjective", negated.value, end=head.end)))
         while mods and self._gerund_noun(mods[-1], head):
             # "serving area", "cutting board": a gerund right before the head is a noun
             # modifier (a compound), not a participle describing the thing
@@ -110,7 +116,8 @@ class NounPhraseRules(Rules):
             head.kind = "object"
         if det:
             head.det, head.card, head.number = det["det"], det["card"], det["number"]
-        head.adjectives = [self._adjective(t) for t in mods] + head.adjectives
+        described = det["adjectives"] if det else []  # "the other one"
+        head.adjectives = described + [self._adjective(t) for t in mods] + head.adjectives
         head.start = min(
             [head.start, *(start_of(t) for t in mods), det["start"] if det else head.start]
         )
@@ -205,7 +212,16 @@ class NounPhraseRules(Rules):
         card = tuple(self.alt(dets[0]).info) if dets and self.alt(dets[0]).info else None
         if number is not None and (det is None or det in ("the", "these", "those", "all")):
             card = ("count" if det is None else "exact", number)
-        return {"det": det, "card": card, "number": number, "start": start_of(c[0])}
+        # a second determiner that describes ("the other one") is kept as an adjective
+        describing = self.closed.words.adjective_determiners
+        adjectives = [str(t.value) for t in dets[1:] if t.value in describing]
+        return {
+            "det": det,
+            "card": card,
+            "number": number,
+            "start": start_of(c[0]),
+            "adjectives": adjectives,
+        }
 
     def head(self, c: list[Token]) -> NP:
         nouns = [t for t in c if t.type == "NOUN"]

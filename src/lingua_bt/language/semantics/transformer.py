@@ -21,7 +21,9 @@ from lingua_bt.language.semantics.drafts import (
     PP,
     Cond,
     Control,
+    CorrectionD,
     Dialogue,
+    ForgetD,
     NPList,
     Pred,
     QuestionD,
@@ -67,6 +69,26 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def forget(self, c: list[Any]) -> QuestionD:
         return QuestionD("forget", next(x for x in c if isinstance(x, Seq)), "")
+
+    def forget_last(self, c: list[Token]) -> ForgetD:
+        return ForgetD(str(self.alt(c[0]).value))
+
+    # ---- corrections of a lesson -----------------------------------------------------------
+
+    def correction_no(self, c: list[Any]) -> Any:
+        """ "no, move to the bin": the step replaces the last one (and answers no)."""
+        body = next(x for x in c if isinstance(x, Seq))
+        if self.alt(c[0]).value != "negative":
+            return body  # "ok, move home": just the instruction
+        return CorrectionD("replace", body, says_no=True)
+
+    def correction_replace(self, c: list[Any]) -> CorrectionD:
+        return CorrectionD("replace", next(x for x in c if isinstance(x, Seq)))
+
+    def correction_undo(self, c: list[Token]) -> CorrectionD:
+        undo = next(t for t in c if t.type == "UNDO")
+        says_no = any(t.type == "DIALOG" and self.alt(t).value == "negative" for t in c)
+        return CorrectionD(str(self.alt(undo).value), None, says_no=says_no)
 
     def statement(self, c: list[Any]) -> StatementD:
         return StatementD("is", c[0], c[2])
@@ -240,6 +262,13 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
             return body
         return Control("not", None, body)
 
+    def permitted(self, c: list[Any]) -> Any:
+        """ "you can touch the red block now": the task, marked as allowed (``may``)."""
+        body = c[-1]
+        for task in _tasks(body):
+            task.adverbs.append("may")
+        return body
+
     def neg(self, c: list[Any]) -> str:
         return "neg"
 
@@ -364,3 +393,14 @@ def _floating_quantifier(first: Any, second: Any) -> bool:
 def _wait(seconds: float, pos: int) -> Control:
     """ "after ten minutes": wait that long first."""
     return Control("for", None, TaskD("wait", start=pos, end=pos + 1, text="wait"), seconds=seconds)
+
+
+def _tasks(draft: Any) -> list[TaskD]:
+    """The task drafts inside a draft (a permission applies to each)."""
+    if isinstance(draft, TaskD):
+        return [draft]
+    if isinstance(draft, Seq):
+        return [t for item in draft.items for t in _tasks(item)]
+    if isinstance(draft, Control):
+        return _tasks(draft.body)
+    return []
