@@ -61,6 +61,12 @@ def test_a_bare_property_word_answers(example_session: Session) -> None:
     assert questions(said) == [] and held(example_session) == "block_1"
 
 
+def test_a_colour_that_is_also_a_verb_answers_too(example_session: Session) -> None:
+    talk(example_session, *TWO, "pick up the block")
+    said = talk(example_session, "blue")  # "to blue" is a verb; here it answers "which block?"
+    assert questions(said) == [] and held(example_session) == "block_2"
+
+
 def test_things_that_look_alike_are_asked_for_by_position(example_session: Session) -> None:
     talk(example_session, *ALIKE)
     said = talk(example_session, "pick up the block")

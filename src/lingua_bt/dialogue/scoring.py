@@ -2,24 +2,31 @@
 
 The parser proposes readings (where a prepositional phrase attaches, for instance) and asks a scorer
 which is best. This one prefers readings whose tasks have a known method of that arity and whose
-objects ground in the current world with the cardinality they ask for.
+objects ground in the current world with the cardinality they ask for. While the robot waits for
+the answer to "Which block?", a description of some of the candidates is the likeliest reading:
+"blue" then is the blue one, not the verb "to blue".
 """
 
 from __future__ import annotations
 
 from lingua_bt import frames as f
 from lingua_bt.memory.registry import MethodRegistry
-from lingua_bt.world.grounding import ground
+from lingua_bt.world.grounding import ground, has_property
 from lingua_bt.world.kb import KnowledgeBase
+
+ANSWER = 3.0  # a reading that describes some of the candidates of a pending question
 
 
 class WorldScorer:
-    def __init__(self, methods: MethodRegistry, kb: KnowledgeBase) -> None:
+    def __init__(
+        self, methods: MethodRegistry, kb: KnowledgeBase, candidates: tuple[str, ...] = ()
+    ) -> None:
         self.methods = methods
         self.kb = kb
+        self.candidates = candidates  # of the "which one?" question being asked, if any
 
     def __call__(self, frame: f.Frame) -> float:
-        score = 0.0
+        score = ANSWER if self.candidates and self.answers(frame) else 0.0
         for node in f.walk(frame):
             if isinstance(node, f.Task):
                 if len(node.args) in self.methods.arities(node.name):
@@ -28,3 +35,11 @@ class WorldScorer:
                     if isinstance(arg, f.ObjectFrame):
                         score += 1.0 if ground(arg, self.kb).ok else 0.0
         return score
+
+    def answers(self, frame: f.Frame) -> bool:
+        """Is the reading a property of some of the candidates, said alone ("blue")? (Other
+        descriptions need no help: they are no verb, and grounding tells what they pick.)"""
+        if not isinstance(frame, f.ObjectFrame) or frame.adjectives:
+            return False
+        things = [self.kb[c] for c in self.candidates if c in self.kb]
+        return any(has_property(self.kb, t, frame.noun) for t in things)

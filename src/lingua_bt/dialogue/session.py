@@ -266,8 +266,10 @@ class Session:
         return self.topic
 
     def _handle(self, text: str) -> None:
+        top = self.listeners[-1] if self.listeners else None
+        asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
         context = ParseContext(
-            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb)
+            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb, asked)
         )
         result = self.parser.parse(text, context)
         if result.frame is None:
