@@ -88,3 +88,18 @@ class MethodRegistry:
 
     def arities(self, label: str) -> set[int]:
         return {len(m.params) for m in self._by_label.get(label, [])}
+
+    def resolve(self, name: str, arity: int) -> str | None:
+        """The label a task called ``name`` with ``arity`` arguments means: its own, or the one
+        label that extends it with a preposition ("move home" is ``move_to``), when that is
+        unambiguous."""
+        if arity in self.arities(name):
+            return name
+        extended = [
+            label
+            for label in self.labels()
+            if label.startswith(name + "_")
+            and arity in self.arities(label)
+            and label.count("_") == name.count("_") + 1
+        ]
+        return extended[0] if len(extended) == 1 else None

@@ -143,17 +143,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
     def resolve_label(self, arity: int) -> str | None:
         """The task's own label, or the one method label that extends it with a preposition
         ("move home" is ``move_to``), when that is unambiguous."""
-        methods = self.rt.methods
-        if arity in methods.arities(self.task.name):
-            return self.task.name
-        extended = [
-            label
-            for label in methods.labels()
-            if label.startswith(self.task.name + "_")
-            and arity in methods.arities(label)
-            and label.count("_") == self.task.name.count("_") + 1
-        ]
-        return extended[0] if len(extended) == 1 else None
+        return self.rt.methods.resolve(self.task.name, arity)
 
     def one_call_each(self, index: int, grounding: Grounding) -> py_trees.behaviour.Behaviour:
         calls = []

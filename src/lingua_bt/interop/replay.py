@@ -1,0 +1,190 @@
+"""A dialogue script run twice: by lingua (py_trees), then by BehaviorTree.CPP, to compare worlds.
+
+The py_trees run is a normal ``Session``; every job it pushes onto the Lingua root is exported at
+that moment (``export``: the instruction's tree and every method it calls, with the methods known
+then). The BT.CPP run plays the same script against a fresh domain: directives are applied as
+before, and each exported job is loaded into the real engine (``engine``) and ticked there, one
+tick per simulated step, until idle, exactly as ``Session.run_until_idle`` does. The job queue
+itself (newest first, waiting triggers do not hold older work up) is the Lingua root's, kept in
+Python: BT.CPP has no job queue. Lessons and questions only exist in the py_trees run, so a
+script that teaches does not replay to the same world (``Replay.same_world`` says so).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import py_trees
+
+from lingua_bt.dialogue.script import Turn, run_script
+from lingua_bt.dialogue.session import Session
+from lingua_bt.domains import make_domain
+from lingua_bt.interop.engine import Engine, Job
+from lingua_bt.interop.export import ExportError, export_tree
+from lingua_bt.interop.model import MAIN
+from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.memory.store import MethodStore
+
+
+class RecordingSession(Session):
+    """A session that exports every job it starts, as a BT.CPP file, when it starts it."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self.exported: list[tuple[int, str]] = []  # (turn number, file)
+        self.unexported: list[str] = []
+        self.turn = 0
+
+    def push(self, job: py_trees.behaviour.Behaviour) -> None:
+        try:
+            self.exported.append((self.turn, export_tree(job, self.methods, self.domain.kb)))
+        except ExportError as err:
+            self.unexported.append(err.message)
+        super().push(job)
+
+
+@dataclass
+class Replay:
+    """What the two runs did."""
+
+    domain: str
+    lingua_state: dict[str, Any]
+    btcpp_state: dict[str, Any]
+    jobs: int
+    loaded: int
+    ticks: tuple[int, int]
+    said: list[str] = field(default_factory=list)
+    unexported: list[str] = field(default_factory=list)
+    btlogs: list[Path] = field(default_factory=list)
+
+    @property
+    def same_world(self) -> bool:
+        return self.lingua_state == self.btcpp_state
+
+    def differences(self) -> list[str]:
+        """The parts of the state JSON that differ (for a message)."""
+        a, b = self.lingua_state, self.btcpp_state
+        out = [
+            f"{key}: {a.get(key)!r} vs {b.get(key)!r}"
+            for key in ("time_s",)
+            if a.get(key) != b.get(key)
+        ]
+        objects = {o["id"]: o for o in b.get("objects", [])}
+        for o in a.get("objects", []):
+            if objects.get(o["id"]) != o:
+                out.append(f"{o['id']}: {o} vs {objects.get(o['id'])}")
+        facts_a = {tuple(r) for r in a.get("relations", [])}
+        facts_b = {tuple(r) for r in b.get("relations", [])}
+        out += [f"only with py_trees: {r}" for r in sorted(facts_a - facts_b)]
+        out += [f"only with BT.CPP: {r}" for r in sorted(facts_b - facts_a)]
+        return out
+
+
+def replay(
+    domain: str,
+    turns: Iterable[Turn],
+    methods_dir: Path | None = None,
+    max_ticks: int = 20_000,
+    btlog: Path | None = None,
+) -> Replay:
+    """Run ``turns`` with lingua, then with BT.CPP, from the same methods and world."""
+    turns = list(turns)
+    store = MethodStore(methods_dir) if methods_dir is not None else None
+    start = store.load().methods if store else []
+    session = RecordingSession(make_domain(domain), _Frozen(start))
+    for turn in turns:
+        for _ in run_script(session, [turn], max_ticks):
+            pass
+        session.turn += 1
+    lingua_ticks = session.ticks
+
+    world = make_domain(domain)
+    methods = MethodRegistry(world.primitives())
+    for method in start:
+        methods.add(method)
+    engine = Engine(world, methods)
+    queue: list[Job] = []
+    files = iter(session.exported)
+    pending = next(files, None)
+    loaded, ticks = 0, 0
+    logs: list[Path] = []
+    for number, turn in enumerate(turns):
+        if turn.kind == "directive":
+            world.directive(turn.text)
+        while pending is not None and pending[0] == number:
+            engine.load(pending[1])
+            log = _log_path(btlog, len(logs)) if btlog is not None else None
+            queue.insert(0, engine.job(MAIN, log))
+            if log is not None:
+                logs.append(log)
+            loaded += 1
+            pending = next(files, None)
+        ticks += _run_until_idle(engine, queue, world, max_ticks)
+    for job in queue:
+        job.close()
+    return Replay(
+        domain,
+        session.domain.state(),
+        world.state(),
+        len(session.exported) + len(session.unexported),
+        loaded,
+        (lingua_ticks, ticks),
+        engine.said,
+        session.unexported,
+        logs,
+    )
+
+
+def _run_until_idle(engine: Engine, queue: list[Job], world: Any, max_ticks: int) -> int:
+    used = 0
+    while used < max_ticks:
+        _tick_queue(engine, queue)
+        world.step()
+        used += 1
+        if all(job.waiting for job in queue):
+            break
+    return used
+
+
+def _tick_queue(engine: Engine, queue: list[Job]) -> None:
+    """One tick of the Lingua root over BT.CPP jobs (``trees.root.LinguaRoot.tick``)."""
+    for job in list(queue):
+        status = engine.tick(job)
+        if status == "RUNNING":
+            if job.waiting:
+                continue
+            break
+        queue.remove(job)
+        job.close()
+        break
+
+
+def _log_path(btlog: Path, index: int) -> Path:
+    return btlog if index == 0 else btlog.with_name(f"{btlog.stem}.{index + 1}{btlog.suffix}")
+
+
+class _Frozen(MethodStore):
+    """The methods a replay starts from, in memory: neither run writes to the person's store."""
+
+    def __init__(self, methods: list[Any]) -> None:
+        super().__init__(Path("/nonexistent-lingua-replay"))
+        self.methods = methods
+
+    def load(self):  # type: ignore[no-untyped-def]
+        from lingua_bt.memory.store import LoadReport
+
+        return LoadReport(list(self.methods))
+
+    def save(self, label: str, methods: list[Any]) -> Path:
+        return self.path(label)
+
+    def forget(self, label: str) -> bool:
+        return False
+
+
+def state_json(replay_result: Replay) -> str:
+    return json.dumps(replay_result.btcpp_state, indent=1) + "\n"
