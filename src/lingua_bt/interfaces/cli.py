@@ -59,6 +59,11 @@ def build_parser() -> argparse.ArgumentParser:
     robot(run)
     run.add_argument("script", help="script file (one turn per line)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
+    run.add_argument(
+        "--btlog",
+        metavar="FILE",
+        help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
+    )
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
     demo.add_argument(
         "--methods",
@@ -105,9 +110,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
-    from lingua_bt.interfaces import methods_cli
+    from lingua_bt.interfaces import interop_cli, methods_cli
 
     methods_cli.add_parser(sub)
+    interop_cli.add_parsers(sub)
     return p
 
 
@@ -165,13 +171,54 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
 
     script = _open(args.script)
+    if args.btlog:
+        return _run_with_btlog(args, console, list(read_script(script)))
     session = _session(args)
     for line in run_script(session, read_script(script), args.max_ticks):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
+    _state_json(args, session)
+    return EXIT_OK
+
+
+def _state_json(args: argparse.Namespace, session) -> None:  # type: ignore[no-untyped-def]
     if args.state_json:
         Path(args.state_json).write_text(json.dumps(session.domain.state(), indent=1) + "\n")
+
+
+def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> int:  # type: ignore[type-arg]
+    """The script as usual, then again on BehaviorTree.CPP with each job logged for Groot2."""
+    from lingua_bt.domains import make_domain
+    from lingua_bt.interop import engine
+
+    if not engine.available():
+        raise UsageError(
+            "lingua run --btlog needs BehaviorTree.CPP: pip install 'lingua-bt[btcpp]'"
+        )
+    from lingua_bt.interop.replay import RecordingSession, differences, learned, play_btcpp, record
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
+
+    methods = Path(args.methods) if args.methods else default_methods_dir()
+    session = RecordingSession(make_domain(args.domain), MethodStore(methods))
+    start = learned(session)
+    for line in record(session, turns, args.max_ticks):
+        print_line(console, line)
+        if args.show_tree and line.speaker == "H":
+            console.print(session.tree_text(), markup=False)
+    _state_json(args, session)
+    run = play_btcpp(args.domain, start, turns, session.exported, args.max_ticks, Path(args.btlog))
+    logs = ", ".join(map(str, run.btlogs)) or "no file: nothing ran"
+    console.print(
+        f"BT.CPP replay: {run.loaded} job(s) ticked {run.ticks} times; {logs}.", markup=False
+    )
+    for why in session.unexported:
+        console.print(f"Not replayed: {why}", markup=False)
+    diff = differences(session.domain.state(), run.state)
+    verdict = (
+        "the same world as lingua" if not diff else "a different world: " + "; ".join(diff[:3])
+    )
+    console.print(f"It ended in {verdict}.", markup=False, highlight=False)
     return EXIT_OK
 
 
@@ -258,6 +305,18 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
+def cmd_export(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import interop_cli
+
+    return interop_cli.run_export(args, console)
+
+
+def cmd_import(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import interop_cli
+
+    return interop_cli.run_import(args, console)
+
+
 def cmd_methods(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interfaces import methods_cli
 
@@ -266,6 +325,8 @@ def cmd_methods(args: argparse.Namespace, console: Console) -> int:
 
 COMMANDS = {
     "methods": cmd_methods,
+    "export": cmd_export,
+    "import": cmd_import,
     "bench": cmd_bench,
     "parse": cmd_parse,
     "run": cmd_run,

@@ -50,8 +50,6 @@ from lingua_bt.trees.runtime import Runtime, forbidden
 from lingua_bt.trees.subtree import grounding_problem, name_grounding
 from lingua_bt.world.grounding import ground
 
-MAX_LEAF_CALLS = 10_000  # per tick: a Repeat(-1) whose body succeeds at once never yields
-
 
 def available() -> bool:
     """Is behaviortreepy installed?"""
@@ -105,7 +103,6 @@ class Engine:
         self.jobs: list[Job] = []  # the stack of jobs being ticked (plans nest inside)
         self.state: dict[tuple[int, int], Any] = {}
         self.serial = 0
-        self.calls = 0
         self.plans = 0
         self.depth = 0
         self.status = {"SUCCESS": bt.NodeStatus.SUCCESS, "FAILURE": bt.NodeStatus.FAILURE}
@@ -151,10 +148,6 @@ class Engine:
         """A callback: our status word to BT.CPP's; a leaf that cannot run fails with why."""
 
         def callback(node: Any) -> Any:
-            self.calls += 1
-            if self.calls > MAX_LEAF_CALLS:
-                self.said.append(f"{node.name()}: too many leaves ticked in one tick")
-                return self.status["FAILURE"]
             try:
                 word = fn(node)
             except Unbound as why:
@@ -195,8 +188,9 @@ class Engine:
     def tick(self, job: Job) -> str:
         """Tick one job once; returns SUCCESS, FAILURE or RUNNING."""
         self.jobs.append(job)
-        self.calls = 0 if len(self.jobs) == 1 else self.calls
         try:
+            # exactly once: tickOnce re-ticks on the wake-up signals of a Repeat whose body ran
+            # through in one tick, and so spins for ever on such a loop
             job.status = self.bt.to_string(job.tree.tick_exactly_once())
         finally:
             self.jobs.pop()

@@ -127,8 +127,9 @@ class Importer:
                 continue
             method = self.method(tree)
             if method.primitive is not None:
-                out.notes.append(f"{tree.id} is the robot's own action {method.primitive}: kept.")
+                out.notes.append(f"{tree.id}: the robot's own action, not stored.")
                 continue
+            self.refuse_shadowing(method, tree)
             out.methods.append(self.validated(method, tree))
         if not out.methods and not out.notes:
             raise self.problem(root, "there is no <BehaviorTree> in it.")
@@ -288,6 +289,14 @@ class Importer:
                         f"<{node.tag}> reads {{{term[1:]}}}: not a parameter of {scope.tree.id}.",
                     )
         return atoms
+
+    def refuse_shadowing(self, method: Method, tree: _Tree) -> None:
+        types = [p.type for p in method.params]
+        for known in self.known.overloads(method.label):
+            if known.primitive is not None and [p.type for p in known.params] == types:
+                raise self.problem(
+                    tree.element, f"{tree.id} would replace the robot's own action {known.label}."
+                )
 
     def validated(self, method: Method, tree: _Tree) -> Method:
         """What a method file would say about it, and whether it compiles."""

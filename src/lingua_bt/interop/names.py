@@ -226,8 +226,9 @@ class _Reader:
         kind, head = self.next()
         if kind != "name":
             raise NotationError(f"expected a name like Assert, found {head!r}")
-        if self.next() != ("punct", "("):
-            raise NotationError(f"expected '(' after {head}")
+        if self.peek() != ("punct", "("):
+            raise NotationError(f'expected \'(\' after {head}, as in Assert("{{x}}", "red")')
+        self.at += 1
         args: list[str | _Call] = []
         if self.peek() == ("punct", ")"):
             self.at += 1

@@ -12,8 +12,7 @@ script that teaches does not replay to the same world (``Replay.same_world`` say
 
 from __future__ import annotations
 
-import json
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -21,11 +20,12 @@ from typing import Any
 import py_trees
 
 from lingua_bt.dialogue.script import Turn, run_script
-from lingua_bt.dialogue.session import Session
+from lingua_bt.dialogue.session import Line, Session
 from lingua_bt.domains import make_domain
 from lingua_bt.interop.engine import Engine, Job
 from lingua_bt.interop.export import ExportError, export_tree
 from lingua_bt.interop.model import MAIN
+from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
 
@@ -48,40 +48,64 @@ class RecordingSession(Session):
 
 
 @dataclass
+class BtcppRun:
+    """What the BT.CPP run of a script did."""
+
+    state: dict[str, Any]
+    loaded: int
+    ticks: int
+    plans: int
+    said: list[str] = field(default_factory=list)
+    btlogs: list[Path] = field(default_factory=list)
+
+
+@dataclass
 class Replay:
     """What the two runs did."""
 
     domain: str
     lingua_state: dict[str, Any]
-    btcpp_state: dict[str, Any]
+    lingua_ticks: int
     jobs: int
-    loaded: int
-    ticks: tuple[int, int]
-    said: list[str] = field(default_factory=list)
-    unexported: list[str] = field(default_factory=list)
-    btlogs: list[Path] = field(default_factory=list)
+    unexported: list[str]
+    btcpp: BtcppRun
 
     @property
     def same_world(self) -> bool:
-        return self.lingua_state == self.btcpp_state
+        return self.lingua_state == self.btcpp.state
 
     def differences(self) -> list[str]:
         """The parts of the state JSON that differ (for a message)."""
-        a, b = self.lingua_state, self.btcpp_state
-        out = [
-            f"{key}: {a.get(key)!r} vs {b.get(key)!r}"
-            for key in ("time_s",)
-            if a.get(key) != b.get(key)
-        ]
-        objects = {o["id"]: o for o in b.get("objects", [])}
-        for o in a.get("objects", []):
-            if objects.get(o["id"]) != o:
-                out.append(f"{o['id']}: {o} vs {objects.get(o['id'])}")
-        facts_a = {tuple(r) for r in a.get("relations", [])}
-        facts_b = {tuple(r) for r in b.get("relations", [])}
-        out += [f"only with py_trees: {r}" for r in sorted(facts_a - facts_b)]
-        out += [f"only with BT.CPP: {r}" for r in sorted(facts_b - facts_a)]
-        return out
+        return differences(self.lingua_state, self.btcpp.state)
+
+
+def differences(a: dict[str, Any], b: dict[str, Any]) -> list[str]:
+    out = (
+        [f"time_s: {a.get('time_s')} vs {b.get('time_s')}"]
+        if a.get("time_s") != b.get("time_s")
+        else []
+    )
+    objects = {o["id"]: o for o in b.get("objects", [])}
+    for o in a.get("objects", []):
+        if objects.get(o["id"]) != o:
+            out.append(f"{o['id']}: {o} vs {objects.get(o['id'])}")
+    facts_a = {tuple(r) for r in a.get("relations", [])}
+    facts_b = {tuple(r) for r in b.get("relations", [])}
+    out += [f"only with py_trees: {list(r)}" for r in sorted(facts_a - facts_b)]
+    out += [f"only with BT.CPP: {list(r)}" for r in sorted(facts_b - facts_a)]
+    return out
+
+
+def record(session: RecordingSession, turns: Iterable[Turn], max_ticks: int) -> Iterator[Line]:
+    """Play a script in a recording session (``dialogue.script.run_script``), turn by turn."""
+    for turn in turns:
+        yield from run_script(session, [turn], max_ticks)
+        session.turn += 1
+
+
+def learned(session: Session) -> list[Method]:
+    """The methods a session knows beyond its domain's primitives (a replay starts from them)."""
+    return [m for m in session.methods if m.primitive is None]
 
 
 def replay(
@@ -91,24 +115,34 @@ def replay(
     max_ticks: int = 20_000,
     btlog: Path | None = None,
 ) -> Replay:
-    """Run ``turns`` with lingua, then with BT.CPP, from the same methods and world."""
+    """Run ``turns`` with lingua, then with BT.CPP, from the same methods and world (neither
+    run writes to ``methods_dir``)."""
     turns = list(turns)
-    store = MethodStore(methods_dir) if methods_dir is not None else None
-    start = store.load().methods if store else []
+    start = MethodStore(methods_dir).load().methods if methods_dir is not None else []
     session = RecordingSession(make_domain(domain), _Frozen(start))
-    for turn in turns:
-        for _ in run_script(session, [turn], max_ticks):
-            pass
-        session.turn += 1
-    lingua_ticks = session.ticks
+    for _ in record(session, turns, max_ticks):
+        pass
+    run = play_btcpp(domain, start, turns, session.exported, max_ticks, btlog)
+    jobs = len(session.exported) + len(session.unexported)
+    return Replay(domain, session.domain.state(), session.ticks, jobs, session.unexported, run)
 
+
+def play_btcpp(
+    domain: str,
+    start: Iterable[Method],
+    turns: Iterable[Turn],
+    exported: Iterable[tuple[int, str]],
+    max_ticks: int = 20_000,
+    btlog: Path | None = None,
+) -> BtcppRun:
+    """The script again on a fresh domain, each recorded job ticked by BT.CPP."""
     world = make_domain(domain)
     methods = MethodRegistry(world.primitives())
     for method in start:
         methods.add(method)
     engine = Engine(world, methods)
     queue: list[Job] = []
-    files = iter(session.exported)
+    files = iter(exported)
     pending = next(files, None)
     loaded, ticks = 0, 0
     logs: list[Path] = []
@@ -126,17 +160,7 @@ def replay(
         ticks += _run_until_idle(engine, queue, world, max_ticks)
     for job in queue:
         job.close()
-    return Replay(
-        domain,
-        session.domain.state(),
-        world.state(),
-        len(session.exported) + len(session.unexported),
-        loaded,
-        (lingua_ticks, ticks),
-        engine.said,
-        session.unexported,
-        logs,
-    )
+    return BtcppRun(world.state(), loaded, ticks, engine.plans, engine.said, logs)
 
 
 def _run_until_idle(engine: Engine, queue: list[Job], world: Any, max_ticks: int) -> int:
@@ -184,7 +208,3 @@ class _Frozen(MethodStore):
 
     def forget(self, label: str) -> bool:
         return False
-
-
-def state_json(replay_result: Replay) -> str:
-    return json.dumps(replay_result.btcpp_state, indent=1) + "\n"

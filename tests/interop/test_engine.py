@@ -1,0 +1,149 @@
+"""The real BehaviorTree.CPP engine (behaviortreepy): exported files load in its factory, and the
+shipped scenarios, ticked by it with leaves bound to the simulated domains, end in the same world
+as the py_trees run."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+from shipped import turns
+
+from lingua_bt.dialogue.script import read_script
+from lingua_bt.domains import make_domain
+from lingua_bt.interop.engine import Engine
+from lingua_bt.interop.export import export_methods
+from lingua_bt.interop.replay import RecordingSession, record, replay
+from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.memory.store import MethodStore
+
+
+REPO = Path(__file__).resolve().parents[2]
+EXAMPLE_METHODS = REPO / "src" / "lingua_bt" / "examples" / "tabletop" / "methods"
+
+
+def engine_for(domain_name: str, directory: Path | None) -> Engine:
+    domain = make_domain(domain_name)
+    methods = MethodRegistry(domain.primitives())
+    for method in MethodStore(directory).load().methods if directory else []:
+        methods.add(method)
+    return Engine(domain, methods)
+
+
+def every_tree_instantiates(engine: Engine, text: str) -> list[str]:
+    """Register a file, then build each of its trees (BT.CPP checks nodes, ports, remaps)."""
+    engine.load(text)
+    ids = [t.get("ID", "") for t in ET.fromstring(text).iter("BehaviorTree")]
+    for tree_id in ids:
+        engine.job(tree_id)
+    return ids
+
+
+@pytest.mark.parametrize(
+    ("domain_name", "fixture"),
+    [
+        ("tabletop", "sorting_methods"),
+        ("tabletop", None),
+        ("patrol", "patrol_methods"),
+        ("patrol", "go_to_methods"),
+        ("bell", None),
+    ],
+)
+def test_every_library_loads_in_the_factory(
+    domain_name: str, fixture: str | None, request: pytest.FixtureRequest
+) -> None:
+    directory = request.getfixturevalue(fixture) if fixture else None
+    engine = engine_for(domain_name, directory)
+    text = export_methods(engine.methods, engine.domain.kb)
+    assert set(every_tree_instantiates(engine, text)) == set(engine.methods.labels())
+
+
+def test_the_documented_lesson_loads_in_the_factory(sorting_methods: Path) -> None:
+    engine = engine_for("tabletop", sorting_methods)
+    text = (REPO / "docs" / "put_away.btcpp.xml").read_text(encoding="utf-8")
+    assert "put_away" in every_tree_instantiates(engine, text)
+
+
+SCENARIOS = [
+    ("tabletop", "sort.txt", "examples"),
+    ("tabletop", "sort_again.txt", "sorting_methods"),
+    ("tabletop", "ambiguity.txt", "examples"),
+    ("patrol", "patrol_again.txt", "patrol_methods"),
+    ("bell", "ring.txt", None),
+    ("bell", "ring_unlocked.txt", None),
+    ("bell", "ring_jammed.txt", None),
+    ("bell", "ring_unreachable.txt", None),
+]
+
+
+def methods_of(fixture: str | None, request: pytest.FixtureRequest) -> Path | None:
+    if fixture == "examples":
+        return EXAMPLE_METHODS
+    return request.getfixturevalue(fixture) if fixture else None
+
+
+@pytest.mark.parametrize(("domain_name", "script", "fixture"), SCENARIOS)
+def test_every_instruction_of_the_scenarios_loads_in_the_factory(
+    domain_name: str, script: str, fixture: str | None, request: pytest.FixtureRequest
+) -> None:
+    directory = methods_of(fixture, request)
+    session = RecordingSession.open(make_domain(domain_name), None)
+    if directory is not None:
+        for method in MethodStore(directory).load().methods:
+            session.methods.add(method)
+    list(record(session, turns(domain_name, script), 20_000))
+    assert session.exported and not session.unexported
+    engine = engine_for(domain_name, directory)
+    for _, text in session.exported:
+        assert "Main" in every_tree_instantiates(engine, text)
+
+
+@pytest.mark.parametrize(("domain_name", "script", "fixture"), SCENARIOS)
+def test_scenarios_end_in_the_same_world_on_bt_cpp(
+    domain_name: str, script: str, fixture: str | None, request: pytest.FixtureRequest
+) -> None:
+    run = replay(domain_name, turns(domain_name, script), methods_of(fixture, request))
+    assert run.jobs == run.btcpp.loaded and not run.unexported
+    assert run.same_world, "\n".join(run.differences())
+    assert run.lingua_ticks == run.btcpp.ticks
+
+
+def test_the_replays_do_the_work(request: pytest.FixtureRequest, sorting_methods: Path) -> None:
+    """The same world is a finished one: blocks sorted, the bell rung after a plan, a patrol."""
+    sorted_run = replay("tabletop", turns("tabletop", "sort_again.txt"), sorting_methods)
+    where = {r[1]: r[2] for r in sorted_run.btcpp.state["relations"] if r[0] == "in"}
+    colours = {o["id"]: o["attributes"].get("color") for o in sorted_run.btcpp.state["objects"]}
+    assert len(where) == 4 and all(
+        {"red": "bin", "blue": "box"}[colours[b]] == place for b, place in where.items()
+    )
+    bell = replay("bell", turns("bell", "ring.txt"))
+    assert ["rung", "bell"] in bell.btcpp.state["relations"] and bell.btcpp.plans == 1
+    patrol = replay(
+        "patrol", turns("patrol", "patrol_again.txt"), request.getfixturevalue("patrol_methods")
+    )
+    assert patrol.btcpp.state["time_s"] >= 1800
+
+
+def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:
+    run = replay("patrol", turns("patrol", "go_to.txt"))
+    assert any("I don't know how to go to the lounge" in why for why in run.unexported)
+    assert not run.same_world
+
+
+def test_a_replay_is_recorded_as_a_groot2_btlog(tmp_path: Path) -> None:
+    log = tmp_path / "ring.btlog"
+    run = replay("bell", turns("bell", "ring.txt"), btlog=log)
+    assert run.btcpp.btlogs == [log]
+    data = log.read_bytes()
+    assert data.startswith(b"BTCPP4-FileLogger2") and b'<root BTCPP_format="4">' in data
+    assert len(data) > 1000  # the tree, then the transitions of every tick
+
+
+def test_python_leaves_cannot_take_ports_which_is_why_names_carry_the_data() -> None:
+    engine = engine_for("tabletop", None)
+    engine.load(
+        '<root BTCPP_format="4"><BehaviorTree ID="t"><MoveTo target="bin"/></BehaviorTree></root>'
+    )
+    with pytest.raises(RuntimeError, match=r"a port with name \[target\]"):
+        engine.job("t")
