@@ -1,10 +1,12 @@
 """The layering of the package, checked: dependencies point one way.
 
     errors < frames < language < messages < world < memory < planning, execution < trees
-    < domains, pipeline < dialogue < bench < interfaces
+    < domains, pipeline < dialogue < interop < bench < interfaces
 
 A module may import its own package and any package of a lower layer, never a higher one; the
-language stage knows nothing of py_trees; nothing imports ``interfaces``.
+language stage knows nothing of py_trees; nothing imports ``interfaces``. ``interop``
+(BehaviorTree.CPP and PDDL files) reads trees, memory and domains and replays dialogue scripts;
+only the bench and the interfaces use it.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ LAYERS = {
     "domains": 6,
     "pipeline": 6,
     "dialogue": 7,
+    "interop": 7.5,
     "bench": 8,
     "interfaces": 9,
     "examples": 0,

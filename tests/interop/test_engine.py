@@ -10,14 +10,12 @@ from pathlib import Path
 import pytest
 from shipped import turns
 
-from lingua_bt.dialogue.script import read_script
 from lingua_bt.domains import make_domain
 from lingua_bt.interop.engine import Engine
 from lingua_bt.interop.export import export_methods
 from lingua_bt.interop.replay import RecordingSession, record, replay
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
-
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLE_METHODS = REPO / "src" / "lingua_bt" / "examples" / "tabletop" / "methods"
@@ -68,7 +66,6 @@ def test_the_documented_lesson_loads_in_the_factory(sorting_methods: Path) -> No
 SCENARIOS = [
     ("tabletop", "sort.txt", "examples"),
     ("tabletop", "sort_again.txt", "sorting_methods"),
-    ("tabletop", "ambiguity.txt", "examples"),
     ("patrol", "patrol_again.txt", "patrol_methods"),
     ("bell", "ring.txt", None),
     ("bell", "ring_unlocked.txt", None),
@@ -129,6 +126,13 @@ def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:
     run = replay("patrol", turns("patrol", "go_to.txt"))
     assert any("I don't know how to go to the lounge" in why for why in run.unexported)
     assert not run.same_world
+
+
+def test_a_question_is_not_replayed_the_bt_cpp_job_fails_instead() -> None:
+    """"pick up the block" with two blocks: lingua asks "which block?"; BT.CPP cannot ask, so its
+    leaves fail (the next instruction then does the work by planning: not counted as a replay)."""
+    run = replay("tabletop", turns("tabletop", "ambiguity.txt"), EXAMPLE_METHODS)
+    assert any("can't tell them apart" in said for said in run.btcpp.said)
 
 
 def test_a_replay_is_recorded_as_a_groot2_btlog(tmp_path: Path) -> None:

@@ -73,7 +73,7 @@ def test_waits_and_seconds() -> None:
     condition, key = names.parse_wait('Subtree("see", "a block") -> {it}')
     assert key == "it" and isinstance(condition, f.Task)
     assert names.format_wait(condition, key) == 'Subtree("see", "a block") -> {it}'
-    with pytest.raises(names.NotationError, match="-> {key}"):
+    with pytest.raises(names.NotationError, match=r"-> \{key\}"):
         names.parse_wait('Subtree("see", "a block")')
     assert names.parse_seconds("1800") == 1800.0
     with pytest.raises(names.NotationError):
