@@ -129,7 +129,7 @@ def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:
 
 
 def test_a_question_is_not_replayed_the_bt_cpp_job_fails_instead() -> None:
-    """"pick up the block" with two blocks: lingua asks "which block?"; BT.CPP cannot ask, so its
+    """ "pick up the block" with two blocks: lingua asks "which block?"; BT.CPP cannot ask, so its
     leaves fail (the next instruction then does the work by planning: not counted as a replay)."""
     run = replay("tabletop", turns("tabletop", "ambiguity.txt"), EXAMPLE_METHODS)
     assert any("can't tell them apart" in said for said in run.btcpp.said)

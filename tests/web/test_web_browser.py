@@ -85,6 +85,10 @@ def test_browser_teaches_and_sorts_blocks(learner: ServedRobot, dialogue, is_sor
             # the learned methods are in the library panel, marked as learned
             for label in ("pick_up", "put_in", "put_away"):
                 assert page.locator(f".method.learned[data-label='{label}']").count() == 1
+            # ... each with its BT.CPP download, and the tree has one too
+            link = page.locator(".method[data-label='put_away'] a.download")
+            assert link.get_attribute("href") == "/api/btcpp?method=put_away"
+            assert page.locator("#btcpp-tree").is_visible()
             # the world is drawn from positions: three red and three blue blocks
             assert page.locator("#world rect[data-color='red']").count() == 3
             assert page.locator("#world rect[data-color='blue']").count() == 3

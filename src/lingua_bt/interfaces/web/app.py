@@ -183,6 +183,26 @@ def create_app(
     async def methods(request: Request) -> Response:
         return JSONResponse({"tick": robot.latest["tick"], "methods": robot.latest["methods"]})
 
+    async def btcpp(request: Request) -> Response:
+        """The running tree, or ``?method=NAME``, as a BehaviorTree.CPP v4 file to download."""
+        from lingua_bt.interop.export import ExportError, export_methods, export_tree
+
+        session, label = robot.session, request.query_params.get("method")
+        methods, kb = session.methods, session.domain.kb
+        try:
+            if label is None:
+                text, filename = export_tree(session.root, methods, kb, strict=False), "tree"
+            elif methods.overloads(label):
+                text, filename = export_methods(methods, kb, methods.overloads(label)), label
+            else:
+                raise ApiError(404, "NotFound", f"No method {label!r}.")
+        except ExportError as err:
+            raise ApiError(400, err.kind, err.message) from None
+        disposition = f'attachment; filename="{filename}.btcpp.xml"'
+        return Response(
+            text, media_type="application/xml", headers={"Content-Disposition": disposition}
+        )
+
     async def transcript(request: Request) -> Response:
         since = int_param(request, "since", 0)
         lines = robot.latest["transcript"]
@@ -287,6 +307,7 @@ def create_app(
         Route("/api/tree", tree),
         Route("/api/world", world),
         Route("/api/methods", methods),
+        Route("/api/btcpp", btcpp),
         Route("/api/transcript", transcript),
         Route("/api/timeline", timeline),
         Route("/api/timeline/{tick:int}", timeline_at),

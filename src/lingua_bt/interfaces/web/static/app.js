@@ -370,6 +370,8 @@ function methodCard(m) {
   row("body", m.body);
   row("taught as", m.words ? `“${m.words}”` : "");
   if (dl.children.length) card.append(dl);
+  const xml = `/api/btcpp?method=${encodeURIComponent(m.label)}`;
+  card.append(el("a", { class: "download", href: xml, download: "" }, "BT.CPP XML"));
   return card;
 }
 
