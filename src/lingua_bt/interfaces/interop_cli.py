@@ -1,8 +1,8 @@
-"""``lingua export`` and ``lingua import``: trees out to BehaviorTree.CPP / PDDL, and back in.
+"""``lingua export`` and ``lingua import``: trees out to BehaviorTree.CPP v4, and back in.
 
 A thin layer over ``lingua_bt.interop``: ``export`` writes one file (a method, an instruction's
-tree, or the whole library; ``--format pddl`` the domain and a problem), ``import`` reads a BT.CPP
-v4 file into the methods store, checking all of it before it saves anything.
+tree, or the whole library), ``import`` reads a BT.CPP v4 file into the methods store, checking all
+of it before it saves anything.
 """
 
 from __future__ import annotations
@@ -20,13 +20,12 @@ EXIT_OK, EXIT_USAGE = 0, 2
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     export = sub.add_parser(
-        "export", help="a method, an instruction or the library as BehaviorTree.CPP v4 XML or PDDL"
+        "export", help="a method, an instruction or the library as BehaviorTree.CPP v4 XML"
     )
     export.add_argument("text", nargs="*", help="an instruction to export as the Main tree")
-    export.add_argument("--format", choices=("btcpp", "pddl"), default="btcpp")
+    export.add_argument("--format", choices=("btcpp",), default="btcpp", help="BT.CPP v4 XML")
     export.add_argument("--method", metavar="NAME", help="one method (with all it calls)")
     export.add_argument("--library", action="store_true", help="every method, in one file")
-    export.add_argument("--goal", metavar="ATOMS", help='PDDL: the goal, e.g. "rung(bell)"')
     export.add_argument("-o", "--output", metavar="FILE", help="write here (default stdout)")
     _robot(export)
     imp = sub.add_parser("import", help="the methods of a BehaviorTree.CPP v4 (Groot2) file")

@@ -100,10 +100,6 @@ class Exporter:
         self.exported[tree_id] = method
         return tree_id
 
-    def library(self) -> None:
-        for method in self.methods:
-            self.method(method)
-
     def instruction(self, node: Behaviour, tree_id: str = model.MAIN) -> str:
         """Add the tree of an instruction (or of the running Lingua root) as ``tree_id``."""
         self.trees[tree_id] = _tree(tree_id, self.node(node, _Scope()))

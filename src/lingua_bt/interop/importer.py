@@ -15,11 +15,11 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
-from xml.parsers import expat
 
 from lingua_bt import frames as f
 from lingua_bt.errors import LinguaError
 from lingua_bt.interop import model
+from lingua_bt.interop.checks import FileChecker, ImportProblem, parse_xml
 from lingua_bt.interop.names import (
     NotationError,
     param_of,
@@ -36,40 +36,13 @@ from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
 
-
-class ImportProblem(LinguaError):
-    """A file that is not a set of methods lingua can use (with the line, where known)."""
-
-    kind = "Import"
+__all__ = ["ImportProblem", "Imported", "Importer", "import_file"]
 
 
 @dataclass
 class Imported:
     methods: list[Method] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)  # trees left out, and why
-
-
-# --- XML with line numbers ----------------------------------------------------------------------
-def parse_xml(text: str, source: str = "the file") -> tuple[ET.Element, dict[ET.Element, int]]:
-    """The element tree of ``text`` and the line each element starts on."""
-    builder = ET.TreeBuilder()
-    lines: dict[ET.Element, int] = {}
-    parser = expat.ParserCreate()
-
-    def start(tag: str, attrs: dict[str, str]) -> None:
-        lines[builder.start(tag, attrs)] = parser.CurrentLineNumber
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = builder.end
-    parser.CharacterDataHandler = builder.data
-    try:
-        parser.Parse(text, True)
-    except expat.ExpatError as err:
-        raise ImportProblem(
-            f"{source} is not well-formed XML: {expat.ErrorString(err.code)} "
-            f"at line {err.lineno}, column {err.offset + 1}."
-        ) from None
-    return builder.close(), lines
 
 
 # --- the importer -------------------------------------------------------------------------------
@@ -81,19 +54,12 @@ class _Tree:
     meta: dict[str, str]
 
 
-class Importer:
+class Importer(FileChecker):
     """Reads one file against the methods already known (the domain's primitives, the store)."""
 
     def __init__(self, known: MethodRegistry, source: str = "the file") -> None:
-        self.known, self.source = known, source
-        self.lines: dict[ET.Element, int] = {}
+        super().__init__(known, source)
         self.trees: dict[str, _Tree] = {}
-        self.leaves = {model.leaf_id(m.primitive): m for m in known if m.primitive is not None}
-
-    def problem(self, element: ET.Element | None, message: str) -> ImportProblem:
-        line = self.lines.get(element) if element is not None else None
-        where = f"{self.source} line {line}" if line else self.source
-        return ImportProblem(f"{where}: {message}", line=line)
 
     def read(self, text: str) -> Imported:
         root, self.lines = parse_xml(text, self.source)
@@ -119,7 +85,7 @@ class Importer:
         for tree in self.trees.values():
             for node in tree.element.iter():
                 self.check_node(node)
-        self.refuse_cycles()
+        self.refuse_cycles({t.id: t.element for t in self.trees.values()})
         out = Imported()
         for tree in self.trees.values():
             if tree.id == model.MAIN:
@@ -169,70 +135,6 @@ class Importer:
                     if key not in own and key not in found:
                         found.append(key)
         return tuple(Parameter(param_of(k)) for k in found)
-
-    # --- one node against the registry -----------------------------------------------------
-    def check_node(self, node: ET.Element) -> None:
-        if node.tag == "BehaviorTree":
-            return
-        kind = self.node_type(node)
-        low, high = kind.children
-        if len(node) < low or (high is not None and len(node) > high):
-            wanted = (
-                f"{low}" if low == high else f"at least {low}" if high is None else f"{low}-{high}"
-            )
-            raise self.problem(node, f"<{node.tag}> takes {wanted} child node(s), not {len(node)}.")
-        for attr in node.attrib:
-            if attr in model.SCRIPTED:
-                raise self.problem(
-                    node, f"<{node.tag}> uses {attr}: BT.CPP scripts mean nothing to lingua."
-                )
-        if node.tag == "SubTree":
-            return  # checked against the callee in ``read_SubTree``
-        # a primitive leaf reads its parameters from the blackboard: its ports stay unset
-        allowed = {"name", *model.IGNORED} | (set() if node.tag in self.leaves else kind.port_names)
-        for attr in node.attrib:
-            if attr not in allowed:
-                raise self.problem(node, f"<{node.tag}> has no port {attr!r}.")
-        for port in kind.ports:
-            if port.required and port.name not in node.attrib:
-                raise self.problem(node, f"<{node.tag}> is missing its port {port.name!r}.")
-        if kind.carries and not node.get("name"):
-            raise self.problem(
-                node, f"<{node.tag}> needs a name: its {kind.carries} (see docs/interop.md)."
-            )
-
-    def node_type(self, node: ET.Element) -> model.NodeType:
-        tag = node.tag
-        if tag in ("Action", "Condition", "Control", "Decorator"):
-            raise self.problem(node, f'write <{node.get("ID")}/> rather than <{tag} ID="...">.')
-        if tag in model.NODE_TYPES:
-            return model.NODE_TYPES[tag]
-        if tag in self.leaves:
-            return model.primitive_leaf(self.leaves[tag])
-        raise self.problem(
-            node,
-            f"unknown node <{tag}>: neither a BT.CPP node lingua reads nor an action of the robot.",
-        )
-
-    def refuse_cycles(self) -> None:
-        state: dict[str, str] = {}
-
-        def visit(tree_id: str, path: list[str]) -> None:
-            state[tree_id] = "open"
-            for call in self.trees[tree_id].element.iter("SubTree"):
-                callee = call.get("ID", "")
-                if callee not in self.trees:
-                    continue
-                if state.get(callee) == "open":
-                    cycle = " → ".join([*path[path.index(callee) :], callee])
-                    raise self.problem(call, f"the trees call each other in a circle ({cycle}).")
-                if callee not in state:
-                    visit(callee, [*path, callee])
-            state[tree_id] = "done"
-
-        for tree_id in self.trees:
-            if tree_id not in state:
-                visit(tree_id, [tree_id])
 
     # --- a tree to a method ------------------------------------------------------------------
     def method(self, tree: _Tree) -> Method:

@@ -119,7 +119,9 @@ def replay(
     run writes to ``methods_dir``)."""
     turns = list(turns)
     start = MethodStore(methods_dir).load().methods if methods_dir is not None else []
-    session = RecordingSession(make_domain(domain), _Frozen(start))
+    session = RecordingSession(make_domain(domain))  # no store: neither run writes a file
+    for method in start:
+        session.methods.add(method)
     for _ in record(session, turns, max_ticks):
         pass
     run = play_btcpp(domain, start, turns, session.exported, max_ticks, btlog)
@@ -189,22 +191,3 @@ def _tick_queue(engine: Engine, queue: list[Job]) -> None:
 
 def _log_path(btlog: Path, index: int) -> Path:
     return btlog if index == 0 else btlog.with_name(f"{btlog.stem}.{index + 1}{btlog.suffix}")
-
-
-class _Frozen(MethodStore):
-    """The methods a replay starts from, in memory: neither run writes to the person's store."""
-
-    def __init__(self, methods: list[Any]) -> None:
-        super().__init__(Path("/nonexistent-lingua-replay"))
-        self.methods = methods
-
-    def load(self):  # type: ignore[no-untyped-def]
-        from lingua_bt.memory.store import LoadReport
-
-        return LoadReport(list(self.methods))
-
-    def save(self, label: str, methods: list[Any]) -> Path:
-        return self.path(label)
-
-    def forget(self, label: str) -> bool:
-        return False
