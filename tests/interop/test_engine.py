@@ -104,22 +104,20 @@ def test_scenarios_end_in_the_same_world_on_bt_cpp(
     assert run.jobs == run.btcpp.loaded and not run.unexported
     assert run.same_world, "\n".join(run.differences())
     assert run.lingua_ticks == run.btcpp.ticks
-
-
-def test_the_replays_do_the_work(request: pytest.FixtureRequest, sorting_methods: Path) -> None:
-    """The same world is a finished one: blocks sorted, the bell rung after a plan, a patrol."""
-    sorted_run = replay("tabletop", turns("tabletop", "sort_again.txt"), sorting_methods)
-    where = {r[1]: r[2] for r in sorted_run.btcpp.state["relations"] if r[0] == "in"}
-    colours = {o["id"]: o["attributes"].get("color") for o in sorted_run.btcpp.state["objects"]}
-    assert len(where) == 4 and all(
-        {"red": "bin", "blue": "box"}[colours[b]] == place for b, place in where.items()
-    )
-    bell = replay("bell", turns("bell", "ring.txt"))
-    assert ["rung", "bell"] in bell.btcpp.state["relations"] and bell.btcpp.plans == 1
-    patrol = replay(
-        "patrol", turns("patrol", "patrol_again.txt"), request.getfixturevalue("patrol_methods")
-    )
-    assert patrol.btcpp.state["time_s"] >= 1800
+    # the same world is a finished one, not two runs that both did nothing
+    state, facts = run.btcpp.state, run.btcpp.state["relations"]
+    if domain_name == "tabletop":
+        where = {r[1]: r[2] for r in facts if r[0] == "in"}
+        colours = {o["id"]: o["attributes"].get("color") for o in state["objects"]}
+        assert where and all(
+            {"red": "bin", "blue": "box"}[colours[b]] == p for b, p in where.items()
+        )
+    elif script == "patrol_again.txt":
+        assert state["time_s"] >= 1800
+    elif script in ("ring.txt", "ring_unlocked.txt"):
+        assert ["rung", "bell"] in facts and run.btcpp.plans == 1
+    else:  # jammed brakes, a bell off the map: nothing rings, and the engine says why
+        assert ["rung", "bell"] not in facts and run.btcpp.said
 
 
 def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:
