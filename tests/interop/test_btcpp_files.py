@@ -135,10 +135,15 @@ def test_instructions_export_their_main_tree(instruction: str, sorting_methods: 
     assert frame is not None
     root = ET.fromstring(export_tree(compile_frame(frame), methods, domain.kb))
     assert root.get("main_tree_to_execute") == "Main"
-    main = next(t for t in root.iter("BehaviorTree") if t.get("ID") == "Main")
-    tags = {e.tag for e in main.iter()} - {"BehaviorTree"}
-    known = set(model.NODE_TYPES) | {model.leaf_id(m.primitive or "") for m in methods}
-    assert tags <= known
+    # every node of every tree is BT.CPP's own or declared in the file's model (Groot2 needs it)
+    model_root = root.find("TreeNodesModel")
+    assert model_root is not None
+    declared = {e.get("ID") for e in model_root}
+    builtin = {t.id for t in model.NODE_TYPES.values() if t.builtin}
+    used = {e.tag for tree in root.iter("BehaviorTree") for e in tree.iter()} - {"BehaviorTree"}
+    assert used <= builtin | declared
+    called = {e.get("ID") for e in root.iter("SubTree") if e.get("ID")}
+    assert called <= {t.get("ID") for t in root.iter("BehaviorTree")} & declared
 
 
 def test_a_trigger_writes_its_referent_and_its_body_reads_it(sorting_methods: Path) -> None:

@@ -278,9 +278,11 @@ class Engine:
 
     def pre_start(self, node: Any) -> str:
         atoms = self.atoms(node)
-        if not atoms_hold(self.domain.kb, atoms):
+        unmet = atoms_hold(self.domain.kb, atoms)
+        if not unmet:
             return "SUCCESS"
         if not self.planning or self.depth >= MAX_NESTING:
+            self.said.append("unmet: " + ", ".join(map(str, unmet)))
             return "FAILURE"
         planner = Planner(atoms)
         planner.setup(runtime=self.runtime)

@@ -84,7 +84,12 @@ NODE_TYPES: dict[str, NodeType] = {
             Port("failure_count", "children that may fail"),
         ),
         _builtin("AlwaysSuccess", "Action", "an empty Lingua root", children=(0, 0)),
-        NodeType("SubTree", "SubTree", "Subtree: a call of a method, ports = its parameters"),
+        NodeType(
+            "SubTree",
+            "SubTree",
+            "Subtree: a call of a method, ports = its parameters",
+            builtin=True,
+        ),
         _custom("Check", "Condition", "condition", "a condition on the world ('if it is red')"),
         _custom("Effects", "Condition", "atoms", "a method's effects: the work is skipped if true"),
         _custom("Holds", "Condition", "atoms", "ground atoms that must hold (no planning)"),
