@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -124,3 +125,21 @@ def test_run_records_a_btlog_of_the_bt_cpp_replay(
     assert f"BT.CPP replay: 1 job(s) ticked 33 times; {log}." in out
     assert "It ended in the same world as lingua." in out
     assert log.read_bytes().startswith(b"BTCPP4-FileLogger2")
+
+
+def test_imported_methods_sort_the_blocks(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The documented lesson, imported into an empty store, is what the robot then uses."""
+    store = tmp_path / "empty"
+    lesson = REPO / "docs" / "put_away.btcpp.xml"
+    code, out, _ = run_cli(capsys, "import", "--methods", str(store), str(lesson))
+    assert code == 0 and "Imported 3 method(s)" in out
+    script = REPO / "src" / "lingua_bt" / "examples" / "tabletop" / "scripts" / "sort_again.txt"
+    state = tmp_path / "state.json"
+    code, out, _ = run_cli(
+        capsys, "run", "--methods", str(store), str(script), "--state-json", str(state)
+    )
+    assert code == 0 and "How do I" not in out
+    facts = json.loads(state.read_text())["relations"]
+    assert sum(1 for r in facts if r[0] == "in") == 4
