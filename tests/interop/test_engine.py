@@ -136,7 +136,8 @@ def test_a_question_is_not_replayed_the_bt_cpp_job_fails_instead() -> None:
 def test_a_replay_is_recorded_as_a_groot2_btlog(tmp_path: Path) -> None:
     log = tmp_path / "ring.btlog"
     run = replay("bell", turns("bell", "ring.txt"), btlog=log)
-    assert run.btcpp.btlogs == [log]
+    plan = tmp_path / "ring.plan1.btlog"  # the plan the Preconditions found, a tree of its own
+    assert run.btcpp.btlogs == [log, plan] and plan.read_bytes().startswith(b"BTCPP4")
     data = log.read_bytes()
     assert data.startswith(b"BTCPP4-FileLogger2") and b'<root BTCPP_format="4">' in data
     assert len(data) > 1000  # the tree, then the transitions of every tick

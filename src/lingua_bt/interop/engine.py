@@ -99,6 +99,8 @@ class Engine:
             say=self.said.append,
         )
         self.planning = planning
+        self.plan_logs: Callable[[int], Path] | None = None  # where plan n's .btlog goes, if kept
+        self.logged: list[Path] = []
         self.factory = bt.BehaviorTreeFactory()
         self.jobs: list[Job] = []  # the stack of jobs being ticked (plans nest inside)
         self.state: dict[tuple[int, int], Any] = {}
@@ -320,7 +322,10 @@ class Engine:
         exporter = Exporter(self.methods, self.domain.kb)
         tree_id = exporter.instruction(plan, f"Plan_{self.plans}")
         self.load(to_text(exporter.document(tree_id)))
-        return self.job(tree_id)
+        log = self.plan_logs(self.plans) if self.plan_logs is not None else None
+        if log is not None:
+            self.logged.append(log)
+        return self.job(tree_id, log)
 
     def wait_running(self, node: Any) -> str:
         condition, key = parse_wait(node.name())

@@ -143,6 +143,8 @@ def play_btcpp(
     for method in start:
         methods.add(method)
     engine = Engine(world, methods)
+    if btlog is not None:
+        engine.plan_logs = lambda n: btlog.with_name(f"{btlog.stem}.plan{n}{btlog.suffix}")
     queue: list[Job] = []
     files = iter(exported)
     pending = next(files, None)
@@ -162,7 +164,7 @@ def play_btcpp(
         ticks += _run_until_idle(engine, queue, world, max_ticks)
     for job in queue:
         job.close()
-    return BtcppRun(world.state(), loaded, ticks, engine.plans, engine.said, logs)
+    return BtcppRun(world.state(), loaded, ticks, engine.plans, engine.said, logs + engine.logged)
 
 
 def _run_until_idle(engine: Engine, queue: list[Job], world: Any, max_ticks: int) -> int:
