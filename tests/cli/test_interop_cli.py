@@ -123,7 +123,8 @@ def test_run_records_a_btlog_of_the_bt_cpp_replay(
     )
     assert code == 0 and "R: I need to get to the bell first" in out
     plan = tmp_path / "ring.plan1.btlog"
-    assert f"BT.CPP replay: 1 job(s) ticked 33 times; {log}, {plan}." in out
+    assert "BT.CPP replay: 1 job(s) ticked 33 times;" in out
+    assert str(log) in out and str(plan) in out.replace("\n", "")
     assert "It ended in the same world as lingua." in out
     assert log.read_bytes().startswith(b"BTCPP4-FileLogger2")
 
