@@ -6,13 +6,12 @@ import gzip
 import os
 import subprocess
 import sys
-import time
 from importlib.resources import files
 from pathlib import Path
 
 import pytest
 
-from lingua_bt.language.lexicon import Lexicon, Reading, default_lexicon
+from lingua_bt.language.lexicon.wordnet import Lexicon, Reading, default_lexicon
 
 REPO = Path(__file__).resolve().parents[1]
 GENERATOR = REPO / "tools" / "gen_lexicon.py"
@@ -166,10 +165,9 @@ def test_default_lexicon_is_cached() -> None:
     assert default_lexicon() is default_lexicon()
 
 
-def test_load_time() -> None:
-    start = time.perf_counter()
-    Lexicon()
-    assert time.perf_counter() - start < 1.0
+def test_a_fresh_lexicon_loads() -> None:
+    # how long it takes is measured by ``lingua bench veil`` (cold start), not here
+    assert Lexicon().readings("knives")[0].lemma == "knife"
 
 
 def test_data_file_format() -> None:

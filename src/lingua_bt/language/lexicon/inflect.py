@@ -1,6 +1,6 @@
 """Inflection helpers shared by the language stage and the robot's sentences.
 
-They use the lexicon's stored irregular forms and regular rules (``lexicon.py``), so
+They use the lexicon's stored irregular forms and regular rules (``wordnet.py``), so
 importing this module, or saying "two blocks", never loads lemminflect.
 """
 
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from lingua_bt.language.lexicon import default_lexicon
+from lingua_bt.language.lexicon.wordnet import default_lexicon
 
 
 @lru_cache(maxsize=4096)
