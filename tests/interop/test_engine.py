@@ -150,3 +150,12 @@ def test_python_leaves_cannot_take_ports_which_is_why_names_carry_the_data() -> 
     )
     with pytest.raises(RuntimeError, match=r"a port with name \[target\]"):
         engine.job("t")
+
+
+def test_every_custom_node_type_of_the_registry_runs_on_the_engine() -> None:
+    from lingua_bt.interop import model
+
+    engine = engine_for("bell", None)
+    custom = {t.id for t in model.NODE_TYPES.values() if not t.builtin}
+    leaves = {model.leaf_id(m.primitive or "") for m in engine.methods if m.primitive}
+    assert set(engine.implementations()) == custom | leaves
