@@ -20,9 +20,8 @@
   </BehaviorTree>
   <BehaviorTree ID="pick_up">
     <ReactiveFallback>
-      <Effects name="at(gripper, {x}); holding(gripper, {x}); not on({x}, table); not visible({x})" />
+      <Effects name="at(gripper, {x}); holding(gripper, {x})" />
       <Sequence>
-        <Preconditions name="on({x}, table); visible({x})" />
         <SubTree ID="open" g="your gripper" />
         <SubTree ID="move_to" target="{x}" />
         <SubTree ID="close" g="your gripper" />
@@ -32,7 +31,6 @@
   </BehaviorTree>
   <BehaviorTree ID="put_away">
     <Sequence>
-      <Preconditions name="on({x}, table); visible({x})" />
       <SubTree ID="pick_up" x="{x}" />
       <Fallback>
         <Inverter>
@@ -50,9 +48,9 @@
   </BehaviorTree>
   <BehaviorTree ID="put_in">
     <ReactiveFallback>
-      <Effects name="in({x}, {y}); not at(gripper, {x}); not holding(gripper, {x})" />
+      <Effects name="not holding(gripper, {x}); in({x}, {y})" />
       <Sequence>
-        <Preconditions name="at(gripper, {x}); holding(gripper, {x})" />
+        <Preconditions name="holding(gripper, {x})" />
         <SubTree ID="move_to" target="{y}" />
         <SubTree ID="open" g="your gripper" />
         <SubTree ID="move_to" target="home" />

@@ -55,13 +55,9 @@ def test_a_method_is_one_tree_with_effects_preconditions_and_calls(sorting_metho
     trees = {t.get("ID"): t for t in root.iter("BehaviorTree")}
     assert set(trees) == {"put_away", "pick_up", "put_in", "open", "close", "move_to"}
     put_away = trees["put_away"][0]
-    assert [c.tag for c in put_away] == ["Sequence"] * 0 + [
-        "Preconditions",
-        "SubTree",
-        "Fallback",
-        "Fallback",
-    ]
-    guard = put_away[2]
+    # put_away needs nothing its first step (pick_up) does not provide: no Preconditions node
+    assert [c.tag for c in put_away] == ["SubTree", "Fallback", "Fallback"]
+    guard = put_away[1]
     assert [c.tag for c in guard] == ["Inverter", "SubTree"]
     assert guard[0][0].get("name") == 'Assert("{x}", "red")'
     assert guard[1].attrib == {"ID": "put_in", "x": "{x}", "y": "the bin"}
