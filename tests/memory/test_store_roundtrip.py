@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lingua_bt import frames as f
-from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.memory.store import MethodStore
 
 names = st.text(string.ascii_lowercase, min_size=1, max_size=8)
@@ -42,6 +42,11 @@ def methods(draw: st.DrawFn) -> Method:
         for _ in range(draw(st.integers(1, 3)))
     ]
     body = f.Sequence(tuple(steps)) if len(steps) > 1 else steps[0]
+    clauses = st.builds(
+        ConditionalEffect,
+        st.lists(conds, max_size=2).map(tuple),
+        st.lists(conds, min_size=1, max_size=2).map(tuple),
+    )
     return Method(
         label,
         params,
@@ -51,6 +56,7 @@ def methods(draw: st.DrawFn) -> Method:
         doc=draw(words),
         learned=True,
         words=draw(words),
+        conditional_effects=tuple(draw(st.lists(clauses, max_size=2))),
     )
 
 

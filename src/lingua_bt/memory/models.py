@@ -208,26 +208,27 @@ class _Walker:
     def walk(self, frame: f.Frame, path: Guard) -> None:
         if self.known.havoc:
             return
-        if isinstance(frame, f.Sequence):
-            for child in frame.children:
-                self.walk(child, path)
-        elif isinstance(frame, (f.Task, f.Statement)):
-            self.call(frame, path)
-        elif isinstance(frame, f.If):
-            self.branch(frame, path)
-        elif isinstance(frame, f.Repeat) and frame.times:
-            for _ in range(min(frame.times, 2)):  # a second round shows what a repeat undoes
-                self.walk(frame.body, path)
-        elif isinstance(frame, f.When) and not frame.persistent:
-            self.walk(frame.body, path)  # a one-shot trigger runs its body once
-        elif isinstance(frame, f.Assertion) and frame.told:
-            literal = condition_literals(frame, self.kb)
-            for atom, value in literal or ():
-                self.known.add(atom, value, path)
-        elif isinstance(frame, (f.Selector, f.Repeat, f.ForDuration, f.While, f.Until, f.When)):
-            self.known.branched = True
-            self.known.forget(self.touched(frame))  # may run any number of times, or any branch
-        # prohibitions ("do not ...") and goal checks change nothing
+        match frame:
+            case f.Sequence(children=children):
+                for child in children:
+                    self.walk(child, path)
+            case f.Task() | f.Statement():
+                self.call(frame, path)
+            case f.If():
+                self.branch(frame, path)
+            case f.Repeat(times=int(times), body=body) if times > 0:
+                for _ in range(min(times, 2)):  # a second round shows what a repeat undoes
+                    self.walk(body, path)
+            case f.When(persistent=False, body=body):
+                self.walk(body, path)  # a one-shot trigger runs its body once
+            case f.Assertion(told=True):
+                for atom, value in condition_literals(frame, self.kb) or ():
+                    self.known.add(atom, value, path)
+            case f.Selector() | f.Repeat() | f.ForDuration() | f.While() | f.Until() | f.When():
+                self.known.branched = True  # any branch, or any number of rounds, may run
+                self.known.forget(self.touched(frame))
+            case _:
+                pass  # prohibitions ("do not ...") and goal checks change nothing
 
     def branch(self, frame: f.If, path: Guard) -> None:
         self.known.branched = True

@@ -356,21 +356,22 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
 def _action_tasks(frame: f.Frame, certain: bool = True) -> list[tuple[f.Task, bool]]:
     """The tasks a frame would run (not those it only tests as conditions), each with whether
     running the frame certainly reaches it (not only under a condition, or as an alternative)."""
-    if isinstance(frame, f.Task):
-        return [] if frame.negated else [(frame, certain)]
-    if isinstance(frame, f.Sequence):
-        return [t for c in frame.children for t in _action_tasks(c, certain)]
-    if isinstance(frame, f.Selector):
-        return [
-            t for i, c in enumerate(frame.children) for t in _action_tasks(c, certain and not i)
-        ]
-    if isinstance(frame, f.If):
-        branches = [frame.then] + ([frame.else_] if frame.else_ else [])
-        return [t for b in branches for t in _action_tasks(b, False)]
-    if isinstance(frame, (f.Repeat, f.ForDuration)):
-        return _action_tasks(frame.body, certain)
-    if isinstance(frame, (f.When, f.While, f.Until)):
-        return _action_tasks(frame.body, False)
+    match frame:
+        case f.Task(negated=True):
+            return []
+        case f.Task():
+            return [(frame, certain)]
+        case f.Sequence(children=children):
+            return [t for c in children for t in _action_tasks(c, certain)]
+        case f.Selector(children=children):  # the alternatives after the first may not run
+            return [t for i, c in enumerate(children) for t in _action_tasks(c, certain and not i)]
+        case f.If(then=then, else_=else_):
+            branches = [then] if else_ is None else [then, else_]
+            return [t for b in branches for t in _action_tasks(b, False)]
+        case f.Repeat(body=body) | f.ForDuration(body=body):
+            return _action_tasks(body, certain)
+        case f.When(body=body) | f.While(body=body) | f.Until(body=body):
+            return _action_tasks(body, False)
     return []
 
 

@@ -74,50 +74,56 @@ def task_words(task: Task) -> str:
 def step_words(frame: Frame) -> str:
     """A lesson step as the person would give it, for quoting it back: "move to the bin",
     "if it is red put it in the bin", "drive to the kitchen and the lounge repeatedly"."""
-    if isinstance(frame, Task):
-        return ("do not " if frame.negated else "") + task_words(frame)
-    if isinstance(frame, f.Statement):
-        return frame.text or " ".join(
-            [phrase(frame.args[0]), frame.name, *map(phrase, frame.args[1:])]
-        )
-    if isinstance(frame, f.Sequence):
-        return " and ".join(step_words(c) for c in frame.children)
-    if isinstance(frame, f.Selector):
-        return " or ".join(step_words(c) for c in frame.children)
-    if isinstance(frame, f.Not):
-        return "do not " + step_words(frame.child)
-    if isinstance(frame, f.If):
-        out = f"if {condition_words(frame.condition)} {step_words(frame.then)}"
-        return out + (f", otherwise {step_words(frame.else_)}" if frame.else_ else "")
-    if isinstance(frame, f.When):
-        word = "whenever" if frame.persistent else "when"
-        return f"{word} {condition_words(frame.condition)} {step_words(frame.body)}"
-    if isinstance(frame, (f.While, f.Until)):
-        word = "while" if isinstance(frame, f.While) else "until"
-        return f"{step_words(frame.body)} {word} {condition_words(frame.condition)}"
-    if isinstance(frame, f.Repeat):
-        times = "repeatedly" if frame.times is None else f"{frame.times} times"
-        return f"{step_words(frame.body)} {times}"
-    if isinstance(frame, f.ForDuration):
-        return f"{step_words(frame.body)} for {frame.seconds:g} seconds"
-    if isinstance(frame, f.Assertion):
-        return condition_words(frame)
+    match frame:
+        case Task(negated=True):
+            return "do not " + task_words(frame)
+        case Task():
+            return task_words(frame)
+        case f.Statement(text=text, name=name, args=args):
+            return text or " ".join([phrase(args[0]), name, *map(phrase, args[1:])])
+        case f.Sequence(children=children):
+            return " and ".join(step_words(c) for c in children)
+        case f.Selector(children=children):
+            return " or ".join(step_words(c) for c in children)
+        case f.Not(child=child):
+            return "do not " + step_words(child)
+        case f.If(condition=condition, then=then, else_=else_):
+            out = f"if {condition_words(condition)} {step_words(then)}"
+            return out + (f", otherwise {step_words(else_)}" if else_ is not None else "")
+        case f.When(condition=condition, body=body, persistent=persistent):
+            word = "whenever" if persistent else "when"
+            return f"{word} {condition_words(condition)} {step_words(body)}"
+        case f.While(condition=condition, body=body):
+            return f"{step_words(body)} while {condition_words(condition)}"
+        case f.Until(condition=condition, body=body):
+            return f"{step_words(body)} until {condition_words(condition)}"
+        case f.Repeat(times=times, body=body):
+            return f"{step_words(body)} {'repeatedly' if times is None else f'{times} times'}"
+        case f.ForDuration(seconds=seconds, body=body):
+            return f"{step_words(body)} for {seconds:g} seconds"
+        case f.Assertion():
+            return condition_words(frame)
     return str(frame)
 
 
 def condition_words(frame: Frame) -> str:
     """A condition in words: "it is red", "you see a block", "the gripper is not open"."""
-    if isinstance(frame, f.Not):
-        return f"not {condition_words(frame.child)}"
-    if isinstance(frame, f.Assertion):
-        be = "is not" if frame.negated else "is"
-        prop = frame.property
-        if "adjective" in prop:
-            return f"{phrase(frame.subject)} {be} {prop['adjective']}"
-        return f"{phrase(frame.subject)} {be} {prop['preposition']} {phrase(prop['object'])}"
-    if isinstance(frame, Task):
-        return f"you {task_words(frame)}"
-    if isinstance(frame, (f.Sequence, f.Selector)):
-        word = " and " if isinstance(frame, f.Sequence) else " or "
-        return word.join(condition_words(c) for c in frame.children)
+    match frame:
+        case f.Not(child=child):
+            return f"not {condition_words(child)}"
+        case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
+            return f"{phrase(subject)} {'is not' if negated else 'is'} {adjective}"
+        case f.Assertion(subject=subject, property=prop, negated=negated):
+            where = (
+                f"{prop.get('preposition', '')} {phrase(prop['object'])}"
+                if "object" in prop
+                else ""
+            )
+            return f"{phrase(subject)} {'is not' if negated else 'is'} {where}".rstrip()
+        case Task():
+            return f"you {task_words(frame)}"
+        case f.Sequence(children=children):
+            return " and ".join(condition_words(c) for c in children)
+        case f.Selector(children=children):
+            return " or ".join(condition_words(c) for c in children)
     return str(frame)
