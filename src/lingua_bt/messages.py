@@ -282,6 +282,11 @@ def recursive_step(step: str, words: str) -> str:
     )
 
 
+def same_for_any(thing: str, kind: str) -> str:
+    """A learned method that ignores one of its arguments (the steps name something else)."""
+    return f"None of the steps depends on {thing}, so I'll do the same for any {kind}."
+
+
 def learned(words: str) -> str:
     return f"OK, now I know how to {words}."
 

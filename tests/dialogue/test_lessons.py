@@ -209,3 +209,14 @@ def test_a_nested_lesson_for_a_list_is_taught_on_its_first_item_in_the_base_form
     assert session.domain.kb.holds("at", "robot", "hallway")  # one lap, ending in the hallway
     talk(session, "go to the office")
     assert session.domain.kb.holds("at", "robot", "office")
+
+
+def test_a_method_that_ignores_its_argument_says_so() -> None:
+    session = Session(Patrol())
+    talk(session, "@place robot 2 2", "this is the kitchen", "@place robot 6 6")
+    talk(session, "this is the lounge", "@place robot 9 1")
+    said = talk(session, "visit the kitchen", "drive to the lounge", "try", "yes")
+    assert said[-2:] == [
+        "OK, now I know how to visit the kitchen.",
+        "None of the steps depends on the kitchen, so I'll do the same for any place.",
+    ]

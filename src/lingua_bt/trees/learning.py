@@ -45,7 +45,7 @@ from lingua_bt.memory.method import Method
 from lingua_bt.memory.models import learned_model
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Port
-from lingua_bt.trees.naming import step_words, task_words
+from lingua_bt.trees.naming import phrase, step_words, task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree, bind_parameters
 
@@ -350,6 +350,9 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         self.port.learned(self.method)
         self.port.unlisten(self)
         self.rt.say(messages.learned(self.words))
+        for param, arg in zip(self.method.params, self.task.args, strict=True):
+            if not _uses(self.method, param.name):  # the person named one thing, showed another
+                self.rt.say(messages.same_for_any(phrase(arg), param.type.replace("_", " ")))
         self.mode = DONE
 
 
@@ -373,6 +376,16 @@ def _action_tasks(frame: f.Frame, certain: bool = True) -> list[tuple[f.Task, bo
         case f.When(body=body) | f.While(body=body) | f.Until(body=body):
             return _action_tasks(body, False)
     return []
+
+
+def _uses(method: Method, name: str) -> bool:
+    """Does the method depend on its parameter: in a step, or in what it needs or achieves (put_in
+    only opens the gripper over the bin, but what it puts in is the block it holds)?"""
+    if any(name in step for step in method.step_parameters()):
+        return True
+    model = [*method.preconditions, *method.effects]
+    model += [c for clause in method.conditional_effects for c in (*clause.when, *clause.effects)]
+    return any(f"?{name}" in c.terms for c in model)
 
 
 def _failed_index(node: py_trees.behaviour.Behaviour) -> int:
