@@ -45,6 +45,10 @@ def test_moving_a_known_place_is_asked_first(tmp_path: Path) -> None:
     said = talk(session, "@place robot 8 8", "this is the kitchen")
     assert said == ["I know the kitchen already, somewhere else. Shall I move it here?"]
     assert session.state == "answering" and not session.busy
+    assert talk(session, "what are you doing?") == [
+        "I'm waiting for your answer: I know the kitchen already, somewhere else. "
+        "Shall I move it here?"
+    ]
     assert talk(session, "no") == ["OK, the kitchen stays as it was."]
     assert session.domain.kb["kitchen"].position == (2.0, 2.0, 0.0)
     talk(session, "this is the kitchen", "yes")

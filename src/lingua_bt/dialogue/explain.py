@@ -19,7 +19,7 @@ from lingua_bt.language.lexicon.inflect import gerund
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.conditions import SENSING_VERBS, evaluate
 from lingua_bt.trees.control import Trigger
-from lingua_bt.trees.disambiguate import Disambiguate
+from lingua_bt.trees.disambiguate import Disambiguate, YesNo
 from lingua_bt.trees.learning import LearnMethod
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.subtree import Subtree
@@ -200,6 +200,8 @@ def what_doing(session: Session) -> str:
             return messages.learning_now(top.words)
         if isinstance(top, Disambiguate) and top.asking:
             return messages.waiting_for_answer(top.asking)
+        if isinstance(top, YesNo) and top.answer is None:
+            return messages.waiting_for_answer(top.text)
     job = next(
         (
             c
