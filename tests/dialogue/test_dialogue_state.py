@@ -194,3 +194,40 @@ def test_forget_the_last_lesson(example_session: Session) -> None:
     ]
     assert talk(session, "no") == ["OK, I still know how to shelve the red block."]
     assert "shelve" in session.methods
+
+
+# --- the same, in words ----------------------------------------------------------------------
+def test_the_issues_dialogue_state_cases_in_words(example_session: Session) -> None:
+    session = example_session
+    talk(session, *TWO, "pick up the red block", "put it in the bin")
+    said = talk(session, "pick up the other one", "put it in the box")
+    assert questions(said) == []
+    assert session.domain.kb.holds("in", "block_2", "box")
+    talk(session, "@spawn block color=green on=table", "do not touch the green block")
+    assert talk(session, "you can touch the green block now") == [
+        "OK, I may touch the green block again."
+    ]
+    assert session.runtime.prohibited == {} and session.root.children == []  # nothing started
+    talk(session, "do not touch the green block")
+    assert talk(session, "forget that rule") == [
+        "OK, I've forgotten that I mustn't touch the green block."
+    ]
+
+
+def test_you_can_with_no_rule_against_it_is_a_polite_instruction(
+    example_session: Session,
+) -> None:
+    talk(example_session, *TWO, "you can pick up the blue block")
+    assert held(example_session) == "block_2"
+
+
+def test_forget_that_and_the_last_lesson_in_words(example_session: Session) -> None:
+    session = example_session
+    talk(session, *TWO, "shelve the red block", "pick it up", "put it in the box", "try", "yes")
+    assert talk(session, "forget the last lesson") == [
+        "Do you want me to forget how to shelve the red block?"
+    ]
+    assert talk(session, "no") == ["OK, I still know how to shelve the red block."]
+    assert (
+        talk(session, "forget that", "yes")[-1] == "OK, I've forgotten how to shelve the red block."
+    )

@@ -220,3 +220,21 @@ def test_a_method_that_ignores_its_argument_says_so() -> None:
         "OK, now I know how to visit the kitchen.",
         "None of the steps depends on the kitchen, so I'll do the same for any place.",
     ]
+
+
+def test_the_issues_corrections_in_words(empty_session: Session) -> None:
+    session = empty_session
+    talk(session, "@spawn block color=red on=table", "pick up the block", "open your gripper")
+    assert talk(session, "move to the bin", "no, move to the block") == [
+        "OK, not 'move to the bin' but 'move to the block'."
+    ]
+    assert talk(session, "move to the box", "actually, undo that") == [
+        "OK, I've dropped 'move to the box'."
+    ]
+    assert talk(session, "move home", "that's wrong, close your gripper") == [
+        "OK, not 'move home' but 'close your gripper'."
+    ]
+    talk(session, "move home", "try", "yes")
+    assert session.domain.kb["gripper"].attributes["holding"] == "block_1"
+    assert session.store is not None and session.store.labels() == ["pick_up"]  # no "undo"
+    assert {"bin", "box"}.isdisjoint(body_nouns(session, "pick_up"))
