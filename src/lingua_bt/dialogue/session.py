@@ -40,13 +40,13 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain, forgetting
-from lingua_bt.dialogue.forgetting import Lesson, Lessons, Pending
+from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
+from lingua_bt.dialogue.world_memory import WorldMemory
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, MethodFileError
 from lingua_bt.language.parser import ParseContext, Parser
-from lingua_bt.memory.facts import FactStore, Taught
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
@@ -114,12 +114,14 @@ class Session:
         self.topic: f.Frame | None = None
         self.listeners: list[Listener] = []
         self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
-        self.lessons = Lessons()  # what the person taught, for "forget that"
         self.ticks = 0
-        self.facts = FactStore(self.store.directory, self.domain.name) if self.store else None
-        self._built = self.domain.kb.stored_facts()  # the world's own facts, before any lesson
-        self._saved = Taught()
-        self._restore_taught()
+        self.world = WorldMemory(
+            self.domain, self.runtime, self.store.directory if self.store else None
+        )
+        self.lessons = self.world.lessons  # what the person taught, for "forget that"
+        problem = self.world.restore()  # the places and facts taught in earlier sessions
+        if problem is not None:
+            self.load_errors.append(problem)
         for err in self.load_errors:
             self.say(err.message)
 
@@ -148,7 +150,7 @@ class Session:
         self.root.tick_once()
         self.domain.step()
         self.ticks += 1
-        self._note_taught()
+        self.world.after_tick()
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
         """Tick until nothing runs but waiting triggers, or the robot waits for the person (or
@@ -225,9 +227,8 @@ class Session:
 
     def _remember(self, kind: str, key: str) -> None:
         """A primitive taught something about the world (a place was named): keep it."""
-        if kind == "place" and key in self.domain.kb:
-            self.lessons.add(Lesson("place", key, key.replace("_", " ")))
-        self._save_taught()
+        if kind == "place":
+            self.world.named(key)
 
     def _acted_on(self, subtree: Subtree, ids: list[str]) -> None:
         """The outermost task of a job grounded its arguments: "it" is now what it acts on."""
@@ -370,54 +371,8 @@ class Session:
         return messages.forgot(words)
 
     def forget_place(self, name: str) -> str:
-        self.domain.kb.remove(name)
-        self.lessons.drop("place", name)
-        self._save_taught()
+        self.world.forget_place(name)
         return messages.forgot_place(name.replace("_", " "))
-
-    # --- what the person taught about this world -----------------------------------------------
-    def _restore_taught(self) -> None:
-        if self.facts is None:
-            return
-        try:
-            taught = self.facts.load()
-        except MethodFileError as err:
-            self.load_errors.append(err)
-            return
-        self.domain.restore(taught.things)
-        for fact in taught.facts:
-            if all(t in self.domain.kb for t in fact[1:]):
-                self.domain.kb.assert_fact(*fact)
-        self._saved = self._taught()
-
-    def _taught(self) -> Taught:
-        """The places named and the facts told that a new session of this domain can use: facts
-        about the named places and the world's fixed things (not about blocks that come and go)."""
-        kb = self.domain.kb
-        things = self.domain.taught()
-        lasting = {t.id for t in things} | {t.id for t in kb.things() if t.id == t.type}
-        facts = sorted(
-            fact
-            for fact in kb.stored_facts() - self._built
-            if all(term in lasting for term in fact[1:])
-        )
-        return Taught(things, facts)
-
-    def _save_taught(self) -> None:
-        if self.facts is None:
-            return
-        taught = self._taught()
-        self.facts.save(taught)
-        self._saved = taught
-
-    def _note_taught(self) -> None:
-        """After a tick: log new rules ("do not ..."), and keep newly told facts."""
-        logged = {i.key for i in self.lessons.items if i.kind == "rule"}
-        for key, words in self.runtime.prohibited.items():
-            if key not in logged:
-                self.lessons.add(Lesson("rule", key, words))
-        if self.facts is not None and self._taught().facts != self._saved.facts:
-            self._save_taught()
 
     def _finished(self, job: py_trees.behaviour.Behaviour, status: Status) -> None:
         if status == Status.FAILURE:
