@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.bell import Bell
+from lingua_bt.domains.household import Household
 from lingua_bt.domains.patrol import Patrol
 from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.errors import UsageError
@@ -12,12 +13,17 @@ DOMAINS: dict[str, type[Domain]] = {
     "tabletop": Tabletop,
     "patrol": Patrol,
     "bell": Bell,
+    "household": Household,
 }
 
 
-def make_domain(name: str) -> Domain:
-    try:
-        return DOMAINS[name]()
-    except KeyError:
+def make_domain(name: str, env: str | None = None) -> Domain:
+    """A fresh robot of a domain; ``env`` picks the household's home (a name or a file)."""
+    if name not in DOMAINS:
         known = ", ".join(sorted(DOMAINS))
-        raise UsageError(f"Unknown domain {name!r} (known: {known}).") from None
+        raise UsageError(f"Unknown domain {name!r} (known: {known}).")
+    if name == "household":
+        return Household(env=env)
+    if env is not None:
+        raise UsageError(f"--env is for the household domain, not {name}.")
+    return DOMAINS[name]()

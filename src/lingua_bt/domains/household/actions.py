@@ -1,0 +1,107 @@
+"""Carrying out a skill tick by tick: its controller instructions, each taking simulated time.
+
+Moving takes the distance on the ground plane divided by the robot's speed (the robot is drawn
+on its way); every other instruction takes ``STEP_SECONDS``. An instruction's effects happen when
+its time is up; an instruction the rules refuse fails the skill with the reason in words ("I'm not
+near the fridge"), and an interrupted skill simply stops where it is.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from py_trees.common import Status
+
+from lingua_bt.domains.household.rules import ROBOT, Literal
+from lingua_bt.domains.household.skills import Instruction, Skill
+from lingua_bt.domains.household.world import World
+from lingua_bt.trees.actions import Action
+
+if TYPE_CHECKING:
+    from lingua_bt.domains.household.domain import Household
+
+STEP_SECONDS = 1.0
+
+
+class SkillAction(Action):
+    def __init__(self, domain: Household, skill: Skill, args: Sequence[str]) -> None:
+        self.primitive = skill.method.label
+        super().__init__(args)
+        self.domain, self.skill = domain, skill
+        self.queue: list[Instruction] = []
+        self.until = 0.0
+        self.origin = (0.0, 0.0, 0.0)
+
+    @property
+    def world(self) -> World:
+        return self.domain.world
+
+    def start(self) -> None:
+        planned = self.skill.recipe(self.world, self.domain.relations, self.args)
+        self.problem = planned if isinstance(planned, str) else ""
+        self.queue = [] if isinstance(planned, str) else list(planned)
+        self._begin()
+
+    def _begin(self) -> None:
+        now = self.domain.clock.now()
+        if not self.queue:
+            return
+        verb, names = self.queue[0]
+        seconds = STEP_SECONDS
+        if verb == "moveto" and names:
+            target = self.world.resolve(names[0])
+            if target is not None:
+                seconds = max(STEP_SECONDS, self.world.travel_seconds(target))
+                self.origin = self.world.robot_position
+                self.goal = self.world.place_of(target)
+        self.started, self.until = now, now + seconds
+
+    def step(self) -> Status:
+        if self.problem:
+            return self.fail(self.problem)
+        if not self.queue:
+            return Status.SUCCESS
+        now = self.domain.clock.now()
+        verb, names = self.queue[0]
+        if now < self.until - 1e-9:
+            if verb == "moveto":  # on the way: drawn where it is
+                f = (now - self.started) / max(1e-9, self.until - self.started)
+                self.world.robot_position = tuple(  # type: ignore[assignment]
+                    o + (g - o) * f for o, g in zip(self.origin, self.goal, strict=True)
+                )
+            return Status.RUNNING
+        outcome = self.world.run(verb, list(names))
+        self.domain.sync()
+        if not outcome.ok:
+            return self.fail(outcome.why or because(self.world, outcome.unmet, self.domain))
+        self.queue.pop(0)
+        if not self.queue:
+            return Status.SUCCESS
+        self._begin()
+        return Status.RUNNING
+
+
+def because(world: World, unmet: Sequence[Literal], domain: Household) -> str:
+    """Why a rule refused, in words: "I'm not near the fridge"."""
+    if not unmet:
+        return "that didn't work."
+    parts = []
+    for lit in unmet:
+        terms = [world.resolve(t) or t for t in lit.terms]
+        thing = [domain.describe(t) for t in terms]
+        if lit.predicate == "Near":
+            parts.append(f"I'm {'' if lit.negated else 'not '}near the {thing[-1]}")
+        elif lit.predicate == "Grasping":
+            parts.append(f"I'm {'already' if lit.negated else 'not'} holding the {thing[-1]}")
+        elif lit.predicate.startswith("Is"):
+            parts.append(f"the {thing[0]} is not {lit.predicate[2:].lower()}")
+        elif lit.predicate == "state":
+            word = lit.terms[1]
+            parts.append(f"the {thing[0]} is {'' if lit.negated else 'not '}{word}")
+        else:
+            parts.append(f"{'not ' if not lit.negated else ''}{lit}")
+    return "; ".join(parts) + "."
+
+
+__all__ = ["ROBOT", "SkillAction", "because"]

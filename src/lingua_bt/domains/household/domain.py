@@ -1,0 +1,220 @@
+"""The ``household`` domain: one VEIL-500 home, as a robot the dialogue can talk to.
+
+Everything comes from the data: the knowledge base has one thing per object of the environment
+(id = its name lower-cased, type and parent types from its name, the nouns it answers to from
+WordNet, ``kind`` the modifier of a compound class: "instant" ramen, "long" cup), one thing per
+content the states name (``water``, ``coffee``...: what "fill the pot with water" is about) and
+the robot. Its relations are computed from the World (``relations``), its primitives are the
+skills (``skills``). The positions are the environment's (x, y, z) with y up, so the map is drawn
+on the ground plane x–z (``plan_axes``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+from importlib.resources import files
+from pathlib import Path
+from typing import Any
+
+import py_trees
+
+from lingua_bt.domains.base import Domain
+from lingua_bt.domains.household.actions import SkillAction
+from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
+from lingua_bt.domains.household.naming import suffix_types
+from lingua_bt.domains.household.relations import FLAG_RELATIONS, STATIC, Relations
+from lingua_bt.domains.household.rules import ROBOT
+from lingua_bt.domains.household.skills import Skill, held_to_fill_of, skills
+from lingua_bt.domains.household.states import state_names
+from lingua_bt.domains.household.vocabulary import vocabulary
+from lingua_bt.domains.household.world import World
+from lingua_bt.execution.clock import Clock
+from lingua_bt.memory.method import Method
+from lingua_bt.memory.store import read_file
+from lingua_bt.world.kb import Thing
+
+RELATIONS = (
+    "holding",
+    "near",
+    "on",
+    "in",
+    "filled_with",
+    "of",
+    "closed",
+    "empty",
+    "held_to_fill",
+    "may_contain",
+)
+
+
+class Household(Domain):
+    name = "household"
+    tick_seconds = 0.5
+    plan_axes = (0, 2)  # x and z: y is up in these scenes
+
+    def __init__(
+        self, env: str | None = None, data: Path | None = None, clock: Clock | None = None
+    ) -> None:
+        self.env = env or DEFAULT_ENV
+        self.world: World = load_world(env, data)
+        self.description = (
+            f"a household robot in {self.world.scene.name} (VEIL-500): "
+            "it fetches, puts, pours, fills, heats and switches things"
+        )
+        self.relations = Relations(self.world, content_ids(self.world))
+        self._skills: dict[tuple[str, int, tuple[str, ...]], Skill] = {}
+        super().__init__(clock)
+
+    # --- the knowledge base ---------------------------------------------------------------------
+    def type_parents(self) -> dict[str, str]:
+        parents: dict[str, str] = {"robot": "thing", "content": "thing"}
+        for o in self.world.objects.values():
+            chain = suffix_types(o.words)
+            for child, parent in zip(chain, chain[1:]):  # noqa: B905
+                parents.setdefault(child, parent)
+        return parents
+
+    def build(self) -> None:
+        kb, w, words = self.kb, self.world, vocabulary()
+        for o in w.objects.values():
+            attributes: dict[str, Any] = {}
+            if len(o.words) > 1 and "of" not in o.words:
+                attributes["kind"] = " ".join(o.words[:-1])
+            kb.add(Thing(o.id, o.type, attributes, w.place_of(o.id), words.class_names(o.words)))
+        for cid, state in self.relations.contents.items():
+            own = state_names().content_type(state)
+            names = words.content_names(own) if cid == own else ()
+            kind = cid.replace("_", " ")
+            kb.types.add(kind, "content")
+            kb.add(Thing(cid, kind, {}, w.robot_position, names))
+        kb.add(Thing(ROBOT, "robot", {"holding": []}, w.robot_position, ("you", "yourself")))
+        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC):
+            kb.register_relation(predicate, self._relation(predicate))
+
+    def _relation(self, predicate: str):  # type: ignore[no-untyped-def]
+        relations = self.relations
+        bags = held_to_fill_of(self.world)
+
+        def holds(kb: object, a: str, b: str | None) -> bool:
+            if predicate == "held_to_fill":
+                return b is None and a in bags
+            return relations.holds(predicate, a, b)
+
+        return holds
+
+    def sync(self) -> None:
+        """Positions and the robot's hands in the knowledge base follow the World."""
+        w = self.world
+        for o in w.objects.values():
+            self.kb[o.id].position = w.place_of(o.id)
+        robot = self.kb[ROBOT]
+        robot.position = w.robot_position
+        robot.attributes["holding"] = sorted(f[2] for f in w.facts if f[0] == "Grasping")
+
+    def describe(self, oid: str) -> str:
+        thing = self.kb.get(oid)
+        return thing.describe() if thing is not None else oid
+
+    # --- primitives and methods -----------------------------------------------------------------
+    def skill_list(self) -> list[Skill]:
+        found = skills(self.world, self.relations)
+        self._skills = {
+            (s.method.label, len(s.method.params), tuple(p.type for p in s.method.params)): s
+            for s in found
+        }
+        return found
+
+    def primitives(self) -> list[Method]:
+        """The skills, then the shipped household methods (``methods/*.yaml``)."""
+        return [*(s.method for s in self.skill_list()), *library()]
+
+    def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
+        if not self._skills:
+            self.skill_list()
+        types = tuple(self.kb[a].type if a in self.kb else "thing" for a in args)
+        method = self._method(primitive, types)
+        if method is None:
+            raise KeyError(f"domain household has no primitive {primitive!r} for {types}")
+        return SkillAction(self, method, args)
+
+    def _method(self, label: str, types: tuple[str, ...]) -> Skill | None:
+        best: tuple[int, Skill] | None = None
+        for (name, arity, params), skill in self._skills.items():
+            if name != label or arity != len(types):
+                continue
+            score = 0
+            for param, actual in zip(params, types, strict=True):
+                chain = self.kb.types.ancestors(actual)
+                if param not in chain:
+                    break
+                score -= chain.index(param)
+            else:
+                if best is None or score > best[0]:
+                    best = (score, skill)
+        return best[1] if best else None
+
+    def physics(self, dt: float) -> None:
+        self.sync()
+
+    # --- pictures and the state document -----------------------------------------------------
+    def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
+        """Furniture and appliances (things others stand on or in), as squares on the floor."""
+        out = {}
+        a, b = self.plan_axes
+        for o in self.world.objects.values():
+            if o.position is None or not self.relations.static("support", o.id):
+                continue
+            if "IsGraspable" in o.affordances:
+                continue
+            out[o.id] = ((o.position[a], o.position[b]), (9.0, 9.0), o.position[1])
+        return out
+
+    def bounds(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        a, b = self.plan_axes
+        placed = [p for p in self.world.positions.values()]
+        if not placed:
+            return None
+        xs, ys = [p[a] for p in placed], [p[b] for p in placed]
+        return (min(xs) - 10, min(ys) - 10), (max(xs) + 10, max(ys) + 10)
+
+    def state(self) -> dict[str, Any]:
+        self.sync()
+        objects = []
+        for thing in self.kb.things():
+            d = thing.to_dict()
+            if thing.id in self.world.objects:
+                d["name"] = self.world.objects[thing.id].name
+                d["attributes"]["states"] = self.relations.states_of(thing.id)
+            objects.append(d)
+        relations = sorted({tuple(f) for f in self.relations.facts()})
+        return {
+            "objects": objects,
+            "relations": [list(f) for f in relations],
+            "time_s": round(self.clock.now(), 3),
+            "environment": self.world.scene.name,
+        }
+
+
+def content_ids(world: World) -> dict[str, str]:
+    """One knowledge-base thing per content: ``water`` for Water, unless an object of the home
+    answers to the same noun (there is a can of coke): then ``coke_content``, which no noun
+    names, so "the coke" stays the can."""
+    words = vocabulary()
+    taken = {n for o in world.objects.values() for n in words.class_names(o.words)}
+    out = {}
+    for state in state_names().contents:
+        cid = state_names().content_type(state)
+        out[cid if cid.replace("_", " ") not in taken else f"{cid}_content"] = state
+    return out
+
+
+@lru_cache(maxsize=1)
+def library() -> tuple[Method, ...]:
+    """The shipped household methods, in the method-file format the robot learns into."""
+    folder = files("lingua_bt.domains.household").joinpath("methods")
+    out: list[Method] = []
+    for entry in sorted(folder.iterdir(), key=lambda p: p.name):
+        if entry.name.endswith(".yaml"):
+            out.extend(read_file(Path(str(entry))))
+    return tuple(out)

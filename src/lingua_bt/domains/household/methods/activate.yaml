@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: activate
+methods:
+- label: activate
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as turn on.
+  learned: false
+  words: activate
+  steps:
+  - turn_on(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: approach
+methods:
+- label: approach
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as go to.
+  learned: false
+  words: approach
+  steps:
+  - go_to(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: bring
+methods:
+- label: bring
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as pick up.
+  learned: false
+  words: bring
+  steps:
+  - pick_up(?x)

@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: bring_in_front_of
+methods:
+- label: bring_in_front_of
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put near.
+  learned: false
+  words: bring in front of
+  steps:
+  - put_near(?x, ?y)

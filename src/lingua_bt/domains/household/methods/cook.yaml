@@ -1,0 +1,39 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: cook
+methods:
+- label: cook
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Cook a thing on the stove.
+  learned: false
+  words: cook the egg
+  steps:
+  - heat(?x)
+- label: cook
+  params:
+  - name: x
+    type: ramen
+  preconditions: []
+  effects: []
+  doc: Cook ramen in boiling water.
+  learned: false
+  words: cook the ramen
+  steps:
+  - boil(water)
+  - put_in(?x, pot)
+- label: cook
+  params:
+  - name: x
+    type: instant ramen
+  preconditions: []
+  effects: []
+  doc: 'Cook instant ramen: water, then the microwave.'
+  learned: false
+  words: cook the instant ramen
+  steps:
+  - fill_with(?x, water)
+  - microwave(?x)

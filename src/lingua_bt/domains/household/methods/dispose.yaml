@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: dispose
+methods:
+- label: dispose
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as throw away.
+  learned: false
+  words: dispose
+  steps:
+  - throw_away(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: drop
+methods:
+- label: drop
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put down.
+  learned: false
+  words: drop the mug
+  steps:
+  - put_down(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: empty
+methods:
+- label: empty
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Pour a thing out.
+  learned: false
+  words: empty the mug
+  steps:
+  - pour(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: fill
+methods:
+- label: fill
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Fill a thing with water.
+  learned: false
+  words: fill the pot
+  steps:
+  - fill_with(?x, water)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: fill_up
+methods:
+- label: fill_up
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as fill.
+  learned: false
+  words: fill up the pot
+  steps:
+  - fill(?x)

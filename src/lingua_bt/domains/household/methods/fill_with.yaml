@@ -1,0 +1,36 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: fill_with
+methods:
+- label: fill_with
+  params:
+  - name: x
+    type: thing
+  - name: w
+    type: content
+  preconditions:
+  - - filled_with
+    - ?x
+    - ?w
+  effects:
+  - - filled_with
+    - ?x
+    - ?w
+  doc: Fill a thing with a content (water from the tap or the dispenser, coffee from a cup...).
+  learned: false
+  words: fill the pot with water
+  steps:
+  - ready()
+- label: fill_with
+  params:
+  - name: x
+    type: thing
+  - name: w
+    type: bag of chips
+  preconditions: []
+  effects: []
+  doc: Fill a thing with chips.
+  learned: false
+  words: fill the bowl with chips
+  steps:
+  - pour(?w, ?x)

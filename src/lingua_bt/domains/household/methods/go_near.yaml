@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: go_near
+methods:
+- label: go_near
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as go to.
+  learned: false
+  words: go near
+  steps:
+  - go_to(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: grab
+methods:
+- label: grab
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as pick up.
+  learned: false
+  words: grab
+  steps:
+  - pick_up(?x)

@@ -1,0 +1,20 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: heat
+methods:
+- label: heat
+  params:
+  - name: x
+    type: thing
+  preconditions:
+  - - graspable
+    - ?x
+  effects:
+  - - hot
+    - ?x
+  doc: Heat a thing on the stove.
+  learned: false
+  words: heat the pot
+  steps:
+  - put_on(?x, stove)
+  - turn_on(stove)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: heat_up
+methods:
+- label: heat_up
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as heat.
+  learned: false
+  words: heat up
+  steps:
+  - heat(?x)

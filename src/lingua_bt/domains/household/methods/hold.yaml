@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: hold
+methods:
+- label: hold
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as pick up.
+  learned: false
+  words: hold
+  steps:
+  - pick_up(?x)

@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: leave_on
+methods:
+- label: leave_on
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put on.
+  learned: false
+  words: leave on
+  steps:
+  - put_on(?x, ?y)

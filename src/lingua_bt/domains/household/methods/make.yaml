@@ -1,0 +1,26 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: make
+methods:
+- label: make
+  params:
+  - name: x
+    type: ramen
+  preconditions: []
+  effects: []
+  doc: Make ramen.
+  learned: false
+  words: make the ramen
+  steps:
+  - cook(?x)
+- label: make
+  params:
+  - name: x
+    type: instant ramen
+  preconditions: []
+  effects: []
+  doc: Make ramen.
+  learned: false
+  words: make the ramen
+  steps:
+  - cook(?x)

@@ -1,0 +1,20 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: pick_up
+methods:
+- label: pick_up
+  params:
+  - name: x
+    type: thing
+  preconditions:
+  - - graspable
+    - ?x
+  effects:
+  - - holding
+    - robot
+    - ?x
+  doc: Pick a thing up.
+  learned: false
+  words: pick up the mug
+  steps:
+  - grasp(?x)

@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: place_near
+methods:
+- label: place_near
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put near.
+  learned: false
+  words: place near
+  steps:
+  - put_near(?x, ?y)

@@ -1,0 +1,85 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: pour_in
+methods:
+- label: pour_in
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Pour what one thing holds into another (holding both).
+  learned: false
+  words: pour the coffee into the mug
+  steps:
+  - pour(?x, ?y)
+- label: pour_in
+  params:
+  - name: x
+    type: content
+  - name: y
+    type: thing
+  preconditions:
+  - - filled_with
+    - ?y
+    - ?x
+  effects: []
+  doc: Get a content into a thing.
+  learned: false
+  words: pour water into the bowl
+  steps:
+  - ready()
+- label: pour_in
+  params:
+  - name: x
+    type: ramen
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Add the ramen to a thing.
+  learned: false
+  words: pour the ramen into the pot
+  steps:
+  - add(?x, ?y)
+- label: pour_in
+  params:
+  - name: x
+    type: boiled egg
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Add the egg to a thing.
+  learned: false
+  words: pour the egg into the pot
+  steps:
+  - add(?x, ?y)
+- label: pour_in
+  params:
+  - name: x
+    type: salt
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Add the salt to a thing.
+  learned: false
+  words: pour the salt into the pot
+  steps:
+  - add(?x, ?y)
+- label: pour_in
+  params:
+  - name: x
+    type: ice cream
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Scoop ice cream into a thing.
+  learned: false
+  words: add ice cream to the mug
+  steps:
+  - put_in(?x, ?y)

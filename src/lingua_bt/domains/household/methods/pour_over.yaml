@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: pour_over
+methods:
+- label: pour_over
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as pour in.
+  learned: false
+  words: pour over
+  steps:
+  - pour_in(?x, ?y)

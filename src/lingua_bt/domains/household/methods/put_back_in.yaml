@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: put_back_in
+methods:
+- label: put_back_in
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put in.
+  learned: false
+  words: put back in
+  steps:
+  - put_in(?x, ?y)

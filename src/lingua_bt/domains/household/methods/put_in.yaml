@@ -1,0 +1,135 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: put_in
+methods:
+- label: put_in
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions:
+  - - graspable
+    - ?x
+  - - support
+    - ?y
+  effects:
+  - - in
+    - ?x
+    - ?y
+  doc: Put a thing into another (fetching it, and opening the other, first).
+  learned: false
+  words: put the mug in the sink
+  steps:
+  - keep_in(?x, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: cd
+  - name: y
+    type: xbox
+  preconditions: []
+  effects:
+  - - in
+    - ?x
+    - ?y
+  doc: Put a disc into the console.
+  learned: false
+  words: put the game in the xbox
+  steps:
+  - insert(?x, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: ice cream
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Scoop ice cream into a thing with the spoon.
+  learned: false
+  words: put ice cream in the mug
+  steps:
+  - scoop(spoon, ?x)
+  - add(ice cream scoop, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: ramen
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Add the ramen to a thing.
+  learned: false
+  words: put the ramen in the pot
+  steps:
+  - add(?x, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: boiled egg
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Add the egg to a thing.
+  learned: false
+  words: put the egg in the pot
+  steps:
+  - add(?x, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: salt
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Add the salt to a thing.
+  learned: false
+  words: put the salt in the pot
+  steps:
+  - add(?x, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: content
+  - name: y
+    type: thing
+  preconditions:
+  - - filled_with
+    - ?y
+    - ?x
+  effects: []
+  doc: Get a content (water, coffee...) into a thing, however it can be done.
+  learned: false
+  words: put water in the pot
+  steps:
+  - ready()
+- label: put_in
+  params:
+  - name: x
+    type: bag of chips
+  - name: y
+    type: bowl
+  preconditions: []
+  effects: []
+  doc: Pour chips into a bowl.
+  learned: false
+  words: put chips in the bowl
+  steps:
+  - pour(?x, ?y)
+- label: put_in
+  params:
+  - name: x
+    type: bag of chips
+  - name: y
+    type: plate
+  preconditions: []
+  effects: []
+  doc: Pour chips into a plate.
+  learned: false
+  words: put chips in the plate
+  steps:
+  - pour(?x, ?y)

@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: put_near
+methods:
+- label: put_near
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Put a thing down next to another.
+  learned: false
+  words: put the cup next to the bowl
+  steps:
+  - keep_near(?x, ?y)

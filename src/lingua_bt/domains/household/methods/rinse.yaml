@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: rinse
+methods:
+- label: rinse
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as wash.
+  learned: false
+  words: rinse
+  steps:
+  - wash(?x)

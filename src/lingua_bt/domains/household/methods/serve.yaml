@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: serve
+methods:
+- label: serve
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: 'Serve a thing: put it on the table.'
+  learned: false
+  words: serve the ramen
+  steps:
+  - put_on(?x, table)

@@ -1,0 +1,18 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: serve_with
+methods:
+- label: serve_with
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Serve a thing with another.
+  learned: false
+  words: serve the ramen with a fork
+  steps:
+  - put_on(?x, table)
+  - put_on(?y, table)

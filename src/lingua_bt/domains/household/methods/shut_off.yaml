@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: shut_off
+methods:
+- label: shut_off
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as turn off.
+  learned: false
+  words: shut off
+  steps:
+  - turn_off(?x)

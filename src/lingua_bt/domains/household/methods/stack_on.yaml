@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: stack_on
+methods:
+- label: stack_on
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put on.
+  learned: false
+  words: stack on
+  steps:
+  - put_on(?x, ?y)

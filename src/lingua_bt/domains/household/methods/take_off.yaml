@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: take_off
+methods:
+- label: take_off
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Pick a thing up (from where it is).
+  learned: false
+  words: take off
+  steps:
+  - pick_up(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: throw
+methods:
+- label: throw
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as throw away.
+  learned: false
+  words: throw
+  steps:
+  - throw_away(?x)

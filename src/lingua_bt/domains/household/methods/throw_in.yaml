@@ -1,0 +1,17 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: throw_in
+methods:
+- label: throw_in
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put in.
+  learned: false
+  words: throw in
+  steps:
+  - put_in(?x, ?y)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: toggle
+methods:
+- label: toggle
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Switch a thing on.
+  learned: false
+  words: toggle the sink
+  steps:
+  - turn_on(?x)

@@ -1,0 +1,15 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: toggle_on
+methods:
+- label: toggle_on
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as turn on.
+  learned: false
+  words: toggle on
+  steps:
+  - turn_on(?x)

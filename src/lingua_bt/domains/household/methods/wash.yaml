@@ -1,0 +1,16 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: wash
+methods:
+- label: wash
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Wash a thing under the tap.
+  learned: false
+  words: wash the mug
+  steps:
+  - put_on(?x, sink)
+  - turn_on(sink)

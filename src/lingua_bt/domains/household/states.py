@@ -1,0 +1,83 @@
+"""State names: every spelling in the data mapped onto the PDDL's, and what each one means.
+
+Read from ``data/states.yaml`` (documented there). Three kinds of state:
+
+* *contents* (``Water``, ``Coffee``, ``Chips``...): ``(state X Water)`` is shown as
+  ``contains(x, water)``, with ``water`` a thing of the knowledge base people can name;
+* *flags* (``IsOn``, ``DoorIsOpen``, ``temperatureHigh``...): a one-place relation (``on``,
+  ``open``, ``hot``) of the object or of one of its parts;
+* ignored ones (``Color``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
+from typing import Any
+
+import yaml
+
+from lingua_bt.domains.household.naming import class_words
+
+
+@dataclass(frozen=True)
+class Flag:
+    state: str  # PDDL name: "LeftDoorIsOpen"
+    relation: str  # "open"
+    part: str | None = None  # "LeftDoor": the state is about that part of the object
+
+
+@dataclass(frozen=True)
+class StateNames:
+    aliases: dict[str, str]
+    contents: tuple[str, ...]
+    flags: dict[str, Flag]
+    filled: str
+    false_values: frozenset[str]
+    loud_volume: float
+    ignored: frozenset[str]
+
+    def canonical(self, name: str) -> str:
+        """The PDDL's name for a state written ``name`` (case-insensitive)."""
+        known = {n.lower(): n for n in (*self.contents, *self.flags)}
+        name = name.strip()
+        aliased = {k.lower(): v for k, v in self.aliases.items()}.get(name.lower(), name)
+        return known.get(aliased.lower(), aliased)
+
+    def truthy(self, state: str, value: str) -> bool:
+        text = value.strip().lower()
+        if state == "Volume":
+            try:
+                return float(text) >= self.loud_volume
+            except ValueError:
+                return text in ("true", "high")
+        return text not in self.false_values
+
+    def is_content(self, state: str) -> bool:
+        return state in self.contents
+
+    @staticmethod
+    def content_type(state: str) -> str:
+        """``EnergyDrink`` → ``energy_drink`` (the data files' key of a class of that name)."""
+        return "_".join(class_words(state))
+
+
+@lru_cache(maxsize=1)
+def state_names() -> StateNames:
+    doc: dict[str, Any] = yaml.safe_load(
+        files("lingua_bt.domains.household").joinpath("data/states.yaml").read_text("utf-8")
+    )
+    flags = {
+        name: Flag(name, str(spec["relation"]), spec.get("part"))
+        for name, spec in doc["flags"].items()
+    }
+    return StateNames(
+        aliases=dict(doc.get("aliases", {})),
+        contents=tuple(doc["contents"]),
+        flags=flags,
+        filled=str(doc.get("filled", "Filled")),
+        false_values=frozenset(str(v).lower() for v in doc.get("false_values", [])),
+        loud_volume=float(doc.get("loud_volume", 50)),
+        ignored=frozenset(doc.get("ignored", [])),
+    )
