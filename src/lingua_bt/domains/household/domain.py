@@ -22,17 +22,32 @@ import py_trees
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.household.actions import SkillAction
 from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
-from lingua_bt.domains.household.naming import suffix_types
 from lingua_bt.domains.household.relations import FLAG_RELATIONS, STATIC, Relations
 from lingua_bt.domains.household.rules import ROBOT
 from lingua_bt.domains.household.skills import Skill, held_to_fill_of, skills
 from lingua_bt.domains.household.states import state_names
 from lingua_bt.domains.household.vocabulary import vocabulary
-from lingua_bt.domains.household.world import World
+from lingua_bt.domains.household.world import World, WorldObject
 from lingua_bt.execution.clock import Clock
+from lingua_bt.language.lexicon import default_lexicon
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.store import read_file
 from lingua_bt.world.kb import Thing
+
+# The categories of things, by what they afford: a *vessel* is portable and holds contents or
+# things (mugs, the kettle, bowls, bags, cans); a *fixture* stays where it is (tables, the sink,
+# the stove's burners, the fridge); a *part* has no place of its own (buttons, knobs). Method
+# parameters are typed with them, so grounding only binds what can take part.
+CATEGORIES = {
+    "object": "thing",
+    "portable": "object",
+    "vessel": "portable",
+    "carryable": "portable",
+    "fixture": "object",
+    "part": "object",
+    "content": "thing",
+    "robot": "thing",
+}
 
 RELATIONS = (
     "holding",
@@ -68,11 +83,10 @@ class Household(Domain):
 
     # --- the knowledge base ---------------------------------------------------------------------
     def type_parents(self) -> dict[str, str]:
-        parents: dict[str, str] = {"robot": "thing", "content": "thing"}
+        """Each class under its category (``CATEGORIES``), read off its affordances."""
+        parents = dict(CATEGORIES)
         for o in self.world.objects.values():
-            chain = suffix_types(o.words)
-            for child, parent in zip(chain, chain[1:]):  # noqa: B905
-                parents.setdefault(child, parent)
+            parents.setdefault(o.type, category(o, self.relations))
         return parents
 
     def build(self) -> None:
@@ -196,6 +210,16 @@ class Household(Domain):
         }
 
 
+def category(o: WorldObject, relations: Relations) -> str:
+    if o.position is None:
+        return "part"
+    if "IsGraspable" not in o.affordances:
+        return "fixture"
+    if relations.static("support", o.id) or "IsPourable" in o.affordances:
+        return "vessel"
+    return "carryable"
+
+
 def content_ids(world: World) -> dict[str, str]:
     """One knowledge-base thing per content: ``water`` for Water, unless an object of the home
     answers to the same noun (there is a can of coke): then ``coke_content``, which no noun
@@ -205,7 +229,9 @@ def content_ids(world: World) -> dict[str, str]:
     out = {}
     for state in state_names().contents:
         cid = state_names().content_type(state)
-        out[cid if cid.replace("_", " ") not in taken else f"{cid}_content"] = state
+        own = cid.replace("_", " ")
+        clash = taken & {own, default_lexicon().singular(own)}
+        out[f"{cid}_content" if clash else cid] = state
     return out
 
 

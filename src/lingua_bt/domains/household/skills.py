@@ -167,7 +167,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "go_to",
-                "o: thing",
+                "o: object",
                 pre=["place(?o)"],
                 eff=["near(robot, ?o)"],
                 doc="Go to a thing.",
@@ -177,7 +177,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "grasp",
-                "o: thing",
+                "o: portable",
                 pre=["graspable(?o)", "near(robot, ?o)"],
                 eff=["holding(robot, ?o)"],
                 doc="Pick a thing up (the robot can hold several).",
@@ -187,7 +187,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "release",
-                "o: thing",
+                "o: portable",
                 pre=["holding(robot, ?o)"],
                 doc="Let go of a thing where the robot is.",
             ),
@@ -200,7 +200,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "keep_on",
-                "x: thing, y: thing",
+                "x: portable, y: object",
                 pre=keep_pre,
                 eff=["on(?x, ?y)", "not holding(robot, ?x)"],
                 doc="Put a held thing on another (on a free burner of the stove).",
@@ -210,7 +210,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "keep_in",
-                "x: thing, y: thing",
+                "x: portable, y: object",
                 pre=in_pre,
                 eff=["in(?x, ?y)", "not holding(robot, ?x)"],
                 doc="Put a held thing into another (its door must be open).",
@@ -220,7 +220,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "keep_in",
-                "x: thing, y: garbage bag",
+                "x: portable, y: garbage bag",
                 pre=["graspable(?x)", "holding(robot, ?x)", "holding(robot, ?y)"],
                 eff=["in(?x, ?y)", "not holding(robot, ?x)"],
                 doc="Put a held thing into the garbage bag the robot holds.",
@@ -230,7 +230,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "keep_near",
-                "x: thing, y: thing",
+                "x: portable, y: object",
                 pre=["graspable(?x)", "place(?y)", "holding(robot, ?x)"],
                 doc="Put a held thing down next to another.",
             ),
@@ -246,7 +246,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
             Skill(
                 primitive(
                     on,
-                    "x: thing",
+                    "x: object",
                     pre=[f"{guard}(?x)", "near(robot, ?x)"],
                     eff=[f"{noun}(?x)"] + (["not closed(?x)"] if relation == "open" else []),
                     doc=f"{_words(relation, True).capitalize()} a thing (its switch, door or lid).",
@@ -256,7 +256,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
             Skill(
                 primitive(
                     off,
-                    "x: thing",
+                    "x: object",
                     pre=[f"{guard}(?x)", "near(robot, ?x)"],
                     eff=[f"not {noun}(?x)"] + (["closed(?x)"] if relation == "open" else []),
                     doc=f"{_words(relation, False).capitalize()} a thing.",
@@ -277,17 +277,17 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         )
     )
     # planning variants of turn_on: what switching on does to the things it acts on
-    for label, kind, where, effect in (
-        ("heat_on", "stove fire", "on(?x, ?s)", "hot(?x)"),
-        ("heat_in", "microwave", "in(?x, ?s)", "hot(?x)"),
-        ("fill_at", "sink", "on(?x, ?s)", f"filled_with(?x, {water})"),
-        ("fill_at", "fridge", "holding(robot, ?x)", f"filled_with(?x, {water})"),
+    for label, target, kind, where, effect in (
+        ("heat_on", "portable", "stove fire", "on(?x, ?s)", "hot(?x)"),
+        ("heat_in", "portable", "microwave", "in(?x, ?s)", "hot(?x)"),
+        ("fill_at", "vessel", "sink", "on(?x, ?s)", f"filled_with(?x, {water})"),
+        ("fill_at", "vessel", "fridge", "holding(robot, ?x)", f"filled_with(?x, {water})"),
     ):
         out.append(
             Skill(
                 primitive(
                     label,
-                    f"x: thing, s: {kind}",
+                    f"x: {target}, s: {kind}",
                     pre=["switchable(?s)", "graspable(?x)", "near(robot, ?s)", where, "not on(?s)"],
                     eff=["on(?s)", effect],
                     doc=f"Switch the {kind} on for a thing ({effect}).",
@@ -305,13 +305,13 @@ def skills(world: World, rel: Relations) -> list[Skill]:
             _simple("turn"),
         ),
         Skill(
-            primitive("pour", "x: thing", pre=["holding(robot, ?x)"], doc="Pour a thing out."),
+            primitive("pour", "x: portable", pre=["holding(robot, ?x)"], doc="Pour a thing out."),
             _simple("pour"),
         ),
         Skill(
             primitive(
                 "pour",
-                "x: thing, y: thing",
+                "x: portable, y: portable",
                 pre=["holding(robot, ?x)", "holding(robot, ?y)"],
                 doc="Pour what one held thing contains into another.",
             ),
@@ -320,7 +320,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "pour",
-                "x: thing, y: thing, c: content",
+                "x: vessel, y: vessel, c: content",
                 pre=[
                     "graspable(?x)",
                     "graspable(?y)",
@@ -340,7 +340,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "scoop",
-                "x: thing, y: thing",
+                "x: portable, y: portable",
                 pre=[
                     "scoopable(?x)",
                     "graspable(?y)",
@@ -356,7 +356,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "squeeze",
-                "x: thing, y: thing",
+                "x: portable, y: portable",
                 pre=["squeezeable(?x)", "holding(robot, ?x)", "holding(robot, ?y)"],
                 doc="Squeeze a held bottle into another held thing.",
             ),
@@ -365,7 +365,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
         Skill(
             primitive(
                 "insert",
-                "x: cd, y: thing",
+                "x: cd, y: portable",
                 pre=["graspable(?y)", "has_cd(?x)", "holding(robot, ?x)", "holding(robot, ?y)"],
                 eff=["in(?x, ?y)", "has_cd(?y)", "not holding(robot, ?x)"],
                 doc="Insert a held disc into another held thing (the xbox).",
@@ -422,7 +422,9 @@ def specialised(world: World, rel: Relations) -> list[Skill]:
         ]
         out.append(
             Skill(
-                primitive(verb, f"a: {kind}, x: thing", pre=pre, eff=eff, doc=f"The rule {name}."),
+                primitive(
+                    verb, f"a: {kind}, x: portable", pre=pre, eff=eff, doc=f"The rule {name}."
+                ),
                 _simple(verb),
             )
         )

@@ -21,7 +21,7 @@ from lingua_bt.domains.household.naming import suffix_types
 @dataclass(frozen=True)
 class Vocabulary:
     classes: dict[str, tuple[str, ...]]  # class type -> words from WordNet and aliases
-    contents: dict[str, tuple[str, ...]]  # content type ("water") -> words
+    contents: dict[str, tuple[str, ...]]  # content ("water") -> its synonyms and aliases only
 
     def class_names(self, words: tuple[str, ...]) -> tuple[str, ...]:
         """Every noun that names a class given by its words, most specific first."""
@@ -45,7 +45,10 @@ def vocabulary() -> Vocabulary:
         if not line or line.startswith("#"):
             continue
         name, kind, _synset, synonyms, hypernyms, hyponyms = (line.split("\t") + [""] * 6)[:6]
-        generated[(kind, name)] = [*_split(synonyms), *_split(hypernyms), *_split(hyponyms)]
+        if kind == "contents":  # "coffee" is a drink, but "the drinks" are the cans and bottles
+            generated[(kind, name)] = _split(synonyms)
+        else:
+            generated[(kind, name)] = [*_split(synonyms), *_split(hypernyms), *_split(hyponyms)]
     doc = yaml.safe_load(root.joinpath("names.yaml").read_text("utf-8"))
     tables: dict[str, dict[str, tuple[str, ...]]] = {"classes": {}, "contents": {}}
     for kind in tables:

@@ -17,7 +17,7 @@ methods:
 - label: boil
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Boil water in a thing.

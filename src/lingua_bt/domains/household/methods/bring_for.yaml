@@ -5,7 +5,7 @@ methods:
 - label: bring_for
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
     type: thing
   preconditions: []

@@ -5,7 +5,7 @@ methods:
 - label: cook
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Cook a thing on the stove.

@@ -5,9 +5,9 @@ methods:
 - label: dump_in
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: The same as put in.

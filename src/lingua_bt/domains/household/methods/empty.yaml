@@ -5,7 +5,7 @@ methods:
 - label: empty
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Pour a thing out.

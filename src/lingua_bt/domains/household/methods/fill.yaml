@@ -5,7 +5,7 @@ methods:
 - label: fill
   params:
   - name: x
-    type: thing
+    type: vessel
   preconditions: []
   effects: []
   doc: Fill a thing with water.

@@ -5,7 +5,7 @@ methods:
 - label: fill_with
   params:
   - name: x
-    type: thing
+    type: vessel
   - name: w
     type: content
   preconditions:
@@ -24,7 +24,7 @@ methods:
 - label: fill_with
   params:
   - name: x
-    type: thing
+    type: portable
   - name: w
     type: bag of chips
   preconditions: []

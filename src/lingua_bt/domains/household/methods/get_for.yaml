@@ -5,7 +5,7 @@ methods:
 - label: get_for
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
     type: thing
   preconditions: []

@@ -5,7 +5,7 @@ methods:
 - label: get_out_of
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
     type: thing
   preconditions: []

@@ -5,7 +5,7 @@ methods:
 - label: heat
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions:
   - - graspable
     - ?x

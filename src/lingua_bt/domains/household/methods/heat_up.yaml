@@ -5,7 +5,7 @@ methods:
 - label: heat_up
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: The same as heat.

@@ -5,7 +5,7 @@ methods:
 - label: microwave
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions:
   - - graspable
     - ?x

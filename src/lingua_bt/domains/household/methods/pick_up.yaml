@@ -5,7 +5,7 @@ methods:
 - label: pick_up
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions:
   - - graspable
     - ?x

@@ -5,7 +5,7 @@ methods:
 - label: pick_up_from
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
     type: thing
   preconditions: []

@@ -5,9 +5,9 @@ methods:
 - label: pour_in
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Pour what one thing holds into another (holding both).
@@ -20,7 +20,7 @@ methods:
   - name: x
     type: content
   - name: y
-    type: thing
+    type: object
   preconditions:
   - - filled_with
     - ?y
@@ -36,7 +36,7 @@ methods:
   - name: x
     type: ramen
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Add the ramen to a thing.
@@ -49,7 +49,7 @@ methods:
   - name: x
     type: boiled egg
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Add the egg to a thing.
@@ -62,7 +62,7 @@ methods:
   - name: x
     type: salt
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Add the salt to a thing.
@@ -75,7 +75,7 @@ methods:
   - name: x
     type: ice cream
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Scoop ice cream into a thing.

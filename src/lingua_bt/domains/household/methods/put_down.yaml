@@ -5,7 +5,7 @@ methods:
 - label: put_down
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Put down what the robot holds.

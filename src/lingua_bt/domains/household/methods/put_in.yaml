@@ -5,18 +5,11 @@ methods:
 - label: put_in
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
-    type: thing
-  preconditions:
-  - - graspable
-    - ?x
-  - - support
-    - ?y
-  effects:
-  - - in
-    - ?x
-    - ?y
+    type: object
+  preconditions: []
+  effects: []
   doc: Put a thing into another (fetching it, and opening the other, first).
   learned: false
   words: put the mug in the sink
@@ -43,7 +36,7 @@ methods:
   - name: x
     type: ice cream
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Scoop ice cream into a thing with the spoon.
@@ -57,7 +50,7 @@ methods:
   - name: x
     type: ramen
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Add the ramen to a thing.
@@ -70,7 +63,7 @@ methods:
   - name: x
     type: boiled egg
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Add the egg to a thing.
@@ -83,7 +76,7 @@ methods:
   - name: x
     type: salt
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Add the salt to a thing.
@@ -96,7 +89,7 @@ methods:
   - name: x
     type: content
   - name: y
-    type: thing
+    type: object
   preconditions:
   - - filled_with
     - ?y

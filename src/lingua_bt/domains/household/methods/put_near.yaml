@@ -5,9 +5,9 @@ methods:
 - label: put_near
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Put a thing down next to another.

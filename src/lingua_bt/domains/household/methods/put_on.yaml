@@ -5,18 +5,11 @@ methods:
 - label: put_on
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
-    type: thing
-  preconditions:
-  - - graspable
-    - ?x
-  - - support
-    - ?y
-  effects:
-  - - 'on'
-    - ?x
-    - ?y
+    type: object
+  preconditions: []
+  effects: []
   doc: Put a thing on another (on a free burner of the stove).
   learned: false
   words: put the pot on the stove

@@ -5,7 +5,7 @@ methods:
 - label: rinse
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: The same as wash.

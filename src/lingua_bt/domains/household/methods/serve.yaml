@@ -5,7 +5,7 @@ methods:
 - label: serve
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: 'Serve a thing: put it on the table.'

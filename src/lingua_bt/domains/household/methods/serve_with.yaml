@@ -5,9 +5,9 @@ methods:
 - label: serve_with
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Serve a thing with another.

@@ -5,7 +5,7 @@ methods:
 - label: shut
   params:
   - name: x
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: The same as close.

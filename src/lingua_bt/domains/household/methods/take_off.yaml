@@ -5,7 +5,7 @@ methods:
 - label: take_off
   params:
   - name: x
-    type: thing
+    type: portable
   - name: y
     type: thing
   preconditions: []

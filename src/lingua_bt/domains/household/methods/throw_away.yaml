@@ -5,7 +5,7 @@ methods:
 - label: throw_away
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Put a thing in the garbage bin.

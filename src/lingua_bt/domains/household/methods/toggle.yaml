@@ -5,7 +5,7 @@ methods:
 - label: toggle
   params:
   - name: x
-    type: thing
+    type: object
   preconditions: []
   effects: []
   doc: Switch a thing on.

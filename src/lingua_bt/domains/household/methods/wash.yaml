@@ -5,7 +5,7 @@ methods:
 - label: wash
   params:
   - name: x
-    type: thing
+    type: portable
   preconditions: []
   effects: []
   doc: Wash a thing under the tap.
