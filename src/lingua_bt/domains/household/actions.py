@@ -37,6 +37,10 @@ class SkillAction(Action):
     def world(self) -> World:
         return self.domain.world
 
+    def fail(self, why: str) -> Status:
+        self.domain.failures.append(f"{self.name}: {why}")  # what went wrong, for reports
+        return super().fail(why)
+
     def start(self) -> None:
         planned = self.skill.recipe(self.world, self.domain.relations, self.args)
         self.problem = planned if isinstance(planned, str) else ""

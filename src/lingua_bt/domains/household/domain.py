@@ -79,6 +79,7 @@ class Household(Domain):
         )
         self.relations = Relations(self.world, content_ids(self.world))
         self._skills: dict[tuple[str, int, tuple[str, ...]], Skill] = {}
+        self.failures: list[str] = []  # every primitive that failed, with why (newest last)
         super().__init__(clock)
 
     # --- the knowledge base ---------------------------------------------------------------------
