@@ -249,26 +249,32 @@ def load_sequences(data: Path) -> list[list[str]]:
 
 
 def replay(data: Path) -> list[ReplayResult]:
+    """Each non-empty human sequence in every home that has all the objects it names."""
+    from lingua_bt.domains.household.actions import because
+
     out = []
-    environments = sorted(p.stem for p in (data / "environments").glob("*.xml"))
+    homes = {
+        p.stem: Household(env=p.stem, data=data)
+        for p in sorted((data / "environments").glob("*.xml"))
+    }
+    starts = {env: d.world.snapshot() for env, d in homes.items()}
+    reached_before = {env: {n for n in objectives() if reached(d, n)} for env, d in homes.items()}
     for number, steps in enumerate(load_sequences(data)):
         if not steps:
             continue
         names = {w for s in steps for w in s.split()[1:] if w not in ("In", "On", "Near")}
-        for env in environments:
-            domain = Household(env=env, data=data)
+        for env, domain in homes.items():
             if any(domain.world.resolve(n) is None for n in names):
                 continue
-            before = {n for n in objectives() if reached(domain, n)}
+            domain.world.restore(starts[env])
+            before = reached_before[env]
             result = ReplayResult(number, env, len(steps), True)
             for index, step in enumerate(steps):
                 verb, *args = step.split()
                 outcome = domain.world.run(verb, args)
                 if not outcome.ok:
-                    from lingua_bt.domains.household.actions import because
-
                     result.ok, result.failed_step, result.failed_instruction = False, index, step
-                    result.why = outcome.why or because(domain.world, outcome.unmet, domain)
+                    result.why = outcome.why or because(domain.world, outcome, domain)
                     break
             result.goals = [n for n in objectives() if n not in before and reached(domain, n)]
             out.append(result)

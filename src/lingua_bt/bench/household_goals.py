@@ -17,7 +17,6 @@ from typing import Any
 import yaml
 
 from lingua_bt.domains.household import Household
-from lingua_bt.world.grounding import noun_matches
 
 Atom = list[Any]
 
@@ -42,14 +41,10 @@ def objectives() -> dict[int, Objective]:
 
 
 def things_named(domain: Household, nouns: str) -> list[str]:
-    kb = domain.kb
+    """The objects a noun names ("a|b": either), as the robot grounds it."""
     out: list[str] = []
     for noun in nouns.split("|"):
-        out += [
-            t.id
-            for t in kb.things()
-            if t.id in domain.world.objects and noun_matches(noun.strip(), t, kb.types)
-        ]
+        out += domain.named(noun.strip())
     return list(dict.fromkeys(out))
 
 

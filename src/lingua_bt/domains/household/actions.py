@@ -13,9 +13,10 @@ from typing import TYPE_CHECKING
 
 from py_trees.common import Status
 
-from lingua_bt.domains.household.rules import ROBOT, Literal
+from lingua_bt.domains.household.rules import ROBOT
 from lingua_bt.domains.household.skills import Instruction, Skill
-from lingua_bt.domains.household.world import World
+from lingua_bt.domains.household.states import state_names
+from lingua_bt.domains.household.world import Outcome, World
 from lingua_bt.trees.actions import Action
 
 if TYPE_CHECKING:
@@ -78,7 +79,7 @@ class SkillAction(Action):
         outcome = self.world.run(verb, list(names))
         self.domain.sync()
         if not outcome.ok:
-            return self.fail(outcome.why or because(self.world, outcome.unmet, self.domain))
+            return self.fail(outcome.why or because(self.world, outcome, self.domain))
         self.queue.pop(0)
         if not self.queue:
             return Status.SUCCESS
@@ -86,13 +87,13 @@ class SkillAction(Action):
         return Status.RUNNING
 
 
-def because(world: World, unmet: Sequence[Literal], domain: Household) -> str:
+def because(world: World, outcome: Outcome, domain: Household) -> str:
     """Why a rule refused, in words: "I'm not near the fridge"."""
-    if not unmet:
+    if not outcome.unmet:
         return "that didn't work."
     parts = []
-    for lit in unmet:
-        terms = [world.resolve(t) or t for t in lit.terms]
+    for lit in outcome.unmet:
+        terms = [outcome.binding.get(t, world.resolve(t) or t) for t in lit.terms]
         thing = [domain.describe(t) for t in terms]
         if lit.predicate == "Near":
             parts.append(f"I'm {'' if lit.negated else 'not '}near the {thing[-1]}")
@@ -101,7 +102,15 @@ def because(world: World, unmet: Sequence[Literal], domain: Household) -> str:
         elif lit.predicate.startswith("Is"):
             parts.append(f"the {thing[0]} is not {lit.predicate[2:].lower()}")
         elif lit.predicate == "state":
-            word = lit.terms[1]
+            spec = state_names().flags.get(state_names().canonical(lit.terms[1]))
+            word = spec.relation.replace("_", " ") if spec else f"full of {lit.terms[1].lower()}"
+            if spec is not None and spec.part is not None:
+                part = (
+                    world.resolve(world.objects[terms[0]].name + spec.part)
+                    if terms[0] in world.objects
+                    else None
+                )
+                thing[0] = domain.describe(part) if part else thing[0]
             parts.append(f"the {thing[0]} is {'' if lit.negated else 'not '}{word}")
         else:
             parts.append(f"{'not ' if not lit.negated else ''}{lit}")

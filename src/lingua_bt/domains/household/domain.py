@@ -32,6 +32,7 @@ from lingua_bt.execution.clock import Clock
 from lingua_bt.language.lexicon import default_lexicon
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.store import read_file
+from lingua_bt.world.grounding import noun_matches
 from lingua_bt.world.kb import Thing
 
 # The categories of things, by what they afford: a *vessel* is portable and holds contents or
@@ -80,6 +81,7 @@ class Household(Domain):
         self.relations = Relations(self.world, content_ids(self.world))
         self._skills: dict[tuple[str, int, tuple[str, ...]], Skill] = {}
         self.failures: list[str] = []  # every primitive that failed, with why (newest last)
+        self._named: dict[str, list[str]] = {}
         super().__init__(clock)
 
     # --- the knowledge base ---------------------------------------------------------------------
@@ -126,6 +128,17 @@ class Household(Domain):
         robot = self.kb[ROBOT]
         robot.position = w.robot_position
         robot.attributes["holding"] = sorted(f[2] for f in w.facts if f[0] == "Grasping")
+
+    def named(self, noun: str) -> list[str]:
+        """The objects (not contents) a noun names, as grounding matches it (cached: the
+        objects of a home and their names never change)."""
+        if noun not in self._named:
+            self._named[noun] = [
+                t.id
+                for t in self.kb.things()
+                if t.id in self.world.objects and noun_matches(noun, t, self.kb.types)
+            ]
+        return self._named[noun]
 
     def describe(self, oid: str) -> str:
         thing = self.kb.get(oid)

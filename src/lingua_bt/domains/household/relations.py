@@ -38,6 +38,9 @@ FLAG_RELATIONS = tuple(sorted({f.relation for f in state_names().flags.values()}
 STATIC = (
     "graspable",
     "support",
+    "surface",
+    "container",
+    "available",
     "openable",
     "switchable",
     "squeezeable",
@@ -71,6 +74,23 @@ class Relations:
         }
         self._flags: tuple[int, dict[str, set[str]]] | None = None
         self._family: dict[str, set[str]] = {}
+        self._vessels = {  # what can hold contents: a class whose states name some
+            o.id
+            for o in w.objects.values()
+            if GRASPABLE in o.affordances
+            and any(names.canonical(s) in names.contents for s in w.catalog_states(o.id))
+        }
+        # contents some object holds now or some rule puts somewhere (the tap's water)
+        self._available = {f[2] for f in w.facts if f[0] == "state" and f[2] in names.contents}
+        for rule in w.rules.values():
+            for e in rule.effects:
+                lit = e.literal
+                if lit.predicate == "state" and not lit.negated and not e.conditions[:0]:
+                    state = names.canonical(lit.terms[1])
+                    if state in names.contents and not any(
+                        c.predicate == "state" and c.terms[1] == lit.terms[1] for c in e.conditions
+                    ):
+                        self._available.add(state)
         self._may_contain: dict[str, set[str]] = {}  # content state -> what can hold it
         for o in w.objects.values():
             for state in w.catalog_states(o.id):
@@ -162,6 +182,8 @@ class Relations:
         o = w.objects.get(a)
         if predicate == "content":
             return a in self.contents
+        if predicate == "available":  # a content some object holds, or a rule makes
+            return a in self.contents and self.contents[a] in self._available
         if o is None:
             return False
         if predicate == "scoopable":
@@ -169,7 +191,21 @@ class Relations:
         if predicate == "graspable":
             return GRASPABLE in o.affordances
         if predicate == "support":  # things can be put on or in it (or on its burners)
-            return a in self._holders or any(p in self._holders for p in self.family(a))
+            return a in self._holders or any(
+                p in self._holders for p in self.world.parts(a) if self.is_part(p)
+            )
+        if predicate == "surface":  # things can be put on it: furniture, burners, dishes
+            return (
+                PLACEABLE_ON in o.affordances
+                or self._dish(o)
+                or any(
+                    PLACEABLE_ON in self.world.objects[p].affordances for p in self.world.parts(a)
+                )
+            )
+        if predicate == "container":  # things can be put in it: appliances, bins, vessels
+            return PLACEABLE_IN in o.affordances or a in self._vessels
+        if predicate == "available":  # a content some object holds, or a rule makes
+            return a in self.contents and self.contents[a] in self._available
         if predicate == "openable":
             return a in self._openable_things()
         if predicate == "switchable":
@@ -179,6 +215,12 @@ class Relations:
         if predicate == "place":  # somewhere to go to (knobs and buttons are where their owner is)
             return o.position is not None
         return False
+
+    def _dish(self, o: object) -> bool:
+        """A plate or a bowl: holds contents, is not poured from."""
+        return getattr(o, "id", "") in self._vessels and "IsPourable" not in getattr(
+            o, "affordances", ()
+        )
 
     def _openable_things(self) -> set[str]:
         out = set()

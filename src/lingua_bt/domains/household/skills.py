@@ -194,14 +194,15 @@ def skills(world: World, rel: Relations) -> list[Skill]:
             _simple("release"),
         ),
     ]
-    keep_pre = ["graspable(?x)", "support(?y)", "holding(robot, ?x)"]
-    in_pre = [*keep_pre, "not held_to_fill(?y)", "not closed(?y)"]
+    on_pre = ["graspable(?x)", "surface(?y)", "holding(robot, ?x)"]
+    in_pre = ["graspable(?x)", "container(?y)", "holding(robot, ?x)"]
+    in_pre += ["not held_to_fill(?y)", "not closed(?y)"]
     out += [
         Skill(
             primitive(
                 "keep_on",
                 "x: portable, y: object",
-                pre=keep_pre,
+                pre=on_pre,
                 eff=["on(?x, ?y)", "not holding(robot, ?x)"],
                 doc="Put a held thing on another (on a free burner of the stove).",
             ),
@@ -324,8 +325,9 @@ def skills(world: World, rel: Relations) -> list[Skill]:
                 pre=[
                     "graspable(?x)",
                     "graspable(?y)",
-                    "support(?x)",
-                    "support(?y)",
+                    "container(?x)",
+                    "container(?y)",
+                    "available(?c)",
                     "may_contain(?x, ?c)",
                     "may_contain(?y, ?c)",
                     "holding(robot, ?x)",

@@ -28,7 +28,7 @@ class Flag:
     part: str | None = None  # "LeftDoor": the state is about that part of the object
 
 
-@dataclass(frozen=True)
+@dataclass
 class StateNames:
     aliases: dict[str, str]
     contents: tuple[str, ...]
@@ -40,10 +40,13 @@ class StateNames:
 
     def canonical(self, name: str) -> str:
         """The PDDL's name for a state written ``name`` (case-insensitive)."""
-        known = {n.lower(): n for n in (*self.contents, *self.flags)}
         name = name.strip()
-        aliased = {k.lower(): v for k, v in self.aliases.items()}.get(name.lower(), name)
-        return known.get(aliased.lower(), aliased)
+        aliased = self._aliases.get(name.lower(), name)
+        return self._known.get(aliased.lower(), aliased)
+
+    def __post_init__(self) -> None:
+        self._known = {n.lower(): n for n in (*self.contents, *self.flags)}
+        self._aliases = {k.lower(): v for k, v in self.aliases.items()}
 
     def truthy(self, state: str, value: str) -> bool:
         text = value.strip().lower()

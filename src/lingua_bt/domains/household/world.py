@@ -17,8 +17,9 @@ container) the nearest object that affords ``IsPlaceableOn``/``IsPlaceableIn`` w
 
 Nearness is what ``moveto`` makes true (``Near Robot X``), and extends, as it does in a room, to
 what is on or in X, to what X stands on, to the parts of X and to X's owner (the fridge's doors
-are near when the fridge is), and to whatever the robot holds: a precondition ``(Near Robot ?o)``
-reads this. Distances drive time: moving takes ``distance / SPEED`` seconds.
+are near when the fridge is), to whatever the robot holds, and to anything within ``REACH`` of
+where the robot stands (moving away leaves it, unlike the PDDL's ``moveto``): a precondition
+``(Near Robot ?o)`` reads this. Distances drive time: moving takes ``distance / SPEED`` seconds.
 """
 
 from __future__ import annotations
@@ -26,13 +27,15 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from lingua_bt.domains.household.naming import ObjectName, analyse_names, object_id
-from lingua_bt.domains.household.rules import ROBOT, Literal, Rule
+from lingua_bt.domains.household.rules import ROBOT, Effect, Literal, Rule
 from lingua_bt.domains.household.scene import ClassInfo, Position, Scene
 from lingua_bt.domains.household.states import state_names
 
 SUPPORT_RADIUS = 25.0  # scene units (about centimetres)
+REACH = SUPPORT_RADIUS  # what the robot can reach from where it stands: as near as "on" is
 SPEED = 60.0  # scene units per second
 PLACEABLE_ON, PLACEABLE_IN, GRASPABLE = "IsPlaceableOn", "IsPlaceableIn", "IsGraspable"
 
@@ -61,6 +64,7 @@ class Outcome:
     rule: str = ""
     why: str = ""  # when not ok: the reason, in words
     unmet: tuple[Literal, ...] = ()  # the precondition literals that were false
+    binding: dict[str, str] = field(default_factory=dict)  # the rule's parameters
     added: tuple[Fact, ...] = ()
     deleted: tuple[Fact, ...] = ()
 
@@ -112,9 +116,19 @@ class World:
             self.robot_position = tuple(  # type: ignore[assignment]
                 sum(p[i] for p in placed) / len(placed) for i in range(3)
             )
+        self._by_key = {_key(name): rule for name, rule in self.rules.items()}
         self._keep_targets = {
             name: _target(rule) for name, rule in self.rules.items() if name.startswith("keep_")
         }
+
+    def snapshot(self) -> tuple[frozenset[Fact], dict[str, Position], Position]:
+        return frozenset(self.facts), dict(self.positions), self.robot_position
+
+    def restore(self, saved: tuple[frozenset[Fact], dict[str, Position], Position]) -> None:
+        """Back to a snapshot (the benchmark replays many sequences in one home)."""
+        facts, positions, robot = saved
+        self.facts, self.positions, self.robot_position = set(facts), dict(positions), robot
+        self.version += 1
 
     def catalog_states(self, oid: str) -> list[str]:
         """The state names ``Objects.xml`` gives the object's class (contents it can hold...)."""
@@ -166,6 +180,10 @@ class World:
                     near.add(f[2])  # what the place stands on
             elif f[0] == "Grasping" and f[1] == ROBOT:
                 near.add(f[2])
+        here = self.robot_position
+        for oid, place in self.positions.items():
+            if targets and self.distance(here, place) <= REACH:
+                near.add(oid)
         for oid in list(near):
             near.update(self.parts(oid))
             owner = self.objects[oid].owner if oid in self.objects else None
@@ -182,15 +200,8 @@ class World:
         return fact in self.facts
 
     def ground(self, lit: Literal, binding: dict[str, str]) -> Fact:
-        terms = []
-        for i, t in enumerate(lit.terms):
-            if t.startswith("?"):
-                terms.append(binding[t])
-            elif lit.predicate == "state" and i == 1:
-                terms.append(state_names().canonical(t))  # a state name, not an object
-            else:
-                terms.append(object_id(t))
-        return (lit.predicate, *terms)
+        template = _compiled(lit)
+        return tuple(binding[v] if is_var else v for is_var, v in template)
 
     def unmet(self, rule: Rule, args: Iterable[str]) -> list[Literal]:
         binding = dict(zip(rule.parameters, args, strict=True))
@@ -202,14 +213,15 @@ class World:
         ]
 
     def apply(self, rule: Rule, args: Iterable[str]) -> tuple[set[Fact], set[Fact]]:
-        """The effects of a rule whose precondition holds: (added, deleted), already applied."""
+        """The effects of a rule whose precondition holds: (added, deleted), already applied.
+        A ``forall`` is bound only where it can matter (``_candidates``): the same effects as
+        binding every object, much faster."""
         binding = dict(zip(rule.parameters, args, strict=True))
         near = self.near_robot()
-        universe = [ROBOT, *self.objects]
         adds: set[Fact] = set()
         deletes: set[Fact] = set()
         for effect in rule.effects:
-            for extra in _bindings(effect.variables, universe):
+            for extra in self._candidates(effect, binding):
                 full = {**binding, **extra}
                 if all(
                     self.holds(self.ground(c, full), near) != c.negated for c in effect.conditions
@@ -221,11 +233,48 @@ class World:
         self.version += 1
         return adds - deletes, deletes - adds
 
+    def _candidates(self, effect: Effect, binding: dict[str, str]) -> Iterator[dict[str, str]]:
+        """Bindings of a ``forall``'s variables worth testing: when a condition is a positive
+        fact about the variable, only the facts that match it; else every object."""
+        if not effect.variables:
+            yield {}
+            return
+        patterns = [
+            c
+            for c in effect.conditions
+            if not c.negated
+            and c.predicate != "="
+            and (c.predicate, *c.terms[:1]) != ("Near", "Robot")
+        ]  # (Near Robot x) is derived, not stored: no use as a pattern
+        if effect.literal.negated:  # deleting: only the facts there are can go
+            patterns.append(effect.literal.negate())
+        for c in patterns:
+            template = _compiled(c)
+            free = [v for is_var, v in template if is_var and v in effect.variables]
+            if len(free) != 1 or len(set(effect.variables)) != 1:
+                continue
+            for fact in self.facts:
+                if fact[0] != c.predicate or len(fact) != len(template):
+                    continue
+                extra: dict[str, str] = {}
+                for (is_var, v), value in zip(template, fact, strict=True):
+                    if not is_var:
+                        if v != value:
+                            break
+                    elif v in effect.variables:
+                        extra[v] = value
+                    elif binding.get(v) != value:
+                        break
+                else:
+                    yield extra
+            return
+        yield from _bindings(effect.variables, [ROBOT, *self.objects])
+
     # --- the controller ----------------------------------------------------------------------
     def rule_for(self, verb: str, args: list[str]) -> tuple[Rule, list[str]] | str:
         """The rule that carries out ``verb args`` (ids) and its arguments, or why there is none."""
         verb = verb.lower()
-        by_key = {_key(name): rule for name, rule in self.rules.items()}
+        by_key = self._by_key
         if verb in ("moveto", "grasp", "release", "insert", "scoop", "squeeze") or (
             verb == "pour" and len(args) == 1
         ):
@@ -281,7 +330,8 @@ class World:
         rule, rule_args = found
         unmet = self.unmet(rule, rule_args)
         if unmet:
-            return Outcome(False, rule.name, "", tuple(unmet))
+            binding = dict(zip(rule.parameters, rule_args, strict=True))
+            return Outcome(False, rule.name, "", tuple(unmet), binding=binding)
         before = self.place_of(rule_args[0]) if rule.name == "moveto" else None
         added, deleted = self.apply(rule, rule_args)
         self._move_things(rule, rule_args, added, before)
@@ -294,6 +344,7 @@ class World:
         in another goes there, a released thing stays where the robot dropped it."""
         if rule.name == "moveto" and before is not None:
             self.robot_position = before
+            self.version += 1
         for f in added:
             if f[0] in ("On", "In", "Near") and f[1] in self.objects and f[2] != ROBOT:
                 x, y, z = self.place_of(f[2])
@@ -306,6 +357,20 @@ class World:
 
     def travel_seconds(self, target: str) -> float:
         return self.distance(self.robot_position, self.place_of(target)) / SPEED
+
+
+@lru_cache(maxsize=4096)
+def _compiled(lit: Literal) -> tuple[tuple[bool, str], ...]:
+    """A literal's terms, ready to bind: (is a variable, name or constant id / state name)."""
+    out = [(False, lit.predicate)]
+    for i, t in enumerate(lit.terms):
+        if t.startswith("?"):
+            out.append((True, t))
+        elif lit.predicate == "state" and i == 1:
+            out.append((False, state_names().canonical(t)))  # a state name, not an object
+        else:
+            out.append((False, object_id(t)))
+    return tuple(out)
 
 
 def _target(rule: Rule) -> str | None:

@@ -9,6 +9,13 @@ methods:
   - name: w
     type: content
   preconditions:
+  - - container
+    - ?x
+  - - available
+    - ?w
+  - - may_contain
+    - ?x
+    - ?w
   - - filled_with
     - ?x
     - ?w
