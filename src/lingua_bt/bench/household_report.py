@@ -230,16 +230,16 @@ def write(
                     " ".join(map(str, p.goals)),
                 ]
             )
-    s = summary(results, replays, wall, jobs)
+    totals = summary(results, replays, wall, jobs)
     with (out / "household_summary.csv").open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(["measure", "value"])
-        for key, value in s.items():
+        for key, value in totals.items():
             if not isinstance(value, (dict, list)):
                 w.writerow([key, value])
-        for reason, n in s["reasons"]:
+        for reason, n in totals["reasons"]:
             w.writerow([f"reason: {reason}", n])
-    save_chart(out / "household_outcomes.png", s)
+    save_chart(out / "household_outcomes.png", totals)
 
 
 def save_chart(path: Path, s: dict[str, Any]) -> Path | None:

@@ -335,7 +335,7 @@ class World:
         before = self.place_of(rule_args[0]) if rule.name == "moveto" else None
         added, deleted = self.apply(rule, rule_args)
         self._move_things(rule, rule_args, added, before)
-        return Outcome(True, rule.name, "", (), tuple(sorted(added)), tuple(sorted(deleted)))
+        return Outcome(True, rule.name, added=tuple(sorted(added)), deleted=tuple(sorted(deleted)))
 
     def _move_things(
         self, rule: Rule, args: list[str], added: set[Fact], before: Position | None
