@@ -45,7 +45,7 @@ from lingua_bt.trees.compiler import is_program
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.learning import LearnMethod
 
-MAX_TICKS = 3000  # per sentence: 1500 s of simulated time
+MAX_TICKS = 1200  # per sentence: 600 s of simulated time
 SEPARATOR = "Change-Of-Segment"
 
 
@@ -87,10 +87,10 @@ def classify(message: str, action_failed: bool) -> str:
             messages.cannot_see("X").split("X")[0],
             messages.too_few("X", 0, 1).split("X")[0][:12],
             messages.dont_know_referent("X").split("X")[0],
-            "The ",  # messages.gone
         ],
         "plan not found": [messages.cannot_achieve("X", "").split("X")[0]],
         "refused": [messages.told_not_to("X").split("X")[0]],
+        "unknown verb": [messages.unknown_task("X").split("X")[0]],
     }
     for reason, prefixes in probes.items():
         if any(message.startswith(p) for p in prefixes if p):
@@ -98,11 +98,36 @@ def classify(message: str, action_failed: bool) -> str:
     return "other"
 
 
+class PlanProbe:
+    """Wraps the session's planner to tell which ticks plan: the tick that starts a search
+    (grounding the actions and building the problem happen in it) and those that continue one."""
+
+    def __init__(self, inner: Any) -> None:
+        self.inner = inner
+        self.started = False
+        self.searches: list[Any] = []
+
+    def search(self, problem: Any) -> Any:
+        found = self.inner.search(problem)
+        self.started = True
+        self.searches.append(found)
+        return found
+
+    def planning(self) -> bool:
+        """Did the last tick plan? (and forget it)"""
+        busy = self.started or any(not s.done for s in self.searches)
+        self.started = False
+        self.searches = [s for s in self.searches if not s.done]
+        return busy
+
+
 class Player:
     """Plays sentences to one session, answering for nobody."""
 
     def __init__(self, session: Session, domain: Household) -> None:
         self.session, self.domain = session, domain
+        self.probe = PlanProbe(session.runtime.hooks["planner"])
+        session.runtime.hooks["planner"] = self.probe
         self.finished: list[tuple[py_trees.behaviour.Behaviour, Status]] = []
         original = session.root.on_finish
 
@@ -139,13 +164,17 @@ class Player:
         s.respond(parsed.frame)
         lesson = ""
         while result.ticks < MAX_TICKS:
+            before = time.perf_counter()
             s.tick()
+            if self.probe.planning():
+                result.plan_ms += (time.perf_counter() - before) * 1000
             result.ticks += 1
             top = s.listeners[-1] if s.listeners else None
             if isinstance(top, Disambiguate) and top.waiting_for_person:
-                pick = top.candidates[0]  # "any of them"
-                result.chose += ("; " if result.chose else "") + f"{top.grounding.noun}: {pick}"
-                s.respond(f.Ref((pick,), d.kb[pick].describe()))
+                picks = tuple(top.candidates[: top.wanted])  # "any of them": the first ones
+                result.chose += ("; " if result.chose else "") + f"{top.grounding.noun}: "
+                result.chose += ",".join(picks)
+                s.respond(f.Ref(picks, d.kb[picks[0]].describe()))
             elif isinstance(top, LearnMethod) and top.waiting_for_person:
                 lesson = top.label
                 s.respond(f.Cancel())

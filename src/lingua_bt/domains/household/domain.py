@@ -22,7 +22,7 @@ import py_trees
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.household.actions import SkillAction
 from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
-from lingua_bt.domains.household.relations import FLAG_RELATIONS, STATIC, Relations
+from lingua_bt.domains.household.relations import FLAG_RELATIONS, STATIC, SYNONYMS, Relations
 from lingua_bt.domains.household.rules import ROBOT
 from lingua_bt.domains.household.skills import Skill, held_to_fill_of, skills
 from lingua_bt.domains.household.states import state_names
@@ -106,7 +106,7 @@ class Household(Domain):
             kb.types.add(kind, "content")
             kb.add(Thing(cid, kind, {}, w.robot_position, names))
         kb.add(Thing(ROBOT, "robot", {"holding": []}, w.robot_position, ("you", "yourself")))
-        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC):
+        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC, *SYNONYMS):
             kb.register_relation(predicate, self._relation(predicate))
 
     def _relation(self, predicate: str):  # type: ignore[no-untyped-def]

@@ -10,14 +10,16 @@ relation            holds when
 holding(robot, x)   ``(Grasping Robot x)``
 near(robot, x)      the robot is near x (``World.near_robot``); ``near(x, y)``: ``(Near x y)``
 on(x, y), in(x, y)  ``(On x y)``/``(In x y)``, also of a part of y (a pot on a burner is on
-                    the stove); ``in(water, kettle)`` when the kettle contains water
+                    the stove); ``in(water, kettle)`` when the kettle holds water; "in" a
+                    support the rules only put things on (the sink) is on it
 filled_with(x, c)   ``(state x C)`` for a content C (``states.yaml``)
 hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the owner about x
                     (the fridge is open when one of its doors is; a burner is on when the
-                    stove's ``StoveFireN`` is)
+                    stove's ``StoveFireN`` is); "boiling", "heated"... are ``SYNONYMS``
 closed(x)           x can be opened and is not open
 empty(x)            x can hold things and holds nothing
-of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``)
+of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``);
+                    for a content, y holds it ("the contents of the mug")
 graspable(x) …      the static guards: ``graspable``, ``support`` (things can be put on or
                     in it), ``openable``, ``switchable``, ``squeezeable``, ``place`` (it has
                     a place to move to), ``content``
@@ -35,6 +37,18 @@ from lingua_bt.domains.household.world import GRASPABLE, PLACEABLE_IN, PLACEABLE
 
 Fact = tuple[str, ...]
 FLAG_RELATIONS = tuple(sorted({f.relation for f in state_names().flags.values()}))
+# What people call the flags: "when the water is boiling" asks whether it is hot.
+SYNONYMS = {
+    "boiling": "hot",
+    "boiled": "hot",
+    "heated": "hot",
+    "warm": "hot",
+    "cooked": "hot",
+    "done": "hot",
+    "switched_on": "on",
+    "running": "on",
+    "lit": "on",
+}
 STATIC = (
     "graspable",
     "support",
@@ -157,18 +171,28 @@ class Relations:
                 return (b if a == ROBOT else a) in w.near_robot()
             return ("Near", a, b) in w.facts or ("Near", b, a) in w.facts
         if predicate in ("on", "in") and b is not None:
-            rel = predicate.capitalize()
             if a in self.contents and predicate == "in":
                 return ("state", b, self.contents[a]) in w.facts
-            return any((rel, a, p) in w.facts for p in self.family(b) if p == b or self.is_part(p))
+            relations = [predicate.capitalize()]
+            if predicate == "in" and self.only_on(b):
+                relations.append("On")  # things are "in" the sink: the rules say On
+            return any(
+                (rel, a, p) in w.facts
+                for rel in relations
+                for p in self.family(b)
+                if p == b or self.is_part(p)
+            )
         if predicate == "filled_with" and b is not None:
             return b in self.contents and ("state", a, self.contents[b]) in w.facts
-        if predicate == "of" and b is not None:
+        if predicate == "of" and b is not None:  # a part, a belonging, or a content of b
+            if a in self.contents:
+                return ("state", b, self.contents[a]) in w.facts
             return self.owner(a) == b
         if predicate == "may_contain" and b is not None:
             return b in self.contents and a in self._may_contain.get(self.contents[b], ())
         if b is not None:
             return False
+        predicate = SYNONYMS.get(predicate, predicate)
         if predicate in FLAG_RELATIONS:
             return self.flag(a, predicate)
         if predicate == "closed":
@@ -202,8 +226,8 @@ class Relations:
                     PLACEABLE_ON in self.world.objects[p].affordances for p in self.world.parts(a)
                 )
             )
-        if predicate == "container":  # things can be put in it: appliances, bins, vessels
-            return PLACEABLE_IN in o.affordances or a in self._vessels
+        if predicate == "container":  # things can be put in it: appliances, bins, vessels, sinks
+            return PLACEABLE_IN in o.affordances or a in self._vessels or self.only_on(a)
         if predicate == "available":  # a content some object holds, or a rule makes
             return a in self.contents and self.contents[a] in self._available
         if predicate == "openable":
@@ -215,6 +239,11 @@ class Relations:
         if predicate == "place":  # somewhere to go to (knobs and buttons are where their owner is)
             return o.position is not None
         return False
+
+    def only_on(self, a: str) -> bool:
+        """A support the rules only put things *on* (the sink), where people say "in"."""
+        o = self.world.objects.get(a)
+        return o is not None and PLACEABLE_ON in o.affordances and PLACEABLE_IN not in o.affordances
 
     def _dish(self, o: object) -> bool:
         """A plate or a bowl: holds contents, is not poured from."""

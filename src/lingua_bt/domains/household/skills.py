@@ -10,8 +10,10 @@ their conditional and universal effects.
 action changes) keep grounding small: the planner binds a parameter only to objects that pass
 them (about 1,200 ground actions in a kitchen instead of about 150,000).
 
-Putting a thing on, in or next to another carries it there first: ``keep_on`` needs the thing
-held, not the robot near the target, so a plan may fetch and open in any order.
+Picking a thing up walks to it first, and putting a thing on, in or next to another carries it
+there: ``grasp`` and ``keep_on`` need no nearness, so a plan may fetch and open in any order and
+a repair is one plan, not a plan inside a plan. What is done *at* a place (switching, opening,
+pressing, turning) needs the robot near it, and the planner inserts the ``go_to``.
 
 Some skills say what a rule's conditional effects do, so the planner can use them:
 ``heat_on(x, burner)`` (lighting a burner heats what is on it), ``heat_in(x, microwave)``,
@@ -79,10 +81,13 @@ def _last(verb: str) -> Recipe:
     return recipe
 
 
-def _keep(relation: str) -> Recipe:
+def _keep(how: str) -> Recipe:
     def recipe(world: World, rel: Relations, args: Sequence[str]) -> list[Instruction] | str:
+        relation = how
         x, y = args[0], args[1]
         target = y
+        if relation == "In" and rel.only_on(y):
+            relation = "On"  # "in the sink": the rules put things on it
         if relation == "On" and not world.objects[y].affordances & {"IsPlaceableOn"}:
             # "on the stove": on one of its parts things can be put on, a free one first
             spots = [p for p in world.parts(y) if "IsPlaceableOn" in world.objects[p].affordances]
@@ -95,6 +100,14 @@ def _keep(relation: str) -> Recipe:
         return [("moveto", (_name(world, target),)), keep]  # carry it there
 
     return recipe
+
+
+def _fetch(world: World, rel: Relations, args: Sequence[str]) -> list[Instruction]:
+    """Picking up walks to the thing first when it is out of reach."""
+    grasp = ("grasp", (_name(world, args[0]),))
+    if args[0] in world.near_robot():
+        return [grasp]
+    return [("moveto", (_name(world, args[0]),)), grasp]
 
 
 def _switch(relation: str, wanted: bool) -> Recipe:
@@ -178,11 +191,11 @@ def skills(world: World, rel: Relations) -> list[Skill]:
             primitive(
                 "grasp",
                 "o: portable",
-                pre=["graspable(?o)", "near(robot, ?o)"],
+                pre=["graspable(?o)"],
                 eff=["holding(robot, ?o)"],
-                doc="Pick a thing up (the robot can hold several).",
+                doc="Go to a thing and pick it up (the robot can hold several).",
             ),
-            _simple("grasp"),
+            _fetch,
         ),
         Skill(
             primitive(
