@@ -1,6 +1,6 @@
 """The goal conditions of the ten VEIL-500 objectives, and whether a home satisfies them.
 
-The conditions live in ``bench/data/household_objectives.yaml`` (documented there); ``reached``
+The conditions live in ``bench/household_objectives.yaml`` (documented there); ``reached``
 evaluates one objective against a household domain's knowledge base, grounding nouns the way the
 robot does, so a goal says "a table" exactly as a person would.
 """
@@ -30,7 +30,7 @@ class Objective:
 
 @lru_cache(maxsize=1)
 def objectives() -> dict[int, Objective]:
-    text = (resources.files("lingua_bt.bench") / "data" / "household_objectives.yaml").read_text(
+    text = (resources.files("lingua_bt.bench") / "household_objectives.yaml").read_text(
         "utf-8"
     )
     doc = yaml.safe_load(text)
