@@ -30,9 +30,7 @@ class Objective:
 
 @lru_cache(maxsize=1)
 def objectives() -> dict[int, Objective]:
-    text = (resources.files("lingua_bt.bench") / "household_objectives.yaml").read_text(
-        "utf-8"
-    )
+    text = (resources.files("lingua_bt.bench") / "household_objectives.yaml").read_text("utf-8")
     doc = yaml.safe_load(text)
     return {
         int(n): Objective(int(n), str(spec["name"]), tuple(spec["any"]))

@@ -19,7 +19,7 @@ hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the own
 closed(x)           x can be opened and is not open
 empty(x)            x can hold things and holds nothing
 of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``);
-                    for a content, y holds it ("the contents of the mug")
+                    for a content, y holds it (a vessel's contents)
 graspable(x) …      the static guards: ``graspable``, ``support`` (things can be put on or
                     in it), ``openable``, ``switchable``, ``squeezeable``, ``place`` (it has
                     a place to move to), ``content``

@@ -237,7 +237,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
                 "x: portable, y: garbage bag",
                 pre=["graspable(?x)", "holding(robot, ?x)", "holding(robot, ?y)"],
                 eff=["in(?x, ?y)", "not holding(robot, ?x)"],
-                doc="Put a held thing into the garbage bag the robot holds.",
+                doc="Put a held thing into a held garbage bag.",
             ),
             _keep("In"),
         ),

@@ -112,7 +112,7 @@ class World:
             self.facts |= initial_states(n.words, info, item.states, n.id)
         self.facts |= initial_relations(self)
         placed = list(self.positions.values())
-        if placed:  # the robot starts in the middle of the room, near nothing
+        if placed:  # the robot starts at the centre of the objects, near nothing
             self.robot_position = tuple(  # type: ignore[assignment]
                 sum(p[i] for p in placed) / len(placed) for i in range(3)
             )

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as turn on.
   learned: false
-  words: activate
   steps:
   - turn_on(?x)

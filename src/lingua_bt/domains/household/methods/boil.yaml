@@ -8,9 +8,8 @@ methods:
     type: content
   preconditions: []
   effects: []
-  doc: Boil water in the pot.
+  doc: 'Boil a content: fill the kettle with it, then heat the kettle.'
   learned: false
-  words: boil the water
   steps:
   - fill_with(pot, ?x)
   - heat(pot)
@@ -22,7 +21,6 @@ methods:
   effects: []
   doc: Boil water in a thing.
   learned: false
-  words: boil the pot
   steps:
   - fill_with(?x, water)
   - heat(?x)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as wash.
   learned: false
-  words: clean
   steps:
   - wash(?x)

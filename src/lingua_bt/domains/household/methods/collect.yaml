@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as pick up.
   learned: false
-  words: collect
   steps:
   - pick_up(?x)

@@ -10,7 +10,6 @@ methods:
   effects: []
   doc: Cook a thing on the stove.
   learned: false
-  words: cook the egg
   steps:
   - heat(?x)
 - label: cook
@@ -21,7 +20,6 @@ methods:
   effects: []
   doc: Cook ramen in boiling water.
   learned: false
-  words: cook the ramen
   steps:
   - boil(water)
   - put_in(?x, pot)
@@ -33,7 +31,6 @@ methods:
   effects: []
   doc: 'Cook instant ramen: water, then the microwave.'
   learned: false
-  words: cook the instant ramen
   steps:
   - fill_with(?x, water)
   - microwave(?x)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as throw away.
   learned: false
-  words: dispose of
   steps:
   - throw_away(?x)

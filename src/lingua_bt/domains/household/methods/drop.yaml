@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as put down.
   learned: false
-  words: drop the mug
   steps:
   - put_down(?x)

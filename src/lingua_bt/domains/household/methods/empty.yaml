@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: Pour a thing out.
   learned: false
-  words: empty the mug
   steps:
   - pour(?x)

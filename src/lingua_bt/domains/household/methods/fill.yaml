@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: Fill a thing with water.
   learned: false
-  words: fill the pot
   steps:
   - fill_with(?x, water)

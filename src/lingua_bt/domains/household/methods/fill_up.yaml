@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as fill.
   learned: false
-  words: fill up the pot
   steps:
   - fill(?x)

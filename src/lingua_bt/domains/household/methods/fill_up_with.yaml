@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: The same as fill with.
   learned: false
-  words: fill up the pot with water
   steps:
   - fill_with(?x, ?w)

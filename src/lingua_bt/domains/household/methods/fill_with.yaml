@@ -25,7 +25,6 @@ methods:
     - ?w
   doc: Fill a thing with a content (water from the tap or the dispenser, coffee from a cup...).
   learned: false
-  words: fill the pot with water
   steps:
   - ready()
 - label: fill_with
@@ -38,6 +37,5 @@ methods:
   effects: []
   doc: Fill a thing with chips.
   learned: false
-  words: fill the bowl with chips
   steps:
   - pour(?w, ?x)

@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: Pick a thing up (from where it is).
   learned: false
-  words: get out of
   steps:
   - pick_up(?x)

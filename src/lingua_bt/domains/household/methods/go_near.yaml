@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as go to.
   learned: false
-  words: go near
   steps:
   - go_to(?x)

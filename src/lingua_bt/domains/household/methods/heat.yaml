@@ -14,7 +14,6 @@ methods:
     - ?x
   doc: Heat a thing on the stove.
   learned: false
-  words: heat the pot
   steps:
   - put_on(?x, stove)
   - turn_on(stove)

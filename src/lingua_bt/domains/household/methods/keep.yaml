@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: The same as put on.
   learned: false
-  words: keep
   steps:
   - put_on(?x, ?y)

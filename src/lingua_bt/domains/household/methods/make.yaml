@@ -10,7 +10,6 @@ methods:
   effects: []
   doc: Make ramen.
   learned: false
-  words: make the ramen
   steps:
   - cook(?x)
 - label: make
@@ -21,6 +20,5 @@ methods:
   effects: []
   doc: Make ramen.
   learned: false
-  words: make the ramen
   steps:
   - cook(?x)

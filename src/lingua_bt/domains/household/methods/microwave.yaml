@@ -12,7 +12,6 @@ methods:
   effects: []
   doc: Heat a thing in the microwave.
   learned: false
-  words: microwave the ramen
   steps:
   - put_in(?x, microwave)
   - turn_on(microwave)

@@ -12,7 +12,6 @@ methods:
   effects: []
   doc: The same as put on.
   learned: false
-  words: move to
   steps:
   - put_on(?x, ?y)
 - label: move_to
@@ -23,6 +22,5 @@ methods:
   effects: []
   doc: The same as go to.
   learned: false
-  words: move to
   steps:
   - go_to(?x)

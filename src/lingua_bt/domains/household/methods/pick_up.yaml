@@ -15,6 +15,5 @@ methods:
     - ?x
   doc: Pick a thing up.
   learned: false
-  words: pick up the mug
   steps:
   - grasp(?x)

@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: The same as put near.
   learned: false
-  words: place next to
   steps:
   - put_near(?x, ?y)

@@ -10,7 +10,6 @@ methods:
   effects: []
   doc: 'Play a disc: into the xbox, and the tv on.'
   learned: false
-  words: play the game
   steps:
   - put_in(?x, xbox)
   - turn_on(tv)

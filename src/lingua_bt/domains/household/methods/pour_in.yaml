@@ -12,7 +12,6 @@ methods:
   effects: []
   doc: Pour what one thing holds into another (holding both).
   learned: false
-  words: pour the coffee into the mug
   steps:
   - pour(?x, ?y)
 - label: pour_in
@@ -28,7 +27,6 @@ methods:
   effects: []
   doc: Get a content into a thing.
   learned: false
-  words: pour water into the bowl
   steps:
   - ready()
 - label: pour_in
@@ -41,7 +39,6 @@ methods:
   effects: []
   doc: Add the ramen to a thing.
   learned: false
-  words: pour the ramen into the pot
   steps:
   - add(?x, ?y)
 - label: pour_in
@@ -54,7 +51,6 @@ methods:
   effects: []
   doc: Add the egg to a thing.
   learned: false
-  words: pour the egg into the pot
   steps:
   - add(?x, ?y)
 - label: pour_in
@@ -67,7 +63,6 @@ methods:
   effects: []
   doc: Add the salt to a thing.
   learned: false
-  words: pour the salt into the pot
   steps:
   - add(?x, ?y)
 - label: pour_in
@@ -80,6 +75,5 @@ methods:
   effects: []
   doc: Scoop ice cream into a thing.
   learned: false
-  words: add ice cream to the mug
   steps:
   - put_in(?x, ?y)

@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: The same as pour in.
   learned: false
-  words: pour to
   steps:
   - pour_in(?x, ?y)

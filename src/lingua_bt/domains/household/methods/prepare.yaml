@@ -10,7 +10,6 @@ methods:
   effects: []
   doc: Prepare ramen.
   learned: false
-  words: prepare the ramen
   steps:
   - cook(?x)
 - label: prepare
@@ -21,6 +20,5 @@ methods:
   effects: []
   doc: Prepare ramen.
   learned: false
-  words: prepare the ramen
   steps:
   - cook(?x)

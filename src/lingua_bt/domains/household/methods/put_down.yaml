@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: Put down what the robot holds.
   learned: false
-  words: put down the mug
   steps:
   - release(?x)

@@ -12,7 +12,6 @@ methods:
   effects: []
   doc: Put a thing into another (fetching it, and opening the other, first).
   learned: false
-  words: put the mug in the sink
   steps:
   - keep_in(?x, ?y)
 - label: put_in
@@ -28,7 +27,6 @@ methods:
     - ?y
   doc: Put a disc into the console.
   learned: false
-  words: put the game in the xbox
   steps:
   - insert(?x, ?y)
 - label: put_in
@@ -41,7 +39,6 @@ methods:
   effects: []
   doc: Scoop ice cream into a thing with the spoon.
   learned: false
-  words: put ice cream in the mug
   steps:
   - scoop(spoon, ?x)
   - add(ice cream scoop, ?y)
@@ -55,7 +52,6 @@ methods:
   effects: []
   doc: Add the ramen to a thing.
   learned: false
-  words: put the ramen in the pot
   steps:
   - add(?x, ?y)
 - label: put_in
@@ -68,7 +64,6 @@ methods:
   effects: []
   doc: Add the egg to a thing.
   learned: false
-  words: put the egg in the pot
   steps:
   - add(?x, ?y)
 - label: put_in
@@ -81,7 +76,6 @@ methods:
   effects: []
   doc: Add the salt to a thing.
   learned: false
-  words: put the salt in the pot
   steps:
   - add(?x, ?y)
 - label: put_in
@@ -97,7 +91,6 @@ methods:
   effects: []
   doc: Get a content (water, coffee...) into a thing, however it can be done.
   learned: false
-  words: put water in the pot
   steps:
   - ready()
 - label: put_in
@@ -110,7 +103,6 @@ methods:
   effects: []
   doc: Pour chips into a bowl.
   learned: false
-  words: put chips in the bowl
   steps:
   - pour(?x, ?y)
 - label: put_in
@@ -123,6 +115,5 @@ methods:
   effects: []
   doc: Pour chips into a plate.
   learned: false
-  words: put chips in the plate
   steps:
   - pour(?x, ?y)

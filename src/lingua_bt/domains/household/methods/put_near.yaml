@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: Put a thing down next to another.
   learned: false
-  words: put the cup next to the bowl
   steps:
   - keep_near(?x, ?y)

@@ -12,7 +12,6 @@ methods:
   effects: []
   doc: Put a thing on another (on a free burner of the stove).
   learned: false
-  words: put the pot on the stove
   steps:
   - keep_on(?x, ?y)
 - label: put_on
@@ -23,9 +22,8 @@ methods:
     type: plate
   preconditions: []
   effects: []
-  doc: Put the egg on a plate.
+  doc: Add the boiled egg onto a plate (the rule add_BoiledEgg_1).
   learned: false
-  words: put the egg on the plate
   steps:
   - add(?x, ?y)
 - label: put_on
@@ -38,7 +36,6 @@ methods:
   effects: []
   doc: Pour chips onto a bowl.
   learned: false
-  words: put chips on the bowl
   steps:
   - pour(?x, ?y)
 - label: put_on
@@ -51,6 +48,5 @@ methods:
   effects: []
   doc: Pour chips onto a plate.
   learned: false
-  words: put chips on the plate
   steps:
   - pour(?x, ?y)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as wash.
   learned: false
-  words: rinse
   steps:
   - wash(?x)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: Scoop ice cream with the spoon.
   learned: false
-  words: scoop the ice cream
   steps:
   - scoop(spoon, ?x)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: 'Serve a thing: put it on the table.'
   learned: false
-  words: serve the ramen
   steps:
   - put_on(?x, table)

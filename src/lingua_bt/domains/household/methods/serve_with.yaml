@@ -12,7 +12,6 @@ methods:
   effects: []
   doc: Serve a thing with another.
   learned: false
-  words: serve the ramen with a fork
   steps:
   - put_on(?x, table)
   - put_on(?y, table)

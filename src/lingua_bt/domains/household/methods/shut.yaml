@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as close.
   learned: false
-  words: shut
   steps:
   - close(?x)

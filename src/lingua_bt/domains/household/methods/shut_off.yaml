@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as turn off.
   learned: false
-  words: shut off
   steps:
   - turn_off(?x)

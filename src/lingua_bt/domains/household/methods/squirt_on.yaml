@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: The same as pour in.
   learned: false
-  words: squirt on
   steps:
   - pour_in(?x, ?y)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: Put a thing in the garbage bin.
   learned: false
-  words: throw away the can
   steps:
   - put_in(?x, garbage bin)

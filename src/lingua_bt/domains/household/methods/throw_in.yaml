@@ -12,6 +12,5 @@ methods:
   effects: []
   doc: The same as put in.
   learned: false
-  words: throw in
   steps:
   - put_in(?x, ?y)

@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: Switch a thing on.
   learned: false
-  words: toggle the sink
   steps:
   - turn_on(?x)

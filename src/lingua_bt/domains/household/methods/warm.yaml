@@ -10,6 +10,5 @@ methods:
   effects: []
   doc: The same as heat.
   learned: false
-  words: warm
   steps:
   - heat(?x)

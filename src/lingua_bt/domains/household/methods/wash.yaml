@@ -10,7 +10,6 @@ methods:
   effects: []
   doc: Wash a thing under the tap.
   learned: false
-  words: wash the mug
   steps:
   - put_on(?x, sink)
   - turn_on(sink)
