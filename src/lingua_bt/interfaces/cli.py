@@ -27,6 +27,12 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{message} (see '{self.prog} --help')")
 
 
+ENV_HELP = (
+    "household home: kitchen1..10, livingRoom1..10 (VEIL-500) or an environment file "
+    "(default kitchen3)"
+)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="lingua", description="Teach a robot new tasks in plain English.")
     p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
@@ -43,6 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def robot(cmd: argparse.ArgumentParser) -> None:
         cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+        cmd.add_argument("--env", metavar="NAME|PATH", help=ENV_HELP)
         cmd.add_argument(
             "--methods",
             metavar="DIR",
@@ -69,6 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--show-tree", action="store_true")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
     serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+    serve.add_argument("--env", metavar="NAME|PATH", help=ENV_HELP)
     serve.add_argument(
         "--methods",
         metavar="DIR",
@@ -121,6 +129,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--golden-update",
         action="store_true",
         help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
+    household = benches.add_parser(
+        "household", help="VEIL-500 instructions carried out in their homes: task success"
+    )
+    household.add_argument(
+        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
+    )
+    household.add_argument("--limit", type=int, help="a random sample of N interactions")
+    household.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    household.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
+    household.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write the CSV, JSONL and chart (default ./bench-results)",
     )
     from lingua_bt.interfaces import methods_cli
 
@@ -175,7 +198,7 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from lingua_bt.memory.store import default_methods_dir
 
     methods = Path(args.methods) if args.methods else default_methods_dir()
-    return Session.open(make_domain(args.domain), methods)
+    return Session.open(make_domain(args.domain, args.env), methods)
 
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
@@ -284,6 +307,13 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
                 return veil_golden.update(console, data, gold)
             return veil_golden.diff(console, data, gold)
         return veil.run(console, data, Path(args.out), args.limit, args.seed, gold)
+    if args.bench_command == "household":
+        from lingua_bt.bench import household
+
+        if args.jobs < 1 or (args.limit is not None and args.limit < 1):
+            raise UsageError("lingua bench household: --jobs and --limit must be at least 1")
+        data = Path(args.data) if args.data else None
+        return household.run(console, data, Path(args.out), args.limit, args.seed, args.jobs)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 

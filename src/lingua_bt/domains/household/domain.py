@@ -1,8 +1,9 @@
 """The ``household`` domain: one VEIL-500 home, as a robot the dialogue can talk to.
 
 Everything comes from the data: the knowledge base has one thing per object of the environment
-(id = its name lower-cased, type and parent types from its name, the nouns it answers to from
-WordNet, ``kind`` the modifier of a compound class: "instant" ramen, "long" cup), one thing per
+(id = its name lower-cased, type and category from its name and affordances, the nouns it answers
+to from WordNet, ``kind`` the modifier of a compound class, "instant" ramen, "long" cup, or the
+class itself), one thing per
 content the states name (``water``, ``coffee``...: what "fill the pot with water" is about) and
 the robot. Its relations are computed from the World (``relations``), its primitives are the
 skills (``skills``). The positions are the environment's (x, y, z) with y up, so the map is drawn
@@ -95,9 +96,9 @@ class Household(Domain):
     def build(self) -> None:
         kb, w, words = self.kb, self.world, vocabulary()
         for o in w.objects.values():
-            attributes: dict[str, Any] = {}
-            if len(o.words) > 1 and "of" not in o.words:
-                attributes["kind"] = " ".join(o.words[:-1])
+            # "the instant one", "the long one": what tells it from others of the same noun
+            kind = " ".join(o.words[:-1]) if len(o.words) > 1 and "of" not in o.words else o.type
+            attributes: dict[str, Any] = {"kind": kind}
             kb.add(Thing(o.id, o.type, attributes, w.place_of(o.id), words.class_names(o.words)))
         for cid, state in self.relations.contents.items():
             own = state_names().content_type(state)
