@@ -232,8 +232,9 @@ class Relations:
             return a in self.contents and self.contents[a] in self._available
         if predicate == "openable":
             return a in self._openable_things()
-        if predicate == "switchable":
-            return bool(self.family(a) & self._switchable)
+        if predicate == "switchable":  # it, or one of its parts, is switched by a rule
+            own = {a, *(p for p in self.world.parts(a) if self.is_part(p))}
+            return bool(own & self._switchable)
         if predicate == "squeezeable":
             return "IsSqueezeable" in o.affordances
         if predicate == "place":  # somewhere to go to (knobs and buttons are where their owner is)

@@ -191,7 +191,7 @@ def skills(world: World, rel: Relations) -> list[Skill]:
             primitive(
                 "grasp",
                 "o: portable",
-                pre=["graspable(?o)"],
+                pre=["graspable(?o)", "not holding(robot, ?o)"],
                 eff=["holding(robot, ?o)"],
                 doc="Go to a thing and pick it up (the robot can hold several).",
             ),
