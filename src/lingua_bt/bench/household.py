@@ -124,8 +124,8 @@ class PlanProbe:
 class Player:
     """Plays sentences to one session, answering for nobody."""
 
-    def __init__(self, session: Session, domain: Household) -> None:
-        self.session, self.domain = session, domain
+    def __init__(self, session: Session, domain: Household, max_ticks: int = MAX_TICKS) -> None:
+        self.session, self.domain, self.max_ticks = session, domain, max_ticks
         self.probe = PlanProbe(session.runtime.hooks["planner"])
         session.runtime.hooks["planner"] = self.probe
         self.finished: list[tuple[py_trees.behaviour.Behaviour, Status]] = []
@@ -163,7 +163,7 @@ class Player:
         failures_from = len(d.failures)
         s.respond(parsed.frame)
         lesson = ""
-        while result.ticks < MAX_TICKS:
+        while result.ticks < self.max_ticks:
             before = time.perf_counter()
             s.tick()
             if self.probe.planning():
@@ -186,7 +186,7 @@ class Player:
         if lesson:
             known = lesson in s.methods
             result.reason = "no method for these things" if known else "unknown verb"
-        elif result.ticks >= MAX_TICKS and not s.root.idle:
+        elif result.ticks >= self.max_ticks and not s.root.idle:
             result.reason = "budget"
             s.cancel_all()
         elif failed:
