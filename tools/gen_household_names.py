@@ -87,7 +87,11 @@ def entry(wn: WordNet, name: str, spec: dict, depth: int, too_general: set[str])
     for _ in range(depth):
         frontier = [h for o in frontier for h in wn.related(o, ("@", "@i"))]
         for h in frontier:
-            hypernyms.extend(w for w in wn.words(h) if w not in too_general)
+            for w in wn.words(h):
+                # a "snack food" is a food, a "soft drink" a drink: the head of a compound too
+                for word in (w, w.split()[-1]) if " " in w else (w,):
+                    if word not in too_general:
+                        hypernyms.append(word)
     # a class named by a more general noun (a snack table is a "table") keeps none of its kinds
     own = "wordnet" not in spec and wn.synsets[offset][0] == LEXFILES["artifact"]
     hyponyms = [w for h in wn.related(offset, ("~", "~i")) for w in wn.words(h)] if own else []

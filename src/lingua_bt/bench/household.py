@@ -62,6 +62,8 @@ class SentenceResult:
     plan_ms: float = 0.0  # of which searching for plans
     ticks: int = 0
     chose: str = ""  # "any of them" answers: what the robot took
+    tasks: list[str] = field(default_factory=list)  # the task labels the sentence uses
+    known: list[bool] = field(default_factory=list)  # ... each with a method at the start
 
 
 @dataclass
@@ -154,6 +156,10 @@ class Player:
             result.detail = parsed.error.message
             result.ms = (time.perf_counter() - start) * 1000
             return result
+        for node in f.walk(parsed.frame):
+            if isinstance(node, f.Task):
+                result.tasks.append(node.name)
+                result.known.append(node.name in s.methods)
         if not is_program(parsed.frame):
             s.respond(parsed.frame)
             result.outcome, result.detail = "not a command", parsed.frame.type

@@ -58,6 +58,22 @@ def summary(
         o["at_start"] += int(r.reached_at_start)
     plan = [s.plan_ms for s in sentences if s.plan_ms > 0]
     ms = [s.ms for s in sentences]
+    verbs: Counter[str] = Counter()
+    verbs_known: Counter[str] = Counter()
+    labels = labels_known = 0
+    for sentence in sentences:
+        for label, known in zip(sentence.tasks, sentence.known, strict=True):
+            verb = label.split("_")[0]
+            verbs[verb] += 1
+            labels += 1
+            labels_known += int(known)
+    library = {
+        label.split("_")[0]
+        for s in sentences
+        for label, k in zip(s.tasks, s.known, strict=True)
+        if k
+    }
+    verbs_known.update({v: n for v, n in verbs.items() if v in library})
     replay_ok = [r for r in replays if r.ok]
     replay_fail = Counter(r.why.split(";")[0][:60] for r in replays if not r.ok)
     demo_goals: Counter[int] = Counter(g for r in replays for g in r.goals)
@@ -88,6 +104,11 @@ def summary(
         "replay_ok": len(replay_ok),
         "replay_failures": replay_fail.most_common(8),
         "demo_goals": dict(sorted(demo_goals.items())),
+        "verb_tokens": sum(verbs.values()),
+        "verb_tokens_covered": sum(verbs_known.values()),
+        "label_tokens": labels,
+        "label_tokens_covered": labels_known,
+        "verbs_missing": [v for v, _ in verbs.most_common() if v not in library][:12],
         "wall_s": wall,
         "jobs": jobs,
     }
@@ -108,7 +129,13 @@ def show(
     t.add_row("executed (tree ticked to SUCCESS)", _pct(s["executed_valid"], nv))
     t.add_row("failed", _pct(s["failed_valid"], nv))
     t.add_row("not a command", _pct(s["not_command_valid"], nv))
-    t.add_row("of the executed, a 'which one?' answered 'any'", str(s["chose_any"]))
+    t.add_row("'which one?' answered 'any of them'", str(s["chose_any"]))
+    t.add_row(
+        "verb tokens whose verb has a method / tasks (verb + particles) with a method",
+        f"{_pct(s['verb_tokens_covered'], s['verb_tokens'])} / "
+        f"{_pct(s['label_tokens_covered'], s['label_tokens'])}",
+    )
+    t.add_row("most frequent verbs with no method", ", ".join(s["verbs_missing"]))
     console.print(t)
     r = Table(title="Why valid sentences failed, most frequent first")
     for column in ("reason", "sentences", "example"):

@@ -47,6 +47,7 @@ class Domain:
     name = "domain"
     tick_seconds = 0.1  # simulated time per tick
     description = ""
+    plan_axes = (0, 1)  # which coordinates of a position the map is drawn in (x, y)
 
     def __init__(self, clock: Clock | None = None) -> None:
         # Simulated time by default (a tick is ``tick_seconds``); any Clock, e.g. RealClock for a

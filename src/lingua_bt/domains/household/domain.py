@@ -23,7 +23,13 @@ import py_trees
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.household.actions import SkillAction
 from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
-from lingua_bt.domains.household.relations import FLAG_RELATIONS, STATIC, SYNONYMS, Relations
+from lingua_bt.domains.household.relations import (
+    FLAG_RELATIONS,
+    ROOM,
+    STATIC,
+    SYNONYMS,
+    Relations,
+)
 from lingua_bt.domains.household.rules import ROBOT
 from lingua_bt.domains.household.skills import Skill, held_to_fill_of, skills
 from lingua_bt.domains.household.states import state_names
@@ -41,6 +47,8 @@ from lingua_bt.world.kb import Thing
 # the stove's burners, the fridge); a *part* has no place of its own (buttons, knobs). Method
 # parameters are typed with them, so grounding only binds what can take part.
 CATEGORIES = {
+    "person": "thing",
+    "room": "thing",
     "object": "thing",
     "portable": "object",
     "vessel": "portable",
@@ -52,6 +60,7 @@ CATEGORIES = {
 }
 
 RELATIONS = (
+    "with",
     "holding",
     "near",
     "on",
@@ -107,6 +116,10 @@ class Household(Domain):
             kb.types.add(kind, "content")
             kb.add(Thing(cid, kind, {}, w.robot_position, names))
         kb.add(Thing(ROBOT, "robot", {"holding": []}, w.robot_position, ("you", "yourself")))
+        # the person talking (standing where the robot starts) and the home itself
+        kb.add(Thing("person", "person", {}, w.robot_position, ("me", "us")))
+        room = "kitchen" if self.world.scene.name.lower().startswith("kitchen") else "living room"
+        kb.add(Thing(ROOM, "room", {}, w.robot_position, (room, "home", "house")))
         for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC, *SYNONYMS):
             kb.register_relation(predicate, self._relation(predicate))
 
@@ -212,9 +225,12 @@ class Household(Domain):
         objects = []
         for thing in self.kb.things():
             d = thing.to_dict()
-            if thing.id in self.world.objects:
-                d["name"] = self.world.objects[thing.id].name
+            o = self.world.objects.get(thing.id)
+            if o is not None:
+                d["name"] = o.name
                 d["attributes"]["states"] = self.relations.states_of(thing.id)
+            if thing.id != ROBOT and (o is None or o.position is None):
+                d["position"] = None  # a content, a knob, the room: no place of its own
             objects.append(d)
         relations = sorted({tuple(f) for f in self.relations.facts()})
         return {

@@ -9,9 +9,12 @@ relation            holds when
 ==================  ==================================================================
 holding(robot, x)   ``(Grasping Robot x)``
 near(robot, x)      the robot is near x (``World.near_robot``); ``near(x, y)``: ``(Near x y)``
+with(x, c)          x holds c ("the mug with coffee")
 on(x, y), in(x, y)  ``(On x y)``/``(In x y)``, also of a part of y (a pot on a burner is on
-                    the stove); ``in(water, kettle)`` when the kettle holds water; "in" a
-                    support the rules only put things on (the sink) is on it
+                    the stove); a part is on its owner (the burners on the stove);
+                    ``in(water, kettle)`` when the kettle holds water, ``in(water, sink)`` for
+                    what supplies it; "in" a support the rules only put things on (the sink) is on
+                    it; everything is in the room (``room``: "the sink in the kitchen")
 filled_with(x, c)   ``(state x C)`` for a content C (``states.yaml``)
 hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the owner about x
                     (the fridge is open when one of its doors is; a burner is on when the
@@ -19,7 +22,7 @@ hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the own
 closed(x)           x can be opened and is not open
 empty(x)            x can hold things and holds nothing
 of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``);
-                    for a content, y holds it (a vessel's contents)
+                    for a content, y holds it (a vessel's contents, "the pot of water")
 graspable(x) …      the static guards: ``graspable``, ``support`` (things can be put on or
                     in it), ``openable``, ``switchable``, ``squeezeable``, ``place`` (it has
                     a place to move to), ``content``
@@ -37,6 +40,7 @@ from lingua_bt.domains.household.world import GRASPABLE, PLACEABLE_IN, PLACEABLE
 
 Fact = tuple[str, ...]
 FLAG_RELATIONS = tuple(sorted({f.relation for f in state_names().flags.values()}))
+ROOM = "room"  # the home itself: everything is in it ("the sink in the kitchen")
 # What people call the flags: "when the water is boiling" asks whether it is hot.
 SYNONYMS = {
     "boiling": "hot",
@@ -170,9 +174,15 @@ class Relations:
             if a == ROBOT or b == ROBOT:
                 return (b if a == ROBOT else a) in w.near_robot()
             return ("Near", a, b) in w.facts or ("Near", b, a) in w.facts
+        if predicate == "with" and b is not None:  # "the mug with coffee", "the pot with water"
+            return self.holds("filled_with", a, b) or ("In", b, a) in w.facts
         if predicate in ("on", "in") and b is not None:
-            if a in self.contents and predicate == "in":
-                return ("state", b, self.contents[a]) in w.facts
+            if b == ROOM:
+                return a in w.objects
+            if a in self.contents and predicate == "in":  # the water in the pot, from the tap
+                return ("state", b, self.contents[a]) in w.facts or b in self.sources(a)
+            if predicate == "on" and self.is_part(a) and self.owner(a) == b:
+                return True  # the burners on the stove, the button on the microwave
             relations = [predicate.capitalize()]
             if predicate == "in" and self.only_on(b):
                 relations.append("On")  # things are "in" the sink: the rules say On
@@ -184,9 +194,11 @@ class Relations:
             )
         if predicate == "filled_with" and b is not None:
             return b in self.contents and ("state", a, self.contents[b]) in w.facts
-        if predicate == "of" and b is not None:  # a part, a belonging, or a content of b
+        if predicate == "of" and b is not None:  # a part, a belonging, a content of b
             if a in self.contents:
                 return ("state", b, self.contents[a]) in w.facts
+            if b in self.contents:  # "the pot of water"
+                return ("state", a, self.contents[b]) in w.facts
             return self.owner(a) == b
         if predicate == "may_contain" and b is not None:
             return b in self.contents and a in self._may_contain.get(self.contents[b], ())
@@ -240,6 +252,25 @@ class Relations:
         if predicate == "place":  # somewhere to go to (knobs and buttons are where their owner is)
             return o.position is not None
         return False
+
+    def sources(self, content: str) -> set[str]:
+        """What supplies a content (the sink and its tap give water; so does the fridge's
+        dispenser): the objects whose switch rule fills things with it."""
+        state = self.contents.get(content)
+        if state is None:
+            return set()
+        out: set[str] = set()
+        for name, rule in self.world.rules.items():
+            if any(
+                e.literal.predicate == "state"
+                and e.literal.terms[1] == state
+                and not e.literal.negated
+                for e in rule.effects
+            ) and name.startswith(("turn_", "press_")):
+                subject = self._toggles.get(name, (None,))[0]
+                if subject is not None:
+                    out |= {subject, self.owner(subject) or subject}
+        return out
 
     def only_on(self, a: str) -> bool:
         """A support the rules only put things *on* (the sink), where people say "in"."""

@@ -120,6 +120,7 @@ def world_json(domain: Domain) -> Json:
         **domain.state(),
         "regions": regions(domain),
         "bounds": domain.bounds(),
+        "axes": list(domain.plan_axes),
     }
 
 

@@ -11,9 +11,11 @@
 #   sense:    the sense number, where even that picks the wrong one (plate 4: the dish, not home
 #             plate);
 #   aliases:  only what WordNet cannot give: names of brands and consoles, the corpus's one-word
-#             spellings of compounds ("icecream", "longcup"), a few everyday names WordNet files
-#             under another sense or not at all (a mug or a glass is "a cup"; the tap is the sink
-#             knob; "the heat" is a burner), and the parts named after their owner.
+#             spellings of compounds ("icecream", "longcup", "gamecd"), a few everyday names WordNet
+#             files under another sense or not at all (a mug or a glass is "a cup"; the tap is the
+#             sink knob; "the heat" is a burner; syrup and beer come in "bottles", cans of drink
+#             are "soda"; forks and spoons are "silverware"), and the parts named after their
+#             owner.
 format: 1
 hypernym_depth: 3
 too_general: [artifact, artefact, object, physical object, whole, unit, instrumentality,
@@ -52,22 +54,22 @@ classes:
   glass: {aliases: [cup]}
   plate: {sense: 4, aliases: [dish]}
   bowl: {aliases: [dish]}
-  spoon: {}
-  fork: {}
+  spoon: {aliases: [silverware]}
+  fork: {aliases: [silverware]}
   ice_cream: {lexfile: food}
   ice_cream_scoop: {wordnet: scoop, sense: 6}
   ramen: {wordnet: noodle, aliases: [ramen]}
   instant_ramen: {wordnet: noodle, aliases: [ramen, instantramen]}
-  syrup: {lexfile: food}
+  syrup: {lexfile: food, aliases: [bottle, syrup bottle, chocolate syrup, vanilla syrup]}
   boiled_egg: {lexfile: food, aliases: [egg]}
   salt: {lexfile: food}
-  coke: {lexfile: food, aliases: [can]}
-  energy_drink: {wordnet: soft drink, aliases: [energy drink, can]}
-  canada_dry: {wordnet: ginger ale, aliases: [canada dry, canada, can]}
-  beer: {lexfile: food}
+  coke: {lexfile: food, aliases: [can, coke can, soda]}
+  energy_drink: {wordnet: soft drink, aliases: [energy drink, can, soda]}
+  canada_dry: {wordnet: ginger ale, aliases: [canada dry, canada, can, soda]}
+  beer: {lexfile: food, aliases: [bottle, beer bottle]}
   loveseat: {}
   armchair: {}
-  coffee_table: {}
+  coffee_table: {aliases: [center table, centre table]}
   tv_table: {wordnet: table, aliases: [tv stand, tv table]}
   snack_table: {wordnet: table, aliases: [snack table]}
   study_table: {wordnet: desk, aliases: [study table]}
@@ -75,12 +77,12 @@ classes:
   book: {lexfile: artifact}
   pillow: {}
   tv: {}
-  tv_remote: {wordnet: remote control, aliases: [tv remote]}
+  tv_remote: {wordnet: remote control, aliases: [tv remote, television remote]}
   tv_power_button: {wordnet: push button, aliases: [power button]}
   tv_remote_power_button: {wordnet: push button, aliases: [power button]}
   xbox: {aliases: [xbox, console, game console]}
   xbox_controller: {aliases: [controller, xbox controller, game controller, xboxcontroller]}
-  cd: {aliases: [game, movie, dvd, disc, disk]}
+  cd: {aliases: [game, movie, dvd, disc, disk, gamecd, game cd]}
   bag_of_chips: {wordnet: potato chip, aliases: [bag of chips, chip bag]}
   garbage_bag: {wordnet: bag, aliases: [garbage bag, trash bag, trash]}
   garbage_bin: {wordnet: ashcan, aliases: [garbage bin]}

@@ -5,7 +5,7 @@ methods:
 - label: approach
   params:
   - name: x
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as go to.

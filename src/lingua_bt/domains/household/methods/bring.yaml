@@ -5,10 +5,22 @@ methods:
 - label: bring
   params:
   - name: x
-    type: portable
+    type: thing
   preconditions: []
   effects: []
   doc: The same as pick up.
+  learned: false
+  steps:
+  - pick_up(?x)
+- label: bring
+  params:
+  - name: p
+    type: person
+  - name: x
+    type: portable
+  preconditions: []
+  effects: []
+  doc: 'Bring a thing to the person: fetch it.'
   learned: false
   steps:
   - pick_up(?x)

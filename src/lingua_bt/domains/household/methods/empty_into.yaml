@@ -5,9 +5,9 @@ methods:
 - label: empty_into
   params:
   - name: x
-    type: portable
+    type: thing
   - name: y
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as pour in.

@@ -5,7 +5,7 @@ methods:
 - label: fill_up_with
   params:
   - name: x
-    type: vessel
+    type: thing
   - name: w
     type: thing
   preconditions: []

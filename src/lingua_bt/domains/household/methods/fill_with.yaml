@@ -7,6 +7,18 @@ methods:
   - name: x
     type: vessel
   - name: w
+    type: vessel
+  preconditions: []
+  effects: []
+  doc: Fill a thing from another (a can of drink).
+  learned: false
+  steps:
+  - pour(?w, ?x)
+- label: fill_with
+  params:
+  - name: x
+    type: vessel
+  - name: w
     type: content
   preconditions:
   - - container

@@ -5,7 +5,19 @@ methods:
 - label: grasp_to
   params:
   - name: x
-    type: portable
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put on.
+  learned: false
+  steps:
+  - put_on(?x, ?y)
+- label: grasp_to
+  params:
+  - name: x
+    type: thing
   preconditions: []
   effects: []
   doc: The same as pick up.

@@ -5,9 +5,9 @@ methods:
 - label: move_to
   params:
   - name: x
-    type: portable
+    type: thing
   - name: y
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as put on.
@@ -17,7 +17,7 @@ methods:
 - label: move_to
   params:
   - name: x
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as go to.

@@ -5,9 +5,9 @@ methods:
 - label: place_on
   params:
   - name: x
-    type: portable
+    type: thing
   - name: y
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as put on.

@@ -5,7 +5,7 @@ methods:
 - label: start
   params:
   - name: x
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as turn on.

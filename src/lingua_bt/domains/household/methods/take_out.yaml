@@ -5,7 +5,7 @@ methods:
 - label: take_out
   params:
   - name: x
-    type: portable
+    type: thing
   preconditions: []
   effects: []
   doc: The same as pick up.

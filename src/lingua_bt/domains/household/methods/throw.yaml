@@ -5,7 +5,7 @@ methods:
 - label: throw
   params:
   - name: x
-    type: portable
+    type: thing
   preconditions: []
   effects: []
   doc: The same as throw away.

@@ -5,7 +5,7 @@ methods:
 - label: turn_of
   params:
   - name: x
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as turn off.

@@ -5,7 +5,7 @@ methods:
 - label: walk_to
   params:
   - name: x
-    type: object
+    type: thing
   preconditions: []
   effects: []
   doc: The same as go to.

@@ -268,6 +268,7 @@ function drawWorld(w) {
   const svg = $("world");
   $("world-desc").textContent = `· ${w.domain} · t = ${w.time_s.toFixed(1)} s`;
   const regions = w.regions || {};
+  const [ax, ay] = w.axes || [0, 1]; // the map's plane: x–y, or x–z where y is up
   const xs = [], ys = [];
   for (const r of Object.values(regions)) {
     xs.push(r.center[0] - r.half[0], r.center[0] + r.half[0]);
@@ -277,10 +278,13 @@ function drawWorld(w) {
   const parts = new Set(w.relations.filter((r) => r[0] === "of" && r[2] === "robot")
     .map((r) => r[1]));
   // and "here" (a spot that is wherever the robot is) is the robot's own position
-  const drawn = w.objects.filter((o) => (o.type === "gripper" || !parts.has(o.id)) &&
-    o.type !== "spot" &&
-    (!(o.id in regions) && o.type !== "robot" || !Object.keys(regions).length));
-  for (const o of drawn) { xs.push(o.position[0]); ys.push(o.position[1]); }
+  // things with no place of their own (a content, a knob) are not drawn; the robot is, unless
+  // it is an arm whose gripper is drawn instead
+  const armed = w.objects.some((o) => o.type === "gripper");
+  const drawn = w.objects.filter((o) => Array.isArray(o.position) &&
+    (o.type === "gripper" || !parts.has(o.id)) && o.type !== "spot" &&
+    (!(o.id in regions) && (o.type !== "robot" || !armed) || !Object.keys(regions).length));
+  for (const o of drawn) { xs.push(o.position[ax]); ys.push(o.position[ay]); }
   if (w.bounds) { xs.push(w.bounds[0][0], w.bounds[1][0]); ys.push(w.bounds[0][1], w.bounds[1][1]); }
   if (!xs.length) { xs.push(-1, 1); ys.push(-1, 1); }
   const pad = 0.15, W = 380, H = 250;
@@ -296,13 +300,16 @@ function drawWorld(w) {
     const [cx, cy] = r.center, [hx, hy] = r.half;
     g.append(sv("rect", { x: X(cx - hx), y: Y(cy + hy), width: 2 * hx * k, height: 2 * hy * k,
       rx: 6, fill: fills[name] || "#dde2e8", stroke: "#00000022", "data-region": name }));
+    const own = w.objects.find((o) => o.id === name);
+    const states = own && Array.isArray((own.attributes || {}).states) &&
+      own.attributes.states.length ? ` (${own.attributes.states.join(", ")})` : "";
     g.append(sv("text", { class: `region-label${name === "bin" ? " dark" : ""}`,
-      x: X(cx - hx) + 6, y: Y(cy + hy) + 14 }, name));
+      x: X(cx - hx) + 6, y: Y(cy + hy) + 14 }, name + states));
   }
   if (!Object.keys(regions).length) drawGrid(g, x0, x1, y0, y1, X, Y);
   const gripper = w.objects.find((o) => o.type === "gripper");
   const order = drawn.filter((o) => o.type !== "gripper");
-  for (const o of order) drawThing(g, o, X, Y, k);
+  for (const o of order) drawThing(g, o, X, Y, k, ax, ay);
   if (gripper) drawGripper(g, gripper, X, Y);
   svg.replaceChildren(g);
   const chips = $("relations");
@@ -319,8 +326,11 @@ function drawGrid(g, x0, x1, y0, y1, X, Y) {
   }
 }
 
-function drawThing(g, o, X, Y, k) {
-  const [x, y] = o.position;
+function drawThing(g, o, X, Y, k, ax = 0, ay = 1) {
+  const x = o.position[ax], y = o.position[ay];
+  const a = o.attributes || {};
+  const states = Array.isArray(a.states) && a.states.length ? ` (${a.states.join(", ")})` : "";
+  const held = Array.isArray(a.holding) && a.holding.length ? ` ⟨${a.holding.join(", ")}⟩` : "";
   if (o.type === "block") {
     const s = Math.max(12, 0.07 * k);
     g.append(sv("rect", { x: X(x) - s / 2, y: Y(y) - s / 2, width: s, height: s, rx: 3,
@@ -332,13 +342,13 @@ function drawThing(g, o, X, Y, k) {
   if (o.type === "robot") {
     const r = 11;
     g.append(sv("circle", { cx: X(x), cy: Y(y), r, fill: "#2f6fe4", "data-id": o.id }));
-    g.append(sv("text", { x: X(x) - r, y: Y(y) - r - 4 }, o.id)); // above: places label right
+    g.append(sv("text", { x: X(x) - r, y: Y(y) - r - 4 }, o.id + held)); // above: places right
     return;
   }
   const bell = o.type === "bell";
   g.append(sv("circle", { cx: X(x), cy: Y(y), r: bell ? 8 : 5, fill: bell ? "#e6b800" : "#6b7280",
     stroke: "#fff", "data-id": o.id }));
-  g.append(sv("text", { x: X(x) + 9, y: Y(y) + 4 }, o.id));
+  g.append(sv("text", { x: X(x) + 9, y: Y(y) + 4 }, o.id + states));
 }
 
 function drawGripper(g, o, X, Y) {

@@ -1,0 +1,16 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: place_behind
+methods:
+- label: place_behind
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put near.
+  learned: false
+  steps:
+  - put_near(?x, ?y)

@@ -1,0 +1,16 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: take_off_of
+methods:
+- label: take_off_of
+  params:
+  - name: x
+    type: portable
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: Pick a thing up (from where it is).
+  learned: false
+  steps:
+  - pick_up(?x)
