@@ -14,7 +14,7 @@ on(x, y), in(x, y)  ``(On x y)``/``(In x y)``, also of a part of y (a pot on a b
                     the stove); a part is on its owner (the burners on the stove);
                     ``in(water, kettle)`` when the kettle holds water, ``in(water, sink)`` for
                     what supplies it; "in" a support the rules only put things on (the sink) is on
-                    it; everything is in the room (``room``: "the sink in the kitchen")
+                    it; every object is in the room (``room``, named by the kind of home)
 filled_with(x, c)   ``(state x C)`` for a content C (``states.yaml``)
 hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the owner about x
                     (the fridge is open when one of its doors is; a burner is on when the
@@ -40,7 +40,7 @@ from lingua_bt.domains.household.world import GRASPABLE, PLACEABLE_IN, PLACEABLE
 
 Fact = tuple[str, ...]
 FLAG_RELATIONS = tuple(sorted({f.relation for f in state_names().flags.values()}))
-ROOM = "room"  # the home itself: everything is in it ("the sink in the kitchen")
+ROOM = "room"  # the home itself, which holds every object of it
 # What people call the flags: "when the water is boiling" asks whether it is hot.
 SYNONYMS = {
     "boiling": "hot",
@@ -179,7 +179,7 @@ class Relations:
         if predicate in ("on", "in") and b is not None:
             if b == ROOM:
                 return a in w.objects
-            if a in self.contents and predicate == "in":  # the water in the pot, from the tap
+            if a in self.contents and predicate == "in":  # held by a vessel, or supplied by a tap
                 return ("state", b, self.contents[a]) in w.facts or b in self.sources(a)
             if predicate == "on" and self.is_part(a) and self.owner(a) == b:
                 return True  # the burners on the stove, the button on the microwave
