@@ -34,10 +34,12 @@ from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.bench import household_report as report
 from lingua_bt.bench.household_goals import objectives, reached
+from lingua_bt.bench.household_planning import compare
 from lingua_bt.bench.veil import load_corpus
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.session import Line, Session
 from lingua_bt.domains.household import Household
+from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import default_data_dir
 from lingua_bt.errors import UsageError
 from lingua_bt.language.parser import ParseContext
@@ -223,6 +225,7 @@ def run_interaction(task: tuple[Interaction, str]) -> InteractionResult:
     domain = Household(env=interaction.environment, data=Path(data))
     at_start = reached(domain, interaction.objective)
     session = Session(domain)
+    session.runtime.hooks["planner"] = HybridPlanner()  # Fast Downward for big problems
     player = Player(session, domain)
     results = [player.play(interaction.sample_id, i, t, v) for i, t, v in interaction.sentences]
     return InteractionResult(
@@ -342,9 +345,10 @@ def run(
         results = [run_interaction(t) for t in tasks]
     replays = replay(data)
     wall = time.perf_counter() - started
+    planners = compare(data)
     out.mkdir(parents=True, exist_ok=True)
-    report.write(out, results, replays, wall, jobs)
-    report.show(console, results, replays, wall, jobs)
+    report.write(out, results, replays, wall, jobs, planners)
+    report.show(console, results, replays, wall, jobs, planners)
     return 0
 
 

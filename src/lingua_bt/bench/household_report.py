@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv
 import json
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -19,6 +20,7 @@ from lingua_bt.bench.veil_report import percentile
 
 if TYPE_CHECKING:
     from lingua_bt.bench.household import InteractionResult, ReplayResult, SentenceResult
+    from lingua_bt.bench.household_planning import Comparison
 
 TARGETS = {
     "executed_valid": 80.0,
@@ -120,6 +122,7 @@ def show(
     replays: list[ReplayResult],
     wall: float,
     jobs: int,
+    planners: Sequence[Comparison] = (),
 ) -> None:
     s = summary(results, replays, wall, jobs)
     nv = s["valid"]
@@ -188,10 +191,34 @@ def show(
         f"p99 ≤ {TARGETS['plan_p99_ms']:.0f} ms",
     )
     console.print(k)
+    if planners:
+        c = Table(title="Planners on objective-scale goals (from the home's initial state)")
+        for column in ("home", "goal", "methods", "relevant actions", "built-in", "Fast Downward"):
+            c.add_column(
+                column, justify="left" if column in ("home", "goal", "methods") else "right"
+            )
+        for row in planners:
+            fd = (
+                row.fd_status
+                if row.fd_status != "found"
+                else f"{row.fd_steps} steps, {row.fd_ms:.0f} ms"
+            )
+            mine = (
+                f"{row.builtin_steps} steps, {row.builtin_ms:.0f} ms"
+                if row.builtin_status == "found"
+                else f"{row.builtin_status}, {row.builtin_ms:.0f} ms"
+            )
+            c.add_row(row.environment, row.goal, row.methods, str(row.relevant), mine, fd)
+        console.print(c)
 
 
 def write(
-    out: Path, results: list[InteractionResult], replays: list[ReplayResult], wall: float, jobs: int
+    out: Path,
+    results: list[InteractionResult],
+    replays: list[ReplayResult],
+    wall: float,
+    jobs: int,
+    planners: Sequence[Comparison] = (),
 ) -> None:
     with (out / "household_sentences.csv").open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
@@ -267,6 +294,37 @@ def write(
         for reason, n in totals["reasons"]:
             w.writerow([f"reason: {reason}", n])
     save_chart(out / "household_outcomes.png", totals)
+    with (out / "household_planners.csv").open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(
+            [
+                "environment",
+                "goal",
+                "methods",
+                "relevant",
+                "builtin_status",
+                "builtin_steps",
+                "builtin_ms",
+                "fd_status",
+                "fd_steps",
+                "fd_ms",
+            ]
+        )
+        for cmp in planners:
+            w.writerow(
+                [
+                    cmp.environment,
+                    cmp.goal,
+                    cmp.methods,
+                    cmp.relevant,
+                    cmp.builtin_status,
+                    cmp.builtin_steps,
+                    f"{cmp.builtin_ms:.1f}",
+                    cmp.fd_status,
+                    cmp.fd_steps,
+                    f"{cmp.fd_ms:.1f}",
+                ]
+            )
 
 
 def save_chart(path: Path, s: dict[str, Any]) -> Path | None:
