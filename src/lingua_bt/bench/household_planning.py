@@ -49,6 +49,8 @@ class Comparison:
 def compare(data: Path) -> list[Comparison]:
     out = []
     for env, goals in GOALS.items():
+        if not (data / "environments" / f"{env}.xml").is_file():
+            continue
         domain = Household(env, data)
         registries = {
             "skills and methods": MethodRegistry(domain.primitives()),
