@@ -27,7 +27,6 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from pddl import parse_domain
 from pddl.logic.base import And, Not
 from pddl.logic.effects import Forall, When
 from pddl.logic.predicates import EqualTo, Predicate
@@ -110,6 +109,8 @@ def _effects(formula: object, variables: tuple[str, ...] = ()) -> list[Effect]:
 
 def compile_rules(text: str) -> dict[str, Rule]:
     """Repair, parse with ``pddl`` and compile; the fixes are applied after."""
+    from pddl import parse_domain  # builds its grammar: only when a home is loaded
+
     repaired, _ = repaired_text(text)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "domain.pddl"
