@@ -21,9 +21,10 @@ from lingua_bt.planning.problem import Problem
 from lingua_bt.planning.search import Bounds, Planner, PlanResult, Search
 
 # Relevant ground actions above which Fast Downward is asked. The benchmark compares both planners
-# (``bench/household_planning.py``): up to some 400 relevant actions the built-in search answers in
-# milliseconds to two seconds, Fast Downward in about a second or two (a process per problem).
-THRESHOLD = 600
+# (``bench/household_planning.py``): up to some 450 relevant actions the built-in search answers in
+# milliseconds to two seconds, Fast Downward in one to two seconds (a process per problem, and
+# importing unified-planning first), so only far bigger problems go to it.
+THRESHOLD = 2000
 
 
 def available() -> bool:
