@@ -26,6 +26,7 @@ from rich.table import Table
 from lingua_bt.bench.veil import Sentence, load_corpus, run_one
 from lingua_bt.bench.veil_gold import FRESH, load_gold
 from lingua_bt.errors import UsageError
+from lingua_bt.language.parser import Parser
 
 GOLDEN = "corpus_golden.jsonl"
 GOLDEN_FRESH = "corpus_golden_heldout_fresh.DO-NOT-READ-WHILE-FIXING.jsonl"
@@ -35,8 +36,8 @@ Row = dict[str, object]
 Key = tuple[int, int]
 
 
-def golden_row(sentence: Sentence) -> Row:
-    result = run_one(sentence)
+def golden_row(sentence: Sentence, parser: Parser | None = None) -> Row:
+    result = run_one(sentence, parser)
     return {
         "sample_id": sentence.sample_id,
         "sentence_id": sentence.sentence_id,
@@ -47,8 +48,8 @@ def golden_row(sentence: Sentence) -> Row:
     }
 
 
-def current(corpus: list[Sentence]) -> list[Row]:
-    return [golden_row(s) for s in corpus]
+def current(corpus: list[Sentence], parser: Parser | None = None) -> list[Row]:
+    return [golden_row(s, parser) for s in corpus]
 
 
 def fresh_keys(gold_dir: Path) -> set[Key]:
@@ -173,15 +174,17 @@ def examples_table(d: Diff) -> Table:
     return table
 
 
-def diff(console: Console, data: Path, gold_dir: Path) -> int:
-    """Print what changed against the golden files; 0 if nothing did, 1 if something did."""
+def diff(console: Console, data: Path, gold_dir: Path, parser: Parser | None = None) -> int:
+    """Print what changed against the golden files; 0 if nothing did, 1 if something did.
+
+    With ``parser`` (``--set``), the diff shows what a changed setting does to every sentence."""
     if not (gold_dir / GOLDEN).is_file():
         raise UsageError(
             f"No corpus golden at {gold_dir / GOLDEN}; write it with "
             "`lingua bench veil --golden-update`."
         )
     corpus = load_corpus(data)
-    rest, held_out = _split(current(corpus), fresh_keys(gold_dir))
+    rest, held_out = _split(current(corpus, parser), fresh_keys(gold_dir))
     main = compare(read(gold_dir / GOLDEN), rest)
     fresh = compare(read(gold_dir / GOLDEN_FRESH), held_out)
     console.print(counts_table(f"Corpus golden diff ({GOLDEN})", main))

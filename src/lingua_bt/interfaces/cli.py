@@ -12,12 +12,16 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 
 from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
 from lingua_bt.interfaces.transcript import print_line
+
+if TYPE_CHECKING:
+    from lingua_bt.language.parser import Parser
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 
@@ -33,6 +37,29 @@ ENV_HELP = (
 )
 
 
+def settings(cmd: argparse.ArgumentParser) -> None:
+    """``--set``: change a parser setting for this run (language/data/costs.yaml and
+    closed_class.yaml list them)."""
+    cmd.add_argument(
+        "--set",
+        metavar="NAME=VALUE",
+        action="append",
+        default=[],
+        help="change a parser setting for this run, e.g. costs.fragment_penalty=0 "
+        "(repeatable; the names are in lingua_bt/language/data/costs.yaml)",
+    )
+
+
+def language_parser(overrides: Sequence[str]) -> Parser | None:
+    """A parser with the ``--set`` overrides (None: the default parser)."""
+    if not overrides:
+        return None
+    from lingua_bt.language.config import load_config
+    from lingua_bt.language.parser import Parser
+
+    return Parser(config=load_config(overrides))
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="lingua", description="Teach a robot new tasks in plain English.")
     p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
@@ -41,6 +68,7 @@ def build_parser() -> argparse.ArgumentParser:
     parse = sub.add_parser("parse", help="parse an instruction and print its tree")
     parse.add_argument("text", nargs="*", help="the instruction")
     parse.add_argument("--json", action="store_true", help="print the frame as JSON")
+    settings(parse)
     parse.add_argument(
         "--jsonl",
         metavar="FILE",
@@ -66,6 +94,11 @@ def build_parser() -> argparse.ArgumentParser:
     robot(run)
     run.add_argument("script", help="script file (one turn per line)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
+    run.add_argument(
+        "--btlog",
+        metavar="FILE",
+        help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
+    )
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
     demo.add_argument(
         "--methods",
@@ -145,9 +178,11 @@ def build_parser() -> argparse.ArgumentParser:
         default="bench-results",
         help="where to write the CSV, JSONL and chart (default ./bench-results)",
     )
-    from lingua_bt.interfaces import methods_cli
+    settings(veil)
+    from lingua_bt.interfaces import interop_cli, methods_cli
 
     methods_cli.add_parser(sub)
+    interop_cli.add_parsers(sub)
     return p
 
 
@@ -168,14 +203,16 @@ def main(argv: Sequence[str] | None = None) -> int:
 def cmd_parse(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.pipeline import parse_json
 
+    parser = language_parser(args.set)
     if args.jsonl:
         source = sys.stdin if args.jsonl == "-" else _open(args.jsonl)
         for line in source:
-            print(json.dumps(parse_json(line.rstrip("\n")), ensure_ascii=False), flush=False)
+            out = parse_json(line.rstrip("\n"), parser=parser)
+            print(json.dumps(out, ensure_ascii=False), flush=False)
         return EXIT_OK
     if not args.text:
         raise UsageError('lingua parse: give an instruction, e.g. lingua parse "pick up the block"')
-    out = parse_json(" ".join(args.text))
+    out = parse_json(" ".join(args.text), parser=parser)
     if args.json:
         print(json.dumps(out, ensure_ascii=False))
     elif out["ok"]:
@@ -205,13 +242,54 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
 
     script = _open(args.script)
+    if args.btlog:
+        return _run_with_btlog(args, console, list(read_script(script)))
     session = _session(args)
     for line in run_script(session, read_script(script), args.max_ticks):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
+    _state_json(args, session)
+    return EXIT_OK
+
+
+def _state_json(args: argparse.Namespace, session) -> None:  # type: ignore[no-untyped-def]
     if args.state_json:
         Path(args.state_json).write_text(json.dumps(session.domain.state(), indent=1) + "\n")
+
+
+def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> int:  # type: ignore[type-arg]
+    """The script as usual, then again on BehaviorTree.CPP with each job logged for Groot2."""
+    from lingua_bt.domains import make_domain
+    from lingua_bt.interop import engine
+
+    if not engine.available():
+        raise UsageError(
+            "lingua run --btlog needs BehaviorTree.CPP: pip install 'lingua-bt[btcpp]'"
+        )
+    from lingua_bt.interop.replay import RecordingSession, differences, learned, play_btcpp, record
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
+
+    methods = Path(args.methods) if args.methods else default_methods_dir()
+    session = RecordingSession(make_domain(args.domain), MethodStore(methods))
+    start = learned(session)
+    for line in record(session, turns, args.max_ticks):
+        print_line(console, line)
+        if args.show_tree and line.speaker == "H":
+            console.print(session.tree_text(), markup=False)
+    _state_json(args, session)
+    run = play_btcpp(args.domain, start, turns, session.exported, args.max_ticks, Path(args.btlog))
+    logs = ", ".join(map(str, run.btlogs)) or "no file: nothing ran"
+    console.print(
+        f"BT.CPP replay: {run.loaded} job(s) ticked {run.ticks} times; {logs}.", markup=False
+    )
+    for why in session.unexported:
+        console.print(f"Not replayed: {why}", markup=False)
+    diff = differences(session.domain.state(), run.state)
+    verdict = (
+        "the same world as lingua" if not diff else "a different world: " + "; ".join(diff[:3])
+    )
+    console.print(f"It ended in {verdict}.", markup=False, highlight=False)
     return EXIT_OK
 
 
@@ -295,18 +373,26 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
 
         data = Path(args.data) if args.data else None
         gold = Path(args.gold) if args.gold else None
+        parser = language_parser(args.set)
         if args.golden_diff or args.golden_update:
             from lingua_bt.bench import veil_golden
 
             if args.limit:
                 raise UsageError("--limit does not apply to the golden: it covers every sentence.")
+            if args.golden_update and args.set:
+                raise UsageError(
+                    "--set does not apply to --golden-update: the golden is written "
+                    "with the packaged settings."
+                )
             gold = gold or veil.default_gold_dir()
             veil.check_gold_dir(gold)
             data = data or veil.default_data_dir()
             if args.golden_update:
                 return veil_golden.update(console, data, gold)
-            return veil_golden.diff(console, data, gold)
-        return veil.run(console, data, Path(args.out), args.limit, args.seed, gold)
+            return veil_golden.diff(console, data, gold, parser)
+        return veil.run(
+            console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
+        )
     if args.bench_command == "household":
         from lingua_bt.bench import household
 
@@ -317,6 +403,18 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
+def cmd_export(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import interop_cli
+
+    return interop_cli.run_export(args, console)
+
+
+def cmd_import(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import interop_cli
+
+    return interop_cli.run_import(args, console)
+
+
 def cmd_methods(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interfaces import methods_cli
 
@@ -325,6 +423,8 @@ def cmd_methods(args: argparse.Namespace, console: Console) -> int:
 
 COMMANDS = {
     "methods": cmd_methods,
+    "export": cmd_export,
+    "import": cmd_import,
     "bench": cmd_bench,
     "parse": cmd_parse,
     "run": cmd_run,

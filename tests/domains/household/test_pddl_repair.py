@@ -1,11 +1,12 @@
-"""The syntactic repairs that let the ``pddl`` library read domainKnowledge.pddl (never edited)."""
+"""The syntactic repairs that let a strict reader (unified-planning's) read domainKnowledge.pddl,
+which is never edited."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-from pddl import parse_domain
+from unified_planning.io import PDDLReader
 
 from lingua_bt.domains.household.pddl_repair import (
     constants,
@@ -21,7 +22,7 @@ from lingua_bt.domains.household.pddl_repair import (
 def _parse(text: str, tmp_path: Path):  # type: ignore[no-untyped-def]
     path = tmp_path / "d.pddl"
     path.write_text(text)
-    return parse_domain(path)
+    return PDDLReader().parse_problem(str(path))
 
 
 def test_the_file_as_written_is_refused_by_a_strict_parser(data: Path, tmp_path: Path) -> None:

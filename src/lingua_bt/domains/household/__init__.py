@@ -6,7 +6,7 @@ presents them as a domain like the others. The modules, in the order data flows:
 
 * ``scene`` reads the XML files, ``naming`` turns object names into classes, types and parts,
   ``states`` and ``vocabulary`` say what the state names and class names mean;
-* ``pddl_repair`` and ``rules`` make the PDDL readable by the ``pddl`` library and executable;
+* ``pddl_repair`` and ``rules`` make the PDDL readable by unified-planning's reader and executable;
 * ``world`` is the simulated home (facts, controller instructions, nearness, time);
 * ``relations`` shows the world to the knowledge base; ``skills`` are the primitives,
   ``actions`` carry them out tick by tick; ``domain`` puts it all together.

@@ -36,7 +36,7 @@ from lingua_bt.domains.household.states import state_names
 from lingua_bt.domains.household.vocabulary import vocabulary
 from lingua_bt.domains.household.world import World, WorldObject
 from lingua_bt.execution.clock import Clock
-from lingua_bt.language.lexicon import default_lexicon
+from lingua_bt.language.lexicon.wordnet import default_lexicon
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.store import read_file
 from lingua_bt.world.grounding import noun_matches

@@ -5,7 +5,7 @@ an environment file; the rest of the data (``Objects.xml``, ``domainKnowledge.pd
 the folder given, else from the environment file's ``..`` folder, else from ``$LINGUA_VEIL500``,
 else ``../shared/data/veil500`` (from the working directory, then beside the repository). The
 compiled rules are cached per file (bounded), so a session or a benchmark worker parses the PDDL
-once (the ``pddl`` parser takes about half a second) and loading an environment takes
+once (unified-planning's reader takes a second or more) and loading an environment takes
 milliseconds.
 """
 

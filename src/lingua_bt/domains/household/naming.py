@@ -24,7 +24,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
 
-from lingua_bt.language.lexicon import default_lexicon
+from lingua_bt.language.lexicon.wordnet import default_lexicon
 
 _INDEX = re.compile(r"_(\d+)$")
 _CAMEL = re.compile(r"[A-Z]?[a-z]+|[A-Z]+(?![a-z])|\d+")

@@ -1,7 +1,7 @@
 """The simulator's rules: the repaired PDDL actions, compiled for execution, with their fixes.
 
-``load_rules(path)`` repairs the file's text (``pddl_repair``), parses it with the ``pddl``
-library, and compiles every action into a ``Rule``: parameters, a precondition (a conjunction of
+``load_rules(path)`` repairs the file's text (``pddl_repair``), reads it with unified-planning's
+PDDL reader, and compiles every action into a ``Rule``: parameters, a precondition (a conjunction of
 literals) and flat effects, each ``(forall variables, conditions, literal)`` — the conditional and
 universal effects of the PDDL, every condition read in the state before the action. Then the
 semantic defects found by simulating the corpus's own demonstrations are fixed (``FIXES``, each
@@ -26,12 +26,9 @@ import tempfile
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
-from pddl.logic.base import And, Not
-from pddl.logic.effects import Forall, When
-from pddl.logic.predicates import EqualTo, Predicate
-
-from lingua_bt.domains.household.pddl_repair import repaired_text
+from lingua_bt.domains.household.pddl_repair import read_domain, repaired_text
 from lingua_bt.domains.household.states import state_names
 from lingua_bt.errors import UsageError
 
@@ -74,66 +71,75 @@ class Rule:
         return f"{self.name}({', '.join(self.parameters)})"
 
 
-# --- from the pddl library's formulas -------------------------------------------------------------
-def _term(t: object) -> str:
-    name = str(getattr(t, "name", t))
-    return f"?{name}" if type(t).__name__ == "Variable" else name
+# --- from unified-planning's model ----------------------------------------------------------------
+def _term(node: Any) -> str:
+    if node.is_parameter_exp():
+        return f"?{node.parameter().name}"
+    if node.is_variable_exp():
+        return f"?{node.variable().name}"
+    if node.is_object_exp():
+        return str(node.object().name)
+    raise UsageError(f"domainKnowledge.pddl: a term I can't read: {node}")
 
 
-def _literals(formula: object) -> list[Literal]:
-    if isinstance(formula, And):
-        return [lit for op in formula.operands for lit in _literals(op)]
-    if isinstance(formula, Not):
-        return [lit.negate() for lit in _literals(formula.argument)]
-    if isinstance(formula, EqualTo):
-        return [Literal("=", (_term(formula.left), _term(formula.right)))]
-    if isinstance(formula, Predicate):
-        return [Literal(str(formula.name), tuple(_term(t) for t in formula.terms))]
-    raise UsageError(f"domainKnowledge.pddl: a condition I can't read: {formula}")
+def _literals(node: Any, names: dict[str, str]) -> list[Literal]:
+    """A condition as literals; predicate names as the file writes them (``names``: the reader
+    lower-cases them)."""
+    if node.is_true():
+        return []
+    if node.is_and():
+        return [lit for arg in node.args for lit in _literals(arg, names)]
+    if node.is_not():
+        return [lit.negate() for lit in _literals(node.arg(0), names)]
+    if node.is_equals():
+        return [Literal("=", (_term(node.arg(0)), _term(node.arg(1))))]
+    if node.is_fluent_exp():
+        name = names.get(str(node.fluent().name), str(node.fluent().name))
+        terms = tuple(_term(a) for a in node.args)
+        if name == "state" and len(terms) == 2 and not terms[1].startswith("?"):
+            terms = (terms[0], state_names().canonical(terms[1]))  # Water, not water
+        return [Literal(name, terms)]
+    raise UsageError(f"domainKnowledge.pddl: a condition I can't read: {node}")
 
 
-def _effects(formula: object, variables: tuple[str, ...] = ()) -> list[Effect]:
-    if isinstance(formula, And):
-        return [e for op in formula.operands for e in _effects(op, variables)]
-    if isinstance(formula, Forall):
-        bound = tuple(sorted(f"?{v.name}" for v in formula.variables))
-        return _effects(formula.effect, (*variables, *bound))
-    if isinstance(formula, When):
-        conditions = tuple(_literals(formula.condition))
-        return [
-            Effect(e.variables, conditions + e.conditions, e.literal)
-            for e in _effects(formula.effect, variables)
-        ]
-    return [Effect(variables, (), lit) for lit in _literals(formula)]
+def _effect(effect: Any, names: dict[str, str]) -> Effect:
+    (literal,) = _literals(effect.fluent, names)
+    if effect.value.is_false():
+        literal = literal.negate()
+    variables = tuple(sorted(f"?{v.name}" for v in getattr(effect, "forall", ()) or ()))
+    return Effect(variables, tuple(_literals(effect.condition, names)), literal)
 
 
 def compile_rules(text: str) -> dict[str, Rule]:
-    """Repair, parse with ``pddl`` and compile; the fixes are applied after."""
-    from pddl import parse_domain  # builds its grammar: only when a home is loaded
+    """Repair, read with unified-planning's PDDL reader and compile; the fixes are applied after."""
+    from unified_planning.io import PDDLReader  # a large library: only when a home is loaded
 
     repaired, _ = repaired_text(text)
+    predicates, raw = read_domain(repaired)
+    names = {str(p[0]).lower(): str(p[0]) for p in predicates if isinstance(p, list) and p}
+    written = {a.name.lower(): a.name for a in raw}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "domain.pddl"
         path.write_text(repaired, encoding="utf-8")
         try:
-            domain = parse_domain(path)
-        except Exception as err:  # the library raises several kinds; all mean "bad file"
+            model = PDDLReader().parse_problem(str(path))
+        except Exception as err:  # the reader raises several kinds; all mean "bad file"
             first = str(err).strip().splitlines()[:1]
-            raise UsageError(f"domainKnowledge.pddl can't be parsed: {first}") from None
+            raise UsageError(f"domainKnowledge.pddl can't be read: {first}") from None
     rules = {}
-    for action in domain.actions:
-        name = str(action.name)
+    for action in model.actions:
+        name = written.get(str(action.name), str(action.name))
         rules[name] = Rule(
             name,
             tuple(f"?{p.name}" for p in action.parameters),
-            tuple(_literals(action.precondition)) if action.precondition is not None else (),
-            tuple(_effects(action.effect)) if action.effect is not None else (),
+            tuple(lit for pre in action.preconditions for lit in _literals(pre, names)),
+            tuple(_effect(e, names) for e in action.effects),
         )
     for fix in FIXES:
-        for name, rule in list(rules.items()):
+        for key, rule in list(rules.items()):
             fixed = fix.apply(rule)
             if fixed != rule:
-                rules[name] = replace(fixed, fixed=(*rule.fixed, fix.name))
+                rules[key] = replace(fixed, fixed=(*rule.fixed, fix.name))
     return rules
 
 
@@ -174,7 +180,7 @@ def _is_state_name(term: str) -> bool:
 def _reversed_state(rule: Rule) -> Rule:
     def fix(lit: Literal) -> Literal:
         if lit.predicate == "state" and _is_state_name(lit.terms[0]) and lit.terms[1][:1] == "?":
-            return replace(lit, terms=(lit.terms[1], lit.terms[0]))
+            return replace(lit, terms=(lit.terms[1], state_names().canonical(lit.terms[0])))
         return lit
 
     return _map_literals(rule, fix)
@@ -185,7 +191,11 @@ def _microwave_contents(rule: Rule) -> Rule:
         return rule
 
     def fix(lit: Literal) -> Literal:
-        if lit.predicate == "In" and lit.terms[0] == "Microwave" and lit.terms[1][:1] == "?":
+        if (
+            lit.predicate == "In"
+            and lit.terms[0].lower() == "microwave"
+            and lit.terms[1][:1] == "?"
+        ):
             return replace(lit, terms=(lit.terms[1], lit.terms[0]))
         return lit
 
@@ -210,12 +220,13 @@ def _squeeze_vanilla(rule: Rule) -> Rule:
 
 def _renamed(old_to_new: dict[str, str]) -> Callable[[Rule], Rule]:
     def apply(rule: Rule) -> Rule:
+        lower = {k.lower(): v for k, v in old_to_new.items()}  # the reader lower-cases names
+
         def fix(lit: Literal) -> Literal:
             if lit.predicate == "state":  # a state name (Stove's StoveFire1) is not an object
-                return replace(
-                    lit, terms=(old_to_new.get(lit.terms[0], lit.terms[0]), *lit.terms[1:])
-                )
-            return replace(lit, terms=tuple(old_to_new.get(t, t) for t in lit.terms))
+                first = lower.get(lit.terms[0].lower(), lit.terms[0])
+                return replace(lit, terms=(first, *lit.terms[1:]))
+            return replace(lit, terms=tuple(lower.get(t.lower(), t) for t in lit.terms))
 
         return _map_literals(rule, fix)
 

@@ -1,7 +1,8 @@
 """Drafts: the mutable, span-carrying intermediate meaning between the parse tree and frames.
 
-The Transformer (semantics.py) builds them bottom-up; ``build.py`` reads them in sentence order to
-attach prepositional phrases and resolve pronouns, then emits frozen frames. Spans are token indices
+The Transformer (``transformer.py``) builds them bottom-up; ``interpretation/builder.py`` reads
+them in sentence order to attach prepositional phrases and resolve pronouns, then emits frozen
+frames. Spans are token indices
 ``[start, end)`` into the utterance.
 """
 
@@ -146,8 +147,3 @@ class StatementD:
     name: str
     subject: NP | NPList
     obj: NP | NPList
-
-
-def span_of(x: Any) -> tuple[int, int]:
-    """The token span of a draft, where it has one."""
-    return (getattr(x, "start", 0), getattr(x, "end", 0))
