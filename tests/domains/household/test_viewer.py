@@ -10,9 +10,9 @@ def test_the_room_is_drawn_on_the_ground_plane(kitchen: Household) -> None:
     world = world_json(kitchen)
     assert world["axes"] == [0, 2] and world["domain"] == "household"
     objects = {o["id"]: o for o in world["objects"]}
-    assert objects["water"]["position"] is None  # a content has no place
-    assert objects["sinkknob"]["position"] is None  # nor has a knob
-    assert objects["robot"]["position"] is not None
+    assert objects["water"]["attributes"]["placed"] is False  # a content has no place
+    assert objects["sinkknob"]["attributes"]["placed"] is False  # nor has a knob
+    assert "placed" not in objects["robot"]["attributes"]
     assert "sink" in world["regions"] and "mug_1" not in world["regions"]
     (x0, z0), (x1, z1) = world["bounds"]
     assert x0 < objects["mug_1"]["position"][0] < x1 and z0 < objects["mug_1"]["position"][2] < z1

@@ -230,7 +230,7 @@ class Household(Domain):
                 d["name"] = o.name
                 d["attributes"]["states"] = self.relations.states_of(thing.id)
             if thing.id != ROBOT and (o is None or o.position is None):
-                d["position"] = None  # a content, a knob, the room: no place of its own
+                d["attributes"]["placed"] = False  # a content, a knob, the room: not drawn
             objects.append(d)
         relations = sorted({tuple(f) for f in self.relations.facts()})
         return {

@@ -1,4 +1,4 @@
-"""``domainKnowledge.pddl``, repaired in memory so that a strict reader (unified-planning's) reads it.
+"""``domainKnowledge.pddl``, repaired in memory so that a strict PDDL reader can read it.
 
 The file is never edited; these syntactic repairs are made to its text at load time, each one
 tested (``tests/domains/household/test_pddl_repair.py``):

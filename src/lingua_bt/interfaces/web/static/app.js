@@ -278,10 +278,10 @@ function drawWorld(w) {
   const parts = new Set(w.relations.filter((r) => r[0] === "of" && r[2] === "robot")
     .map((r) => r[1]));
   // and "here" (a spot that is wherever the robot is) is the robot's own position
-  // things with no place of their own (a content, a knob) are not drawn; the robot is, unless
+  // things with no place of their own ("placed": false: a content, a knob) are not drawn;
   // it is an arm whose gripper is drawn instead
   const armed = w.objects.some((o) => o.type === "gripper");
-  const drawn = w.objects.filter((o) => Array.isArray(o.position) &&
+  const drawn = w.objects.filter((o) => (o.attributes || {}).placed !== false &&
     (o.type === "gripper" || !parts.has(o.id)) && o.type !== "spot" &&
     (!(o.id in regions) && (o.type !== "robot" || !armed) || !Object.keys(regions).length));
   for (const o of drawn) { xs.push(o.position[ax]); ys.push(o.position[ay]); }
