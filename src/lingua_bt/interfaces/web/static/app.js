@@ -278,8 +278,8 @@ function drawWorld(w) {
   const parts = new Set(w.relations.filter((r) => r[0] === "of" && r[2] === "robot")
     .map((r) => r[1]));
   // and "here" (a spot that is wherever the robot is) is the robot's own position
-  // things with no place of their own ("placed": false: a content, a knob) are not drawn;
-  // it is an arm whose gripper is drawn instead
+  // things with no place of their own ("placed": false: a content, a knob) are not drawn; the
+  // robot is, unless it is an arm whose gripper is drawn instead
   const armed = w.objects.some((o) => o.type === "gripper");
   const drawn = w.objects.filter((o) => (o.attributes || {}).placed !== false &&
     (o.type === "gripper" || !parts.has(o.id)) && o.type !== "spot" &&
