@@ -61,6 +61,13 @@ def ambiguous_plain(noun: str, n: int, wanted: int = 1) -> str:
     return f"I can see {count(n, noun)} and can't tell them apart; I need {wanted}."
 
 
+def none_left(noun: str, used: int) -> str:
+    """A repeat has used every thing its indefinite description could mean."""
+    if used == 1:
+        return f"I've already used the only {noun}, and there is no other."
+    return f"I've already used all {count(used, noun)}, and there is no other."
+
+
 def too_few(noun: str, found: int, wanted: int) -> str:
     return f"I can only see {count(found, noun)}, not {wanted}."
 
@@ -75,11 +82,92 @@ def how_do_i(words: str) -> str:
 
 
 def task_failed(words: str, why: str) -> str:
+    """ "I couldn't put the blue block in the box: I can't see a blue block." """
+    if why[:2] not in ("I ", "I'") and why[:1].isupper():
+        why = why[:1].lower() + why[1:]  # one sentence: the reason follows the colon
     return f"I couldn't {words}: {why}"
 
 
-def done(words: str) -> str:
-    return f"Done: {words}."
+def could_not_do() -> str:
+    return "I couldn't do that."
+
+
+_TIMES = {1: "once", 2: "twice"}
+
+
+def done(facts: str, runs: int | None = None, already: bool = False) -> str:
+    """ "Done: the red block is in the bin." / "Done (three times): ..."."""
+    if runs is not None and runs > 1:
+        return f"Done ({_TIMES.get(runs) or count(runs, 'time')}): {facts}."
+    return f"Done: {facts}."
+
+
+Fact = tuple[str, str, str]  # subject, verb, the rest: ("the bell", "has", "rung")
+
+
+def fact(
+    predicate: str,
+    subjects: Sequence[tuple[str, int]],
+    others: Sequence[str],
+    negated: bool = False,
+    already: bool = False,
+) -> Fact:
+    """A fact that now holds, its subjects grouped: "the red block is in the bin", "three red
+    blocks are in the bin", "the bell has rung", "I am at the kitchen"."""
+    many = len(subjects) > 1 or any(n > 1 for _, n in subjects)
+    names = [("I" if s == "robot" else _the(s)) if n == 1 else count(n, s) for s, n in subjects]
+    subject = _and_list(names)
+    adverb = " already" if already else ""
+    nt = " not" if negated else ""
+    if predicate == "rung":
+        return subject, f"{'have' if many else 'has'}{adverb}{nt}", "rung"
+    be = "am" if subject == "I" else ("are" if many else _be(subject))
+    words = " ".join([predicate.replace("_", " "), *(_the(o) for o in others)])
+    return subject, f"{be}{adverb}{nt}", words
+
+
+def facts(parts: Sequence[Fact]) -> str:
+    """Facts as one clause, those about the same subject joined: "the gripper is open and
+    empty", "the red block is in the bin and the brakes are locked"."""
+    merged: dict[tuple[str, str], list[str]] = {}
+    for subject, verb, rest in parts:
+        merged.setdefault((subject, verb), []).append(rest)
+    return _and_list([f"{s} {v} {_and_list(rests)}" for (s, v), rests in merged.items()])
+
+
+def gave_up(activity: str, ticks: int, still: str) -> str:
+    """The tick budget of one instruction ran out: "I stopped ringing the bell after 2000 ticks:
+    you asked me to keep going."."""
+    return f"I stopped {activity} after {ticks} ticks: {still}."
+
+
+def time_not_up() -> str:
+    return "the time you gave me was not up yet"
+
+
+def asked_to_repeat(times: int | None, runs: int) -> str:
+    if times is None:
+        return "you asked me to keep going until you tell me to stop"
+    return f"I had done it {count(runs, 'time')} of {times}"
+
+
+def still_waiting(condition: str, until: bool) -> str:
+    if until:
+        return f"I was still waiting until {condition}"
+    return f"it was still the case that {condition}"
+
+
+def still_working() -> str:
+    return "it was taking longer than I may spend on one instruction"
+
+
+def not_a_condition(words: str) -> str:
+    return f"I understood that, but '{words}' is not something I can test."
+
+
+def cannot_test(words: str) -> str:
+    """A condition nothing in this world can make true: "(until) you finish the cake"."""
+    return f"I have no way to tell when I {words}."
 
 
 def condition_unmet(condition: str) -> str:

@@ -68,7 +68,7 @@ def test_answers_narrow_step_by_step(example_session: Session) -> None:
 
 def test_nothing_to_ground_fails_cleanly_without_a_question(example_session: Session) -> None:
     said = talk(example_session, "pick up the ball")
-    assert said == ["I can't see a ball."]
+    assert said == ["I couldn't pick up the ball: I can't see a ball."]
     assert example_session.root.children == [] and example_session.state == "normal"
 
 
@@ -84,5 +84,9 @@ def test_a_new_instruction_replaces_the_question(example_session: Session) -> No
     talk(example_session, *TWO)
     talk(example_session, "pick up the block")
     said = talk(example_session, "pick up the blue block")
-    assert said[0] == "OK, I won't pick up the block."
+    # the new instruction runs first (it pre-empts the older job), then the question is dropped
+    assert said == [
+        "Done: the gripper is holding the blue block.",
+        "OK, I won't pick up the block.",
+    ]
     assert held(example_session) == "block_2"

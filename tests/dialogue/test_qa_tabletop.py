@@ -35,7 +35,7 @@ def test_do_not_touch_forbids_every_task_on_that_block(example_session: Session)
     )
     assert said == ["OK, I won't touch the red block."]
     said = talk(session, "pick up the red block")
-    assert said == ["You told me not to touch the red block."]
+    assert said == ["I couldn't pick up the red block: you told me not to touch the red block."]
     assert not session.domain.kb.holds("holding", "gripper", "block_1")
     talk(session, "put the blue block in the box")
     assert session.domain.kb.holds("in", "block_2", "box")

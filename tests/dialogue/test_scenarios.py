@@ -71,7 +71,9 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
         if line.speaker == "R"
     ]
     assert said == [
-        "I need to get to the red block and hold the red block first: I'll pick up the red block."
+        "Done: the gripper is at the blue block and holding the blue block.",
+        "I need to get to the red block and hold the red block first: I'll pick up the red block.",
+        "Done: the red block is in the box.",
     ]
     relations = planner.domain.state()["relations"]
     assert ["in", "block_1", "box"] in relations and ["in", "block_2", "box"] not in relations
@@ -144,7 +146,7 @@ def test_patrol_dialogue_with_the_lesson_step_given_as_a_frame(tmp_path: Path) -
         "patrol",
     ]
     list(run_script(session, read_script(turns)))
-    assert session.said_since(0) == ["How do I patrol?"]
+    assert session.said_since(0) == ["Done: I am at the kitchen.", "How do I patrol?"]
     session.respond(f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge")))))
     list(run_script(session, read_script(["try", "yes", "patrol for 30 minutes"])))
     state = session.domain.state()

@@ -15,19 +15,17 @@ from lingua_bt.interfaces.cli import main
 SCRIPTS = Path(__file__).parents[2] / "src" / "lingua_bt" / "examples" / "bell" / "scripts"
 
 PLAN = "I need to get to the bell first: I'll unlock the brakes, then drive to the bell."
+DONE = "Done: the bell has rung."
+COULD_NOT = "I couldn't ring the bell: I can't find a way to get to the bell: "
 EXPECTED = {  # script: (rings, robot ends at the bell, what the robot said)
-    "ring.txt": (1, True, [PLAN]),
-    "ring_unlocked.txt": (1, True, ["I need to get to the bell first: I'll drive to the bell."]),
-    "ring_unreachable.txt": (
-        0,
-        False,
-        ["I can't find a way to get to the bell: the bell is not reachable."],
+    "ring.txt": (1, True, [PLAN, DONE]),
+    "ring_unlocked.txt": (
+        1,
+        True,
+        ["I need to get to the bell first: I'll drive to the bell.", DONE],
     ),
-    "ring_jammed.txt": (
-        0,
-        False,
-        [PLAN, "I can't find a way to get to the bell: the brakes won't unlock."],
-    ),
+    "ring_unreachable.txt": (0, False, [COULD_NOT + "the bell is not reachable."]),
+    "ring_jammed.txt": (0, False, [PLAN, COULD_NOT + "the brakes won't unlock."]),
 }
 
 

@@ -90,7 +90,8 @@ def test_open_your_gripper_end_to_end() -> None:
     gripper.attributes["open"] = False
     session.hear("open your gripper")
     session.run_until_idle(100)
-    assert session.said_since(0) == [] and gripper.attributes["open"] is True
+    assert session.said_since(0) == ["Done: the gripper is open and empty."]
+    assert gripper.attributes["open"] is True
     session.hear("close your bin")  # not the robot's: no such thing
     session.run_until_idle(100)
-    assert session.said_since(0) == ["I can't see a bin."]
+    assert session.said_since(2) == ["I couldn't close your bin: I can't see a bin."]

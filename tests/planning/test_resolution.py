@@ -98,6 +98,7 @@ def test_unreachable_bell_fails_cleanly() -> None:
     rows = trace(session, "ring the bell")
     assert len(rows) <= 3 and rows[-1]["pre"] in (Status.FAILURE, None)
     assert session.transcript[-1].text == (
+        "I couldn't ring the bell: "
         "I can't find a way to get to the bell: the bell is not reachable."
     )
     assert session.domain.kb["bell"].attributes["rings"] == 0 and session.root.idle
@@ -108,7 +109,7 @@ def test_failed_plan_step_says_why() -> None:
     session.domain.directive("@jam brakes")
     trace(session, "ring the bell")
     assert session.transcript[-1].text == (
-        "I can't find a way to get to the bell: the brakes won't unlock."
+        "I couldn't ring the bell: I can't find a way to get to the bell: the brakes won't unlock."
     )
     assert session.domain.kb["bell"].attributes["rings"] == 0
 

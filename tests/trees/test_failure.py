@@ -84,7 +84,9 @@ def test_put_in_whose_block_vanished_mid_way_says_why(example_session: Session) 
     start = len(session.transcript)
     session.domain.kb.remove("block_1")
     session.run_until_idle(500)
-    assert session.said_since(start) == ["The red block has gone: I can't see it any more."]
+    assert session.said_since(start) == [
+        "I couldn't put the block in the bin: the red block has gone: I can't see it any more."
+    ]
     assert not session.domain.kb["gripper"].attributes["moving"]
 
 
@@ -102,4 +104,6 @@ def test_a_failed_step_inside_a_learned_method_reaches_the_person(
     start = len(session.transcript)
     session.domain.kb.remove("block_1")
     session.run_until_idle(500)
-    assert session.said_since(start) == ["The red block has gone: I can't see it any more."]
+    assert session.said_since(start) == [
+        "I couldn't put the red block in the bin: the red block has gone: I can't see it any more."
+    ]

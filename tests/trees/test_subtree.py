@@ -30,8 +30,10 @@ def test_pick_up_then_put_in_sorts_a_block(rig) -> None:  # type: ignore[no-unty
     job = rig.root.children[0]
     first = job.children[0]
     assert first.method is not None and first.method.label == "pick_up"
-    # Expanded as Selector(Effects, Sequence(Preconditions, body)) with the bound parameter
-    assert "Effects(holding(gripper, block_1))" in [n.name for n in first.iterate()]
+    # Effects not yet true when the call starts: expanded as Sequence(Preconditions, body), with
+    # the bound parameter, and the bound effects kept to acknowledge the outcome
+    assert [str(c) for c in first.effects] == ["holding(gripper, block_1)"]
+    assert "Preconditions(empty(gripper))" in [n.name for n in first.iterate()]
     ticks = rig.run()
     assert ticks > 20
     assert rig.domain.kb.holds("in", "block_1", "bin")

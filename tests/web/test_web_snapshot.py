@@ -60,7 +60,7 @@ def test_running_path_follows_the_working_node(robot: ServedRobot) -> None:
         if not robot.session.busy:
             break
     assert paths > 10
-    assert {"root", "subtree", "sequence", "selector", "leaf"} <= kinds_seen
+    assert {"root", "subtree", "sequence", "leaf"} <= kinds_seen
     assert ["in", "block_1", "bin"] in robot.latest["world"]["relations"]
 
 

@@ -1,7 +1,11 @@
 """Dialogue scripts (``lingua run``): one turn per line, ``#`` comments, ``@`` directives.
 
-After each utterance the session ticks until it is idle or waiting for the person, bounded by
-``max_ticks``. Scripts run the same way from the CLI, the tests and the web viewer.
+After each line (an utterance or a directive) the session ticks until it is quiet: nothing runs,
+and every waiting trigger has looked at the world as it is now and not fired (so a block spawned
+by the last line is still put away), or the robot waits for the person. That is bounded by
+``max_ticks`` per line: work still going then is stopped, and the robot says so. ``quiet`` keeps
+the robot from acknowledging what went well ("Done: ..."); failures are always said. Scripts run
+the same way from the CLI, the tests and the web viewer.
 """
 
 from __future__ import annotations
@@ -31,17 +35,20 @@ def read_script(lines: Iterable[str]) -> Iterator[Turn]:
             yield Turn("say", text, number)
 
 
-def run_script(session: Session, turns: Iterable[Turn], max_ticks: int = 20_000) -> Iterator[Line]:
+def run_script(
+    session: Session, turns: Iterable[Turn], max_ticks: int = 20_000, quiet: bool = False
+) -> Iterator[Line]:
     """Play a script; yields each new transcript line as it happens."""
+    if quiet:
+        session.acknowledge = False
     seen = len(session.transcript)
     for turn in turns:
         if turn.kind == "directive":
             note = session.domain.directive(turn.text)
             if note:
                 session.transcript.append(Line("#", note))
-            session.run_until_idle(max_ticks)
         else:
             session.hear(turn.text)
-            session.run_until_idle(max_ticks)
+        session.run_turn(max_ticks)
         yield from session.transcript[seen:]
         seen = len(session.transcript)

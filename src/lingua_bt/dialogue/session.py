@@ -18,6 +18,11 @@ Turn state. The session routes each understood frame by what the dialogue is wai
 * anything else that is a program becomes a new job on the Lingua root.
 
 Waiting for the person counts as idle for ``run_until_idle``, so scripts move on to their next line.
+Idle means *quiet*: nothing ran on the last tick and every waiting trigger looked at the world as it
+is and did not fire (so a block that appears as a script's last line is still handled). Each job's
+outcome is acknowledged (``dialogue.outcomes``; ``acknowledge=False`` keeps successes quiet, never
+failures), and a job busy for more than ``max_job_ticks`` ticks in a row is stopped with a sentence
+saying so (``run_turn`` does the same for a script line that does not settle in its tick budget).
 The topic for pronouns is the innermost lesson's argument while a lesson listens, else the object of
 the last instruction (or the thing a "which one?" question settled on).
 """
@@ -34,7 +39,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain
+from lingua_bt.dialogue import explain, outcomes
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import topic_of
 from lingua_bt.domains.base import Domain
@@ -44,8 +49,8 @@ from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
 from lingua_bt.trees.compiler import compile_frame, is_program
+from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.disambiguate import Disambiguate, Listener
-from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.learning import LearnMethod
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.render import notation, unicode_tree
@@ -79,6 +84,8 @@ class Session:
     parser: Parser = field(default_factory=Parser)
     transcript: list[Line] = field(default_factory=list)
     load_errors: list[MethodFileError] = field(default_factory=list)
+    acknowledge: bool = True  # say "Done: ..." when a job succeeds (failures are always said)
+    max_job_ticks: int | None = None  # stop a job busy this many ticks in a row, and say so
 
     def __post_init__(self) -> None:
         self.methods = MethodRegistry(self.domain.primitives())
@@ -96,6 +103,7 @@ class Session:
         )
         self.runtime.hooks["grounding"] = self._on_grounding
         self.runtime.hooks["unknown_task"] = self._on_unknown_task
+        self.runtime.hooks["outcome"] = self._finished  # each firing of a "whenever" trigger
         install_planning(self.runtime)  # unmet preconditions are repaired by planning
         self.root = LinguaRoot(on_finish=self._finished)
         self.root.setup(runtime=self.runtime)
@@ -132,17 +140,48 @@ class Session:
         self.root.tick_once()
         self.domain.step()
         self.ticks += 1
+        if self.max_job_ticks is not None:
+            for job, streak in list(self.root.streak.items()):
+                if streak >= self.max_job_ticks:
+                    self.give_up(job, streak)
+
+    @property
+    def quiet(self) -> bool:
+        """Nothing to do until the world or the person changes something: on the last tick no
+        job ran and every waiting trigger looked and did not fire (or the robot waits for the
+        person), with nothing more heard."""
+        if self.inbox:
+            return False
+        return self.awaiting or (self.root.idle and not self.root.busy)
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
-        """Tick until nothing runs but waiting triggers, or the robot waits for the person (or
-        ``max_ticks``); returns the ticks used."""
+        """Tick until quiet (or ``max_ticks``); returns the ticks used."""
         used = 0
         while used < max_ticks:
             self.tick()
             used += 1
-            if (self.root.idle or self.awaiting) and not self.inbox:
+            if self.quiet:
                 break
         return used
+
+    def run_turn(self, max_ticks: int) -> int:
+        """One line of a script: tick until quiet; work still busy after ``max_ticks`` ticks is
+        stopped, and the robot says so."""
+        used = self.run_until_idle(max_ticks)
+        if not self.quiet:
+            for job in [j for j in self.root.children if not getattr(j, "waiting", False)]:
+                self.give_up(job, used)
+        return used
+
+    def give_up(self, job: py_trees.behaviour.Behaviour, ticks: int) -> None:
+        """Stop a job that has run too long (a "whenever" trigger only stops its current
+        firing, and keeps waiting) and say what was stopped."""
+        self.say(outcomes.gave_up(job, ticks))
+        if isinstance(job, Trigger) and job.persistent:
+            job.abandon()
+            self.root.streak[job] = 0
+        else:
+            self.root.drop(job)
 
     @property
     def awaiting(self) -> bool:
@@ -317,8 +356,12 @@ class Session:
         return True
 
     def _finished(self, job: py_trees.behaviour.Behaviour, status: Status) -> None:
-        if status == Status.FAILURE:
-            self.say(failure_reason(job) or "I couldn't do that.")
+        """A job (or one firing of a trigger) ended: say how, briefly."""
+        if status == Status.SUCCESS and not self.acknowledge:
+            return
+        text = outcomes.acknowledgement(job, status, self.domain.kb)
+        if text:
+            self.say(text)
 
     def to_dict(self) -> dict[str, Any]:
         return {

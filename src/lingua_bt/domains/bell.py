@@ -2,9 +2,13 @@
 
 The patrol robot's map and driving, plus brakes (locked at the start) and a bell at a known
 position. ``drive_to`` requires ``not locked(brakes)``; ``unlock(brakes)`` and ``lock(brakes)`` are
-slow actuators (``BRAKE_SECONDS`` of simulated time); ``ring(bell)`` needs ``at(robot, bell)`` and
-leaves ``rung(bell)`` true (the state JSON shows ``["rung", "bell"]``; ``rings`` counts the rings).
+slow actuators (``BRAKE_SECONDS`` of simulated time); ``ring(bell)`` needs ``at(robot, bell)``.
 Told only "ring the bell", the robot must plan ``unlock(brakes)`` then ``drive_to(bell)`` itself.
+
+States and events of the bell ("the bell rings" is an event, "is ringing" / "has rung" states):
+each ring is a ``ringing(bell)`` event and a ``hearing(robot, bell)`` event ("when you hear the
+bell"); the state ``ringing(bell)`` holds for ``RINGING_SECONDS`` after a ring, ``rung(bell)`` from
+the first ring on (the state JSON shows ``["rung", "bell"]``; the attribute ``rings`` counts them).
 
 Directives: ``@place robot|bell X Y`` (a bell off the map, e.g. ``@place bell 30 30``, cannot be
 reached), ``@unlock brakes`` / ``@lock brakes`` (set by hand, at once), ``@jam brakes`` (the brakes
@@ -20,9 +24,10 @@ from lingua_bt.domains.patrol import DriveTo, Patrol
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.actions import Action
-from lingua_bt.world.kb import Thing
+from lingua_bt.world.kb import KnowledgeBase, Thing
 
 BRAKE_SECONDS = 3.0
+RINGING_SECONDS = 3.0  # how long "the bell is ringing" stays true after a ring
 BELL_POSITION = (6.0, 5.0, 0.0)
 
 
@@ -44,7 +49,7 @@ class Bell(Patrol):
         kb = self.kb
         kb.add(Thing("brakes", "brakes", {"locked": True, "jammed": False}))
         kb.assert_fact("of", "brakes", "robot")  # "your brakes"
-        kb.add(Thing("bell", "bell", {"rings": 0}, BELL_POSITION))
+        kb.add(Thing("bell", "bell", {"rings": 0, "rang_at": None}, BELL_POSITION))
         kb.register_relation(
             "locked",
             lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("locked") is True,
@@ -52,6 +57,9 @@ class Bell(Patrol):
         kb.register_relation(
             "rung", lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("rings", 0) > 0
         )
+        kb.register_relation("ringing", self._ringing)
+        kb.events.declare("ringing", "the bell rings")
+        kb.events.declare("hearing", "the robot hears the bell")
         for name in ("lock", "unlock", "jam"):
             self.directives[name] = self._brakes_directive(name)
 
@@ -90,6 +98,10 @@ class Bell(Patrol):
             "lock": Lock,
             "ring": Ring,
         }
+
+    def _ringing(self, kb: KnowledgeBase, a: str, b: str | None) -> bool:
+        rang_at = kb[a].attributes.get("rang_at") if b is None else None
+        return rang_at is not None and self.clock.now() - rang_at <= RINGING_SECONDS + 1e-9
 
     def _brakes_directive(self, name: str):  # type: ignore[no-untyped-def]
         def handler(args: list[str], options: dict[str, str]) -> str | None:
@@ -147,5 +159,9 @@ class Ring(Action):
         kb = self.rt.kb
         if not kb.holds("at", "robot", self.args[0]):
             return self.fail(f"I can't reach the {kb[self.args[0]].describe()} from here")
-        kb[self.args[0]].attributes["rings"] += 1
+        bell, now = kb[self.args[0]], self.rt.clock.now()
+        bell.attributes["rings"] += 1
+        bell.attributes["rang_at"] = now
+        kb.events.record("ringing", bell.id, time_s=now)
+        kb.events.record("hearing", "robot", bell.id, time_s=now)
         return Status.SUCCESS

@@ -9,6 +9,10 @@ under the name, as a new ``place`` (or moves the place of that name). "this" / "
 where it is). Relations come from geometry: ``at(robot, x)`` holds within ``AT_RADIUS`` of x,
 ``reachable(x)`` for anything inside the map.
 
+Events: ``reaching(robot, place)`` each time the robot comes within ``AT_RADIUS`` of a named
+place (driving past it counts: "patrol until you reach the hallway"), ``leaving(robot, place)``
+when it moves away from one.
+
 Directives: ``@place robot X Y`` (the robot was pushed there by hand; also ``@place <thing> X Y``),
 ``@advance 60s``. One tick is one simulated second, so "patrol for 30 minutes" takes 1800 ticks.
 """
@@ -65,6 +69,11 @@ class Patrol(Domain):
                 and in_map(*kb[a].position[:2])
             ),
         )
+        kb.events.declare("reaching", "the robot arrives at a place")
+        kb.events.declare("leaving", "the robot moves away from a place")
+        self._near: set[str] = set()  # the places the robot was at after the last step
+        self._known: set[str] = set()  # the places that existed then
+        self._last_position: tuple[float, float] | None = None
         self.directives["place"] = self._place
 
     def primitives(self) -> list[Method]:
@@ -92,6 +101,31 @@ class Patrol(Domain):
 
     def physics(self, dt: float) -> None:
         self.kb["here"].position = self.kb["robot"].position  # "this" is wherever the robot is
+        self._record_moves()
+
+    def _record_moves(self) -> None:
+        """Log arriving at and leaving places along the stretch driven since the last step, so
+        a place passed within one step still counts (a place named where the robot stands is
+        not an arrival: the robot was already there)."""
+        kb = self.kb
+        here = kb["robot"].position[:2]
+        start = self._last_position or here
+        now = self.clock.now()
+        places = kb.things("location")
+        near = set()
+        for place in places:
+            passed = _segment_distance(place.position[:2], start, here) <= AT_RADIUS
+            at_end = kb.holds("at", "robot", place.id)
+            if at_end:
+                near.add(place.id)
+            if place.id not in self._known:
+                continue
+            if (passed or at_end) and place.id not in self._near:
+                kb.events.record("reaching", "robot", place.id, time_s=now)
+            if (place.id in self._near or passed) and not at_end:
+                kb.events.record("leaving", "robot", place.id, time_s=now)
+        self._near, self._known = near, {p.id for p in places}
+        self._last_position = here
 
     def _place(self, args: list[str], options: dict[str, str]) -> str | None:
         """``@place robot 2 4.8``: something was moved there by hand."""
@@ -106,8 +140,20 @@ class Patrol(Domain):
         except ValueError:
             raise UsageError(f"@place: bad position {xs} {ys} (try @place robot 2 4.8).") from None
         self.kb[thing_id].position = (x, y, 0.0)
+        self._last_position = None  # carried there: it did not drive past anything
         self.physics(0.0)
         return None
+
+
+def _segment_distance(
+    point: tuple[float, ...], a: tuple[float, ...], b: tuple[float, ...]
+) -> float:
+    """How close the straight stretch from ``a`` to ``b`` comes to ``point`` (2-D)."""
+    (px, py), (ax, ay), (bx, by) = point[:2], a[:2], b[:2]
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / length2))
+    return math.hypot(px - (ax + t * dx), py - (ay + t * dy))
 
 
 def _at(kb: KnowledgeBase, a: str, b: str | None) -> bool:

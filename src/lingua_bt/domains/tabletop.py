@@ -4,7 +4,10 @@ World (metres): a table (also called "home") centred at the origin, a bin and a 
 gripper above the table, and blocks spawned on the table by ``@spawn block color=red on=table``.
 Motion is simulated at a fixed speed, so a move takes several ticks; relations come from geometry:
 ``on(x, table)`` and ``in(x, bin|box)`` are region tests, ``visible(x)`` holds for a block on the
-table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp.
+table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp
+(a held block moves with the gripper at once, so "at the block" stays true while it is carried).
+
+Events: ``appearing(block)`` when a block is spawned ("every time a block appears ...").
 """
 
 from __future__ import annotations
@@ -67,12 +70,8 @@ class Tabletop(Domain):
         kb.register_relation("on", _on)
         kb.register_relation("in", _in)
         kb.register_relation("holding", _holding)
-        kb.register_relation(
-            "empty",
-            lambda kb, a, b: (
-                b is None and a == "gripper" and kb["gripper"].attributes["holding"] is None
-            ),
-        )
+        kb.register_relation("empty", _empty)
+        kb.events.declare("appearing", "a block appears on the table")
         kb.register_relation(
             "open", lambda kb, a, b: b is None and kb[a].attributes.get("open") is True
         )
@@ -132,10 +131,7 @@ class Tabletop(Domain):
         return dict(REGIONS)
 
     def physics(self, dt: float) -> None:
-        held = self.kb["gripper"].attributes["holding"]
-        if held is not None and held in self.kb:
-            gx, gy, gz = self.kb["gripper"].position
-            self.kb[held].position = (gx, gy, gz - 0.05)
+        carry(self.kb)
 
     # --- directives ---------------------------------------------------------------------
     def _spawn(self, args: list[str], options: dict[str, str]) -> str | None:
@@ -156,6 +152,7 @@ class Tabletop(Domain):
             x, y = self._free_spot(where)
         surface = REGIONS[where][2]
         self.kb.add(Thing(block_id, "block", dict(options), (x, y, surface)))
+        self.kb.events.record("appearing", block_id, time_s=self.clock.now())
         return f"(a {options.get('color', '')} block appears on the {where})".replace("  ", " ")
 
     def _free_spot(self, where: str) -> tuple[float, float]:
@@ -167,6 +164,14 @@ class Tabletop(Domain):
             if _clear(x, y, taken):
                 return round(x, 3), round(y, 3)
         return cx, cy
+
+
+def carry(kb: KnowledgeBase) -> None:
+    """A held block hangs below the gripper, wherever the gripper is."""
+    held = kb["gripper"].attributes["holding"]
+    if held is not None and held in kb:
+        gx, gy, gz = kb["gripper"].position
+        kb[held].position = (gx, gy, gz - 0.05)
 
 
 def _distance(a: Position, b: Position) -> float:
@@ -187,6 +192,10 @@ def _on(kb: KnowledgeBase, a: str, b: str | None) -> bool:
 
 def _in(kb: KnowledgeBase, a: str, b: str | None) -> bool:
     return b in ("bin", "box") and kb[a].type == "block" and _in_region(kb, a, b)
+
+
+def _empty(kb: KnowledgeBase, a: str, b: str | None) -> bool:
+    return b is None and a == "gripper" and kb["gripper"].attributes["holding"] is None
 
 
 def _holding(kb: KnowledgeBase, a: str, b: str | None) -> bool:
@@ -238,10 +247,12 @@ class MoveTo(TabletopAction):
         if gap <= budget or gap < 1e-9:
             self.gripper.position = self.target
             self.gripper.attributes["moving"] = False
+            carry(self.rt.kb)
             return Status.SUCCESS
         f = budget / gap
         x, y, z = (p + (t - p) * f for p, t in zip(pos, self.target, strict=True))
         self.gripper.position = (x, y, z)
+        carry(self.rt.kb)
         return Status.RUNNING
 
     def cancel(self) -> None:

@@ -52,18 +52,22 @@ class Assertion(Frame):
     property: Json  # {"adjective": "red"} or {"preposition": "on", "object": Frame}
     negated: bool = False
     told: bool = False  # said as a fact ("the block is red") rather than tested
+    event: bool = False  # phrased as a change ("the bell rings"), not a state ("is ringing")
 
     def to_dict(self) -> Json:
         prop = dict(self.property)
         if isinstance(prop.get("object"), Frame):
             prop["object"] = prop["object"].to_dict()
-        return {
+        out = {
             "type": self.type,
             "subject": self.subject.to_dict(),
             "property": prop,
             "negated": self.negated,
             "told": self.told,
         }
+        if self.event:  # written only when set, so state conditions read as they always have
+            out["event"] = True
+        return out
 
     def __hash__(self) -> int:
         return hash(
@@ -71,6 +75,7 @@ class Assertion(Frame):
                 self.subject,
                 tuple(sorted((k, str(v)) for k, v in self.property.items())),
                 self.negated,
+                self.event,
             )
         )
 

@@ -10,7 +10,7 @@ if C A else B        ``Selector(Sequence(Check(C), A), B)``
 task                 ``Subtree`` (a set argument: one Subtree per item)
 do not A             ``Prohibit``
 when / whenever      ``Trigger`` (one-shot / persistent)
-while / until / n×   ``Loop``
+while / until / n×   ``Loop`` (one loop: "keep A-ing until C" is ``Until``)
 for 30 minutes       ``ForDuration``
 statement            ``Subtree`` of the statement's method ("is")
 told assertion       ``Tell``
@@ -26,8 +26,9 @@ import py_trees
 
 from lingua_bt import frames as f
 from lingua_bt.errors import Unparseable
-from lingua_bt.trees.conditions import Check
-from lingua_bt.trees.control import ForDuration, Loop, Prohibit, Tell, Trigger
+from lingua_bt.trees.conditions import Check, check_condition
+from lingua_bt.trees.control import Prohibit, Tell, Trigger
+from lingua_bt.trees.loops import ForDuration, Loop
 from lingua_bt.trees.subtree import Subtree
 
 Behaviour = py_trees.behaviour.Behaviour
@@ -35,34 +36,51 @@ Behaviour = py_trees.behaviour.Behaviour
 
 def compile_frame(frame: f.Frame) -> Behaviour:
     """The behaviour tree of one program frame."""
-    if isinstance(frame, f.Sequence):
-        return _sequence([compile_frame(c) for c in frame.children])
-    if isinstance(frame, f.Selector):
-        return py_trees.composites.Selector(
-            "Selector", memory=True, children=[compile_frame(c) for c in frame.children]
-        )
-    if isinstance(frame, f.If):
-        return _conditional(frame)
-    if isinstance(frame, f.Task):
-        return _task(frame)
-    if isinstance(frame, f.Statement):
-        return Subtree(f.Task(frame.name, "be", None, frame.args, text=frame.text))
-    if isinstance(frame, f.When):
-        return Trigger(frame.condition, frame.body, frame.persistent)
-    if isinstance(frame, f.While):
-        return Loop(compile_frame(frame.body), "while", condition=frame.condition)
-    if isinstance(frame, f.Until):
-        return Loop(compile_frame(frame.body), "until", condition=frame.condition)
-    if isinstance(frame, f.Repeat):
-        return Loop(compile_frame(frame.body), "repeat", times=frame.times)
-    if isinstance(frame, f.ForDuration):
-        return ForDuration(compile_frame(frame.body), frame.seconds)
-    if isinstance(frame, f.Assertion):
-        # said as a fact, the robot believes it; as a goal ("make sure C"), it checks it
-        return Tell(frame) if frame.told else Check(frame)
-    if isinstance(frame, f.Not) and isinstance(frame.child, f.Task):
-        return Prohibit(frame.child)
-    raise Unparseable(f"I understood that, but it is not something I can do: {frame.type}.")
+    match frame:
+        case f.Sequence(children=children):
+            return _sequence([compile_frame(c) for c in children])
+        case f.Selector(children=children):
+            return py_trees.composites.Selector(
+                "Selector", memory=True, children=[compile_frame(c) for c in children]
+            )
+        case f.If():
+            return _conditional(frame)
+        case f.Task():
+            return _task(frame)
+        case f.Statement(name=name, args=args, text=text):
+            return Subtree(f.Task(name, "be", None, args, text=text))
+        case f.When(condition=condition, body=body, persistent=persistent):
+            check_condition(condition)
+            return Trigger(condition, body, persistent)
+        case f.While(condition=condition, body=body):
+            check_condition(condition)
+            return Loop(compile_frame(body), "while", condition=condition, body=body)
+        case f.Until(condition=condition, body=body):
+            check_condition(condition)
+            return Loop(compile_frame(_one_loop(body)), "until", condition=condition)
+        case f.Repeat(times=None, body=f.Until() | f.While() | f.ForDuration() as bounded):
+            return compile_frame(bounded)  # "keep A-ing until C": the until loop is the loop
+        case f.Repeat(times=times, body=body):
+            return Loop(compile_frame(body), "repeat", times=times)
+        case f.ForDuration(seconds=seconds, body=body):
+            return ForDuration(compile_frame(_one_loop(body)), seconds)
+        case f.Assertion(told=told):
+            # said as a fact, the robot believes it; as a goal ("make sure C"), it checks it
+            return Tell(frame) if told else Check(frame)
+        case f.Not(child=f.Task() as task):
+            return Prohibit(task)
+        case _:  # dialogue words, bare objects, questions: nothing to run
+            raise Unparseable(f"I understood that, but it is not something I can do: {frame.type}.")
+
+
+def _one_loop(body: f.Frame) -> f.Frame:
+    """The body of an until or duration loop without an endless loop of its own: "keep driving
+    to the kitchen until the bell rings" and "continue ringing for a minute" are one loop."""
+    match body:
+        case f.Repeat(times=None, body=inner):
+            return inner
+        case _:
+            return body
 
 
 def is_program(frame: f.Frame) -> bool:
@@ -101,6 +119,7 @@ def _sequence(children: list[Behaviour]) -> Behaviour:
 
 
 def _conditional(frame: f.If) -> Behaviour:
+    check_condition(frame.condition)
     then = compile_frame(frame.then)
     if frame.else_ is None:
         guard = py_trees.decorators.Inverter("Inverter", child=Check(frame.condition))

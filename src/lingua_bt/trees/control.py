@@ -1,13 +1,26 @@
-"""Control nodes beyond py_trees' own: triggers, loops, durations, prohibitions and told facts.
+"""Control nodes beyond py_trees' own: triggers, prohibitions and told facts (loops: ``loops``).
 
 Triggers keep their body as a *frame* and compile it when they fire, with the thing that made the
 condition true bound in place of its description: in "whenever you see a block put it away" each
 firing puts away the one block it saw, never "all blocks".
+
+When a trigger fires (docs/semantics.md):
+
+* on an *event* ("when the bell rings", "every time a block appears"): once per event that happens
+  after the trigger was given, in order; events are logged, so one that happened while older work
+  held the trigger up is still handled, once;
+* on a *state* ("whenever you see a block"): once per thing it becomes true of, and again for the
+  same thing only after it has stopped being true (so "whenever the bell is ringing lock the
+  brakes" locks them once per ringing, not on every tick of it);
+* a one-shot trigger (when / once / as soon as) ends with its body's outcome; a persistent one
+  (whenever / every time) reports each firing's outcome and goes back to waiting; a thing whose
+  firing failed is not fired on again;
+* a condition nothing in this world can make true ("when you finish the cake") fails at once.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator
 
 import py_trees
 from py_trees.common import Status
@@ -15,14 +28,11 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import condition_notation, evaluate
-from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
-from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, UsesRuntime, bind
+from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, Observer, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
 
-
-def _tick_child(node: py_trees.composites.Composite) -> Iterator[py_trees.behaviour.Behaviour]:
-    yield from node.children[0].tick()
+NO_REFERENT = ""  # the key of a condition that holds of nothing in particular ("the bell rang")
 
 
 class DynamicComposite(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
@@ -37,17 +47,12 @@ class DynamicComposite(FollowsRunningChild, UsesRuntime, py_trees.composites.Com
             self.add_child(child)
             bind(child, self.runtime)
 
-    def finish(self, status: Status, message: str = "") -> Status:
-        if message:
-            self.feedback_message = message
-        return status
-
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID:
             self.set_child(None)
 
 
-class Trigger(DynamicComposite):
+class Trigger(Observer, DynamicComposite):
     """``when C, A`` (one-shot) or ``whenever C, A`` (persistent). Waiting counts as RUNNING but
     does not hold up older work in the Lingua root (see ``waiting``)."""
 
@@ -59,7 +64,11 @@ class Trigger(DynamicComposite):
         self.body = body
         self.persistent = persistent
         self.given_up: set[str] = set()  # referents whose body failed: don't loop on them
+        self.fired_for: set[str] = set()  # state referents fired on that are still true
+        self.cursor: int | None = None  # the events up to this number are seen
+        self.firing_since: int | None = None  # the event number when the current firing began
         self.fired_on: str | None = None
+        self.fired = False  # fired on the last tick (so the robot was not quiet)
 
     @property
     def waiting(self) -> bool:
@@ -71,43 +80,93 @@ class Trigger(DynamicComposite):
         body = notation(self.children[0]) if self.children else _frame_notation(self.body)
         return f"{self.kind}({condition_notation(self.condition)}, {body})"
 
+    def setup(self, **kwargs: object) -> None:
+        super().setup(**kwargs)
+        if self.cursor is None and self.runtime is not None:
+            self.cursor = self.runtime.kb.events.cursor  # events count from when it was given
+
+    def observing_since(self, child: py_trees.behaviour.Behaviour) -> int | None:
+        return self.firing_since
+
     def initialise(self) -> None:
         self.set_child(None)
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
             self.initialise()
-        if not self.children:
-            outcome = evaluate(self.condition, self.rt.kb)
-            fresh = [r for r in outcome.referents if r not in self.given_up]
-            if outcome.holds and (fresh or not outcome.referents):
-                self.fired_on = fresh[0] if fresh else None
-                self.set_child(compile_bound(self.body, self.condition, self.fired_on))
+        self.fired = False
+        if not self.children and not self.look():
+            self.stop(Status.FAILURE)
+            yield self
+            return
         if self.children:
-            yield from _tick_child(self)
-            status = self.children[0].status
+            child = self.children[0]
+            yield from child.tick()
+            status = child.status
             if status == Status.FAILURE:
-                self.feedback_message = self.children[0].feedback_message
+                self.feedback_message = child.feedback_message
                 if self.fired_on:
                     self.given_up.add(self.fired_on)
             if status != Status.RUNNING:
-                if self.persistent:
-                    if status == Status.FAILURE and self.feedback_message:
-                        self.rt.say(self.feedback_message)  # nobody above reports for us
-                    self.set_child(None)
-                else:
+                if not self.persistent:
                     self.stop(status)
                     self.status = status
                     yield self
                     return
+                report = self.rt.hooks.get("outcome")
+                if report is not None:
+                    report(child, status)  # the session acknowledges each firing
+                elif status == Status.FAILURE and self.feedback_message:
+                    self.rt.say(self.feedback_message)  # nobody above reports for us
+                self.set_child(None)
         self.status = Status.RUNNING
         yield self
+
+    def look(self) -> bool:
+        """Test the condition and fire if it says so; False when it can never be tested."""
+        kb = self.rt.kb
+        if self.cursor is None:
+            self.cursor = kb.events.cursor
+        seen, latest = self.cursor, kb.events.cursor
+        outcome = evaluate(self.condition, kb, seen)
+        if not outcome.testable:
+            self.feedback_message = outcome.why
+            return False
+        if outcome.holds and outcome.events:
+            event, referent = outcome.events[0]
+            self.cursor = event.seq  # the next look sees the events after this one
+            self.fire(referent, seen)
+            return True
+        self.cursor = latest
+        true_of = set(outcome.referents or (NO_REFERENT,)) if outcome.holds else set()
+        self.fired_for &= true_of  # what stopped being true may fire again
+        fresh = [
+            r
+            for r in (outcome.referents or (NO_REFERENT,))
+            if r in true_of and r not in self.fired_for and r not in self.given_up
+        ]
+        if fresh:
+            self.fired_for.add(fresh[0])
+            self.fire(fresh[0], seen)
+        return True
+
+    def abandon(self) -> None:
+        """Stop the firing under way (it ran too long) and never fire on its referent again."""
+        if self.fired_on:
+            self.given_up.add(self.fired_on)
+        self.set_child(None)
+
+    def fire(self, referent: str, since: int) -> None:
+        self.fired_on = referent or None
+        self.firing_since = since
+        self.fired = True
+        self.set_child(compile_bound(self.body, self.condition, self.fired_on))
 
 
 def compile_bound(
     body: Frame, condition: Frame, referent: str | None
 ) -> py_trees.behaviour.Behaviour:
-    """Compile a trigger's body with the condition's description bound to what fired it."""
+    """Compile a body with the condition's description bound to what made it true."""
     from lingua_bt.trees.compiler import compile_frame
 
     described = _condition_object(condition)
@@ -128,13 +187,15 @@ def compile_bound(
 
 
 def _condition_object(condition: Frame) -> Frame | None:
-    if isinstance(condition, Not):
-        return _condition_object(condition.child)
-    if isinstance(condition, Task) and condition.args:
-        return condition.args[-1]
-    if isinstance(condition, Assertion):
-        return condition.subject
-    return None
+    match condition:
+        case Not(child=child):
+            return _condition_object(child)
+        case Task(args=args) if args:
+            return args[-1]
+        case Assertion(subject=subject):
+            return subject
+        case _:
+            return None
 
 
 def _frame_notation(frame: Frame) -> str:
@@ -142,110 +203,6 @@ def _frame_notation(frame: Frame) -> str:
     from lingua_bt.trees.render import notation
 
     return notation(compile_frame(frame))
-
-
-class Repeating(UsesRuntime, py_trees.decorators.Decorator):
-    """Runs its body again and again until ``finished()``; a failed run fails it.
-
-    At most one run ends per tick, so a body that succeeds at once cannot spin inside a tick. A
-    repeating node that ``interrupts`` checks ``finished()`` even while a run is under way (a
-    deadline stops the robot mid-drive); the others only between runs.
-    """
-
-    interrupts = False
-
-    def finished(self) -> bool:
-        raise NotImplementedError
-
-    def run_ended(self) -> None:
-        """Called after each successful run of the body."""
-
-    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
-            self.initialise()
-        between_runs = self.decorated.status != Status.RUNNING
-        if (self.interrupts or between_runs) and self.finished():
-            self.stop(Status.SUCCESS)
-            self.status = Status.SUCCESS
-            yield self
-            return
-        yield from self.decorated.tick()
-        if self.decorated.status == Status.FAILURE:
-            self.feedback_message = self.decorated.feedback_message
-            self.stop(Status.FAILURE)
-            self.status = Status.FAILURE
-        else:
-            if self.decorated.status == Status.SUCCESS:
-                self.run_ended()
-            self.status = Status.RUNNING
-        yield self
-
-    def update(self) -> Status:  # pragma: no cover - tick() is overridden
-        return self.status
-
-
-class Loop(Repeating):
-    """``while C A``, ``A until C``, ``A n times`` and ``repeatedly A``. While a lesson is tried
-    (``Runtime.training``) an endless loop runs once."""
-
-    def __init__(
-        self,
-        child: py_trees.behaviour.Behaviour,
-        kind: str,
-        condition: Frame | None = None,
-        times: int | None = None,
-    ) -> None:
-        super().__init__(name=kind.capitalize(), child=child)
-        self.kind, self.condition, self.times = kind, condition, times
-        self.done = 0
-
-    def notation(self) -> str:
-        from lingua_bt.trees.render import notation
-
-        body = notation(self.decorated)
-        if self.kind == "repeat":
-            return f'Repeat("{self.times or "forever"}", {body})'
-        assert self.condition is not None
-        return f"{self.kind.capitalize()}({condition_notation(self.condition)}, {body})"
-
-    def initialise(self) -> None:
-        self.done = 0
-
-    def run_ended(self) -> None:
-        self.done += 1
-
-    def finished(self) -> bool:
-        if self.kind == "repeat":
-            limit = 1 if self.times is None and self.rt.training else self.times
-            return limit is not None and self.done >= limit
-        assert self.condition is not None
-        holds = evaluate(self.condition, self.rt.kb).holds
-        return holds if self.kind == "until" else not holds
-
-
-class ForDuration(Repeating):
-    """Run the body (again and again) for a span of the runtime's clock, then succeed."""
-
-    interrupts = True
-
-    def __init__(self, child: py_trees.behaviour.Behaviour, seconds: float) -> None:
-        super().__init__(name=f"ForDuration({seconds:g}s)", child=child)
-        self.seconds = seconds
-        self.started = 0.0
-
-    def notation(self) -> str:
-        from lingua_bt.trees.render import notation
-
-        return f'ForDuration("{self.seconds:g}", {notation(self.decorated)})'
-
-    def initialise(self) -> None:
-        self.started = self.rt.clock.now()
-
-    def elapsed(self) -> float:
-        return self.rt.clock.now() - self.started
-
-    def finished(self) -> bool:
-        return self.elapsed() >= self.seconds
 
 
 class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
@@ -304,41 +261,3 @@ class Tell(UsesRuntime, py_trees.behaviour.Behaviour):
             else:
                 self.rt.kb.assert_fact(*fact)
         return Status.SUCCESS
-
-
-class ForEach(py_trees.composites.Composite):
-    """One call per object ("put all the blocks in the bin"): every call is tried, in order, even
-    after one fails, so one unreachable block does not stop the others; it fails at the end, with
-    the reasons, if any call failed."""
-
-    def __init__(self, calls: Sequence[py_trees.behaviour.Behaviour]) -> None:
-        super().__init__(name="ForEach", children=list(calls))
-        self.next = 0
-        self.reasons: list[str] = []
-
-    def initialise(self) -> None:
-        self.next, self.reasons = 0, []
-
-    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
-            self.initialise()
-        while self.next < len(self.children):
-            child = self.children[self.next]
-            yield from child.tick()
-            if child.status == Status.RUNNING:
-                self.status = Status.RUNNING
-                yield self
-                return
-            if child.status == Status.FAILURE:
-                self.reasons.append(failure_reason(child))
-            self.next += 1
-        status = Status.FAILURE if self.reasons else Status.SUCCESS
-        self.feedback_message = " ".join(dict.fromkeys(r for r in self.reasons if r))
-        self.stop(status)
-        self.status = status
-        yield self
-
-    def tip(self) -> py_trees.behaviour.Behaviour | None:
-        if self.next < len(self.children):
-            return self.children[self.next].tip()
-        return self

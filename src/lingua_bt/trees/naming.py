@@ -13,6 +13,7 @@ from lingua_bt.frames import (
     Speaker,
     Task,
 )
+from lingua_bt.language.inflect import gerund
 
 
 def arg_text(frame: Frame) -> str:
@@ -50,8 +51,12 @@ def phrase(frame: Frame) -> str:
 
 
 def task_words(task: Task) -> str:
-    """The words of a task, for questions: "put the block away", "pick up the block"."""
+    """The words of a task, for questions: "put the block away", "pick up the block" (a task said
+    as a gerund, "keep ringing the bell", is "ring the bell")."""
     if task.text:
+        first, _, after = task.text.partition(" ")
+        if first != task.verb and first == gerund(task.verb):
+            return f"{task.verb} {after}".strip()
         return task.text
     parts = task.name.split("_")
     verb, rest = parts[0], parts[1:]

@@ -8,7 +8,14 @@ A one-shot selector over *jobs*, newest first:
   session uses to speak; a failed job keeps the reason ``trees.failure`` finds in its
   ``feedback_message``);
 * triggers that are waiting for their condition do not hold older work up, and persistent ones
-  ("whenever ...") stay for ever.
+  ("whenever ...") stay for ever;
+* an event condition in a job ("if the bell rang ...") counts the events since the job was given.
+
+After each tick ``busy`` says whether anything happened: a job ran, ended, or a trigger fired. A
+tick that is not busy, with every job a waiting trigger, means each trigger has looked at the world
+as it is and found nothing to do: the robot is *quiet* (what the script runner waits for).
+``streak`` counts, per job, the ticks it has been busy in a row (a waiting trigger's count restarts
+at each firing), for the session's tick budget.
 
 It is a normal py_trees composite, so it can be embedded as one node in a user's larger tree. Jobs
 are only added or removed between ticks (``push``/``cancel_all``), never while the tree is ticking.
@@ -22,21 +29,37 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt.trees.failure import failure_reason
-from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
+from lingua_bt.trees.runtime import Observer, Runtime, UsesRuntime, bind
 
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
 
 
-class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
+class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
     def __init__(self, name: str = "Lingua", on_finish: FinishCallback | None = None) -> None:
         super().__init__(name=name)
         self.on_finish = on_finish
-        self.busy = False  # did a job (not a waiting trigger) run on the last tick?
+        self.busy = False  # did anything happen on the last tick?
+        self.since: dict[py_trees.behaviour.Behaviour, int] = {}  # job -> event number at push
+        self.streak: dict[py_trees.behaviour.Behaviour, int] = {}  # job -> busy ticks in a row
 
     def push(self, job: py_trees.behaviour.Behaviour, runtime: Runtime | None = None) -> None:
         """Add a new job in front of all others (call between ticks)."""
         self.insert_child(job, 0)
         bind(job, runtime or self.runtime)
+        rt = runtime or self.runtime
+        self.since[job] = rt.kb.events.cursor if rt is not None else 0
+        self.streak[job] = 0
+
+    def observing_since(self, child: py_trees.behaviour.Behaviour) -> int | None:
+        return self.since.get(child)
+
+    def drop(self, job: py_trees.behaviour.Behaviour) -> None:
+        """Stop one job and remove it (between ticks)."""
+        if job.status == Status.RUNNING:
+            job.stop(Status.INVALID)
+        self.remove_child(job)
+        self.since.pop(job, None)
+        self.streak.pop(job, None)
 
     def cancel_all(self) -> int:
         """Stop and drop every job; returns how many there were."""
@@ -45,6 +68,8 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
             if job.status == Status.RUNNING:
                 job.stop(Status.INVALID)
         self.remove_all_children()
+        self.since.clear()
+        self.streak.clear()
         return len(jobs)
 
     @property
@@ -56,14 +81,20 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
         self.busy = False
         for job in list(self.children):
             yield from job.tick()
+            if getattr(job, "fired", False):
+                self.busy = True  # a trigger fired (its body may even be done already)
             if job.status == Status.RUNNING:
                 if getattr(job, "waiting", False):
+                    self.streak[job] = 0
                     continue  # a trigger still waiting: let older work go on
+                self.streak[job] = self.streak.get(job, 0) + 1
                 self.busy = True
                 break
             if job.status == Status.FAILURE:
                 job.feedback_message = failure_reason(job)  # kept when the job is popped
             self.remove_child(job)
+            self.since.pop(job, None)
+            self.streak.pop(job, None)
             if self.on_finish is not None:
                 self.on_finish(job, job.status)
             self.busy = True

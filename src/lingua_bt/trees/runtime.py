@@ -62,6 +62,26 @@ def bind(node: py_trees.behaviour.Behaviour, runtime: Runtime | None) -> None:
         n.setup(runtime=runtime)
 
 
+class Observer:
+    """Mixin for nodes that watch for events on behalf of the conditions below them (a loop, a
+    trigger, the Lingua root for each job): an event condition under such a node counts only the
+    events after the number ``observing_since`` gives for the child on the path down."""
+
+    def observing_since(self, child: py_trees.behaviour.Behaviour) -> int | None:
+        raise NotImplementedError
+
+
+def observation_start(node: py_trees.behaviour.Behaviour) -> int | None:
+    """From which event number a condition at ``node`` counts events: the nearest Observer's
+    (``None``, every event still logged, when nothing above watches)."""
+    child, parent = node, node.parent
+    while parent is not None:
+        if isinstance(parent, Observer):
+            return parent.observing_since(child)
+        child, parent = parent, parent.parent
+    return None
+
+
 class FollowsRunningChild:
     """Mixin for our composites: ``tip()`` (the node doing the work now, which the renderers and
     the viewer's running path use) goes down through the RUNNING child. py_trees' own ``tip``

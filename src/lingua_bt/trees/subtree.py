@@ -3,11 +3,18 @@
 At ``initialise`` a Subtree grounds its arguments, looks its method up in the registry by label and
 argument types, binds the parameters and expands to::
 
-    Selector(Effects(E), Sequence(Preconditions(P), body))     # when the method declares effects
-    Sequence(Preconditions(P), body)                           # preconditions only
-    body                                                       # neither
+    Effects(E)                          # a taught method whose effects E all hold already
+    Sequence(Preconditions(P), body)    # otherwise, with preconditions
+    body                                # neither
 
-so work whose effects already hold is skipped. An argument whose parameter is of type ``name``
+Whether the work is skipped is decided once, when the call starts: once begun, every step runs
+(``pick_up`` still lifts the block home after the grasp has made ``holding`` true). Only taught
+(composite) methods are skipped: a primitive is one act, done when asked ("ring the bell" rings
+it although it has rung before), and a call the person asked to repeat (``redo``: the body of a
+loop, "again") always runs. An indefinite argument ("a block") picks, among the things it could
+mean, one for which the work is not done yet, and never one in ``avoid`` (the things earlier runs
+of a repeat used: "put a block in the bin three times" takes three blocks). An argument whose
+parameter is of type ``name``
 (``is(x: spot, name: name)``: "this is the kitchen") is not grounded: the noun is passed on as the
 id of the thing it is about to name. ``body`` is the domain action of a primitive or the
 compiled body of a composite method. An argument that grounds to several objects where the method
@@ -21,16 +28,17 @@ Disambiguate or LearnMethod node, see ``Runtime.hooks``).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
+from dataclasses import replace
 
 import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
 from lingua_bt.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
-from lingua_bt.memory.method import NAME_TYPE, Method
-from lingua_bt.trees.conditions import Holds
-from lingua_bt.trees.control import ForEach
+from lingua_bt.memory.method import NAME_TYPE, Condition, Method
+from lingua_bt.trees.conditions import Holds, atoms_hold
+from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import UsesRuntime, bind, forbidden
@@ -54,6 +62,12 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.task = task
         self.method: Method | None = None
         self.problem = ""
+        self.redo = "again" in task.adverbs  # set by loops too: never skip for effects
+        self.avoid: frozenset[str] = frozenset()  # things an indefinite argument must not pick
+        self.picked: tuple[str, ...] = ()  # what the indefinite arguments picked this run
+        self.already = False  # this run was skipped: its effects held when it started
+        self.effects: list[Condition] = []  # this run's bound effects
+        self.achieved: list[Condition] = []  # effects of every run that succeeded, in order
 
     def notation(self) -> str:
         return subtree_notation(self.task)
@@ -62,6 +76,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
     def initialise(self) -> None:
         self.remove_all_children()
         self.method, self.problem, self.feedback_message = None, "", ""
+        self.picked, self.already, self.effects = (), False, []
         try:
             child = self.expand()
         except Expansion as why:
@@ -84,6 +99,10 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         if new_status == Status.FAILURE:
             # Follow the failed path now: the expansion is cleared when this node stops.
             self.feedback_message = failure_reason(child) or self.feedback_message
+        if new_status == Status.SUCCESS:
+            self.achieved.extend(self.effects)
+            if isinstance(child, (ForEach, Disambiguate)):  # the call(s) made in our place
+                self.achieved.extend(a for c in child.children for a in getattr(c, "achieved", ()))
         if new_status != Status.RUNNING:
             self.stop(new_status)
         self.status = new_status
@@ -113,6 +132,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             name_grounding(a) if i in names else ground(a, rt.kb)
             for i, a in enumerate(self.task.args)
         ]
+        groundings = [self.prefer(label, i, g, groundings) for i, g in enumerate(groundings)]
         for index, grounding in enumerate(groundings):
             if not grounding.ok:
                 hook = rt.hooks.get("grounding")
@@ -138,7 +158,35 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             things = " and ".join(rt.kb[i].describe() if i in rt.kb else i for i in ids)
             raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {things}.")
         self.method = method
+        self.picked = tuple(
+            i for g, i in zip(groundings, ids, strict=True) if g.indefinite and g.ok
+        )
         return self.method_tree(method, ids)
+
+    def prefer(
+        self, label: str, index: int, grounding: Grounding, groundings: list[Grounding]
+    ) -> Grounding:
+        """An indefinite argument's candidates without the avoided ones, those for which the
+        work is not done yet first; none left is a problem of its own ("I've used them all")."""
+        if not grounding.indefinite or not grounding.candidates:
+            return grounding
+        left = tuple(c for c in grounding.candidates if c not in self.avoid)
+        if not left:
+            raise Expansion(messages.none_left(grounding.noun, len(grounding.candidates)))
+        others = [g.chosen[0] if g.ok and g.chosen else "" for g in groundings]
+
+        def done(candidate: str) -> bool:
+            ids = [candidate if i == index else o for i, o in enumerate(others)]
+            if not all(ids) or not all(i in self.rt.kb for i in ids):
+                return False
+            types = [self.rt.kb[i].type for i in ids]
+            method = self.rt.methods.lookup(label, types, self.rt.kb.types)
+            if method is None or not method.effects:
+                return False
+            binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
+            return not atoms_hold(self.rt.kb, [c.bind(binding) for c in method.effects])
+
+        return replace(grounding, candidates=tuple(sorted(left, key=done)))
 
     def resolve_label(self, arity: int) -> str | None:
         """The task's own label, or the one method label that extends it with a preposition
@@ -183,17 +231,16 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             assert method.body is not None
             body = compile_frame(bind_parameters(method.body, binding, self.rt.kb))
         preconditions = [c.bind(binding) for c in method.preconditions]
-        effects = [c.bind(binding) for c in method.effects]
-        work = body
+        self.effects = [c.bind(binding) for c in method.effects]
+        skippable = method.primitive is None and self.effects and not self.redo
+        if skippable and not atoms_hold(self.rt.kb, self.effects):
+            self.already = True
+            return Holds("effects", self.effects)
         if preconditions:
             hook = self.rt.hooks.get("preconditions")
             check = hook(preconditions) if hook else Holds("preconditions", preconditions)
-            work = py_trees.composites.Sequence("Sequence", memory=True, children=[check, body])
-        if effects:
-            return py_trees.composites.Selector(
-                "Selector", memory=False, children=[Holds("effects", effects), work]
-            )
-        return work
+            return py_trees.composites.Sequence("Sequence", memory=True, children=[check, body])
+        return body
 
 
 def name_grounding(frame: Frame) -> Grounding:
@@ -231,3 +278,41 @@ def grounding_problem(grounding: Grounding) -> str:
     return messages.ambiguous_plain(
         grounding.noun, len(grounding.candidates), grounding.wanted or 1
     )
+
+
+class ForEach(py_trees.composites.Composite):
+    """One call per object ("put all the blocks in the bin"): every call is tried, in order, even
+    after one fails, so one unreachable block does not stop the others; it fails at the end, with
+    the reasons, if any call failed."""
+
+    def __init__(self, calls: Sequence[py_trees.behaviour.Behaviour]) -> None:
+        super().__init__(name="ForEach", children=list(calls))
+        self.next = 0
+        self.reasons: list[str] = []
+
+    def initialise(self) -> None:
+        self.next, self.reasons = 0, []
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        if self.status != Status.RUNNING:
+            self.initialise()
+        while self.next < len(self.children):
+            child = self.children[self.next]
+            yield from child.tick()
+            if child.status == Status.RUNNING:
+                self.status = Status.RUNNING
+                yield self
+                return
+            if child.status == Status.FAILURE:
+                self.reasons.append(failure_reason(child))
+            self.next += 1
+        status = Status.FAILURE if self.reasons else Status.SUCCESS
+        self.feedback_message = " ".join(dict.fromkeys(r for r in self.reasons if r))
+        self.stop(status)
+        self.status = status
+        yield self
+
+    def tip(self) -> py_trees.behaviour.Behaviour | None:
+        if self.next < len(self.children):
+            return self.children[self.next].tip()
+        return self

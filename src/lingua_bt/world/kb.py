@@ -13,6 +13,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from lingua_bt.world.events import EventLog
+
 Position = tuple[float, float, float]
 Fact = tuple[str, ...]  # (predicate, subject[, object])
 
@@ -89,6 +91,7 @@ class KnowledgeBase:
         self._facts: set[Fact] = set()
         self._computed: dict[str, RelationFn] = {}
         self._counters: dict[str, int] = {}
+        self.events = EventLog()  # what happened (states are the relations below)
 
     # --- objects -------------------------------------------------------------------------
     def add(self, thing: Thing) -> Thing:

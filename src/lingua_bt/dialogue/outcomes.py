@@ -1,0 +1,141 @@
+"""What the robot says when a job ends, and when it gives a job up.
+
+Every top-level job is acknowledged briefly, so silence never hides a failure:
+
+* success, with what is now true thanks to it: the effects of the calls the person asked for
+  that hold at the end ("Done: the red block is in the bin."; "Done: the red block is already in
+  the bin." when the work was skipped because it was done; "Done (twice): the bell has rung.");
+  a job that leaves nothing to report (naming a place, a lesson, a told fact) has said its own
+  piece already ("OK, now I know how to ...") and adds nothing;
+* failure, with the call that failed and why ("I couldn't put the blue block in the box: I can't
+  see a blue block.");
+* a job stopped for running out of ticks, with what it was doing and what it was waiting for ("I
+  stopped putting a block in the bin after 2000 ticks: I was still waiting until the table is
+  empty.").
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import py_trees
+from py_trees.common import Status
+
+from lingua_bt import messages
+from lingua_bt.dialogue import explain
+from lingua_bt.memory.method import Condition
+from lingua_bt.trees.conditions import atoms_hold
+from lingua_bt.trees.control import Trigger
+from lingua_bt.trees.failure import failure_reason
+from lingua_bt.trees.loops import ForDuration, Loop, Repeating, calls
+from lingua_bt.trees.naming import task_words
+from lingua_bt.trees.subtree import Subtree
+from lingua_bt.world.kb import KnowledgeBase
+
+Behaviour = py_trees.behaviour.Behaviour
+
+
+def job_calls(job: Behaviour) -> list[Subtree]:
+    """The calls a job makes itself: "put the red block in the bin and the blue one in the box"
+    makes two, whatever their methods do inside."""
+    return [job] if isinstance(job, Subtree) else list(calls(job))
+
+
+def acknowledgement(job: Behaviour, status: Status, kb: KnowledgeBase) -> str | None:
+    """What to say when ``job`` has ended with ``status`` (None: nothing worth saying)."""
+    if status == Status.FAILURE:
+        return failed(job)
+    if status != Status.SUCCESS:
+        return None
+    made = job_calls(job)
+    if not made:
+        return None  # a told fact, a prohibition: they answer for themselves
+    already = all(c.already for c in made)  # nothing needed doing: it was all done
+    achieved = [a for n in job.iterate() if isinstance(n, Repeating) for a in n.earlier]
+    achieved += [a for c in made for a in c.achieved]
+    facts, shown = _facts(kb, achieved, already)
+    if not facts:
+        return None
+    runs = None
+    if isinstance(job, Loop) and job.kind == "repeat" and job.times and job.runs > shown:
+        runs = job.runs  # "Done (twice): the bell has rung.": one fact, two rings
+    return messages.done(facts, runs=runs)
+
+
+def failed(job: Behaviour) -> str:
+    """ "I couldn't <the call that failed>: <why>." The reason alone when no call failed, when
+    the call is a statement ("this is the kitchen"), or when the reason already says what was
+    not done ("OK, I won't pick up the block.")."""
+    reason = failure_reason(job) or messages.could_not_do()
+    call = _failed_call(job)
+    if call is None or call.task.verb == "be":
+        return reason
+    words = task_words(call.task)
+    if words.lower() in reason.lower():
+        return reason
+    return messages.task_failed(words, reason)
+
+
+def _failed_call(node: Behaviour) -> Subtree | None:
+    """The outermost call on the failed path (the one the person asked for)."""
+    if isinstance(node, Subtree):
+        return node
+    for child in reversed(node.children):
+        if child.status == Status.FAILURE:
+            return _failed_call(child)
+    return None
+
+
+def gave_up(job: Behaviour, ticks: int) -> str:
+    """Why a job still running after ``ticks`` ticks was stopped, in words."""
+    return messages.gave_up(explain.activity(job), ticks, _still(job))
+
+
+def _still(job: Behaviour) -> str:
+    """What the job was still doing or waiting for, from its outermost loop."""
+    for node in job.iterate():
+        if isinstance(node, Trigger) and node is not job:
+            continue
+        if isinstance(node, ForDuration):
+            return messages.time_not_up()
+        if isinstance(node, Loop):
+            if node.kind == "repeat":
+                return messages.asked_to_repeat(node.times, node.runs)
+            assert node.condition is not None
+            words = explain.condition(node.condition, None)
+            return messages.still_waiting(words, until=node.kind == "until")
+    return messages.still_working()
+
+
+def _facts(kb: KnowledgeBase, atoms: list[Condition], already: bool = False) -> tuple[str, int]:
+    """The atoms that hold now, as one clause ("the red block and the blue block are in the bin",
+    "the gripper is open and empty"): the positive ones (the negative ones say what stopped being
+    true, which reads as noise), or the negative ones when there are no others ("the brakes are
+    not locked"); and how many."""
+    holding = list(dict.fromkeys(a for a in atoms if not atoms_hold(kb, [a])))
+    shown = [a for a in holding if not a.negated] or holding
+    groups: dict[tuple[str, bool, tuple[str, ...]], list[str]] = {}
+    for atom in shown:
+        key = (atom.predicate, atom.negated, tuple(atom.terms[1:]))
+        groups.setdefault(key, []).append(atom.terms[0] if atom.terms else "")
+    parts = [
+        messages.fact(
+            predicate,
+            list(Counter(_name(kb, s) for s in subjects).items()),
+            [_name(kb, t) for t in rest],
+            negated,
+            already,
+        )
+        for (predicate, negated, rest), subjects in groups.items()
+    ]
+    return messages.facts(parts), len(shown)
+
+
+def _name(kb: KnowledgeBase, term: str) -> str:
+    """How the robot names a thing: "red block" for ``block_2``, "kitchen" for a named place."""
+    if term == "robot" or term not in kb:
+        return term
+    thing = kb[term]
+    if term == thing.type or term.startswith(thing.type + "_"):
+        return thing.describe()
+    return term.replace("_", " ")
