@@ -65,6 +65,8 @@ def none_left(noun: str, used: int) -> str:
     """A repeat has used every thing its indefinite description could mean."""
     if used == 1:
         return f"I've already used the only {noun}, and there is no other."
+    if used == 2:
+        return f"I've already used both {plural(noun)}, and there is no other."
     return f"I've already used all {count(used, noun)}, and there is no other."
 
 
@@ -103,6 +105,26 @@ def done(facts: str, runs: int | None = None, already: bool = False) -> str:
 
 
 Fact = tuple[str, str, str]  # subject, verb, the rest: ("the bell", "has", "rung")
+
+
+def done_plain() -> str:
+    return "Done."
+
+
+def nothing_needed() -> str:
+    """A job that ended without doing anything ("if the table is empty ..." when it is not)."""
+    return "Nothing needed doing."
+
+
+def time_up(seconds: float) -> str:
+    """ "for 30 seconds": the time given is over (whatever was under way was stopped)."""
+    if seconds >= 60 and (seconds / 60).is_integer():
+        n, unit = int(seconds / 60), "minute"
+    elif float(seconds).is_integer():
+        n, unit = int(seconds), "second"
+    else:
+        return f"Done: the {seconds:g} seconds are up."
+    return f"Done: the {unit} is up." if n == 1 else f"Done: the {count(n, unit)} are up."
 
 
 def fact(
@@ -201,6 +223,11 @@ def _the(name: str) -> str:
 
 def _be(name: str) -> str:
     return "are" if name.endswith("s") and not name.endswith("ss") else "is"
+
+
+def be(subject: str) -> str:
+    """ "is" or "are" for a subject as said ("the brakes are", "it is", "I am")."""
+    return {"I": "am", "you": "are", "they": "are", "we": "are"}.get(subject, _be(subject))
 
 
 # What making an atom true (or false) is called: at(robot, bell) is "get to the bell".

@@ -74,7 +74,7 @@ def test_failure_message_names_what_is_missing(rig) -> None:  # type: ignore[no-
     job = compile_frame(Task("pick_up", "pick", "up", (the("block", "green"),)))
     rig.root.push(job)
     rig.run()
-    assert job.status == Status.FAILURE and job.feedback_message == "I can't see a block."
+    assert job.status == Status.FAILURE and job.feedback_message == "I can't see a green block."
 
 
 def test_ambiguous_reference_fails_cleanly_without_a_dialogue(rig) -> None:  # type: ignore[no-untyped-def]

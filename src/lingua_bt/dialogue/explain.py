@@ -175,7 +175,7 @@ def condition(frame: f.Frame, method: Method | None) -> str:
         return f"not ({condition(frame.child, method)})"
     if isinstance(frame, f.Assertion):
         subject = mention(frame.subject, method)
-        be = "is not" if frame.negated else "is"
+        be = messages.be(subject) + (" not" if frame.negated else "")
         prop = frame.property
         if "adjective" in prop:
             return f"{subject} {be} {prop['adjective']}"

@@ -5,8 +5,9 @@ Every top-level job is acknowledged briefly, so silence never hides a failure:
 * success, with what is now true thanks to it: the effects of the calls the person asked for
   that hold at the end ("Done: the red block is in the bin."; "Done: the red block is already in
   the bin." when the work was skipped because it was done; "Done (twice): the bell has rung.");
-  a job that leaves nothing to report (naming a place, a lesson, a told fact) has said its own
-  piece already ("OK, now I know how to ...") and adds nothing;
+  "Done." when none of its effects is left to report ("patrol until you reach the hallway"); a
+  lesson, a told fact, naming a place or a prohibition have said their own piece already ("OK,
+  now I know how to ...") and add nothing;
 * failure, with the call that failed and why ("I couldn't put the blue block in the box: I can't
   see a blue block.");
 * a job stopped for running out of ticks, with what it was doing and what it was waiting for ("I
@@ -48,14 +49,18 @@ def acknowledgement(job: Behaviour, status: Status, kb: KnowledgeBase) -> str | 
     if status != Status.SUCCESS:
         return None
     made = job_calls(job)
-    if not made:
-        return None  # a told fact, a prohibition: they answer for themselves
+    if not made or any(c.lesson for c in made) or all(c.task.verb == "be" for c in made):
+        return None  # a told fact, a prohibition, a lesson, a name: they answer for themselves
+    if isinstance(job, ForDuration):
+        return messages.time_up(job.seconds)
+    if all(c.status == Status.INVALID for c in made) and not any(c.achieved for c in made):
+        return messages.nothing_needed()  # "if C ..." when C was false; "until C" when C was true
     already = all(c.already for c in made)  # nothing needed doing: it was all done
     achieved = [a for n in job.iterate() if isinstance(n, Repeating) for a in n.earlier]
     achieved += [a for c in made for a in c.achieved]
     facts, shown = _facts(kb, achieved, already)
     if not facts:
-        return None
+        return messages.done_plain()
     runs = None
     if isinstance(job, Loop) and job.kind == "repeat" and job.times and job.runs > shown:
         runs = job.runs  # "Done (twice): the bell has rung.": one fact, two rings

@@ -59,6 +59,9 @@ def build_parser() -> argparse.ArgumentParser:
     robot(run)
     run.add_argument("script", help="script file (one turn per line)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
+    run.add_argument(
+        "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
+    )
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
     demo.add_argument(
         "--methods",
@@ -183,7 +186,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
 
     script = _open(args.script)
     session = _session(args)
-    for line in run_script(session, read_script(script), args.max_ticks):
+    for line in run_script(session, read_script(script), args.max_ticks, quiet=args.quiet):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)

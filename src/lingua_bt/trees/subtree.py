@@ -68,6 +68,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.already = False  # this run was skipped: its effects held when it started
         self.effects: list[Condition] = []  # this run's bound effects
         self.achieved: list[Condition] = []  # effects of every run that succeeded, in order
+        self.lesson = False  # the person taught how to do it (the lesson said "OK, now I know")
 
     def notation(self) -> str:
         return subtree_notation(self.task)
@@ -103,6 +104,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             self.achieved.extend(self.effects)
             if isinstance(child, (ForEach, Disambiguate)):  # the call(s) made in our place
                 self.achieved.extend(a for c in child.children for a in getattr(c, "achieved", ()))
+                self.lesson |= any(getattr(c, "lesson", False) for c in child.children)
         if new_status != Status.RUNNING:
             self.stop(new_status)
         self.status = new_status
@@ -125,6 +127,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             hook = rt.hooks.get("unknown_task")
             node = hook(self) if hook else None
             if node is not None:
+                self.lesson = True
                 return node
             raise Expansion(messages.unknown_task(task_words(self.task)))
         names = rt.methods.name_slots(label, len(self.task.args))
@@ -139,7 +142,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
                 node = hook(self, index, grounding) if hook else None
                 if node is not None:
                     return node
-                raise Expansion(grounding_problem(grounding))
+                raise Expansion(grounding_problem(grounding, self.task.args[index]))
         for index, grounding in enumerate(groundings):
             if len(grounding.chosen) > 1:
                 return self.one_call_each(index, grounding)
@@ -154,13 +157,12 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             hook = rt.hooks.get("unknown_task")
             node = hook(self) if hook else None
             if node is not None:
+                self.lesson = True
                 return node
             things = " and ".join(rt.kb[i].describe() if i in rt.kb else i for i in ids)
             raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {things}.")
         self.method = method
-        self.picked = tuple(
-            i for g, i in zip(groundings, ids, strict=True) if g.indefinite and g.ok
-        )
+        self.picked = tuple(i for a, i in zip(self.task.args, ids, strict=True) if any_one_of(a))
         return self.method_tree(method, ids)
 
     def prefer(
@@ -170,7 +172,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         work is not done yet first; none left is a problem of its own ("I've used them all")."""
         if not grounding.indefinite or not grounding.candidates:
             return grounding
-        left = tuple(c for c in grounding.candidates if c not in self.avoid)
+        avoid = self.avoid if any_one_of(self.task.args[index]) else frozenset()
+        left = tuple(c for c in grounding.candidates if c not in avoid)
         if not left:
             raise Expansion(messages.none_left(grounding.noun, len(grounding.candidates)))
         others = [g.chosen[0] if g.ok and g.chosen else "" for g in groundings]
@@ -243,6 +246,16 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         return body
 
 
+# Determiners that leave the choice to the robot: a repeat picks a fresh thing for them each run
+# ("put a block in the bin three times"), never for a bare name ("keep moving home").
+ANY_ONE = {"a", "an", "another", "any", "some"}
+
+
+def any_one_of(frame: Frame) -> bool:
+    """Is the argument "a/any/another <noun>", any one thing of a kind?"""
+    return isinstance(frame, ObjectFrame) and frame.determiner in ANY_ONE
+
+
 def name_grounding(frame: Frame) -> Grounding:
     """The argument of a ``name`` parameter: the noun itself is the id of the thing it is about to
     name ("the kitchen" stands for ``kitchen``; "the living room" for ``living_room``). Something
@@ -267,11 +280,13 @@ def bind_parameters(body: Frame, binding: dict[str, str], kb: KnowledgeBase) -> 
     return map_frames(body, substitute)
 
 
-def grounding_problem(grounding: Grounding) -> str:
-    """Why a grounding is not usable, in words."""
+def grounding_problem(grounding: Grounding, described: Frame | None = None) -> str:
+    """Why a grounding is not usable, in words ("I can't see a green block.")."""
     if grounding.unresolved is not None:
         return messages.dont_know_referent(grounding.unresolved)
     if grounding.status == "none":
+        if isinstance(described, ObjectFrame) and described.noun == grounding.noun:
+            return messages.cannot_see(" ".join([*described.adjectives, described.noun]))
         return messages.cannot_see(grounding.noun)
     if grounding.status == "too_few":
         return messages.too_few(grounding.noun, len(grounding.candidates), grounding.wanted or 0)

@@ -25,6 +25,7 @@ from lingua_bt.dialogue.session import Line, Session
 from lingua_bt.interfaces.web.snapshot import Json, change_key, snapshot
 
 DEFAULT_RATE_HZ = 20.0
+DEFAULT_MAX_TICKS = 20_000  # a job busy this many ticks in a row is stopped, and the robot says so
 TIMELINE_LENGTH = 500
 SUBSCRIBER_QUEUE = 16
 
@@ -78,10 +79,14 @@ class ServedRobot:
         session: Session,
         rate_hz: float = DEFAULT_RATE_HZ,
         timeline_length: int = TIMELINE_LENGTH,
+        max_ticks: int = DEFAULT_MAX_TICKS,
     ) -> None:
         if rate_hz <= 0:
             raise ValueError("rate_hz must be positive")
         self.session = session
+        # The script runner's rule in real time: triggers look at the world on every tick, and
+        # work that never settles is stopped after the budget, with a sentence saying so.
+        session.max_job_ticks = max_ticks
         self.period = 1.0 / rate_hz
         self.timeline = Timeline(timeline_length)
         self.subscribers: set[asyncio.Queue[Json]] = set()
