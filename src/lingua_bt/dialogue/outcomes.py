@@ -53,7 +53,7 @@ def acknowledgement(job: Behaviour, status: Status, kb: KnowledgeBase) -> str | 
         return None  # a told fact, a prohibition, a lesson, a name: they answer for themselves
     if isinstance(job, ForDuration):
         return messages.time_up(job.seconds)
-    if all(c.status == Status.INVALID for c in made) and not any(c.achieved for c in made):
+    if not any(c.started for c in made):
         return messages.nothing_needed()  # "if C ..." when C was false; "until C" when C was true
     already = all(c.already for c in made)  # nothing needed doing: it was all done
     achieved = [a for n in job.iterate() if isinstance(n, Repeating) for a in n.earlier]

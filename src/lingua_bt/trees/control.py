@@ -68,7 +68,7 @@ class Trigger(Observer, DynamicComposite):
         self.cursor: int | None = None  # the events up to this number are seen
         self.firing_since: int | None = None  # the event number when the current firing began
         self.fired_on: str | None = None
-        self.fired = False  # fired on the last tick (so the robot was not quiet)
+        self.active = False  # fired, or ran its body, on the last tick (the robot was not quiet)
 
     @property
     def waiting(self) -> bool:
@@ -94,12 +94,13 @@ class Trigger(Observer, DynamicComposite):
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
             self.initialise()
-        self.fired = False
+        self.active = False
         if not self.children and not self.look():
             self.stop(Status.FAILURE)
             yield self
             return
         if self.children:
+            self.active = True
             child = self.children[0]
             yield from child.tick()
             status = child.status
@@ -159,7 +160,6 @@ class Trigger(Observer, DynamicComposite):
     def fire(self, referent: str, since: int) -> None:
         self.fired_on = referent or None
         self.firing_since = since
-        self.fired = True
         self.set_child(compile_bound(self.body, self.condition, self.fired_on))
 
 

@@ -81,8 +81,8 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
         self.busy = False
         for job in list(self.children):
             yield from job.tick()
-            if getattr(job, "fired", False):
-                self.busy = True  # a trigger fired (its body may even be done already)
+            if getattr(job, "active", False):
+                self.busy = True  # a trigger fired or ran its body (it may be done already)
             if job.status == Status.RUNNING:
                 if getattr(job, "waiting", False):
                     self.streak[job] = 0

@@ -69,6 +69,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.effects: list[Condition] = []  # this run's bound effects
         self.achieved: list[Condition] = []  # effects of every run that succeeded, in order
         self.lesson = False  # the person taught how to do it (the lesson said "OK, now I know")
+        self.started = 0  # how many times it has started (a run stopped half way counts)
 
     def notation(self) -> str:
         return subtree_notation(self.task)
@@ -78,6 +79,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.remove_all_children()
         self.method, self.problem, self.feedback_message = None, "", ""
         self.picked, self.already, self.effects = (), False, []
+        self.started += 1
         try:
             child = self.expand()
         except Expansion as why:
