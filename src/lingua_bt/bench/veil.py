@@ -20,6 +20,7 @@ import random
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,7 +41,7 @@ from lingua_bt.bench.veil_gold import (
 )
 from lingua_bt.bench.veil_report import OUTCOMES
 from lingua_bt.errors import UsageError
-from lingua_bt.language.parser import parse
+from lingua_bt.language.parser import Parser, default_parser
 from lingua_bt.pipeline import tree_notation
 
 
@@ -102,9 +103,10 @@ def load_corpus(data: Path) -> list[Sentence]:
     return out
 
 
-def run_one(sentence: Sentence) -> Result:
+def run_one(sentence: Sentence, parser: Parser | None = None) -> Result:
+    """One sentence parsed (by the default parser unless given) and classified."""
     start = time.perf_counter()
-    result = parse(sentence.text)
+    result = (parser or default_parser()).parse(sentence.text)
     tree = tree_notation(result)
     total = (time.perf_counter() - start) * 1000
     outcome = "tree" if tree else "parse only" if result.frame is not None else "failed"
@@ -120,13 +122,16 @@ def run_one(sentence: Sentence) -> Result:
     )
 
 
-def output_of(text: str) -> Output:
-    result = parse(text)
+def output_of(text: str, parser: Parser | None = None) -> Output:
+    result = (parser or default_parser()).parse(text)
     return Output(tree_notation(result), is_statement(result.frame))
 
 
 def score_set(
-    gold_dir: Path, gold_set: GoldSet, known: dict[tuple[int, int], Output] | None = None
+    gold_dir: Path,
+    gold_set: GoldSet,
+    known: dict[tuple[int, int], Output] | None = None,
+    parser: Parser | None = None,
 ) -> Score:
     """One gold set scored; sentences already parsed (``known``) are not parsed again."""
     gold = load_gold(gold_dir, gold_set)
@@ -134,7 +139,7 @@ def score_set(
     outputs = {}
     for row in gold:
         key = (row["sample_id"], row["sentence_id"])
-        outputs[key] = known[key] if key in known else output_of(row["sentence"])
+        outputs[key] = known[key] if key in known else output_of(row["sentence"], parser)
     return score(gold, outputs)
 
 
@@ -156,21 +161,27 @@ def run(
     limit: int | None,
     seed: int,
     gold_dir: Path | None = None,
+    parser: Parser | None = None,
+    overrides: Sequence[str] = (),
 ) -> int:
+    """The benchmark, with ``parser`` (the default one unless given: ``--set`` builds one)."""
+    parser = parser or default_parser()
     gold_dir = gold_dir or default_gold_dir()
     check_gold_dir(gold_dir)
     corpus = load_corpus(data or default_data_dir())
     if limit:
         corpus = random.Random(seed).sample(corpus, min(limit, len(corpus)))
-    parse("warm up the parser")  # cold start is measured separately, in a fresh process
+    if overrides:
+        console.print(f"Settings changed: {', '.join(overrides)}", markup=False)
+    parser.parse("warm up the parser")  # cold start is measured separately, in a fresh process
     results: list[Result] = []
     with Progress(console=console, transient=True) as progress:
         job = progress.add_task("VEIL-500", total=len(corpus))
         for sentence in corpus:
-            results.append(run_one(sentence))
+            results.append(run_one(sentence, parser))
             progress.advance(job)
     known = {(r.sentence.sample_id, r.sentence.sentence_id): r.output for r in results}
-    scores = {s.key: score_set(gold_dir, s, known) for s in GOLD_SETS}
+    scores = {s.key: score_set(gold_dir, s, known, parser) for s in GOLD_SETS}
     sets = {
         (row["sample_id"], row["sentence_id"]): s.key
         for s in GOLD_SETS

@@ -152,7 +152,9 @@ class Session:
         person), with nothing more heard."""
         if self.inbox:
             return False
-        return self.awaiting or (self.root.idle and not self.root.busy)
+        if self.awaiting or not self.root.children:
+            return True  # nothing left that could look at the world
+        return self.root.idle and not self.root.busy
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
         """Tick until quiet (or ``max_ticks``); returns the ticks used."""

@@ -29,7 +29,8 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.errors import Unparseable
-from lingua_bt.language.inflect import gerund
+from lingua_bt.language.config import default_config
+from lingua_bt.language.lexicon.inflect import gerund
 from lingua_bt.memory.method import Condition
 from lingua_bt.trees.naming import arg_text
 from lingua_bt.trees.runtime import UsesRuntime, observation_start
@@ -37,7 +38,7 @@ from lingua_bt.world.events import Event
 from lingua_bt.world.grounding import PREPOSITIONS, Grounding, ground, has_property
 from lingua_bt.world.kb import KnowledgeBase
 
-SENSING_VERBS = {"see", "notice", "detect", "spot", "find", "observe", "sense", "perceive"}
+SENSING_VERBS = default_config().words.sensing_verbs  # one list with the parser's
 # Condition verbs that are one event of the domain's under another word: "get to" is "reach".
 EVENT_SYNONYMS = {"arrive": "reaching", "get": "reaching", "get_to": "reaching"}
 EXISTING = "existing"  # "there is a block" is Assert(block, existing)
@@ -63,7 +64,7 @@ def evaluate(frame: f.Frame, kb: KnowledgeBase, since: int | None = None) -> Out
     match frame:
         case f.Not(child=child):
             return _negate(evaluate(child, kb, since))
-        case f.Task(verb=verb, negated=negated) if verb in SENSING_VERBS:
+        case f.Task(verb=verb, negated=negated) if verb in SENSING_VERBS and not _heard(verb, kb):
             outcome = _sensing(frame, kb)
             return _negate(outcome) if negated else outcome
         case f.Task(negated=negated):
@@ -98,6 +99,12 @@ def check_condition(frame: f.Frame) -> None:
             return
         case _:
             raise Unparseable(messages.not_a_condition(str(frame)))
+
+
+def _heard(verb: str, kb: KnowledgeBase) -> bool:
+    """A sense the domain knows as events ("hearing" the bell ring) rather than as what is in
+    view now ("seeing" a block)."""
+    return gerund(verb) in kb.events.declared
 
 
 def _sensing(frame: f.Task, kb: KnowledgeBase) -> Outcome:

@@ -13,7 +13,7 @@ from lingua_bt.frames import (
     Speaker,
     Task,
 )
-from lingua_bt.language.inflect import gerund
+from lingua_bt.language.lexicon.inflect import gerund
 
 
 def arg_text(frame: Frame) -> str:
