@@ -101,35 +101,33 @@ class Grounding:
 
 def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
     """What ``frame`` refers to in ``kb``."""
-    if isinstance(frame, Ref):
-        # Already grounded, but the world may have changed since: a thing taken away is gone.
-        present = tuple(i for i in frame.ids if i in kb)
-        return Grounding(frame.noun or "thing", present, len(frame.ids))
-    if isinstance(frame, Anaphora):
-        if frame.resolved is None:
-            return Grounding(frame.word or "it", (), 1, unresolved=frame.word or "it")
-        inner = ground(frame.resolved, kb)
-        if frame.word == "them":
-            return Grounding(inner.noun, inner.candidates, None)
-        return inner
-    if isinstance(frame, (Agent, Speaker)):
-        role = "robot" if isinstance(frame, Agent) else "person"
-        found = tuple(t.id for t in kb.things(role))
-        return Grounding(role, found, 1)
-    if isinstance(frame, SetFrame):
-        parts = [ground(i, kb) for i in frame.items]
-        found = tuple(dict.fromkeys(c for p in parts for c in p.chosen))
-        return Grounding(
-            frame.items[0].__str__(),
-            found,
-            len(found) if frame.connective == "and" else 1,
-            indefinite=frame.connective == "or",
-        )
-    if isinstance(frame, Param):
-        raise ValueError(f"parameter {frame.name!r} must be bound before grounding")
-    if not isinstance(frame, ObjectFrame):
-        raise TypeError(f"cannot ground a {frame.type} frame")
-    return _ground_object(frame, kb)
+    match frame:
+        case Ref(ids=ids, noun=noun):
+            # Already grounded, but the world may have changed since: a thing taken away is gone.
+            return Grounding(noun or "thing", tuple(i for i in ids if i in kb), len(ids))
+        case Anaphora(resolved=None, word=word):
+            return Grounding(word or "it", (), 1, unresolved=word or "it")
+        case Anaphora(resolved=resolved, word=word) if resolved is not None:
+            inner = ground(resolved, kb)
+            return Grounding(inner.noun, inner.candidates, None) if word == "them" else inner
+        case Agent() | Speaker():
+            role = "robot" if isinstance(frame, Agent) else "person"
+            return Grounding(role, tuple(t.id for t in kb.things(role)), 1)
+        case SetFrame(items=items, connective=connective):
+            parts = [ground(i, kb) for i in items]
+            found = tuple(dict.fromkeys(c for p in parts for c in p.chosen))
+            return Grounding(
+                str(items[0]),
+                found,
+                len(found) if connective == "and" else 1,
+                indefinite=connective == "or",
+            )
+        case Param(name=name):
+            raise ValueError(f"parameter {name!r} must be bound before grounding")
+        case ObjectFrame():
+            return _ground_object(frame, kb)
+        case _:
+            raise TypeError(f"cannot ground a {frame.type} frame")
 
 
 def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
