@@ -77,3 +77,23 @@ def test_script_through_lingua_run(spec, tmp_path: Path) -> None:  # type: ignor
     said = [line[3:] for line in _unwrapped(done.stdout) if line.startswith("R: ")]
     state = json.loads(state_file.read_text())
     assert not problems(spec, state, said, None), problems(spec, state, said, None)
+
+
+def test_the_table_in_docs_semantics_counts_the_scripts() -> None:
+    """docs/semantics.md's construct × domain table says how many scripts each cell has."""
+    doc = (Path(__file__).parents[2] / "docs" / "semantics.md").read_text(encoding="utf-8")
+    table = doc.split("## The conformance suite", 1)[1]
+    written: dict[tuple[str, str], int] = {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) != 4 or (not cells[1][:1].isdigit() and cells[1][:1] != "—"):
+            continue
+        construct = cells[0].split(" (")[0].split(" ")[0]
+        for domain, cell in zip(DOMAINS, cells[1:], strict=True):
+            written[(construct, domain)] = int(cell.split()[0]) if cell[:1].isdigit() else 0
+    counted: dict[tuple[str, str], int] = {}
+    for spec in SPECS:
+        counted[(spec.construct, spec.domain)] = counted.get((spec.construct, spec.domain), 0) + 1
+    constructs = {c for c, _ in written}
+    assert constructs == {s.construct for s in SPECS}
+    assert {k: v for k, v in written.items() if v} == counted
