@@ -177,6 +177,7 @@ class Words(_Section):
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet
     also_open: WordSet
@@ -186,6 +187,7 @@ class Words(_Section):
     free_relatives: WordSet
     question_words: WordSet
     copulas: WordSet
+    perfect_auxiliaries: WordSet
     do_auxiliaries: WordSet
     modals: WordSet
     partitives: WordSet

@@ -400,6 +400,9 @@ with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, repla
 # with one is a yes/no question ("do you hear a bell?"), a bare one keeps no object ("look and see"),
 # and the trees test one against the world (trees/conditions.py). The one list for all of them.
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe, sense, perceive]
+# A prefix written apart from its adjective ("non-red" is read "non red") that negates it: "the
+# non-red block" is a block that is not red.
+negative_prefixes: [non]
 
 # ---- word lists of the tagger, the builder and the question reader ------------------------------
 # Words after which a clause may start (a fused phrasal verb is split only there).
@@ -424,6 +427,8 @@ question_words: [what, where, which, who, why, how, can, could, is, are, do, doe
                  should, did, whose, when]
 # Subject-auxiliary inversion: "is the block red?", "do you see a block?", "can you take it?".
 copulas: [is, are]
+# Inverted in a question about a state a change left: "has the bell rung?".
+perfect_auxiliaries: [has, have]
 do_auxiliaries: [do, does]
 modals: [can, could, would, will]
 # A bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.

@@ -170,6 +170,7 @@ class Builder:
             self.mentions.append(Mention(subject, self.clause, True))
         pred = c.pred
         prop: dict[str, Any]
+        event = False
         if c.kind == "there":
             rel = (
                 subject.relations[0]
@@ -189,14 +190,16 @@ class Builder:
             if objs:
                 prop = {"preposition": pred.value, "object": self.obj(objs[0])}
             else:
+                # "the bell rings", "a block appears": phrased as a change, not a state
                 prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
+                event = True
         else:
             prop = {"adjective": pred.value}
         items = resolved(subject) if isinstance(subject, F.Anaphora) else subject
         if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
-            checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in items.items)
+            checks = tuple(F.Assertion(i, prop, c.negated, c.told, event) for i in items.items)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
-        return F.Assertion(subject, prop, negated=c.negated, told=c.told)
+        return F.Assertion(subject, prop, negated=c.negated, told=c.told, event=event)
 
     # ---- tasks ---------------------------------------------------------------------------------
 

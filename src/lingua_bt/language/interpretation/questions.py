@@ -30,7 +30,8 @@ def inverted(
     first, rest = body[0], body[1:]
     text = " ".join(body)
     copula = first in classes.copulas
-    if (copula and asked) or (copula and len(body) <= 6):
+    perfect = first in classes.perfect_auxiliaries and asked  # "has the bell rung?"
+    if (copula and asked) or (copula and len(body) <= 6) or perfect:
         for end in range(1, len(rest)):
             frame = declarative(" ".join([*rest[:end], first, *rest[end:]]))
             if isinstance(frame, F.Assertion):

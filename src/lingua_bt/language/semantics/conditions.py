@@ -1,11 +1,11 @@
 """Semantics of conditions: the grammar rules ``cond_*`` and ``pred_*`` (mixed into Semantics).
 
 A condition says something of a subject: "the cup is full" (be + adjective), "the block is on the
-table" (be + preposition), "the water boils" (a verb), "you see a block" (one of the robot's own
-tasks), "there is a cup". Each method builds a ``Cond`` draft with a ``Pred``; the builder
-(``interpretation/builder.py``) turns them into assertions, inflecting a verb into the adjective
-it tests ("boils" -> "boiling"). Kept apart from transformer.py so each module reads top to
-bottom.
+table" (be + preposition), "the water boils" (a verb: an event), "the bell has rung" (the state a
+change left), "you see a block" (one of the robot's own tasks), "there is a cup". Each method
+builds a ``Cond`` draft with a ``Pred``; the builder (``interpretation/builder.py``) turns them into
+assertions, inflecting a verb into the adjective it tests ("boils" -> "boiling"). Kept apart from
+transformer.py so each module reads top to bottom.
 """
 
 from __future__ import annotations
@@ -42,6 +42,11 @@ class ConditionRules(Rules):
 
     def cond_have(self, c: list[Any]) -> Cond:
         return Cond("verb", c[0], Pred("verb", "have", args=c[2]))
+
+    def cond_perfect(self, c: list[Any]) -> Cond:
+        # "the bell has rung", "the water has boiled": the state the change left behind, named
+        # by the participle as said ("rung")
+        return Cond("be", c[0], Pred("adjective", self.words[start_of(c[2])], end=end_of(c[2])))
 
     def cond_you(self, c: list[Any]) -> Cond:
         return Cond(

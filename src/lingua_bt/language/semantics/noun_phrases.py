@@ -110,12 +110,24 @@ class NounPhraseRules(Rules):
             head.kind = "object"
         if det:
             head.det, head.card, head.number = det["det"], det["card"], det["number"]
-        head.adjectives = [self._adjective(t) for t in mods] + head.adjectives
+        negated = [t for t in mods if t.type == "ADJ" and self._negative_prefix(t)]
+        head.rels += [(True, Pred("adjective", self._adjective(t))) for t in negated]
+        head.adjectives = [self._adjective(t) for t in mods if t not in negated] + head.adjectives
         head.start = min(
-            [head.start, *(start_of(t) for t in mods), det["start"] if det else head.start]
+            [
+                head.start,
+                *(start_of(t) for t in mods),
+                *(start_of(t) - 1 for t in negated),
+                det["start"] if det else head.start,
+            ]
         )
         head.text = self.text(head.start, head.end)
         return head
+
+    def _negative_prefix(self, tok: Token) -> bool:
+        """Is the adjective right after a negative prefix the tagger left out ("non red")?"""
+        pos = start_of(tok)
+        return pos > 0 and self.words[pos - 1] in self.closed.words.negative_prefixes
 
     def _gerund_noun(self, tok: Token, head: NP) -> bool:
         lattice = self.lattice

@@ -78,6 +78,11 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         cond.told = True
         return cond
 
+    def told_perfect(self, c: list[Any]) -> Cond:
+        cond = self.cond_perfect(c)  # "the bell has rung" said (or asked: "has the bell rung?")
+        cond.told = True
+        return cond
+
     def fragment(self, c: list[Any]) -> NP | NPList:
         return c[0]  # type: ignore[no-any-return]
 
@@ -150,11 +155,19 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def when_pre(self, c: list[Any]) -> Control | Seq:
         ctl = self._pre("when", c)
-        if ctl.cond is not None and ctl.cond.kind == "task" and ctl.cond.task is not None:
+        if ctl.cond is not None and self._own_step(ctl.cond):
             # "after rinsing the cups , dry them": one of the robot's own steps is not an event
             # to wait for but the step before, in execution order
+            assert ctl.cond.task is not None
             return Seq([ctl.cond.task, ctl.body], ["seq"])
         return ctl
+
+    def _own_step(self, cond: Cond) -> bool:
+        """A when-clause about one of the robot's own tasks, but not about what it perceives:
+        "once you see a block" / "when you hear the bell" are waited for, not done."""
+        if cond.kind != "task" or cond.task is None:
+            return False
+        return cond.task.verb not in self.closed.words.sensing_verbs
 
     def whenever_pre(self, c: list[Any]) -> Control:
         return self._pre("whenever", c)
@@ -273,7 +286,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def _post(self, kind: str, c: list[Any], negate: bool = False) -> Any:
         cond = next(x for x in c if isinstance(x, Cond))
         step = cond.task
-        if kind == "when" and cond.kind == "task" and step is not None:
+        if kind == "when" and step is not None and self._own_step(cond):
             return lambda body: Seq([body, step], ["seq"], last_first=True)  # B-ing first
         if negate:
             cond.negated = not cond.negated
