@@ -83,3 +83,17 @@ def test_non_negates_the_adjective_it_is_written_with(
     thing = task.args[-1]
     assert isinstance(thing, F.ObjectFrame)
     assert thing.negated_adjectives == negated and thing.adjectives == kept
+
+
+def test_nothing_is_no_thing() -> None:
+    condition = frame("if nothing is in the sink wipe the counter").condition  # type: ignore[attr-defined]
+    assert isinstance(condition, F.Assertion)
+    subject = condition.subject
+    assert isinstance(subject, F.ObjectFrame) and subject.cardinality == F.Cardinality("exact", 0)
+
+
+@pytest.mark.parametrize("text", ["close the door again", "wave at me again and sit down"])
+def test_again_stays_on_the_task(text: str) -> None:
+    parsed = frame(text)
+    first = parsed.children[0] if isinstance(parsed, F.Sequence) else parsed
+    assert isinstance(first, F.Task) and first.adverbs == ("again",)

@@ -56,7 +56,8 @@ PREPOSITIONS = {
 }
 # Determiners that let the robot pick any matching thing rather than asking which.
 INDEFINITE = {"a", "an", "some", "any", "another", None}
-GENERIC_NOUNS = {"thing", "object", "item", "one", "stuff"}
+# Nouns that fit any thing ("nothing is on the table": no thing there is, of any kind, is on it).
+GENERIC_NOUNS = {"thing", "object", "item", "one", "stuff", "nothing"}
 
 
 @dataclass(frozen=True)

@@ -38,6 +38,7 @@ pronoun_nouns:
   everything: all
   anything: any
   something: any
+  nothing: "no"  # "nothing is on the table": no thing is
   all: all
   both: both
   some: any
@@ -282,8 +283,9 @@ control:
 # never a separator of nouns, and harmless at the end of the utterance (a trailing connective).
 clause_separators: [";"]
 
-# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
-fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
+# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks. ("again" is
+# no filler: it is kept as the task's adverb, and the robot does the work again even when it is done.)
+fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, too,
           "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
           "i want you to", "i would like you to", "you need to", "you must", "try to",
           "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
