@@ -99,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
     )
+    run.add_argument(
+        "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
+    )
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
     demo.add_argument(
         "--methods",
@@ -245,7 +248,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     if args.btlog:
         return _run_with_btlog(args, console, list(read_script(script)))
     session = _session(args)
-    for line in run_script(session, read_script(script), args.max_ticks):
+    for line in run_script(session, read_script(script), args.max_ticks, quiet=args.quiet):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
