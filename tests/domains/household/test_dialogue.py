@@ -53,7 +53,8 @@ def test_an_unknown_verb_is_asked_for_and_can_be_taught(kitchen: Household, talk
     assert "stash" in session.methods and kitchen.kb.holds("in", "glass_1", "sink")
     say("pick up the glass")
     assert not kitchen.kb.holds("in", "glass_1", "sink")
-    assert say("stash the glass") == []  # known now: done without a question
+    done = say("stash the glass")  # known now: done without a question
+    assert len(done) == 1 and done[0].startswith("Done: the glass is in the sink")
     assert kitchen.kb.holds("in", "glass_1", "sink")
 
 
