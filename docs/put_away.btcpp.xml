@@ -1,25 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4">
   <BehaviorTree ID="close">
-    <ReactiveFallback>
-      <Effects name="not open({g})" />
-      <Close />
-    </ReactiveFallback>
+    <Close />
   </BehaviorTree>
   <BehaviorTree ID="move_to">
-    <ReactiveFallback>
-      <Effects name="at(gripper, {target})" />
-      <MoveTo />
-    </ReactiveFallback>
+    <MoveTo />
   </BehaviorTree>
   <BehaviorTree ID="open">
-    <ReactiveFallback>
-      <Effects name="open({g}); empty({g})" />
-      <Open />
-    </ReactiveFallback>
+    <Open />
   </BehaviorTree>
   <BehaviorTree ID="pick_up">
-    <ReactiveFallback>
+    <Fallback>
       <Effects name="at(gripper, {x}); holding(gripper, {x})" />
       <Sequence>
         <SubTree ID="open" g="your gripper" />
@@ -27,7 +18,7 @@
         <SubTree ID="close" g="your gripper" />
         <SubTree ID="move_to" target="home" />
       </Sequence>
-    </ReactiveFallback>
+    </Fallback>
   </BehaviorTree>
   <BehaviorTree ID="put_away">
     <Sequence>
@@ -47,7 +38,7 @@
     </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="put_in">
-    <ReactiveFallback>
+    <Fallback>
       <Effects name="not holding(gripper, {x}); in({x}, {y})" />
       <Sequence>
         <Preconditions name="holding(gripper, {x})" />
@@ -55,7 +46,7 @@
         <SubTree ID="open" g="your gripper" />
         <SubTree ID="move_to" target="home" />
       </Sequence>
-    </ReactiveFallback>
+    </Fallback>
   </BehaviorTree>
   <TreeNodesModel>
     <Condition ID="Check">

@@ -150,7 +150,9 @@ def touch(thing: f.Frame) -> f.Task:
 def test_you_can_touch_it_now_lifts_the_prohibition(example_session: Session) -> None:
     session = example_session
     talk(session, *TWO, "do not touch the red block")
-    assert talk(session, "pick up the red block") == ["You told me not to touch the red block."]
+    assert talk(session, "pick up the red block") == [
+        "I couldn't pick up the red block: you told me not to touch the red block."
+    ]
     assert say(session, f.Permit(touch(block("red")))) == ["OK, I may touch the red block again."]
     talk(session, "pick up the red block")
     assert held(session) == "block_1"

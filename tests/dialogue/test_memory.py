@@ -27,7 +27,8 @@ def test_named_places_are_kept_beside_the_methods_and_reload(tmp_path: Path) -> 
     assert doc["format"] == 1 and [p["id"] for p in doc["places"]] == ["kitchen", "living_room"]
     again = Session.open(Patrol(), tmp_path)
     said = talk(again, "drive to the living room")
-    assert said == [] and again.domain.kb.holds("at", "robot", "living_room")
+    assert said == ["Done: I am at the living room."]  # not "I can't see a living room."
+    assert again.domain.kb.holds("at", "robot", "living_room")
 
 
 def test_a_saved_patrol_finds_its_places_after_a_restart(tmp_path: Path) -> None:

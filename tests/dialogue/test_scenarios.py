@@ -71,7 +71,11 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
         )
         if line.speaker == "R"
     ]
-    assert said == ["I need to hold the red block first: I'll pick up the red block."]
+    assert said == [
+        "Done: the gripper is at the blue block and holding the blue block.",
+        "I need to hold the red block first: I'll pick up the red block.",
+        "Done: the red block is in the box.",
+    ]
     relations = planner.domain.state()["relations"]
     assert ["in", "block_1", "box"] in relations and ["in", "block_2", "box"] not in relations
 
@@ -146,6 +150,7 @@ def test_patrol_dialogue_with_the_lesson_step_given_as_a_frame(tmp_path: Path) -
     assert session.said_since(0) == [
         "OK, this is the kitchen.",
         "OK, this is the lounge.",
+        "Done: I am at the kitchen.",
         "How do I patrol?",
     ]
     session.respond(f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge")))))

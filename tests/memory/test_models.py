@@ -160,3 +160,27 @@ def test_an_else_branch_is_guarded_by_the_negated_condition() -> None:
         "when locked(brakes): not locked(brakes)",
         "when not locked(brakes): locked(brakes)",
     }
+
+
+def test_a_called_method_without_declared_effects_is_read_through_its_steps() -> None:
+    domain = tabletop("red")
+    registry = MethodRegistry(domain.primitives())
+    x = f.Param("x", "block")
+    registry.add(Method("grab", (Parameter("x", "block"),), body=grasp_steps(x)))
+    registry.add(Method("loop", (Parameter("x", "block"),), body=call("loop", x)))  # recursive
+    domain.kb["gripper"].attributes.update(holding="block_1", open=False)
+    body = call("grab", BLOCK)
+    model = learned_model(
+        method("fetch", "x:block"), {"x": "block_1"}, body, registry, domain.kb, domain.kb.facts()
+    )
+    assert "holding(gripper, ?x)" in strs(model.effects)
+    forever = learned_model(
+        method("spin", "x:block"), {"x": "block_1"}, call("loop", BLOCK), registry, domain.kb, []
+    )
+    assert forever.effects == ()  # followed only so deep, then nothing is claimed
+
+
+def grasp_steps(x: f.Frame) -> f.Frame:
+    return f.Sequence(
+        (call("open", the("gripper")), call("move_to", x), call("close", the("gripper")))
+    )

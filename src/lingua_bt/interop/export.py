@@ -2,7 +2,7 @@
 
 Every method is one ``<BehaviorTree>`` whose root is what a ``Subtree`` expands to::
 
-    ReactiveFallback                      py_trees Selector(memory=False)
+    Fallback                              decided once, when the call starts (docs/semantics.md)
       Effects "in({x}, {y})"              skip the work when its effects already hold
       Sequence
         Preconditions "empty(gripper)"    check, and plan when unmet
@@ -42,7 +42,8 @@ from lingua_bt.memory.method import Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.conditions import Check
-from lingua_bt.trees.control import ForDuration, Loop, Prohibit, Tell, Trigger, compile_bound
+from lingua_bt.trees.control import Prohibit, Tell, Trigger, compile_bound
+from lingua_bt.trees.loops import ForDuration, Loop
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.subtree import Subtree
@@ -134,8 +135,8 @@ class Exporter:
         if method.preconditions:
             steps = list(body) if _plain(body, "Sequence") else [body]
             work = _element("Sequence", None, _atoms("Preconditions", method.preconditions), *steps)
-        if method.effects:
-            return _element("ReactiveFallback", None, _atoms("Effects", method.effects), work)
+        if method.effects and method.primitive is None:  # a primitive acts whenever it is called
+            return _element("Fallback", None, _atoms("Effects", method.effects), work)
         return work
 
     def call(self, task: f.Task, scope: _Scope) -> ET.Element:

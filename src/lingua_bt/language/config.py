@@ -166,7 +166,6 @@ class Words(_Section):
     permissions: tuple[str, ...]
     corrections: dict[str, Literal["replace", "drop", "restart"]]
     forget_last: dict[str, Literal["that", "lesson", "rule"]]
-    negating_prefixes: tuple[str, ...]
     duration_bounds: tuple[str, ...]
     # word classes
     amount_words: WordSet
@@ -181,6 +180,7 @@ class Words(_Section):
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet
     also_open: WordSet
@@ -190,6 +190,7 @@ class Words(_Section):
     free_relatives: WordSet
     question_words: WordSet
     copulas: WordSet
+    perfect_auxiliaries: WordSet
     do_auxiliaries: WordSet
     modals: WordSet
     partitives: WordSet

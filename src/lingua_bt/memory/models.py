@@ -11,6 +11,8 @@ step by step, tells what each step needs and what it changes:
   *when the gripper holds it*, so a ``put_in`` taught as "move to the bin, open your gripper"
   needs ``holding(gripper, ?x)``, while a ``pick_up`` taught on the table needs nothing about the
   table (no step needs it, though the demonstration happened to use it up).
+* A called method that declares no effects (a hand-written library method, say) is read through:
+  its own steps, bound to the call's objects, are walked in its place.
 * **Effects by progression.** What the steps change is tracked as *guarded literals*: "if G held
   at the start, atom A has value v now". A step under "if it is red" adds its effects guarded by
   ``red(x)``; a later step that changes the same atom overrides it. At the end, literals with no
@@ -40,6 +42,7 @@ from lingua_bt.world.grounding import PREPOSITIONS, ground
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 Literal = tuple[Fact, bool]  # an atom and the truth value it has
+MAX_DEPTH = 6  # called methods entered, at most, to read their steps
 Guard = frozenset[Literal]
 
 
@@ -204,6 +207,7 @@ class _Walker:
         self.registry, self.kb, self.allowed = registry, kb, allowed
         self.known = Knowledge(_attribute_values(kb))
         self.needed: list[Literal] = []
+        self.depth = 0  # methods entered to read their steps (see ``apply``)
 
     def walk(self, frame: f.Frame, path: Guard) -> None:
         if self.known.havoc:
@@ -251,6 +255,7 @@ class _Walker:
     def touched(self, frame: f.Frame) -> set[Fact]:
         """The atoms a frame may change, however it runs."""
         inner = _Walker(self.registry, self.kb, self.allowed)
+        inner.depth = self.depth + 1  # methods entered inside count towards the bound
         for task in (x for x in f.walk(frame) if isinstance(x, (f.Task, f.Statement))):
             inner.call(task, frozenset(), needs=False)
         if inner.known.havoc:
@@ -290,6 +295,9 @@ class _Walker:
                     and (atom, not pre.negated) not in self.needed
                 ):
                     self.needed.append((atom, not pre.negated))
+        if method.body is not None and not method.effects and not method.conditional_effects:
+            self.enter(method, binding, path, needs)  # declares no effects: its steps tell
+            return
         changes: list[Entry] = [
             Entry(_fact(c), not c.negated, path) for c in (e.bind(binding) for e in method.effects)
         ]
@@ -299,6 +307,29 @@ class _Walker:
         for entry in changes:
             if entry.atom not in known.unknown:
                 known.add(entry.atom, entry.value, entry.branch, entry.model)
+
+    def enter(self, method: Method, binding: dict[str, str], path: Guard, needs: bool) -> None:
+        """Walk the steps of a called method that declares no effects (a hand-written library
+        method, say), bound to the call's objects, as if they were steps of the lesson."""
+        if self.depth >= MAX_DEPTH:
+            self.known.havoc = True  # too deep (or recursive) to follow
+            return
+        assert method.body is not None
+        kb = self.kb
+
+        def bound(frame: f.Frame) -> f.Frame:
+            if isinstance(frame, f.Param) and frame.name in binding:
+                thing = binding[frame.name]
+                return f.Ref((thing,), kb[thing].describe() if thing in kb else frame.noun)
+            return frame
+
+        self.depth += 1
+        self.allowed |= set(binding.values())
+        if needs:
+            self.walk(f.map_frames(method.body, bound), path)
+        else:
+            self.known.forget(self.touched(f.map_frames(method.body, bound)))
+        self.depth -= 1
 
     def clause_changes(self, clause: ConditionalEffect, path: Guard, learned: bool) -> list[Entry]:
         """The changes of one conditional effect of a step, for each binding of its variables:

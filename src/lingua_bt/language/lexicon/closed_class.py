@@ -78,8 +78,7 @@ class ClosedClass:
             add(word, "AMEND" if change == "replace" else "UNDO", change, "correction")
         for word, what in words.forget_last.items():
             add(word, "FORGETLAST", what, "forget")
-        for word in words.negating_prefixes:
-            add(word, "NON", word, "negation")
+
         by_first: dict[str, list[tuple[str, ...]]] = {}
         for key in entries:
             by_first.setdefault(key[0], []).append(key)

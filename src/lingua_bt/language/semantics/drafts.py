@@ -145,13 +145,6 @@ class ForgetD:
 
 
 @dataclass
-class NegatedAdjective:
-    """ "non-red": an adjective the thing must not have."""
-
-    value: str
-
-
-@dataclass
 class QuestionD:
     kind: str  # how | what_doing | forget
     body: Seq | None

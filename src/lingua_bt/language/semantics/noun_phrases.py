@@ -16,7 +16,7 @@ from typing import Any
 from lark import Token
 
 from lingua_bt.language.lexicon.wordnet import Lexicon
-from lingua_bt.language.semantics.drafts import NP, PP, NegatedAdjective, NPList, Pred
+from lingua_bt.language.semantics.drafts import NP, PP, NPList, Pred
 from lingua_bt.language.semantics.rules import Rules, end_of, start_of
 
 
@@ -93,16 +93,10 @@ class NounPhraseRules(Rules):
         np.text = self.text(np.start, np.end)
         return np
 
-    def negated_modifier(self, c: list[Token]) -> NegatedAdjective:
-        """ "non-red", "non-food": what the thing is not."""
-        return NegatedAdjective(str(self.alt(c[-1]).value))
-
     def core(self, c: list[Any]) -> NP:
         det = c[0] if isinstance(c[0], dict) else None
         mods = [x for x in c if isinstance(x, Token)]
         head: NP = c[-1]
-        for negated in (x for x in c if isinstance(x, NegatedAdjective)):  # "the non-red block"
-            head.rels.append((True, Pred("adjective", negated.value, end=head.end)))
         while mods and self._gerund_noun(mods[-1], head):
             # "serving area", "cutting board": a gerund right before the head is a noun
             # modifier (a compound), not a participle describing the thing
@@ -116,13 +110,27 @@ class NounPhraseRules(Rules):
             head.kind = "object"
         if det:
             head.det, head.card, head.number = det["det"], det["card"], det["number"]
+        negated = [t for t in mods if t.type == "ADJ" and self._negative_prefix(t)]
+        head.rels += [(True, Pred("adjective", self._adjective(t))) for t in negated]
         described = det["adjectives"] if det else []  # "the other one"
-        head.adjectives = described + [self._adjective(t) for t in mods] + head.adjectives
+        head.adjectives = (
+            described + [self._adjective(t) for t in mods if t not in negated] + head.adjectives
+        )
         head.start = min(
-            [head.start, *(start_of(t) for t in mods), det["start"] if det else head.start]
+            [
+                head.start,
+                *(start_of(t) for t in mods),
+                *(start_of(t) - 1 for t in negated),
+                det["start"] if det else head.start,
+            ]
         )
         head.text = self.text(head.start, head.end)
         return head
+
+    def _negative_prefix(self, tok: Token) -> bool:
+        """Is the adjective right after a negative prefix the tagger left out ("non red")?"""
+        pos = start_of(tok)
+        return pos > 0 and self.words[pos - 1] in self.closed.words.negative_prefixes
 
     def _gerund_noun(self, tok: Token, head: NP) -> bool:
         lattice = self.lattice
