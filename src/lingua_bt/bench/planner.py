@@ -19,7 +19,6 @@ same problems, written as PDDL, are solved by its breadth-first search and the r
 from __future__ import annotations
 
 import csv
-import itertools
 import statistics
 import tempfile
 import time
@@ -29,6 +28,7 @@ from pathlib import Path
 
 from lingua_bt.domains.base import primitive
 from lingua_bt.memory.method import Condition, Method
+from lingua_bt.planning.pddl import PddlWriter
 from lingua_bt.planning.problem import Problem, instantiate, kb_holds
 from lingua_bt.planning.search import Bounds, Search
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
@@ -162,82 +162,10 @@ def measure(case: Case, bounds: Bounds, repeat: int) -> Row:
 
 
 # --- pyperplan, side by side -------------------------------------------------------------------
-def to_pddl(case: Case) -> tuple[str, str]:
-    """The case as a PDDL domain and problem. pyperplan is plain STRIPS, so a negative
-    precondition ``not p`` is compiled to a complement predicate ``not_p`` kept up to date by
-    every effect on ``p`` (the standard compilation)."""
-    negated = {c.predicate for m in case.methods for c in m.preconditions if c.negated}
-    negated |= {c.predicate for c in case.goal if c.negated}
-
-    def atom(c: Condition, pre: bool) -> str:
-        inner = f"({c.predicate} {' '.join(c.terms)})".replace(" )", ")")
-        if not c.negated:
-            return inner
-        if pre:
-            return inner.replace(f"({c.predicate}", f"(not_{c.predicate}", 1)
-        return f"(not {inner})"
-
-    def effect(c: Condition) -> str:
-        out = atom(c, pre=False)
-        if c.predicate in negated:
-            twin = f"(not_{c.predicate} {' '.join(c.terms)})".replace(" )", ")")
-            out += f" {twin}" if c.negated else f" (not {twin})"
-        return out
-
-    predicates: dict[str, int] = {}
-    for m in case.methods:
-        for c in (*m.preconditions, *m.effects):
-            predicates[c.predicate] = len(c.terms)
-    for c in case.goal:
-        predicates[c.predicate] = len(c.terms)
-    for name in list(negated):
-        predicates[f"not_{name}"] = predicates[name]
-    constants = {
-        t
-        for m in case.methods
-        for c in (*m.preconditions, *m.effects)
-        for t in c.terms
-        if not t.startswith("?")
-    }
-    types = sorted(
-        {p.type for m in case.methods for p in m.params} | {t.type for t in case.kb.things()}
-    )
-    actions = []
-    for m in case.methods:
-        params = " ".join(f"?{p.name} - {p.type}" for p in m.params)
-        pre = " ".join(atom(c, pre=True) for c in m.preconditions)
-        eff = " ".join(effect(c) for c in m.effects)
-        actions.append(
-            f"(:action {m.label} :parameters ({params})\n"
-            f"  :precondition (and {pre}) :effect (and {eff}))"
-        )
-    things = case.kb.things()
-    preds = " ".join(
-        f"({p} {' '.join(f'?x{i}' for i in range(n))})".replace(" )", ")")
-        for p, n in sorted(predicates.items())
-    )
-    const = " ".join(f"{t.id} - {t.type}" for t in things if t.id in constants)
-    domain = (
-        "(define (domain synth) (:requirements :strips :typing)\n"
-        f"(:types {' '.join(types)} - object)\n"
-        f"{f'(:constants {const})' if const else ''}\n(:predicates {preds})\n"
-        + "\n".join(actions)
-        + ")"
-    )
-    facts = set(case.kb.facts())
-    init = [f"({' '.join(fact)})" for fact in sorted(facts)]
-    for name in sorted(negated):  # the complement holds of every tuple the predicate does not
-        arity = predicates[name]
-        for ids in itertools.product([t.id for t in things], repeat=arity):
-            if (name, *ids) not in facts:
-                init.append(f"(not_{name} {' '.join(ids)})")
-    objs = " ".join(f"{t.id} - {t.type}" for t in things if t.id not in constants)
-    goal = " ".join(atom(c, pre=True) for c in case.goal)
-    problem = (
-        f"(define (problem p) (:domain synth) (:objects {objs})\n(:init {' '.join(init)})\n"
-        f"(:goal (and {goal})))"
-    )
-    return domain, problem
+def to_pddl(case: Case, negation: str = "complement") -> tuple[str, str]:
+    """The case as a PDDL domain and problem (pyperplan is plain STRIPS: negations compiled)."""
+    writer = PddlWriter(case.methods, case.kb, name="synth", negation=negation)
+    return writer.domain(case.goal), writer.problem(case.goal)
 
 
 def pyperplan_ms(case: Case, repeat: int) -> tuple[float, int] | None:

@@ -9,7 +9,7 @@ only reads it.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,6 +18,8 @@ Fact = tuple[str, ...]  # (predicate, subject[, object])
 
 # A computed relation answers "does pred(a, b) hold?"; b is None for one-place predicates.
 RelationFn = Callable[["KnowledgeBase", str, "str | None"], bool]
+# Optionally it can also list the facts that hold, so a planner need not test every pair.
+ListingFn = Callable[["KnowledgeBase"], Iterable[Fact]]
 
 
 class TypeHierarchy:
@@ -88,6 +90,7 @@ class KnowledgeBase:
         self._things: dict[str, Thing] = {}
         self._facts: set[Fact] = set()
         self._computed: dict[str, RelationFn] = {}
+        self._listings: dict[str, ListingFn] = {}
         self._counters: dict[str, int] = {}
 
     # --- objects -------------------------------------------------------------------------
@@ -125,8 +128,13 @@ class KnowledgeBase:
         return [t for t in self._things.values() if self.types.is_a(t.type, type_)]
 
     # --- relations -----------------------------------------------------------------------
-    def register_relation(self, predicate: str, fn: RelationFn) -> None:
+    def register_relation(
+        self, predicate: str, fn: RelationFn, listing: ListingFn | None = None
+    ) -> None:
+        """Compute ``predicate`` with ``fn``; ``listing``, if given, lists the facts that hold."""
         self._computed[predicate] = fn
+        if listing is not None:
+            self._listings[predicate] = listing
 
     def assert_fact(self, *fact: str) -> None:
         self._facts.add(tuple(fact))
@@ -144,6 +152,14 @@ class KnowledgeBase:
             return fn(self, subject, obj)
         fact = (predicate, subject) if obj is None else (predicate, subject, obj)
         return fact in self._facts
+
+    def facts_of(self, predicate: str) -> list[Fact] | None:
+        """The facts of one predicate that hold now: the stored ones, or a computed relation's
+        listing; None for a computed relation that cannot list them (ask ``holds`` instead)."""
+        if predicate in self._computed:
+            listing = self._listings.get(predicate)
+            return None if listing is None else [tuple(f) for f in listing(self)]
+        return [f for f in self._facts if f[0] == predicate]
 
     def predicates(self) -> list[str]:
         return sorted({f[0] for f in self._facts} | set(self._computed))
