@@ -182,6 +182,13 @@ def plan_gave_up(why: str, expanded: int) -> str:
     return f"I gave up looking for a plan ({why}, after {expanded} situations)."
 
 
+def too_many_actions(limit: int) -> str:
+    return (
+        f"I gave up looking for a plan: with this many things there are more than {limit:,} "
+        "actions I could take."
+    )
+
+
 def still_unmet(facts: str) -> str:
     """After a plan ran: "I did everything I planned, but the brakes are locked."."""
     return f"I did everything I planned, but {facts}."

@@ -16,18 +16,27 @@ planners do, without changing which plans exist or how short the shortest is:
   precondition is false can never run and is dropped, and static atoms leave the state;
 * *relevance*: working back from the goal, only actions that achieve a needed literal (add a fact
   needed true, delete one needed false) can be part of a shortest plan; the others are dropped, and
-  effects on atoms nothing tests are forgotten, so irrelevant changes never multiply states.
+  effects on atoms nothing tests are forgotten, so irrelevant changes never multiply states;
+* *duplicates*: an action with the same conditions and effects as an earlier one is dropped;
+* *reachability*: actions that can never run from the initial state, even with deletes ignored,
+  are dropped.
+
+``instantiate`` is the exhaustive grounding (every typed combination); the planner itself uses
+``grounding.Grounder``, which builds only the relevant actions, and ``instantiate`` stays as the
+reference the tests compare it with. ``Problem.building`` is ``build`` in slices.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 from lingua_bt.memory.method import Condition, Method
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
+CHUNK = 256  # atoms evaluated between pauses of a sliced build
 
 
 @dataclass(frozen=True)
@@ -253,27 +262,55 @@ class Problem:
     @staticmethod
     def build(actions: Sequence[GroundAction], holds: Holds, goal: Goal) -> Problem:
         """Evaluate the mentioned atoms with ``holds`` and simplify (see the module docstring)."""
-        mentioned = goal.atoms().union(*(a.atoms() for a in actions))
-        truth = {f: holds(f) for f in mentioned}
-        changed = set().union(*(a.add | a.delete for a in actions))
+        return drain(Problem.building(actions, holds, goal))
+
+    @staticmethod
+    def building(
+        actions: Sequence[GroundAction], holds: Holds, goal: Goal
+    ) -> Generator[None, None, Problem]:
+        """``build`` in small steps: yields every ``CHUNK`` atoms or actions, returns the
+        problem."""
+        mentioned: set[Fact] = goal.atoms()
+        changed: set[Fact] = set()
+        for k, a in enumerate(actions):
+            mentioned |= a.pre | a.pre_not | a.add | a.delete
+            changed |= a.add | a.delete
+            if k % CHUNK == CHUNK - 1:
+                yield
+        truth: dict[Fact, bool] = {}
+        for k, f in enumerate(sorted(mentioned)):
+            truth[f] = holds(f)
+            if k % CHUNK == CHUNK - 1:
+                yield
 
         def possible(a: GroundAction) -> bool:
             return all(f in changed or truth[f] for f in a.pre) and all(
                 f in changed or not truth[f] for f in a.pre_not
             )
 
-        live = [a for a in actions if possible(a)]
-        relevant, needed_true, needed_false = _relevant(live, goal)
+        live = []
+        for k, a in enumerate(actions):
+            if possible(a):
+                live.append(a)
+            if k % CHUNK == CHUNK - 1:
+                yield
+        relevant, needed_true, needed_false = yield from _relevant(live, goal)
         tested = (needed_true | needed_false) & changed  # static atoms are decided already
-        simplified = tuple(
-            GroundAction(
+        simplified: dict[tuple[frozenset[Fact], ...], GroundAction] = {}
+        achievable_true: set[Fact] = set()
+        achievable_false: set[Fact] = set()
+        for k, a in enumerate(relevant):
+            achievable_true |= a.add
+            achievable_false |= a.delete
+            b = GroundAction(
                 a.step, a.pre & tested, a.pre_not & tested, a.add & tested, a.delete & tested
             )
-            for a in relevant
-        )
+            # an action identical to an earlier one (other label, same conditions and effects)
+            # adds nothing to any plan: the earlier one is kept
+            simplified.setdefault((b.pre, b.pre_not, b.add, b.delete), b)
+            if k % CHUNK == CHUNK - 1:
+                yield
         initial = frozenset(f for f in tested if truth[f])
-        achievable_true = set().union(*(a.add for a in relevant))
-        achievable_false = set().union(*(a.delete for a in relevant))
         unreachable = tuple(
             sorted(
                 {f for f in goal.true if not truth[f] and f not in achievable_true}
@@ -281,7 +318,8 @@ class Problem:
             )
         )
         fluent_goal = Goal(goal.true & changed, goal.false & changed)
-        return Problem(initial, fluent_goal, simplified, len(actions), unreachable)
+        reachable = yield from _reachable(list(simplified.values()), initial)
+        return Problem(initial, fluent_goal, tuple(reachable), len(actions), unreachable)
 
     @property
     def key(self) -> tuple[object, ...]:
@@ -289,24 +327,86 @@ class Problem:
         return (self.initial, self.goal, self.actions, self.unreachable)
 
 
+T = TypeVar("T")
+
+
+def drain(steps: Generator[None, None, T]) -> T:
+    """Run a sliced computation to its end and return its result."""
+    while True:
+        try:
+            next(steps)
+        except StopIteration as stop:
+            return stop.value  # type: ignore[no-any-return]
+
+
 def _relevant(
     actions: Sequence[GroundAction], goal: Goal
-) -> tuple[list[GroundAction], set[Fact], set[Fact]]:
-    """Actions that can contribute to the goal, found backwards to a fixed point."""
+) -> Generator[None, None, tuple[list[GroundAction], set[Fact], set[Fact]]]:
+    """Actions that can contribute to the goal, found backwards from it: an action is relevant
+    when it adds a needed fact or deletes one needed false; its preconditions are then needed."""
+    adders: dict[Fact, list[int]] = {}
+    deleters: dict[Fact, list[int]] = {}
+    for index, a in enumerate(actions):
+        for f in a.add:
+            adders.setdefault(f, []).append(index)
+        for f in a.delete:
+            deleters.setdefault(f, []).append(index)
+        if index % CHUNK == CHUNK - 1:
+            yield
     need_true, need_false = set(goal.true), set(goal.false)
-    chosen: dict[int, GroundAction] = {}
-    grew = True
-    while grew:
-        grew = False
-        for index, a in enumerate(actions):
+    queue = [(f, True) for f in goal.true] + [(f, False) for f in goal.false]
+    chosen: set[int] = set()
+    while queue:
+        f, want = queue.pop()
+        for index in (adders if want else deleters).get(f, ()):
             if index in chosen:
                 continue
-            if not need_true.isdisjoint(a.add) or not need_false.isdisjoint(a.delete):
-                chosen[index] = a
-                need_true |= a.pre
-                need_false |= a.pre_not
-                grew = True
-    return [chosen[i] for i in sorted(chosen)], need_true, need_false
+            chosen.add(index)
+            if len(chosen) % CHUNK == 0:
+                yield
+            a = actions[index]
+            for p in a.pre - need_true:
+                need_true.add(p)
+                queue.append((p, True))
+            for p in a.pre_not - need_false:
+                need_false.add(p)
+                queue.append((p, False))
+    return [actions[i] for i in sorted(chosen)], need_true, need_false
+
+
+def _reachable(
+    actions: Sequence[GroundAction], initial: State
+) -> Generator[None, None, list[GroundAction]]:
+    """The actions that can ever run from ``initial`` (relaxed reachability: deletes ignored, a
+    fact that is false initially or that some reachable action deletes can be needed false)."""
+    reached: set[tuple[Fact, bool]] = set()
+    waiting: dict[tuple[Fact, bool], list[int]] = {}
+    missing = []
+    for index, a in enumerate(actions):
+        literals = {(f, True) for f in a.pre} | {(f, False) for f in a.pre_not}
+        unmet = [lit for lit in literals if (lit[0] in initial) != lit[1]]
+        for lit in unmet:
+            waiting.setdefault(lit, []).append(index)
+        missing.append(len(unmet))
+        if index % CHUNK == CHUNK - 1:
+            yield
+    ready = [i for i, n in enumerate(missing) if n == 0]
+    runs: set[int] = set()
+    while ready:
+        index = ready.pop()
+        runs.add(index)
+        if len(runs) % CHUNK == 0:
+            yield
+        a = actions[index]
+        for lit in [(f, True) for f in a.add] + [(f, False) for f in a.delete]:
+            if lit in reached or (lit[0] in initial) == lit[1]:
+                continue
+            reached.add(lit)
+            for other in waiting.get(lit, ()):
+                missing[other] -= 1
+                if missing[other] == 0:
+                    ready.append(other)
+    return [a for i, a in enumerate(actions) if i in runs]
 
 
 def problem_for(methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Condition]) -> Problem:
@@ -315,19 +415,29 @@ def problem_for(methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Con
 
 
 def blockers(
-    actions: Sequence[GroundAction], holds: Holds, goal_fact: Fact, want: bool = True
+    actions: Sequence[GroundAction],
+    holds: Holds,
+    goal_fact: Fact,
+    want: bool = True,
+    fluent: set[str] | None = None,
 ) -> list[tuple[Fact, bool]]:
     """Why a goal literal is out of reach: the preconditions of its achievers that are false and
-    that no action can change, each as ``(fact, truth it needs)``; empty if nothing achieves it."""
+    that no action can change, each as ``(fact, truth it needs)``; empty if nothing achieves it.
+    "No action can change" is judged by the predicate when ``fluent`` (the predicates some
+    method changes) is given, else by the atoms the given actions change."""
     changed = set().union(*(a.add | a.delete for a in actions))
+
+    def static(f: Fact) -> bool:
+        return f[0] not in fluent if fluent is not None else f not in changed
+
     found: dict[tuple[Fact, bool], None] = {}
     for a in actions:
         if goal_fact not in (a.add if want else a.delete):
             continue
         for f in sorted(a.pre):
-            if f not in changed and not holds(f):
+            if static(f) and not holds(f):
                 found[(f, True)] = None
         for f in sorted(a.pre_not):
-            if f not in changed and holds(f):
+            if static(f) and holds(f):
                 found[(f, False)] = None
     return list(found)

@@ -1,45 +1,64 @@
-"""Shortest-plan search: breadth-first over states, resumable in slices, bounded, cached.
+"""Shortest-plan search: A* with h_max, resumable in slices, bounded, cached.
 
-``Search`` is a breadth-first search with visited-state pruning, so the first plan it finds is a
-shortest one. It is *resumable*: ``advance(budget)`` works for at most ``budget`` seconds and
-returns ``None`` while unfinished, so a behaviour-tree leaf can search a little on every tick and
-never stall the tick loop. Bounds (plan length, search time, states) are configurable and the
-result reports them, with why the search stopped: ``found``, ``unsolvable`` (the whole reachable
-space was seen), ``depth_limit``, ``time_limit`` or ``state_limit``.
+``Search`` is A* over the states of a ``Problem`` (compiled to bit sets, ``compiled``), ordered by
+steps so far plus the admissible h_max estimate, ties broken towards the goal (lower estimate) and
+then in action order, and stopped when a goal state is taken from the queue: the plan is a
+shortest one. States h_max proves dead ends are never queued, nor states whose estimate shows no
+plan within ``max_depth`` steps can pass through them.
 
-``Planner`` keeps a cache of finished answers keyed on the problem (goal, relevant initial state and
-relevant actions): the same repair in the same situation is answered without searching. Only
-bound-independent answers (a shortest plan, a proof that none exists) are cached.
+``Job`` does the whole repair for methods, a knowledge base and a goal: grounding backwards from
+the goal (``grounding.Grounder``), building and simplifying the problem, then the search. Every
+stage is a generator that pauses often, and ``advance(budget)`` runs them for at most ``budget``
+seconds and returns ``None`` while unfinished, so a behaviour-tree leaf can plan a little on
+every tick and never stall the tick loop. Bounds (plan length, time across all slices, states
+kept, ground actions built) are configurable, and the result reports why it stopped: ``found``,
+``unsolvable`` (nothing reaches the goal), ``depth_limit``, ``time_limit``, ``state_limit`` or
+``action_limit`` (the world has more possible actions than may be built).
 
-Time is read from an injected ``timer`` (wall time by default): it bounds how long the search
-runs, it never changes which plan is found.
+``Planner`` keeps two caches, both least-recently-used and bounded: finished answers keyed on the
+problem (goal, relevant initial state and relevant actions), so the same repair in the same
+situation is answered without searching, and groundings keyed on the methods, goal and objects
+and checked against the static facts they read, so a repair in a world where only fluents
+changed (the robot moved) skips grounding. Only bound-independent answers (a shortest plan, a
+proof that none exists) are cached.
+
+Time is read from an injected ``timer``: by default the planning thread's CPU time, so slices and
+the time limit count the planner's own work, and a machine busy with other programs makes neither
+the robot give up sooner nor a small repair spill into a second tick. It bounds how long the work
+runs; it never changes which plan is found.
 """
 
 from __future__ import annotations
 
+import heapq
 import time
-from collections import OrderedDict, deque
-from collections.abc import Callable
+from collections import OrderedDict
+from collections.abc import Callable, Generator, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 
-from lingua_bt.planning.problem import GroundAction, Problem, State, Step
-from lingua_bt.world.kb import Fact
+from lingua_bt.memory.method import Condition, Method
+from lingua_bt.planning.compiled import Compiled
+from lingua_bt.planning.grounding import Grounder, schemas_sliced
+from lingua_bt.planning.problem import Goal, Problem, Step, kb_holds
+from lingua_bt.world.kb import Fact, KnowledgeBase
 
 Timer = Callable[[], float]
-CHECK_EVERY = 32  # expansions between looks at the timer
+Work = Generator[None, None, "PlanResult"]
 
 
 @dataclass(frozen=True)
 class Bounds:
     max_depth: int = 10  # longest plan looked for
-    time_limit: float = 2.0  # seconds of searching in all (across slices)
+    time_limit: float = 2.0  # seconds of work in all (across slices)
     max_states: int = 500_000  # states kept in memory
+    max_actions: int = 100_000  # ground actions built
 
     def to_dict(self) -> dict[str, float]:
         return {
             "max_depth": self.max_depth,
             "time_limit": self.time_limit,
             "max_states": self.max_states,
+            "max_actions": self.max_actions,
         }
 
 
@@ -47,7 +66,7 @@ class Bounds:
 class PlanResult:
     """What a search found, and what it cost."""
 
-    status: str  # found | unsolvable | depth_limit | time_limit | state_limit
+    status: str  # found | unsolvable | depth_limit | time_limit | state_limit | action_limit
     steps: tuple[Step, ...] = ()
     expanded: int = 0
     generated: int = 0
@@ -57,6 +76,7 @@ class PlanResult:
     relevant_actions: int = 0
     unreachable: tuple[Fact, ...] = ()
     cached: bool = False
+    longest_slice: float = 0.0  # seconds: the most one call of ``advance`` worked
 
     @property
     def found(self) -> bool:
@@ -81,94 +101,103 @@ class PlanResult:
             "relevant_actions": self.relevant_actions,
             "unreachable": [list(f) for f in self.unreachable],
             "cached": self.cached,
+            "longest_slice": self.longest_slice,
         }
 
 
-class Search:
-    """One breadth-first search, run in slices with ``advance``."""
+class Sliced:
+    """Runs a generator of work in time slices, within a total time limit."""
 
-    def __init__(
-        self,
-        problem: Problem,
-        bounds: Bounds = Bounds(),
-        timer: Timer = time.perf_counter,
-        on_done: Callable[[PlanResult], None] | None = None,
-    ) -> None:
-        self.problem, self.bounds, self.timer, self.on_done = problem, bounds, timer, on_done
+    def __init__(self, bounds: Bounds, timer: Timer) -> None:
+        self.bounds, self.timer = bounds, timer
         self.result: PlanResult | None = None
-        self.expanded = self.generated = 0
-        self.seconds = 0.0
-        start = problem.initial
-        self.parents: dict[State, tuple[State, GroundAction] | None] = {start: None}
-        self.queue: deque[tuple[State, int]] = deque([(start, 0)])
-        self.cut_off = False  # a state was left unexpanded at the depth bound
-        self.always, self.by_fact = _index(problem.actions)
-        if problem.unreachable:
-            self._finish("unsolvable")
-        elif problem.goal.satisfied(start):
-            self._finish("found", start)
+        self.seconds = self.longest_slice = 0.0
+        self._work: Work | None = None
 
     @property
     def done(self) -> bool:
         return self.result is not None
 
+    def work(self) -> Work:
+        raise NotImplementedError
+
+    def stopped(self, status: str) -> PlanResult:
+        """The result when the work is cut short by a bound."""
+        raise NotImplementedError
+
     def advance(self, budget: float | None = None) -> PlanResult | None:
-        """Search for at most ``budget`` seconds (None: until finished); the result once done."""
+        """Work for at most ``budget`` seconds (None: until finished); the result once done."""
         if self.result is not None:
             return self.result
+        if self._work is None:
+            self._work = self.work()
         began = self.timer()
-        goal, max_depth = self.problem.goal, self.bounds.max_depth
-        work = 0  # states taken from the queue in this slice
-        while self.queue:
-            if work % CHECK_EVERY == 0:
-                now = self.timer()
-                if self.seconds + (now - began) >= self.bounds.time_limit:
-                    self.seconds += now - began
-                    return self._finish("time_limit")
-                if work and budget is not None and now - began >= budget:
-                    self.seconds += now - began
-                    return None
-            work += 1
-            state, depth = self.queue.popleft()
-            if depth >= max_depth:
-                self.cut_off = True
-                continue
-            self.expanded += 1
-            for action in self._candidates(state):
-                if not action.applicable(state):
-                    continue
-                child = action.apply(state)
-                if child in self.parents:
-                    continue
-                self.generated += 1
-                self.parents[child] = (state, action)
-                if goal.satisfied(child):
-                    self.seconds += self.timer() - began
-                    return self._finish("found", child)
-                if len(self.parents) >= self.bounds.max_states:
-                    self.seconds += self.timer() - began
-                    return self._finish("state_limit")
-                self.queue.append((child, depth + 1))
-        self.seconds += self.timer() - began
-        return self._finish("depth_limit" if self.cut_off else "unsolvable")
+        result: PlanResult | None = None
+        while result is None:
+            try:
+                next(self._work)
+            except StopIteration as stop:
+                result = stop.value
+                break
+            now = self.timer()
+            if self.seconds + (now - began) >= self.bounds.time_limit:
+                result = self._stop("time_limit", now - began)
+                break
+            if budget is not None and now - began >= budget:
+                self._account(now - began)
+                return None
+        if result is not None and self.result is None:
+            self._account(self.timer() - began)
+            self._finish(replace(result, seconds=self.seconds, longest_slice=self.longest_slice))
+        return self.result
 
-    def _candidates(self, state: State) -> list[GroundAction]:
-        found = list(self.always)
-        for f in state:
-            found.extend(self.by_fact.get(f, ()))
-        return found
+    def _account(self, spent: float) -> None:
+        self.seconds += spent
+        self.longest_slice = max(self.longest_slice, spent)
 
-    def _finish(self, status: str, goal_state: State | None = None) -> PlanResult:
-        steps: list[Step] = []
-        node = goal_state
-        while node is not None and self.parents.get(node) is not None:
-            parent, action = self.parents[node]  # type: ignore[misc]
-            steps.append(action.step)
-            node = parent
+    def _stop(self, status: str, spent: float) -> PlanResult:
+        self._account(spent)
+        result = self.stopped(status)
+        self._finish(replace(result, seconds=self.seconds, longest_slice=self.longest_slice))
+        return result
+
+    def _finish(self, result: PlanResult) -> None:
+        self.result = result
+        self._work = None
+
+
+class Search(Sliced):
+    """One A* search over a built problem, run in slices with ``advance``."""
+
+    def __init__(
+        self,
+        problem: Problem,
+        bounds: Bounds = Bounds(),
+        timer: Timer = time.thread_time,
+        on_done: Callable[[PlanResult], None] | None = None,
+    ) -> None:
+        super().__init__(bounds, timer)
+        self.problem, self.on_done = problem, on_done
+        self.expanded = self.generated = 0
+        if problem.unreachable:
+            self._finish(self._result("unsolvable"))
+
+    def work(self) -> Work:
+        return self.search()
+
+    def stopped(self, status: str) -> PlanResult:
+        return self._result(status)
+
+    def _finish(self, result: PlanResult) -> None:
+        super()._finish(result)
+        if self.on_done is not None:
+            self.on_done(result)
+
+    def _result(self, status: str, steps: Sequence[Step] = ()) -> PlanResult:
         p = self.problem
-        self.result = PlanResult(
+        return PlanResult(
             status,
-            tuple(reversed(steps)),
+            tuple(steps),
             self.expanded,
             self.generated,
             self.seconds,
@@ -177,36 +206,133 @@ class Search:
             len(p.actions),
             p.unreachable,
         )
-        self.queue.clear()
-        if self.on_done is not None:
-            self.on_done(self.result)
-        return self.result
+
+    def search(self) -> Work:
+        """A* (see the module docstring), pausing after each state it looks at."""
+        c = yield from Compiled.building(self.problem)
+        start, max_depth = c.initial, self.bounds.max_depth
+        if c.satisfied(start):
+            return self._result("found")
+        h = yield from c.h_max(start)
+        if h is None:
+            return self._result("unsolvable")
+        if h > max_depth:
+            return self._result("depth_limit")
+        best = {start: 0}
+        parents: dict[int, tuple[int, int]] = {}
+        closed: set[int] = set()
+        queue = [(h, h, 0, start)]
+        cut_off = False
+        order = 0
+        while queue:
+            _, _, _, state = heapq.heappop(queue)
+            if state in closed:
+                continue
+            if c.satisfied(state):
+                return self._result("found", self._plan(c, parents, state))
+            closed.add(state)
+            self.expanded += 1
+            g = best[state] + 1
+            for k, child in c.successors(state):
+                if child in closed or best.get(child, g + 1) <= g:
+                    continue
+                estimate = yield from c.h_max(child)
+                if estimate is None:
+                    closed.add(child)  # a dead end: never worth another look
+                    continue
+                if g + estimate > max_depth:
+                    cut_off = True
+                    continue
+                if len(best) >= self.bounds.max_states:
+                    return self._result("state_limit")
+                self.generated += 1
+                best[child], parents[child] = g, (state, k)
+                order += 1
+                heapq.heappush(queue, (g + estimate, estimate, order, child))
+                yield
+            yield
+        return self._result("depth_limit" if cut_off else "unsolvable")
+
+    @staticmethod
+    def _plan(c: Compiled, parents: dict[int, tuple[int, int]], state: int) -> list[Step]:
+        steps: list[Step] = []
+        while state in parents:
+            state, k = parents[state]
+            steps.append(c.actions[k].step)
+        return steps[::-1]
 
 
-def _index(
-    actions: tuple[GroundAction, ...],
-) -> tuple[list[GroundAction], dict[Fact, list[GroundAction]]]:
-    """Actions by one of their positive preconditions, so a state only looks at actions that
-    might apply (states are small; action lists are long). Actions needing nothing are always."""
-    always: list[GroundAction] = []
-    by_fact: dict[Fact, list[GroundAction]] = {}
-    for action in actions:
-        if action.pre:
-            by_fact.setdefault(min(action.pre), []).append(action)
-        else:
-            always.append(action)
-    return always, by_fact
+class Job(Sliced):
+    """A whole repair in slices: ground from the goal, build the problem, search (the module
+    docstring has the stages). ``stage`` says which is under way, for progress messages."""
+
+    def __init__(
+        self,
+        planner: Planner,
+        methods: Iterable[Method],
+        kb: KnowledgeBase,
+        goal: Sequence[Condition] | Goal,
+    ) -> None:
+        super().__init__(planner.bounds, planner.timer)
+        self.planner, self.kb = planner, kb
+        self.goal = goal if isinstance(goal, Goal) else Goal.of(goal)
+        self.methods = methods
+        self.stage = "grounding"
+        self.grounder: Grounder | None = None
+        self.search: Search | None = None
+        self.problem: Problem | None = None
+
+    @property
+    def expanded(self) -> int:
+        return self.search.expanded if self.search is not None else 0
+
+    def work(self) -> Work:
+        holds = kb_holds(self.kb)
+        if all(holds(f) for f in self.goal.true) and not any(holds(f) for f in self.goal.false):
+            return PlanResult("found", bounds=self.bounds)  # nothing to do
+        compiled = yield from schemas_sliced(self.methods, self.goal)
+        grounder = self.planner.grounding(compiled, self.kb, self.goal)
+        self.grounder = grounder
+        yield
+        if not grounder.done:
+            yield from grounder.run()
+            self.planner.remember_grounding(compiled, self.kb, self.goal, grounder)
+        if grounder.capped:
+            return self.stopped("action_limit")
+        self.stage = "building"
+        actions = grounder.actions
+        yield
+        self.problem = yield from Problem.building(actions, holds, self.goal)
+        self.stage = "searching"
+        self.search = self.planner.search(self.problem)
+        if self.search.result is not None:
+            return self.search.result
+        result: PlanResult = yield from self.search.search()
+        self.search._finish(result)
+        return result
+
+    def stopped(self, status: str) -> PlanResult:
+        if self.search is not None:
+            return self.search.stopped(status)
+        built = len(self.grounder.built) if self.grounder is not None else 0
+        return PlanResult(status, bounds=self.bounds, ground_actions=built)
+
+
+GroundingKey = tuple[object, ...]
 
 
 class Planner:
-    """Searches with fixed bounds and remembers finished answers (least recently used first out)."""
+    """Searches with fixed bounds and remembers finished answers and groundings (least recently
+    used first out)."""
 
     def __init__(
-        self, bounds: Bounds = Bounds(), cache_size: int = 256, timer: Timer = time.perf_counter
+        self, bounds: Bounds = Bounds(), cache_size: int = 256, timer: Timer = time.thread_time
     ) -> None:
         self.bounds, self.timer, self.cache_size = bounds, timer, cache_size
         self._cache: OrderedDict[tuple[object, ...], PlanResult] = OrderedDict()
+        self._groundings: OrderedDict[GroundingKey, Grounder] = OrderedDict()
         self.hits = self.misses = 0
+        self.grounding_hits = 0
 
     def search(self, problem: Problem) -> Search:
         """A search for ``problem``, already finished when the answer is cached."""
@@ -226,12 +352,27 @@ class Planner:
             self.misses += 1
         return search
 
+    def job(
+        self, methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Condition] | Goal
+    ) -> Job:
+        """The repair of making ``goal`` true in ``kb`` with ``methods``, to run in slices."""
+        return Job(self, methods, kb, goal)
+
     def plan(self, problem: Problem) -> PlanResult:
         """Search to the end (within the bounds)."""
         result = self.search(problem).advance()
         assert result is not None
         return result
 
+    def solve(
+        self, methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Condition] | Goal
+    ) -> PlanResult:
+        """Ground, build and search to the end (within the bounds)."""
+        result = self.job(methods, kb, goal).advance()
+        assert result is not None
+        return result
+
+    # --- caches ------------------------------------------------------------------------------
     def _remember(self, key: tuple[object, ...], result: PlanResult) -> None:
         if result.status not in ("found", "unsolvable"):
             return  # depends on the bounds or the machine's speed
@@ -239,5 +380,30 @@ class Planner:
         while len(self._cache) > self.cache_size:
             self._cache.popitem(last=False)
 
+    @staticmethod
+    def _grounding_key(schemas: Sequence[object], kb: KnowledgeBase, goal: Goal) -> GroundingKey:
+        return (tuple(schemas), goal, tuple((t.id, t.type) for t in kb.things()))
+
+    def grounding(self, schemas: Sequence[object], kb: KnowledgeBase, goal: Goal) -> Grounder:
+        """A finished grounding from the cache if the static facts it read are unchanged, else
+        a fresh one to run."""
+        key = self._grounding_key(schemas, kb, goal)
+        cached = self._groundings.get(key)
+        if cached is not None and cached.still_valid(kb):
+            self._groundings.move_to_end(key)
+            self.grounding_hits += 1
+            return cached
+        return Grounder(schemas, kb, goal, self.bounds.max_actions)  # type: ignore[arg-type]
+
+    def remember_grounding(
+        self, schemas: Sequence[object], kb: KnowledgeBase, goal: Goal, grounder: Grounder
+    ) -> None:
+        if grounder.capped:
+            return  # a bound was hit: not an answer worth keeping
+        self._groundings[self._grounding_key(schemas, kb, goal)] = grounder
+        while len(self._groundings) > max(1, self.cache_size // 16):
+            self._groundings.popitem(last=False)
+
     def clear(self) -> None:
         self._cache.clear()
+        self._groundings.clear()

@@ -9,8 +9,10 @@ front of them::
                                                Planner(at(robot, bell))
                                              Holds(at(robot, bell))
 
-The ``Planner`` leaf searches a little on every tick (``planning.Search.advance`` with a small time
-slice), so a hard problem never stalls the tick loop. When it has a plan, the Resolution replaces it
+The ``Planner`` leaf plans a little on every tick (``planning.Job.advance`` with a small time
+slice: grounding, building the problem and searching all pause), so a hard problem or a world with
+many objects never stalls the tick loop; the work is bounded (``planning.Bounds``) and a bound hit
+is said in words ("there are too many ways ..."). When it has a plan, the Resolution replaces it
 with the plan's steps in a memory Sequence, each step a normal Subtree (so its own preconditions are
 checked, and repaired, in turn)::
 
@@ -37,8 +39,8 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.frames import Ref, Task
 from lingua_bt.memory.method import Condition
+from lingua_bt.planning import grounding, search
 from lingua_bt.planning import problem as planning
-from lingua_bt.planning import search
 from lingua_bt.trees.conditions import Holds
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import task_words
@@ -83,9 +85,8 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     def __init__(self, atoms: Sequence[Condition]) -> None:
         super().__init__(name=f"Planner({', '.join(map(str, atoms))})")
         self.atoms = tuple(atoms)
-        self.search: search.Search | None = None
+        self.job: search.Job | None = None
         self.result: search.PlanResult | None = None
-        self.actions: list[planning.GroundAction] = []
 
     def notation(self) -> str:
         return "Planner(" + ", ".join(f'"{a}"' for a in self.atoms) + ")"
@@ -93,18 +94,14 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     def initialise(self) -> None:
         rt = self.rt
         planner = rt.hooks.setdefault("planner", search.Planner())
-        self.actions = planning.instantiate(rt.methods, rt.kb)
-        problem = planning.Problem.build(
-            self.actions, planning.kb_holds(rt.kb), planning.Goal.of(self.atoms)
-        )
-        self.search, self.result = planner.search(problem), None
+        self.job, self.result = planner.job(rt.methods, rt.kb, self.atoms), None
         self.feedback_message = ""
 
     def update(self) -> Status:
-        assert self.search is not None
-        self.result = self.search.advance(SLICE_SECONDS)
+        assert self.job is not None
+        self.result = self.job.advance(SLICE_SECONDS)
         if self.result is None:
-            self.feedback_message = f"searching ({self.search.expanded} situations so far)"
+            self.feedback_message = self.progress(self.job)
             return Status.RUNNING
         if self.result.found:
             self.feedback_message = f"plan: {' ; '.join(map(str, self.result.steps))}"
@@ -112,15 +109,23 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
         self.feedback_message = self.why_not(self.result)
         return Status.FAILURE
 
+    @staticmethod
+    def progress(job: search.Job) -> str:
+        if job.stage == "grounding" and job.grounder is not None:
+            return f"working out what I could do ({len(job.grounder.built)} actions so far)"
+        return f"searching ({job.expanded} situations so far)"
+
     def why_not(self, result: search.PlanResult) -> str:
         kb = self.rt.kb
         if result.status == "unsolvable" and result.unreachable:
             holds = planning.kb_holds(kb)
-            # the actions that can never run were cut while binding: they are what blocks the goal
-            everything = planning.instantiate(self.rt.methods, kb, prune_static=False)
+            fluent = {c.predicate for m in self.rt.methods for c in m.effects}
             for f in result.unreachable:
                 want = f in planning.Goal.of(self.atoms).true
-                blocking = planning.blockers(everything, holds, f, want)
+                # the achievers that can never run were not grounded: ground them (a bounded
+                # number) with their static preconditions, which are what blocks the goal
+                achievers = grounding.achievers(self.rt.methods, kb, f, want)
+                blocking = planning.blockers(achievers, holds, f, want, fluent)
                 if blocking:
                     return messages.blocked_by(
                         [fact_words(kb, b, not true) for b, true in blocking]
@@ -129,6 +134,8 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
                 return messages.nothing_achieves(words)
         if result.status == "unsolvable":
             return messages.no_plan_from_here(result.bounds.max_depth)
+        if result.status == "action_limit":
+            return messages.too_many_actions(result.bounds.max_actions)
         why = {
             "depth_limit": f"no plan of up to {result.bounds.max_depth} steps",
             "time_limit": f"out of time after {result.seconds:.1f} s",
@@ -138,7 +145,7 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
 
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID:
-            self.search = None
+            self.job = None
 
 
 def plan_step(step: planning.Step, kb: KnowledgeBase) -> Subtree:

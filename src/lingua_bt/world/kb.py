@@ -89,6 +89,7 @@ class KnowledgeBase:
         self.types = types or TypeHierarchy()
         self._things: dict[str, Thing] = {}
         self._facts: set[Fact] = set()
+        self._by_predicate: dict[str, set[Fact]] = {}  # the same facts, by predicate
         self._computed: dict[str, RelationFn] = {}
         self._listings: dict[str, ListingFn] = {}
         self._counters: dict[str, int] = {}
@@ -111,6 +112,9 @@ class KnowledgeBase:
     def remove(self, thing_id: str) -> None:
         self._things.pop(thing_id, None)
         self._facts = {f for f in self._facts if thing_id not in f[1:]}
+        self._by_predicate = {}
+        for f in self._facts:
+            self._by_predicate.setdefault(f[0], set()).add(f)
 
     def get(self, thing_id: str) -> Thing | None:
         return self._things.get(thing_id)
@@ -137,10 +141,12 @@ class KnowledgeBase:
             self._listings[predicate] = listing
 
     def assert_fact(self, *fact: str) -> None:
-        self._facts.add(tuple(fact))
+        self._facts.add(fact)
+        self._by_predicate.setdefault(fact[0], set()).add(fact)
 
     def retract_fact(self, *fact: str) -> None:
-        self._facts.discard(tuple(fact))
+        self._facts.discard(fact)
+        self._by_predicate.get(fact[0], set()).discard(fact)
 
     def holds(self, predicate: str, subject: str, obj: str | None = None) -> bool:
         fn = self._computed.get(predicate)
@@ -159,7 +165,7 @@ class KnowledgeBase:
         if predicate in self._computed:
             listing = self._listings.get(predicate)
             return None if listing is None else [tuple(f) for f in listing(self)]
-        return [f for f in self._facts if f[0] == predicate]
+        return list(self._by_predicate.get(predicate, ()))
 
     def predicates(self) -> list[str]:
         return sorted({f[0] for f in self._facts} | set(self._computed))
