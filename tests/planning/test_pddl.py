@@ -114,3 +114,18 @@ def test_pyperplan_reads_the_files_and_agrees(case, tmp_path: Path) -> None:  # 
     theirs = solve_with_pyperplan(writer.domain(case.goal), writer.problem(case.goal), tmp_path)
     ours = Planner().plan(problem_for(case.methods, case.kb, case.goal))
     assert ours.found and theirs == len(ours.steps)
+
+
+def test_fast_downward_and_pyperplan_read_the_files_and_agree() -> None:
+    from lingua_bt.bench import other_planners
+    from lingua_bt.bench.planner import to_pddl
+
+    if other_planners.fast_downward_script() is None:
+        pytest.skip("up-fast-downward is not installed")
+    case = chain_case(3, 2)
+    ours = Planner().plan(problem_for(case.methods, case.kb, case.goal))
+    fd = other_planners.fast_downward(*to_pddl(case, "native"), timeout=60)
+    pp = other_planners.pyperplan(*to_pddl(case, "complement"), timeout=60)
+    assert fd is not None and pp is not None
+    assert fd.plan_length == pp.plan_length == len(ours.steps) == 3
+    assert fd.expanded is not None and pp.expanded is not None

@@ -1,8 +1,9 @@
-"""``lingua bench planner``: how plan search time grows with plan length and with the methods known.
+"""``lingua bench planner``: our planner beside Fast Downward and pyperplan, as problems grow.
 
-Synthetic problems are built from real ``Method`` declarations and a real ``KnowledgeBase`` (so the
-whole path is measured: instantiation over typed objects, evaluating the initial state through
-``kb.holds``, simplification and search):
+Synthetic problems are built from real ``Method`` declarations and a real ``KnowledgeBase``, so the
+whole path is measured (grounding over typed objects, the initial state through ``kb.holds``,
+simplification, search), run in slices of ``trees.resolution.SLICE_SECONDS`` as the Planner node
+runs it:
 
 * ``chain``: N locks in a row; unlocking lock i needs lock i-1 open (a static ``after`` relation
   orders them) and k distractor methods can relock any lock (relevant: they make ``locked`` true,
@@ -11,27 +12,30 @@ whole path is measured: instantiation over typed objects, evaluating the initial
   other. Plan length W + H - 2; k distractor methods ``wander_j(a, b)`` also move between adjacent
   rooms but leave a mark behind, so each adds a full set of ground actions.
 
-For each problem it reports plan length, ground actions (before and after simplification), states
-expanded and the time (median of ``repeat`` runs, cache off). If ``pyperplan`` is installed the
-same problems, written as PDDL, are solved by its breadth-first search and the ratio is reported.
+The same problems are written as PDDL (``planning.pddl``) and solved by Fast Downward (the
+``fast-downward.py`` of the ``up-fast-downward`` package, a whole process timed as a user runs
+it, with the optimal ``astar(lmcut())``) and by pyperplan (parse, ground and A* with h_max, in a
+child process so it can be stopped, timed inside it). Every problem is run ``repeat`` times,
+the planners interleaved, and medians are reported; all three must agree on the (shortest) plan
+length. ``planner_report`` prints the tables and writes the CSV and the growth chart.
 """
 
 from __future__ import annotations
 
-import csv
 import statistics
-import tempfile
 import time
 from collections.abc import Iterator
-from dataclasses import asdict, dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
 
+from lingua_bt.bench import other_planners
 from lingua_bt.domains.base import primitive
 from lingua_bt.memory.method import Condition, Method
 from lingua_bt.planning.pddl import PddlWriter
-from lingua_bt.planning.problem import Problem, instantiate, kb_holds
-from lingua_bt.planning.search import Bounds, Search
+from lingua_bt.planning.search import Bounds, Planner, PlanResult
+from lingua_bt.trees.resolution import SLICE_SECONDS
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
+
+BOUNDS = Bounds(max_depth=200, time_limit=600.0, max_states=2_000_000, max_actions=1_000_000)
 
 
 @dataclass(frozen=True)
@@ -42,9 +46,15 @@ class Case:
     kb: KnowledgeBase
     goal: list[Condition]
 
+    @property
+    def k(self) -> int:
+        return int(self.size.rpartition("k=")[2])
+
 
 @dataclass
 class Row:
+    """One problem: our figures and the other planners' (None: not run, or out of time)."""
+
     family: str
     size: str
     methods: int
@@ -53,12 +63,29 @@ class Row:
     relevant_actions: int
     expanded: int
     ms: float
+    longest_tick_ms: float  # the most one slice (one tick of the Planner node) took
+    fd_ms: float | None = None
+    fd_plan: int | None = None
+    fd_expanded: int | None = None
     pyperplan_ms: float | None = None
-    pyperplan_plan: int | None = None  # its plan length: must equal ours (both are shortest)
+    pyperplan_plan: int | None = None
+    pyperplan_expanded: int | None = None
+    times: dict[str, list[float]] = field(default_factory=dict, repr=False)
+    timeouts: list[str] = field(default_factory=list)  # planners that ran out of time
 
     @property
-    def ratio(self) -> float | None:
+    def fd_ratio(self) -> float | None:
+        return None if self.fd_ms is None else self.fd_ms / self.ms
+
+    @property
+    def pyperplan_ratio(self) -> float | None:
         return None if self.pyperplan_ms is None else self.pyperplan_ms / self.ms
+
+    @property
+    def plans_agree(self) -> bool | None:
+        """All planners that ran found plans of our length (None: no other planner ran)."""
+        others = [p for p in (self.fd_plan, self.pyperplan_plan) if p is not None]
+        return None if not others else all(p == self.plan_length for p in others)
 
 
 def chain_case(n: int, k: int) -> Case:
@@ -119,183 +146,97 @@ def grid_case(w: int, h: int, k: int) -> Case:
 
 
 def cases(quick: bool = False) -> Iterator[Case]:
-    lengths = [1, 2, 4] if quick else [1, 2, 3, 4, 6, 8, 10]
-    for n in lengths:
-        for k in [0, 4] if quick else [0, 4, 19]:
+    """Chains to length 30 with 0 and 19 distractors, chains with up to 800 distractors, grids
+    to 40 × 40 with 0 and 6 distractors (quick: a few small ones)."""
+    if quick:
+        for n in [1, 2, 4]:
+            for k in [0, 4]:
+                yield chain_case(n, k)
+        for w, h in [(2, 1), (2, 2), (3, 3)]:
+            for k in [0, 2]:
+                yield grid_case(w, h, k)
+        return
+    for n in [1, 2, 4, 6, 8, 10, 14, 18, 22, 26, 30]:
+        for k in [0, 19]:
             yield chain_case(n, k)
-    grids = (
-        [(2, 1), (2, 2), (3, 3)]
-        if quick
-        else [(2, 1), (2, 2), (3, 2), (3, 3), (4, 4), (5, 5), (6, 6)]
-    )
-    for w, h in grids:
-        for k in [0, 2] if quick else [0, 2, 6]:
-            yield grid_case(w, h, k)
+    for k in [50, 200, 800]:
+        yield chain_case(10, k)
+    for w in [2, 3, 5, 10, 15, 20, 30, 40]:
+        for k in [0, 6]:
+            yield grid_case(w, w, k)
 
 
-def solve(case: Case, bounds: Bounds) -> tuple[Problem, object]:
-    actions = instantiate(case.methods, case.kb)
-    from lingua_bt.planning.problem import Goal
-
-    problem = Problem.build(actions, kb_holds(case.kb), Goal.of(case.goal))
-    result = Search(problem, bounds).advance()
-    return problem, result
-
-
-def measure(case: Case, bounds: Bounds, repeat: int) -> Row:
-    times, result, problem = [], None, None
-    for _ in range(repeat):
-        began = time.perf_counter()
-        problem, result = solve(case, bounds)
-        times.append((time.perf_counter() - began) * 1000)
-    assert result is not None and problem is not None
-    return Row(
-        case.family,
-        case.size,
-        len(case.methods),
-        len(result.steps) if result.found else -1,  # type: ignore[attr-defined]
-        problem.ground_actions,
-        len(problem.actions),
-        result.expanded,  # type: ignore[attr-defined]
-        statistics.median(times),
-    )
+def ours(case: Case) -> tuple[PlanResult, float, float]:
+    """A fresh planner (no caches), run a slice at a time as the Planner node runs it: the
+    result, the total wall time and the longest slice, in ms."""
+    job = Planner(BOUNDS).job(case.methods, case.kb, case.goal)
+    longest, began = 0.0, time.perf_counter()
+    while True:
+        start = time.perf_counter()
+        result = job.advance(SLICE_SECONDS)
+        longest = max(longest, time.perf_counter() - start)
+        if result is not None:
+            return result, (time.perf_counter() - began) * 1000, longest * 1000
 
 
-# --- pyperplan, side by side -------------------------------------------------------------------
-def to_pddl(case: Case, negation: str = "complement") -> tuple[str, str]:
-    """The case as a PDDL domain and problem (pyperplan is plain STRIPS: negations compiled)."""
+def to_pddl(case: Case, negation: str = "native") -> tuple[str, str]:
+    """The case as a PDDL domain and problem (``complement`` for STRIPS-only planners)."""
     writer = PddlWriter(case.methods, case.kb, name="synth", negation=negation)
     return writer.domain(case.goal), writer.problem(case.goal)
 
 
-def pyperplan_ms(case: Case, repeat: int) -> tuple[float, int] | None:
-    """pyperplan's median time (parse, ground, breadth-first search) and its plan length."""
-    try:
-        from pyperplan.grounding import ground
-        from pyperplan.pddl.parser import Parser
-        from pyperplan.search import breadth_first_search
-    except ImportError:
-        return None
-    domain, problem = to_pddl(case)
-    with tempfile.TemporaryDirectory() as tmp:
-        dpath, ppath = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
-        dpath.write_text(domain)
-        ppath.write_text(problem)
-        times = []
-        for _ in range(repeat):
-            began = time.perf_counter()
-            parser = Parser(str(dpath), str(ppath))
-            task = ground(parser.parse_problem(parser.parse_domain()))
-            plan = breadth_first_search(task)
-            times.append((time.perf_counter() - began) * 1000)
-    return statistics.median(times), len(plan) if plan is not None else -1
-
-
-def run(out_dir: Path, quick: bool = False, repeat: int = 5, compare: bool = True) -> list[Row]:
-    import logging
-
-    logging.getLogger().setLevel(logging.WARNING)  # pyperplan logs every search at INFO
-    bounds = Bounds(max_depth=12, time_limit=30.0)
-    rows = []
-    for case in cases(quick):
-        row = measure(case, bounds, repeat)
-        other = pyperplan_ms(case, max(1, repeat // 2)) if compare else None
-        if other is not None:
-            row.pyperplan_ms, row.pyperplan_plan = other
-        rows.append(row)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    with (out_dir / "planner.csv").open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=[*asdict(rows[0]), "ratio"])
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({**asdict(row), "ratio": row.ratio})
+def run(
+    quick: bool = False, repeat: int = 3, compare: bool = True, timeout: float = 120.0
+) -> list[Row]:
+    """Measure every case ``repeat`` times, the planners interleaved; medians in the rows. A
+    planner that runs out of ``timeout`` seconds on a problem is not run on it again."""
+    all_cases = list(cases(quick))
+    rows: list[Row] = []
+    gave_up: set[tuple[str, int]] = set()
+    for attempt in range(repeat):
+        for index, case in enumerate(all_cases):
+            result, ms, longest = ours(case)
+            if attempt == 0:
+                rows.append(
+                    Row(
+                        case.family,
+                        case.size,
+                        len(case.methods),
+                        len(result.steps) if result.found else -1,
+                        result.ground_actions,
+                        result.relevant_actions,
+                        result.expanded,
+                        ms,
+                        longest,
+                    )
+                )
+            row = rows[index]
+            row.times.setdefault("ours", []).append(ms)
+            row.times.setdefault("tick", []).append(longest)
+            if not compare:
+                continue
+            for name, solve, negation in (
+                ("fd", other_planners.fast_downward, "native"),
+                ("pyperplan", other_planners.pyperplan, "complement"),
+            ):
+                if (name, index) in gave_up:
+                    continue
+                try:
+                    outcome = solve(*to_pddl(case, negation), timeout=timeout)
+                except other_planners.TimedOut:
+                    row.timeouts.append(name)
+                    outcome = None
+                if outcome is None:  # out of time, or not installed
+                    gave_up.add((name, index))
+                    row.times.pop(name, None)
+                    continue
+                row.times.setdefault(name, []).append(outcome.ms)
+                setattr(row, f"{name}_plan", outcome.plan_length)
+                setattr(row, f"{name}_expanded", outcome.expanded)
+    for row in rows:
+        row.ms = statistics.median(row.times["ours"])
+        row.longest_tick_ms = max(row.times["tick"])
+        for name in ("fd", "pyperplan"):
+            measured = row.times.get(name)
+            setattr(row, f"{name}_ms", statistics.median(measured) if measured else None)
     return rows
-
-
-def table(rows: list[Row]):  # type: ignore[no-untyped-def]
-    from rich.table import Table
-
-    t = Table(title="Planner: plan search (median ms, cache off)")
-    for column in (
-        "problem",
-        "size",
-        "methods",
-        "plan",
-        "ground",
-        "relevant",
-        "expanded",
-        "ms",
-        "pyperplan ms",
-        "ratio",
-    ):
-        t.add_column(column, justify="left" if column in ("problem", "size") else "right")
-    for r in rows:
-        t.add_row(
-            r.family,
-            r.size,
-            str(r.methods),
-            str(r.plan_length),
-            str(r.ground_actions),
-            str(r.relevant_actions),
-            str(r.expanded),
-            f"{r.ms:.2f}",
-            "-" if r.pyperplan_ms is None else f"{r.pyperplan_ms:.1f}",
-            "-" if r.ratio is None else f"{r.ratio:.1f}×",
-        )
-    return t
-
-
-def targets(rows: list[Row]):  # type: ignore[no-untyped-def]
-    """The issue's targets and how time grows, from the measured rows."""
-    from rich.table import Table
-
-    t = Table(title="Planner: targets and growth")
-    for column in ("measure", "lingua-bt", "target", "met"):
-        t.add_column(column)
-
-    def verdict(ok: bool) -> str:
-        return "[green]yes[/]" if ok else "[red]no[/]"
-
-    limits = [  # (measure, which problems, the slowest may take ms)
-        (
-            "paper scale (≤ 20 methods, plan ≤ 4), slowest",
-            lambda r: r.methods <= 20 and 0 < r.plan_length <= 4,
-            10.0,
-        ),
-        (
-            "plan ≥ 8 over ≥ 200 ground actions, slowest",
-            lambda r: r.plan_length >= 8 and r.ground_actions >= 200,
-            1000.0,
-        ),
-    ]
-    for measure, selected, limit in limits:
-        chosen = [r for r in rows if selected(r)]
-        if chosen:
-            worst = max(r.ms for r in chosen)
-            t.add_row(measure, f"{worst:.2f} ms", f"≤ {limit:g} ms", verdict(worst <= limit))
-    for family in sorted({r.family for r in rows}):
-        mine = sorted(
-            (r for r in rows if r.family == family and r.plan_length > 0),
-            key=lambda r: (r.methods, r.plan_length),
-        )
-        most = max((r.methods for r in mine), default=0)
-        by_length = [r for r in mine if r.methods == most]
-        if len(by_length) > 1:
-            a, b = by_length[0], by_length[-1]
-            t.add_row(
-                f"{family}: plan length {a.plan_length} → {b.plan_length} ({most} methods)",
-                f"{a.ms:.2f} → {b.ms:.2f} ms",
-                "",
-                "",
-            )
-        longest = max((r.plan_length for r in mine), default=0)
-        by_methods = sorted((r for r in mine if r.plan_length == longest), key=lambda r: r.methods)
-        if len(by_methods) > 1:
-            a, b = by_methods[0], by_methods[-1]
-            t.add_row(
-                f"{family}: methods {a.methods} → {b.methods} (plan {longest})",
-                f"{a.ms:.2f} → {b.ms:.2f} ms",
-                "",
-                "",
-            )
-    return t

@@ -83,16 +83,26 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
     bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
     benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
-    planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
+    planner = benches.add_parser(
+        "planner", help="the planner beside Fast Downward and pyperplan as problems grow"
+    )
     planner.add_argument(
         "--out",
         metavar="DIR",
         default="bench-results",
-        help="where to write planner.csv (default ./bench-results)",
+        help="where to write planner.csv and planner_growth.png (default ./bench-results)",
     )
     planner.add_argument("--quick", action="store_true", help="small problems only")
-    planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
-    planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
+    planner.add_argument("--repeat", type=int, default=3, help="runs per problem (default 3)")
+    planner.add_argument(
+        "--no-compare", action="store_true", help="skip Fast Downward and pyperplan"
+    )
+    planner.add_argument(
+        "--timeout",
+        type=float,
+        default=120.0,
+        help="seconds another planner may take on one problem (default 120)",
+    )
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
     veil.add_argument(
         "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
@@ -238,17 +248,18 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     if args.bench_command == "planner":
-        from lingua_bt.bench import planner
+        from lingua_bt.bench import planner, planner_report
 
         rows = planner.run(
-            Path(args.out),
             quick=args.quick,
             repeat=max(1, args.repeat),
             compare=not args.no_compare,
+            timeout=max(1.0, args.timeout),
         )
-        console.print(planner.table(rows))
-        console.print(planner.targets(rows))
-        console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
+        console.print(planner_report.table(rows))
+        console.print(planner_report.targets(rows))
+        for path in planner_report.save(rows, Path(args.out)):
+            console.print(f"Written: {path}", markup=False)
         return EXIT_OK
     if args.bench_command == "veil":
         from lingua_bt.bench import veil

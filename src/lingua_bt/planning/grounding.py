@@ -148,6 +148,7 @@ class Grounder:
         self._achievers: dict[tuple[str, bool], list[tuple[Schema, Template]]] = {}
         self._rank: list[tuple[tuple[int, ...], int]] = []  # sort key, order built
         self._position: dict[str, dict[str, int]] = {}
+        self._parts: dict[int, tuple[list[Template], ...]] = {}  # templates by kind, per schema
         for s in schemas:
             for e in s.effects:
                 self._achievers.setdefault((e[0], not e[2]), []).append((s, e))
@@ -337,13 +338,16 @@ class Grounder:
         self.done = True
 
     def _build(self, s: Schema, ids: tuple[str, ...]) -> GroundAction:
-        return GroundAction(
-            Step(s.label, ids),
-            pre=frozenset(_ground(t, ids) for t in s.fluent if not t[2]),
-            pre_not=frozenset(_ground(t, ids) for t in s.fluent if t[2]),
-            add=frozenset(_ground(t, ids) for t in s.effects if not t[2]),
-            delete=frozenset(_ground(t, ids) for t in s.effects if t[2]),
-        )
+        parts = self._parts.get(s.order)
+        if parts is None:
+            parts = self._parts[s.order] = (
+                [t for t in s.fluent if not t[2]],
+                [t for t in s.fluent if t[2]],
+                [t for t in s.effects if not t[2]],
+                [t for t in s.effects if t[2]],
+            )
+        pre, pre_not, add, delete = (frozenset([_ground(t, ids) for t in ts]) for ts in parts)
+        return GroundAction(Step(s.label, ids), pre, pre_not, add, delete)
 
     def achieving(self, f: Fact, want: bool) -> list[GroundAction]:
         """The actions whose effects make ``f`` true (``want``) or false, at most
