@@ -133,3 +133,31 @@ def test_tabletop_frees_the_gripper_first(tmp_path: Path) -> None:
             break
     assert plans == {("open(gripper)",)}
     assert kb.holds("in", red, "box") and not kb.holds("in", blue, "box")
+
+
+def test_too_many_possible_actions_is_said_not_stalled() -> None:
+    """Issue 10: a two-block method over 601 blocks. Planning is sliced over ticks and stops at
+    the action bound, which the robot says in words."""
+    from lingua_bt.domains.base import primitive
+    from lingua_bt.memory.method import Condition
+    from lingua_bt.planning import Bounds
+    from lingua_bt.trees.resolution import install_planning
+    from lingua_bt.trees.runtime import bind
+    from lingua_bt.world.kb import Thing
+
+    session = Session(Tabletop())
+    for i in range(601):
+        session.domain.kb.add(Thing(f"b{i}", "block", {"color": "red"}))
+    session.methods.add(
+        primitive("pair", "a: block, b: block", pre=["in(?b, box)"], eff=["in(?a, box)"])
+    )
+    install_planning(session.runtime, Bounds(max_actions=2_000))
+    node = Resolution([Condition.parse("in(b0, box)")])
+    bind(node, session.runtime)
+    ticks = 0
+    while node.status in (Status.INVALID, Status.RUNNING) and ticks < 1000:
+        for _ in node.tick():
+            pass
+        ticks += 1
+    assert node.status == Status.FAILURE and ticks < 1000
+    assert "more than 2,000 actions" in node.feedback_message

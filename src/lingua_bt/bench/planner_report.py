@@ -141,27 +141,24 @@ def targets(rows: Sequence[Row]) -> Table:
 
 
 def _growth(t: Table, mine: list[Row], family: str) -> None:
+    """How our time grows with plan length (most methods) and with methods (longest plan)."""
     mine = sorted(mine, key=lambda r: (r.methods, r.plan_length))
     most = max((r.methods for r in mine if r.plan_length > 1), default=0)
-    by_length = [r for r in mine if r.methods == most]
-    if len(by_length) > 1:
-        a, b = by_length[0], by_length[-1]
-        t.add_row(
-            f"{family}: plan length {a.plan_length} → {b.plan_length} ({most} methods)",
-            f"{a.ms:.2f} → {b.ms:.2f} ms",
-            "",
-            "",
-        )
     longest = max((r.plan_length for r in mine), default=0)
-    by_methods = sorted((r for r in mine if r.plan_length == longest), key=lambda r: r.methods)
-    if len(by_methods) > 1:
-        a, b = by_methods[0], by_methods[-1]
-        t.add_row(
-            f"{family}: methods {a.methods} → {b.methods} (plan {longest})",
-            f"{a.ms:.2f} → {b.ms:.2f} ms",
-            "",
-            "",
-        )
+    spans = [
+        ([r for r in mine if r.methods == most], "plan length {a} → {b} ({n} methods)", most),
+        (
+            sorted((r for r in mine if r.plan_length == longest), key=lambda r: r.methods),
+            "methods {a} → {b} (plan {n})",
+            longest,
+        ),
+    ]
+    for i, (chosen, words, n) in enumerate(spans):
+        if len(chosen) > 1:
+            a, b = chosen[0], chosen[-1]
+            ends = (a.plan_length, b.plan_length) if i == 0 else (a.methods, b.methods)
+            label = f"{family}: " + words.format(a=ends[0], b=ends[1], n=n)
+            t.add_row(label, f"{a.ms:.2f} → {b.ms:.2f} ms", "", "")
 
 
 def save(rows: Sequence[Row], out_dir: Path) -> list[Path]:

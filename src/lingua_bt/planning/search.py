@@ -15,7 +15,8 @@ kept, ground actions built) are configurable, and the result reports why it stop
 ``unsolvable`` (nothing reaches the goal), ``depth_limit``, ``time_limit``, ``state_limit`` or
 ``action_limit`` (the world has more possible actions than may be built).
 
-``Planner`` keeps two caches, both least-recently-used and bounded: finished answers keyed on the
+``Planner`` keeps two caches, least-recently-used and bounded (in entries, and in the ground
+actions they hold: at most ``max_actions`` beyond the newest entry): finished answers keyed on the
 problem (goal, relevant initial state and relevant actions), so the same repair in the same
 situation is answered without searching, and groundings keyed on the methods, goal and objects
 and checked against the static facts they read, so a repair in a world where only fluents
@@ -377,7 +378,11 @@ class Planner:
         if result.status not in ("found", "unsolvable"):
             return  # depends on the bounds or the machine's speed
         self._cache[key] = result
-        while len(self._cache) > self.cache_size:
+        # a key holds its problem's actions: keep the entries, and the actions they hold, bounded
+        while len(self._cache) > 1 and (
+            len(self._cache) > self.cache_size
+            or sum(r.relevant_actions for r in self._cache.values()) > self.bounds.max_actions
+        ):
             self._cache.popitem(last=False)
 
     @staticmethod
@@ -401,7 +406,10 @@ class Planner:
         if grounder.capped:
             return  # a bound was hit: not an answer worth keeping
         self._groundings[self._grounding_key(schemas, kb, goal)] = grounder
-        while len(self._groundings) > max(1, self.cache_size // 16):
+        while len(self._groundings) > 1 and (
+            len(self._groundings) > max(1, self.cache_size // 16)
+            or sum(len(g.built) for g in self._groundings.values()) > self.bounds.max_actions
+        ):
             self._groundings.popitem(last=False)
 
     def clear(self) -> None:
