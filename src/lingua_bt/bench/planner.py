@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import statistics
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 from lingua_bt.bench import other_planners
@@ -186,10 +186,16 @@ def to_pddl(case: Case, negation: str = "native") -> tuple[str, str]:
 
 
 def run(
-    quick: bool = False, repeat: int = 3, compare: bool = True, timeout: float = 120.0
+    quick: bool = False,
+    repeat: int = 3,
+    compare: bool = True,
+    timeout: float = 120.0,
+    progress: Callable[[int, Row], None] | None = None,
 ) -> list[Row]:
     """Measure every case ``repeat`` times, the planners interleaved; medians in the rows. A
-    planner that runs out of ``timeout`` seconds on a problem is not run on it again."""
+    planner that runs out of ``timeout`` seconds on a problem is not run on it again.
+    ``progress(attempt, row)`` is called after each problem of each round, with the medians so
+    far (a long run can be watched, and its partial results kept)."""
     all_cases = list(cases(quick))
     rows: list[Row] = []
     gave_up: set[tuple[str, int]] = set()
@@ -233,10 +239,17 @@ def run(
                 row.times.setdefault(name, []).append(outcome.ms)
                 setattr(row, f"{name}_plan", outcome.plan_length)
                 setattr(row, f"{name}_expanded", outcome.expanded)
+            _medians(row)
+            if progress is not None:
+                progress(attempt, row)
     for row in rows:
-        row.ms = statistics.median(row.times["ours"])
-        row.longest_tick_ms = max(row.times["tick"])
-        for name in ("fd", "pyperplan"):
-            measured = row.times.get(name)
-            setattr(row, f"{name}_ms", statistics.median(measured) if measured else None)
+        _medians(row)
     return rows
+
+
+def _medians(row: Row) -> None:
+    row.ms = statistics.median(row.times["ours"])
+    row.longest_tick_ms = max(row.times["tick"])
+    for name in ("fd", "pyperplan"):
+        measured = row.times.get(name)
+        setattr(row, f"{name}_ms", statistics.median(measured) if measured else None)

@@ -7,6 +7,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import asdict
 from pathlib import Path
 
+from rich.console import Console
 from rich.table import Table
 
 from lingua_bt.bench.planner import Row
@@ -55,6 +56,29 @@ def table(rows: Sequence[Row]) -> Table:
             _ratio(r.pyperplan_ratio),
         )
     return t
+
+
+def progress(console: Console, out_dir: Path) -> Callable[[int, Row], None]:
+    """A progress callback for ``planner.run``: one line per problem and round (on ``console``),
+    and the CSV of the rows so far rewritten after each, so a long run that is stopped keeps
+    what it measured."""
+    seen: list[Row] = []
+
+    def report(attempt: int, row: Row) -> None:
+        if row not in seen:
+            seen.append(row)
+        others = " ".join(
+            f"{title} {_ms(getattr(row, f'{name}_ms'), name in row.timeouts)} ms"
+            for name, title in OTHERS
+        )
+        console.print(
+            f"round {attempt + 1}: {row.family} {row.size}: ours {row.ms:.1f} ms, {others}",
+            markup=False,
+            highlight=False,
+        )
+        save_csv(seen, out_dir)
+
+    return report
 
 
 def faster(r: Row, name: str) -> bool | None:
@@ -164,6 +188,14 @@ def _growth(t: Table, mine: list[Row], family: str) -> None:
 def save(rows: Sequence[Row], out_dir: Path) -> list[Path]:
     """``planner.csv`` (one row per problem) and ``planner_growth.png`` (if matplotlib is
     installed)."""
+    written = [save_csv(rows, out_dir)]
+    chart = save_chart(rows, out_dir / "planner_growth.png")
+    if chart is not None:
+        written.append(chart)
+    return written
+
+
+def save_csv(rows: Sequence[Row], out_dir: Path) -> Path:
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / "planner.csv"
     with path.open("w", newline="") as fh:
@@ -176,11 +208,7 @@ def save(rows: Sequence[Row], out_dir: Path) -> list[Path]:
             writer.writerow(
                 {**record, "fd_ratio": r.fd_ratio, "pyperplan_ratio": r.pyperplan_ratio}
             )
-    written = [path]
-    chart = save_chart(rows, out_dir / "planner_growth.png")
-    if chart is not None:
-        written.append(chart)
-    return written
+    return path
 
 
 def save_chart(rows: Sequence[Row], path: Path) -> Path | None:

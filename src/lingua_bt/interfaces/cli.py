@@ -255,6 +255,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             repeat=max(1, args.repeat),
             compare=not args.no_compare,
             timeout=max(1.0, args.timeout),
+            progress=planner_report.progress(Console(stderr=True), Path(args.out)),
         )
         console.print(planner_report.table(rows))
         console.print(planner_report.targets(rows))
