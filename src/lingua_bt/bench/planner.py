@@ -64,6 +64,7 @@ class Row:
     expanded: int
     ms: float
     longest_tick_ms: float  # the most one slice (one tick of the Planner node) took
+    longest_tick_cpu_ms: float  # the same in the planner's own CPU time (what slicing bounds)
     fd_ms: float | None = None
     fd_plan: int | None = None
     fd_expanded: int | None = None
@@ -214,11 +215,13 @@ def run(
                         result.expanded,
                         ms,
                         longest,
+                        result.longest_slice * 1000,
                     )
                 )
             row = rows[index]
             row.times.setdefault("ours", []).append(ms)
             row.times.setdefault("tick", []).append(longest)
+            row.times.setdefault("tick_cpu", []).append(result.longest_slice * 1000)
             if not compare:
                 continue
             for name, solve, negation in (
@@ -250,6 +253,7 @@ def run(
 def _medians(row: Row) -> None:
     row.ms = statistics.median(row.times["ours"])
     row.longest_tick_ms = max(row.times["tick"])
+    row.longest_tick_cpu_ms = max(row.times["tick_cpu"])
     for name in ("fd", "pyperplan"):
         measured = row.times.get(name)
         setattr(row, f"{name}_ms", statistics.median(measured) if measured else None)

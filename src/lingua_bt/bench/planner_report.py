@@ -34,7 +34,7 @@ def table(rows: Sequence[Row]) -> Table:
     t = Table(title="Planner beside Fast Downward (astar(lmcut())) and pyperplan (A*, h_max)")
     columns = (
         "problem", "size", "methods", "plan", "agree", "ground", "expanded (ours/FD/pp)",
-        "ours ms", "max tick ms", "FD ms", "pyperplan ms", "FD/ours", "pp/ours",
+        "ours ms", "max tick ms (CPU)", "FD ms", "pyperplan ms", "FD/ours", "pp/ours",
     )  # fmt: skip
     for column in columns:
         t.add_column(column, justify="left" if column in ("problem", "size") else "right")
@@ -49,7 +49,7 @@ def table(rows: Sequence[Row]) -> Table:
             str(r.ground_actions),
             f"{r.expanded}/{_count(r.fd_expanded)}/{_count(r.pyperplan_expanded)}",
             f"{r.ms:.2f}",
-            f"{r.longest_tick_ms:.1f}",
+            f"{r.longest_tick_ms:.1f} ({r.longest_tick_cpu_ms:.1f})",
             _ms(r.fd_ms, "fd" in r.timeouts),
             _ms(r.pyperplan_ms, "pyperplan" in r.timeouts),
             _ratio(r.fd_ratio),
@@ -67,8 +67,9 @@ def progress(console: Console, out_dir: Path) -> Callable[[int, Row], None]:
     def report(attempt: int, row: Row) -> None:
         if row not in seen:
             seen.append(row)
-        others = " ".join(
-            f"{title} {_ms(getattr(row, f'{name}_ms'), name in row.timeouts)} ms"
+        others = ", ".join(
+            f"{title} {_ms(getattr(row, f'{name}_ms'), name in row.timeouts)}"
+            + ("" if name in row.timeouts else " ms")
             for name, title in OTHERS
         )
         console.print(
@@ -127,13 +128,16 @@ def targets(rows: Sequence[Row]) -> Table:
         if chosen:
             worst = max(r.ms for r in chosen)
             t.add_row(measure, f"{worst:.2f} ms", f"≤ {limit:g} ms", verdict(worst <= limit))
-    tick = max(r.longest_tick_ms for r in rows)
-    t.add_row(
-        "longest planning tick (wall time, all problems)",
-        f"{tick:.1f} ms",
-        f"≤ {TICK_TARGET_MS:g} ms",
-        verdict(tick <= TICK_TARGET_MS),
-    )
+    for what, tick in (
+        ("planner's CPU time", max(r.longest_tick_cpu_ms for r in rows)),
+        ("wall time", max(r.longest_tick_ms for r in rows)),
+    ):
+        t.add_row(
+            f"longest planning tick ({what}, all problems)",
+            f"{tick:.1f} ms",
+            f"≤ {TICK_TARGET_MS:g} ms",
+            verdict(tick <= TICK_TARGET_MS),
+        )
     checked = [r for r in rows if r.plans_agree is not None]
     if checked:
         agree = sum(1 for r in checked if r.plans_agree)
