@@ -1,0 +1,393 @@
+"""Build frames from drafts: attachment choice, method names, anaphora and ellipsis, control.
+
+Drafts are read in sentence order; which earlier object a pronoun means is ``anaphora.py``'s
+(the same clause's own objects are not candidates; with no antecedent the ParseContext topic is
+used, else the anaphora stays unresolved). A missing object (ellipsis, "take the cup and place in
+the sink") is the previous clause's object. The parser compares whole parses, so the builder also
+charges a ``penalty`` for readings that build implausible tasks: a destination verb with no
+destination ("put the cans" + "bottles in the bin" instead of "put the cans and bottles in the
+bin"), or a bare clause of a word that is a noun as much as a verb ("throw away beer and coke").
+
+Penalties and word classes come from the configuration (``costs``, ``words``) the parser gives.
+``choices`` selects an attachment candidate per clause (by clause start position); absent means the
+best by default score. The parser varies it when an AttachmentScorer is given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from lingua_bt import frames as F
+from lingua_bt.language.config import LanguageConfig, Words
+from lingua_bt.language.interpretation.anaphora import (
+    Mention,
+    both,
+    resolve,
+    resolved,
+    share_objects,
+)
+from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
+from lingua_bt.language.lexicon.closed_class import ClosedClass
+from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.drafts import (
+    NP,
+    PP,
+    Cond,
+    Control,
+    Dialogue,
+    NPList,
+    QuestionD,
+    SceneD,
+    Seq,
+    StatementD,
+    TaskD,
+)
+
+_DIALOGUE = {
+    "affirmative": F.Affirmative,
+    "negative": F.Negative,
+    "terminal": F.Terminal,
+    "cancel": F.Cancel,
+}
+
+
+@dataclass
+class Builder:
+    """Builds the frames of one reading of one utterance (see the module docstring)."""
+
+    lexicon: Lexicon
+    closed: ClosedClass
+    config: LanguageConfig
+    words: list[str]
+    topic: F.Frame | None = None
+    choices: dict[int, int] = field(default_factory=dict)
+    options: dict[int, list[Attachment]] = field(default_factory=dict)
+    mentions: list[Mention] = field(default_factory=list)
+    clause: int = -1
+    verb: str = ""  # the verb of the clause being built (pronouns read it)
+    root: Any = None
+    penalty: float = 0.0  # implausible choices the parse forced (compared across parses)
+
+    # ---- entry ---------------------------------------------------------------------------------
+
+    def build(self, draft: Any) -> F.Frame:
+        """The frame of a draft; a draft of an unknown type is a programming error."""
+        if self.root is None:
+            self.root = draft
+        match draft:
+            case Seq():
+                return self.seq(draft)
+            case TaskD():
+                return self.task(draft)
+            case Control():
+                return self.control(draft)
+            case Cond():
+                return self.cond(draft)
+            case NP() | NPList():
+                return self.obj(draft)
+            case Dialogue(kind=kind):
+                return _DIALOGUE[kind]()
+            case QuestionD(kind="forget", body=Seq() as body):
+                return F.Forget(self.seq(body))
+            case QuestionD(kind=kind, body=body, text=text):
+                return F.Question(kind, self.seq(body) if body is not None else None, text)
+            case StatementD(name=name, subject=subject, obj=obj):
+                args = (self.statement_arg(subject), self.statement_arg(obj))
+                return F.Statement(name, args, " ".join(self.words))
+        raise TypeError(f"no frame for draft {draft!r}")
+
+    # ---- control -------------------------------------------------------------------------------
+
+    def seq(self, s: Seq) -> F.Frame:
+        share_objects(s, self.words, self.lexicon, self.closed)
+        groups: list[list[F.Frame]] = [[]]
+        for k, item in enumerate(s.items):
+            if k and s.conns[k - 1] in ("seq", "tov"):
+                groups.append([])
+            if isinstance(item, SceneD):  # "there is coffee in the pot": mentioned, not done
+                self.mentions.append(Mention(self.obj(item.obj), item.obj.start, True))
+                continue
+            groups[-1].append(self.build(item))
+        parts = [g[0] if len(g) == 1 else F.Selector(tuple(g)) for g in groups if g]
+        if s.last_first and len(parts) > 1:
+            parts.insert(0, parts.pop())
+        if len(parts) == 1:
+            return parts[0]
+        flat: list[F.Frame] = []
+        for p in parts:
+            flat.extend(p.children if isinstance(p, F.Sequence) else (p,))
+        return F.Sequence(tuple(flat))
+
+    def control(self, c: Control) -> F.Frame:
+        match c.kind:
+            case "repeat":
+                return F.Repeat(c.times, self.build(c.body))
+            case "for":
+                return F.ForDuration(float(c.seconds or 0.0), self.build(c.body))
+            case "not":
+                return F.Not(self.build(c.body))
+        assert c.cond is not None
+        if c.post:  # body first: its objects are mentioned before the condition's
+            body = self.build(c.body)
+            cond = self.cond(c.cond)
+        else:
+            cond = self.cond(c.cond)
+            if c.kind == "if" and isinstance(c.body, Seq) and "else" in c.body.conns:
+                k = c.body.conns.index("else")
+                then = self.seq(Seq(c.body.items[: k + 1], c.body.conns[:k]))
+                other = self.seq(Seq(c.body.items[k + 1 :], c.body.conns[k + 1 :]))
+                return F.If(cond, then, other)
+            body = self.build(c.body)
+        match c.kind:
+            case "if":
+                return F.If(cond, body, None)
+            case "when" | "whenever":
+                return F.When(cond, body, persistent=c.kind == "whenever")
+            case "until":
+                return F.Until(cond, body)
+            case "while":
+                return F.While(cond, body)
+        raise ValueError(f"no frame for control {c.kind!r}")
+
+    def cond(self, c: Cond) -> F.Frame:
+        if c.also:
+            first = self.cond(Cond(c.kind, c.subject, c.pred, c.negated, c.task, c.told))
+            subject = first.subject if isinstance(first, F.Assertion) else None
+            rest = []
+            for more in c.also:
+                frame = self.cond(more)
+                if isinstance(frame, F.Assertion) and subject is not None:
+                    frame = F.Assertion(subject, frame.property, frame.negated, frame.told)
+                rest.append(frame)
+            return F.Sequence((first, *rest))
+        if c.kind == "task" and c.task is not None:
+            task = self.task(c.task)
+            return F.Not(task) if c.negated else task
+        self.clause = -2 - (c.subject.start if c.subject is not None else 0)
+        subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
+        if c.subject is not None:
+            self.mentions.append(Mention(subject, self.clause, True))
+        pred = c.pred
+        prop: dict[str, Any]
+        if c.kind == "there":
+            rel = (
+                subject.relations[0]
+                if isinstance(subject, F.ObjectFrame) and subject.relations
+                else None
+            )
+            if rel is not None:
+                assert isinstance(subject, F.ObjectFrame)
+                subject = F.ObjectFrame(**{**subject.__dict__, "relations": subject.relations[1:]})
+                prop = {"preposition": rel.preposition, "object": rel.object}
+            else:
+                prop = {"adjective": "existing"}  # "there is X": X exists
+        elif pred.kind == "preposition" and pred.obj is not None:
+            prop = {"preposition": pred.value, "object": self.obj(pred.obj)}
+        elif pred.kind == "verb":
+            objs = pred.args.objs if pred.args is not None else []
+            if objs:
+                prop = {"preposition": pred.value, "object": self.obj(objs[0])}
+            else:
+                prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
+        else:
+            prop = {"adjective": pred.value}
+        items = resolved(subject) if isinstance(subject, F.Anaphora) else subject
+        if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
+            checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in items.items)
+            return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
+        return F.Assertion(subject, prop, negated=c.negated, told=c.told)
+
+    # ---- tasks ---------------------------------------------------------------------------------
+
+    def task(self, t: TaskD) -> F.Frame:
+        costs, classes = self.config.costs, self.config.words
+        if t.gap:
+            self.penalty += costs.gap  # a verbless clause with no task before it to repeat
+        chain = flatten(t)
+        options = candidates(t, chain, self.lexicon, self.config)
+        self.options[t.start] = options
+        chosen = options[min(self.choices.get(t.start, 0), len(options) - 1)]
+        for j, target in enumerate(chosen.targets):
+            if target != VERB:
+                anchor = chain.anchors[target]
+                assert anchor is not None
+                last = anchor.items[-1] if isinstance(anchor, NPList) else anchor
+                last.pps.append(chain.pps[j])
+        verb_pps = [chain.pps[j] for j, target in enumerate(chosen.targets) if target == VERB]
+        if t.using is not None:
+            verb_pps.append(PP("with", t.using, t.end, t.end))
+        previous = [m for m in self.mentions if m.direct and m.clause != t.start]
+        self.clause = t.start
+        self.verb = t.verb
+        if previous and _particle_is_destination(t, classes):
+            # "take pot, fill it, put on burner": after an object was named, a destination verb's
+            # "on"/"in" starts a destination (the object unsaid), not a phrasal verb "put on"
+            self.penalty += costs.particle_as_destination
+        if len(t.objs) > 1 and isinstance(t.objs[0], NP) and t.objs[0].kind == "object":
+            # "give me the cup" is usual; "give the dog a bone" is rarer
+            self.penalty += costs.object_before_recipient
+        args: list[F.Frame] = [self.obj(o) for o in t.objs]
+        for frame in args:
+            self.mentions.append(Mention(frame, t.start, True))
+        prepositional = bool(verb_pps) and verb_pps[0].prep == "of"  # "dispose of X" has no object
+        if not t.objs and not prepositional and self._elliptic(t, bool(previous)):
+            antecedent = resolved(previous[-1].frame) if previous else self.topic
+            args.insert(0, F.Anaphora("", antecedent))
+        for pp in verb_pps:
+            frame = self.obj(pp.np)
+            args.append(frame)
+            self.mentions.append(Mention(frame, t.start, False, pp.prep))
+        if t.verb in classes.goal_verbs and not t.particles and not verb_pps and t.objs:
+            self.penalty += costs.goal_missing  # "put the cans, bottles and chip bag in ..."
+        if not args and not t.particles and self._noun_too(t):
+            # "throw away the beer and coke": a bare clause of a word that is also a noun is
+            # rather one more item of the list before it (instructions hardly end on "and coke"
+            # meaning "and turn into coke"); "wait" and other plain intransitives are verbs first
+            self.penalty += costs.bare_noun_verb
+        preps = [_canon(pp.prep) for pp in verb_pps]
+        name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
+        particle = "_".join(t.particles) or None
+        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, tuple(t.adverbs))
+
+    def _noun_too(self, t: TaskD) -> bool:
+        """Whether the clause's verb word has a noun reading not far below its verb one."""
+        readings = self.lexicon.readings(self.words[t.start]) if t.start < len(self.words) else ()
+        nouns = [r.weight for r in readings if r.pos == "noun"]
+        verbs = [r.weight for r in readings if r.pos == "verb"]
+        margin = self.config.costs.noun_verb_margin  # "waste", "sink" are nouns too; "wait" hardly
+        return bool(nouns and verbs) and max(nouns) >= max(verbs) - margin
+
+    def _elliptic(self, t: TaskD, has_antecedent: bool) -> bool:
+        """Whether a clause without an object leaves its object unsaid (not intransitive)."""
+        classes = self.config.words
+        if t.verb in classes.motion_verbs or t.verb in classes.sensing_verbs:
+            return False
+        info = self.lexicon.verb(t.verb)
+        if info is None or not info.transitive:
+            return False
+        if t.verb in classes.pp_verbs or t.particles or t.using is not None:
+            return True
+        return has_antecedent and not info.intransitive
+
+    # ---- objects -------------------------------------------------------------------------------
+
+    def statement_arg(self, x: NP | NPList) -> F.Frame:
+        if isinstance(x, NP) and x.kind == "pronoun":
+            return F.ObjectFrame(noun=x.word, determiner=x.word, text=x.word)
+        return self.obj(x)
+
+    def obj(self, x: NP | NPList) -> F.Frame:
+        match x:
+            case NPList(items=items, connective=connective):
+                return F.SetFrame(tuple(self.obj(i) for i in items), connective)
+            case NP(kind="you"):
+                return F.Agent()
+            case NP(kind="me"):
+                return F.Speaker()
+            case NP(kind="pronoun", word=word):
+                return self.anaphora(word)
+        bare = x.det == x.lemma and not (x.adjectives or x.pps or x.rels or x.nouns[:-1])
+        partitive = x.lemma in self.config.words.partitives
+        if bare and partitive and any(m.clause != self.clause for m in self.mentions):
+            # "take out the ice cream and scoop some onto a plate", "if you find any": a bare
+            # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
+            return self.anaphora(x.lemma)
+        pair = both(self.mentions, self.clause) if bare and x.lemma == "both" else None
+        return pair if pair is not None else self.object_frame(x)
+
+    def object_frame(self, x: NP) -> F.Frame:
+        classes = self.config.words
+        pps = list(x.pps)
+        amount: str | None = None
+        if pps and pps[0].prep == "of" and isinstance(pps[0].np, NP) and pps[0].np.kind == "object":
+            inner = pps[0].np
+            head = x.lemma.split(" ")[-1]
+            if head in classes.amount_words or (
+                x.nouns[-1:] and x.nouns[-1] in classes.amount_words
+            ):
+                amount = " ".join(
+                    w for w in [str(x.number) if x.number is not None else "", x.lemma] if w
+                )
+                inner.pps.extend(pps[1:])
+                inner.adjectives = x.adjectives + inner.adjectives
+                if inner.det is None and x.det in ("the", "a", "an", "this", "that", "some", "any"):
+                    inner.det = x.det
+                if inner.card is None:
+                    inner.card = _card(x)  # "the bag of chips" is one (bag of) chips
+                    inner.plural = False
+                frame = self.object_frame(inner)
+                assert isinstance(frame, F.ObjectFrame)
+                return F.ObjectFrame(
+                    **{**frame.__dict__, "amount": amount, "text": x.text or frame.text}
+                )
+            if x.lemma in classes.quantifier_words and not x.adjectives:
+                inner.pps.extend(pps[1:])
+                inner.det = x.lemma if x.lemma != "rest" else "the"
+                inner.card = _card(x) if x.lemma not in ("one",) else ("exact", 1)
+                if x.lemma in ("all", "both", "each", "every", "rest"):
+                    inner.card = ("all", None) if x.lemma != "both" else ("exact", 2)
+                frame = self.object_frame(inner)
+                assert isinstance(frame, F.ObjectFrame)
+                return F.ObjectFrame(**{**frame.__dict__, "text": x.text or frame.text})
+        relations = [F.Relation(_canon(pp.prep), self.obj(pp.np)) for pp in pps]
+        if x.possessor is not None:
+            relations.insert(0, F.Relation("of", self.obj(x.possessor)))
+        adjectives = list(x.adjectives)
+        negated: list[str] = []
+        for neg, pred in x.rels:
+            if pred.kind == "adjective":
+                (negated if neg else adjectives).append(pred.value)
+            elif pred.kind == "preposition" and pred.obj is not None:
+                relations.append(
+                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.obj))
+                )
+            elif pred.kind == "verb" and pred.args is not None and pred.args.objs:
+                relations.append(
+                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.args.objs[0]))
+                )
+        kind, n = _card(x)
+        core_end = x.core_end if x.core_end >= 0 else x.end
+        end = max([core_end, *(p.end for p in pps)])
+        text = " ".join(self.words[x.start : end]) if end > x.start else x.text
+        return F.ObjectFrame(
+            noun=x.lemma,
+            adjectives=tuple(adjectives),
+            determiner=x.det,
+            cardinality=F.Cardinality(kind, n),
+            relations=tuple(relations),
+            negated_adjectives=tuple(negated),
+            text=text,
+            amount=amount,
+        )
+
+    def anaphora(self, word: str) -> F.Anaphora:
+        return resolve(word, self.mentions, self.clause, self.verb, self.topic, self.config.words)
+
+
+def _particle_is_destination(t: TaskD, classes: Words) -> bool:
+    """A destination verb read as verb + particle + object, the particle also a preposition."""
+    return (
+        len(t.particles) == 1
+        and not t.pps
+        and len(t.objs) == 1
+        and t.verb in classes.pp_verbs
+        and t.verb not in classes.complete_object_verbs  # "turn on the tv" is phrasal
+        and t.particles[0] in classes.prepositions
+        and t.particles[0] in classes.directional_prepositions
+    )
+
+
+def _card(x: NP) -> tuple[str, int | None]:
+    if x.card is not None:
+        kind, n = x.card
+        if x.det == "the" and x.plural and x.number is None:
+            return ("all", None)
+        return (kind, n)
+    if x.det in ("the", "this", "that") and x.plural:
+        return ("all", None)
+    return ("all", None) if x.plural else ("exact", 1)
+
+
+def _canon(prep: str) -> str:
+    return prep.replace(" ", "_")
