@@ -129,3 +129,19 @@ def test_fast_downward_and_pyperplan_read_the_files_and_agree() -> None:
     assert fd is not None and pp is not None
     assert fd.plan_length == pp.plan_length == len(ours.steps) == 3
     assert fd.expanded is not None and pp.expanded is not None
+
+
+def test_a_simulated_robot_exports_and_fast_downward_plans_like_us() -> None:
+    from lingua_bt.bench import other_planners
+    from lingua_bt.domains.bell import Bell
+
+    if other_planners.fast_downward_script() is None:
+        pytest.skip("up-fast-downward is not installed")
+    domain = Bell()
+    goal = [Condition.parse("rung(bell)")]
+    writer = PddlWriter(domain.primitives(), domain.kb, name="bell")
+    problem = writer.problem(goal)
+    assert "(:init (locked brakes) (reachable bell))" in problem  # computed relations, tested
+    fd = other_planners.fast_downward(writer.domain(goal), problem, timeout=60)
+    ours = Planner().solve(domain.primitives(), domain.kb, goal)
+    assert fd is not None and fd.plan_length == len(ours.steps) == 3
