@@ -3,8 +3,11 @@
 ``Search`` is A* over the states of a ``Problem`` (compiled to bit sets, ``compiled``), ordered by
 steps so far plus the admissible h_max estimate, ties broken towards the goal (lower estimate) and
 then in action order, and stopped when a goal state is taken from the queue: the plan is a
-shortest one. States h_max proves dead ends are never queued, nor states whose estimate shows no
-plan within ``max_depth`` steps can pass through them.
+shortest one. Estimates are computed lazily: a new state is queued with its parent's estimate
+minus one, a lower bound since h_max is consistent, and estimated exactly only when it is taken
+out (then queued again if its exact estimate is higher), so the many successors that are never
+taken out cost no estimate. Dead ends (no relaxed plan) are dropped, and so are states whose
+estimate shows no plan within ``max_depth`` steps can pass through them.
 
 ``Job`` does the whole repair for methods, a knowledge base and a goal: grounding backwards from
 the goal (``grounding.Grounder``), building and simplifying the problem, then the search. Every
@@ -220,37 +223,51 @@ class Search(Sliced):
         if h > max_depth:
             return self._result("depth_limit")
         best = {start: 0}
+        known = {start: h}  # exact estimates, computed when a state is first taken out
         parents: dict[int, tuple[int, int]] = {}
         closed: set[int] = set()
-        queue = [(h, h, 0, start)]
+        queue = [(h, h, 0, 0, start)]  # f, estimate, order, g, state
         cut_off = False
         order = 0
         while queue:
-            _, _, _, state = heapq.heappop(queue)
-            if state in closed:
-                continue
+            _, estimate, _, g, state = heapq.heappop(queue)
+            if state in closed or best[state] != g:
+                continue  # expanded already, or queued again since with fewer steps
+            exact = known.get(state)
+            if exact is None:
+                exact = yield from c.h_max(state)
+                if exact is None:
+                    closed.add(state)  # a dead end: never worth another look
+                    continue
+                known[state] = exact
+                if g + exact > max_depth:
+                    cut_off = True
+                    continue
+                if exact > estimate:  # not the best after all: back in the queue, exactly
+                    order += 1
+                    heapq.heappush(queue, (g + exact, exact, order, g, state))
+                    continue
             if c.satisfied(state):
                 return self._result("found", self._plan(c, parents, state))
             closed.add(state)
             self.expanded += 1
-            g = best[state] + 1
+            step = g + 1
+            # a child's estimate is at least this state's minus one (h_max is consistent):
+            # queued with that bound, it is estimated exactly only if it is taken out
+            bound = max(exact - 1, 0)
             for k, child in c.successors(state):
-                if child in closed or best.get(child, g + 1) <= g:
+                if child in closed or best.get(child, step + 1) <= step:
                     continue
-                estimate = yield from c.h_max(child)
-                if estimate is None:
-                    closed.add(child)  # a dead end: never worth another look
-                    continue
-                if g + estimate > max_depth:
+                guess = known.get(child, bound)
+                if step + guess > max_depth:
                     cut_off = True
                     continue
                 if len(best) >= self.bounds.max_states:
                     return self._result("state_limit")
                 self.generated += 1
-                best[child], parents[child] = g, (state, k)
+                best[child], parents[child] = step, (state, k)
                 order += 1
-                heapq.heappush(queue, (g + estimate, estimate, order, child))
-                yield
+                heapq.heappush(queue, (step + guess, guess, order, step, child))
             yield
         return self._result("depth_limit" if cut_off else "unsolvable")
 
