@@ -12,9 +12,9 @@ front of them::
 The ``Planner`` leaf plans a little on every tick (``planning.Job.advance`` with a small time
 slice: grounding, building the problem and searching all pause), so a hard problem or a world with
 many objects never stalls the tick loop; the work is bounded (``planning.Bounds``) and a bound hit
-is said in words ("there are too many ways ..."). When it has a plan, the Resolution replaces it
-with the plan's steps in a memory Sequence, each step a normal Subtree (so its own preconditions are
-checked, and repaired, in turn)::
+is said in words ("... there are more than 100,000 actions I could take"). When it has a plan, the
+Resolution replaces it with the plan's steps in a memory Sequence, each step a normal Subtree (so
+its own preconditions are checked, and repaired, in turn)::
 
       Resolution
         Sequence
