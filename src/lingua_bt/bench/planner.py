@@ -197,11 +197,12 @@ def run(
     planner that runs out of ``timeout`` seconds on a problem is not run on it again.
     ``progress(attempt, row)`` is called after each problem of each round, with the medians so
     far (a long run can be watched, and its partial results kept)."""
-    all_cases = list(cases(quick))
     rows: list[Row] = []
     gave_up: set[tuple[str, int]] = set()
     for attempt in range(repeat):
-        for index, case in enumerate(all_cases):
+        # built afresh each round, one at a time: the worlds measured before are not kept alive,
+        # so they neither fill memory nor lengthen the garbage collector's passes
+        for index, case in enumerate(cases(quick)):
             result, ms, longest = ours(case)
             if attempt == 0:
                 rows.append(
