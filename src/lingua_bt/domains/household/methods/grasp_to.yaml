@@ -1,0 +1,26 @@
+# Shipped household method (format 1), in the file format the robot learns into.
+format: 1
+label: grasp_to
+methods:
+- label: grasp_to
+  params:
+  - name: x
+    type: thing
+  - name: y
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as put on.
+  learned: false
+  steps:
+  - put_on(?x, ?y)
+- label: grasp_to
+  params:
+  - name: x
+    type: thing
+  preconditions: []
+  effects: []
+  doc: The same as pick up.
+  learned: false
+  steps:
+  - pick_up(?x)
