@@ -39,6 +39,7 @@ import time
 from collections import OrderedDict
 from collections.abc import Callable, Generator, Iterable, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Protocol
 
 from lingua_bt.memory.method import Condition, Method
 from lingua_bt.planning.compiled import Compiled
@@ -280,19 +281,32 @@ class Search(Sliced):
         return steps[::-1]
 
 
+class Searcher(Protocol):
+    """What answers a built problem: a ``Planner``, or anything standing in its place (a planner
+    that hands big problems to another engine, a probe that watches the searches)."""
+
+    def search(self, problem: Problem) -> Search: ...
+
+
 class Job(Sliced):
     """A whole repair in slices: ground from the goal, build the problem, search (the module
-    docstring has the stages). ``stage`` says which is under way, for progress messages."""
+    docstring has the stages). ``stage`` says which is under way, for progress messages.
+    ``planner`` answers the built problem; when it is a ``Planner``, its bounds, timer and
+    grounding cache are used too (else the default bounds, and no grounding cache)."""
 
     def __init__(
         self,
-        planner: Planner,
+        planner: Searcher,
         methods: Iterable[Method],
         kb: KnowledgeBase,
         goal: Sequence[Condition] | Goal,
     ) -> None:
-        super().__init__(planner.bounds, planner.timer)
-        self.planner, self.kb = planner, kb
+        own = planner if isinstance(planner, Planner) else None
+        super().__init__(
+            own.bounds if own else getattr(planner, "bounds", Bounds()),
+            own.timer if own else time.thread_time,
+        )
+        self.planner, self.cache, self.kb = planner, own, kb
         self.goal = goal if isinstance(goal, Goal) else Goal.of(goal)
         self.methods = methods
         self.stage = "grounding"
@@ -309,12 +323,16 @@ class Job(Sliced):
         if all(holds(f) for f in self.goal.true) and not any(holds(f) for f in self.goal.false):
             return PlanResult("found", bounds=self.bounds)  # nothing to do
         compiled = yield from schemas_sliced(self.methods, self.goal)
-        grounder = self.planner.grounding(compiled, self.kb, self.goal)
+        if self.cache is not None:
+            grounder = self.cache.grounding(compiled, self.kb, self.goal)
+        else:
+            grounder = Grounder(compiled, self.kb, self.goal, self.bounds.max_actions)
         self.grounder = grounder
         yield
         if not grounder.done:
             yield from grounder.run()
-            self.planner.remember_grounding(compiled, self.kb, self.goal, grounder)
+            if self.cache is not None:
+                self.cache.remember_grounding(compiled, self.kb, self.goal, grounder)
         if grounder.capped:
             return self.stopped("action_limit")
         self.stage = "building"
@@ -323,10 +341,8 @@ class Job(Sliced):
         self.problem = yield from Problem.building(actions, holds, self.goal)
         self.stage = "searching"
         self.search = self.planner.search(self.problem)
-        if self.search.result is not None:
-            return self.search.result
-        result: PlanResult = yield from self.search.search()
-        self.search._finish(result)
+        while (result := self.search.advance(0.0)) is None:  # one step of it at a time
+            yield
         return result
 
     def stopped(self, status: str) -> PlanResult:

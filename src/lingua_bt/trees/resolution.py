@@ -94,7 +94,7 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     def initialise(self) -> None:
         rt = self.rt
         planner = rt.hooks.setdefault("planner", search.Planner())
-        self.job, self.result = planner.job(rt.methods, rt.kb, self.atoms), None
+        self.job, self.result = search.Job(planner, rt.methods, rt.kb, self.atoms), None
         self.feedback_message = ""
 
     def update(self) -> Status:
