@@ -2,9 +2,7 @@
 
 A *fact* is a ground atom ``(predicate, term, term?)``; a *state* is the frozenset of facts that are
 true (closed world: an absent fact is false, which is what a negative precondition such as
-``not locked(brakes)`` tests). A method's conditional effects become ``Clause``s of its ground
-actions, decided in the state the action starts in (PDDL's ``when``; ``forall`` variables are bound
-to every object of their type). Every method of the registry that declares (or has learned) effects
+``not locked(brakes)`` tests). Every method of the registry that declares (or has learned) effects
 becomes ground actions by binding its parameters to every object whose type is the parameter's type
 or a subtype of it (``TypeHierarchy.is_a``), through ``Condition.bind`` — structured substitution,
 never string replacement.
@@ -18,19 +16,33 @@ planners do, without changing which plans exist or how short the shortest is:
   precondition is false can never run and is dropped, and static atoms leave the state;
 * *relevance*: working back from the goal, only actions that achieve a needed literal (add a fact
   needed true, delete one needed false) can be part of a shortest plan; the others are dropped, and
-  effects on atoms nothing tests are forgotten, so irrelevant changes never multiply states.
+  effects on atoms nothing tests are forgotten, so irrelevant changes never multiply states;
+* *duplicates*: an action with the same conditions and effects as an earlier one is dropped;
+* *reachability*: actions that can never run from the initial state, even with deletes ignored,
+  are dropped.
+
+A method's conditional effects become ``Clause``s of its ground actions, decided in the state the
+action starts in (PDDL's ``when``; ``forall`` variables are bound to every object of their type);
+a clause whose static condition is false is dropped, one whose condition is all static is always
+applied.
+
+``instantiate`` is the exhaustive grounding (every typed combination); the planner itself uses
+``grounding.Grounder``, which builds only the relevant actions, and ``instantiate`` stays as the
+reference the tests compare it with. ``Problem.building`` is ``build`` in slices.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
-from lingua_bt.memory.method import Condition, Method
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
+CHUNK = 256  # atoms evaluated between pauses of a sliced build
 
 
 @dataclass(frozen=True)
@@ -89,6 +101,8 @@ class GroundAction:
 
     def changes(self) -> tuple[frozenset[Fact], frozenset[Fact]]:
         """Every fact it may add and may delete (its clauses' too)."""
+        if not self.clauses:
+            return self.add, self.delete
         return (
             self.add.union(*(c.add for c in self.clauses)),
             self.delete.union(*(c.delete for c in self.clauses)),
@@ -140,8 +154,8 @@ def ground_method(
     candidates that pass a parameter's checks are kept in ``shared`` (keyed by the candidate list,
     which ``instantiate`` shares per type, the checks with parameters numbered by position, and the
     objects bound before), so overloads and distractors with the same static preconditions test
-    each fact once. ``objects_of(type)`` lists the objects a conditional effect's ``forall``
-    variables range over (without it, such effects are left out).
+    each fact once. ``objects_of(type)`` lists the objects the ``forall`` variables of conditional
+    effects range over (without it, those effects are left out).
     """
     index = {p.name: i for i, p in enumerate(method.params)}
     conditions = (*method.preconditions, *method.effects)
@@ -194,22 +208,30 @@ def ground_method(
             pre_not=frozenset(_ground(t, binding) for t in pre if t[2]),
             add=frozenset(_ground(t, binding) for t in eff if not t[2]),
             delete=frozenset(_ground(t, binding) for t in eff if t[2]),
-            clauses=tuple(_clauses(method, binding, objects_of)),
+            clauses=tuple(clauses(method.conditional_effects, binding, objects_of)),
         )
 
 
-def _clauses(
-    method: Method, binding: dict[str, str], objects_of: Callable[[str], Sequence[str]] | None
+def clauses(
+    effects: Sequence[ConditionalEffect],
+    binding: dict[str, str],
+    objects_of: Callable[[str], Sequence[str]] | None,
+    forall: dict[str, str] | None = None,
 ) -> Iterator[Clause]:
-    """The ground clauses of a method's conditional effects, for one binding of its parameters."""
-    for effect in method.conditional_effects:
-        if effect.forall and objects_of is None:
+    """The ground clauses of a method's conditional effects for one binding of its parameters,
+    their ``forall`` variables bound to every object of their type (or as ``forall`` fixes
+    some)."""
+    for effect in effects:
+        if effect.forall and objects_of is None and not forall:
             continue
-        choices = [objects_of(v.type) if objects_of else () for v in effect.forall]
+        choices = [
+            [forall[v.name]] if forall and v.name in forall else (objects_of or _none)(v.type)
+            for v in effect.forall
+        ]
+        when = [_template(c) for c in effect.when]
+        then = [_template(c) for c in effect.effects]
         for combo in itertools.product(*choices):
             full = {**binding, **{v.name: o for v, o in zip(effect.forall, combo, strict=True)}}
-            when = [_template(c) for c in effect.when]
-            then = [_template(c) for c in effect.effects]
             if any(is_param and v not in full for t in when + then for is_param, v in t[1]):
                 continue  # names a variable it does not declare: cannot be grounded
             yield Clause(
@@ -218,6 +240,10 @@ def _clauses(
                 frozenset(_ground(t, full) for t in then if not t[2]),
                 frozenset(_ground(t, full) for t in then if t[2]),
             )
+
+
+def _none(type_: str) -> Sequence[str]:
+    return ()
 
 
 def instantiate(
@@ -230,13 +256,10 @@ def instantiate(
     drop the same actions afterwards, so the plans (and the shortest one) are unchanged. Explaining
     why there is no plan needs the actions that can never run too (``prune_static=False``).
     """
-    # the others achieve nothing the planner wants
-    useful = [m for m in methods if m.effects or m.conditional_effects]
-    fluent = {
-        c.predicate
-        for m in useful
-        for c in (*m.effects, *(e for clause in m.conditional_effects for e in clause.effects))
-    }
+    useful = [
+        m for m in methods if m.effects or m.conditional_effects
+    ]  # the others achieve nothing
+    fluent = {c.predicate for m in useful for c in all_effects(m)}
     ask = kb_holds(kb)
     known: dict[Fact, bool] = {}  # methods often share static preconditions (adjacent(a, b))
     shared: dict[tuple[object, ...], list[str]] = {}
@@ -257,6 +280,11 @@ def instantiate(
         static = [c for c in method.preconditions if prune_static and c.predicate not in fluent]
         actions.extend(ground_method(method, objects, static, holds, shared, objects_of))
     return actions
+
+
+def all_effects(method: Method) -> list[Condition]:
+    """Every effect a method may have: its own and its conditional effects'."""
+    return [*method.effects, *(e for c in method.conditional_effects for e in c.effects)]
 
 
 @dataclass(frozen=True)
@@ -318,32 +346,55 @@ class Problem:
     @staticmethod
     def build(actions: Sequence[GroundAction], holds: Holds, goal: Goal) -> Problem:
         """Evaluate the mentioned atoms with ``holds`` and simplify (see the module docstring)."""
-        mentioned = goal.atoms().union(*(a.atoms() for a in actions))
-        truth = {f: holds(f) for f in mentioned}
-        changed: set[Fact] = set().union(*(a | d for a, d in (x.changes() for x in actions)))
+        return drain(Problem.building(actions, holds, goal))
+
+    @staticmethod
+    def building(
+        actions: Sequence[GroundAction], holds: Holds, goal: Goal
+    ) -> Generator[None, None, Problem]:
+        """``build`` in small steps: yields every ``CHUNK`` atoms or actions, returns the
+        problem."""
+        mentioned: set[Fact] = goal.atoms()
+        changed: set[Fact] = set()
+        for k, a in enumerate(actions):
+            mentioned |= a.atoms() if a.clauses else a.pre | a.pre_not | a.add | a.delete
+            add, delete = a.changes()
+            changed |= add | delete
+            if k % CHUNK == CHUNK - 1:
+                yield
+        truth: dict[Fact, bool] = {}
+        for k, f in enumerate(sorted(mentioned)):
+            truth[f] = holds(f)
+            if k % CHUNK == CHUNK - 1:
+                yield
 
         def possible(a: GroundAction) -> bool:
             return all(f in changed or truth[f] for f in a.pre) and all(
                 f in changed or not truth[f] for f in a.pre_not
             )
 
-        live = [a for a in actions if possible(a)]
-        relevant, needed_true, needed_false = _relevant(live, goal)
+        live = []
+        for k, a in enumerate(actions):
+            if possible(a):
+                live.append(a)
+            if k % CHUNK == CHUNK - 1:
+                yield
+        relevant, needed_true, needed_false = yield from _relevant(live, goal)
         tested = (needed_true | needed_false) & changed  # static atoms are decided already
-        simplified = tuple(
-            GroundAction(
-                a.step,
-                a.pre & tested,
-                a.pre_not & tested,
-                a.add & tested,
-                a.delete & tested,
-                _simplified(a.clauses, truth, changed, tested),
-            )
-            for a in relevant
-        )
+        simplified: dict[tuple[object, ...], GroundAction] = {}
+        achievable_true: set[Fact] = set()
+        achievable_false: set[Fact] = set()
+        for k, a in enumerate(relevant):
+            add, delete = a.changes()
+            achievable_true |= add
+            achievable_false |= delete
+            b = _simplified(a, truth, changed, tested)
+            # an action identical to an earlier one (other label, same conditions and effects)
+            # adds nothing to any plan: the earlier one is kept
+            simplified.setdefault((b.pre, b.pre_not, b.add, b.delete, *b.clauses), b)
+            if k % CHUNK == CHUNK - 1:
+                yield
         initial = frozenset(f for f in tested if truth[f])
-        achievable_true = set().union(*(a.changes()[0] for a in relevant))
-        achievable_false = set().union(*(a.changes()[1] for a in relevant))
         unreachable = tuple(
             sorted(
                 {f for f in goal.true if not truth[f] and f not in achievable_true}
@@ -351,7 +402,8 @@ class Problem:
             )
         )
         fluent_goal = Goal(goal.true & changed, goal.false & changed)
-        return Problem(initial, fluent_goal, simplified, len(actions), unreachable)
+        reachable = yield from _reachable(list(simplified.values()), initial)
+        return Problem(initial, fluent_goal, tuple(reachable), len(actions), unreachable)
 
     @property
     def key(self) -> tuple[object, ...]:
@@ -359,55 +411,129 @@ class Problem:
         return (self.initial, self.goal, self.actions, self.unreachable)
 
 
+T = TypeVar("T")
+
+
+def drain(steps: Generator[None, None, T]) -> T:
+    """Run a sliced computation to its end and return its result."""
+    while True:
+        try:
+            next(steps)
+        except StopIteration as stop:
+            return stop.value  # type: ignore[no-any-return]
+
+
 def _simplified(
-    clauses: Sequence[Clause], truth: dict[Fact, bool], changed: set[Fact], tested: set[Fact]
-) -> tuple[Clause, ...]:
-    """Clauses with their static conditions decided (a clause that can never fire is dropped)
-    and only the atoms that matter kept."""
-    out = []
-    for c in clauses:
+    a: GroundAction, truth: dict[Fact, bool], changed: set[Fact], tested: set[Fact]
+) -> GroundAction:
+    """The action with only the atoms that matter; its clauses with their static conditions
+    decided (a clause that can never fire is dropped; one that always fires, when nothing it
+    tests can change, becomes part of the action's own effects)."""
+    clauses = []
+    add, delete = a.add & tested, a.delete & tested
+    for c in a.clauses:
         if any(f not in changed and not truth[f] for f in c.pre) or any(
             f not in changed and truth[f] for f in c.pre_not
         ):
             continue
         kept = Clause(c.pre & changed, c.pre_not & changed, c.add & tested, c.delete & tested)
-        if kept.add or kept.delete:
-            out.append(kept)
-    return tuple(out)
+        if not (kept.add or kept.delete):
+            continue
+        if not (kept.pre or kept.pre_not):
+            add, delete = add | kept.add, delete | kept.delete
+        else:
+            clauses.append(kept)
+    return GroundAction(a.step, a.pre & tested, a.pre_not & tested, add, delete, tuple(clauses))
 
 
 def _relevant(
     actions: Sequence[GroundAction], goal: Goal
-) -> tuple[list[GroundAction], set[Fact], set[Fact]]:
-    """Actions that can contribute to the goal, found backwards to a fixed point (an action
-    contributing through a conditional effect needs that effect's conditions too)."""
+) -> Generator[None, None, tuple[list[GroundAction], set[Fact], set[Fact]]]:
+    """Actions that can contribute to the goal, found backwards from it: an action is relevant
+    when it adds a needed fact or deletes one needed false (itself, or by a conditional effect,
+    whose conditions are then needed too); its preconditions are then needed."""
+    adders: dict[Fact, list[int]] = {}
+    deleters: dict[Fact, list[int]] = {}
+    touching: dict[Fact, list[Clause]] = {}  # the clauses that change a fact, either way
+    for index, a in enumerate(actions):
+        for f in a.add:
+            adders.setdefault(f, []).append(index)
+        for f in a.delete:
+            deleters.setdefault(f, []).append(index)
+        for c in a.clauses:
+            for f in c.add:
+                adders.setdefault(f, []).append(index)
+            for f in c.add | c.delete:
+                touching.setdefault(f, []).append(c)
+            for f in c.delete:
+                deleters.setdefault(f, []).append(index)
+        if index % CHUNK == CHUNK - 1:
+            yield
     need_true, need_false = set(goal.true), set(goal.false)
-    chosen: dict[int, GroundAction] = {}
-    conditions_needed: set[tuple[int, int]] = set()  # (action, clause) whose conditions count
+    queue = [(f, True) for f in goal.true] + [(f, False) for f in goal.false]
+    chosen: set[int] = set()
+    used: set[Clause] = set()  # clauses whose conditions are needed
 
-    def achieves(add: frozenset[Fact], delete: frozenset[Fact]) -> bool:
-        return not need_true.isdisjoint(add) or not need_false.isdisjoint(delete)
+    def needs(pre: frozenset[Fact], pre_not: frozenset[Fact]) -> None:
+        for p in pre - need_true:
+            need_true.add(p)
+            queue.append((p, True))
+        for p in pre_not - need_false:
+            need_false.add(p)
+            queue.append((p, False))
 
-    grew = True
-    while grew:
-        grew = False
-        for index, a in enumerate(actions):
-            useful = [
-                (k, c)
-                for k, c in enumerate(a.clauses)
-                if (index, k) not in conditions_needed and achieves(c.add, c.delete)
-            ]
-            if index not in chosen and (achieves(a.add, a.delete) or useful):
-                chosen[index] = a
-                need_true |= a.pre
-                need_false |= a.pre_not
-                grew = True
-            for k, c in useful:
-                conditions_needed.add((index, k))
-                need_true |= c.pre
-                need_false |= c.pre_not
-                grew = True
-    return [chosen[i] for i in sorted(chosen)], need_true, need_false
+    while queue:
+        f, want = queue.pop()
+        # a clause that changes a needed fact (to help or to undo it) is modelled, so what
+        # decides whether it fires is needed too
+        for clause in touching.get(f, ()):
+            if clause not in used:
+                used.add(clause)
+                needs(clause.pre, clause.pre_not)
+        for index in (adders if want else deleters).get(f, ()):
+            if index in chosen:
+                continue
+            chosen.add(index)
+            if len(chosen) % CHUNK == 0:
+                yield
+            a = actions[index]
+            needs(a.pre, a.pre_not)
+    return [actions[i] for i in sorted(chosen)], need_true, need_false
+
+
+def _reachable(
+    actions: Sequence[GroundAction], initial: State
+) -> Generator[None, None, list[GroundAction]]:
+    """The actions that can ever run from ``initial`` (relaxed reachability: deletes ignored, a
+    fact that is false initially or that some reachable action deletes can be needed false)."""
+    reached: set[tuple[Fact, bool]] = set()
+    waiting: dict[tuple[Fact, bool], list[int]] = {}
+    missing = []
+    for index, a in enumerate(actions):
+        literals = {(f, True) for f in a.pre} | {(f, False) for f in a.pre_not}
+        unmet = [lit for lit in literals if (lit[0] in initial) != lit[1]]
+        for lit in unmet:
+            waiting.setdefault(lit, []).append(index)
+        missing.append(len(unmet))
+        if index % CHUNK == CHUNK - 1:
+            yield
+    ready = [i for i, n in enumerate(missing) if n == 0]
+    runs: set[int] = set()
+    while ready:
+        index = ready.pop()
+        runs.add(index)
+        if len(runs) % CHUNK == 0:
+            yield
+        add, delete = actions[index].changes()  # relaxed: a clause may fire
+        for lit in [(f, True) for f in add] + [(f, False) for f in delete]:
+            if lit in reached or (lit[0] in initial) == lit[1]:
+                continue
+            reached.add(lit)
+            for other in waiting.get(lit, ()):
+                missing[other] -= 1
+                if missing[other] == 0:
+                    ready.append(other)
+    return [a for i, a in enumerate(actions) if i in runs]
 
 
 def problem_for(methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Condition]) -> Problem:
@@ -416,19 +542,29 @@ def problem_for(methods: Iterable[Method], kb: KnowledgeBase, goal: Sequence[Con
 
 
 def blockers(
-    actions: Sequence[GroundAction], holds: Holds, goal_fact: Fact, want: bool = True
+    actions: Sequence[GroundAction],
+    holds: Holds,
+    goal_fact: Fact,
+    want: bool = True,
+    fluent: set[str] | None = None,
 ) -> list[tuple[Fact, bool]]:
     """Why a goal literal is out of reach: the preconditions of its achievers that are false and
-    that no action can change, each as ``(fact, truth it needs)``; empty if nothing achieves it."""
+    that no action can change, each as ``(fact, truth it needs)``; empty if nothing achieves it.
+    "No action can change" is judged by the predicate when ``fluent`` (the predicates some
+    method changes) is given, else by the atoms the given actions change."""
     changed = set().union(*(a.add | a.delete for a in actions))
+
+    def static(f: Fact) -> bool:
+        return f[0] not in fluent if fluent is not None else f not in changed
+
     found: dict[tuple[Fact, bool], None] = {}
     for a in actions:
         if goal_fact not in (a.add if want else a.delete):
             continue
         for f in sorted(a.pre):
-            if f not in changed and not holds(f):
+            if static(f) and not holds(f):
                 found[(f, True)] = None
         for f in sorted(a.pre_not):
-            if f not in changed and holds(f):
+            if static(f) and holds(f):
                 found[(f, False)] = None
     return list(found)

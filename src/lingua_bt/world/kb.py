@@ -9,7 +9,7 @@ only reads it.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,6 +20,8 @@ Fact = tuple[str, ...]  # (predicate, subject[, object])
 
 # A computed relation answers "does pred(a, b) hold?"; b is None for one-place predicates.
 RelationFn = Callable[["KnowledgeBase", str, "str | None"], bool]
+# Optionally it can also list the facts that hold, so a planner need not test every pair.
+ListingFn = Callable[["KnowledgeBase"], Iterable[Fact]]
 
 
 class TypeHierarchy:
@@ -89,7 +91,9 @@ class KnowledgeBase:
         self.types = types or TypeHierarchy()
         self._things: dict[str, Thing] = {}
         self._facts: set[Fact] = set()
+        self._by_predicate: dict[str, set[Fact]] = {}  # the same facts, by predicate
         self._computed: dict[str, RelationFn] = {}
+        self._listings: dict[str, ListingFn] = {}
         self._counters: dict[str, int] = {}
         self.events = EventLog()  # what happened (states are the relations below)
 
@@ -111,6 +115,9 @@ class KnowledgeBase:
     def remove(self, thing_id: str) -> None:
         self._things.pop(thing_id, None)
         self._facts = {f for f in self._facts if thing_id not in f[1:]}
+        self._by_predicate = {}
+        for f in self._facts:
+            self._by_predicate.setdefault(f[0], set()).add(f)
 
     def get(self, thing_id: str) -> Thing | None:
         return self._things.get(thing_id)
@@ -128,14 +135,21 @@ class KnowledgeBase:
         return [t for t in self._things.values() if self.types.is_a(t.type, type_)]
 
     # --- relations -----------------------------------------------------------------------
-    def register_relation(self, predicate: str, fn: RelationFn) -> None:
+    def register_relation(
+        self, predicate: str, fn: RelationFn, listing: ListingFn | None = None
+    ) -> None:
+        """Compute ``predicate`` with ``fn``; ``listing``, if given, lists the facts that hold."""
         self._computed[predicate] = fn
+        if listing is not None:
+            self._listings[predicate] = listing
 
     def assert_fact(self, *fact: str) -> None:
-        self._facts.add(tuple(fact))
+        self._facts.add(fact)
+        self._by_predicate.setdefault(fact[0], set()).add(fact)
 
     def retract_fact(self, *fact: str) -> None:
-        self._facts.discard(tuple(fact))
+        self._facts.discard(fact)
+        self._by_predicate.get(fact[0], set()).discard(fact)
 
     def holds(self, predicate: str, subject: str, obj: str | None = None) -> bool:
         fn = self._computed.get(predicate)
@@ -158,6 +172,14 @@ class KnowledgeBase:
     def stored_facts(self) -> set[Fact]:
         """The facts that were asserted (told or set by the domain), not computed ones."""
         return set(self._facts)
+
+    def facts_of(self, predicate: str) -> list[Fact] | None:
+        """The facts of one predicate that hold now: the stored ones, or a computed relation's
+        listing; None for a computed relation that cannot list them (ask ``holds`` instead)."""
+        if predicate in self._computed:
+            listing = self._listings.get(predicate)
+            return None if listing is None else [tuple(f) for f in listing(self)]
+        return list(self._by_predicate.get(predicate, ()))
 
     def predicates(self) -> list[str]:
         return sorted({f[0] for f in self._facts} | set(self._computed))
