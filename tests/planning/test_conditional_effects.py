@@ -127,3 +127,13 @@ def test_the_robot_plans_with_a_taught_conditional_method(tmp_path) -> None:  # 
     said = talk(session, "@spawn block color=red on=table", "show the red block")
     assert said[0] == "I need to get the red block into the bin first: I'll put away the red block."
     assert session.domain.kb.holds("in", "block_3", "bin")
+
+
+def test_the_pddl_writer_writes_a_conditional_effect_as_when() -> None:
+    from lingua_bt.planning.pddl import PddlWriter
+
+    domain = Tabletop()
+    domain.directive("@spawn block color=red on=table")
+    text = PddlWriter([sorter()], domain.kb).domain()
+    assert ":conditional-effects" in text
+    assert "(when (red ?x) (in ?x bin))" in text

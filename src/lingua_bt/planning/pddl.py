@@ -60,9 +60,13 @@ class ActionSchema:
 
     @staticmethod
     def of(method: Method) -> ActionSchema:
-        return ActionSchema(
-            method.label, method.params, method.preconditions, (EffectClause(method.effects),)
-        )
+        """A method's action: its effects, and a ``when`` clause per conditional effect (those
+        over ``forall`` variables of their own are left out: the writer has no ``forall``)."""
+        clauses = [EffectClause(method.effects)] if method.effects else []
+        clauses += [
+            EffectClause(c.effects, c.when) for c in method.conditional_effects if not c.forall
+        ]
+        return ActionSchema(method.label, method.params, method.preconditions, tuple(clauses))
 
     def conditions(self) -> Iterable[Condition]:
         yield from self.preconditions
@@ -115,7 +119,9 @@ class PddlWriter:
         self.schemas = [
             m if isinstance(m, ActionSchema) else ActionSchema.of(m)
             for m in methods
-            if isinstance(m, ActionSchema) or m.effects
+            if isinstance(m, ActionSchema)
+            or m.effects
+            or any(not c.forall for c in m.conditional_effects)
         ]
         self.names = Names({TypeHierarchy.ROOT: "object"})  # our root is PDDL's root
 
