@@ -1,6 +1,6 @@
 """The layering of the package, checked: dependencies point one way.
 
-    errors < frames < language < messages < world < memory < planning, execution < trees
+    errors, text < frames < language < messages < world < memory < planning, execution < trees
     < domains, pipeline < dialogue < bench < interfaces
 
 A module may import its own package and any package of a lower layer, never a higher one; the
@@ -15,6 +15,7 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "lingua_bt"
 LAYERS = {
     "errors": 0,
+    "text": 0.25,
     "frames": 0.5,
     "language": 1,
     "messages": 1.5,
@@ -78,5 +79,5 @@ def test_dependencies_point_one_way() -> None:
 
 def test_language_knows_nothing_of_py_trees() -> None:
     for name, path in modules():
-        if name in ("frames", "language", "world", "memory", "planning"):
+        if name in ("text", "frames", "language", "world", "memory", "planning"):
             assert not any(i.startswith("py_trees") for i in imports(path)), path

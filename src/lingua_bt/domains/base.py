@@ -7,19 +7,33 @@ physics a fixed step per tick, and understands ``@`` directives of dialogue scri
 
 from __future__ import annotations
 
-import shlex
-from collections.abc import Callable, Sequence
+import math
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import py_trees
 
+from lingua_bt.domains.directives import (
+    Converter,
+    DirectiveSpec,
+    Handler,
+    check_options,
+    parse_duration,
+    split,
+)
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.trees.actions import Action
 from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
 
-Directive = Callable[[list[str], dict[str, str]], str | None]
+Directive = Callable[[list[str], dict[str, Any]], str | None]
+
+# ``@advance`` moves time in at most this many steps, so any duration costs bounded work: past it,
+# each step covers more simulated time (the tree is not ticked while time jumps, and physics only
+# settles what moves by itself).
+MAX_ADVANCE_STEPS = 10_000
+MAX_ADVANCE_SECONDS = 366 * 24 * 3600.0  # a year at a time: longer is surely a typo
 
 
 def primitive(
@@ -53,7 +67,9 @@ class Domain:
         # robot in the world, can be injected: actions only ever read time from it.
         self.clock: Clock = clock if clock is not None else SimClock()
         self.kb = KnowledgeBase(TypeHierarchy(self.type_parents()))
-        self.directives: dict[str, Directive] = {"advance": self._advance}
+        # name -> DirectiveSpec; a plain handler put here takes no options
+        self.directives: dict[str, DirectiveSpec | Directive] = {}
+        self.add_directive("advance", self._advance, "@advance DURATION, e.g. @advance 60s")
         self.build()
 
     # --- to implement -------------------------------------------------------------------
@@ -87,56 +103,59 @@ class Domain:
             raise KeyError(f"domain {self.name!r} has no primitive {primitive!r}")
         return cls(args)
 
-    def step(self) -> None:
-        """One tick of simulated time."""
-        self.clock.advance(self.tick_seconds)
-        self.physics(self.tick_seconds)
+    def step(self, dt: float | None = None) -> None:
+        """One tick of simulated time (``tick_seconds`` unless told)."""
+        dt = self.tick_seconds if dt is None else dt
+        self.clock.advance(dt)
+        self.physics(dt)
+
+    def add_directive(
+        self,
+        name: str,
+        handler: Handler,
+        usage: str,
+        options: Mapping[str, Converter] | None = None,
+    ) -> None:
+        """Declare a directive: its handler gets the positional words and the checked options."""
+        self.directives[name] = DirectiveSpec(handler, usage, dict(options or {}))
 
     def directive(self, line: str) -> str | None:
-        """Run one ``@name arg key=value`` line; returns a note for the transcript, if any."""
-        try:
-            words = shlex.split(line.lstrip("@"))
-        except ValueError as err:
-            raise UsageError(f"Bad directive {line!r}: {err}") from None
-        if not words:
-            raise UsageError("Empty directive.")
-        name, rest = words[0], words[1:]
-        handler = self.directives.get(name)
-        if handler is None:
+        """Run one ``@name arg key=value`` line; returns a note for the transcript, if any.
+
+        Raises ``UsageError`` (naming the valid directives or options) for anything it refuses."""
+        name, positional, pairs = split(line.strip())
+        spec = self.directives.get(name)
+        if spec is None:
             known = ", ".join("@" + d for d in sorted(self.directives))
             raise UsageError(
                 f"Unknown directive @{name} for the {self.name} domain (known: {known})."
             )
-        positional = [w for w in rest if "=" not in w]
-        options = dict(w.split("=", 1) for w in rest if "=" in w)
-        return handler(positional, options)
+        if not isinstance(spec, DirectiveSpec):
+            spec = DirectiveSpec(spec, f"@{name}")
+        return spec.handler(positional, check_options(name, spec, pairs))
 
     def state(self) -> dict[str, Any]:
         """The ``--state-json`` document."""
         return {**self.kb.snapshot(), "time_s": round(self.clock.now(), 3)}
 
-    def _advance(self, args: list[str], options: dict[str, str]) -> str | None:
-        """``@advance 60s``: let simulated time pass (things that move by themselves move)."""
-        if not args:
-            raise UsageError("@advance needs a duration, e.g. @advance 60s")
+    def _advance(self, args: list[str], options: dict[str, Any]) -> str | None:
+        """``@advance 60s``: let simulated time pass (things that move by themselves move).
+
+        Bounded work whatever the duration: at most ``MAX_ADVANCE_STEPS`` physics steps."""
+        if len(args) != 1:
+            raise UsageError("Usage: @advance DURATION, e.g. @advance 60s")
         if not isinstance(self.clock, SimClock):
             raise UsageError("@advance only works in simulated time.")
         seconds = parse_duration(args[0])
-        steps = int(seconds / self.tick_seconds)
-        for _ in range(steps):
-            self.step()
+        if seconds > MAX_ADVANCE_SECONDS:
+            raise UsageError(
+                f"@advance {args[0]} is too long: at most {MAX_ADVANCE_SECONDS / 86400:.0f} "
+                "days at a time."
+            )
+        steps = math.ceil(seconds / self.tick_seconds - 1e-9)
+        if steps <= 0:
+            return None
+        count = min(steps, MAX_ADVANCE_STEPS)
+        for _ in range(count):
+            self.step(seconds / count)
         return None
-
-
-def parse_duration(text: str) -> float:
-    units = {"ms": 0.001, "s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0}
-    for suffix in sorted(units, key=len, reverse=True):
-        if text.endswith(suffix):
-            try:
-                return float(text[: -len(suffix)]) * units[suffix]
-            except ValueError:
-                break
-    try:
-        return float(text)
-    except ValueError:
-        raise UsageError(f"Bad duration {text!r} (try 60s, 5min, 1h).") from None

@@ -13,6 +13,8 @@ will not unlock any more), ``@advance 60s``.
 
 from __future__ import annotations
 
+from typing import Any
+
 from py_trees.common import Status
 
 from lingua_bt.domains.base import primitive
@@ -53,7 +55,7 @@ class Bell(Patrol):
             "rung", lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("rings", 0) > 0
         )
         for name in ("lock", "unlock", "jam"):
-            self.directives[name] = self._brakes_directive(name)
+            self.add_directive(name, self._brakes_directive(name), f"@{name} brakes")
 
     def primitives(self) -> list[Method]:
         return [
@@ -92,7 +94,7 @@ class Bell(Patrol):
         }
 
     def _brakes_directive(self, name: str):  # type: ignore[no-untyped-def]
-        def handler(args: list[str], options: dict[str, str]) -> str | None:
+        def handler(args: list[str], options: dict[str, Any]) -> str | None:
             if args != ["brakes"]:
                 raise UsageError(f"Usage: @{name} brakes")
             brakes = self.kb["brakes"].attributes

@@ -17,10 +17,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 from py_trees.common import Status
 
 from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.domains.directives import coordinate
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.actions import Action
@@ -65,7 +67,7 @@ class Patrol(Domain):
                 and in_map(*kb[a].position[:2])
             ),
         )
-        self.directives["place"] = self._place
+        self.add_directive("place", self._place, "@place <thing> X Y, e.g. @place robot 2 4.8")
 
     def primitives(self) -> list[Method]:
         return [
@@ -93,7 +95,7 @@ class Patrol(Domain):
     def physics(self, dt: float) -> None:
         self.kb["here"].position = self.kb["robot"].position  # "this" is wherever the robot is
 
-    def _place(self, args: list[str], options: dict[str, str]) -> str | None:
+    def _place(self, args: list[str], options: dict[str, Any]) -> str | None:
         """``@place robot 2 4.8``: something was moved there by hand."""
         if len(args) != 3:
             raise UsageError("Usage: @place <thing> X Y, e.g. @place robot 2 4.8")
@@ -102,9 +104,11 @@ class Patrol(Domain):
             known = ", ".join(t.id for t in self.kb.things() if t.id != "here")
             raise UsageError(f"@place: there is no {thing_id!r} (known: {known}).")
         try:
-            x, y = float(xs), float(ys)
-        except ValueError:
-            raise UsageError(f"@place: bad position {xs} {ys} (try @place robot 2 4.8).") from None
+            x, y = coordinate(xs), coordinate(ys)
+        except ValueError as err:
+            raise UsageError(
+                f"@place: bad position {xs} {ys}: {err} (try @place robot 2 4.8)."
+            ) from None
         self.kb[thing_id].position = (x, y, 0.0)
         self.physics(0.0)
         return None

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 from py_trees.common import Status
 
 from lingua_bt import messages
 from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.domains.directives import choice, point, word
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.actions import Action
@@ -93,7 +95,12 @@ class Tabletop(Domain):
                 and _on(kb, a, "table")
             ),
         )
-        self.directives["spawn"] = self._spawn
+        self.add_directive(
+            "spawn",
+            self._spawn,
+            "@spawn block [color=<colour>] [on=table|bin|box] [at=x,y]",
+            {"color": word, "on": choice(*REGIONS), "at": point},
+        )
 
     def primitives(self) -> list[Method]:
         return [
@@ -138,24 +145,15 @@ class Tabletop(Domain):
             self.kb[held].position = (gx, gy, gz - 0.05)
 
     # --- directives ---------------------------------------------------------------------
-    def _spawn(self, args: list[str], options: dict[str, str]) -> str | None:
+    def _spawn(self, args: list[str], options: dict[str, Any]) -> str | None:
         """``@spawn block color=red on=table [at=x,y]``: a new block appears."""
         if args != ["block"]:
-            raise UsageError("Usage: @spawn block color=<colour> [on=table] [at=x,y]")
-        where = options.pop("on", "table")
-        if where not in REGIONS:
-            raise UsageError(f"@spawn: unknown place {where!r} (table, bin or box).")
-        spot = options.pop("at", None)
-        block_id = self.kb.new_id("block")
-        if spot:
-            try:
-                x, y = (float(v) for v in spot.split(","))
-            except ValueError:
-                raise UsageError(f"@spawn: bad position {spot!r} (try at=0.1,-0.2).") from None
-        else:
-            x, y = self._free_spot(where)
+            raise UsageError("Usage: @spawn block [color=<colour>] [on=table|bin|box] [at=x,y]")
+        where = options.get("on", "table")
+        x, y = options["at"] if "at" in options else self._free_spot(where)
+        attributes = {"color": options["color"]} if "color" in options else {}
         surface = REGIONS[where][2]
-        self.kb.add(Thing(block_id, "block", dict(options), (x, y, surface)))
+        self.kb.add(Thing(self.kb.new_id("block"), "block", attributes, (x, y, surface)))
         return f"(a {options.get('color', '')} block appears on the {where})".replace("  ", " ")
 
     def _free_spot(self, where: str) -> tuple[float, float]:
