@@ -64,3 +64,10 @@ class MethodFileError(LinguaError):
 
 class UsageError(LinguaError):
     kind = "Usage"
+
+
+class StoreError(LinguaError):
+    """The method store cannot do what was asked: a bad label, a directory that is a file, a disk
+    that refuses the write, a lock held too long."""
+
+    kind = "MethodStore"

@@ -31,7 +31,7 @@ def methods(draw: st.DrawFn) -> Method:
     )
     steps = [
         f.Task(
-            draw(names),
+            "do_" + draw(names),  # calls of other labels (recursion is refused: test_store_limits)
             "v",
             None,
             (
@@ -90,7 +90,7 @@ def test_saving_is_atomic_and_leaves_no_temporary_files(tmp_path: Path) -> None:
     method = Method("wave", (), body=f.Task("open", "open", None, ()))
     store.save("wave", [method])
     store.save("wave", [method])
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["wave.yaml"]
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != ".lock") == ["wave.yaml"]
     assert "format: 1" in (tmp_path / "wave.yaml").read_text()
 
 

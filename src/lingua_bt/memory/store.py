@@ -1,26 +1,52 @@
 """The method store: methods as human-readable, versioned YAML files, one file per label.
 
-Writes are atomic (temporary file in the same directory, then ``os.replace``) so a crash never
-leaves half a method behind, and nothing taught is ever lost: the version a new lesson replaces, or
-a method the person tells the robot to forget, is kept in ``.history/``. Loading reports each
-unreadable file by name and still loads the others.
+Nothing taught is ever lost, and no file can stop the robot:
+
+* writes are atomic and happen under a cross-process lock (``memory.files``); a lesson is
+  *merged* into the file as it is on disk at that moment (``add``/``remove`` re-read, change one
+  overload and write back), so two processes teaching the same label keep both overloads;
+* the version a new lesson replaces, or a method the person tells the robot to forget, is copied
+  into ``.history/`` (the last ``keep`` per label; ``$LINGUA_HISTORY_KEEP`` or 20);
+* temporary files left by a killed writer are removed when the store is loaded;
+* every file is checked against the schema (``memory.schema``) with size, depth and alias limits;
+  a broken file is reported by name and field and the others still load;
+* a label becomes a path only after it is checked (letters, digits, ``_`` and ``-``), so no label
+  can name a file outside the directory;
+* methods that call themselves, directly or through others, are refused at load, naming the ring.
+
+Failures to write (a full or read-only disk) raise ``StoreError`` with one plain sentence; the
+caller keeps the lesson in memory (see ``Session.learned``).
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
-import shutil
-import tempfile
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import yaml
+from filelock import Timeout
 
-from lingua_bt.errors import MethodFileError
+from lingua_bt.errors import MethodFileError, StoreError
+from lingua_bt.memory.files import DirectoryLock, History, atomic_write, clean_stale
 from lingua_bt.memory.method import FORMAT, Method
+from lingua_bt.memory.recursion import Cycle, find_cycles
+from lingua_bt.memory.schema import (
+    FileProblem,
+    LimitExceeded,
+    check_meaning,
+    load_yaml,
+    structure,
+    valid_label,
+)
 
 SUFFIX = ".yaml"
 HISTORY = ".history"  # earlier versions of re-taught and forgotten methods (never loaded)
+DEFAULT_KEEP = 20
+MAX_FILE_BYTES = 256 * 1024  # a learned method is a few kilobytes
 
 
 def default_methods_dir() -> Path:
@@ -32,115 +58,221 @@ def default_methods_dir() -> Path:
     return Path(base) / "lingua-bt" / "methods"
 
 
+def default_keep() -> int:
+    """How many earlier versions of each label the history keeps: ``$LINGUA_HISTORY_KEEP``."""
+    raw = os.environ.get("LINGUA_HISTORY_KEEP", "")
+    if raw.strip().isdigit() and int(raw) >= 1:
+        return int(raw)
+    return DEFAULT_KEEP
+
+
 @dataclass
 class LoadReport:
     methods: list[Method] = field(default_factory=list)
     errors: list[MethodFileError] = field(default_factory=list)
 
 
+class _Dumper(yaml.SafeDumper):
+    """Plain YAML: a value used twice is written twice, never as an anchor and alias."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
+
+
+def dump(label: str, methods: list[Method]) -> str:
+    """The text of a method file."""
+    doc = {"format": FORMAT, "label": label, "methods": [m.to_dict() for m in methods]}
+    return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100)
+
+
 class MethodStore:
     """A directory of method files."""
 
-    def __init__(self, directory: Path | str) -> None:
+    def __init__(self, directory: Path | str, keep: int | None = None) -> None:
         self.directory = Path(directory)
+        self.keep = keep if keep is not None else default_keep()
+        self.lock = DirectoryLock(self.directory)
+        self.history = History(self.directory / HISTORY, self.keep)
 
     def path(self, label: str) -> Path:
+        """The file of ``label``; refuses any label that is not a plain method name."""
+        if not valid_label(label):
+            raise StoreError(
+                f"{label!r} is not a method name (letters, digits, _ and -, starting with a "
+                "letter; no paths)."
+            )
         return self.directory / f"{label}{SUFFIX}"
 
-    def load(self) -> LoadReport:
+    def check_directory(self) -> None:
+        if self.directory.exists() and not self.directory.is_dir():
+            raise StoreError(
+                f"The methods directory {self.directory} is a file, not a directory "
+                "(give --methods a directory)."
+            )
+
+    # --- reading ------------------------------------------------------------------------------
+    def load(self, primitives: Iterable[Method] = ()) -> LoadReport:
+        """Every method in the directory; broken and recursive files are reported and skipped.
+
+        ``primitives`` (the domain's) tell the recursion check which calls end in an action."""
+        self.check_directory()
         report = LoadReport()
         if not self.directory.is_dir():
             return report
+        self._clean_stale()
+        by_file: dict[str, list[Method]] = {}
         for path in sorted(self.directory.glob(f"*{SUFFIX}")):
             try:
-                report.methods.extend(read_file(path))
+                by_file[path.name] = read_file(path)
             except MethodFileError as err:
                 report.errors.append(err)
+        methods = [m for group in by_file.values() for m in group]
+        for cycle in find_cycles([*methods, *primitives]):
+            names = [f"{label}{SUFFIX}" for label in cycle.labels]
+            for name in names:
+                by_file.pop(name, None)
+            report.errors.append(recursion_error(cycle, names, self.directory))
+        report.methods = [m for group in by_file.values() for m in group]
         return report
-
-    def save(self, label: str, methods: list[Method]) -> Path:
-        """Write every overload of one label, atomically."""
-        self.directory.mkdir(parents=True, exist_ok=True)
-        doc = {"format": FORMAT, "label": label, "methods": [m.to_dict() for m in methods]}
-        text = yaml.safe_dump(doc, sort_keys=False, allow_unicode=True, width=100)
-        target = self.path(label)
-        if target.exists() and target.read_text(encoding="utf-8") != text:
-            self.keep(target)  # re-taught: the earlier version stays in the history
-        fd, tmp = tempfile.mkstemp(dir=self.directory, prefix=f".{label}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                fh.write(text)
-                fh.flush()
-                os.fsync(fh.fileno())
-            os.replace(tmp, target)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return target
-
-    def forget(self, label: str) -> bool:
-        """Remove a label's file; it moves to the history, so it can still be restored by hand."""
-        path = self.path(label)
-        if path.exists():
-            self.keep(path)
-            path.unlink()
-            return True
-        return False
-
-    @property
-    def history(self) -> Path:
-        return self.directory / HISTORY
-
-    def keep(self, path: Path) -> Path:
-        """Copy a method file into the history as ``<label>.<n>.yaml`` (n counts up)."""
-        self.history.mkdir(exist_ok=True)
-        n = 1 + max(
-            (
-                int(p.suffixes[-2][1:])
-                for p in self.history.glob(f"{path.stem}.*{SUFFIX}")
-                if len(p.suffixes) >= 2 and p.suffixes[-2][1:].isdigit()
-            ),
-            default=0,
-        )
-        kept = self.history / f"{path.stem}.{n}{SUFFIX}"
-        shutil.copy2(path, kept)
-        return kept
 
     def labels(self) -> list[str]:
         if not self.directory.is_dir():
             return []
-        return sorted(p.stem for p in self.directory.glob(f"*{SUFFIX}"))
+        return sorted(p.stem for p in self.directory.glob(f"*{SUFFIX}") if valid_label(p.stem))
+
+    # --- writing ------------------------------------------------------------------------------
+    def save(self, label: str, methods: list[Method]) -> Path:
+        """Write every overload of one label (replacing what the file held), atomically."""
+        return self.update(label, lambda _current: list(methods))
+
+    def add(self, method: Method) -> Path:
+        """Merge one overload into its label's file as it is on disk now (replacing the overload
+        with the same parameter types, keeping every other)."""
+        types = _types(method)
+        return self.update(
+            method.label, lambda current: [*(m for m in current if _types(m) != types), method]
+        )
+
+    def remove(self, label: str, methods: Iterable[Method]) -> None:
+        """Take the overloads with these parameter types out of a label's file; when none is
+        left the file is forgotten (moved to the history)."""
+        gone = {_types(m) for m in methods}
+        self.update(label, lambda current: [m for m in current if _types(m) not in gone])
+
+    def forget(self, label: str) -> bool:
+        """Remove a label's file; it moves to the history, so it can still be restored by hand."""
+        path = self.path(label)
+        with self._writing(path):
+            if not path.exists():
+                return False
+            self.history.add(path)
+            path.unlink()
+            return True
+
+    def update(self, label: str, change: Callable[[list[Method]], list[Method]]) -> Path:
+        """Re-read ``label``'s file, apply ``change`` to its overloads and write the result
+        (or forget the label when nothing is left), all under the directory's lock."""
+        path = self.path(label)
+        with self._writing(path):
+            current: list[Method] = []
+            if path.exists():
+                try:
+                    current = read_file(path)
+                except MethodFileError:
+                    self.history.add(path)  # unreadable: kept as it was, then replaced
+            methods = change(current)
+            if not methods:
+                if path.exists():
+                    self.history.add(path)
+                    path.unlink()
+                return path
+            text = dump(label, methods).encode("utf-8")
+            if path.exists() and path.read_bytes() == text:
+                return path
+            if path.exists():
+                self.history.add(path)  # re-taught: the earlier version stays in the history
+            atomic_write(path, text)
+            return path
+
+    @contextlib.contextmanager
+    def _writing(self, path: Path) -> Iterator[None]:
+        """The directory made and locked; a disk that refuses becomes one ``StoreError``."""
+        self.check_directory()
+        try:
+            self.directory.mkdir(parents=True, exist_ok=True)
+            with self.lock.held():
+                yield
+        except OSError as err:
+            reason = err.strerror or type(err).__name__
+            raise StoreError(
+                f"I couldn't write {path.name} in {self.directory}: {reason}.",
+                errno=err.errno,
+            ) from None
+
+    def _clean_stale(self) -> None:
+        """Remove temporary files of interrupted writes, if no writer holds the lock now (a
+        store with none is only read: loading never creates a file)."""
+        leftovers = [*self.directory.glob(".*.tmp"), *self.history.directory.glob(".*.tmp")]
+        if not leftovers:
+            return
+        # a read-only store is still readable; a busy one is cleaned next time
+        with contextlib.suppress(OSError, Timeout), self.lock.held_nowait():
+            clean_stale(self.directory)
+            if self.history.directory.is_dir():
+                clean_stale(self.history.directory)
+
+
+def _types(method: Method) -> tuple[str, ...]:
+    return tuple(p.type for p in method.params)
+
+
+def recursion_error(cycle: Cycle, files: list[str], directory: Path) -> MethodFileError:
+    return MethodFileError(
+        f"I left out {', '.join(files)}: {cycle}, so it would never finish. "
+        "Teach it again with steps that end.",
+        path=str(directory / files[0]),
+    )
 
 
 def read_file(path: Path) -> list[Method]:
     """The methods of one file, or a MethodFileError naming the file and what is wrong."""
+    name = path.name
     try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise MethodFileError(
+                f"The method file {name} is {size:,} bytes; a method file is at most "
+                f"{MAX_FILE_BYTES:,}.",
+                path=str(path),
+            )
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise MethodFileError(
+            f"I can't read the method file {name}: {_first_line(err)}", path=str(path)
+        ) from None
+    try:
+        doc = load_yaml(text)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = f" near line {mark.line + 1}" if mark is not None else ""
         raise MethodFileError(
-            f"I can't read the method file {path.name}: it is not valid YAML{where}; "
-            "I left it alone and loaded the others.",
-            path=str(path),
+            f"I can't read the method file {name}: it is not valid YAML{where}.", path=str(path)
         ) from None
-    except (OSError, UnicodeDecodeError) as err:
+    except LimitExceeded as err:
         raise MethodFileError(
-            f"I can't read the method file {path.name}: {_first_line(err)}", path=str(path)
+            f"I can't read the method file {name}: {err}.", path=str(path)
         ) from None
-    if not isinstance(doc, dict) or "methods" not in doc:
-        raise MethodFileError(f"The method file {path.name} has no 'methods' list.", path=str(path))
-    if doc.get("format", FORMAT) > FORMAT:
-        raise MethodFileError(
-            f"The method file {path.name} is format {doc['format']}; "
-            f"I only know formats up to {FORMAT}.",
-            path=str(path),
-        )
     try:
-        return [Method.from_dict(m) for m in doc["methods"]]
+        dicts = check_meaning(structure(doc), path.stem)
+        return [Method.from_dict(d) for d in dicts]
+    except FileProblem as problem:
+        at = f" at {problem.where}" if problem.where else ""
+        raise MethodFileError(
+            f"The method file {name} is broken{at}: {problem.what.rstrip('.')}.", path=str(path)
+        ) from None
     except (KeyError, TypeError, ValueError, IndexError, AttributeError) as err:
         raise MethodFileError(
-            f"The method file {path.name} is broken: {_first_line(err)}", path=str(path)
+            f"The method file {name} is broken: {_first_line(err)}", path=str(path)
         ) from None
 
 
