@@ -313,3 +313,49 @@ def cannot_forget_builtin(words: str) -> str:
 def told_not_to(words: str) -> str:
     """Refusing a task that breaks a "do not ..." the person said: "touch the red block"."""
     return f"You told me not to {words}."
+
+
+# --- faults: the robot says what went wrong inside it, and goes on ---------------------------
+def job_crashed(error: str) -> str:
+    return f"Something went wrong inside me ({error}), so I stopped doing that. I carry on."
+
+
+def turn_crashed(text: str, error: str) -> str:
+    return (
+        f"Something went wrong inside me while I was working out '{text}' ({error}). "
+        "I carry on; please say it another way."
+    )
+
+
+def not_saved(words: str, reason: str) -> str:
+    return (
+        f"I know how to {words} now, but I couldn't save it: {reason} I'll keep it in memory and "
+        "try again after the next lesson; type @save to retry now, or @save DIR to write what I "
+        "know to another directory (lingua methods import DIR reads it back)."
+    )
+
+
+def saved(n: int, directory: str) -> str:
+    return f"(saved {n} method file(s) to {directory})"
+
+
+def still_unsaved(n: int, reason: str) -> str:
+    return f"I still couldn't save {n} lesson(s): {reason} They are safe in memory for now."
+
+
+def store_not_updated(reason: str) -> str:
+    return f"I couldn't update my methods on disk: {reason} I keep the change in memory for now."
+
+
+def recursive_lesson(words: str, cycle: str) -> str:
+    return (
+        f"I can't learn to {words} that way: {cycle}, so it would never finish. "
+        "Tell me steps that end."
+    )
+
+
+def calls_too_deep(words: str, depth: int) -> str:
+    return (
+        f"I stopped trying to {words}: it calls other tasks more than {depth} deep, "
+        "so it would never finish."
+    )

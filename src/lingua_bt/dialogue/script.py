@@ -2,14 +2,19 @@
 
 After each utterance the session ticks until it is idle or waiting for the person, bounded by
 ``max_ticks``. Scripts run the same way from the CLI, the tests and the web viewer.
+
+Lines may end in CRLF and the file may start with a UTF-8 byte-order mark; a ``# comment`` may
+follow a directive. A directive the domain refuses is reported with its line number through
+``on_error`` and the script goes on (without ``on_error`` it raises, as a single typed line does).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 from lingua_bt.dialogue.session import Line, Session
+from lingua_bt.errors import LinguaError
 
 
 @dataclass(frozen=True)
@@ -21,7 +26,7 @@ class Turn:
 
 def read_script(lines: Iterable[str]) -> Iterator[Turn]:
     for number, raw in enumerate(lines, 1):
-        line = raw.strip()
+        line = (raw.removeprefix("\ufeff") if number == 1 else raw).strip()
         if not line or line.startswith("#"):
             continue
         if line.startswith("@"):
@@ -31,14 +36,23 @@ def read_script(lines: Iterable[str]) -> Iterator[Turn]:
             yield Turn("say", text, number)
 
 
-def run_script(session: Session, turns: Iterable[Turn], max_ticks: int = 20_000) -> Iterator[Line]:
+def run_script(
+    session: Session,
+    turns: Iterable[Turn],
+    max_ticks: int = 20_000,
+    on_error: Callable[[Turn, LinguaError], None] | None = None,
+) -> Iterator[Line]:
     """Play a script; yields each new transcript line as it happens."""
     seen = len(session.transcript)
     for turn in turns:
         if turn.kind == "directive":
-            note = session.domain.directive(turn.text)
-            if note:
-                session.transcript.append(Line("#", note))
+            try:
+                session.directive(turn.text)
+            except LinguaError as err:
+                if on_error is None:
+                    raise
+                on_error(turn, err)
+                continue
             session.run_until_idle(max_ticks)
         else:
             session.hear(turn.text)

@@ -24,6 +24,7 @@ the last instruction (or the thing a "which one?" question settled on).
 
 from __future__ import annotations
 
+import logging
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,14 +36,17 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
+from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import topic_of
 from lingua_bt.domains.base import Domain
-from lingua_bt.errors import LinguaError, MethodFileError
+from lingua_bt.errors import LinguaError, MethodFileError, StoreError, UsageError
 from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.memory.method import Method
+from lingua_bt.memory.recursion import find_cycles
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
+from lingua_bt.text import clean_text
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Disambiguate, Listener
 from lingua_bt.trees.failure import failure_reason
@@ -54,6 +58,8 @@ from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.runtime import Runtime
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.grounding import Grounding, ground
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -79,14 +85,18 @@ class Session:
     parser: Parser = field(default_factory=Parser)
     transcript: list[Line] = field(default_factory=list)
     load_errors: list[MethodFileError] = field(default_factory=list)
+    faults: Faults = field(default_factory=Faults)
 
     def __post_init__(self) -> None:
         self.methods = MethodRegistry(self.domain.primitives())
         if self.store is not None:
-            report = self.store.load()
+            report = self.store.load(self.domain.primitives())
             for method in report.methods:
                 self.methods.add(method)
             self.load_errors = report.errors
+        # lessons a full or read-only disk refused, by (label, parameter types): kept in memory,
+        # saved again after the next lesson or on "@save"
+        self.unsaved: dict[tuple[str, tuple[str, ...]], Method] = {}
         self.runtime = Runtime(
             kb=self.domain.kb,
             methods=self.methods,
@@ -104,6 +114,9 @@ class Session:
         self.listeners: list[Listener] = []
         self.forgetting: tuple[str, list[Method]] | None = None  # (words, methods) to confirm
         self.ticks = 0
+        self.domain.add_directive(
+            "save", self._save_directive, "@save [DIR]: save what I was taught (again, or to DIR)"
+        )
         for err in self.load_errors:
             self.say(err.message)
 
@@ -117,21 +130,54 @@ class Session:
         self.transcript.append(Line("R", text))
 
     def hear(self, text: str) -> None:
-        """The person says something; it is handled before the next tick."""
+        """The person says something; it is handled before the next tick. The text is cleaned
+        first (no control characters, escapes or lone surrogates ever reach the transcript)."""
+        text = clean_text(text)
+        if not text:
+            return
         self.transcript.append(Line("H", text))
         self.inbox.append(text)
+
+    def directive(self, line: str) -> str | None:
+        """Run an ``@directive`` between ticks; its note (if any) goes into the transcript.
+        Raises ``UsageError`` for one the domain refuses."""
+        note = self.domain.directive(clean_text(line))
+        if note:
+            self.transcript.append(Line("#", note))
+        return note
 
     def said_since(self, index: int) -> list[str]:
         return [line.text for line in self.transcript[index:] if line.speaker == "R"]
 
     # --- running ------------------------------------------------------------------------
     def tick(self) -> None:
-        """Handle queued utterances, then tick the tree once and advance the world one step."""
+        """Handle queued utterances, then tick the tree once and advance the world one step.
+
+        Never raises for a fault inside: a job that raises fails alone (``LinguaRoot``), an
+        utterance whose handling raises is answered with an apology, and each fault is logged
+        and kept in ``faults`` (``/api/health`` shows them)."""
         while self.inbox:
-            self._handle(self.inbox.popleft())
-        self.root.tick_once()
-        self.domain.step()
+            text = self.inbox.popleft()
+            try:
+                self._handle(text)
+            except Exception as err:  # a bug on one utterance must not stop the robot
+                self._fault("handling an utterance", err)
+                self.say(messages.turn_crashed(text, _brief(err)))
+        try:
+            self.root.tick_once()
+        except Exception as err:  # the root isolates jobs; this is the last line of defence
+            self._fault("ticking the tree", err)
+            self.cancel_all()
+            self.say(messages.job_crashed(_brief(err)))
+        try:
+            self.domain.step()
+        except Exception as err:
+            self._fault("stepping the world", err)
         self.ticks += 1
+
+    def _fault(self, where: str, err: Exception) -> None:
+        log.error("fault while %s at tick %d", where, self.ticks, exc_info=err)
+        self.faults.add(Fault(self.ticks, where, _brief(err)))
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
         """Tick until nothing runs but waiting triggers, or the robot waits for the person (or
@@ -190,12 +236,64 @@ class Session:
     def learning(self, label: str) -> bool:
         return any(isinstance(n, LearnMethod) and n.label == label for n in self.listeners)
 
-    def learned(self, method: Method) -> None:
-        """A lesson ended with "yes": remember the method, on disk too when there is a store."""
+    def learned(self, method: Method) -> bool:
+        """A lesson ended with "yes": remember the method, on disk too when there is a store.
+
+        False (and the robot says why) when the method would call itself for ever. A disk that
+        refuses the write never loses the lesson: it stays in memory and is saved later."""
+        types = [p.type for p in method.params]
+        others = [
+            m
+            for m in self.methods
+            if m.label != method.label or [p.type for p in m.params] != types
+        ]
+        for cycle in find_cycles([*others, method]):
+            if method.label in cycle.labels:
+                self.say(messages.recursive_lesson(method.words or method.label, str(cycle)))
+                return False
         self.methods.add(method)
         if self.store is not None:
-            own = [m for m in self.methods.overloads(method.label) if m.primitive is None]
-            self.store.save(method.label, own)
+            self.unsaved[(method.label, tuple(types))] = method
+            self._save_unsaved(method.words or method.label)
+        return True
+
+    def _save_unsaved(self, words: str | None = None) -> str | None:
+        """Write every lesson not on disk yet; None when all are saved, else why not (said)."""
+        assert self.store is not None
+        for key, method in list(self.unsaved.items()):
+            try:
+                self.store.add(method)
+            except StoreError as err:
+                log.warning("could not save %s: %s", method.label, err.message)
+                if words is not None:
+                    self.say(messages.not_saved(words, err.message))
+                else:
+                    self.say(messages.still_unsaved(len(self.unsaved), err.message))
+                return err.message
+            del self.unsaved[key]
+        return None
+
+    def _save_directive(self, args: list[str], options: dict[str, Any]) -> str | None:
+        """``@save``: retry the lessons the disk refused; ``@save DIR``: write every method the
+        robot was given or taught to DIR (as ``lingua methods export`` would)."""
+        if len(args) > 1:
+            raise UsageError("Usage: @save [DIR]")
+        if not args:
+            if self.store is None:
+                raise UsageError("@save: this session has no methods directory; try @save DIR.")
+            count = len(self.unsaved)
+            if self._save_unsaved() is not None:
+                return None
+            return messages.saved(count, str(self.store.directory))
+        target = MethodStore(args[0])
+        composite = [m for m in self.methods if m.primitive is None]
+        labels = sorted({m.label for m in composite})
+        try:
+            for label in labels:
+                target.save(label, [m for m in composite if m.label == label])
+        except StoreError as err:
+            raise UsageError(f"@save: {err.message}") from None
+        return messages.saved(len(labels), str(target.directory))
 
     # --- hooks of the Subtree ----------------------------------------------------------------
     def _on_grounding(
@@ -304,15 +402,17 @@ class Session:
             return True
         if not isinstance(frame, f.Affirmative):
             return False  # the person moved on: the question lapses
+        for m in methods:
+            self.unsaved.pop((m.label, tuple(p.type for p in m.params)), None)
         for label in sorted({m.label for m in methods}):
             remaining = [m for m in self.methods.remove(label) if m not in methods]
             for m in remaining:
                 self.methods.add(m)
             if self.store is not None:
-                if remaining:
-                    self.store.save(label, remaining)
-                else:
-                    self.store.forget(label)
+                try:
+                    self.store.remove(label, [m for m in methods if m.label == label])
+                except StoreError as err:
+                    self.say(messages.store_not_updated(err.message))
         self.say(messages.forgot(words))
         return True
 
@@ -326,3 +426,9 @@ class Session:
             "ticks": self.ticks,
             "transcript": [line.to_dict() for line in self.transcript],
         }
+
+
+def _brief(err: BaseException) -> str:
+    """``TypeError: ...`` on one short line, for the person and the health report."""
+    text = " ".join(str(err).split())
+    return f"{type(err).__name__}: {text}"[:200] if text else type(err).__name__

@@ -249,9 +249,10 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
             learned=True,
             words=method.words,
         )
-        self.port.learned(self.method)
+        accepted = self.port.learned(self.method)  # False: refused, and the robot said why
         self.port.unlisten(self)
-        self.rt.say(messages.learned(self.words))
+        if accepted:
+            self.rt.say(messages.learned(self.words))
         self.mode = DONE
 
 

@@ -16,15 +16,19 @@ are only added or removed between ticks (``push``/``cancel_all``), never while t
 
 from __future__ import annotations
 
+import contextlib
+import logging
 from collections.abc import Callable, Iterator
 
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import messages
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
 
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
+log = logging.getLogger(__name__)
 
 
 class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
@@ -55,7 +59,12 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         self.busy = False
         for job in list(self.children):
-            yield from job.tick()
+            try:
+                yield from job.tick()
+            except Exception as err:  # a fault in one job fails that job, never the robot
+                self._crashed(job, err)
+                self.busy = True
+                break
             if job.status == Status.RUNNING:
                 if getattr(job, "waiting", False):
                     continue  # a trigger still waiting: let older work go on
@@ -70,6 +79,18 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
             break
         self.status = Status.RUNNING if self.children else Status.SUCCESS
         yield self
+
+    def _crashed(self, job: py_trees.behaviour.Behaviour, err: Exception) -> None:
+        """A job raised: log it with its traceback, stop it, and finish it as a FAILURE whose
+        message the person is told."""
+        log.error("job %s raised", job.name, exc_info=err)
+        with contextlib.suppress(Exception):  # it may fail again while stopping: already failing
+            job.stop(Status.INVALID)
+        job.status = Status.FAILURE
+        job.feedback_message = messages.job_crashed(f"{type(err).__name__}: {err}"[:200])
+        self.remove_child(job)
+        if self.on_finish is not None:
+            self.on_finish(job, Status.FAILURE)
 
     def tip(self) -> py_trees.behaviour.Behaviour | None:
         running = [

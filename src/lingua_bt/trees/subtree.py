@@ -37,6 +37,8 @@ from lingua_bt.trees.runtime import UsesRuntime, bind, forbidden
 from lingua_bt.world.grounding import Grounding, ground
 from lingua_bt.world.kb import KnowledgeBase
 
+MAX_CALL_DEPTH = 40  # methods calling methods: deeper than any lesson, far below the stack limit
+
 
 class Expansion(Exception):
     """Raised inside ``Subtree.expand`` to fail with a message (never escapes the node)."""
@@ -101,6 +103,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
     # --- expansion -----------------------------------------------------------------------
     def expand(self) -> py_trees.behaviour.Behaviour:
         rt = self.rt
+        if self.call_depth() > MAX_CALL_DEPTH:  # a recursion that no check caught before
+            raise Expansion(messages.calls_too_deep(task_words(self.task), MAX_CALL_DEPTH))
         label = self.resolve_label(len(self.task.args))
         if label is None:
             hook = rt.hooks.get("unknown_task")
@@ -139,6 +143,15 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             raise Expansion(f"I know how to {label.replace('_', ' ')}, but not with {things}.")
         self.method = method
         return self.method_tree(method, ids)
+
+    def call_depth(self) -> int:
+        """How many Subtrees enclose this one (itself included)."""
+        depth = 0
+        node: py_trees.behaviour.Behaviour | None = self
+        while node is not None:
+            depth += isinstance(node, Subtree)
+            node = node.parent
+        return depth
 
     def resolve_label(self, arity: int) -> str | None:
         """The task's own label, or the one method label that extends it with a preposition
