@@ -76,7 +76,8 @@ def play(robot: ServedRobot, client: TestClient, lines: tuple[str, ...], ticks: 
     used = 0
     for line in lines:
         path = "/api/directive" if line.startswith("@") else "/api/say"
-        assert client.post(path, json={"text": line}).status_code in (200, 202)
+        r = client.post(path, json={"text": line})
+        assert r.status_code in (200, 202), r.text
         robot.step()
         used += 1
         while robot.session.busy and used < ticks:

@@ -76,9 +76,10 @@ def _teach_and_sort(client, robot, dialogue, is_sorted, player) -> None:  # type
 def test_say_is_queued_for_the_next_tick(client: TestClient, robot: ServedRobot) -> None:
     response = client.post("/api/say", json={"text": "  pick up\nthe block  "})
     assert response.status_code == 202 and response.json() == {"accepted": True, "tick": 1}
-    assert robot.session.inbox[0] == "pick up the block"  # whitespace folded
+    assert robot.pending == 1 and not robot.session.inbox  # queued for the tick thread
     robot.step()
-    assert not robot.session.inbox
+    assert not robot.session.inbox and not robot.pending
+    assert robot.session.transcript[0].text == "pick up the block"  # whitespace folded
 
 
 @pytest.mark.parametrize(
@@ -116,7 +117,7 @@ def test_bad_posts_get_json_errors(
     response = client.post("/api/say", content=body, headers=headers)
     assert response.status_code == status
     assert error_of(response)["kind"] == kind
-    assert not robot.session.inbox and client.get("/api/state").status_code == 200
+    assert not robot.pending and client.get("/api/state").status_code == 200
 
 
 def test_oversize_body_without_content_length_is_capped(client: TestClient) -> None:
@@ -164,14 +165,15 @@ def test_posting_too_fast_is_refused(robot: ServedRobot) -> None:
         assert codes == [202, 202, 202, 429, 429]
         assert error_of(client.post("/api/say", json={"text": "x"}))["kind"] == "TooManyRequests"
         assert client.get("/api/state").status_code == 200  # reading is never limited
-    assert len(robot.session.inbox) == 3
+    assert robot.pending == 3
 
 
 def test_host_header_is_checked_on_loopback(robot: ServedRobot) -> None:
     app = create_app(robot, run_loop=False, allowed_hosts=["127.0.0.1", "localhost"])
     with TestClient(app, base_url="http://127.0.0.1") as client:
         assert client.get("/api/state").status_code == 200
-        assert client.get("/api/state", headers={"host": "evil.example"}).status_code == 400
+        evil = client.get("/api/state", headers={"host": "evil.example"})
+        assert evil.status_code == 400 and error_of(evil)["kind"] == "BadHost"
 
 
 def test_events_stream_snapshots(client: TestClient, robot: ServedRobot) -> None:

@@ -6,7 +6,7 @@ import itertools
 import json
 
 from lingua_bt.interfaces.web.robot import ServedRobot, Timeline
-from lingua_bt.interfaces.web.snapshot import change_key, snapshot
+from lingua_bt.interfaces.web.snapshot import MethodsView, Picture, picture, snapshot
 
 
 def find(tree: dict, node_id: str) -> dict | None:
@@ -44,7 +44,7 @@ def test_running_path_follows_the_working_node(robot: ServedRobot) -> None:
     kinds_seen: set[str] = set()
     paths = 0
     for _ in range(200):
-        snap = robot.step()
+        snap = json.loads(robot.step().json())
         path = snap["running_path"]
         if not path:
             continue
@@ -61,18 +61,36 @@ def test_running_path_follows_the_working_node(robot: ServedRobot) -> None:
             break
     assert paths > 10
     assert {"root", "subtree", "sequence", "selector", "leaf"} <= kinds_seen
-    assert ["in", "block_1", "bin"] in robot.latest["world"]["relations"]
+    assert ["in", "block_1", "bin"] in json.loads(robot.latest.world())["relations"]
 
 
-def test_change_key_ignores_the_clock_only(robot: ServedRobot) -> None:
+def test_a_change_is_anything_but_the_clock(robot: ServedRobot) -> None:
+    view = MethodsView()
     robot.session.tick()  # the root goes from INVALID (never ticked) to SUCCESS: a real change
-    a = snapshot(robot.session)
+    a = picture(robot.session, view, 0)
     robot.session.tick()
-    b = snapshot(robot.session)
-    assert a["tick"] != b["tick"] and a["time_s"] != b["time_s"]
-    assert change_key(a) == change_key(b)
+    b = picture(robot.session, view, 0)
+    assert a.tick != b.tick and a.time_s != b.time_s
+    assert b.same_view(a)
+    assert a.parts["methods"] is b.parts["methods"]  # the library is encoded once, not per tick
     robot.session.domain.directive("@spawn block color=red on=table")
-    assert change_key(snapshot(robot.session)) != change_key(b)
+    assert not picture(robot.session, view, 0).same_view(b)
+    robot.session.hear("what are you doing?")
+    robot.session.tick()
+    c = picture(robot.session, view, 0)
+    assert not c.same_view(b) and c.transcript_total == 2
+
+
+def test_the_transcript_travels_as_new_lines_only(robot: ServedRobot) -> None:
+    robot.say("move home")
+    robot.step()
+    first = json.loads(robot.latest.json())["transcript"]
+    assert first["total"] == first["from"] + len(first["lines"]) >= 1
+    for _ in range(60):
+        robot.step()
+    later = json.loads(robot.latest.json())["transcript"]
+    assert later["lines"] == [] and later["from"] == later["total"] == len(robot.session.transcript)
+    assert len(robot.lines) == len(robot.session.transcript)  # the log for /api/transcript
 
 
 def test_timeline_keeps_changes_only_and_is_bounded(robot: ServedRobot) -> None:
@@ -88,27 +106,31 @@ def test_timeline_keeps_changes_only_and_is_bounded(robot: ServedRobot) -> None:
         robot.step()
     assert len(robot.timeline) == 10  # the bound
     first, last = robot.timeline.bounds()  # type: ignore[misc]
-    assert robot.timeline.at(last)["tick"] == last  # type: ignore[index]
+    assert robot.timeline.at(last).tick == last  # type: ignore[union-attr]
     assert robot.timeline.at(first - 1) is None
     assert [t["tick"] for t in robot.timeline.index(last - 1)] == [last]
+
+
+def pic(tick: int, text: str, size: int = 10) -> Picture:
+    return Picture(tick, 0.0, False, 1, 0, {"x": json.dumps(text), "pad": "0" * size})
 
 
 def test_timeline_at_returns_the_latest_not_after() -> None:
     timeline = Timeline(10)
     for tick, text in [(1, "a"), (5, "b"), (9, "c")]:
-        timeline.record(
-            {
-                "tick": tick,
-                "time_s": 0.0,
-                "busy": False,
-                "nodes": 1,
-                "world": {"time_s": 0},
-                "x": text,
-            }
-        )
-    assert timeline.at(7)["x"] == "b"  # type: ignore[index]
-    assert timeline.at(9)["x"] == "c"  # type: ignore[index]
+        assert timeline.record(pic(tick, text))
+    assert not timeline.record(pic(10, "c"))  # nothing new to see
+    assert timeline.at(7).parts["x"] == '"b"'  # type: ignore[union-attr]
+    assert timeline.at(9).parts["x"] == '"c"'  # type: ignore[union-attr]
     assert timeline.at(0) is None
+
+
+def test_timeline_is_bounded_in_bytes_too() -> None:
+    timeline = Timeline(maxlen=1000, max_bytes=10_000)
+    for tick in range(100):
+        timeline.record(pic(tick, str(tick), size=1000))
+    assert timeline.bytes <= 10_000 and 5 <= len(timeline) <= 10
+    assert timeline.bounds() == (100 - len(timeline), 99)
 
 
 def test_every_domain_has_a_drawable_snapshot() -> None:

@@ -1,17 +1,23 @@
 """The ``lingua`` command: a thin layer over the library.
 
 Exit codes: 0 success (for ``run``: the script ran to its end, whatever the robot did); 1 the input
-was not understood (``parse``); 2 a usage error (bad option, missing file, unknown domain). Errors
-are one clear line on stderr, never a traceback.
+was not understood (``parse``); 2 a usage error (bad option, missing file, unknown domain, a bad
+script line, a disk that refuses a write); 70 an internal error (a bug, reported in one line); 141
+the reader of our output went away (``| head``). Errors are one clear line on stderr, never a
+traceback.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import logging
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from rich.console import Console
 
@@ -20,11 +26,76 @@ from lingua_bt.errors import LinguaError, UsageError
 from lingua_bt.interfaces.transcript import print_line
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
+EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
+EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went away
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # type: ignore[override]
         raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+def _int_in(low: int, high: int | None = None):  # type: ignore[no-untyped-def]
+    """An argparse type: an integer within [low, high]."""
+
+    def convert(raw: str) -> int:
+        try:
+            value = int(raw)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{raw!r} is not a whole number") from None
+        if value < low or (high is not None and value > high):
+            span = f"between {low} and {high}" if high is not None else f"at least {low}"
+            raise argparse.ArgumentTypeError(f"{value} is out of range (must be {span})")
+        return value
+
+    return convert
+
+
+def _rate(raw: str) -> float:
+    try:
+        value = float(raw)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{raw!r} is not a number") from None
+    if not 0 < value <= 1000:  # also refuses nan and inf
+        raise argparse.ArgumentTypeError(f"{raw} is out of range (0 < rate <= 1000 ticks/s)")
+    return value
+
+
+# Options shared by several commands: each is declared once, accepted after the command (and after
+# the action of ``methods``) wherever it applies, with the same meaning and range everywhere.
+# Defaults are filled in after parsing (``SUPPRESS`` keeps a later parser from overwriting a value).
+SHARED: dict[str, tuple[tuple[str, ...], dict[str, Any], Any]] = {
+    "domain": (("--domain",), {"help": "simulated robot (default tabletop)"}, "tabletop"),
+    "methods": (
+        ("--methods",),
+        {
+            "metavar": "DIR",
+            "help": "methods directory (default $LINGUA_METHODS or the user data directory)",
+        },
+        None,
+    ),
+    "show_tree": (
+        ("--show-tree",),
+        {"action": "store_true", "help": "print the tree after each turn"},
+        False,
+    ),
+    "max_ticks": (
+        ("--max-ticks",),
+        {
+            "type": _int_in(1, 10_000_000),
+            "metavar": "N",
+            "help": "tick budget per turn, 1 to 10000000 (default 20000)",
+        },
+        20_000,
+    ),
+}
+
+
+def shared(cmd: argparse.ArgumentParser, *names: str) -> argparse.ArgumentParser:
+    for name in names:
+        flags, kwargs, _ = SHARED[name]
+        cmd.add_argument(*flags, dest=name, default=argparse.SUPPRESS, **kwargs)
+    return cmd
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -41,46 +112,44 @@ def build_parser() -> argparse.ArgumentParser:
         help="parse one utterance per line of FILE ('-' for stdin), print one JSON object per line",
     )
 
-    def robot(cmd: argparse.ArgumentParser) -> None:
-        cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-        cmd.add_argument(
-            "--methods",
-            metavar="DIR",
-            help="methods directory (default $LINGUA_METHODS or the user data directory)",
-        )
-        cmd.add_argument("--show-tree", action="store_true", help="print the tree after each turn")
-        cmd.add_argument(
-            "--max-ticks", type=int, default=20_000, help="tick budget per turn (default 20000)"
-        )
-
-    chat = sub.add_parser("chat", help="talk to a simulated robot")
-    robot(chat)
-    run = sub.add_parser("run", help="play a dialogue script")
-    robot(run)
-    run.add_argument("script", help="script file (one turn per line)")
+    robot = ("domain", "methods", "show_tree", "max_ticks")
+    shared(sub.add_parser("chat", help="talk to a simulated robot"), *robot)
+    run = shared(sub.add_parser("run", help="play a dialogue script"), *robot)
+    run.add_argument("script", help="script file (one turn per line; '-' for stdin)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
-    demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
-    demo.add_argument(
-        "--methods",
-        metavar="DIR",
-        help="methods directory (default: a fresh, "
-        "empty temporary one, so the whole lesson is played)",
+    demo = sub.add_parser(
+        "demo",
+        help="the tabletop robot sorting blocks (--methods default: a fresh, empty temporary "
+        "directory, so the whole lesson is played)",
     )
-    demo.add_argument("--show-tree", action="store_true")
+    shared(demo, "methods", "show_tree", "max_ticks")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
-    serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-    serve.add_argument(
-        "--methods",
-        metavar="DIR",
-        help="methods directory (default $LINGUA_METHODS or the user data directory)",
-    )
+    shared(serve, "domain", "methods")
     serve.add_argument(
         "--host",
         default="127.0.0.1",
         help="address to listen on (default 127.0.0.1: this machine only)",
     )
-    serve.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
-    serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
+    serve.add_argument(
+        "--port", type=_int_in(0, 65535), default=8000, help="port (default 8000; 0: any free)"
+    )
+    serve.add_argument(
+        "--rate", type=_rate, default=20.0, help="ticks per second, up to 1000 (default 20)"
+    )
+    serve.add_argument(
+        "--allow-remote",
+        action="store_true",
+        help="allow a --host beyond this machine; every request then needs the access token",
+    )
+    serve.add_argument(
+        "--token",
+        help="the access token for --allow-remote (default $LINGUA_TOKEN, else a random one)",
+    )
+    serve.add_argument(
+        "--trust-proxy",
+        metavar="ADDR",
+        help="trust X-Forwarded-For from this proxy address (default: trust no proxy)",
+    )
     bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
     benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
     planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
@@ -91,7 +160,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="where to write planner.csv (default ./bench-results)",
     )
     planner.add_argument("--quick", action="store_true", help="small problems only")
-    planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
+    planner.add_argument(
+        "--repeat", type=_int_in(1, 1000), default=5, help="runs per problem (default 5)"
+    )
     planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
     veil.add_argument(
@@ -103,25 +174,70 @@ def build_parser() -> argparse.ArgumentParser:
         default="bench-results",
         help="where to write the CSVs and the chart (default ./bench-results)",
     )
-    veil.add_argument("--limit", type=int, help="a random sample of N sentences")
-    veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    veil.add_argument("--limit", type=_int_in(1), help="a random sample of N sentences")
+    veil.add_argument("--seed", type=_int_in(0), default=0, help="seed of the sample (default 0)")
     from lingua_bt.interfaces import methods_cli
+    from lingua_bt.interfaces.web import soak
 
-    methods_cli.add_parser(sub)
+    soak.add_parser(benches, _int_in, _rate)
+    methods_cli.add_parser(sub, shared)
     return p
 
 
+def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
+    args = build_parser().parse_args(argv)
+    for name, (_, _, default) in SHARED.items():
+        if not hasattr(args, name):
+            setattr(args, name, default)
+    return args
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    _tolerant_streams()
     # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
     console = Console(highlight=False, width=None if sys.stdout.isatty() else 160)
     try:
-        args = build_parser().parse_args(argv)
+        args = parse_args(argv)
         return COMMANDS[args.command](args, console)
     except LinguaError as err:
         print(f"lingua: {err.message}", file=sys.stderr)  # one line, never wrapped
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
+    except (
+        BrokenPipeError
+    ):  # the reader went away (``lingua parse --jsonl f | head``): stop quietly
+        with contextlib.suppress(OSError):
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's last flush is silent
+        return EXIT_BROKEN_PIPE
+    except OSError as err:  # a disk or file fault not caught nearer: one line, never a traceback
+        where = f" ({err.filename})" if err.filename else ""
+        print(f"lingua: {err.strerror or err}{where}", file=sys.stderr)
+        return EXIT_USAGE
+    except Exception as err:
+        if os.environ.get("LINGUA_DEBUG"):
+            raise
+        logging.getLogger(__name__).debug("internal error", exc_info=err)
+        print(
+            f"lingua: internal error ({type(err).__name__}: {err}); this is a bug. "
+            "Set LINGUA_DEBUG=1 to see the traceback.",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
+
+
+def _tolerant_streams() -> None:
+    """Undecodable input and unencodable output are replaced, never a traceback."""
+    for stream, errors in (
+        (sys.stdin, "replace"),
+        (sys.stdout, "replace"),
+        (sys.stderr, "replace"),
+    ):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            with contextlib.suppress(ValueError, OSError):
+                reconfigure(errors=errors)
 
 
 # --- commands ---------------------------------------------------------------------------------
@@ -146,8 +262,11 @@ def cmd_parse(args: argparse.Namespace, console: Console) -> int:
 
 
 def _open(path: str):  # type: ignore[no-untyped-def]
+    """A text file to read line by line (a UTF-8 byte-order mark is dropped)."""
+    if Path(path).is_dir():
+        raise UsageError(f"can't read {path}: it is a directory")
     try:
-        return open(path, encoding="utf-8", errors="replace")
+        return open(path, encoding="utf-8-sig", errors="replace")
     except OSError as err:
         raise UsageError(f"can't read {path}: {err.strerror}") from None
 
@@ -155,28 +274,68 @@ def _open(path: str):  # type: ignore[no-untyped-def]
 def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from lingua_bt.dialogue.session import Session
     from lingua_bt.domains import make_domain
-    from lingua_bt.memory.store import default_methods_dir
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
 
-    methods = Path(args.methods) if args.methods else default_methods_dir()
-    return Session.open(make_domain(args.domain), methods)
+    store = MethodStore(Path(args.methods) if args.methods else default_methods_dir())
+    store.check_directory()  # --methods naming a file: one line, before anything runs
+    return Session(make_domain(args.domain), store)
+
+
+def _writable_target(path: str) -> Path:
+    """A file we will write at the end: its directory must exist now, not after the whole run."""
+    target = Path(path)
+    parent = target.parent if str(target.parent) else Path(".")
+    if target.is_dir():
+        raise UsageError(f"--state-json {path}: that is a directory, not a file")
+    if not parent.is_dir():
+        raise UsageError(f"--state-json {path}: the directory {parent} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"--state-json {path}: the directory {parent} is not writable")
+    return target
 
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
-    from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.dialogue.script import Turn, read_script, run_script
+    from lingua_bt.memory.files import atomic_write
 
-    script = _open(args.script)
+    state = _writable_target(args.state_json) if args.state_json else None
+    name = "stdin" if args.script == "-" else args.script
+    script = sys.stdin if args.script == "-" else _open(args.script)
     session = _session(args)
-    for line in run_script(session, read_script(script), args.max_ticks):
+    bad: list[int] = []
+
+    def report(turn: Turn, err: LinguaError) -> None:  # a bad line is named; the rest still runs
+        bad.append(turn.line_no)
+        print(f"lingua: {name} line {turn.line_no}: {err.message}", file=sys.stderr)
+
+    for line in run_script(session, read_script(script), args.max_ticks, on_error=report):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
-    if args.state_json:
-        Path(args.state_json).write_text(json.dumps(session.domain.state(), indent=1) + "\n")
-    return EXIT_OK
+    _warn_unsaved(session)
+    if state is not None:
+        text = json.dumps(session.domain.state(), indent=1) + "\n"
+        try:
+            atomic_write(state, text.encode("utf-8"))
+        except OSError as err:
+            raise UsageError(f"can't write {state}: {err.strerror}") from None
+    return EXIT_USAGE if bad else EXIT_OK
+
+
+def _warn_unsaved(session) -> None:  # type: ignore[no-untyped-def]
+    """Lessons a disk refused are lost when the process ends: say so, once, at the end."""
+    if session.unsaved:
+        labels = ", ".join(sorted({label for label, _ in session.unsaved}))
+        print(
+            f"lingua: {len(session.unsaved)} lesson(s) could not be saved ({labels}); "
+            "type @save DIR in chat to write them elsewhere before quitting.",
+            file=sys.stderr,
+        )
 
 
 def cmd_chat(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.text import clean_text
 
     session = _session(args)
     console.print(
@@ -188,9 +347,10 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
     piped = not sys.stdin.isatty()
     while True:
         try:
-            text = console.input("[bold cyan]H:[/] ").strip()
+            text = clean_text(console.input("[bold cyan]H:[/] "))
         except EOFError:
             console.print()
+            _warn_unsaved(session)
             return EXIT_OK
         if piped:
             console.print(text, markup=False)  # echo what was read, so the transcript reads well
@@ -210,29 +370,32 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
 def cmd_demo(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interfaces.demo import run_demo
 
-    return run_demo(console, Path(args.methods) if args.methods else None, args.show_tree)
+    methods = Path(args.methods) if args.methods else None
+    return run_demo(console, methods, args.show_tree, args.max_ticks)
 
 
 def cmd_serve(args: argparse.Namespace, console: Console) -> int:
     try:
         from lingua_bt.interfaces.web.app import serve
+        from lingua_bt.interfaces.web.security import Exposure
     except ImportError as err:
         raise UsageError(
             f"lingua serve needs the web extra ({err.name} is missing): "
             "pip install 'lingua-bt[web]'"
         ) from None
-    if not 0 <= args.port <= 65535:
-        raise UsageError(f"lingua serve: bad port {args.port}")
-    if not 0 < args.rate <= 1000:
-        raise UsageError("lingua serve: --rate must be between 0 and 1000 ticks per second")
+    exposure = Exposure.for_host(args.host, args.allow_remote, args.token, args.trust_proxy)
     session = _session(args)
     shown = f"[{args.host}]" if ":" in args.host else args.host
+    query = f"?token={exposure.token}" if exposure.token else ""
     console.print(
         f"[bold]lingua serve[/] — {session.domain.description}: "
-        f"http://{shown}:{args.port}/  (Ctrl-C to stop)",
+        f"http://{shown}:{args.port}/{query}  (Ctrl-C to stop)",
         highlight=False,
+        markup=True,
     )
-    serve(session, host=args.host, port=args.port, rate_hz=args.rate)
+    for warning in exposure.warnings():
+        print(f"lingua serve: WARNING: {warning}", file=sys.stderr)
+    serve(session, host=args.host, port=args.port, rate_hz=args.rate, exposure=exposure)
     return EXIT_OK
 
 
@@ -243,7 +406,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         rows = planner.run(
             Path(args.out),
             quick=args.quick,
-            repeat=max(1, args.repeat),
+            repeat=args.repeat,
             compare=not args.no_compare,
         )
         console.print(planner.table(rows))
@@ -255,6 +418,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
 
         data = Path(args.data) if args.data else None
         return veil.run(console, data, Path(args.out), args.limit, args.seed)
+    if args.bench_command == "soak":
+        from lingua_bt.interfaces.web import soak
+
+        return soak.run(args, console)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 

@@ -19,14 +19,16 @@ from lingua_bt.interfaces.transcript import print_line
 EXAMPLES = resources.files("lingua_bt") / "examples" / "tabletop"
 
 
-def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
+def run_demo(
+    console: Console, methods: Path | None, show_tree: bool, max_ticks: int = 20_000
+) -> int:
     with tempfile.TemporaryDirectory(prefix="lingua-demo-") as tmp:
         if methods is None:
             methods = Path(tmp) / "methods"
         session = Session.open(Tabletop(), methods)
         console.rule("[bold]lingua-bt demo: a robot arm sorts blocks")
         script = (EXAMPLES / "scripts" / "teach_sort.txt").read_text(encoding="utf-8").splitlines()
-        for line in run_script(session, read_script(script)):
+        for line in run_script(session, read_script(script), max_ticks):
             print_line(console, line)
             if show_tree and line.speaker == "H":
                 console.print(session.tree_text(), markup=False)

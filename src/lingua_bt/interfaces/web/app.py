@@ -1,25 +1,30 @@
 """The web viewer: a Starlette app over one ``ServedRobot`` (``lingua serve``).
 
 The page is a thin client: every view it draws has a JSON twin under ``/api`` (documented in
-``docs/web-api.md``), and live updates arrive as server-sent events carrying whole snapshots.
+``docs/web-api.md``), and live updates arrive as server-sent events carrying snapshots.
 
-Boundaries, all enforced here and answered with one JSON error shape
-``{"error": {"kind", "message"}}`` and a 4xx status (never a traceback, never a crash):
+Boundaries (``security``, ``serving``), all answered with one JSON error shape
+``{"error": {"kind", "message"}}`` and a 4xx/5xx status (never a traceback, never a crash):
 
-* request bodies are capped (``max_body`` bytes, default 4 KB) and must be a JSON object with a
-  ``text`` string, sent as ``application/json`` (which a cross-site HTML form cannot send without
-  a CORS preflight we never grant);
-* posts are rate limited per client address (a token bucket);
-* the ``Host`` header is checked when serving on loopback, so a rebinding DNS name cannot reach it;
+* request bodies are capped (``max_body`` bytes, default 4 KB), must arrive within a time limit,
+  and must be a JSON object with a ``text`` string, sent as ``application/json`` (which a
+  cross-site HTML form cannot send without a CORS preflight we never grant);
+* posts are rate limited per client address (a token bucket; proxies are not trusted unless
+  told), and the robot's command queue is bounded ("busy" past it);
+* the ``Host`` header is checked when serving on loopback; beyond loopback every request needs the
+  access token;
 * the page's Content-Security-Policy allows only our own scripts and styles, and the page puts user
   text into the DOM with ``textContent`` only.
+
+Views are cut from the robot's latest ``Picture`` (already encoded JSON): no handler touches the
+session, and no handler encodes a snapshot again.
 """
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
-import json
-import time
+import logging
 from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Any
@@ -29,81 +34,39 @@ from sse_starlette.sse import EventSourceResponse
 from starlette.applications import Starlette
 from starlette.exceptions import HTTPException
 from starlette.middleware import Middleware
-from starlette.middleware.trustedhost import TrustedHostMiddleware
 from starlette.requests import Request
-from starlette.responses import FileResponse, JSONResponse, Response
+from starlette.responses import FileResponse, Response
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
 from lingua_bt.errors import LinguaError
-from lingua_bt.interfaces.web.robot import ServedRobot
+from lingua_bt.interfaces.web.robot import Busy, ServedRobot
+from lingua_bt.interfaces.web.security import (
+    LOOPBACK_HOSTS,
+    MAX_BODY,
+    ApiError,
+    Exposure,
+    Guard,
+    RateLimiter,
+    error_response,
+    read_text,
+)
+from lingua_bt.interfaces.web.snapshot import encode, obj
 
 STATIC = Path(__file__).parent / "static"
-MAX_BODY = 4096
-MAX_TEXT = 1000
-LOOPBACK_HOSTS = ["127.0.0.1", "localhost", "[::1]", "::1"]
+MAX_LINES = 1000  # transcript lines per /api/transcript answer
+EVENT_INTERVAL_S = 0.1  # each stream gets at most 10 snapshots a second, always the newest
 CSP = (
     "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
     "connect-src 'self'; object-src 'none'; base-uri 'none'; frame-ancestors 'none'"
 )
+log = logging.getLogger(__name__)
+
+__all__ = ["LOOPBACK_HOSTS", "RateLimiter", "allowed_hosts_for", "create_app", "serve"]
 
 
-class ApiError(Exception):
-    """A request we refuse, with the status and the JSON error it gets."""
-
-    def __init__(self, status: int, kind: str, message: str) -> None:
-        super().__init__(message)
-        self.status, self.kind, self.message = status, kind, message
-
-
-def error_response(status: int, kind: str, message: str) -> JSONResponse:
-    return JSONResponse({"error": {"kind": kind, "message": message}}, status_code=status)
-
-
-class RateLimiter:
-    """A token bucket per client: ``burst`` posts at once, refilled at ``per_second``."""
-
-    def __init__(self, per_second: float = 5.0, burst: int = 10) -> None:
-        self.per_second, self.burst = per_second, burst
-        self._buckets: dict[str, tuple[float, float]] = {}
-
-    def allow(self, client: str) -> bool:
-        now = time.monotonic()
-        tokens, last = self._buckets.get(client, (float(self.burst), now))
-        tokens = min(float(self.burst), tokens + (now - last) * self.per_second)
-        if len(self._buckets) > 10_000:  # bounded memory even if addresses churn
-            self._buckets.clear()
-        if tokens < 1.0:
-            self._buckets[client] = (tokens, now)
-            return False
-        self._buckets[client] = (tokens - 1.0, now)
-        return True
-
-
-async def read_text(request: Request, max_body: int) -> str:
-    """The ``text`` of a posted ``{"text": ...}``, read with a size cap, or an ``ApiError``."""
-    if request.headers.get("content-type", "").split(";")[0].strip() != "application/json":
-        raise ApiError(415, "UnsupportedMediaType", "Send the body as application/json.")
-    declared = request.headers.get("content-length")
-    if declared is not None and declared.isdigit() and int(declared) > max_body:
-        raise ApiError(413, "TooLarge", f"The body is over {max_body} bytes.")
-    body = bytearray()
-    async for chunk in request.stream():  # a lying or missing Content-Length is capped too
-        body.extend(chunk)
-        if len(body) > max_body:
-            raise ApiError(413, "TooLarge", f"The body is over {max_body} bytes.")
-    try:
-        data = json.loads(body.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise ApiError(400, "MalformedJSON", f"The body is not valid JSON ({err}).") from None
-    if not isinstance(data, dict) or not isinstance(data.get("text"), str):
-        raise ApiError(400, "BadRequest", 'Send a JSON object like {"text": "pick up the block"}.')
-    text = " ".join(data["text"].split())  # newlines and tabs become single spaces
-    if not text:
-        raise ApiError(400, "BadRequest", "The text is empty.")
-    if len(text) > MAX_TEXT:
-        raise ApiError(413, "TooLarge", f"The text is over {MAX_TEXT} characters.")
-    return text
+def json_text(text: str, status: int = 200) -> Response:
+    return Response(text.encode("utf-8", "replace"), status, media_type="application/json")
 
 
 class SecurityHeaders:
@@ -140,11 +103,12 @@ def create_app(
     max_body: int = MAX_BODY,
     limiter: RateLimiter | None = None,
     allowed_hosts: list[str] | None = None,
+    token: str | None = None,
     run_loop: bool = True,
 ) -> Starlette:
     """The app for one served robot. ``run_loop=False`` leaves ticking to the caller (tests step
     the robot by hand for determinism)."""
-    limiter = limiter or RateLimiter()
+    limiter = limiter if limiter is not None else RateLimiter()
     shutdown = anyio.Event()
 
     def guard(request: Request) -> None:
@@ -152,70 +116,68 @@ def create_app(
         if not limiter.allow(client):
             raise ApiError(429, "TooManyRequests", "Too many messages; wait a moment.")
 
+    def timeline_info() -> list[tuple[str, str]]:
+        bounds = robot.timeline.bounds()
+        return [
+            ("length", str(len(robot.timeline))),
+            ("capacity", str(robot.timeline.capacity)),
+            ("first", encode(bounds[0] if bounds else None)),
+            ("last", encode(bounds[1] if bounds else None)),
+        ]
+
     # --- pages ------------------------------------------------------------------------------
     async def page(request: Request) -> Response:
         return FileResponse(STATIC / "index.html", media_type="text/html")
 
     # --- views ------------------------------------------------------------------------------
     async def state(request: Request) -> Response:
-        bounds = robot.timeline.bounds()
-        return JSONResponse(
-            {
-                **robot.latest,
-                "timeline": {
-                    "length": len(robot.timeline),
-                    "capacity": robot.timeline.capacity,
-                    "first": bounds[0] if bounds else None,
-                    "last": bounds[1] if bounds else None,
-                },
-            }
-        )
+        return json_text(robot.latest.json(extra=[("timeline", obj(timeline_info()))]))
 
     async def tree(request: Request) -> Response:
-        s = robot.latest
-        return JSONResponse(
-            {k: s[k] for k in ("tick", "tree", "notation", "running_path", "nodes", "busy")}
+        return json_text(
+            robot.latest.view("tick", "tree", "notation", "running_path", "nodes", "busy")
         )
 
     async def world(request: Request) -> Response:
-        return JSONResponse({"tick": robot.latest["tick"], **robot.latest["world"]})
+        pic = robot.latest
+        return json_text('{"tick":' + str(pic.tick) + "," + pic.world()[1:])
 
     async def methods(request: Request) -> Response:
-        return JSONResponse({"tick": robot.latest["tick"], "methods": robot.latest["methods"]})
+        return json_text(robot.latest.view("tick", "methods"))
 
     async def transcript(request: Request) -> Response:
-        since = int_param(request, "since", 0)
-        lines = robot.latest["transcript"]
-        return JSONResponse(
-            {"tick": robot.latest["tick"], "total": len(lines), "lines": lines[max(0, since) :]}
+        since = max(0, int_param(request, "since", 0))
+        limit = min(MAX_LINES, max(1, int_param(request, "limit", MAX_LINES)))
+        lines = robot.lines[since : since + limit]  # the append-only log, encoded once per line
+        total = len(robot.lines)
+        return json_text(
+            obj(
+                [
+                    ("tick", str(robot.latest.tick)),
+                    ("total", str(total)),
+                    ("lines", "[" + ",".join(lines) + "]"),
+                ]
+            )
         )
 
     async def timeline(request: Request) -> Response:
         since = int_param(request, "since", -1)
-        bounds = robot.timeline.bounds()
-        return JSONResponse(
-            {
-                "length": len(robot.timeline),
-                "capacity": robot.timeline.capacity,
-                "first": bounds[0] if bounds else None,
-                "last": bounds[1] if bounds else None,
-                "ticks": robot.timeline.index(since),
-            }
-        )
+        return json_text(obj([*timeline_info(), ("ticks", encode(robot.timeline.index(since)))]))
 
     async def timeline_at(request: Request) -> Response:
         tick = request.path_params["tick"]
-        snap = robot.timeline.at(tick) if tick <= robot.session.ticks else None
-        if snap is None:
+        pic = robot.timeline.at(tick) if tick <= robot.latest.tick else None
+        if pic is None:
             raise ApiError(
                 404,
                 "NotFound",
                 f"No snapshot kept for tick {tick} (the timeline holds only recent ticks).",
             )
-        return JSONResponse(snap)
+        return json_text(pic.json())
 
     async def health(request: Request) -> Response:
-        return JSONResponse({"ok": True, **robot.rate()})
+        report = robot.health()
+        return json_text(encode(report), 200 if report["ok"] else 503)
 
     # --- talking ----------------------------------------------------------------------------
     async def say(request: Request) -> Response:
@@ -223,7 +185,11 @@ def create_app(
         text = await read_text(request, max_body)
         if text.startswith("@"):
             raise ApiError(400, "BadRequest", "Directives go to /api/directive.")
-        return JSONResponse({"accepted": True, "tick": robot.say(text)}, status_code=202)
+        try:
+            tick = robot.say(text)
+        except Busy as err:
+            raise ApiError(503, "Busy", str(err)) from None
+        return json_text(obj([("accepted", "true"), ("tick", str(tick))]), 202)
 
     async def directive(request: Request) -> Response:
         guard(request)
@@ -233,10 +199,14 @@ def create_app(
                 400, "BadRequest", "A directive starts with @, e.g. @spawn block color=red on=table"
             )
         try:
-            note = robot.directive(text)
+            note = await robot.directive(text)
         except LinguaError as err:
             raise ApiError(400, err.kind, err.message) from None
-        return JSONResponse({"accepted": True, "note": note, "tick": robot.session.ticks})
+        except Busy as err:
+            raise ApiError(503, "Busy", str(err)) from None
+        return json_text(
+            obj([("accepted", "true"), ("note", encode(note)), ("tick", str(robot.latest.tick))])
+        )
 
     # --- live -------------------------------------------------------------------------------
     async def events(request: Request) -> Response:
@@ -247,13 +217,12 @@ def create_app(
             sent = 0
             try:
                 while not limit or sent < limit:
-                    snap = await queue.get()
-                    yield {
-                        "event": "snapshot",
-                        "id": str(snap["tick"]),
-                        "data": json.dumps(snap, separators=(",", ":")),
-                    }
+                    data = await queue.get()  # the picture's JSON, encoded once for everyone
+                    while not queue.empty():  # a reader slower than the robot gets the newest
+                        data = queue.get_nowait()
+                    yield {"event": "snapshot", "id": _tick_of(data), "data": data}
                     sent += 1
+                    await asyncio.sleep(EVENT_INTERVAL_S)  # paced: the page redraws 10x a second
             finally:
                 robot.unsubscribe(queue)  # the tab went away; the robot goes on
 
@@ -270,6 +239,12 @@ def create_app(
         assert isinstance(exc, HTTPException)
         kind = {404: "NotFound", 405: "MethodNotAllowed"}.get(exc.status_code, "HTTPError")
         return error_response(exc.status_code, kind, str(exc.detail))
+
+    async def internal_error(request: Request, exc: Exception) -> Response:
+        log.error("request %s %s failed", request.method, request.url.path, exc_info=exc)
+        return error_response(
+            500, "Internal", f"Something went wrong inside ({type(exc).__name__})."
+        )
 
     @contextlib.asynccontextmanager
     async def lifespan(app: Starlette) -> AsyncIterator[None]:
@@ -297,16 +272,28 @@ def create_app(
         Mount("/static", StaticFiles(directory=STATIC), name="static"),
     ]
     middleware = [Middleware(SecurityHeaders)]
-    if allowed_hosts:
-        middleware.insert(0, Middleware(TrustedHostMiddleware, allowed_hosts=allowed_hosts))
+    if allowed_hosts or token:
+        middleware.insert(0, Middleware(Guard, allowed_hosts=allowed_hosts, token=token))
     app = Starlette(
         routes=routes,
         middleware=middleware,
         lifespan=lifespan,
-        exception_handlers={ApiError: api_error, HTTPException: http_error},
+        exception_handlers={
+            ApiError: api_error,
+            HTTPException: http_error,
+            Exception: internal_error,
+        },
     )
     app.state.robot = robot
     return app
+
+
+def _tick_of(data: str) -> str:
+    """The ``id`` of an event: the tick at the start of the snapshot's JSON."""
+    head = data[:40]
+    start = head.find('"tick":') + 7
+    end = head.find(",", start)
+    return head[start:end] if start >= 7 and end > start else ""
 
 
 def int_param(request: Request, name: str, default: int) -> int:
@@ -314,22 +301,33 @@ def int_param(request: Request, name: str, default: int) -> int:
     if raw is None or raw == "":
         return default
     try:
-        return int(raw)
+        value = int(raw)
     except ValueError:
         raise ApiError(400, "BadRequest", f"?{name}= must be an integer, not {raw!r}.") from None
+    if abs(value) > 10**12:
+        raise ApiError(400, "BadRequest", f"?{name}= is out of range.")
+    return value
 
 
 def allowed_hosts_for(host: str) -> list[str] | None:
     """Host-header check when serving on loopback (a DNS-rebinding guard); none otherwise."""
-    return LOOPBACK_HOSTS if host in ("127.0.0.1", "localhost", "::1") else None
+    return Exposure(host).allowed_hosts()
 
 
 def serve(
-    session: Any, host: str = "127.0.0.1", port: int = 8000, rate_hz: float = 20.0
+    session: Any,
+    host: str = "127.0.0.1",
+    port: int = 8000,
+    rate_hz: float = 20.0,
+    exposure: Exposure | None = None,
 ) -> None:  # pragma: no cover - exercised by the CLI by hand
     """Run the viewer until interrupted (``lingua serve``)."""
     import uvicorn
 
+    from lingua_bt.interfaces.web.serving import config, raise_fd_limit
+
+    exposure = exposure or Exposure.for_host(host)
+    raise_fd_limit()
     robot = ServedRobot(session, rate_hz=rate_hz)
-    app = create_app(robot, allowed_hosts=allowed_hosts_for(host))
-    uvicorn.run(app, host=host, port=port, log_level="warning")
+    app = create_app(robot, allowed_hosts=exposure.allowed_hosts(), token=exposure.token)
+    uvicorn.Server(config(app, exposure, port)).run()

@@ -1,176 +1,364 @@
 """The served robot: one ``Session`` ticked at a steady wall-clock rate, watched by any number of
 subscribers.
 
-Concurrency model: everything that touches the session runs on the event loop's one thread. The
-tick loop is an asyncio task whose ticks are synchronous (a tick never awaits), and request
-handlers that post utterances or directives are coroutines on the same loop, so they always run
-*between* ticks: the tree is never changed while it is being ticked, with no locks. ``hear`` only
-queues; the next ``tick`` handles the inbox, exactly as in the CLI.
+Concurrency model. The session lives on its own thread, the *tick thread*: only that thread ever
+touches it, so the tree is never changed while it is being ticked, and the robot's tick rate does
+not depend on how many pages poll or stream (the web server's event loop runs on another thread).
+Requests talk to the robot through a bounded command queue that the tick thread drains between
+ticks, within a wall-time budget per tick (the rest waits for the next tick): an utterance is
+queued and handled by the session's next tick, a directive runs between ticks and its answer comes
+back through a future. Readers never touch the session: they read the latest ``Picture`` (immutable,
+already encoded) and the append-only transcript log.
 
-After each tick a snapshot is built; when what a person would see changed, it is kept in the
-bounded timeline and handed to every subscriber's queue. A subscriber is a bounded queue that drops
-its oldest snapshot when full, so a slow or vanished browser tab can never hold the robot up, and a
-tab going away only removes its queue: the robot keeps running.
+After each tick a picture is made; when what a person would see changed, it is kept in the
+timeline (bounded in count and in bytes) and its JSON, encoded once, is handed to every
+subscriber's queue. A subscriber is a bounded queue that drops its oldest event when full, so a
+slow or vanished browser tab can never hold the robot up.
+
+Faults: a tick that raises (which the session's own isolation should already prevent) is logged and
+counted and the loop goes on; ``health`` reports the last tick's age, the achieved rate over the
+last seconds and the recent faults, so ``/api/health`` tells the truth.
 """
 
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import contextlib
+import logging
+import queue
+import threading
 import time
 from collections import deque
+from dataclasses import dataclass, field
 from typing import Any
 
-from lingua_bt.dialogue.session import Line, Session
-from lingua_bt.interfaces.web.snapshot import Json, change_key, snapshot
+from lingua_bt.dialogue.faults import Fault, Faults
+from lingua_bt.dialogue.session import Session
+from lingua_bt.interfaces.web.snapshot import MethodsView, Picture, encode, picture
+
+log = logging.getLogger(__name__)
 
 DEFAULT_RATE_HZ = 20.0
 TIMELINE_LENGTH = 500
+TIMELINE_BYTES = 16 * 1024 * 1024
 SUBSCRIBER_QUEUE = 16
+MAX_PENDING = 64  # queued posts; more and the robot answers "busy"
+BUDGET_SHARE = 0.5  # of a tick period, for handing queued commands to the session
+RATE_WINDOW_S = 5.0
 
 
 class Timeline:
-    """The last ``maxlen`` distinct snapshots, by tick (a snapshot is kept only when it differs from
-    the one before, so an idle robot does not push history out)."""
+    """The last distinct pictures, by tick: at most ``maxlen`` of them and ``max_bytes`` of
+    JSON (a picture is kept only when it differs from the one before, so an idle robot does not
+    push history out). Read from request threads, written by the tick thread: hence the lock."""
 
-    def __init__(self, maxlen: int = TIMELINE_LENGTH) -> None:
-        self.capacity = maxlen
-        self._snaps: deque[Json] = deque(maxlen=maxlen)
-        self._last_key = ""
+    def __init__(self, maxlen: int = TIMELINE_LENGTH, max_bytes: int = TIMELINE_BYTES) -> None:
+        self.capacity, self.max_bytes = maxlen, max_bytes
+        self._pictures: deque[Picture] = deque()
+        self._sizes: deque[int] = deque()
+        self.bytes = 0
+        self._lock = threading.Lock()
 
-    def record(self, snap: Json) -> bool:
-        key = change_key(snap)
-        if key == self._last_key:
-            return False
-        self._last_key = key
-        self._snaps.append(snap)
-        return True
+    def record(self, pic: Picture) -> bool:
+        with self._lock:
+            if self._pictures and pic.same_view(self._pictures[-1]):
+                return False
+            # a part that did not change is the very same string as before: count it once
+            before = self._pictures[-1].parts if self._pictures else {}
+            size = sum(len(v) for k, v in pic.parts.items() if before.get(k) is not v)
+            self._pictures.append(pic)
+            self._sizes.append(size)
+            self.bytes += size
+            while len(self._pictures) > self.capacity or (
+                self.bytes > self.max_bytes and len(self._pictures) > 1
+            ):
+                self._pictures.popleft()
+                self.bytes -= self._sizes.popleft()
+            return True
 
-    def index(self, since: int = -1) -> list[Json]:
-        """``{tick, time_s, busy, nodes}`` of each kept snapshot after tick ``since``."""
+    def index(self, since: int = -1) -> list[dict[str, Any]]:
+        """``{tick, time_s, busy, nodes}`` of each kept picture after tick ``since``."""
+        with self._lock:
+            kept = list(self._pictures)
         return [
-            {"tick": s["tick"], "time_s": s["time_s"], "busy": s["busy"], "nodes": s["nodes"]}
-            for s in self._snaps
-            if s["tick"] > since
+            {"tick": p.tick, "time_s": p.time_s, "busy": p.busy, "nodes": p.nodes}
+            for p in kept
+            if p.tick > since
         ]
 
-    def at(self, tick: int) -> Json | None:
-        """The snapshot showing the world as it was at ``tick``: the last kept one not after it."""
+    def at(self, tick: int) -> Picture | None:
+        """The picture showing the world as it was at ``tick``: the last kept one not after it."""
+        with self._lock:
+            kept = list(self._pictures)
         best = None
-        for snap in self._snaps:
-            if snap["tick"] > tick:
+        for pic in kept:
+            if pic.tick > tick:
                 break
-            best = snap
+            best = pic
         return best
 
     def bounds(self) -> tuple[int, int] | None:
-        return (self._snaps[0]["tick"], self._snaps[-1]["tick"]) if self._snaps else None
+        with self._lock:
+            if not self._pictures:
+                return None
+            return self._pictures[0].tick, self._pictures[-1].tick
 
     def __len__(self) -> int:
-        return len(self._snaps)
+        return len(self._pictures)
+
+
+class Busy(Exception):
+    """The robot cannot take this command now (queue full, or no answer in time)."""
+
+
+@dataclass
+class Command:
+    kind: str  # "say" | "directive"
+    text: str
+    future: concurrent.futures.Future[Any] = field(default_factory=concurrent.futures.Future)
+
+
+@dataclass(eq=False)  # by identity: each open event stream is its own subscriber
+class Subscriber:
+    queue: asyncio.Queue[str]
+    loop: asyncio.AbstractEventLoop | None
 
 
 class ServedRobot:
-    """A session, its tick loop, its timeline and its subscribers."""
+    """A session, its tick thread, its timeline and its subscribers."""
 
     def __init__(
         self,
         session: Session,
         rate_hz: float = DEFAULT_RATE_HZ,
         timeline_length: int = TIMELINE_LENGTH,
+        timeline_bytes: int = TIMELINE_BYTES,
     ) -> None:
-        if rate_hz <= 0:
+        if not rate_hz > 0:
             raise ValueError("rate_hz must be positive")
         self.session = session
         self.period = 1.0 / rate_hz
-        self.timeline = Timeline(timeline_length)
-        self.subscribers: set[asyncio.Queue[Json]] = set()
-        self.latest: Json = snapshot(session)
+        self.timeline = Timeline(timeline_length, timeline_bytes)
+        self.subscribers: set[Subscriber] = set()
+        self._subscribers_lock = threading.Lock()  # changed on the server's loop, read here
+        self.commands: queue.Queue[Command] = queue.Queue(maxsize=MAX_PENDING)
+        self.lines: list[str] = []  # the transcript, each line encoded once, append-only
+        self.faults = Faults()
+        self._methods = MethodsView()
+        self._shown = 0  # transcript length of the last published picture
+        self.latest: Picture = self._picture()
         self.timeline.record(self.latest)
-        self._task: asyncio.Task[None] | None = None
-        self.stats = {"ticks": 0, "started": 0.0, "tick_seconds": 0.0, "published": 0}
+        self._thread: threading.Thread | None = None
+        self._stop = threading.Event()
+        self._recent: deque[tuple[float, float]] = deque()  # (finished at, seconds) per tick
+        self.stats: dict[str, float] = {
+            "ticks": 0,
+            "started": 0.0,
+            "tick_seconds": 0.0,
+            "published": 0,
+            "overruns": 0,
+            "last_tick_at": 0.0,
+        }
 
     # --- the loop -----------------------------------------------------------------------------
+    @property
+    def running(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
     def start(self) -> None:
-        if self._task is None:
+        if self._thread is None:
             self.stats["started"] = time.perf_counter()
-            self._task = asyncio.get_running_loop().create_task(self._run(), name="lingua-ticks")
+            self._stop.clear()
+            self._thread = threading.Thread(target=self._run, name="lingua-ticks", daemon=True)
+            self._thread.start()
 
     async def stop(self) -> None:
-        task, self._task = self._task, None
-        if task is not None:
-            task.cancel()
-            with contextlib.suppress(asyncio.CancelledError):
-                await task
+        thread, self._thread = self._thread, None
+        if thread is not None:
+            self._stop.set()
+            await asyncio.get_running_loop().run_in_executor(None, thread.join, 5.0)
 
-    async def _run(self) -> None:
+    def _run(self) -> None:
         # Deadline scheduling: sleep to the next slot, not a fixed amount, so the rate holds even
         # when ticks take time; after a long stall, skip the missed slots instead of bursting.
         next_at = time.perf_counter()
-        while True:
-            self.step()
+        while not self._stop.is_set():
+            try:
+                self.step()
+            except Exception as err:  # the loop never dies; the fault is logged and reported
+                log.error("tick %d failed", self.session.ticks, exc_info=err)
+                self.faults.add(Fault(self.session.ticks, "serving a tick", f"{err!r}"[:200]))
             next_at += self.period
             now = time.perf_counter()
             if next_at < now - self.period:
                 next_at = now
-            await asyncio.sleep(max(0.0, next_at - now))
+            self._stop.wait(max(0.0, next_at - now))
 
-    def step(self) -> Json:
-        """One tick of the session, then publish. Also used directly by tests (no loop needed)."""
+    def step(self) -> Picture:
+        """Hand queued commands over, tick the session once, then publish. Also called directly
+        by tests (with no thread running), which keeps them deterministic."""
         began = time.perf_counter()
+        self._drain(began + BUDGET_SHARE * self.period)
         self.session.tick()
-        snap = snapshot(self.session)
-        self.stats["tick_seconds"] += time.perf_counter() - began
+        pic = self._picture()
+        spent = time.perf_counter() - began
+        self.latest = pic
+        self._note_tick(spent)
+        self._log_transcript()
+        if self.timeline.record(pic):
+            self._shown = pic.transcript_total
+            self.publish(pic)
+        return pic
+
+    def _picture(self) -> Picture:
+        return picture(self.session, self._methods, self._shown, self.commands.qsize())
+
+    def _drain(self, deadline: float) -> None:
+        """Run queued commands until the budget is spent (at least one per tick)."""
+        first = True
+        while first or time.perf_counter() < deadline:
+            first = False
+            try:
+                command = self.commands.get_nowait()
+            except queue.Empty:
+                return
+            if not command.future.set_running_or_notify_cancel():
+                continue  # its request gave up waiting
+            try:
+                command.future.set_result(self._execute(command))
+            except Exception as err:  # a refused directive, or a fault: back to the request
+                command.future.set_exception(err)
+
+    def _execute(self, command: Command) -> Any:
+        if command.kind == "say":
+            self.session.hear(command.text)
+            return self.session.ticks + 1
+        return self.session.directive(command.text)
+
+    def _note_tick(self, spent: float) -> None:
+        now = time.perf_counter()
         self.stats["ticks"] += 1
-        self.latest = snap
-        if self.timeline.record(snap):
-            self.publish(snap)
-        return snap
+        self.stats["tick_seconds"] += spent
+        self.stats["last_tick_at"] = now
+        if spent > self.period:
+            self.stats["overruns"] += 1
+        self._recent.append((now, spent))
+        while self._recent and self._recent[0][0] < now - RATE_WINDOW_S:
+            self._recent.popleft()
+
+    def _log_transcript(self) -> None:
+        transcript = self.session.transcript
+        for line in transcript[len(self.lines) :]:
+            self.lines.append(encode(line.to_dict()))
 
     # --- talking to it ------------------------------------------------------------------------
+    def submit(self, kind: str, text: str) -> concurrent.futures.Future[Any]:
+        """Queue a command for the tick thread; ``Busy`` when too many are waiting."""
+        command = Command(kind, text)
+        try:
+            self.commands.put_nowait(command)
+        except queue.Full:
+            raise Busy(
+                f"The robot has {MAX_PENDING} messages waiting; try again shortly."
+            ) from None
+        return command.future
+
     def say(self, text: str) -> int:
         """Queue an utterance for the next tick; returns the tick that will handle it."""
-        self.session.hear(text)
+        self.submit("say", text)
         return self.session.ticks + 1
 
-    def directive(self, text: str) -> str | None:
-        """Run an ``@directive`` now (between ticks) and note it in the transcript, as scripts do.
+    async def directive(self, text: str, timeout: float = 1.0) -> str | None:
+        """Run an ``@directive`` between ticks and note it in the transcript, as scripts do
+        (at once when no tick thread runs, as in tests that step the robot by hand). Raises
+        ``UsageError`` for a bad one, ``Busy`` when the tick thread does not answer in time."""
+        if not self.running:
+            return self.session.directive(text)
+        future = self.submit("directive", text)
+        try:
+            return await asyncio.wait_for(asyncio.wrap_future(future), timeout)  # type: ignore[no-any-return]
+        except TimeoutError:
+            future.cancel()  # not run later behind the person's back
+            raise Busy("The robot did not answer in time; try again.") from None
 
-        Raises ``UsageError`` for a bad one (the caller turns it into a JSON error).
-        """
-        note = self.session.domain.directive(text)
-        if note:
-            self.session.transcript.append(Line("#", note))
-        return note
+    @property
+    def pending(self) -> int:
+        return self.commands.qsize()
 
     # --- watching it --------------------------------------------------------------------------
-    def subscribe(self) -> asyncio.Queue[Json]:
-        queue: asyncio.Queue[Json] = asyncio.Queue(maxsize=SUBSCRIBER_QUEUE)
-        queue.put_nowait(self.latest)
-        self.subscribers.add(queue)
-        return queue
+    def subscribe(self) -> asyncio.Queue[str]:
+        """An event queue, holding the current picture's JSON at once."""
+        events: asyncio.Queue[str] = asyncio.Queue(maxsize=SUBSCRIBER_QUEUE)
+        events.put_nowait(self.latest.json())
+        try:
+            loop: asyncio.AbstractEventLoop | None = asyncio.get_running_loop()
+        except RuntimeError:
+            loop = None
+        with self._subscribers_lock:
+            self.subscribers.add(Subscriber(events, loop))
+        return events
 
-    def unsubscribe(self, queue: asyncio.Queue[Json]) -> None:
-        self.subscribers.discard(queue)
+    def unsubscribe(self, events: asyncio.Queue[str]) -> None:
+        with self._subscribers_lock:
+            self.subscribers = {s for s in self.subscribers if s.queue is not events}
 
-    def publish(self, snap: Json) -> None:
+    def publish(self, pic: Picture) -> None:
+        """Hand one picture, encoded once, to every subscriber (on its own event loop)."""
         self.stats["published"] += 1
-        for queue in list(self.subscribers):
-            if queue.full():  # a slow reader loses its oldest frame, never the newest
-                with contextlib.suppress(asyncio.QueueEmpty):
-                    queue.get_nowait()
-            queue.put_nowait(snap)
+        with self._subscribers_lock:
+            subscribers = list(self.subscribers)
+        if not subscribers:
+            return
+        data = pic.json()
+        for sub in subscribers:
+            if sub.loop is None:
+                _offer(sub.queue, data)
+            else:
+                with contextlib.suppress(RuntimeError):  # its loop has closed
+                    sub.loop.call_soon_threadsafe(_offer, sub.queue, data)
 
-    def rate(self) -> dict[str, Any]:
-        """Achieved tick rate and mean tick cost since start (for ``/api/health``)."""
-        elapsed = time.perf_counter() - self.stats["started"] if self.stats["started"] else 0.0
-        ticks = self.stats["ticks"]
+    # --- reporting ----------------------------------------------------------------------------
+    def health(self) -> dict[str, Any]:
+        """The truth about the loop: is it ticking, how fast lately, what went wrong."""
+        now = time.perf_counter()
+        recent = list(self._recent)
+        window = now - recent[0][0] if len(recent) > 1 else 0.0
+        achieved = (len(recent) - 1) / window if window > 0 else 0.0
+        ticks = int(self.stats["ticks"])
+        last = self.stats["last_tick_at"]
+        age = now - last if last else None
+        stalled = self._thread is not None and (
+            not self._thread.is_alive() or age is None or age > max(2.0, 20 * self.period)
+        )
+        faults = [f.to_dict() for f in (*self.session.faults.recent, *self.faults.recent)]
+        faults.sort(key=lambda f: f["tick"])
         return {
+            "ok": not stalled,
+            "loop": "stalled" if stalled else ("running" if self.running else "manual"),
             "target_hz": round(1.0 / self.period, 3),
-            "achieved_hz": round(ticks / elapsed, 3) if elapsed > 0 else 0.0,
-            "mean_tick_ms": round(1000 * self.stats["tick_seconds"] / ticks, 3) if ticks else 0.0,
+            "achieved_hz": round(achieved, 3),
+            "mean_tick_ms": round(1000 * sum(s for _, s in recent) / len(recent), 3)
+            if recent
+            else 0.0,
+            "max_tick_ms": round(1000 * max((s for _, s in recent), default=0.0), 3),
             "ticks": ticks,
-            "published": self.stats["published"],
+            "last_tick_age_s": round(age, 3) if age is not None else None,
+            "overruns": int(self.stats["overruns"]),
+            "published": int(self.stats["published"]),
             "subscribers": len(self.subscribers),
+            "pending": self.pending + len(self.session.inbox),
             "timeline": len(self.timeline),
+            "timeline_bytes": self.timeline.bytes,
+            "faults": len(self.session.faults) + len(self.faults),
+            "recent_faults": faults[-10:],
+            "unsaved_lessons": len(self.session.unsaved),
         }
+
+
+def _offer(events: asyncio.Queue[str], data: str) -> None:
+    """Put an event, dropping the oldest when the reader is slow (never the newest)."""
+    if events.full():
+        with contextlib.suppress(asyncio.QueueEmpty):
+            events.get_nowait()
+    events.put_nowait(data)

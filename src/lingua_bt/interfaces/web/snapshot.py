@@ -1,16 +1,23 @@
 """Snapshots: the plain-data picture of one served robot at one tick (the JSON of every view).
 
-A snapshot is built from the ``Session`` facade only (tree from ``session.root``, transcript, world
-from ``session.domain.state()``, methods from ``session.methods``) and is pure data: the page draws
-it, the API returns it, the timeline keeps copies of it. Nothing here changes the session.
+A snapshot is built from the ``Session`` facade only (tree from ``session.root``, world from
+``session.domain.state()``, methods from ``session.methods``) and nothing here changes the session.
+
+Its cost per tick does not grow with the session: the transcript is not in it (only its length and
+the lines added since the previous picture: the full log is served by ``/api/transcript``), the
+method library is encoded again only when the registry changes, and each part is encoded to JSON
+once, here. A ``Picture`` holds those encoded parts; every view, event and timeline entry is cut
+from them, so JSON is encoded once per change, never once per reader.
 
 The shape is documented in ``docs/web-api.md``; keep the two in step.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
 from typing import Any
 
 import py_trees
@@ -35,6 +42,31 @@ STATUS = {
     Status.FAILURE: "FAILURE",
     Status.INVALID: "INVALID",
 }
+MAX_DELTA_LINES = 200  # transcript lines carried by one picture; more: the page asks for them
+
+
+def encode(value: Any) -> str:
+    """Compact JSON that any browser can parse: a non-finite number (which ``json`` would write
+    as the invalid ``NaN``) becomes ``null``."""
+    try:
+        return json.dumps(value, separators=(",", ":"), ensure_ascii=False, allow_nan=False)
+    except ValueError:
+        return json.dumps(_finite(value), separators=(",", ":"), ensure_ascii=False)
+
+
+def _finite(value: Any) -> Any:
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(v) for v in value]
+    return value
+
+
+def obj(pairs: Iterable[tuple[str, str]]) -> str:
+    """A JSON object from already encoded members."""
+    return "{" + ",".join(f"{json.dumps(k)}:{v}" for k, v in pairs) + "}"
 
 
 # --- the tree -----------------------------------------------------------------------------------
@@ -124,22 +156,14 @@ def world_json(domain: Domain) -> Json:
 
 
 # --- the methods ---------------------------------------------------------------------------------
-_BODY_CACHE: dict[int, tuple[Method, str]] = {}
-
-
 def body_notation(method: Method) -> str:
-    """The compact notation of a composite method's body (cached per method object)."""
+    """The compact notation of a composite method's body."""
     if method.body is None:
         return ""
-    hit = _BODY_CACHE.get(id(method))
-    if hit is not None and hit[0] is method:
-        return hit[1]
     try:
-        text = notation(compile_frame(method.body))
+        return notation(compile_frame(method.body))
     except LinguaError as err:  # a body the compiler rejects is shown, not hidden
-        text = f"(cannot compile: {err.message})"
-    _BODY_CACHE[id(method)] = (method, text)
-    return text
+        return f"(cannot compile: {err.message})"
 
 
 def method_json(method: Method) -> Json:
@@ -164,32 +188,98 @@ def methods_json(registry: MethodRegistry) -> list[Json]:
     return [method_json(m) for m in methods]
 
 
-# --- the whole snapshot -----------------------------------------------------------------------
-def snapshot(session: Session) -> Json:
-    """Everything the page shows, at the session's current tick."""
+class MethodsView:
+    """The encoded method library, rebuilt only when the registry holds other method objects
+    (methods are frozen: a lesson or a forget replaces objects, it never edits one)."""
+
+    def __init__(self) -> None:
+        self._key: tuple[int, ...] = ()
+        self._methods: list[Method] = []  # keeps the keyed objects alive, so ids stay unique
+        self.encoded = "[]"
+
+    def of(self, registry: MethodRegistry) -> str:
+        methods = list(registry)
+        key = tuple(id(m) for m in methods)
+        if key != self._key:
+            self._key, self._methods = key, methods
+            self.encoded = encode(methods_json(registry))
+        return self.encoded
+
+
+# --- the whole picture -----------------------------------------------------------------------
+@dataclass(frozen=True)
+class Picture:
+    """One tick, encoded: ``parts`` are the JSON of each snapshot member except the clock."""
+
+    tick: int
+    time_s: float
+    busy: bool
+    nodes: int
+    transcript_total: int
+    parts: dict[str, str]  # name -> JSON text ("world" without its time_s)
+
+    def same_view(self, other: Picture | None) -> bool:
+        """Would a person see the same thing (everything but the tick counter and the clock; the
+        transcript by its length, as its delta is relative to the picture before)?"""
+        if other is None or other.transcript_total != self.transcript_total:
+            return False
+        return all(v == other.parts[k] for k, v in self.parts.items() if k != "transcript")
+
+    def world(self) -> str:
+        rest = self.parts["world"][1:]
+        return f'{{"time_s":{encode(self.time_s)}' + ("," + rest if rest != "}" else "}")
+
+    def member(self, name: str) -> str:
+        if name == "tick":
+            return str(self.tick)
+        if name == "time_s":
+            return encode(self.time_s)
+        if name == "world":
+            return self.world()
+        return self.parts[name]
+
+    def view(self, *names: str, extra: Iterable[tuple[str, str]] = ()) -> str:
+        """A JSON object of some members (and extra encoded ones)."""
+        return obj([*((n, self.member(n)) for n in names), *extra])
+
+    def json(self, extra: Iterable[tuple[str, str]] = ()) -> str:
+        """The whole snapshot (what ``/api/state`` and the event stream carry)."""
+        return self.view("tick", "time_s", *self.parts, extra=extra)
+
+    def bytes(self) -> int:
+        return sum(len(v) for v in self.parts.values())
+
+
+def picture(
+    session: Session, methods: MethodsView, transcript_from: int, pending: int = 0
+) -> Picture:
+    """The session now. ``transcript_from``: the transcript length the previous picture showed
+    (its later lines, up to ``MAX_DELTA_LINES``, travel with this one)."""
     root = session.root
     tree = tree_json(root)
     world = world_json(session.domain)
-    return {
-        "tick": session.ticks,
-        "time_s": world["time_s"],
-        "domain": session.domain.name,
-        "busy": session.busy,
-        "pending": len(session.inbox),
-        "tree": tree,
-        "nodes": count_nodes(tree),
-        "notation": notation(root),
-        "running_path": running_path(root),
-        "transcript": [line.to_dict() for line in session.transcript],
-        "world": world,
-        "methods": methods_json(session.methods),
+    time_s = world.pop("time_s")
+    total = len(session.transcript)
+    start = max(transcript_from, total - MAX_DELTA_LINES)
+    delta = [line.to_dict() for line in session.transcript[start:total]]
+    busy = session.busy
+    nodes = count_nodes(tree)
+    parts = {
+        "domain": encode(session.domain.name),
+        "busy": encode(busy),
+        "pending": encode(len(session.inbox) + pending),
+        "tree": encode(tree),
+        "nodes": str(nodes),
+        "notation": encode(notation(root)),
+        "running_path": encode(running_path(root)),
+        "transcript": encode({"total": total, "from": start, "lines": delta}),
+        "world": encode(world),
+        "methods": methods.of(session.methods),
     }
+    return Picture(session.ticks, time_s, busy, nodes, total, parts)
 
 
-def change_key(snap: Json) -> str:
-    """A digest of what a person would see change: everything but the tick counter and the clock
-    (those move every tick even when the robot stands idle)."""
-    rest = {k: v for k, v in snap.items() if k not in ("tick", "time_s", "world")}
-    rest["world"] = {k: v for k, v in snap["world"].items() if k != "time_s"}
-    data = json.dumps(rest, sort_keys=True, separators=(",", ":"), default=str)
-    return hashlib.blake2b(data.encode(), digest_size=12).hexdigest()
+def snapshot(session: Session) -> Json:
+    """The snapshot of a session as plain data (the JSON of ``/api/state`` without the timeline;
+    its transcript delta is the whole transcript)."""
+    return json.loads(picture(session, MethodsView(), 0).json())  # type: ignore[no-any-return]

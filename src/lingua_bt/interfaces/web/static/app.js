@@ -2,6 +2,8 @@
 //
 // Every view is drawn from one snapshot (the JSON of /api/state). Live snapshots arrive by
 // server-sent events; the timeline slider fetches past ones from /api/timeline/{tick}.
+// A snapshot carries only the transcript lines added since the one before: the page keeps the
+// whole transcript itself and asks /api/transcript for any lines it missed.
 // User and robot text only ever reaches the DOM through textContent / SVG text nodes, never
 // as HTML source, so nothing typed can become markup.
 
@@ -18,6 +20,9 @@ const view = {
   expanded: new Set(), // node ids unfolded by the user (finished work folds by itself)
   seen: new Set(),     // node ids drawn before (new ones fade in)
   lastTranscript: -1,
+  lines: [],           // the transcript so far (append-only, as on the server)
+  fetching: false,     // a catch-up request to /api/transcript is under way
+  drawPending: false,  // a redraw is scheduled
 };
 
 function el(tag, attrs = {}, text) {
@@ -54,6 +59,32 @@ function drawTranscript(lines, force) {
   }));
   view.lastTranscript = lines.length;
   if (pinned || force) list.scrollTop = list.scrollHeight;
+}
+
+// The new lines a snapshot carries; a gap (a missed event, a fresh page) is filled from the API.
+function takeTranscript(t) {
+  const have = view.lines.length;
+  if (t.from <= have && t.from + t.lines.length > have) {
+    view.lines.push(...t.lines.slice(have - t.from));
+  }
+  if (view.lines.length < t.total) catchUp();
+}
+
+async function catchUp() {
+  if (view.fetching) return;
+  view.fetching = true;
+  try {
+    for (;;) {
+      const r = await fetch(`/api/transcript?since=${view.lines.length}`);
+      if (!r.ok) break;
+      const page = await r.json();
+      view.lines.push(...page.lines);
+      if (!page.lines.length || view.lines.length >= page.total) break;
+    }
+  } finally {
+    view.fetching = false;
+  }
+  if (view.shown) drawTranscript(view.lines.slice(0, view.shown.transcript.total), false);
 }
 
 function chatError(message) {
@@ -421,11 +452,18 @@ function goLive() {
 }
 
 $("scrub").addEventListener("input", async (event) => {
-  const tick = view.ticks[Number(event.target.value)];
-  if (tick === undefined) return;
+  const scrub = event.target;
+  const fraction = Number(scrub.value) / Math.max(1, Number(scrub.max));
+  const entering = view.live;
   view.live = false;
   document.body.classList.add("history");
   $("live").classList.remove("on");
+  // the live stream is paced, so this page saw only some of the kept ticks: use the server's
+  if (entering) await loadTimeline();
+  const position = Math.round(fraction * Math.max(0, view.ticks.length - 1));
+  scrub.value = position;
+  const tick = view.ticks[position];
+  if (tick === undefined) return;
   $("scrub-label").textContent = `tick ${tick} (past)`;
   const r = await fetch(`/api/timeline/${tick}`);
   if (!r.ok) { // dropped from the server's window meanwhile: re-read the index
@@ -442,17 +480,24 @@ $("live").addEventListener("click", goLive);
 function render(s, force = false) {
   view.shown = s;
   drawHeader(s);
-  drawTranscript(s.transcript, force);
+  drawTranscript(view.lines.slice(0, s.transcript.total), force);
   drawTree(s);
   drawWorld(s.world);
   drawMethods(s.methods);
 }
 
 function onSnapshot(s) {
+  takeTranscript(s.transcript);
   view.latest = s;
   noteTick(s.tick);
-  if (view.live) render(s);
-  drawScrub();
+  if (!view.drawPending) { // redraw at most once per turn of the event loop: the newest wins
+    view.drawPending = true;
+    setTimeout(() => {
+      view.drawPending = false;
+      if (view.live && view.latest) render(view.latest);
+      drawScrub();
+    }, 0);
+  }
 }
 
 function connect() {
