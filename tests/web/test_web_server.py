@@ -14,14 +14,16 @@ import uvicorn
 
 from lingua_bt.interfaces.web.app import RateLimiter, allowed_hosts_for, create_app
 from lingua_bt.interfaces.web.robot import ServedRobot
+from lingua_bt.interfaces.web.security import Exposure
+from lingua_bt.interfaces.web.serving import config
 
 
 class ServerThread:
-    """uvicorn in a thread on 127.0.0.1:0; ``url`` once it is up, stopped by ``stop``."""
+    """uvicorn in a thread on 127.0.0.1:0, configured as ``lingua serve`` is (the guarded
+    protocol included); ``url`` once it is up, stopped by ``stop``."""
 
-    def __init__(self, app) -> None:  # type: ignore[no-untyped-def]
-        config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", lifespan="on")
-        self.server = uvicorn.Server(config)
+    def __init__(self, app, exposure: Exposure | None = None) -> None:  # type: ignore[no-untyped-def]
+        self.server = uvicorn.Server(config(app, exposure or Exposure(), 0))
         self.thread = threading.Thread(target=lambda: asyncio.run(self.server.serve()), daemon=True)
 
     def start(self, timeout: float = 10.0) -> str:

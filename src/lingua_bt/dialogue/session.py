@@ -107,7 +107,12 @@ class Session:
         self.runtime.hooks["grounding"] = self._on_grounding
         self.runtime.hooks["unknown_task"] = self._on_unknown_task
         install_planning(self.runtime)  # unmet preconditions are repaired by planning
-        self.root = LinguaRoot(on_finish=self._finished)
+        self.root = LinguaRoot(
+            on_finish=self._finished,
+            on_crash=lambda job, err: self.faults.add(
+                Fault(self.ticks, f"job {job.name}", _brief(err))
+            ),
+        )
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()
         self.topic: f.Frame | None = None

@@ -123,11 +123,11 @@ def point(raw: str) -> tuple[float, float]:
     return x, y
 
 
-UNITS = {"ms": 0.001, "s": 1.0, "sec": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0}
+UNITS = {"ms": 0.001, "s": 1.0, "sec": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0}
 
 
 def parse_duration(text: str) -> float:
-    """``60s``, ``5min``, ``1h``, ``250ms`` or plain seconds; finite and not negative."""
+    """``60s``, ``5min``, ``1h``, ``2d``, ``250ms`` or plain seconds; finite, not negative."""
     number, unit = text, "s"
     for suffix in sorted(UNITS, key=len, reverse=True):
         if text.endswith(suffix):

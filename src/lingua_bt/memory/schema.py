@@ -3,10 +3,10 @@
 A method file is read in three steps, each refusing what it cannot vouch for with an error that
 names the file and the field (``methods[0].steps[1]``):
 
-1. **Bounded YAML.** ``BoundedLoader`` is PyYAML's safe loader with two limits, checked while the
-   document is composed: nesting depth (a 5,000-deep list would exhaust the stack later) and the
-   size of the document with every alias expanded (an 800-byte "billion laughs" file expands to
-   millions of nodes that every later step would walk).
+1. **Bounded YAML.** Before anything is built, the document's events are walked for two limits:
+   nesting depth (a 5,000-deep list would exhaust the stack later) and the size of the document
+   with every alias expanded (an 800-byte "billion laughs" file expands to millions of nodes that
+   every later step would walk). Then PyYAML's safe loader (libyaml's when present) reads it.
 2. **Structure** (pydantic, strict): ``format``, ``label`` and ``methods``, each method's fields
    and their types; unknown fields are refused by name, so a typo never passes silently.
 3. **Meaning**: every ``?x`` in a condition or step names a parameter of its method, conditions
@@ -51,47 +51,56 @@ def valid_label(label: str) -> bool:
 
 
 # --- 1. bounded YAML ------------------------------------------------------------------------
-class BoundedLoader(yaml.SafeLoader):
-    """``yaml.SafeLoader`` with limits on nesting depth and alias-expanded size."""
+# libyaml (PyYAML's C extension) when it is there: method files are re-read on every save.
+_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_DUMPER: Any = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+_OPEN = (yaml.SequenceStartEvent, yaml.MappingStartEvent)
+_CLOSE = (yaml.SequenceEndEvent, yaml.MappingEndEvent)
 
-    def __init__(self, stream: str) -> None:
-        super().__init__(stream)
-        self._depth = 0
-        self._sizes: dict[int, int] = {}
 
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        self._depth += 1
-        try:
-            if self._depth > MAX_DEPTH:
-                raise LimitExceeded(f"it is nested more than {MAX_DEPTH} levels deep")
-            node = super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
-        self._sizes[id(node)] = size = self._size(node)
-        if size > MAX_NODES:
+def check_limits(text: str) -> None:
+    """Walk the document's events (no objects are built) and refuse it if it nests deeper than
+    ``MAX_DEPTH`` or would expand, counting each alias as the whole node it stands for, to more
+    than ``MAX_NODES`` values. The parser works without recursion, so any depth is safe here."""
+    anchored: dict[str, int] = {}
+    stack: list[list[Any]] = [[None, 0]]  # [anchor, size so far] of each open collection
+
+    def add(size: int) -> None:
+        stack[-1][1] += size
+        if stack[-1][1] > MAX_NODES:
             raise LimitExceeded(
                 f"it expands to more than {MAX_NODES:,} values (aliases used as a bomb?)"
             )
-        return node
 
-    def _size(self, node: Any) -> int:
-        known = self._sizes.get(id(node))
-        if known is not None:  # an alias: the anchored node counted once per use
-            return known
-        if isinstance(node, yaml.SequenceNode):
-            return 1 + sum(self._sizes.get(id(c), 1) for c in node.value)
-        if isinstance(node, yaml.MappingNode):
-            pairs = node.value
-            return 1 + sum(self._sizes.get(id(k), 1) + self._sizes.get(id(v), 1) for k, v in pairs)
-        return 1
+    for event in yaml.parse(text, Loader=_LOADER):
+        if isinstance(event, _OPEN):
+            if len(stack) > MAX_DEPTH:
+                raise LimitExceeded(f"it is nested more than {MAX_DEPTH} levels deep")
+            stack.append([event.anchor, 1])
+        elif isinstance(event, _CLOSE):
+            anchor, size = stack.pop()
+            if anchor is not None:
+                anchored[anchor] = size
+            add(size)
+        elif isinstance(event, yaml.ScalarEvent):
+            if event.anchor is not None:
+                anchored[event.anchor] = 1
+            add(1)
+        elif isinstance(event, yaml.AliasEvent):
+            add(anchored.get(event.anchor or "", 1))
 
 
 def load_yaml(text: str) -> Any:
-    loader = BoundedLoader(text)
-    try:
-        return loader.get_single_data()
-    finally:
-        loader.dispose()
+    """The document, after ``check_limits``."""
+    check_limits(text)
+    return yaml.load(text, Loader=_LOADER)
+
+
+class Dumper(_DUMPER):  # type: ignore[misc, valid-type]
+    """Plain YAML: a value used twice is written twice, never as an anchor and alias."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
 
 
 # --- 2. structure ---------------------------------------------------------------------------
@@ -158,10 +167,22 @@ def structure(doc: Any) -> MethodFile:
         first = err.errors()[0]
         more = err.error_count() - 1
         where = _path(first["loc"])
-        got = f" (got {first['input']!r})" if not isinstance(first["input"], dict | list) else ""
+        got = _got(first["input"])
         tail = f"; and {more} more problem(s)" if more else ""
         message = first["msg"].removeprefix("Value error, ")
         raise FileProblem(where, f"{message}{got}{tail}") from None
+
+
+def _got(value: Any) -> str:
+    """What was found instead, briefly (with a hint for YAML's most common surprise)."""
+    if isinstance(value, dict):
+        if len(value) == 1 and next(iter(value.values())) is None:
+            key = next(iter(value))
+            return f' (YAML read ?{key} as a mapping key: write "?{key}" in quotes)'
+        return " (got a mapping)"
+    if isinstance(value, list):
+        return " (got a list)"
+    return f" (got {value!r})"
 
 
 def _path(loc: tuple[Any, ...]) -> str:

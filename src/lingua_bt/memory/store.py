@@ -25,7 +25,6 @@ import os
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import yaml
 from filelock import Timeout
@@ -35,6 +34,7 @@ from lingua_bt.memory.files import DirectoryLock, History, atomic_write, clean_s
 from lingua_bt.memory.method import FORMAT, Method
 from lingua_bt.memory.recursion import Cycle, find_cycles
 from lingua_bt.memory.schema import (
+    Dumper,
     FileProblem,
     LimitExceeded,
     check_meaning,
@@ -72,17 +72,10 @@ class LoadReport:
     errors: list[MethodFileError] = field(default_factory=list)
 
 
-class _Dumper(yaml.SafeDumper):
-    """Plain YAML: a value used twice is written twice, never as an anchor and alias."""
-
-    def ignore_aliases(self, data: Any) -> bool:
-        return True
-
-
 def dump(label: str, methods: list[Method]) -> str:
     """The text of a method file."""
     doc = {"format": FORMAT, "label": label, "methods": [m.to_dict() for m in methods]}
-    return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100)
+    return yaml.dump(doc, Dumper=Dumper, sort_keys=False, allow_unicode=True, width=100)
 
 
 class MethodStore:
@@ -179,7 +172,7 @@ class MethodStore:
                 try:
                     current = read_file(path)
                 except MethodFileError:
-                    self.history.add(path)  # unreadable: kept as it was, then replaced
+                    current = []  # unreadable: kept in the history as it was, then replaced
             methods = change(current)
             if not methods:
                 if path.exists():
@@ -187,9 +180,9 @@ class MethodStore:
                     path.unlink()
                 return path
             text = dump(label, methods).encode("utf-8")
-            if path.exists() and path.read_bytes() == text:
-                return path
             if path.exists():
+                if path.read_bytes() == text:
+                    return path
                 self.history.add(path)  # re-taught: the earlier version stays in the history
             atomic_write(path, text)
             return path

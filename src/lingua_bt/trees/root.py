@@ -28,13 +28,20 @@ from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind
 
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
+CrashCallback = Callable[[py_trees.behaviour.Behaviour, Exception], None]
 log = logging.getLogger(__name__)
 
 
 class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
-    def __init__(self, name: str = "Lingua", on_finish: FinishCallback | None = None) -> None:
+    def __init__(
+        self,
+        name: str = "Lingua",
+        on_finish: FinishCallback | None = None,
+        on_crash: CrashCallback | None = None,
+    ) -> None:
         super().__init__(name=name)
         self.on_finish = on_finish
+        self.on_crash = on_crash  # told of a job that raised (after it is logged)
         self.busy = False  # did a job (not a waiting trigger) run on the last tick?
 
     def push(self, job: py_trees.behaviour.Behaviour, runtime: Runtime | None = None) -> None:
@@ -84,6 +91,8 @@ class LinguaRoot(UsesRuntime, py_trees.composites.Composite):
         """A job raised: log it with its traceback, stop it, and finish it as a FAILURE whose
         message the person is told."""
         log.error("job %s raised", job.name, exc_info=err)
+        if self.on_crash is not None:
+            self.on_crash(job, err)
         with contextlib.suppress(Exception):  # it may fail again while stopping: already failing
             job.stop(Status.INVALID)
         job.status = Status.FAILURE

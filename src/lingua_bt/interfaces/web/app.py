@@ -233,7 +233,10 @@ def create_app(
     # --- errors -----------------------------------------------------------------------------
     async def api_error(request: Request, exc: Exception) -> Response:
         assert isinstance(exc, ApiError)
-        return error_response(exc.status, exc.kind, exc.message)
+        response = error_response(exc.status, exc.kind, exc.message)
+        if exc.status in (408, 413):  # the body was not read to its end: the connection is done
+            response.headers["connection"] = "close"
+        return response
 
     async def http_error(request: Request, exc: Exception) -> Response:
         assert isinstance(exc, HTTPException)
