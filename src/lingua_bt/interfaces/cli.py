@@ -17,13 +17,16 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from rich.console import Console
 
 from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
 from lingua_bt.interfaces.transcript import print_line
+
+if TYPE_CHECKING:
+    from lingua_bt.language.parser import Parser
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
@@ -33,6 +36,29 @@ EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went aw
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # type: ignore[override]
         raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+def settings(cmd: argparse.ArgumentParser) -> None:
+    """``--set``: change a parser setting for this run (language/data/costs.yaml and
+    closed_class.yaml list them)."""
+    cmd.add_argument(
+        "--set",
+        metavar="NAME=VALUE",
+        action="append",
+        default=[],
+        help="change a parser setting for this run, e.g. costs.fragment_penalty=0 "
+        "(repeatable; the names are in lingua_bt/language/data/costs.yaml)",
+    )
+
+
+def language_parser(overrides: Sequence[str]) -> Parser | None:
+    """A parser with the ``--set`` overrides (None: the default parser)."""
+    if not overrides:
+        return None
+    from lingua_bt.language.config import load_config
+    from lingua_bt.language.parser import Parser
+
+    return Parser(config=load_config(overrides))
 
 
 def _int_in(low: int, high: int | None = None):  # type: ignore[no-untyped-def]
@@ -111,6 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="parse one utterance per line of FILE ('-' for stdin), print one JSON object per line",
     )
+    settings(parse)
 
     robot = ("domain", "methods", "show_tree", "max_ticks")
     shared(sub.add_parser("chat", help="talk to a simulated robot"), *robot)
@@ -169,6 +196,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
     )
     veil.add_argument(
+        "--gold",
+        metavar="DIR",
+        help="folder of the hand-annotated gold sets (default benchmarks/veil of the checkout)",
+    )
+    veil.add_argument(
         "--out",
         metavar="DIR",
         default="bench-results",
@@ -176,6 +208,19 @@ def build_parser() -> argparse.ArgumentParser:
     )
     veil.add_argument("--limit", type=_int_in(1), help="a random sample of N sentences")
     veil.add_argument("--seed", type=_int_in(0), default=0, help="seed of the sample (default 0)")
+    golden = veil.add_mutually_exclusive_group()
+    golden.add_argument(
+        "--golden-diff",
+        action="store_true",
+        help="only compare every sentence's tree and frame with the corpus golden "
+        "(exit 1 if anything changed)",
+    )
+    golden.add_argument(
+        "--golden-update",
+        action="store_true",
+        help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
+    settings(veil)
     from lingua_bt.interfaces import methods_cli
     from lingua_bt.interfaces.web import soak
 
@@ -244,14 +289,16 @@ def _tolerant_streams() -> None:
 def cmd_parse(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.pipeline import parse_json
 
+    parser = language_parser(args.set)
     if args.jsonl:
         source = sys.stdin if args.jsonl == "-" else _open(args.jsonl)
         for line in source:
-            print(json.dumps(parse_json(line.rstrip("\n")), ensure_ascii=False), flush=False)
+            out = parse_json(line.rstrip("\n"), parser=parser)
+            print(json.dumps(out, ensure_ascii=False), flush=False)
         return EXIT_OK
     if not args.text:
         raise UsageError('lingua parse: give an instruction, e.g. lingua parse "pick up the block"')
-    out = parse_json(" ".join(args.text))
+    out = parse_json(" ".join(args.text), parser=parser)
     if args.json:
         print(json.dumps(out, ensure_ascii=False))
     elif out["ok"]:
@@ -417,7 +464,27 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from lingua_bt.bench import veil
 
         data = Path(args.data) if args.data else None
-        return veil.run(console, data, Path(args.out), args.limit, args.seed)
+        gold = Path(args.gold) if args.gold else None
+        parser = language_parser(args.set)
+        if args.golden_diff or args.golden_update:
+            from lingua_bt.bench import veil_golden
+
+            if args.limit:
+                raise UsageError("--limit does not apply to the golden: it covers every sentence.")
+            if args.golden_update and args.set:
+                raise UsageError(
+                    "--set does not apply to --golden-update: the golden is written "
+                    "with the packaged settings."
+                )
+            gold = gold or veil.default_gold_dir()
+            veil.check_gold_dir(gold)
+            data = data or veil.default_data_dir()
+            if args.golden_update:
+                return veil_golden.update(console, data, gold)
+            return veil_golden.diff(console, data, gold, parser)
+        return veil.run(
+            console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
+        )
     if args.bench_command == "soak":
         from lingua_bt.interfaces.web import soak
 
