@@ -12,19 +12,25 @@ Design:
   matter to the grammar (, . ; : ! ?) are tokens of their own; every other symbol is dropped.
 - English clitics are split off: "don't" -> "do" "not", "it's" -> "it" "'s", "pot's" -> "pot" "'s";
   the tagger decides whether "'s" is "is" or a genitive.
-- The length bound is checked before anything expensive: more than ``MAX_WORDS`` words is an
+- The length bound is checked before anything expensive: more than ``MAX_WORDS`` words, or more
+  than ``MAX_MARKS`` punctuation marks (",,,," is no words but a long search), is an
   ``InputTooLong`` error, raised in time linear in a bounded prefix of the input.
+- A number must be one the robot can count with: digits beyond a float's range ("9" × 400) or a
+  fraction over zero ("1/0") are refused by name, never read as infinity.
 """
 
 from __future__ import annotations
 
+import math
 import re
 import unicodedata
 from dataclasses import dataclass
 
-from lingua_bt.errors import InputTooLong
+from lingua_bt.errors import InputTooLong, Unparseable
+from lingua_bt.language.syntax.context import is_number, number_value
 
 MAX_WORDS = 200
+MAX_MARKS = MAX_WORDS  # punctuation marks, counted apart from words
 _MAX_CHARS = MAX_WORDS * 40  # beyond this the input cannot be under the bound in any sane form
 
 _QUOTES = {
@@ -99,19 +105,33 @@ def normalise(text: str) -> tuple[str, list[int]]:
 
 def tokenize(text: str, max_words: int = MAX_WORDS) -> list[Token]:
     """Split ``text`` into tokens; raise ``InputTooLong`` beyond ``max_words`` words."""
-    if len(text) > _MAX_CHARS and len(text.split(None, max_words + 1)) > max_words:
+    too_many_words = len(text) > _MAX_CHARS and len(text.split(None, max_words + 1)) > max_words
+    if too_many_words or len(text) > 2 * _MAX_CHARS:  # nothing that long is under the bound
         raise InputTooLong(
             f"That is too long for me: please say it in at most {max_words} words.", (0, len(text))
         )
     norm, index = normalise(text)
     tokens: list[Token] = []
+    words = marks = 0  # counted as they come: the bound costs nothing per token
     for m in _WORD.finditer(norm):
         start, end = index[m.start()], index[m.end() - 1] + 1
         for piece, s, e in _split_word(m.group(), m.start()):
-            tokens.append(Token(piece, index[s], index[e - 1] + 1 if e > s else end))
-        if sum(1 for t in tokens if t.text[0].isalnum()) > max_words:
+            token = Token(piece, index[s], index[e - 1] + 1 if e > s else end)
+            if is_number(piece) and not math.isfinite(number_value(piece)):
+                shown = piece if len(piece) <= 12 else piece[:9] + "…"
+                raise Unparseable(
+                    f"I can't count with {shown}: it is too large or not a number.",
+                    (token.start, token.end),
+                )
+            tokens.append(token)
+            if piece[0].isalnum():
+                words += 1
+            else:
+                marks += 1
+        if words > max_words or marks > MAX_MARKS:
+            what = f"{max_words} words" if words > max_words else f"{MAX_MARKS} punctuation marks"
             raise InputTooLong(
-                f"That is too long for me: please say it in at most {max_words} words.",
+                f"That is too long for me: please say it in at most {what}.",
                 (start, len(text)),
             )
     return tokens
