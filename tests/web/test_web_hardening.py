@@ -212,3 +212,21 @@ def test_per_tick_work_does_not_grow_with_the_session(
     robot.say("move home")
     robot.step()
     assert calls == 1 and all(q.qsize() == 2 for q in queues)  # once, for all twenty
+
+
+def test_a_burst_of_posts_is_spread_over_ticks_in_order(
+    client: TestClient, robot: ServedRobot
+) -> None:
+    for text in ("move home", "what are you doing?"):
+        assert client.post("/api/say", json={"text": text}).status_code == 202
+    robot.submit("directive", "@spawn block color=red on=table")
+    assert client.post("/api/say", json={"text": "stop"}).status_code == 202
+    heard = []
+    for _ in range(3):
+        robot.step()  # one utterance per tick; the directive keeps its place in the queue
+        heard.append([line.text for line in robot.session.transcript if line.speaker in "H#"])
+    assert heard == [
+        ["move home"],
+        ["move home", "what are you doing?", "(a red block appears on the table)"],
+        ["move home", "what are you doing?", "(a red block appears on the table)", "stop"],
+    ]

@@ -26,7 +26,6 @@ import asyncio
 import concurrent.futures
 import contextlib
 import logging
-import queue
 import threading
 import time
 from collections import deque
@@ -142,7 +141,8 @@ class ServedRobot:
         self.timeline = Timeline(timeline_length, timeline_bytes)
         self.subscribers: set[Subscriber] = set()
         self._subscribers_lock = threading.Lock()  # changed on the server's loop, read here
-        self.commands: queue.Queue[Command] = queue.Queue(maxsize=MAX_PENDING)
+        self.commands: deque[Command] = deque()  # in arrival order, at most MAX_PENDING
+        self._commands_lock = threading.Lock()
         self.lines: list[str] = []  # the transcript, each line encoded once, append-only
         self.faults = Faults()
         self._methods = MethodsView()
@@ -212,19 +212,23 @@ class ServedRobot:
         return pic
 
     def _picture(self) -> Picture:
-        return picture(self.session, self._methods, self._shown, self.commands.qsize())
+        return picture(self.session, self._methods, self._shown, len(self.commands))
 
     def _drain(self, deadline: float) -> None:
-        """Run queued commands until the budget is spent (at least one per tick)."""
-        first = True
+        """Run queued commands, in order, until the budget is spent (at least one per tick).
+
+        At most one utterance per tick: its parsing happens in this tick's ``session.tick``, so
+        a burst of posts is spread over ticks instead of stretching one."""
+        first, heard = True, False
         while first or time.perf_counter() < deadline:
             first = False
-            try:
-                command = self.commands.get_nowait()
-            except queue.Empty:
-                return
+            with self._commands_lock:
+                if not self.commands or (heard and self.commands[0].kind == "say"):
+                    return
+                command = self.commands.popleft()
             if not command.future.set_running_or_notify_cancel():
                 continue  # its request gave up waiting
+            heard = heard or command.kind == "say"
             try:
                 command.future.set_result(self._execute(command))
             except Exception as err:  # a refused directive, or a fault: back to the request
@@ -256,12 +260,10 @@ class ServedRobot:
     def submit(self, kind: str, text: str) -> concurrent.futures.Future[Any]:
         """Queue a command for the tick thread; ``Busy`` when too many are waiting."""
         command = Command(kind, text)
-        try:
-            self.commands.put_nowait(command)
-        except queue.Full:
-            raise Busy(
-                f"The robot has {MAX_PENDING} messages waiting; try again shortly."
-            ) from None
+        with self._commands_lock:
+            if len(self.commands) >= MAX_PENDING:
+                raise Busy(f"The robot has {MAX_PENDING} messages waiting; try again shortly.")
+            self.commands.append(command)
         return command.future
 
     def say(self, text: str) -> int:
@@ -284,7 +286,7 @@ class ServedRobot:
 
     @property
     def pending(self) -> int:
-        return self.commands.qsize()
+        return len(self.commands)
 
     # --- watching it --------------------------------------------------------------------------
     def subscribe(self) -> asyncio.Queue[str]:
