@@ -198,20 +198,20 @@ def test_per_tick_work_does_not_grow_with_the_session(
     assert len(robot.session.transcript) > 300
     assert abs(late - early) < 50  # only the tick counter's digits
     assert robot.timeline.bytes <= robot.timeline.max_bytes
-    calls = 0
+    made = 0
     real = Picture.json
 
     def counting(self: Picture, extra=()):  # type: ignore[no-untyped-def]
-        nonlocal calls
-        calls += 1
+        nonlocal made
+        made += 1
         return real(self, extra)
 
     monkeypatch.setattr(Picture, "json", counting)
     queues = [robot.subscribe() for _ in range(20)]
-    calls = 0
+    made = 0
     robot.say("move home")
     robot.step()
-    assert calls == 1 and all(q.qsize() == 2 for q in queues)  # once, for all twenty
+    assert made == 1 and all(q.qsize() == 2 for q in queues)  # once, for all twenty
 
 
 def test_a_burst_of_posts_is_spread_over_ticks_in_order(

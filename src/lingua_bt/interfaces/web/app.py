@@ -131,7 +131,7 @@ def create_app(
 
     # --- views ------------------------------------------------------------------------------
     async def state(request: Request) -> Response:
-        return json_text(robot.latest.json(extra=[("timeline", obj(timeline_info()))]))
+        return json_text(robot.latest.with_members([("timeline", obj(timeline_info()))]))
 
     async def tree(request: Request) -> Response:
         return json_text(
@@ -173,7 +173,7 @@ def create_app(
                 "NotFound",
                 f"No snapshot kept for tick {tick} (the timeline holds only recent ticks).",
             )
-        return json_text(pic.json())
+        return json_text(pic.encoded)
 
     async def health(request: Request) -> Response:
         report = robot.health()

@@ -292,7 +292,7 @@ class ServedRobot:
     def subscribe(self) -> asyncio.Queue[str]:
         """An event queue, holding the current picture's JSON at once."""
         events: asyncio.Queue[str] = asyncio.Queue(maxsize=SUBSCRIBER_QUEUE)
-        events.put_nowait(self.latest.json())
+        events.put_nowait(self.latest.encoded)
         try:
             loop: asyncio.AbstractEventLoop | None = asyncio.get_running_loop()
         except RuntimeError:
@@ -312,7 +312,7 @@ class ServedRobot:
             subscribers = list(self.subscribers)
         if not subscribers:
             return
-        data = pic.json()
+        data = pic.encoded
         for sub in subscribers:
             if sub.loop is None:
                 _offer(sub.queue, data)

@@ -14,6 +14,7 @@ The shape is documented in ``docs/web-api.md``; keep the two in step.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from collections.abc import Iterable
@@ -245,6 +246,16 @@ class Picture:
     def json(self, extra: Iterable[tuple[str, str]] = ()) -> str:
         """The whole snapshot (what ``/api/state`` and the event stream carry)."""
         return self.view("tick", "time_s", *self.parts, extra=extra)
+
+    @functools.cached_property
+    def encoded(self) -> str:
+        """``json()``, made once per picture however many readers ask."""
+        return self.json()
+
+    def with_members(self, extra: Iterable[tuple[str, str]]) -> str:
+        """The whole snapshot with more members, cut from ``encoded`` (no re-assembly)."""
+        more = ",".join(f"{json.dumps(k)}:{v}" for k, v in extra)
+        return self.encoded[:-1] + ("," + more if more else "") + "}"
 
     def bytes(self) -> int:
         return sum(len(v) for v in self.parts.values())

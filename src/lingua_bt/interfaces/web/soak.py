@@ -168,6 +168,7 @@ class Phase:
     slow: int = 0  # answered or refused after more than a second
     max_latency_s: float = 0.0
     events: int = 0
+    dropped: int = 0  # connections that ended with no answer
     errors: list[str] = field(default_factory=list)
 
 
@@ -176,7 +177,16 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
 
     stop_at = time.monotonic() + plan["seconds"]
     out: dict[str, Any] = {"requests": 0, "refused": 0, "slow": 0, "max": 0.0, "events": 0}
+    out["dropped"] = 0
     out["errors"] = []
+
+    def failed(started: float, err: Exception, what: str) -> None:
+        """No answer at all (a dropped connection counts against the 1 s target)."""
+        spent = time.monotonic() - started
+        out["requests"] += 1
+        out["dropped"] += 1
+        out["max"] = max(out["max"], spent)
+        out["slow"] += spent > 1.0
 
     def note(started: float, status: int, body: bytes, what: str) -> None:
         spent = time.monotonic() - started
@@ -193,7 +203,8 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
             if status >= 500 and status != 503:
                 out["errors"].append(f"{what}: {status}")
 
-    limits = httpx.Limits(max_connections=None, max_keepalive_connections=None)
+    # idle connections are dropped well before the server's 5 s keep-alive ends them
+    limits = httpx.Limits(max_connections=None, max_keepalive_connections=None, keepalive_expiry=2)
     async with httpx.AsyncClient(base_url=url, timeout=10.0, limits=limits) as http:
 
         async def viewer() -> None:
@@ -207,11 +218,20 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
                 out["errors"].append(f"viewer: {type(err).__name__}")
 
         async def poller(index: int) -> None:
+            """Polls once a second, as a page without event streams would: the state, or the
+            transcript lines it has not seen yet."""
             await asyncio.sleep(random.random())
+            seen = 0
             while time.monotonic() < stop_at:
                 started = time.monotonic()
-                r = await http.get("/api/state" if index % 2 else "/api/transcript?since=0")
-                note(started, r.status_code, r.content, "poll")
+                path = "/api/state" if index % 2 else f"/api/transcript?since={seen}"
+                try:
+                    r = await http.get(path)
+                    note(started, r.status_code, r.content, "poll")
+                    if not index % 2 and r.status_code == 200:
+                        seen = r.json()["total"]
+                except httpx.HTTPError as err:
+                    failed(started, err, "poll")
                 await asyncio.sleep(1.0)
 
         async def chatter() -> None:
@@ -220,8 +240,11 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
                 started = time.monotonic()
                 text = random.choice(TURNS[1:6]) if random.random() < 0.5 else "move home"
                 path = "/api/directive" if text.startswith("@") else "/api/say"
-                r = await http.post(path, json={"text": text})
-                note(started, r.status_code, r.content, "chat")
+                try:
+                    r = await http.post(path, json={"text": text})
+                    note(started, r.status_code, r.content, "chat")
+                except httpx.HTTPError as err:
+                    failed(started, err, "chat")
                 await asyncio.sleep(2.0)
 
         async def driver() -> None:
@@ -229,8 +252,11 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
             n = 0
             while time.monotonic() < stop_at:
                 started = time.monotonic()
-                r = await http.post("/api/say", json={"text": moves[n % 2]})
-                note(started, r.status_code, r.content, "driver")
+                try:
+                    r = await http.post("/api/say", json={"text": moves[n % 2]})
+                    note(started, r.status_code, r.content, "driver")
+                except httpx.HTTPError as err:
+                    failed(started, err, "driver")
                 n += 1
                 await asyncio.sleep(4.0)
 
@@ -238,8 +264,12 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
             for method, path, body, headers in BAD_REQUESTS:
                 started = time.monotonic()
                 hdrs = {"content-type": "application/json", **headers}
-                r = await http.request(method, path, content=body or None, headers=hdrs)
-                note(started, r.status_code, r.content, f"{method} {path} {body[:30]!r}")
+                what = f"{method} {path} {body[:30]!r}"
+                try:
+                    r = await http.request(method, path, content=body or None, headers=hdrs)
+                    note(started, r.status_code, r.content, what)
+                except httpx.HTTPError as err:
+                    failed(started, err, what)
 
         tasks = [viewer() for _ in range(plan["viewers"])]
         tasks += [poller(i) for i in range(plan["pollers"])]
@@ -303,6 +333,7 @@ def load(robot: ServedRobot, phases: list[tuple[str, dict[str, Any]]]) -> list[P
             phase.slow = got.get("slow", 0)
             phase.max_latency_s = got.get("max", 0.0)
             phase.events = got.get("events", 0)
+            phase.dropped = got.get("dropped", 0)
             phase.errors = got.get("errors", [])
             out.append(phase)
     finally:
@@ -389,7 +420,8 @@ def growth_table(points: list[Checkpoint]) -> Table:
 
 def load_table(phases: list[Phase]) -> Table:
     table = Table(title="The served robot under load (clients in another process)")
-    for column in ("clients", "tick Hz", "requests", "refused", "> 1 s", "max s", "events"):
+    columns = ("clients", "tick Hz", "requests", "refused", "no answer", "> 1 s", "max s", "events")
+    for column in columns:
         table.add_column(column, justify="right")
     for ph in phases:
         table.add_row(
@@ -397,6 +429,7 @@ def load_table(phases: list[Phase]) -> Table:
             f"{ph.hz:.1f}",
             f"{ph.requests:,}",
             f"{ph.refused:,}",
+            str(ph.dropped),
             str(ph.slow),
             f"{ph.max_latency_s:.2f}",
             f"{ph.events:,}",
