@@ -37,10 +37,11 @@ from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
 from lingua_bt.dialogue.faults import Fault, Faults
+from lingua_bt.dialogue.keeping import Keeper
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import topic_of
 from lingua_bt.domains.base import Domain
-from lingua_bt.errors import LinguaError, MethodFileError, StoreError, UsageError
+from lingua_bt.errors import LinguaError, MethodFileError, StoreError
 from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.recursion import find_cycles
@@ -94,9 +95,7 @@ class Session:
             for method in report.methods:
                 self.methods.add(method)
             self.load_errors = report.errors
-        # lessons a full or read-only disk refused, by (label, parameter types): kept in memory,
-        # saved again after the next lesson or on "@save"
-        self.unsaved: dict[tuple[str, tuple[str, ...]], Method] = {}
+        self.keeper = Keeper(self.store, self.say)  # lessons a full or read-only disk refused
         self.runtime = Runtime(
             kb=self.domain.kb,
             methods=self.methods,
@@ -120,7 +119,9 @@ class Session:
         self.forgetting: tuple[str, list[Method]] | None = None  # (words, methods) to confirm
         self.ticks = 0
         self.domain.add_directive(
-            "save", self._save_directive, "@save [DIR]: save what I was taught (again, or to DIR)"
+            "save",
+            self.keeper.directive(lambda: self.methods),
+            "@save [DIR]: save what I was taught (again, or to DIR)",
         )
         for err in self.load_errors:
             self.say(err.message)
@@ -257,48 +258,13 @@ class Session:
                 self.say(messages.recursive_lesson(method.words or method.label, str(cycle)))
                 return False
         self.methods.add(method)
-        if self.store is not None:
-            self.unsaved[(method.label, tuple(types))] = method
-            self._save_unsaved(method.words or method.label)
+        self.keeper.keep(method)
         return True
 
-    def _save_unsaved(self, words: str | None = None) -> str | None:
-        """Write every lesson not on disk yet; None when all are saved, else why not (said)."""
-        assert self.store is not None
-        for key, method in list(self.unsaved.items()):
-            try:
-                self.store.add(method)
-            except StoreError as err:
-                log.warning("could not save %s: %s", method.label, err.message)
-                if words is not None:
-                    self.say(messages.not_saved(words, err.message))
-                else:
-                    self.say(messages.still_unsaved(len(self.unsaved), err.message))
-                return err.message
-            del self.unsaved[key]
-        return None
-
-    def _save_directive(self, args: list[str], options: dict[str, Any]) -> str | None:
-        """``@save``: retry the lessons the disk refused; ``@save DIR``: write every method the
-        robot was given or taught to DIR (as ``lingua methods export`` would)."""
-        if len(args) > 1:
-            raise UsageError("Usage: @save [DIR]")
-        if not args:
-            if self.store is None:
-                raise UsageError("@save: this session has no methods directory; try @save DIR.")
-            count = len(self.unsaved)
-            if self._save_unsaved() is not None:
-                return None
-            return messages.saved(count, str(self.store.directory))
-        target = MethodStore(args[0])
-        composite = [m for m in self.methods if m.primitive is None]
-        labels = sorted({m.label for m in composite})
-        try:
-            for label in labels:
-                target.save(label, [m for m in composite if m.label == label])
-        except StoreError as err:
-            raise UsageError(f"@save: {err.message}") from None
-        return messages.saved(len(labels), str(target.directory))
+    @property
+    def unsaved(self) -> dict[tuple[str, tuple[str, ...]], Method]:
+        """Lessons the disk refused so far (known in memory, saved again later)."""
+        return self.keeper.unsaved
 
     # --- hooks of the Subtree ----------------------------------------------------------------
     def _on_grounding(
@@ -407,8 +373,7 @@ class Session:
             return True
         if not isinstance(frame, f.Affirmative):
             return False  # the person moved on: the question lapses
-        for m in methods:
-            self.unsaved.pop((m.label, tuple(p.type for p in m.params)), None)
+        self.keeper.drop(methods)
         for label in sorted({m.label for m in methods}):
             remaining = [m for m in self.methods.remove(label) if m not in methods]
             for m in remaining:

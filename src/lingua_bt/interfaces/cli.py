@@ -17,12 +17,13 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 
 from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
+from lingua_bt.interfaces.options import CommandParser, fill_defaults, int_in, rate, shared
 from lingua_bt.interfaces.transcript import print_line
 
 if TYPE_CHECKING:
@@ -31,11 +32,6 @@ if TYPE_CHECKING:
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
 EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went away
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # type: ignore[override]
-        raise UsageError(f"{message} (see '{self.prog} --help')")
 
 
 def settings(cmd: argparse.ArgumentParser) -> None:
@@ -61,73 +57,10 @@ def language_parser(overrides: Sequence[str]) -> Parser | None:
     return Parser(config=load_config(overrides))
 
 
-def _int_in(low: int, high: int | None = None):  # type: ignore[no-untyped-def]
-    """An argparse type: an integer within [low, high]."""
-
-    def convert(raw: str) -> int:
-        try:
-            value = int(raw)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{raw!r} is not a whole number") from None
-        if value < low or (high is not None and value > high):
-            span = f"between {low} and {high}" if high is not None else f"at least {low}"
-            raise argparse.ArgumentTypeError(f"{value} is out of range (must be {span})")
-        return value
-
-    return convert
-
-
-def _rate(raw: str) -> float:
-    try:
-        value = float(raw)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{raw!r} is not a number") from None
-    if not 0 < value <= 1000:  # also refuses nan and inf
-        raise argparse.ArgumentTypeError(f"{raw} is out of range (0 < rate <= 1000 ticks/s)")
-    return value
-
-
-# Options shared by several commands: each is declared once, accepted after the command (and after
-# the action of ``methods``) wherever it applies, with the same meaning and range everywhere.
-# Defaults are filled in after parsing (``SUPPRESS`` keeps a later parser from overwriting a value).
-SHARED: dict[str, tuple[tuple[str, ...], dict[str, Any], Any]] = {
-    "domain": (("--domain",), {"help": "simulated robot (default tabletop)"}, "tabletop"),
-    "methods": (
-        ("--methods",),
-        {
-            "metavar": "DIR",
-            "help": "methods directory (default $LINGUA_METHODS or the user data directory)",
-        },
-        None,
-    ),
-    "show_tree": (
-        ("--show-tree",),
-        {"action": "store_true", "help": "print the tree after each turn"},
-        False,
-    ),
-    "max_ticks": (
-        ("--max-ticks",),
-        {
-            "type": _int_in(1, 10_000_000),
-            "metavar": "N",
-            "help": "tick budget per turn, 1 to 10000000 (default 20000)",
-        },
-        20_000,
-    ),
-}
-
-
-def shared(cmd: argparse.ArgumentParser, *names: str) -> argparse.ArgumentParser:
-    for name in names:
-        flags, kwargs, _ = SHARED[name]
-        cmd.add_argument(*flags, dest=name, default=argparse.SUPPRESS, **kwargs)
-    return cmd
-
-
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="lingua", description="Teach a robot new tasks in plain English.")
+    p = CommandParser(prog="lingua", description="Teach a robot new tasks in plain English.")
     p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=CommandParser)
 
     parse = sub.add_parser("parse", help="parse an instruction and print its tree")
     parse.add_argument("text", nargs="*", help="the instruction")
@@ -158,10 +91,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="address to listen on (default 127.0.0.1: this machine only)",
     )
     serve.add_argument(
-        "--port", type=_int_in(0, 65535), default=8000, help="port (default 8000; 0: any free)"
+        "--port", type=int_in(0, 65535), default=8000, help="port (default 8000; 0: any free)"
     )
     serve.add_argument(
-        "--rate", type=_rate, default=20.0, help="ticks per second, up to 1000 (default 20)"
+        "--rate", type=rate, default=20.0, help="ticks per second, up to 1000 (default 20)"
     )
     serve.add_argument(
         "--allow-remote",
@@ -178,7 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="trust X-Forwarded-For from this proxy address (default: trust no proxy)",
     )
     bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
-    benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
+    benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=CommandParser)
     planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
     planner.add_argument(
         "--out",
@@ -188,7 +121,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     planner.add_argument("--quick", action="store_true", help="small problems only")
     planner.add_argument(
-        "--repeat", type=_int_in(1, 1000), default=5, help="runs per problem (default 5)"
+        "--repeat", type=int_in(1, 1000), default=5, help="runs per problem (default 5)"
     )
     planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
@@ -206,8 +139,8 @@ def build_parser() -> argparse.ArgumentParser:
         default="bench-results",
         help="where to write the CSVs and the chart (default ./bench-results)",
     )
-    veil.add_argument("--limit", type=_int_in(1), help="a random sample of N sentences")
-    veil.add_argument("--seed", type=_int_in(0), default=0, help="seed of the sample (default 0)")
+    veil.add_argument("--limit", type=int_in(1), help="a random sample of N sentences")
+    veil.add_argument("--seed", type=int_in(0), default=0, help="seed of the sample (default 0)")
     golden = veil.add_mutually_exclusive_group()
     golden.add_argument(
         "--golden-diff",
@@ -224,17 +157,13 @@ def build_parser() -> argparse.ArgumentParser:
     from lingua_bt.interfaces import methods_cli
     from lingua_bt.interfaces.web import soak
 
-    soak.add_parser(benches, _int_in, _rate)
+    soak.add_parser(benches)
     methods_cli.add_parser(sub, shared)
     return p
 
 
 def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
-    args = build_parser().parse_args(argv)
-    for name, (_, _, default) in SHARED.items():
-        if not hasattr(args, name):
-            setattr(args, name, default)
-    return args
+    return fill_defaults(build_parser().parse_args(argv))
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -4,7 +4,7 @@ Two parts, both on this machine only (the server listens on 127.0.0.1; every loo
 count and time and stops by itself):
 
 1. **Growth.** A served tabletop robot learns the block-sorting lesson from an empty methods
-   directory, then plays ``--turns`` more turns (moving a block between the bin and the box,
+   directory, then plays ``--turns`` more turns (the arm moving between the bin and the box,
    questions, unknown words, directives), stepped in process. Every 1,000 turns it measures the
    cost of an idle served step (tick + picture + publish), the process's RSS and the size of
    ``/api/state``. The world stays the same size, so any growth is the session's.
@@ -32,7 +32,6 @@ import shutil
 import tempfile
 import threading
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -44,21 +43,23 @@ from rich.table import Table
 from lingua_bt.dialogue.script import read_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
+from lingua_bt.interfaces.options import int_in, rate
 from lingua_bt.interfaces.web.robot import ServedRobot
 
 LESSON = resources.files("lingua_bt") / "examples" / "tabletop" / "scripts" / "teach_sort.txt"
 LEARNED = ("pick_up", "put_in", "put_away")
-# One cycle of turns: the world keeps its size (one block goes back and forth).
+# One cycle of turns: the arm moves, talks, fails and is corrected, and the world keeps its size
+# (the learned pick_up takes blocks from the table only, so the sorted blocks stay where they are).
 TURNS = (
-    "put the red block in the box",
+    "move to the bin",
     "what are you doing?",
-    "put the red block in the bin",
+    "move to the box",
     "how do you put the block away?",
     "frobnicate the block",
     "move home",
     "@advance 2s",
-    "pick up the blue block",
-    "put it in the box",
+    "close your gripper",
+    "open your gripper",
     "never mind",
 )
 BAD_REQUESTS: tuple[tuple[str, str, bytes, dict[str, str]], ...] = (
@@ -74,7 +75,7 @@ BAD_REQUESTS: tuple[tuple[str, str, bytes, dict[str, str]], ...] = (
 )
 
 
-def add_parser(benches: Any, int_in: Callable[..., Any], rate: Callable[[str], float]) -> None:
+def add_parser(benches: Any) -> None:
     soak = benches.add_parser("soak", help="a long served session, then the server under load")
     soak.add_argument("--turns", type=int_in(100, 100_000), default=5000, help="(default 5000)")
     soak.add_argument("--viewers", type=int_in(0, 200), default=50, help="SSE viewers (50)")
@@ -124,7 +125,7 @@ def play(robot: ServedRobot, text: str, max_steps: int = 3000) -> None:
         robot.step()
 
 
-def idle_step_ms(robot: ServedRobot, samples: int = 40) -> float:
+def idle_step_ms(robot: ServedRobot, samples: int = 200) -> float:
     """The median cost of a served step while nothing happens (the floor a session adds)."""
     times = []
     for _ in range(samples):
@@ -173,48 +174,58 @@ class Phase:
 
 
 async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
-    import httpx
+    """The load: viewers, pollers, chatters, a driver and the bad requests, for ``seconds``.
+
+    aiohttp (a C-accelerated client) keeps the load generator much cheaper than the server it
+    measures; with a slower client the figures would be the client's."""
+    import aiohttp
 
     stop_at = time.monotonic() + plan["seconds"]
     out: dict[str, Any] = {"requests": 0, "refused": 0, "slow": 0, "max": 0.0, "events": 0}
     out["dropped"] = 0
     out["errors"] = []
 
-    def failed(started: float, err: Exception, what: str) -> None:
-        """No answer at all (a dropped connection counts against the 1 s target)."""
+    async def request(
+        http: aiohttp.ClientSession, method: str, path: str, what: str, **kw: Any
+    ) -> bytes | None:
+        """One request, timed from send to the last byte; its answer, or None for no answer."""
+        started = time.monotonic()
+        body = None
+        try:
+            async with http.request(method, path, **kw) as r:
+                body = await r.read()
+                status = r.status
+        except (aiohttp.ClientError, asyncio.TimeoutError):
+            out["dropped"] += 1
         spent = time.monotonic() - started
         out["requests"] += 1
-        out["dropped"] += 1
         out["max"] = max(out["max"], spent)
         out["slow"] += spent > 1.0
-
-    def note(started: float, status: int, body: bytes, what: str) -> None:
-        spent = time.monotonic() - started
-        out["requests"] += 1
-        out["max"] = max(out["max"], spent)
-        out["slow"] += spent > 1.0
-        if status >= 400:
+        if body is not None and status >= 400:
             out["refused"] += 1
             try:
-                kind = json.loads(body)["error"]["kind"]
-                assert isinstance(kind, str)
+                assert isinstance(json.loads(body)["error"]["kind"], str)
             except Exception:
                 out["errors"].append(f"{what}: {status} without the JSON error shape")
             if status >= 500 and status != 503:
                 out["errors"].append(f"{what}: {status}")
+        return body if body is not None and status < 400 else None
 
-    # idle connections are dropped well before the server's 5 s keep-alive ends them
-    limits = httpx.Limits(max_connections=None, max_keepalive_connections=None, keepalive_expiry=2)
-    async with httpx.AsyncClient(base_url=url, timeout=10.0, limits=limits) as http:
+    connector = aiohttp.TCPConnector(limit=0, keepalive_timeout=2)  # under the server's 5 s
+    timeout = aiohttp.ClientTimeout(total=None, sock_read=15)
+    async with aiohttp.ClientSession(url, connector=connector, timeout=timeout) as http:
 
         async def viewer() -> None:
+            marker, carry = b"event: snapshot", b""
             try:
-                async with http.stream("GET", "/api/events") as events:
-                    async for line in events.aiter_lines():
-                        out["events"] += line.startswith("data: ")
+                async with http.get("/api/events") as events:
+                    async for chunk in events.content.iter_any():
+                        data = carry + chunk
+                        out["events"] += data.count(marker)
+                        carry = data[-(len(marker) - 1) :]
                         if time.monotonic() > stop_at:
                             return
-            except httpx.HTTPError as err:
+            except (aiohttp.ClientError, asyncio.TimeoutError) as err:
                 out["errors"].append(f"viewer: {type(err).__name__}")
 
         async def poller(index: int) -> None:
@@ -223,53 +234,33 @@ async def _clients(url: str, plan: dict[str, Any]) -> dict[str, Any]:
             await asyncio.sleep(random.random())
             seen = 0
             while time.monotonic() < stop_at:
-                started = time.monotonic()
                 path = "/api/state" if index % 2 else f"/api/transcript?since={seen}"
-                try:
-                    r = await http.get(path)
-                    note(started, r.status_code, r.content, "poll")
-                    if not index % 2 and r.status_code == 200:
-                        seen = r.json()["total"]
-                except httpx.HTTPError as err:
-                    failed(started, err, "poll")
+                body = await request(http, "GET", path, "poll")
+                if body is not None and not index % 2:
+                    seen = json.loads(body)["total"]
                 await asyncio.sleep(1.0)
 
         async def chatter() -> None:
             await asyncio.sleep(2 * random.random())
             while time.monotonic() < stop_at:
-                started = time.monotonic()
                 text = random.choice(TURNS[1:6]) if random.random() < 0.5 else "move home"
                 path = "/api/directive" if text.startswith("@") else "/api/say"
-                try:
-                    r = await http.post(path, json={"text": text})
-                    note(started, r.status_code, r.content, "chat")
-                except httpx.HTTPError as err:
-                    failed(started, err, "chat")
+                await request(http, "POST", path, "chat", json={"text": text})
                 await asyncio.sleep(2.0)
 
         async def driver() -> None:
-            moves = ("put the red block in the box", "put the red block in the bin")
+            moves = ("move to the bin", "move to the box")  # the arm is always on its way
             n = 0
             while time.monotonic() < stop_at:
-                started = time.monotonic()
-                try:
-                    r = await http.post("/api/say", json={"text": moves[n % 2]})
-                    note(started, r.status_code, r.content, "driver")
-                except httpx.HTTPError as err:
-                    failed(started, err, "driver")
+                await request(http, "POST", "/api/say", "driver", json={"text": moves[n % 2]})
                 n += 1
-                await asyncio.sleep(4.0)
+                await asyncio.sleep(1.0)
 
         async def bad() -> None:
             for method, path, body, headers in BAD_REQUESTS:
-                started = time.monotonic()
                 hdrs = {"content-type": "application/json", **headers}
                 what = f"{method} {path} {body[:30]!r}"
-                try:
-                    r = await http.request(method, path, content=body or None, headers=hdrs)
-                    note(started, r.status_code, r.content, what)
-                except httpx.HTTPError as err:
-                    failed(started, err, what)
+                await request(http, method, path, what, data=body or None, headers=hdrs)
 
         tasks = [viewer() for _ in range(plan["viewers"])]
         tasks += [poller(i) for i in range(plan["pollers"])]
@@ -403,7 +394,7 @@ def write_csv(path: Path, points: list[Checkpoint], phases: list[Phase]) -> None
 
 
 def growth_table(points: list[Checkpoint]) -> Table:
-    table = Table(title="Growth of a served session (idle step: median of 40; wall clock)")
+    table = Table(title="Growth of a served session (idle step: median of 200; wall clock)")
     for column in ("turn", "idle step ms", "RSS MB", "/api/state KB", "transcript", "timeline"):
         table.add_column(column, justify="right")
     for p in points:
@@ -448,8 +439,6 @@ def targets(
     first, last = points[0], points[-1]
     per_k = (last.rss_mb - first.rss_mb) / max(1, last.turn / 1000)
     cost = last.step_ms / first.step_ms if first.step_ms else 0.0
-    slow = sum(ph.slow for ph in phases)
-    worst = max((ph.max_latency_s for ph in phases), default=0.0)
     bad = [e for ph in phases for e in ph.errors]
     rows = [
         (
@@ -459,17 +448,22 @@ def targets(
         ),
         ("RSS growth ≤ 20 MB per 1,000 turns", f"{per_k:.1f} MB", per_k <= 20.0),
     ]
-    if phases:
-        hz = phases[0].hz
-        rows.append(
-            (f"tick rate ≥ 18 Hz at {rate:g} Hz, {phases[0].name}", f"{hz:.1f} Hz", hz >= 18.0)
-        )
+    # the issue's load is the first phase; the chatting clients come on top of it
+    for n, ph in enumerate(phases):
+        beyond = " (beyond the target's load)" if n else ""
+        rows += [
+            (
+                f"tick rate ≥ 18 Hz at {rate:g} Hz, {ph.name}{beyond}",
+                f"{ph.hz:.1f} Hz",
+                ph.hz >= 18.0,
+            ),
+            (
+                f"every request answered or refused within 1 s, {ph.name}{beyond}",
+                f"{ph.slow} of {ph.requests:,} over; max {ph.max_latency_s:.2f} s",
+                ph.slow == 0,
+            ),
+        ]
     rows += [
-        (
-            "every request answered or refused within 1 s",
-            f"{slow} over; max {worst:.2f} s",
-            slow == 0,
-        ),
         (
             "every error is the documented JSON",
             f"{len(bad)} not" + (f" ({bad[0]})" if bad else ""),
