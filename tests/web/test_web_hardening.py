@@ -14,7 +14,7 @@ from lingua_bt.interfaces.web import robot as robot_module
 from lingua_bt.interfaces.web.app import RateLimiter, create_app
 from lingua_bt.interfaces.web.robot import ServedRobot
 from lingua_bt.interfaces.web.security import Exposure
-from lingua_bt.interfaces.web.snapshot import Picture, encode
+from lingua_bt.interfaces.web.snapshot import encode
 
 JSON = {"content-type": "application/json"}
 
@@ -198,20 +198,15 @@ def test_per_tick_work_does_not_grow_with_the_session(
     assert len(robot.session.transcript) > 300
     assert abs(late - early) < 50  # only the tick counter's digits
     assert robot.timeline.bytes <= robot.timeline.max_bytes
-    made = 0
-    real = Picture.json
-
-    def counting(self: Picture, extra=()):  # type: ignore[no-untyped-def]
-        nonlocal made
-        made += 1
-        return real(self, extra)
-
-    monkeypatch.setattr(Picture, "json", counting)
     queues = [robot.subscribe() for _ in range(20)]
-    made = 0
     robot.say("move home")
     robot.step()
-    assert made == 1 and all(q.qsize() == 2 for q in queues)  # once, for all twenty
+    assert all(q.qsize() == 2 for q in queues)  # the current picture, then the new one
+    for q in queues:
+        q.get_nowait()
+    new = [q.get_nowait() for q in queues]
+    assert all(p is new[0] for p in new)  # one picture for all twenty ...
+    assert all(p.event is new[0].event for p in new)  # ... and its event framed once
 
 
 def test_a_burst_of_posts_is_spread_over_ticks_in_order(

@@ -212,15 +212,15 @@ def create_app(
     async def events(request: Request) -> Response:
         limit = int_param(request, "limit", 0)  # 0: stream until the client goes away
 
-        async def stream() -> AsyncIterator[dict[str, Any]]:
+        async def stream() -> AsyncIterator[bytes]:
             queue = robot.subscribe()
             sent = 0
             try:
                 while not limit or sent < limit:
-                    data = await queue.get()  # the picture's JSON, encoded once for everyone
+                    pic = await queue.get()
                     while not queue.empty():  # a reader slower than the robot gets the newest
-                        data = queue.get_nowait()
-                    yield {"event": "snapshot", "id": _tick_of(data), "data": data}
+                        pic = queue.get_nowait()
+                    yield pic.event  # framed once for every stream
                     sent += 1
                     await asyncio.sleep(EVENT_INTERVAL_S)  # paced: the page redraws 10x a second
             finally:
@@ -289,14 +289,6 @@ def create_app(
     )
     app.state.robot = robot
     return app
-
-
-def _tick_of(data: str) -> str:
-    """The ``id`` of an event: the tick at the start of the snapshot's JSON."""
-    head = data[:40]
-    start = head.find('"tick":') + 7
-    end = head.find(",", start)
-    return head[start:end] if start >= 7 and end > start else ""
 
 
 def int_param(request: Request, name: str, default: int) -> int:

@@ -11,9 +11,9 @@ back through a future. Readers never touch the session: they read the latest ``P
 already encoded) and the append-only transcript log.
 
 After each tick a picture is made; when what a person would see changed, it is kept in the
-timeline (bounded in count and in bytes) and its JSON, encoded once, is handed to every
-subscriber's queue. A subscriber is a bounded queue that drops its oldest event when full, so a
-slow or vanished browser tab can never hold the robot up.
+timeline (bounded in count and in bytes) and handed to every subscriber's queue; its JSON and its
+event are encoded once, whoever reads them. A subscriber is a bounded queue that drops its oldest
+event when full, so a slow or vanished browser tab can never hold the robot up.
 
 Faults: a tick that raises (which the session's own isolation should already prevent) is logged and
 counted and the loop goes on; ``health`` reports the last tick's age, the achieved rate over the
@@ -120,7 +120,7 @@ class Command:
 
 @dataclass(eq=False)  # by identity: each open event stream is its own subscriber
 class Subscriber:
-    queue: asyncio.Queue[str]
+    queue: asyncio.Queue[Picture]
     loop: asyncio.AbstractEventLoop | None
 
 
@@ -289,10 +289,10 @@ class ServedRobot:
         return len(self.commands)
 
     # --- watching it --------------------------------------------------------------------------
-    def subscribe(self) -> asyncio.Queue[str]:
+    def subscribe(self) -> asyncio.Queue[Picture]:
         """An event queue, holding the current picture's JSON at once."""
-        events: asyncio.Queue[str] = asyncio.Queue(maxsize=SUBSCRIBER_QUEUE)
-        events.put_nowait(self.latest.encoded)
+        events: asyncio.Queue[Picture] = asyncio.Queue(maxsize=SUBSCRIBER_QUEUE)
+        events.put_nowait(self.latest)
         try:
             loop: asyncio.AbstractEventLoop | None = asyncio.get_running_loop()
         except RuntimeError:
@@ -301,24 +301,24 @@ class ServedRobot:
             self.subscribers.add(Subscriber(events, loop))
         return events
 
-    def unsubscribe(self, events: asyncio.Queue[str]) -> None:
+    def unsubscribe(self, events: asyncio.Queue[Picture]) -> None:
         with self._subscribers_lock:
             self.subscribers = {s for s in self.subscribers if s.queue is not events}
 
     def publish(self, pic: Picture) -> None:
-        """Hand one picture, encoded once, to every subscriber (on its own event loop)."""
+        """Hand one picture to every subscriber (on its own event loop); the streams send its
+        ``event``, framed once for all of them."""
         self.stats["published"] += 1
         with self._subscribers_lock:
             subscribers = list(self.subscribers)
         if not subscribers:
             return
-        data = pic.encoded
         for sub in subscribers:
             if sub.loop is None:
-                _offer(sub.queue, data)
+                _offer(sub.queue, pic)
             else:
                 with contextlib.suppress(RuntimeError):  # its loop has closed
-                    sub.loop.call_soon_threadsafe(_offer, sub.queue, data)
+                    sub.loop.call_soon_threadsafe(_offer, sub.queue, pic)
 
     # --- reporting ----------------------------------------------------------------------------
     def health(self) -> dict[str, Any]:
@@ -358,9 +358,9 @@ class ServedRobot:
         }
 
 
-def _offer(events: asyncio.Queue[str], data: str) -> None:
+def _offer(events: asyncio.Queue[Picture], pic: Picture) -> None:
     """Put an event, dropping the oldest when the reader is slow (never the newest)."""
     if events.full():
         with contextlib.suppress(asyncio.QueueEmpty):
             events.get_nowait()
-    events.put_nowait(data)
+    events.put_nowait(pic)

@@ -252,6 +252,14 @@ class Picture:
         """``json()``, made once per picture however many readers ask."""
         return self.json()
 
+    @functools.cached_property
+    def event(self) -> bytes:
+        """The server-sent event carrying this picture, framed once for every open stream
+        (compact JSON has no newline, so it is one ``data:`` line)."""
+        return f"event: snapshot\r\nid: {self.tick}\r\ndata: {self.encoded}\r\n\r\n".encode(
+            "utf-8", "replace"
+        )
+
     def with_members(self, extra: Iterable[tuple[str, str]]) -> str:
         """The whole snapshot with more members, cut from ``encoded`` (no re-assembly)."""
         more = ",".join(f"{json.dumps(k)}:{v}" for k, v in extra)
