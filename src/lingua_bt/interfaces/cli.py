@@ -77,6 +77,11 @@ def build_parser() -> argparse.ArgumentParser:
     run = shared(sub.add_parser("run", help="play a dialogue script"), *robot)
     run.add_argument("script", help="script file (one turn per line; '-' for stdin)")
     run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
+    run.add_argument(
+        "--btlog",
+        metavar="FILE",
+        help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
+    )
     demo = sub.add_parser(
         "demo",
         help="the tabletop robot sorting blocks (--methods default: a fresh, empty temporary "
@@ -154,11 +159,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="only rewrite the corpus golden from the current outputs (review its git diff)",
     )
     settings(veil)
-    from lingua_bt.interfaces import methods_cli
+    from lingua_bt.interfaces import interop_cli, methods_cli
     from lingua_bt.interfaces.web import soak
 
     soak.add_parser(benches)
     methods_cli.add_parser(sub, shared)
+    interop_cli.add_parsers(sub)
     return p
 
 
@@ -272,11 +278,12 @@ def _writable_target(path: str) -> Path:
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.dialogue.script import Turn, read_script, run_script
-    from lingua_bt.memory.files import atomic_write
 
     state = _writable_target(args.state_json) if args.state_json else None
     name = "stdin" if args.script == "-" else args.script
     script = sys.stdin if args.script == "-" else _open(args.script)
+    if args.btlog:
+        return _run_with_btlog(args, console, list(read_script(script)), state)
     session = _session(args)
     bad: list[int] = []
 
@@ -289,13 +296,20 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
     _warn_unsaved(session)
+    _write_state(state, session)
+    return EXIT_USAGE if bad else EXIT_OK
+
+
+def _write_state(state: Path | None, session) -> None:  # type: ignore[no-untyped-def]
+    """The ``--state-json`` document, written atomically (its directory was checked first)."""
+    from lingua_bt.memory.files import atomic_write
+
     if state is not None:
         text = json.dumps(session.domain.state(), indent=1) + "\n"
         try:
             atomic_write(state, text.encode("utf-8"))
         except OSError as err:
             raise UsageError(f"can't write {state}: {err.strerror}") from None
-    return EXIT_USAGE if bad else EXIT_OK
 
 
 def _warn_unsaved(session) -> None:  # type: ignore[no-untyped-def]
@@ -307,6 +321,46 @@ def _warn_unsaved(session) -> None:  # type: ignore[no-untyped-def]
             "type @save DIR in chat to write them elsewhere before quitting.",
             file=sys.stderr,
         )
+
+
+def _run_with_btlog(  # type: ignore[no-untyped-def]
+    args: argparse.Namespace,
+    console: Console,
+    turns: list,  # type: ignore[type-arg]
+    state: Path | None,
+):
+    """The script as usual, then again on BehaviorTree.CPP with each job logged for Groot2."""
+    from lingua_bt.domains import make_domain
+    from lingua_bt.interop import engine
+
+    if not engine.available():
+        raise UsageError(
+            "lingua run --btlog needs BehaviorTree.CPP: pip install 'lingua-bt[btcpp]'"
+        )
+    from lingua_bt.interop.replay import RecordingSession, differences, learned, play_btcpp, record
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
+
+    methods = Path(args.methods) if args.methods else default_methods_dir()
+    session = RecordingSession(make_domain(args.domain), MethodStore(methods))
+    start = learned(session)
+    for line in record(session, turns, args.max_ticks):
+        print_line(console, line)
+        if args.show_tree and line.speaker == "H":
+            console.print(session.tree_text(), markup=False)
+    _write_state(state, session)
+    run = play_btcpp(args.domain, start, turns, session.exported, args.max_ticks, Path(args.btlog))
+    logs = ", ".join(map(str, run.btlogs)) or "no file: nothing ran"
+    console.print(
+        f"BT.CPP replay: {run.loaded} job(s) ticked {run.ticks} times; {logs}.", markup=False
+    )
+    for why in session.unexported:
+        console.print(f"Not replayed: {why}", markup=False)
+    diff = differences(session.domain.state(), run.state)
+    verdict = (
+        "the same world as lingua" if not diff else "a different world: " + "; ".join(diff[:3])
+    )
+    console.print(f"It ended in {verdict}.", markup=False, highlight=False)
+    return EXIT_OK
 
 
 def cmd_chat(args: argparse.Namespace, console: Console) -> int:
@@ -421,6 +475,18 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
+def cmd_export(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import interop_cli
+
+    return interop_cli.run_export(args, console)
+
+
+def cmd_import(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.interfaces import interop_cli
+
+    return interop_cli.run_import(args, console)
+
+
 def cmd_methods(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interfaces import methods_cli
 
@@ -429,6 +495,8 @@ def cmd_methods(args: argparse.Namespace, console: Console) -> int:
 
 COMMANDS = {
     "methods": cmd_methods,
+    "export": cmd_export,
+    "import": cmd_import,
     "bench": cmd_bench,
     "parse": cmd_parse,
     "run": cmd_run,

@@ -145,6 +145,34 @@ def create_app(
     async def methods(request: Request) -> Response:
         return json_text(robot.latest.view("tick", "methods"))
 
+    async def btcpp(request: Request) -> Response:
+        """The running tree, or ``?method=NAME``, as a BehaviorTree.CPP v4 file to download."""
+        from lingua_bt.interop.export import ExportError, export_methods, export_tree
+
+        label = request.query_params.get("method")
+
+        def export(session: Any) -> tuple[str, str] | None:  # on the tick thread, between ticks
+            methods, kb = session.methods, session.domain.kb
+            if label is None:
+                return export_tree(session.root, methods, kb, strict=False), "tree"
+            if methods.overloads(label):
+                return export_methods(methods, kb, methods.overloads(label)), label
+            return None
+
+        try:
+            exported = await robot.call(export)
+        except ExportError as err:
+            raise ApiError(400, err.kind, err.message) from None
+        except Busy as err:
+            raise ApiError(503, "Busy", str(err)) from None
+        if exported is None:
+            raise ApiError(404, "NotFound", f"No method {label!r}.")
+        text, filename = exported
+        disposition = f'attachment; filename="{filename}.btcpp.xml"'
+        return Response(
+            text, media_type="application/xml", headers={"Content-Disposition": disposition}
+        )
+
     async def transcript(request: Request) -> Response:
         since = max(0, int_param(request, "since", 0))
         limit = min(MAX_LINES, max(1, int_param(request, "limit", MAX_LINES)))
@@ -265,6 +293,7 @@ def create_app(
         Route("/api/tree", tree),
         Route("/api/world", world),
         Route("/api/methods", methods),
+        Route("/api/btcpp", btcpp),
         Route("/api/transcript", transcript),
         Route("/api/timeline", timeline),
         Route("/api/timeline/{tick:int}", timeline_at),

@@ -29,6 +29,7 @@ import logging
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -113,9 +114,10 @@ class Busy(Exception):
 
 @dataclass
 class Command:
-    kind: str  # "say" | "directive"
-    text: str
+    kind: str  # "say" | "directive" | "call"
+    text: str = ""
     future: concurrent.futures.Future[Any] = field(default_factory=concurrent.futures.Future)
+    call: Callable[[Session], Any] | None = None  # for "call": run on the tick thread
 
 
 @dataclass(eq=False)  # by identity: each open event stream is its own subscriber
@@ -238,6 +240,8 @@ class ServedRobot:
         if command.kind == "say":
             self.session.hear(command.text)
             return self.session.ticks + 1
+        if command.call is not None:
+            return command.call(self.session)
         return self.session.directive(command.text)
 
     def _note_tick(self, spent: float) -> None:
@@ -257,9 +261,11 @@ class ServedRobot:
             self.lines.append(encode(line.to_dict()))
 
     # --- talking to it ------------------------------------------------------------------------
-    def submit(self, kind: str, text: str) -> concurrent.futures.Future[Any]:
+    def submit(
+        self, kind: str, text: str = "", call: Callable[[Session], Any] | None = None
+    ) -> concurrent.futures.Future[Any]:
         """Queue a command for the tick thread; ``Busy`` when too many are waiting."""
-        command = Command(kind, text)
+        command = Command(kind, text, call=call)
         with self._commands_lock:
             if len(self.commands) >= MAX_PENDING:
                 raise Busy(f"The robot has {MAX_PENDING} messages waiting; try again shortly.")
@@ -275,9 +281,16 @@ class ServedRobot:
         """Run an ``@directive`` between ticks and note it in the transcript, as scripts do
         (at once when no tick thread runs, as in tests that step the robot by hand). Raises
         ``UsageError`` for a bad one, ``Busy`` when the tick thread does not answer in time."""
+        return await self.call(lambda session: session.directive(text), timeout, "directive")  # type: ignore[no-any-return]
+
+    async def call(
+        self, fn: Callable[[Session], Any], timeout: float = 1.0, kind: str = "call"
+    ) -> Any:
+        """``fn(session)`` on the tick thread, between ticks (anything that reads the tree or
+        the world must: they change while a tick runs); at once when no tick thread runs."""
         if not self.running:
-            return self.session.directive(text)
-        future = self.submit("directive", text)
+            return fn(self.session)
+        future = self.submit(kind, call=fn)
         try:
             return await asyncio.wait_for(asyncio.wrap_future(future), timeout)  # type: ignore[no-any-return]
         except TimeoutError:
