@@ -25,7 +25,7 @@ def test_the_running_tree_downloads_as_main(client: TestClient, robot: ServedRob
     empty = ET.fromstring(client.get("/api/btcpp").text.split("\n", 1)[1])
     main = empty.find("BehaviorTree")
     assert main is not None and main.get("ID") == "Main" and main[0].tag == "AlwaysSuccess"
-    robot.directive("@spawn block color=red on=table")
+    robot.session.directive("@spawn block color=red on=table")  # stepped by hand: no thread
     robot.say("pick up the red block")
     robot.step()
     running = client.get("/api/btcpp")
