@@ -112,6 +112,7 @@ def _write(text: str, output: str | None, console: Console) -> None:
 
 def run_import(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interop.importer import import_file
+    from lingua_bt.memory.recursion import find_cycles
     from lingua_bt.memory.registry import MethodRegistry
 
     path = Path(args.file)
@@ -135,6 +136,16 @@ def run_import(args: argparse.Namespace, console: Console) -> int:
     merged = MethodRegistry(m for m in session.methods if m.primitive is None)
     for method in imported.methods:
         merged.add(method)
+    cycles = [  # methods that would call themselves for ever are refused here, as on load
+        c
+        for c in find_cycles([*merged, *session.domain.primitives()])
+        if set(labels) & set(c.labels)
+    ]
+    if cycles:
+        for cycle in cycles:
+            console.print(f"[red]I won't import: {cycle}, so it would never finish.[/]")
+        console.print("Nothing was imported.", markup=False)
+        return EXIT_USAGE
     for label in labels:
         session.store.save(label, merged.overloads(label))
     signatures = ", ".join(m.signature for m in imported.methods)
