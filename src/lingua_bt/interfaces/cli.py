@@ -34,6 +34,12 @@ EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
 EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went away
 
 
+ENV_HELP = (
+    "household home: kitchen1..10, livingRoom1..10 (VEIL-500) or an environment file "
+    "(default kitchen3)"
+)
+
+
 def settings(cmd: argparse.ArgumentParser) -> None:
     """``--set``: change a parser setting for this run (language/data/costs.yaml and
     closed_class.yaml list them)."""
@@ -72,7 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     settings(parse)
 
-    robot = ("domain", "methods", "show_tree", "max_ticks")
+    robot = ("domain", "env", "methods", "show_tree", "max_ticks")
     shared(sub.add_parser("chat", help="talk to a simulated robot"), *robot)
     run = shared(sub.add_parser("run", help="play a dialogue script"), *robot)
     run.add_argument("script", help="script file (one turn per line; '-' for stdin)")
@@ -82,6 +88,9 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
     )
+    run.add_argument(
+        "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
+    )
     demo = sub.add_parser(
         "demo",
         help="the tabletop robot sorting blocks (--methods default: a fresh, empty temporary "
@@ -89,7 +98,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     shared(demo, "methods", "show_tree", "max_ticks")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
-    shared(serve, "domain", "methods")
+    shared(serve, "domain", "env", "methods")
     serve.add_argument(
         "--host",
         default="127.0.0.1",
@@ -157,6 +166,25 @@ def build_parser() -> argparse.ArgumentParser:
         "--golden-update",
         action="store_true",
         help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
+    household = benches.add_parser(
+        "household", help="VEIL-500 instructions carried out in their homes: task success"
+    )
+    household.add_argument(
+        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
+    )
+    household.add_argument("--limit", type=int_in(1), help="a random sample of N interactions")
+    household.add_argument(
+        "--seed", type=int_in(0), default=0, help="seed of the sample (default 0)"
+    )
+    household.add_argument(
+        "--jobs", type=int_in(1, 64), default=1, help="worker processes (default 1)"
+    )
+    household.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write the CSV, JSONL and chart (default ./bench-results)",
     )
     settings(veil)
     from lingua_bt.interfaces import interop_cli, methods_cli
@@ -260,7 +288,7 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
 
     store = MethodStore(Path(args.methods) if args.methods else default_methods_dir())
     store.check_directory()  # --methods naming a file: one line, before anything runs
-    return Session(make_domain(args.domain), store)
+    return Session(make_domain(args.domain, args.env), store)
 
 
 def _writable_target(path: str) -> Path:
@@ -291,7 +319,8 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         bad.append(turn.line_no)
         print(f"lingua: {name} line {turn.line_no}: {err.message}", file=sys.stderr)
 
-    for line in run_script(session, read_script(script), args.max_ticks, on_error=report):
+    turns = read_script(script)
+    for line in run_script(session, turns, args.max_ticks, quiet=args.quiet, on_error=report):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
@@ -468,6 +497,11 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         return veil.run(
             console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
         )
+    if args.bench_command == "household":
+        from lingua_bt.bench import household
+
+        data = Path(args.data) if args.data else None
+        return household.run(console, data, Path(args.out), args.limit, args.seed, args.jobs)
     if args.bench_command == "soak":
         from lingua_bt.interfaces.web import soak
 

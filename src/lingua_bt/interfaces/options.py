@@ -48,6 +48,15 @@ def rate(raw: str) -> float:
 # Defaults are filled in after parsing (``SUPPRESS`` keeps a later parser from overwriting a value).
 SHARED: dict[str, tuple[tuple[str, ...], dict[str, Any], Any]] = {
     "domain": (("--domain",), {"help": "simulated robot (default tabletop)"}, "tabletop"),
+    "env": (
+        ("--env",),
+        {
+            "metavar": "NAME|PATH",
+            "help": "household home: kitchen1..10, livingRoom1..10 (VEIL-500) or an environment "
+            "file (default kitchen3)",
+        },
+        None,
+    ),
     "methods": (
         ("--methods",),
         {
