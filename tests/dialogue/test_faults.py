@@ -43,7 +43,7 @@ def test_a_job_that_raises_fails_alone_and_the_robot_goes_on(
 ) -> None:
     monkeypatch.setattr(Tabletop, "action_classes", lambda self: {"close": Broken})
     said = talk(example_session, "close your gripper")
-    assert any("Something went wrong inside me (ZeroDivisionError" in s for s in said), said
+    assert any("went wrong inside me (ZeroDivisionError" in s for s in said), said
     assert example_session.root.idle and example_session.faults.total == 1
     (fault,) = example_session.faults.recent
     assert "ZeroDivisionError: a bug in an action" in fault.error

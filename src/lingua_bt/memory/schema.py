@@ -36,6 +36,7 @@ MAX_DEPTH = 100  # nesting levels of YAML (a learned body is rarely deeper than 
 MAX_NODES = 100_000  # YAML nodes with aliases expanded
 LABEL_PATTERN = r"[A-Za-z][A-Za-z0-9_-]{0,79}"
 NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]{0,39}"
+TYPE_PATTERN = r"[A-Za-z_][A-Za-z0-9_ '-]{0,59}"  # object types may be phrases: "instant ramen"
 _LABEL = re.compile(LABEL_PATTERN)
 _STEP = re.compile(rf"\s*({LABEL_PATTERN})\s*\(([^()]*)\)\s*")
 _TERM = re.compile(r"\??[A-Za-z0-9_][A-Za-z0-9_ -]{0,79}")
@@ -121,6 +122,7 @@ def _condition(value: list[str] | dict[str, list[str]]) -> list[str] | dict[str,
 
 Label = Annotated[str, StringConstraints(pattern=f"^{LABEL_PATTERN}$")]
 Name = Annotated[str, StringConstraints(pattern=f"^{NAME_PATTERN}$")]
+TypeName = Annotated[str, StringConstraints(pattern=f"^{TYPE_PATTERN}$")]
 Condition = Annotated[list[str] | dict[str, list[str]], AfterValidator(_condition)]
 Text = Annotated[str | None, Field(max_length=2000)]
 
@@ -128,7 +130,7 @@ Text = Annotated[str | None, Field(max_length=2000)]
 class ParamModel(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
     name: Name
-    type: Name = "thing"
+    type: TypeName = "thing"
 
 
 class MethodModel(BaseModel):

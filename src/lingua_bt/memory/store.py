@@ -104,10 +104,12 @@ class MethodStore:
             )
 
     # --- reading ------------------------------------------------------------------------------
-    def load(self, primitives: Iterable[Method] = ()) -> LoadReport:
+    def load(self, primitives: Iterable[Method] | None = None) -> LoadReport:
         """Every method in the directory; broken and recursive files are reported and skipped.
 
-        ``primitives`` (the domain's) tell the recursion check which calls end in an action."""
+        ``primitives`` (the domain's) tell the recursion check which calls end in an action; the
+        check needs them (a call of ``grasp`` is a recursion only where no primitive takes it),
+        so without them (``None``) it is left to whoever knows the domain."""
         self.check_directory()
         report = LoadReport()
         if not self.directory.is_dir():
@@ -120,7 +122,8 @@ class MethodStore:
             except MethodFileError as err:
                 report.errors.append(err)
         methods = [m for group in by_file.values() for m in group]
-        for cycle in find_cycles([*methods, *primitives]):
+        cycles = find_cycles([*methods, *primitives]) if primitives is not None else []
+        for cycle in cycles:
             names = [f"{label}{SUFFIX}" for label in cycle.labels]
             for name in names:
                 by_file.pop(name, None)
