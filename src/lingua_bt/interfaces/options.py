@@ -43,6 +43,17 @@ def rate(raw: str) -> float:
     return value
 
 
+def positive_seconds(raw: str) -> float:
+    """A finite, positive number of seconds."""
+    try:
+        value = float(raw)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{raw!r} is not a number") from None
+    if not 0 < value < 1e6:  # also refuses nan and inf
+        raise argparse.ArgumentTypeError(f"{raw} is out of range (0 < seconds < 1000000)")
+    return value
+
+
 # Options shared by several commands: each is declared once, accepted after the command (and after
 # the action of ``methods``) wherever it applies, with the same meaning and range everywhere.
 # Defaults are filled in after parsing (``SUPPRESS`` keeps a later parser from overwriting a value).
