@@ -238,3 +238,25 @@ def test_the_issues_corrections_in_words(empty_session: Session) -> None:
     assert session.domain.kb["gripper"].attributes["holding"] == "block_1"
     assert session.store is not None and session.store.labels() == ["pick_up"]  # no "undo"
     assert {"bin", "box"}.isdisjoint(body_nouns(session, "pick_up"))
+
+
+def test_a_step_that_calls_back_through_a_known_method_is_refused(
+    example_session: Session,
+) -> None:
+    """stash (known) calls tidy; teaching tidy a new way with "stash it" would be a ring."""
+    from lingua_bt.memory.method import Method, Parameter
+
+    session = example_session
+    x = f.Param("x", "block")
+    stash = Method(
+        "stash",
+        (Parameter("x", "block"),),
+        body=f.Task("tidy", "tidy", None, (x,)),
+        learned=True,
+        words="stash the block",
+    )
+    session.methods.add(stash)
+    talk(session, "@spawn block color=red on=table", "tidy the block", "pick it up")
+    said = talk(session, "stash it")
+    assert len(said) == 1 and said[0].startswith("I can't learn to tidy the block that way:")
+    assert "never finish" in said[0]

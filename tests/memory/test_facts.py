@@ -66,3 +66,32 @@ def test_a_newer_format_is_refused_by_name(tmp_path: Path) -> None:
     store.path.write_text("format: 9\nplaces: []\n", encoding="utf-8")
     with pytest.raises(MethodFileError, match=r"world/bell.yaml.*format 9"):
         store.load()
+
+
+def test_method_files_keep_conditional_effects_and_refuse_unbound_terms(tmp_path: Path) -> None:
+    from lingua_bt import frames as f
+    from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
+    from lingua_bt.memory.store import MethodStore
+
+    store = MethodStore(tmp_path)
+    sort = Method(
+        "sort",
+        (Parameter("x", "block"),),
+        body=f.Task("open", "open", None, ()),
+        learned=True,
+        conditional_effects=(
+            ConditionalEffect((Condition.parse("red(?x)"),), (Condition.parse("in(?x, bin)"),)),
+            ConditionalEffect(
+                (Condition.parse("holding(gripper, ?b)"),),
+                (Condition.parse("not holding(gripper, ?b)"),),
+                (Parameter("b", "block"),),
+            ),
+        ),
+    )
+    store.save("sort", [sort])
+    report = store.load()
+    assert not report.errors and report.methods == [sort]
+    text = store.path("sort").read_text(encoding="utf-8").replace("?b", "?q", 1)
+    store.path("sort").write_text(text, encoding="utf-8")
+    report = store.load()
+    assert report.methods == [] and "conditional_effects[1]" in report.errors[0].message

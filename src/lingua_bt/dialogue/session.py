@@ -34,6 +34,7 @@ methods (``memory.facts``) and brought back when a session opens on the same dir
 
 from __future__ import annotations
 
+import logging
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,16 +46,20 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain, forgetting, outcomes
+from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
+from lingua_bt.dialogue.keeping import Keeper
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
 from lingua_bt.dialogue.world_memory import WorldMemory
 from lingua_bt.domains.base import Domain
-from lingua_bt.errors import LinguaError, MethodFileError
+from lingua_bt.errors import LinguaError, MethodFileError, StoreError
 from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.memory.method import Method
+from lingua_bt.memory.recursion import find_cycles
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
+from lingua_bt.text import clean_text
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.disambiguate import Disambiguate, Listener, YesNo
@@ -65,6 +70,8 @@ from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.runtime import Runtime
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.grounding import Grounding, ground
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -90,16 +97,18 @@ class Session:
     parser: Parser = field(default_factory=Parser)
     transcript: list[Line] = field(default_factory=list)
     load_errors: list[MethodFileError] = field(default_factory=list)
+    faults: Faults = field(default_factory=Faults)
     acknowledge: bool = True  # say "Done: ..." when a job succeeds (failures are always said)
     max_job_ticks: int | None = None  # stop a job busy this many ticks in a row, and say so
 
     def __post_init__(self) -> None:
         self.methods = MethodRegistry(self.domain.primitives())
         if self.store is not None:
-            report = self.store.load()
+            report = self.store.load(self.domain.primitives())
             for method in report.methods:
                 self.methods.add(method)
             self.load_errors = report.errors
+        self.keeper = Keeper(self.store, self.say)  # lessons a full or read-only disk refused
         self.runtime = Runtime(
             kb=self.domain.kb,
             methods=self.methods,
@@ -116,7 +125,12 @@ class Session:
         hooks["remember"] = self._remember
         hooks["outcome"] = self._finished  # each firing of a "whenever" trigger
         install_planning(self.runtime)  # unmet preconditions are repaired by planning
-        self.root = LinguaRoot(on_finish=self._finished)
+        self.root = LinguaRoot(
+            on_finish=self._finished,
+            on_crash=lambda job, err: self.faults.add(
+                Fault(self.ticks, f"job {job.name}", _brief(err))
+            ),
+        )
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()
         self.topic: f.Frame | None = None
@@ -130,6 +144,11 @@ class Session:
         problem = self.world.restore()  # the places and facts taught in earlier sessions
         if problem is not None:
             self.load_errors.append(problem)
+        self.domain.add_directive(
+            "save",
+            self.keeper.directive(lambda: self.methods),
+            "@save [DIR]: save what I was taught (again, or to DIR)",
+        )
         for err in self.load_errors:
             self.say(err.message)
 
@@ -143,20 +162,49 @@ class Session:
         self.transcript.append(Line("R", text))
 
     def hear(self, text: str) -> None:
-        """The person says something; it is handled before the next tick."""
+        """The person says something; it is handled before the next tick. The text is cleaned
+        first (no control characters, escapes or lone surrogates ever reach the transcript)."""
+        text = clean_text(text)
+        if not text:
+            return
         self.transcript.append(Line("H", text))
         self.inbox.append(text)
+
+    def directive(self, line: str) -> str | None:
+        """Run an ``@directive`` between ticks; its note (if any) goes into the transcript.
+        Raises ``UsageError`` for one the domain refuses."""
+        note = self.domain.directive(clean_text(line))
+        if note:
+            self.transcript.append(Line("#", note))
+        return note
 
     def said_since(self, index: int) -> list[str]:
         return [line.text for line in self.transcript[index:] if line.speaker == "R"]
 
     # --- running ------------------------------------------------------------------------
     def tick(self) -> None:
-        """Handle queued utterances, then tick the tree once and advance the world one step."""
+        """Handle queued utterances, then tick the tree once and advance the world one step.
+
+        Never raises for a fault inside: a job that raises fails alone (``LinguaRoot``), an
+        utterance whose handling raises is answered with an apology, and each fault is logged
+        and kept in ``faults`` (``/api/health`` shows them)."""
         while self.inbox:
-            self._handle(self.inbox.popleft())
-        self.root.tick_once()
-        self.domain.step()
+            text = self.inbox.popleft()
+            try:
+                self._handle(text)
+            except Exception as err:  # a bug on one utterance must not stop the robot
+                self._fault("handling an utterance", err)
+                self.say(messages.turn_crashed(text, _brief(err)))
+        try:
+            self.root.tick_once()
+        except Exception as err:  # the root isolates jobs; this is the last line of defence
+            self._fault("ticking the tree", err)
+            self.cancel_all()
+            self.say(messages.job_crashed(_brief(err)))
+        try:
+            self.domain.step()
+        except Exception as err:
+            self._fault("stepping the world", err)
         self.ticks += 1
         self.world.after_tick()
         if self.max_job_ticks is not None:
@@ -174,6 +222,10 @@ class Session:
         if self.awaiting or not self.root.children:
             return True  # nothing left that could look at the world
         return self.root.idle and not self.root.busy
+
+    def _fault(self, where: str, err: Exception) -> None:
+        log.error("fault while %s at tick %d", where, self.ticks, exc_info=err)
+        self.faults.add(Fault(self.ticks, where, _brief(err)))
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
         """Tick until quiet (or ``max_ticks``); returns the ticks used."""
@@ -250,13 +302,30 @@ class Session:
     def learning(self, label: str) -> bool:
         return any(isinstance(n, LearnMethod) and n.label == label for n in self.listeners)
 
-    def learned(self, method: Method) -> None:
-        """A lesson ended with "yes": remember the method, on disk too when there is a store."""
+    def learned(self, method: Method) -> bool:
+        """A lesson ended with "yes": remember the method, on disk too when there is a store.
+
+        False (and the robot says why) when the method would call itself for ever. A disk that
+        refuses the write never loses the lesson: it stays in memory and is saved later."""
+        types = [p.type for p in method.params]
+        others = [
+            m
+            for m in self.methods
+            if m.label != method.label or [p.type for p in m.params] != types
+        ]
+        for cycle in find_cycles([*others, method]):
+            if method.label in cycle.labels:
+                self.say(messages.recursive_lesson(method.words or method.label, str(cycle)))
+                return False
         self.methods.add(method)
         self.lessons.add(Lesson("method", method.label, method.words))
-        if self.store is not None:
-            own = [m for m in self.methods.overloads(method.label) if m.primitive is None]
-            self.store.save(method.label, own)
+        self.keeper.keep(method)
+        return True
+
+    @property
+    def unsaved(self) -> dict[tuple[str, tuple[str, ...]], Method]:
+        """Lessons the disk refused so far (known in memory, saved again later)."""
+        return self.keeper.unsaved
 
     # --- hooks of primitives and of the Subtree ------------------------------------------------
     def _ask(self, question: str) -> YesNo:
@@ -398,6 +467,7 @@ class Session:
 
     def forget_methods(self, words: str, methods: list[Method]) -> str:
         """Remove these methods (from disk too); returns what to say."""
+        self.keeper.drop(methods)
         for label in sorted({m.label for m in methods}):
             remaining = [m for m in self.methods.remove(label) if m not in methods]
             for m in remaining:
@@ -405,10 +475,10 @@ class Session:
             if not remaining:
                 self.lessons.drop("method", label)
             if self.store is not None:
-                if remaining:
-                    self.store.save(label, remaining)
-                else:
-                    self.store.forget(label)
+                try:
+                    self.store.remove(label, [m for m in methods if m.label == label])
+                except StoreError as err:
+                    self.say(messages.store_not_updated(err.message))
         return messages.forgot(words)
 
     def forget_place(self, name: str) -> str:
@@ -429,3 +499,9 @@ class Session:
             "ticks": self.ticks,
             "transcript": [line.to_dict() for line in self.transcript],
         }
+
+
+def _brief(err: BaseException) -> str:
+    """``TypeError: ...`` on one short line, for the person and the health report."""
+    text = " ".join(str(err).split())
+    return f"{type(err).__name__}: {text}"[:200] if text else type(err).__name__

@@ -12,9 +12,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from lingua_bt import messages
 from lingua_bt.dialogue.forgetting import Lesson, Lessons
 from lingua_bt.domains.base import Domain
-from lingua_bt.errors import MethodFileError
+from lingua_bt.errors import MethodFileError, StoreError
 from lingua_bt.memory.facts import FactStore, Taught
 from lingua_bt.trees.runtime import Runtime
 
@@ -28,6 +29,7 @@ class WorldMemory:
         self.lessons = Lessons()
         self.built = domain.kb.stored_facts()  # the world's own facts, before any lesson
         self.saved = Taught()
+        self.refused = False  # the last write failed (said once)
 
     def restore(self) -> MethodFileError | None:
         """Bring back what earlier sessions taught; the problem, if the file is unreadable."""
@@ -58,9 +60,17 @@ class WorldMemory:
         return Taught(things, facts)
 
     def save(self) -> None:
-        if self.store is not None:
-            self.saved = self.taught()
+        """Write what is taught now; a disk that refuses is said once, and nothing stops."""
+        if self.store is None:
+            return
+        self.saved = self.taught()  # kept in this session either way: no retry every tick
+        try:
             self.store.save(self.saved)
+            self.refused = False
+        except StoreError as err:
+            if not self.refused:
+                self.runtime.say(messages.world_not_saved(err.message))
+            self.refused = True
 
     def named(self, name: str) -> None:
         """A place was named, moved or renamed."""

@@ -24,7 +24,9 @@ EXAMPLES = resources.files("lingua_bt") / "examples" / "tabletop"
 TAUGHT = ("pick_up", "put_in", "put_away")  # what teach_sort.txt teaches
 
 
-def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
+def run_demo(
+    console: Console, methods: Path | None, show_tree: bool, max_ticks: int = 20_000
+) -> int:
     with tempfile.TemporaryDirectory(prefix="lingua-demo-") as tmp:
         if methods is None:
             methods = Path(tmp) / "methods"
@@ -40,7 +42,7 @@ def run_demo(console: Console, methods: Path | None, show_tree: bool) -> int:
             )
             name = "sort_again.txt"
         script = (EXAMPLES / "scripts" / name).read_text(encoding="utf-8").splitlines()
-        for line in run_script(session, read_script(script)):
+        for line in run_script(session, read_script(script), max_ticks):
             print_line(console, line)
             if show_tree and line.speaker == "H":
                 console.print(session.tree_text(), markup=False)

@@ -3,21 +3,26 @@
 Methods are about kinds of things; a few lessons are about *this* world: "this is the kitchen"
 names a place (a saved ``patrol`` goes there after a restart), "the kitchen is next to the
 lounge" tells a fact. They are kept per domain in ``<methods>/world/<domain>.yaml``, a
-human-readable file with a ``format`` number, written atomically; each version it replaces is kept
-in ``world/.history/`` (nothing taught is ever lost). Loading a missing file gives nothing; an
-unreadable one is reported by name, as a method file is, and taught nothing.
+human-readable file with a ``format`` number, written with the method store's safe files
+(``memory.files``: atomic, under the methods directory's lock, each replaced version kept in
+``world/.history/``, the last ``keep``). Loading a missing file gives nothing; an unreadable one is
+reported by name, as a method file is, and taught nothing; a disk that refuses the write raises
+``StoreError``, as the method store does.
 """
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from lingua_bt.errors import MethodFileError
-from lingua_bt.memory.store import MethodStore
+from lingua_bt.errors import MethodFileError, StoreError
+from lingua_bt.memory.files import DirectoryLock, History, atomic_write
+from lingua_bt.memory.store import default_keep
 from lingua_bt.world.kb import Fact, Thing
 
 FORMAT = 1
@@ -69,10 +74,12 @@ class Taught:
 class FactStore:
     """The taught things of one domain, in a methods directory."""
 
-    def __init__(self, methods_dir: Path | str, domain: str) -> None:
-        self.directory = Path(methods_dir) / FOLDER
+    def __init__(self, methods_dir: Path | str, domain: str, keep: int | None = None) -> None:
+        self.methods_dir = Path(methods_dir)
+        self.directory = self.methods_dir / FOLDER
         self.domain = domain
         self.path = self.directory / f"{domain}.yaml"
+        self.history = History(self.directory / ".history", keep or default_keep())
 
     def load(self) -> Taught:
         if not self.path.exists():
@@ -95,11 +102,26 @@ class FactStore:
             ) from None
 
     def save(self, taught: Taught) -> None:
-        text = yaml.safe_dump(
+        data = yaml.safe_dump(
             taught.to_dict(self.domain), sort_keys=False, allow_unicode=True, width=100
-        )
-        if self.path.exists() and self.path.read_text(encoding="utf-8") == text:
-            return
-        # the method store's own files: the same atomic replace and history
-        store = MethodStore(self.directory)
-        store.write(self.path.name, text)
+        ).encode("utf-8")
+        with self._writing():
+            if self.path.exists():
+                if self.path.read_bytes() == data:
+                    return
+                self.history.add(self.path)  # the version this one replaces stays
+            atomic_write(self.path, data)
+
+    @contextlib.contextmanager
+    def _writing(self) -> Iterator[None]:
+        """The folder made, the methods directory locked; a refusing disk is a ``StoreError``."""
+        try:
+            self.directory.mkdir(parents=True, exist_ok=True)
+            with DirectoryLock(self.methods_dir).held():
+                yield
+        except OSError as err:
+            reason = err.strerror or type(err).__name__
+            raise StoreError(
+                f"I couldn't write {FOLDER}/{self.path.name} in {self.methods_dir}: {reason}.",
+                errno=err.errno,
+            ) from None

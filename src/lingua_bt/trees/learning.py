@@ -43,6 +43,7 @@ from lingua_bt.errors import LinguaError
 from lingua_bt.memory.generalise import generalise, lift_steps
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.models import learned_model
+from lingua_bt.memory.recursion import find_cycles
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.disambiguate import Port
 from lingua_bt.trees.naming import phrase, step_words, task_words
@@ -245,6 +246,21 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
             if self.resolved_label(task) == self.label or self.port.learning(task.name):
                 self.rt.say(messages.recursive_step(step_words(frame), self.words))
                 return False
+        # through methods it knows: a step calling one that calls back what is being taught
+        # (the store's own check, ``memory.recursion``, applied to the lesson as it would be)
+        candidate = generalise(
+            self.task, self.arg_ids, [*self.steps, frame], self.rt.kb, self.label, self.words
+        )
+        types = [p.type for p in candidate.params]
+        others = [
+            m
+            for m in self.rt.methods
+            if m.label != self.label or [p.type for p in m.params] != types
+        ]
+        for cycle in find_cycles([*others, candidate]):
+            if self.label in cycle.labels:
+                self.rt.say(messages.recursive_lesson(self.words, str(cycle)))
+                return False
         return True
 
     def resolved_label(self, task: f.Task) -> str:
@@ -347,12 +363,13 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
             effects=model.effects,
             conditional_effects=model.conditional_effects,
         )
-        self.port.learned(self.method)
+        accepted = self.port.learned(self.method)  # False: refused, and the robot said why
         self.port.unlisten(self)
-        self.rt.say(messages.learned(self.words))
-        for param, arg in zip(self.method.params, self.task.args, strict=True):
-            if not _uses(self.method, param.name):  # the person named one thing, showed another
-                self.rt.say(messages.same_for_any(phrase(arg), param.type.replace("_", " ")))
+        if accepted:
+            self.rt.say(messages.learned(self.words))
+            for param, arg in zip(self.method.params, self.task.args, strict=True):
+                if not _uses(self.method, param.name):  # the person named one thing, showed another
+                    self.rt.say(messages.same_for_any(phrase(arg), param.type.replace("_", " ")))
         self.mode = DONE
 
 

@@ -23,21 +23,32 @@ are only added or removed between ticks (``push``/``cancel_all``), never while t
 
 from __future__ import annotations
 
+import contextlib
+import logging
 from collections.abc import Callable, Iterator
 
 import py_trees
 from py_trees.common import Status
 
+from lingua_bt import messages
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Observer, Runtime, UsesRuntime, bind
 
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
+CrashCallback = Callable[[py_trees.behaviour.Behaviour, Exception], None]
+log = logging.getLogger(__name__)
 
 
 class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
-    def __init__(self, name: str = "Lingua", on_finish: FinishCallback | None = None) -> None:
+    def __init__(
+        self,
+        name: str = "Lingua",
+        on_finish: FinishCallback | None = None,
+        on_crash: CrashCallback | None = None,
+    ) -> None:
         super().__init__(name=name)
         self.on_finish = on_finish
+        self.on_crash = on_crash  # told of a job that raised (after it is logged)
         self.busy = False  # did anything happen on the last tick?
         self.since: dict[py_trees.behaviour.Behaviour, int] = {}  # job -> event number at push
         self.streak: dict[py_trees.behaviour.Behaviour, int] = {}  # job -> busy ticks in a row
@@ -80,7 +91,12 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         self.busy = False
         for job in list(self.children):
-            yield from job.tick()
+            try:
+                yield from job.tick()
+            except Exception as err:  # a fault in one job fails that job, never the robot
+                self._crashed(job, err)
+                self.busy = True
+                break
             if getattr(job, "active", False):
                 self.busy = True  # a trigger fired or ran its body (it may be done already)
             if job.status == Status.RUNNING:
@@ -101,6 +117,22 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
             break
         self.status = Status.RUNNING if self.children else Status.SUCCESS
         yield self
+
+    def _crashed(self, job: py_trees.behaviour.Behaviour, err: Exception) -> None:
+        """A job raised: log it with its traceback, stop it, and finish it as a FAILURE whose
+        message the person is told."""
+        log.error("job %s raised", job.name, exc_info=err)
+        if self.on_crash is not None:
+            self.on_crash(job, err)
+        with contextlib.suppress(Exception):  # it may fail again while stopping: already failing
+            job.stop(Status.INVALID)
+        job.status = Status.FAILURE
+        job.feedback_message = messages.job_crashed(f"{type(err).__name__}: {err}"[:200])
+        self.remove_child(job)
+        self.since.pop(job, None)
+        self.streak.pop(job, None)
+        if self.on_finish is not None:
+            self.on_finish(job, Status.FAILURE)
 
     def tip(self) -> py_trees.behaviour.Behaviour | None:
         running = [
