@@ -122,3 +122,15 @@ def test_a_lesson_after_a_restart_uses_the_places_and_asks_nothing_about_them(
     again = Session.open(Patrol(), tmp_path)
     said = talk(again, "@place robot 9 9", "head to the kitchen", "drive to the kitchen", "try")
     assert questions(said) == ["How do I head to the kitchen?", "Did I finish the task?"]
+
+
+def test_a_disk_that_refuses_the_world_file_is_said_once_and_nothing_stops(
+    tmp_path: Path,
+) -> None:
+    (tmp_path / "world").write_text("not a folder", encoding="utf-8")  # mkdir will fail
+    session = Session.open(Patrol(), tmp_path)
+    said = talk(session, "@place robot 2 2", "this is the kitchen", "@place robot 5 5")
+    said += talk(session, "this is the lounge", "drive to the kitchen")
+    refusals = [line for line in said if "I couldn't write world/patrol.yaml" in line]
+    assert len(refusals) == 1 and refusals[0].endswith("until I stop.")
+    assert session.domain.kb.holds("at", "robot", "kitchen")  # the robot carries on
