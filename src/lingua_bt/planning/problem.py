@@ -21,6 +21,11 @@ planners do, without changing which plans exist or how short the shortest is:
 * *reachability*: actions that can never run from the initial state, even with deletes ignored,
   are dropped.
 
+A method's conditional effects become ``Clause``s of its ground actions, decided in the state the
+action starts in (PDDL's ``when``; ``forall`` variables are bound to every object of their type);
+a clause whose static condition is false is dropped, one whose condition is all static is always
+applied.
+
 ``instantiate`` is the exhaustive grounding (every typed combination); the planner itself uses
 ``grounding.Grounder``, which builds only the relevant actions, and ``instantiate`` stays as the
 reference the tests compare it with. ``Problem.building`` is ``build`` in slices.
@@ -28,11 +33,12 @@ reference the tests compare it with. ``Problem.building`` is ``build`` in slices
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import TypeVar
 
-from lingua_bt.memory.method import Condition, Method
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
@@ -54,24 +60,58 @@ class Step:
 
 
 @dataclass(frozen=True)
+class Clause:
+    """A ground conditional effect: ``add``/``delete`` happen when ``pre`` holds and ``pre_not``
+    does not, in the state the action starts in."""
+
+    pre: frozenset[Fact] = frozenset()
+    pre_not: frozenset[Fact] = frozenset()
+    add: frozenset[Fact] = frozenset()
+    delete: frozenset[Fact] = frozenset()
+
+    def fires(self, state: State) -> bool:
+        return self.pre <= state and self.pre_not.isdisjoint(state)
+
+    def atoms(self) -> set[Fact]:
+        return set(self.pre | self.pre_not | self.add | self.delete)
+
+
+@dataclass(frozen=True)
 class GroundAction:
-    """A method with every parameter bound: STRIPS with negative preconditions and effects."""
+    """A method with every parameter bound: STRIPS with negative preconditions and effects, and
+    conditional effects (``clauses``)."""
 
     step: Step
     pre: frozenset[Fact] = frozenset()
     pre_not: frozenset[Fact] = frozenset()
     add: frozenset[Fact] = frozenset()
     delete: frozenset[Fact] = frozenset()
+    clauses: tuple[Clause, ...] = ()
 
     def applicable(self, state: State) -> bool:
         return self.pre <= state and self.pre_not.isdisjoint(state)
 
     def apply(self, state: State) -> State:
         # Deletes first, then adds (as in PDDL): deleting and adding one fact leaves it true.
-        return (state - self.delete) | self.add
+        if not self.clauses:
+            return (state - self.delete) | self.add
+        fired = [c for c in self.clauses if c.fires(state)]  # decided before anything changes
+        delete = self.delete.union(*(c.delete for c in fired))
+        return (state - delete) | self.add.union(*(c.add for c in fired))
+
+    def changes(self) -> tuple[frozenset[Fact], frozenset[Fact]]:
+        """Every fact it may add and may delete (its clauses' too)."""
+        if not self.clauses:
+            return self.add, self.delete
+        return (
+            self.add.union(*(c.add for c in self.clauses)),
+            self.delete.union(*(c.delete for c in self.clauses)),
+        )
 
     def atoms(self) -> set[Fact]:
-        return set(self.pre | self.pre_not | self.add | self.delete)
+        return set(self.pre | self.pre_not | self.add | self.delete).union(
+            *(c.atoms() for c in self.clauses)
+        )
 
     def __str__(self) -> str:
         return str(self.step)
@@ -103,6 +143,7 @@ def ground_method(
     static: Sequence[Condition] = (),
     holds: Holds | None = None,
     shared: dict[tuple[object, ...], list[str]] | None = None,
+    objects_of: Callable[[str], Sequence[str]] | None = None,
 ) -> Iterable[GroundAction]:
     """The ground actions of one method, for each combination of candidate objects per parameter.
 
@@ -113,7 +154,8 @@ def ground_method(
     candidates that pass a parameter's checks are kept in ``shared`` (keyed by the candidate list,
     which ``instantiate`` shares per type, the checks with parameters numbered by position, and the
     objects bound before), so overloads and distractors with the same static preconditions test
-    each fact once.
+    each fact once. ``objects_of(type)`` lists the objects the ``forall`` variables of conditional
+    effects range over (without it, those effects are left out).
     """
     index = {p.name: i for i, p in enumerate(method.params)}
     conditions = (*method.preconditions, *method.effects)
@@ -166,7 +208,42 @@ def ground_method(
             pre_not=frozenset(_ground(t, binding) for t in pre if t[2]),
             add=frozenset(_ground(t, binding) for t in eff if not t[2]),
             delete=frozenset(_ground(t, binding) for t in eff if t[2]),
+            clauses=tuple(clauses(method.conditional_effects, binding, objects_of)),
         )
+
+
+def clauses(
+    effects: Sequence[ConditionalEffect],
+    binding: dict[str, str],
+    objects_of: Callable[[str], Sequence[str]] | None,
+    forall: dict[str, str] | None = None,
+) -> Iterator[Clause]:
+    """The ground clauses of a method's conditional effects for one binding of its parameters,
+    their ``forall`` variables bound to every object of their type (or as ``forall`` fixes
+    some)."""
+    for effect in effects:
+        if effect.forall and objects_of is None and not forall:
+            continue
+        choices = [
+            [forall[v.name]] if forall and v.name in forall else (objects_of or _none)(v.type)
+            for v in effect.forall
+        ]
+        when = [_template(c) for c in effect.when]
+        then = [_template(c) for c in effect.effects]
+        for combo in itertools.product(*choices):
+            full = {**binding, **{v.name: o for v, o in zip(effect.forall, combo, strict=True)}}
+            if any(is_param and v not in full for t in when + then for is_param, v in t[1]):
+                continue  # names a variable it does not declare: cannot be grounded
+            yield Clause(
+                frozenset(_ground(t, full) for t in when if not t[2]),
+                frozenset(_ground(t, full) for t in when if t[2]),
+                frozenset(_ground(t, full) for t in then if not t[2]),
+                frozenset(_ground(t, full) for t in then if t[2]),
+            )
+
+
+def _none(type_: str) -> Sequence[str]:
+    return ()
 
 
 def instantiate(
@@ -179,8 +256,10 @@ def instantiate(
     drop the same actions afterwards, so the plans (and the shortest one) are unchanged. Explaining
     why there is no plan needs the actions that can never run too (``prune_static=False``).
     """
-    useful = [m for m in methods if m.effects]  # the others achieve nothing the planner wants
-    fluent = {c.predicate for m in useful for c in m.effects}
+    useful = [
+        m for m in methods if m.effects or m.conditional_effects
+    ]  # the others achieve nothing
+    fluent = {c.predicate for m in useful for c in all_effects(m)}
     ask = kb_holds(kb)
     known: dict[Fact, bool] = {}  # methods often share static preconditions (adjacent(a, b))
     shared: dict[tuple[object, ...], list[str]] = {}
@@ -192,15 +271,20 @@ def instantiate(
             value = known[f] = ask(f)
         return value
 
+    def objects_of(type_: str) -> list[str]:
+        return by_type.get(type_) or by_type.setdefault(type_, [t.id for t in kb.things(type_)])
+
     actions: list[GroundAction] = []
     for method in useful:
-        objects = [
-            by_type.get(p.type) or by_type.setdefault(p.type, [t.id for t in kb.things(p.type)])
-            for p in method.params
-        ]
+        objects = [objects_of(p.type) for p in method.params]
         static = [c for c in method.preconditions if prune_static and c.predicate not in fluent]
-        actions.extend(ground_method(method, objects, static, holds, shared))
+        actions.extend(ground_method(method, objects, static, holds, shared, objects_of))
     return actions
+
+
+def all_effects(method: Method) -> list[Condition]:
+    """Every effect a method may have: its own and its conditional effects'."""
+    return [*method.effects, *(e for c in method.conditional_effects for e in c.effects)]
 
 
 @dataclass(frozen=True)
@@ -273,8 +357,9 @@ class Problem:
         mentioned: set[Fact] = goal.atoms()
         changed: set[Fact] = set()
         for k, a in enumerate(actions):
-            mentioned |= a.pre | a.pre_not | a.add | a.delete
-            changed |= a.add | a.delete
+            mentioned |= a.atoms() if a.clauses else a.pre | a.pre_not | a.add | a.delete
+            add, delete = a.changes()
+            changed |= add | delete
             if k % CHUNK == CHUNK - 1:
                 yield
         truth: dict[Fact, bool] = {}
@@ -296,18 +381,17 @@ class Problem:
                 yield
         relevant, needed_true, needed_false = yield from _relevant(live, goal)
         tested = (needed_true | needed_false) & changed  # static atoms are decided already
-        simplified: dict[tuple[frozenset[Fact], ...], GroundAction] = {}
+        simplified: dict[tuple[object, ...], GroundAction] = {}
         achievable_true: set[Fact] = set()
         achievable_false: set[Fact] = set()
         for k, a in enumerate(relevant):
-            achievable_true |= a.add
-            achievable_false |= a.delete
-            b = GroundAction(
-                a.step, a.pre & tested, a.pre_not & tested, a.add & tested, a.delete & tested
-            )
+            add, delete = a.changes()
+            achievable_true |= add
+            achievable_false |= delete
+            b = _simplified(a, truth, changed, tested)
             # an action identical to an earlier one (other label, same conditions and effects)
             # adds nothing to any plan: the earlier one is kept
-            simplified.setdefault((b.pre, b.pre_not, b.add, b.delete), b)
+            simplified.setdefault((b.pre, b.pre_not, b.add, b.delete, *b.clauses), b)
             if k % CHUNK == CHUNK - 1:
                 yield
         initial = frozenset(f for f in tested if truth[f])
@@ -339,25 +423,73 @@ def drain(steps: Generator[None, None, T]) -> T:
             return stop.value  # type: ignore[no-any-return]
 
 
+def _simplified(
+    a: GroundAction, truth: dict[Fact, bool], changed: set[Fact], tested: set[Fact]
+) -> GroundAction:
+    """The action with only the atoms that matter; its clauses with their static conditions
+    decided (a clause that can never fire is dropped; one that always fires, when nothing it
+    tests can change, becomes part of the action's own effects)."""
+    clauses = []
+    add, delete = a.add & tested, a.delete & tested
+    for c in a.clauses:
+        if any(f not in changed and not truth[f] for f in c.pre) or any(
+            f not in changed and truth[f] for f in c.pre_not
+        ):
+            continue
+        kept = Clause(c.pre & changed, c.pre_not & changed, c.add & tested, c.delete & tested)
+        if not (kept.add or kept.delete):
+            continue
+        if not (kept.pre or kept.pre_not):
+            add, delete = add | kept.add, delete | kept.delete
+        else:
+            clauses.append(kept)
+    return GroundAction(a.step, a.pre & tested, a.pre_not & tested, add, delete, tuple(clauses))
+
+
 def _relevant(
     actions: Sequence[GroundAction], goal: Goal
 ) -> Generator[None, None, tuple[list[GroundAction], set[Fact], set[Fact]]]:
     """Actions that can contribute to the goal, found backwards from it: an action is relevant
-    when it adds a needed fact or deletes one needed false; its preconditions are then needed."""
+    when it adds a needed fact or deletes one needed false (itself, or by a conditional effect,
+    whose conditions are then needed too); its preconditions are then needed."""
     adders: dict[Fact, list[int]] = {}
     deleters: dict[Fact, list[int]] = {}
+    touching: dict[Fact, list[Clause]] = {}  # the clauses that change a fact, either way
     for index, a in enumerate(actions):
         for f in a.add:
             adders.setdefault(f, []).append(index)
         for f in a.delete:
             deleters.setdefault(f, []).append(index)
+        for c in a.clauses:
+            for f in c.add:
+                adders.setdefault(f, []).append(index)
+            for f in c.add | c.delete:
+                touching.setdefault(f, []).append(c)
+            for f in c.delete:
+                deleters.setdefault(f, []).append(index)
         if index % CHUNK == CHUNK - 1:
             yield
     need_true, need_false = set(goal.true), set(goal.false)
     queue = [(f, True) for f in goal.true] + [(f, False) for f in goal.false]
     chosen: set[int] = set()
+    used: set[Clause] = set()  # clauses whose conditions are needed
+
+    def needs(pre: frozenset[Fact], pre_not: frozenset[Fact]) -> None:
+        for p in pre - need_true:
+            need_true.add(p)
+            queue.append((p, True))
+        for p in pre_not - need_false:
+            need_false.add(p)
+            queue.append((p, False))
+
     while queue:
         f, want = queue.pop()
+        # a clause that changes a needed fact (to help or to undo it) is modelled, so what
+        # decides whether it fires is needed too
+        for clause in touching.get(f, ()):
+            if clause not in used:
+                used.add(clause)
+                needs(clause.pre, clause.pre_not)
         for index in (adders if want else deleters).get(f, ()):
             if index in chosen:
                 continue
@@ -365,12 +497,7 @@ def _relevant(
             if len(chosen) % CHUNK == 0:
                 yield
             a = actions[index]
-            for p in a.pre - need_true:
-                need_true.add(p)
-                queue.append((p, True))
-            for p in a.pre_not - need_false:
-                need_false.add(p)
-                queue.append((p, False))
+            needs(a.pre, a.pre_not)
     return [actions[i] for i in sorted(chosen)], need_true, need_false
 
 
@@ -397,8 +524,8 @@ def _reachable(
         runs.add(index)
         if len(runs) % CHUNK == 0:
             yield
-        a = actions[index]
-        for lit in [(f, True) for f in a.add] + [(f, False) for f in a.delete]:
+        add, delete = actions[index].changes()  # relaxed: a clause may fire
+        for lit in [(f, True) for f in add] + [(f, False) for f in delete]:
             if lit in reached or (lit[0] in initial) == lit[1]:
                 continue
             reached.add(lit)
