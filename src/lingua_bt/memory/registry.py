@@ -20,6 +20,7 @@ class MethodRegistry:
 
     def __init__(self, methods: Iterable[Method] = ()) -> None:
         self._by_label: dict[str, list[Method]] = {}
+        self.version = 0  # counts changes: what was looked up may be kept while it stays
         for m in methods:
             self.add(m)
 
@@ -29,8 +30,10 @@ class MethodRegistry:
         types = [p.type for p in method.params]
         overloads[:] = [m for m in overloads if [p.type for p in m.params] != types]
         overloads.append(method)
+        self.version += 1
 
     def remove(self, label: str) -> list[Method]:
+        self.version += 1
         return self._by_label.pop(label, [])
 
     def __contains__(self, label: str) -> bool:

@@ -14,6 +14,7 @@ loses what no one could act on any more.
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 
 LOG_CAPACITY = 1000
@@ -37,13 +38,18 @@ class Event:
 class EventLog:
     """The events of one world, in order, with the names the domain declared."""
 
-    def __init__(self, capacity: int = LOG_CAPACITY) -> None:
+    def __init__(
+        self, capacity: int = LOG_CAPACITY, on_change: Callable[[], None] | None = None
+    ) -> None:
         self._events: deque[Event] = deque(maxlen=capacity)
         self._last = 0
         self.declared: dict[str, str] = {}  # event name -> what it means, for people
+        self.on_change = on_change  # told of every event and declaration (the kb's version)
 
     def declare(self, name: str, doc: str = "") -> None:
         self.declared[name] = doc
+        if self.on_change is not None:
+            self.on_change()
 
     def record(self, name: str, subject: str, obj: str | None = None, time_s: float = 0.0) -> Event:
         if name not in self.declared:
@@ -51,6 +57,8 @@ class EventLog:
         self._last += 1
         event = Event(self._last, time_s, name, subject, obj)
         self._events.append(event)
+        if self.on_change is not None:
+            self.on_change()
         return event
 
     @property
@@ -62,4 +70,6 @@ class EventLog:
         """The events after ``cursor`` (all kept events for ``None``), oldest first."""
         if cursor is None:
             return list(self._events)
+        if cursor >= self._last:
+            return []  # the common case: nothing new
         return [e for e in self._events if e.seq > cursor]

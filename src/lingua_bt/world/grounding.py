@@ -132,11 +132,13 @@ def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
 
 
 def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
-    matches = [t for t in kb.things() if noun_matches(frame.noun, t, kb.types)]
-    matches = [t for t in matches if all(has_property(kb, t, a) for a in frame.adjectives)]
-    matches = [
-        t for t in matches if not any(has_property(kb, t, a) for a in frame.negated_adjectives)
-    ]
+    matches = list(named(frame.noun, kb))
+    for adjective in frame.adjectives:
+        true_of = _described_by(kb, adjective, matches)
+        matches = [t for t in matches if t.id in true_of]
+    for adjective in frame.negated_adjectives:
+        true_of = _described_by(kb, adjective, matches)
+        matches = [t for t in matches if t.id not in true_of]
     for relation in frame.relations:
         predicate = PREPOSITIONS.get(relation.preposition, relation.preposition)
         others = ground(relation.object, kb).candidates
@@ -153,10 +155,27 @@ def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
     return Grounding(frame.noun, tuple(t.id for t in matches), wanted, indefinite)
 
 
+def _described_by(kb: KnowledgeBase, adjective: str, things: list[Thing]) -> set[str]:
+    """The ids of ``things`` an adjective holds of (``has_property`` for many things at once:
+    the attribute index, and the relation only where the adjective is one)."""
+    having = kb.having(adjective)
+    if not kb.has_predicate(adjective):
+        return having
+    return having | {t.id for t in things if kb.holds(adjective, t.id)}
+
+
 def _related(kb: KnowledgeBase, predicate: str, a: str, b: str) -> bool:
     if predicate == "from":  # "the cup from the shelf": where it is now
         return kb.holds("on", a, b) or kb.holds("in", a, b)
     return kb.holds(predicate, a, b)
+
+
+def named(noun: str, kb: KnowledgeBase) -> tuple[Thing, ...]:
+    """The things a noun describes, in the knowledge base's order (indexed: it changes only
+    when things come, go, or change type or names)."""
+    return kb.indexed(
+        ("noun", noun), lambda: tuple(t for t in kb.things() if noun_matches(noun, t, kb.types))
+    )
 
 
 def noun_matches(noun: str, thing: Thing, types: TypeHierarchy) -> bool:
@@ -170,7 +189,7 @@ def noun_matches(noun: str, thing: Thing, types: TypeHierarchy) -> bool:
 
 def has_property(kb: KnowledgeBase, thing: Thing, adjective: str) -> bool:
     """An adjective holds of a thing as an attribute value ("red"), a true flag or a fact
-    ("open")."""
+    ("open"). (``_ground_object`` asks the same of many things at once through ``kb.having``.)"""
     for key, value in thing.attributes.items():
         if value == adjective or (value is True and key == adjective):
             return True

@@ -5,81 +5,65 @@ attributes (colour...) and a position. Relations are either stored facts (``lock
 computed by callbacks registered per predicate (``on``/``in``/``near`` from geometry), so they never
 go stale while things move. Domains own a knowledge base and keep it up to date; everything else
 only reads it.
+
+**Version.** ``version`` changes whenever anything the knowledge base holds changes: a thing added,
+removed, moved, retyped, renamed or given another attribute value (things report it themselves,
+see ``world.things``), a fact asserted or retracted, a type or relation added, an event recorded.
+A reader that derives something from the knowledge base (a condition's outcome, a Subtree's
+expansion, the planner's ground actions) may keep it for as long as the version stays the same.
+
+That holds for what the knowledge base can see. A computed relation is registered ``pure`` when
+its callback reads nothing but this knowledge base; one that reads anything else (the clock: "the
+bell is ringing" for three seconds after a ring; another model of the world) is *volatile*, the
+default, and every time one is asked ``volatile_reads`` goes up: a reader that saw it go up while
+it derived something must not keep the result, since the relation can change while the version
+does not. A domain that changes something a pure relation reads in a way the knowledge base
+cannot see calls ``touch()``.
+
+**Indices.** Things by type, things by attribute word (``"red"``, or a key whose value is
+``True``), stored facts by predicate, and whatever grounding derives from which things there are
+(``indexed``): kept up to date or rebuilt when what they depend on changes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
-from typing import Any
+from collections.abc import Callable, Hashable
+from typing import Any, TypeVar
 
 from lingua_bt.world.events import EventLog
+from lingua_bt.world.things import Attributes, Position, Thing
+from lingua_bt.world.types import TypeHierarchy
 
-Position = tuple[float, float, float]
+# Things and types live in their own modules; they stay importable from here.
+__all__ = [
+    "Attributes",
+    "Fact",
+    "KnowledgeBase",
+    "Position",
+    "RelationFn",
+    "Thing",
+    "TypeHierarchy",
+]
+
 Fact = tuple[str, ...]  # (predicate, subject[, object])
+T = TypeVar("T")
 
 # A computed relation answers "does pred(a, b) hold?"; b is None for one-place predicates.
 RelationFn = Callable[["KnowledgeBase", str, "str | None"], bool]
+INDEX_LIMIT = 1024  # derived values kept at most (all dropped when full: a bound, not an LRU)
+SHAPE_FIELDS = frozenset({"id", "type", "names"})
 
 
-class TypeHierarchy:
-    """Single-inheritance type tree with ``thing`` at the root."""
-
-    ROOT = "thing"
-
-    def __init__(self, parents: dict[str, str] | None = None) -> None:
-        self._parent: dict[str, str] = {}
-        for child, parent in (parents or {}).items():
-            self.add(child, parent)
-
-    def add(self, type_: str, parent: str = ROOT) -> None:
-        if type_ != self.ROOT:
-            self._parent[type_] = parent
-
-    def __contains__(self, type_: str) -> bool:
-        return type_ == self.ROOT or type_ in self._parent
-
-    def ancestors(self, type_: str) -> list[str]:
-        """The type itself and every supertype up to the root."""
-        chain = [type_]
-        while chain[-1] in self._parent:
-            chain.append(self._parent[chain[-1]])
-        if chain[-1] != self.ROOT:
-            chain.append(self.ROOT)
-        return chain
-
-    def is_a(self, type_: str, ancestor: str) -> bool:
-        return ancestor in self.ancestors(type_)
-
-    def types(self) -> list[str]:
-        return [self.ROOT, *sorted(self._parent)]
-
-    def to_dict(self) -> dict[str, str]:
-        return dict(sorted(self._parent.items()))
-
-
-@dataclass
-class Thing:
-    """One object of the world. Mutable: domains move things and change their attributes."""
-
-    id: str
-    type: str
-    attributes: dict[str, Any] = field(default_factory=dict)
-    position: Position = (0.0, 0.0, 0.0)
-    names: tuple[str, ...] = ()  # extra nouns it answers to ("home" for the table)
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "id": self.id,
-            "type": self.type,
-            "attributes": dict(self.attributes),
-            "position": [round(c, 4) for c in self.position],
-        }
-
-    def describe(self) -> str:
-        """A short phrase for people: "red block"."""
-        colour = self.attributes.get("color")
-        return f"{colour} {self.type}" if colour else self.type
+def attribute_words(thing: Thing) -> set[str]:
+    """The adjectives a thing's attributes make true of it: each string value ("red") and each
+    key whose value is ``True`` ("open")."""
+    words = set()
+    for key, value in dict.items(thing.attributes):
+        if isinstance(value, str):
+            words.add(value)
+        elif value is True:
+            words.add(key)
+    return words
 
 
 class KnowledgeBase:
@@ -89,15 +73,56 @@ class KnowledgeBase:
         self.types = types or TypeHierarchy()
         self._things: dict[str, Thing] = {}
         self._facts: set[Fact] = set()
+        self._by_predicate: dict[str, set[Fact]] = {}
         self._computed: dict[str, RelationFn] = {}
+        self._volatile: set[str] = set()
         self._counters: dict[str, int] = {}
-        self.events = EventLog()  # what happened (states are the relations below)
+        self._changes = 0  # every change seen (with the types' own: ``version``)
+        self._shape = 0  # changes to which things there are, their ids, types and names
+        self.volatile_reads = 0  # how many times a volatile relation was asked
+        self._indexed: dict[Hashable, Any] = {}
+        self._indexed_at = -1  # the shape version ``_indexed`` was derived at
+        self._words: dict[str, set[str]] = {}  # attribute word -> ids of things it is true of
+        self._words_of: dict[str, set[str]] = {}  # id -> its attribute words
+        self._dirty: set[str] = set()  # ids whose attribute words are not indexed yet
+        self.events = EventLog(on_change=self.touch)  # what happened (states are below)
+
+    # --- versions --------------------------------------------------------------------------------
+    @property
+    def version(self) -> int:
+        """Changes whenever anything this knowledge base holds changes (see the module doc)."""
+        return self._changes + self.types.version
+
+    @property
+    def shape_version(self) -> int:
+        """Changes when things are added or removed, or change id, type or names."""
+        return self._shape + self.types.version
+
+    def touch(self) -> None:
+        """Something a relation reads changed where the knowledge base could not see it."""
+        self._changes += 1
+
+    def _thing_changed(self, thing: Thing, field_name: str) -> None:
+        self._changes += 1
+        if field_name in SHAPE_FIELDS:
+            self._shape += 1
+            if field_name == "type" and thing.type not in self.types:
+                self.types.add(thing.type)
+        elif field_name == "attributes":
+            self._dirty.add(thing.id)
 
     # --- objects -------------------------------------------------------------------------
     def add(self, thing: Thing) -> Thing:
         if thing.type not in self.types:
             self.types.add(thing.type)
+        old = self._things.get(thing.id)
+        if old is not None and old is not thing:
+            old._detach(self)
         self._things[thing.id] = thing
+        thing._attach(self)
+        self._dirty.add(thing.id)
+        self._changes += 1
+        self._shape += 1
         return thing
 
     def new_id(self, type_: str) -> str:
@@ -109,8 +134,16 @@ class KnowledgeBase:
         return f"{type_}_{n}"
 
     def remove(self, thing_id: str) -> None:
-        self._things.pop(thing_id, None)
-        self._facts = {f for f in self._facts if thing_id not in f[1:]}
+        thing = self._things.pop(thing_id, None)
+        if thing is not None:
+            thing._detach(self)
+            self._changes += 1
+            self._shape += 1
+        for fact in [f for f in self._facts if thing_id in f[1:]]:
+            self.retract_fact(*fact)
+        for word in self._words_of.pop(thing_id, ()):
+            self._words[word].discard(thing_id)
+        self._dirty.discard(thing_id)
 
     def get(self, thing_id: str) -> Thing | None:
         return self._things.get(thing_id)
@@ -125,21 +158,82 @@ class KnowledgeBase:
         """All objects, or those of a type or any of its subtypes, in insertion order."""
         if type_ is None:
             return list(self._things.values())
-        return [t for t in self._things.values() if self.types.is_a(t.type, type_)]
+        return list(
+            self.indexed(
+                ("type", type_),
+                lambda: tuple(t for t in self._things.values() if self.types.is_a(t.type, type_)),
+            )
+        )
+
+    def indexed(self, key: Hashable, build: Callable[[], T]) -> T:
+        """A value derived only from which things there are and their ids, types and names (the
+        things of a type, the things a noun names), built once and kept until one of those
+        changes. ``key`` names what ``build`` derives."""
+        if self._indexed_at != self.shape_version or len(self._indexed) >= INDEX_LIMIT:
+            self._indexed.clear()
+            self._indexed_at = self.shape_version
+        if key in self._indexed:
+            return self._indexed[key]  # type: ignore[no-any-return]
+        value = build()
+        self._indexed[key] = value
+        return value
+
+    def having(self, word: str) -> set[str]:
+        """The ids of the things whose attributes make ``word`` true of them ("red": colour red;
+        "open": ``open`` is ``True``). Facts and computed relations are not included."""
+        for thing_id in self._dirty:
+            for old in self._words_of.get(thing_id, ()):
+                self._words[old].discard(thing_id)
+            thing = self._things.get(thing_id)
+            words = attribute_words(thing) if thing is not None else set()
+            self._words_of[thing_id] = words
+            for new in words:
+                self._words.setdefault(new, set()).add(thing_id)
+        self._dirty.clear()
+        return self._words.get(word, set())
 
     # --- relations -----------------------------------------------------------------------
-    def register_relation(self, predicate: str, fn: RelationFn) -> None:
+    def register_relation(self, predicate: str, fn: RelationFn, pure: bool = False) -> None:
+        """Compute ``predicate`` with ``fn``. ``pure``: ``fn`` reads nothing but this knowledge
+        base (its things and their fields, facts, other relations), so what is derived from it
+        can be kept while the version stays the same; otherwise it is volatile (see the module
+        doc)."""
         self._computed[predicate] = fn
+        if pure:
+            self._volatile.discard(predicate)
+        else:
+            self._volatile.add(predicate)
+        self._changes += 1
+
+    def is_volatile(self, predicate: str) -> bool:
+        return predicate in self._volatile
 
     def assert_fact(self, *fact: str) -> None:
-        self._facts.add(tuple(fact))
+        atom = tuple(fact)
+        if atom not in self._facts:
+            self._facts.add(atom)
+            self._by_predicate.setdefault(atom[0], set()).add(atom)
+            self._changes += 1
 
     def retract_fact(self, *fact: str) -> None:
-        self._facts.discard(tuple(fact))
+        atom = tuple(fact)
+        if atom in self._facts:
+            self._facts.discard(atom)
+            same_predicate = self._by_predicate[atom[0]]
+            same_predicate.discard(atom)
+            if not same_predicate:
+                del self._by_predicate[atom[0]]
+            self._changes += 1
+
+    def facts_of(self, predicate: str) -> set[Fact]:
+        """The stored facts of one predicate (computed relations are not stored)."""
+        return set(self._by_predicate.get(predicate, ()))
 
     def holds(self, predicate: str, subject: str, obj: str | None = None) -> bool:
         fn = self._computed.get(predicate)
         if fn is not None:
+            if predicate in self._volatile:
+                self.volatile_reads += 1
             # Nothing holds of a thing that is not (or no longer) in the world: a block taken
             # away mid-task makes its relations false instead of breaking every callback.
             if subject not in self._things or (obj is not None and obj not in self._things):
@@ -149,7 +243,11 @@ class KnowledgeBase:
         return fact in self._facts
 
     def predicates(self) -> list[str]:
-        return sorted({f[0] for f in self._facts} | set(self._computed))
+        return sorted(set(self._by_predicate) | set(self._computed))
+
+    def has_predicate(self, predicate: str) -> bool:
+        """Is ``predicate`` a stored fact's or a computed relation's?"""
+        return predicate in self._by_predicate or predicate in self._computed
 
     def facts(self) -> list[Fact]:
         """Every fact that holds now: stored ones and computed ones over all pairs of objects."""
@@ -170,3 +268,12 @@ class KnowledgeBase:
             "objects": [t.to_dict() for t in self._things.values()],
             "relations": [list(f) for f in self.facts()],
         }
+
+    # --- copies ----------------------------------------------------------------------------------
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """A copy (``copy.deepcopy``) watches its own things."""
+        self.__dict__.update(state)
+        for thing in self._things.values():
+            thing._attach(self)
+        if isinstance(self.events, EventLog):
+            self.events.on_change = self.touch
