@@ -53,11 +53,14 @@ class Bell(Patrol):
         kb.register_relation(
             "locked",
             lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("locked") is True,
+            pure=True,
         )
         kb.register_relation(
-            "rung", lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("rings", 0) > 0
+            "rung",
+            lambda kb, a, b: b is None and a in kb and kb[a].attributes.get("rings", 0) > 0,
+            pure=True,
         )
-        kb.register_relation("ringing", self._ringing)
+        kb.register_relation("ringing", self._ringing)  # reads the clock: volatile
         kb.events.declare("ringing", "the bell rings")
         kb.events.declare("hearing", "the robot hears the bell")
         for name in ("lock", "unlock", "jam"):
@@ -128,6 +131,7 @@ class _Brakes(Action):
     """A slow actuator: RUNNING for ``BRAKE_SECONDS`` of simulated time, then done (or stuck)."""
 
     locks = True
+    rerunnable = True  # ``start`` sets up each run
 
     def start(self) -> None:
         self.until = self.rt.clock.now() + BRAKE_SECONDS
@@ -154,6 +158,7 @@ class Lock(_Brakes):
 
 class Ring(Action):
     primitive = "ring"
+    rerunnable = True
 
     def step(self) -> Status:
         kb = self.rt.kb

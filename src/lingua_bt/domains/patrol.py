@@ -59,7 +59,7 @@ class Patrol(Domain):
         kb = self.kb
         kb.add(Thing("robot", "robot", {"moving": False}, (1.0, 1.0, 0.0)))
         kb.add(Thing("here", "spot", position=(1.0, 1.0, 0.0), names=("this", "here")))
-        kb.register_relation("at", _at)
+        kb.register_relation("at", _at, pure=True)  # both read only the knowledge base
         kb.register_relation(
             "reachable",
             lambda kb, a, b: (
@@ -68,6 +68,7 @@ class Patrol(Domain):
                 and kb.types.is_a(kb[a].type, "location")
                 and in_map(*kb[a].position[:2])
             ),
+            pure=True,
         )
         kb.events.declare("reaching", "the robot arrives at a place")
         kb.events.declare("leaving", "the robot moves away from a place")
@@ -171,6 +172,7 @@ class NamePlace(Action):
     """``is(this, kitchen)``: the robot's position becomes (or moves) the place of that name."""
 
     primitive = "is"
+    rerunnable = True  # ``start`` sets up each run (so for the others below)
 
     def step(self) -> Status:
         kb = self.rt.kb
@@ -192,6 +194,7 @@ class DriveTo(Action):
     """Drive straight to a location at ``SPEED``; RUNNING until within reach."""
 
     primitive = "drive_to"
+    rerunnable = True
 
     def __init__(self, args: Sequence[str] = (), name: str | None = None) -> None:
         super().__init__(args, name)
@@ -241,6 +244,7 @@ class DriveTo(Action):
 
 class Stop(Action):
     primitive = "stop"
+    rerunnable = True
 
     def step(self) -> Status:
         self.rt.kb["robot"].attributes["moving"] = False

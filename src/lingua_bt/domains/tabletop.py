@@ -6,6 +6,7 @@ Motion is simulated at a fixed speed, so a move takes several ticks; relations c
 ``on(x, table)`` and ``in(x, bin|box)`` are region tests, ``visible(x)`` holds for a block on the
 table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp
 (a held block moves with the gripper at once, so "at the block" stays true while it is carried).
+Every relation reads only the knowledge base, so all are registered ``pure``.
 
 Events: ``appearing(block)`` when a block is spawned ("every time a block appears ...").
 """
@@ -67,13 +68,13 @@ class Tabletop(Domain):
         )
         kb.add(Thing("robot", "robot"))
         kb.assert_fact("of", "gripper", "robot")  # "your gripper": the robot's own part
-        kb.register_relation("on", _on)
-        kb.register_relation("in", _in)
-        kb.register_relation("holding", _holding)
-        kb.register_relation("empty", _empty)
+        kb.register_relation("on", _on, pure=True)
+        kb.register_relation("in", _in, pure=True)
+        kb.register_relation("holding", _holding, pure=True)
+        kb.register_relation("empty", _empty, pure=True)
         kb.events.declare("appearing", "a block appears on the table")
         kb.register_relation(
-            "open", lambda kb, a, b: b is None and kb[a].attributes.get("open") is True
+            "open", lambda kb, a, b: b is None and kb[a].attributes.get("open") is True, pure=True
         )
         kb.register_relation(
             "at",
@@ -82,6 +83,7 @@ class Tabletop(Domain):
                 and a == "gripper"
                 and _distance(kb[a].position, target_position(kb, b)) < 1e-6
             ),
+            pure=True,
         )
         kb.register_relation(
             "visible",
@@ -91,6 +93,7 @@ class Tabletop(Domain):
                 and not kb["gripper"].attributes["moving"]
                 and _on(kb, a, "table")
             ),
+            pure=True,
         )
         self.directives["spawn"] = self._spawn
 
@@ -213,6 +216,8 @@ def target_position(kb: KnowledgeBase, thing_id: str) -> Position:
 
 
 class TabletopAction(Action):
+    rerunnable = True  # ``start`` sets up each run
+
     @property
     def gripper(self) -> Thing:
         return self.rt.kb["gripper"]

@@ -3,6 +3,10 @@
 A subclass implements ``start`` (begin the work), ``step`` (advance it one tick and say whether it
 is still RUNNING, or finished with SUCCESS or FAILURE; never block) and ``cancel`` (undo or halt an
 interrupted action). Failures carry a sentence in ``feedback_message``.
+
+A subclass whose ``start`` sets up everything a run needs (nothing left over from an earlier run
+matters) says ``rerunnable = True``: a Subtree that starts again in an unchanged world then runs
+the same action object again instead of building a new one (``trees.subtree``).
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ class Action(UsesRuntime, py_trees.behaviour.Behaviour):
     """One primitive with its grounded arguments."""
 
     primitive = "action"
+    rerunnable = False  # True when ``start`` sets up each run (see the module doc)
 
     def __init__(self, args: Sequence[str] = (), name: str | None = None) -> None:
         super().__init__(name=name or f"{self.primitive}({', '.join(args)})")
