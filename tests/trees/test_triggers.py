@@ -87,3 +87,35 @@ def test_a_condition_nothing_can_make_true_fails_at_once() -> None:
 def test_a_trigger_on_something_that_is_no_condition_does_not_compile() -> None:
     with pytest.raises(Unparseable):
         compile_frame(f.When(BELL, ring()))
+
+
+def test_an_idle_trigger_looks_again_only_when_the_world_changed(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from lingua_bt.domains.tabletop import Tabletop
+    from lingua_bt.trees import conditions
+
+    looked: list[int] = []
+    real = conditions.evaluate
+
+    def counting(frame: f.Frame, kb: object, since: int | None = None) -> conditions.Outcome:
+        looked.append(since or 0)
+        return real(frame, kb, since)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(conditions, "evaluate", counting)
+    session = Session(Tabletop())
+    session.domain.directive("@spawn block color=blue on=table")
+    red = f.ObjectFrame("block", ("red",), "a", text="a red block")
+    seen = f.Task("see", "see", None, (red,))
+    stop = f.Task("stop", "stop", text="stop")
+    session.push(compile_frame(f.When(seen, stop, persistent=True)))
+    session.run_until_idle(5)
+    for _ in range(20):
+        session.tick()
+    assert len(looked) == 1 and session.quiet  # nothing changed: it looked once
+    session.domain.kb["block_1"].position = (0.1, 0.1, 0.0)
+    session.tick()
+    assert len(looked) == 2  # something moved: it looks again, and still does not fire
+    session.domain.directive("@spawn block color=red on=table")
+    session.run_until_idle(20)
+    assert session.said_since(0) == ["Done."]  # it fired for the red block

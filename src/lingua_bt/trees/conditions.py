@@ -139,7 +139,7 @@ def is_event(frame: f.Assertion, kb: KnowledgeBase) -> bool:
     word = frame.property.get("adjective")
     if word is None or word not in kb.events.declared:
         return False
-    return frame.event or word not in kb.predicates()
+    return frame.event or not kb.has_predicate(str(word))
 
 
 def _assertion(frame: f.Assertion, kb: KnowledgeBase, since: int | None) -> Outcome:
@@ -250,17 +250,50 @@ def condition_notation(frame: f.Frame) -> str:
             raise TypeError(f"not a condition frame: {frame.type}")
 
 
+class Watch:
+    """One condition's latest outcome, evaluated again only when something it could read may
+    have changed: the knowledge base's version (which counts events too) or the event number it
+    counts from. An evaluation that asked a volatile relation (``KnowledgeBase.volatile_reads``)
+    is never kept: such a relation can change while the version does not."""
+
+    __slots__ = ("_kept", "_since", "_version", "frame", "stable")
+
+    def __init__(self, frame: f.Frame) -> None:
+        self.frame = frame
+        self._kept: Outcome | None = None
+        self._version = -1
+        self._since: int | None = None
+        self.stable = False  # the latest outcome is kept (it read only what the version covers)
+
+    def outcome(self, kb: KnowledgeBase, since: int | None = None) -> Outcome:
+        version = kb.version
+        if self._kept is not None and self._version == version and self._since == since:
+            return self._kept
+        reads = kb.volatile_reads
+        outcome = evaluate(self.frame, kb, since)
+        self.stable = kb.volatile_reads == reads
+        self._kept = outcome if self.stable else None
+        self._version, self._since = version, since
+        return outcome
+
+
 class Check(UsesRuntime, py_trees.behaviour.Behaviour):
     """Leaf: SUCCESS while a condition frame holds, FAILURE otherwise. An event counts from when
     the nearest watcher above it (a loop, a trigger, the job itself) began watching."""
 
+    rerunnable = True
+
     def __init__(self, condition: f.Frame) -> None:
         super().__init__(name=condition_notation(condition))
         self.condition = condition
+        self.watch = Watch(condition)
         self.referents: tuple[str, ...] = ()
 
+    def rerun(self) -> None:
+        self.referents = ()
+
     def update(self) -> Status:
-        outcome = evaluate(self.condition, self.rt.kb, observation_start(self))
+        outcome = self.watch.outcome(self.rt.kb, observation_start(self))
         self.referents = outcome.referents
         self.feedback_message = outcome.why
         return Status.SUCCESS if outcome.holds else Status.FAILURE
@@ -277,11 +310,16 @@ def atoms_hold(kb: KnowledgeBase, atoms: Sequence[Condition]) -> list[Condition]
 class Holds(UsesRuntime, py_trees.behaviour.Behaviour):
     """Leaf: SUCCESS when every ground atom holds (a method's effects or preconditions)."""
 
+    rerunnable = True
+
     def __init__(self, role: str, atoms: Sequence[Condition]) -> None:
         super().__init__(name=f"{role.capitalize()}({', '.join(map(str, atoms))})")
         self.role = role
         self.atoms = tuple(atoms)
         self.unmet: list[Condition] = []
+
+    def rerun(self) -> None:
+        self.unmet = []
 
     def update(self) -> Status:
         self.unmet = atoms_hold(self.rt.kb, self.atoms)

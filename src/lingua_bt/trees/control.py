@@ -16,6 +16,11 @@ When a trigger fires (docs/semantics.md):
   (whenever / every time) reports each firing's outcome and goes back to waiting; a thing whose
   firing failed is not fired on again;
 * a condition nothing in this world can make true ("when you finish the cake") fails at once.
+
+A waiting trigger that looked and did not fire looks again only once the knowledge base's version
+has moved (a change to anything, an event: ``world.kb``), unless its condition read a volatile
+relation: looking again at an unchanged world would decide the same, so an idle trigger costs
+next to nothing per tick, however many things the world holds.
 """
 
 from __future__ import annotations
@@ -27,11 +32,12 @@ from py_trees.common import Status
 
 from lingua_bt import messages
 from lingua_bt.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
-from lingua_bt.trees.conditions import condition_notation, evaluate
+from lingua_bt.trees.conditions import Watch, condition_notation
 from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, Observer, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
 
+RUNNING = Status.RUNNING
 NO_REFERENT = ""  # the key of a condition that holds of nothing in particular ("the bell rang")
 
 
@@ -69,6 +75,8 @@ class Trigger(Observer, DynamicComposite):
         self.firing_since: int | None = None  # the event number when the current firing began
         self.fired_on: str | None = None
         self.active = False  # fired, or ran its body, on the last tick (the robot was not quiet)
+        self.watch = Watch(condition)
+        self.idle_at: int | None = None  # the kb version it last looked at without firing
 
     @property
     def waiting(self) -> bool:
@@ -90,15 +98,21 @@ class Trigger(Observer, DynamicComposite):
 
     def initialise(self) -> None:
         self.set_child(None)
+        self.idle_at = None
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
+        if self.status is not RUNNING:
             self.initialise()
         self.active = False
-        if not self.children and not self.look():
-            self.stop(Status.FAILURE)
-            yield self
-            return
+        if not self.children:
+            rt = self.runtime
+            if rt is not None and self.idle_at == rt.kb.version:
+                yield self  # it has looked at this world already: still RUNNING, waiting
+                return
+            if not self.look():
+                self.stop(Status.FAILURE)
+                yield self
+                return
         if self.children:
             self.active = True
             child = self.children[0]
@@ -126,10 +140,14 @@ class Trigger(Observer, DynamicComposite):
     def look(self) -> bool:
         """Test the condition and fire if it says so; False when it can never be tested."""
         kb = self.rt.kb
+        version = kb.version
+        if self.idle_at == version:
+            return True  # nothing changed since it looked and did not fire
+        self.idle_at = None
         if self.cursor is None:
             self.cursor = kb.events.cursor
         seen, latest = self.cursor, kb.events.cursor
-        outcome = evaluate(self.condition, kb, seen)
+        outcome = self.watch.outcome(kb, seen)
         if not outcome.testable:
             self.feedback_message = outcome.why
             return False
@@ -149,6 +167,8 @@ class Trigger(Observer, DynamicComposite):
         if fresh:
             self.fired_for.add(fresh[0])
             self.fire(fresh[0], seen)
+        elif self.watch.stable:
+            self.idle_at = version
         return True
 
     def abandon(self) -> None:
@@ -156,10 +176,12 @@ class Trigger(Observer, DynamicComposite):
         if self.fired_on:
             self.given_up.add(self.fired_on)
         self.set_child(None)
+        self.idle_at = None
 
     def fire(self, referent: str, since: int) -> None:
         self.fired_on = referent or None
         self.firing_since = since
+        self.idle_at = None
         self.set_child(compile_bound(self.body, self.condition, self.fired_on))
 
 
@@ -208,6 +230,8 @@ def _frame_notation(frame: Frame) -> str:
 class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
     """``do not A``: remembers that A is forbidden (Subtrees refuse it) and succeeds."""
 
+    rerunnable = True
+
     def __init__(self, task: Task) -> None:
         from lingua_bt.trees.subtree import subtree_notation
 
@@ -233,6 +257,8 @@ class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
 
 class Tell(UsesRuntime, py_trees.behaviour.Behaviour):
     """``the block is red`` said as a fact: the robot believes it from now on."""
+
+    rerunnable = True
 
     def __init__(self, assertion: Assertion) -> None:
         super().__init__(name=f"Tell({condition_notation(assertion)})")

@@ -29,7 +29,7 @@ from py_trees.common import Status
 
 from lingua_bt.frames import Frame
 from lingua_bt.memory.method import Condition
-from lingua_bt.trees.conditions import Outcome, condition_notation, evaluate
+from lingua_bt.trees.conditions import Outcome, Watch, condition_notation
 from lingua_bt.trees.control import compile_bound
 from lingua_bt.trees.runtime import Observer, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree
@@ -137,6 +137,9 @@ class Loop(Repeating):
         self.used: set[str] = set()  # what earlier runs' indefinite descriptions picked
         self.looked = 0  # the event number of the last check (a while loop's events)
         self.referent: str | None = None
+        self.watch = Watch(condition) if condition is not None else None
+        # a while loop replaces its body between runs: it is built again rather than rerun
+        self.rerunnable = kind != "while"
 
     def notation(self) -> str:
         from lingua_bt.trees.render import notation
@@ -158,16 +161,16 @@ class Loop(Repeating):
             limit = 1 if self.times is None and self.rt.training else self.times
             done = between_runs and limit is not None and self.runs >= limit
             return Status.SUCCESS if done else None
-        assert self.condition is not None
+        assert self.watch is not None
         if self.kind == "until":
-            outcome = evaluate(self.condition, self.rt.kb, self.since)
+            outcome = self.watch.outcome(self.rt.kb, self.since)
             if not outcome.testable:
                 return self.untestable(outcome)
             ends = outcome.holds and (between_runs or bool(outcome.events))
             return Status.SUCCESS if ends else None
         if not between_runs:
             return None
-        outcome = evaluate(self.condition, self.rt.kb, self.looked)
+        outcome = self.watch.outcome(self.rt.kb, self.looked)
         self.looked = self.rt.kb.events.cursor
         if not outcome.testable:
             return self.untestable(outcome)
@@ -198,6 +201,8 @@ class Loop(Repeating):
 class ForDuration(Repeating):
     """Run the body (again and again) for a span of the runtime's clock, then succeed; the run
     under way when the time is up is halted."""
+
+    rerunnable = True
 
     def __init__(self, child: Behaviour, seconds: float) -> None:
         super().__init__(f"ForDuration({seconds:g}s)", child)

@@ -191,6 +191,8 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
 class Preconditions(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Checks a method's (ground) preconditions and repairs them once by planning."""
 
+    rerunnable = True  # ``initialise`` drops the repair of an earlier run
+
     def __init__(self, atoms: Sequence[Condition]) -> None:
         super().__init__(name=f"Preconditions({', '.join(map(str, atoms))})")
         self.atoms = tuple(atoms)

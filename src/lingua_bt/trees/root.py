@@ -79,13 +79,15 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         self.busy = False
+        streak = self.streak
         for job in list(self.children):
             yield from job.tick()
             if getattr(job, "active", False):
                 self.busy = True  # a trigger fired or ran its body (it may be done already)
-            if job.status == Status.RUNNING:
+            if job.status is Status.RUNNING:
                 if getattr(job, "waiting", False):
-                    self.streak[job] = 0
+                    if streak.get(job):
+                        streak[job] = 0
                     continue  # a trigger still waiting: let older work go on
                 self.streak[job] = self.streak.get(job, 0) + 1
                 self.busy = True

@@ -7,18 +7,16 @@ runtime is scoped to one session (no process-global blackboard).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import Any, Protocol
 
+import py_trees
 from py_trees.common import Status
 
 from lingua_bt.execution.clock import Clock
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.world.kb import KnowledgeBase
-
-if TYPE_CHECKING:
-    import py_trees
 
 
 class ActionFactory(Protocol):
@@ -60,6 +58,48 @@ def bind(node: py_trees.behaviour.Behaviour, runtime: Runtime | None) -> None:
     """Set up a node and all its descendants with the runtime (used when trees grow at run time)."""
     for n in node.iterate():
         n.setup(runtime=runtime)
+
+
+# Running a tree again instead of building it again (a Subtree that restarts in an unchanged world).
+# A node can run again when all a run needs is set up by ``initialise`` (and ``rerun``, below):
+# py_trees' own memory composites and inverters, and every node type of ours that says so with
+# ``rerunnable = True``. Nodes that keep state from one run to the next (a trigger's cursor, a
+# dialogue) are built afresh.
+LIBRARY_RERUNNABLE = (
+    py_trees.composites.Sequence,
+    py_trees.composites.Selector,
+    py_trees.decorators.Inverter,
+)
+
+
+def _nodes(node: py_trees.behaviour.Behaviour) -> Iterator[py_trees.behaviour.Behaviour]:
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        yield n
+        stack.extend(n.children)
+
+
+def rerunnable(node: py_trees.behaviour.Behaviour) -> bool:
+    """Can this tree be run again, once reset by ``fresh_run``, instead of being built again?"""
+    return all(
+        getattr(n, "rerunnable", type(n) in LIBRARY_RERUNNABLE) is True for n in _nodes(node)
+    )
+
+
+def fresh_run(node: py_trees.behaviour.Behaviour) -> None:
+    """Put a tree that has run back as it was when built: every node INVALID with no message and
+    no current child, and each node's own run state cleared by its ``rerun()``. Statuses are set
+    rather than stopped: nothing is interrupted (the tree is not running), so no ``terminate``
+    runs and no domain action is cancelled."""
+    for n in _nodes(node):
+        n.status = Status.INVALID
+        n.feedback_message = ""
+        if isinstance(n, py_trees.composites.Composite):
+            n.current_child = None
+        reset = getattr(n, "rerun", None)
+        if reset is not None:
+            reset()
 
 
 class Observer:

@@ -18,8 +18,17 @@ parameter is of type ``name``
 (``is(x: spot, name: name)``: "this is the kitchen") is not grounded: the noun is passed on as the
 id of the thing it is about to name. ``body`` is the domain action of a primitive or the
 compiled body of a composite method. An argument that grounds to several objects where the method
-takes one expands into one call per object. The children are cleared at ``terminate``, so every run
-expands afresh against the world as it is then.
+takes one expands into one call per object. The children are cleared at ``terminate``.
+
+Every run is decided afresh against the world as it is then, but nothing is built twice for the
+same situation. A start in the situation of the previous one (the same runtime, knowledge-base and
+method-registry versions, ``redo`` and ``avoid``, and nothing volatile read: see ``world.kb``)
+would ground, look up and bind exactly as before, so it runs the previous expansion again, reset
+by ``fresh_run``; a prohibition given since is still checked. Otherwise the call is expanded again,
+and the tree of a method for the same bound arguments (described the same way, with the same
+outcome of the effects check) is taken from the ``KEPT_TREES`` this call keeps rather than built
+again: building py_trees nodes (each draws a ``uuid4``) is most of what a rebuilt tree costs. Only
+trees whose every node can run again are kept (``trees.runtime.rerunnable``).
 
 Problems (nothing to ground, an ambiguous reference, an unknown task) are reported as FAILURE with a
 ``feedback_message``, unless the session installed a hook that turns them into dialogue (a
@@ -28,8 +37,8 @@ Disambiguate or LearnMethod node, see ``Runtime.hooks``).
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
-from dataclasses import replace
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, replace
 
 import py_trees
 from py_trees.common import Status
@@ -41,21 +50,57 @@ from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import arg_text, task_words
-from lingua_bt.trees.runtime import UsesRuntime, bind, forbidden
+from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind, forbidden, fresh_run, rerunnable
 from lingua_bt.world.grounding import Grounding, ground
 from lingua_bt.world.kb import KnowledgeBase
+
+Behaviour = py_trees.behaviour.Behaviour
 
 
 class Expansion(Exception):
     """Raised inside ``Subtree.expand`` to fail with a message (never escapes the node)."""
 
 
+KEPT_TREES = 4  # built trees a call keeps, for the (method, arguments) it was last expanded to
+
+
 def subtree_notation(task: Task) -> str:
     return f'Subtree("{task.name}"' + "".join(f', "{arg_text(a)}"' for a in task.args) + ")"
 
 
+@dataclass(frozen=True)
+class Start:
+    """What one start of a Subtree read and what it expanded to, so that a start in the same
+    situation runs the same tree again."""
+
+    runtime: Runtime
+    version: int  # the knowledge base's
+    methods: int  # the method registry's
+    redo: bool
+    avoid: frozenset[str]
+    hook: object  # the preconditions hook the tree was built with
+    child: py_trees.behaviour.Behaviour
+    method: Method | None
+    call: tuple[str, tuple[str, ...]] | None  # (label, ids), checked against prohibitions
+    picked: tuple[str, ...]
+    already: bool
+    effects: tuple[Condition, ...]
+
+    def same_situation(self, rt: Runtime, redo: bool, avoid: frozenset[str]) -> bool:
+        return (
+            self.runtime is rt
+            and self.version == rt.kb.version
+            and self.methods == rt.methods.version
+            and self.redo == redo
+            and self.avoid == avoid
+            and self.hook is rt.hooks.get("preconditions")
+        )
+
+
 class Subtree(UsesRuntime, py_trees.composites.Composite):
     """A call of a method by label, with description arguments."""
+
+    rerunnable = True
 
     def __init__(self, task: Task) -> None:
         super().__init__(name=subtree_notation(task))
@@ -70,9 +115,20 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.achieved: list[Condition] = []  # effects of every run that succeeded, in order
         self.lesson = False  # the person taught how to do it (the lesson said "OK, now I know")
         self.started = 0  # how many times it has started (a run stopped half way counts)
+        self.last: Start | None = None  # the previous start, to run again in the same situation
+        self.trees: dict[tuple[object, ...], tuple[object, ...]] = {}  # key -> (anchors..., tree)
+        self._kept = False  # this start's tree may run again (it was built or taken rerunnable)
+        self._bound = False  # this start's tree was set up with the runtime already
+        self._call: tuple[str, tuple[str, ...]] | None = None
 
     def notation(self) -> str:
         return subtree_notation(self.task)
+
+    def rerun(self) -> None:
+        """Back to a call not yet made (inside a tree that runs again), keeping what it built."""
+        self.method, self.problem = None, ""
+        self.picked, self.already, self.effects = (), False, []
+        self.achieved, self.lesson, self.started = [], False, 0
 
     # --- lifecycle -----------------------------------------------------------------------
     def initialise(self) -> None:
@@ -80,13 +136,68 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.method, self.problem, self.feedback_message = None, "", ""
         self.picked, self.already, self.effects = (), False, []
         self.started += 1
+        if self.resume():
+            return
+        rt = self.rt
+        version, methods, reads = rt.kb.version, rt.methods.version, rt.kb.volatile_reads
+        self._kept, self._bound, self._call, self.last = False, False, None, None
         try:
             child = self.expand()
         except Expansion as why:
             self.problem = str(why)
             return
         self.add_child(child)
-        bind(child, self.runtime)
+        if not self._bound:
+            bind(child, self.runtime)
+        if self._kept and rt.kb.volatile_reads == reads:
+            self.last = Start(
+                rt,
+                version,
+                methods,
+                self.redo,
+                self.avoid,
+                rt.hooks.get("preconditions"),
+                child,
+                self.method,
+                self._call,
+                self.picked,
+                self.already,
+                tuple(self.effects),
+            )
+
+    def resume(self) -> bool:
+        """Run the previous expansion again if this start is in the same situation."""
+        last, rt = self.last, self.rt
+        if last is None or not last.same_situation(rt, self.redo, self.avoid):
+            return False
+        if last.call is not None and rt.prohibited and forbidden(rt, *last.call) is not None:
+            return False  # told not to since: expand again, to refuse
+        fresh_run(last.child)
+        self.method, self.picked, self.already = last.method, last.picked, last.already
+        self.effects = list(last.effects)
+        self.add_child(last.child)
+        return True
+
+    def reuse(
+        self, key: tuple[object, ...], anchors: tuple[object, ...], build: Callable[[], Behaviour]
+    ) -> Behaviour:
+        """The tree this call built for ``key`` (reset to run again), or a new one. ``anchors``
+        are the objects the key names by identity (a method), held so their ids stay unique."""
+        kept = self.trees.pop(key, None)
+        if kept is not None and all(a is b for a, b in zip(kept, anchors, strict=False)):
+            tree = kept[-1]
+            assert isinstance(tree, py_trees.behaviour.Behaviour)
+            fresh_run(tree)
+            self._bound = True
+        else:
+            tree = build()
+            if not rerunnable(tree):
+                return tree
+        self.trees[key] = (*anchors, tree)
+        while len(self.trees) > KEPT_TREES:
+            del self.trees[next(iter(self.trees))]
+        self._kept = True
+        return tree
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
@@ -149,6 +260,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             if len(grounding.chosen) > 1:
                 return self.one_call_each(index, grounding)
         ids = [g.chosen[0] for g in groundings]
+        self._call = (label, tuple(ids))
         broken = forbidden(rt, label, ids)
         if broken is not None:
             raise Expansion(messages.told_not_to(broken))
@@ -199,41 +311,54 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         return self.rt.methods.resolve(self.task.name, arity)
 
     def one_call_each(self, index: int, grounding: Grounding) -> py_trees.behaviour.Behaviour:
-        calls = []
-        for thing_id in grounding.chosen:
-            args = list(self.task.args)
-            args[index] = Ref((thing_id,), self.rt.kb[thing_id].describe())
-            calls.append(
-                Subtree(
-                    Task(
-                        self.task.name,
-                        self.task.verb,
-                        self.task.particle,
-                        tuple(args),
-                        text=self.task.text,
-                    )
+        kb = self.rt.kb
+        nouns = tuple(kb[i].describe() for i in grounding.chosen)
+
+        def build() -> Behaviour:
+            calls = []
+            for thing_id, noun in zip(grounding.chosen, nouns, strict=True):
+                args = list(self.task.args)
+                args[index] = Ref((thing_id,), noun)
+                task = Task(
+                    self.task.name,
+                    self.task.verb,
+                    self.task.particle,
+                    tuple(args),
+                    text=self.task.text,
                 )
-            )
-        return ForEach(calls)
+                calls.append(Subtree(task))
+            return ForEach(calls)
+
+        return self.reuse(("each", index, grounding.chosen, nouns), (), build)
 
     def method_tree(self, method: Method, ids: list[str]) -> py_trees.behaviour.Behaviour:
+        kb = self.rt.kb
+        binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
+        self.effects = [c.bind(binding) for c in method.effects]
+        skippable = method.primitive is None and self.effects and not self.redo
+        self.already = bool(skippable and not atoms_hold(kb, self.effects))
+        hook = self.rt.hooks.get("preconditions")
+        # what the tree is built from: the method, its arguments as they are described (a body
+        # names them so) and typed (a domain picks its action by type), the effects check, the hook
+        described = tuple((kb[i].describe(), kb[i].type) if i in kb else (i, "") for i in ids)
+        key = (id(method), tuple(ids), described, self.already, id(hook))
+        return self.reuse(key, (method, hook), lambda: self.build(method, ids, binding, hook))
+
+    def build(
+        self, method: Method, ids: list[str], binding: dict[str, str], hook: object
+    ) -> Behaviour:
         from lingua_bt.trees.compiler import compile_frame  # bodies hold Subtrees: mutual recursion
 
-        binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
+        if self.already:
+            return Holds("effects", self.effects)
         if method.primitive is not None:
             body = self.rt.actions(method.primitive, ids)
         else:
             assert method.body is not None
             body = compile_frame(bind_parameters(method.body, binding, self.rt.kb))
         preconditions = [c.bind(binding) for c in method.preconditions]
-        self.effects = [c.bind(binding) for c in method.effects]
-        skippable = method.primitive is None and self.effects and not self.redo
-        if skippable and not atoms_hold(self.rt.kb, self.effects):
-            self.already = True
-            return Holds("effects", self.effects)
         if preconditions:
-            hook = self.rt.hooks.get("preconditions")
-            check = hook(preconditions) if hook else Holds("preconditions", preconditions)
+            check = hook(preconditions) if callable(hook) else Holds("preconditions", preconditions)
             return py_trees.composites.Sequence("Sequence", memory=True, children=[check, body])
         return body
 
@@ -292,10 +417,15 @@ class ForEach(py_trees.composites.Composite):
     after one fails, so one unreachable block does not stop the others; it fails at the end, with
     the reasons, if any call failed."""
 
+    rerunnable = True
+
     def __init__(self, calls: Sequence[py_trees.behaviour.Behaviour]) -> None:
         super().__init__(name="ForEach", children=list(calls))
         self.next = 0
         self.reasons: list[str] = []
+
+    def rerun(self) -> None:
+        self.next, self.reasons = 0, []
 
     def initialise(self) -> None:
         self.next, self.reasons = 0, []
