@@ -24,6 +24,24 @@ def test_bench_planner_quick(tmp_path: Path, capsys: pytest.CaptureFixture[str])
     assert rows and all(int(r["plan_length"]) >= 1 for r in rows)
 
 
+def test_bench_trees_quick(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "trees", "--quick", "--repeat", "1", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "compiled vs the same shape in plain py_trees" in out and "Waiting triggers" in out
+    assert "the targets of issue 16" in out
+    rows = list(csv.DictReader((tmp_path / "trees.csv").open()))
+    groups = {r["group"] for r in rows}
+    assert groups == {"shape", "triggers"}
+    assert all(float(r["ours_us"]) > 0 and float(r["plain_us"]) > 0 for r in rows)
+    assert any("idle" in r["case"] for r in rows) and any("moving" in r["case"] for r in rows)
+    assert (tmp_path / "trees.png").stat().st_size > 0
+
+
+def test_bench_trees_refuses_no_repeats(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "trees", "--repeat", "0"]) == 2
+    assert "--repeat must be at least 1" in capsys.readouterr().err
+
+
 @pytest.mark.skipif(
     not (default_data_dir() / "sentences.csv").is_file(),
     reason="the VEIL-500 corpus (../shared/data/veil500) is not beside the repo",

@@ -137,6 +137,17 @@ def build_parser() -> argparse.ArgumentParser:
     planner.add_argument("--quick", action="store_true", help="small problems only")
     planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
     planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
+    trees = benches.add_parser(
+        "trees", help="a tick of compiled trees vs plain py_trees; idle waiting triggers"
+    )
+    trees.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write trees.csv and trees.png (default ./bench-results)",
+    )
+    trees.add_argument("--quick", action="store_true", help="small shapes, short timings")
+    trees.add_argument("--repeat", type=int, default=3, help="interleaved repeats (default 3)")
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
     veil.add_argument(
         "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
@@ -371,6 +382,12 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         console.print(planner.targets(rows))
         console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
         return EXIT_OK
+    if args.bench_command == "trees":
+        from lingua_bt.bench import trees_report
+
+        if args.repeat < 1:
+            raise UsageError("lingua bench trees: --repeat must be at least 1")
+        return trees_report.run(console, Path(args.out), quick=args.quick, repeats=args.repeat)
     if args.bench_command == "veil":
         from lingua_bt.bench import veil
 
