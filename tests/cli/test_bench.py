@@ -39,7 +39,7 @@ def test_bench_trees_quick(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
 
 def test_bench_trees_refuses_no_repeats(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["bench", "trees", "--repeat", "0"]) == 2
-    assert "--repeat must be at least 1" in capsys.readouterr().err
+    assert "--repeat" in (err := capsys.readouterr().err) and "out of range" in err
 
 
 @pytest.mark.skipif(

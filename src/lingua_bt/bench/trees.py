@@ -113,7 +113,7 @@ def methods() -> list[Method]:
     """``nest_k(x)`` calls ``nest_{k-1}(x)`` down to ``touch``; ``level_k(x)`` touches and then
     calls ``level_{k-1}``, ``level_1`` touches and holds; ``pair(x)`` touches twice."""
     out = [composite("nest_1", call("touch", X))]
-    out += [composite(f"nest_{k}", call(f"nest_{k - 1}", X)) for k in range(2, 201)]
+    out += [composite(f"nest_{k}", call(f"nest_{k - 1}", X)) for k in range(2, 36)]
     out.append(composite("level_1", f.Sequence((call("touch", X), call("hold", X)))))
     out += [
         composite(f"level_{k}", f.Sequence((call("touch", X), call(f"level_{k - 1}", X))))
@@ -178,7 +178,7 @@ class Shape:
 
 def shapes(quick: bool) -> list[Shape]:
     wide = (10,) if quick else (10, 100, 1000)
-    deep = (5,) if quick else (5, 20, 100)
+    deep = (5,) if quick else (5, 20, 35)  # a call nests at most 40 deep (subtree.MAX_CALL_DEPTH)
     out = []
     for n in wide:
         out.append(

@@ -27,7 +27,7 @@ cannot see calls ``touch()``.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Hashable, Iterable
 from typing import Any, TypeVar
 
 from lingua_bt.world.events import EventLog
@@ -50,6 +50,8 @@ T = TypeVar("T")
 
 # A computed relation answers "does pred(a, b) hold?"; b is None for one-place predicates.
 RelationFn = Callable[["KnowledgeBase", str, "str | None"], bool]
+# Optionally it can also list the facts that hold, so a planner need not test every pair.
+ListingFn = Callable[["KnowledgeBase"], Iterable[Fact]]
 INDEX_LIMIT = 1024  # derived values kept at most (all dropped when full: a bound, not an LRU)
 SHAPE_FIELDS = frozenset({"id", "type", "names"})
 
@@ -73,8 +75,9 @@ class KnowledgeBase:
         self.types = types or TypeHierarchy()
         self._things: dict[str, Thing] = {}
         self._facts: set[Fact] = set()
-        self._by_predicate: dict[str, set[Fact]] = {}
+        self._by_predicate: dict[str, set[Fact]] = {}  # the same facts, by predicate
         self._computed: dict[str, RelationFn] = {}
+        self._listings: dict[str, ListingFn] = {}
         self._volatile: set[str] = set()
         self._counters: dict[str, int] = {}
         self._changes = 0  # every change seen (with the types' own: ``version``)
@@ -193,12 +196,22 @@ class KnowledgeBase:
         return self._words.get(word, set())
 
     # --- relations -----------------------------------------------------------------------
-    def register_relation(self, predicate: str, fn: RelationFn, pure: bool = False) -> None:
-        """Compute ``predicate`` with ``fn``. ``pure``: ``fn`` reads nothing but this knowledge
-        base (its things and their fields, facts, other relations), so what is derived from it
-        can be kept while the version stays the same; otherwise it is volatile (see the module
-        doc)."""
+    def register_relation(
+        self,
+        predicate: str,
+        fn: RelationFn,
+        listing: ListingFn | None = None,
+        pure: bool = False,
+    ) -> None:
+        """Compute ``predicate`` with ``fn``; ``listing``, if given, lists the facts that hold.
+        ``pure``: both read nothing but this knowledge base (its things and their fields, facts,
+        other relations), so what is derived from them can be kept while the version stays the
+        same; otherwise the relation is volatile (see the module doc)."""
         self._computed[predicate] = fn
+        if listing is not None:
+            self._listings[predicate] = listing
+        else:
+            self._listings.pop(predicate, None)
         if pure:
             self._volatile.discard(predicate)
         else:
@@ -225,10 +238,6 @@ class KnowledgeBase:
                 del self._by_predicate[atom[0]]
             self._changes += 1
 
-    def facts_of(self, predicate: str) -> set[Fact]:
-        """The stored facts of one predicate (computed relations are not stored)."""
-        return set(self._by_predicate.get(predicate, ()))
-
     def holds(self, predicate: str, subject: str, obj: str | None = None) -> bool:
         fn = self._computed.get(predicate)
         if fn is not None:
@@ -241,6 +250,18 @@ class KnowledgeBase:
             return fn(self, subject, obj)
         fact = (predicate, subject) if obj is None else (predicate, subject, obj)
         return fact in self._facts
+
+    def facts_of(self, predicate: str) -> list[Fact] | None:
+        """The facts of one predicate that hold now: the stored ones, or a computed relation's
+        listing; None for a computed relation that cannot list them (ask ``holds`` instead)."""
+        if predicate in self._computed:
+            listing = self._listings.get(predicate)
+            if listing is None:
+                return None
+            if predicate in self._volatile:
+                self.volatile_reads += 1
+            return [tuple(f) for f in listing(self)]
+        return list(self._by_predicate.get(predicate, ()))
 
     def predicates(self) -> list[str]:
         return sorted(set(self._by_predicate) | set(self._computed))
