@@ -37,7 +37,7 @@ from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, Observer, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
 
-RUNNING = Status.RUNNING
+RUNNING = Status.RUNNING  # looked up once: on the tick path every lookup of a member counts
 NO_REFERENT = ""  # the key of a condition that holds of nothing in particular ("the bell rang")
 
 

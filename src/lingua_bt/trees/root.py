@@ -34,6 +34,7 @@ from lingua_bt import messages
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Observer, Runtime, UsesRuntime, bind
 
+RUNNING = Status.RUNNING  # looked up once: on the tick path every lookup of a member counts
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
 CrashCallback = Callable[[py_trees.behaviour.Behaviour, Exception], None]
 log = logging.getLogger(__name__)
@@ -100,7 +101,7 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
                 break
             if getattr(job, "active", False):
                 self.busy = True  # a trigger fired or ran its body (it may be done already)
-            if job.status is Status.RUNNING:
+            if job.status is RUNNING:
                 if getattr(job, "waiting", False):
                     if streak.get(job):
                         streak[job] = 0

@@ -55,6 +55,7 @@ from lingua_bt.world.grounding import Grounding, ground
 from lingua_bt.world.kb import KnowledgeBase
 
 Behaviour = py_trees.behaviour.Behaviour
+RUNNING, SUCCESS, FAILURE = Status.RUNNING, Status.SUCCESS, Status.FAILURE  # looked up once
 MAX_CALL_DEPTH = 40  # methods calling methods: deeper than any lesson, far below the stack limit
 
 
@@ -201,7 +202,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         return tree
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
+        if self.status is not RUNNING:
             self.initialise()
         if self.problem:
             self.feedback_message = self.problem
@@ -211,15 +212,15 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         child = self.children[0]
         yield from child.tick()
         new_status = child.status
-        if new_status == Status.FAILURE:
+        if new_status is FAILURE:
             # Follow the failed path now: the expansion is cleared when this node stops.
             self.feedback_message = failure_reason(child) or self.feedback_message
-        if new_status == Status.SUCCESS:
+        if new_status is SUCCESS:
             self.achieved.extend(self.effects)
             if isinstance(child, (ForEach, Disambiguate)):  # the call(s) made in our place
                 self.achieved.extend(a for c in child.children for a in getattr(c, "achieved", ()))
                 self.lesson |= any(getattr(c, "lesson", False) for c in child.children)
-        if new_status != Status.RUNNING:
+        if new_status is not RUNNING:
             self.stop(new_status)
         self.status = new_status
         yield self
