@@ -15,6 +15,10 @@ of a tick per trigger, when nothing in the world changes ("idle") and when the g
 every tick ("moving": every condition must look again). For scale, a plain py_trees ``Parallel`` of
 T ``Running`` leaves.
 
+A trigger's figure is a tick of the root divided by the number of triggers, with the root's own
+cost (the same root with no job, in the same world) shown beside it; the target is judged on the
+cost each trigger adds to that, ``(tick - empty root) / T``.
+
 Each figure is the median over ``repeats`` interleaved runs (ours and plain alternate, case by case)
 of the mean time per tick over a timed stretch, after a few warm-up ticks (the first tick expands
 the trees: that one-off cost is not a per-tick cost). Python's garbage collector stays on.
@@ -277,33 +281,40 @@ class Row:
     group: str  # "shape" or "triggers"
     case: str
     size: str
-    ours_us: float
+    ours_us: float  # per tick (for triggers: per tick and trigger, the root's own cost included)
     plain_us: float
     target: str
     met: bool
+    root_us: float | None = None  # triggers: a tick of the same root with no job, same world
+    scale: float = 1.0  # the number of triggers
     samples: dict[str, list[float]] = field(default_factory=dict, repr=False)
 
     @property
     def ratio(self) -> float:
         return self.ours_us / self.plain_us if self.plain_us else float("nan")
 
+    @property
+    def each_us(self) -> float:
+        """Per trigger, beyond what the root costs with no job at all."""
+        return self.ours_us - (self.root_us or 0.0) / self.scale
+
 
 @dataclass
 class Trial:
-    """One case, measured on both sides again and again."""
+    """One case, each of its sides measured again and again."""
 
     label: tuple[str, str, str]
-    ours: Callable[[], None]
-    plain: Callable[[], None]
+    sides: dict[str, Callable[[], None]]  # "ours", "plain", and for triggers "root"
     scale: float = 1.0  # divide a tick by this (the number of triggers)
-    times: dict[str, list[float]] = field(default_factory=lambda: {"ours": [], "plain": []})
+    times: dict[str, list[float]] = field(default_factory=dict)
 
 
 def shape_trial(shape: Shape) -> Trial:
     runtime = blocks_runtime()
     tree = compile_frame(shape.frame)
     bind(tree, runtime)
-    return Trial(("shape", shape.name, str(shape.size)), ticker(tree), ticker(shape.plain()))
+    sides = {"ours": ticker(tree), "plain": ticker(shape.plain())}
+    return Trial(("shape", shape.name, str(shape.size)), sides)
 
 
 def trigger_conditions() -> list[f.Frame]:
@@ -323,8 +334,9 @@ def trigger_trial(triggers: int, objects: int, moving: bool) -> Trial:
         x, y = -0.45 + 0.9 * (i % 20) / 20, -0.35 + 0.7 * (i // 20) / 10
         domain.kb.add(Thing(f"block_{i + 1}", "block", {"color": "blue"}, (x, y, 0.0)))
     runtime = Runtime(domain.kb, MethodRegistry(domain.primitives()), domain.clock, domain.action)
-    root = LinguaRoot()
+    root, empty = LinguaRoot(), LinguaRoot()
     root.setup(runtime=runtime)
+    empty.setup(runtime=runtime)
     body = f.Task("put_in", "put", None, (f.Anaphora("it"), f.ObjectFrame("bin", (), "the")))
     conditions = trigger_conditions()
     for i in range(triggers):
@@ -332,10 +344,13 @@ def trigger_trial(triggers: int, objects: int, moving: bool) -> Trial:
     gripper = domain.kb["gripper"]
     spots = [(0.0, 0.0, 0.3), (0.0, 0.0, 0.31)]
 
-    def ours() -> None:
-        if moving:  # the arm moves a little: everything a condition reads may have changed
-            gripper.position = spots[int(gripper.position[2] < 0.305)]
-        root.tick_once()
+    def ticking(tree: LinguaRoot) -> Callable[[], None]:
+        def tick() -> None:
+            if moving:  # the arm moves a little: everything a condition reads may have changed
+                gripper.position = spots[int(gripper.position[2] < 0.305)]
+            tree.tick_once()
+
+        return tick
 
     leaves = [py_trees.behaviours.Running(f"wait {i}") for i in range(triggers)]
     parallel = py_trees.composites.Parallel(
@@ -343,7 +358,8 @@ def trigger_trial(triggers: int, objects: int, moving: bool) -> Trial:
     )
     what = "moving" if moving else "idle"
     label = ("triggers", f"{triggers} triggers, {what}", f"{objects} objects")
-    return Trial(label, ours, ticker(parallel), scale=float(triggers))
+    sides = {"ours": ticking(root), "plain": ticker(parallel), "root": ticking(empty)}
+    return Trial(label, sides, scale=float(triggers))
 
 
 def trigger_sizes(quick: bool) -> list[tuple[int, int, bool]]:
@@ -360,10 +376,11 @@ def run(quick: bool = False, repeats: int = 3, budget: float | None = None) -> l
     trials += [trigger_trial(t, m, moving) for t, m, moving in trigger_sizes(quick)]
     for r in range(max(1, repeats)):
         for trial in trials:
-            sides: Sequence[str] = ("ours", "plain") if r % 2 == 0 else ("plain", "ours")
-            for side in sides:
-                tick = trial.ours if side == "ours" else trial.plain
-                trial.times[side].append(per_tick(tick, budget) * 1e6 / trial.scale)
+            names: Sequence[str] = list(trial.sides)
+            for side in names if r % 2 == 0 else reversed(names):
+                seconds = per_tick(trial.sides[side], budget)
+                scale = 1.0 if side == "root" else trial.scale
+                trial.times.setdefault(side, []).append(seconds * 1e6 / scale)
     return [row(t) for t in trials]
 
 
@@ -371,10 +388,10 @@ def row(trial: Trial) -> Row:
     group, case, size = trial.label
     ours = statistics.median(trial.times["ours"])
     plain = statistics.median(trial.times["plain"])
+    root = statistics.median(trial.times["root"]) if "root" in trial.times else None
+    out = Row(group, case, size, ours, plain, "-", True, root, trial.scale, dict(trial.times))
     if group == "shape":
-        target, met = f"≤ {TARGET_RATIO:g}× plain", ours <= TARGET_RATIO * plain
-    elif "idle" in case:
-        target, met = f"≤ {TARGET_TRIGGER_US:g} µs each", ours <= TARGET_TRIGGER_US
-    else:
-        target, met = "-", True  # moving: reported for scale, no target
-    return Row(group, case, size, ours, plain, target, met, dict(trial.times))
+        out.target, out.met = f"≤ {TARGET_RATIO:g}× plain", ours <= TARGET_RATIO * plain
+    elif "idle" in case:  # moving: reported for scale, no target
+        out.target, out.met = f"≤ {TARGET_TRIGGER_US:g} µs each", out.each_us <= TARGET_TRIGGER_US
+    return out

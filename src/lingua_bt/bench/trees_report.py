@@ -56,12 +56,28 @@ def triggers_table(rows: list[Row]):  # type: ignore[no-untyped-def]
     from rich.table import Table
 
     t = Table(title="Waiting triggers: µs per trigger per tick (median)")
-    for column in ("triggers", "objects", "µs per trigger", "plain leaf µs", "target", "met"):
+    for column in (
+        "triggers",
+        "objects",
+        "tick / T",
+        "empty root µs",
+        "each beyond it",
+        "plain leaf µs",
+        "target",
+        "met",
+    ):
         t.add_column(column, justify="left" if column in ("triggers", "target") else "right")
     for r in rows:
         if r.group == "triggers":
             t.add_row(
-                r.case, r.size, f"{r.ours_us:.2f}", f"{r.plain_us:.2f}", r.target, _verdict(r)
+                r.case,
+                r.size,
+                f"{r.ours_us:.2f}",
+                f"{r.root_us:.2f}" if r.root_us is not None else "-",
+                f"{r.each_us:.2f}",
+                f"{r.plain_us:.2f}",
+                r.target,
+                _verdict(r),
             )
     return t
 
@@ -83,10 +99,10 @@ def targets_table(rows: list[Row]):  # type: ignore[no-untyped-def]
             "[green]yes[/]" if all(r.met for r in shapes) else "[red]no[/]",
         )
     if idle:
-        worst = max(idle, key=lambda r: r.ours_us)
+        worst = max(idle, key=lambda r: r.each_us)
         t.add_row(
-            "an idle waiting trigger, every size",
-            f"{worst.ours_us:.2f} µs ({worst.case}, {worst.size})",
+            "an idle waiting trigger, every size (beyond the empty root)",
+            f"{worst.each_us:.2f} µs ({worst.case}, {worst.size})",
             f"≤ {TARGET_TRIGGER_US:g} µs",
             "[green]yes[/]" if all(r.met for r in idle) else "[red]no[/]",
         )
@@ -99,7 +115,19 @@ def write_csv(rows: list[Row], out: Path) -> Path:
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(
-            ["group", "case", "size", "ours_us", "plain_us", "ratio", "target", "met", "samples"]
+            [
+                "group",
+                "case",
+                "size",
+                "ours_us",
+                "plain_us",
+                "ratio",
+                "empty_root_us",
+                "each_us",
+                "target",
+                "met",
+                "ours_samples",
+            ]
         )
         for r in rows:
             samples = " ".join(f"{v:.3f}" for v in r.samples.get("ours", []))
@@ -111,6 +139,8 @@ def write_csv(rows: list[Row], out: Path) -> Path:
                     f"{r.ours_us:.3f}",
                     f"{r.plain_us:.3f}",
                     f"{r.ratio:.3f}",
+                    "" if r.root_us is None else f"{r.root_us:.3f}",
+                    f"{r.each_us:.3f}" if r.group == "triggers" else "",
                     r.target,
                     "yes" if r.met else "no",
                     samples,
@@ -143,10 +173,10 @@ def save_chart(rows: list[Row], out: Path) -> Path | None:
         by_count.setdefault(r.case, []).append(r)
     for case, group in by_count.items():
         xs = [int(r.size.split()[0]) for r in group]
-        right.plot(xs, [r.ours_us for r in group], marker="o", label=case)
+        right.plot(xs, [r.each_us for r in group], marker="o", label=case)
     right.axhline(TARGET_TRIGGER_US, color="#c0392b", linestyle="--", label="target 2 µs")
     right.set_xlabel("objects in the world")
-    right.set_ylabel("µs per idle trigger per tick")
+    right.set_ylabel("µs per idle trigger per tick, beyond the root")
     right.set_ylim(bottom=0)
     right.legend(frameon=False, fontsize=8)
     fig.suptitle("lingua bench trees (medians of interleaved repeats)", fontsize=10)

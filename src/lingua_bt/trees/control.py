@@ -82,6 +82,17 @@ class Trigger(Observer, DynamicComposite):
     def waiting(self) -> bool:
         return not self.children
 
+    def looked_already(self) -> bool:
+        """Waiting, and it has looked at the world as it is now without firing: a tick would do
+        nothing but yield it (the Lingua root does not tick it)."""
+        rt = self.runtime
+        return (
+            not self.children
+            and self.status is RUNNING
+            and rt is not None
+            and self.idle_at == rt.kb.version
+        )
+
     def notation(self) -> str:
         from lingua_bt.trees.render import notation  # render knows every node type
 

@@ -8,7 +8,8 @@ A one-shot selector over *jobs*, newest first:
   session uses to speak; a failed job keeps the reason ``trees.failure`` finds in its
   ``feedback_message``);
 * triggers that are waiting for their condition do not hold older work up, and persistent ones
-  ("whenever ...") stay for ever;
+  ("whenever ...") stay for ever; one that has already looked at the world as it is now is not
+  even ticked (``Trigger.looked_already``), so idle triggers cost next to nothing;
 * an event condition in a job ("if the bell rang ...") counts the events since the job was given.
 
 After each tick ``busy`` says whether anything happened: a job ran, ended, or a trigger fired. A
@@ -31,6 +32,7 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
+from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Observer, Runtime, UsesRuntime, bind
 
@@ -93,6 +95,8 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
         self.busy = False
         streak = self.streak
         for job in list(self.children):
+            if type(job) is Trigger and job.looked_already():
+                continue  # waiting, and nothing has changed since it looked: nothing to do
             try:
                 yield from job.tick()
             except Exception as err:  # a fault in one job fails that job, never the robot
