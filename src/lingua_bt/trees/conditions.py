@@ -256,10 +256,11 @@ class Watch:
     counts from. An evaluation that asked a volatile relation (``KnowledgeBase.volatile_reads``)
     is never kept: such a relation can change while the version does not."""
 
-    __slots__ = ("_kept", "_since", "_version", "frame", "stable")
+    __slots__ = ("_kb", "_kept", "_since", "_version", "frame", "stable")
 
     def __init__(self, frame: f.Frame) -> None:
         self.frame = frame
+        self._kb: KnowledgeBase | None = None
         self._kept: Outcome | None = None
         self._version = -1
         self._since: int | None = None
@@ -267,13 +268,19 @@ class Watch:
 
     def outcome(self, kb: KnowledgeBase, since: int | None = None) -> Outcome:
         version = kb.version
-        if self._kept is not None and self._version == version and self._since == since:
-            return self._kept
+        kept = self._kept
+        if (
+            kept is not None
+            and self._version == version
+            and self._since == since
+            and self._kb is kb
+        ):
+            return kept
         reads = kb.volatile_reads
         outcome = evaluate(self.frame, kb, since)
         self.stable = kb.volatile_reads == reads
         self._kept = outcome if self.stable else None
-        self._version, self._since = version, since
+        self._kb, self._version, self._since = kb, version, since
         return outcome
 
 

@@ -101,6 +101,7 @@ class Trigger(Observer, DynamicComposite):
 
     def setup(self, **kwargs: object) -> None:
         super().setup(**kwargs)
+        self.idle_at = None  # perhaps another world now: look at it
         if self.cursor is None and self.runtime is not None:
             self.cursor = self.runtime.kb.events.cursor  # events count from when it was given
 

@@ -76,6 +76,7 @@ class Start:
     situation runs the same tree again."""
 
     runtime: Runtime
+    kb: KnowledgeBase
     version: int  # the knowledge base's
     methods: int  # the method registry's
     redo: bool
@@ -91,6 +92,7 @@ class Start:
     def same_situation(self, rt: Runtime, redo: bool, avoid: frozenset[str]) -> bool:
         return (
             self.runtime is rt
+            and self.kb is rt.kb
             and self.version == rt.kb.version
             and self.methods == rt.methods.version
             and self.redo == redo
@@ -154,6 +156,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         if self._kept and rt.kb.volatile_reads == reads:
             self.last = Start(
                 rt,
+                rt.kb,
                 version,
                 methods,
                 self.redo,
