@@ -11,11 +11,14 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from lingua_bt import frames as f
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains import make_domain
 from lingua_bt.trees.conditions import Outcome, Watch, evaluate
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 
 def the(noun: str, *adjectives: str, det: str = "the") -> f.ObjectFrame:
@@ -141,3 +144,77 @@ def test_a_volatile_relation_is_asked_again_although_nothing_changed() -> None:
     session.domain.directive("@advance 5s")  # time passes, nothing in the world changes
     assert kb.version == version
     assert not watch.outcome(kb).holds
+
+
+# --- any sequence of changes, on a small world with a pure geometric relation ---------------------
+CHANGES = st.lists(
+    st.tuples(
+        st.sampled_from(
+            ["into", "out", "paint", "flag", "add", "remove", "tell", "untell", "event"]
+        ),
+        st.integers(1, 4),
+        st.sampled_from(["red", "blue"]),
+    ),
+    max_size=25,
+)
+
+
+def small_world() -> KnowledgeBase:
+    kb = KnowledgeBase(TypeHierarchy({"object": "thing", "block": "object", "place": "thing"}))
+    kb.add(Thing("bin", "place", position=(5.0, 0.0, 0.0)))
+    kb.register_relation(
+        "in",
+        lambda kb, a, b: b == "bin" and abs(kb[a].position[0] - 5.0) < 0.5,
+        pure=True,
+    )
+    kb.events.declare("appearing")
+    for n in (1, 2):
+        kb.add(Thing(f"block_{n}", "block", {"color": "red"}))
+    return kb
+
+
+def change(kb: KnowledgeBase, action: str, n: int, colour: str) -> None:
+    block = kb.get(f"block_{n}")
+    if action == "add":
+        kb.add(Thing(f"block_{n}", "block", {"color": colour}))
+    elif block is None:
+        return
+    elif action == "into":
+        block.position = (5.0, 0.0, 0.0)
+    elif action == "out":
+        block.position = (0.0, 0.0, 0.0)
+    elif action == "paint":
+        block.attributes["color"] = colour
+    elif action == "flag":
+        block.attributes["wet"] = not block.attributes.get("wet", False)
+    elif action == "remove":
+        kb.remove(block.id)
+    elif action == "tell":
+        kb.assert_fact("broken", block.id)
+    elif action == "untell":
+        kb.retract_fact("broken", block.id)
+    elif action == "event":
+        kb.events.record("appearing", block.id)
+
+
+@settings(max_examples=100, deadline=None)
+@given(CHANGES)
+def test_a_kept_condition_equals_a_fresh_one_after_any_changes(
+    changes: list[tuple[str, int, str]],
+) -> None:
+    kb = small_world()
+    red, any_block = the("block", "red", det="a"), the("block", det="any")
+    frames = [
+        on(red, "in", the("bin")),
+        on(f.ObjectFrame("block", determiner="all"), "in", the("bin")),
+        is_(the("block", "wet", det="a"), "broken"),
+        f.Not(is_(any_block, "wet")),
+        is_(red, "appearing", event=True),
+        is_(the("bin"), "empty"),
+    ]
+    watches = [(Watch(frame), since) for frame in frames for since in (None, 0)]
+    for step in [None, *changes]:
+        if step is not None:
+            change(kb, *step)
+        for watch, since in watches:
+            assert watch.outcome(kb, since) == evaluate(watch.frame, kb, since)
