@@ -6,6 +6,7 @@ import csv
 from pathlib import Path
 
 from rich.console import Console
+from rich.table import Table
 
 from lingua_bt.bench import trees
 from lingua_bt.bench.trees import TARGET_RATIO, TARGET_TRIGGER_US, Row
@@ -32,31 +33,37 @@ def _verdict(row: Row) -> str:
     return "[green]yes[/]" if row.met else "[red]no[/]"
 
 
-def shapes_table(rows: list[Row]):  # type: ignore[no-untyped-def]
-    from rich.table import Table
-
-    t = Table(title="Trees: µs per tick, compiled vs the same shape in plain py_trees (median)")
-    for column in ("shape", "size", "compiled µs", "plain µs", "ratio", "target", "met"):
-        t.add_column(column, justify="left" if column in ("shape", "target") else "right")
-    for r in rows:
-        if r.group == "shape":
-            t.add_row(
-                r.case,
-                r.size,
-                f"{r.ours_us:,.1f}",
-                f"{r.plain_us:,.1f}",
-                f"{r.ratio:.2f}×",
-                r.target,
-                _verdict(r),
-            )
+def _table(title: str, columns: tuple[str, ...], cells: list[list[str]]) -> Table:
+    """A rich table whose first column and ``target`` are left-aligned, the figures right."""
+    t = Table(title=title)
+    for n, column in enumerate(columns):
+        t.add_column(column, justify="left" if n == 0 or column == "target" else "right")
+    for row_cells in cells:
+        t.add_row(*row_cells)
     return t
 
 
-def triggers_table(rows: list[Row]):  # type: ignore[no-untyped-def]
-    from rich.table import Table
+def shapes_table(rows: list[Row]) -> Table:
+    columns = ("shape", "size", "compiled µs", "plain µs", "ratio", "target", "met")
+    cells = [
+        [
+            r.case,
+            r.size,
+            f"{r.ours_us:,.1f}",
+            f"{r.plain_us:,.1f}",
+            f"{r.ratio:.2f}×",
+            r.target,
+            _verdict(r),
+        ]
+        for r in rows
+        if r.group == "shape"
+    ]
+    title = "Trees: µs per tick, compiled vs the same shape in plain py_trees (median)"
+    return _table(title, columns, cells)
 
-    t = Table(title="Waiting triggers: µs per trigger per tick (median)")
-    for column in (
+
+def triggers_table(rows: list[Row]) -> Table:
+    columns = (
         "triggers",
         "objects",
         "tick / T",
@@ -65,26 +72,25 @@ def triggers_table(rows: list[Row]):  # type: ignore[no-untyped-def]
         "plain leaf µs",
         "target",
         "met",
-    ):
-        t.add_column(column, justify="left" if column in ("triggers", "target") else "right")
-    for r in rows:
-        if r.group == "triggers":
-            t.add_row(
-                r.case,
-                r.size,
-                f"{r.ours_us:.2f}",
-                f"{r.root_us:.2f}" if r.root_us is not None else "-",
-                f"{r.each_us:.2f}",
-                f"{r.plain_us:.2f}",
-                r.target,
-                _verdict(r),
-            )
-    return t
+    )
+    cells = [
+        [
+            r.case,
+            r.size,
+            f"{r.ours_us:.2f}",
+            f"{r.root_us:.2f}" if r.root_us is not None else "-",
+            f"{r.each_us:.2f}",
+            f"{r.plain_us:.2f}",
+            r.target,
+            _verdict(r),
+        ]
+        for r in rows
+        if r.group == "triggers"
+    ]
+    return _table("Waiting triggers: µs per trigger per tick (median)", columns, cells)
 
 
-def targets_table(rows: list[Row]):  # type: ignore[no-untyped-def]
-    from rich.table import Table
-
+def targets_table(rows: list[Row]) -> Table:
     t = Table(title="Trees: the targets of issue 16")
     for column in ("measure", "worst", "target", "met"):
         t.add_column(column)
