@@ -155,6 +155,19 @@ def build_parser() -> argparse.ArgumentParser:
         default=120.0,
         help="seconds another planner may take on one problem (default 120)",
     )
+    trees = benches.add_parser(
+        "trees", help="a tick of compiled trees vs plain py_trees; idle waiting triggers"
+    )
+    trees.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write trees.csv and trees.png (default ./bench-results)",
+    )
+    trees.add_argument("--quick", action="store_true", help="small shapes, short timings")
+    trees.add_argument(
+        "--repeat", type=int_in(1, 100), default=3, help="interleaved repeats (default 3)"
+    )
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
     veil.add_argument(
         "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
@@ -491,6 +504,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         for path in planner_report.save(rows, Path(args.out)):
             console.print(f"Written: {path}", markup=False)
         return EXIT_OK
+    if args.bench_command == "trees":
+        from lingua_bt.bench import trees_report
+
+        return trees_report.run(console, Path(args.out), quick=args.quick, repeats=args.repeat)
     if args.bench_command == "veil":
         from lingua_bt.bench import veil
 
