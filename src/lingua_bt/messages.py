@@ -378,6 +378,24 @@ def start_again(words: str) -> str:
     return f"OK, let's start again. How do I {words}?"
 
 
+def redoing(words: str, times: int) -> str:
+    """ "Again: ring the bell." / "Twice more: ..." (the person asked to repeat it)."""
+    more = {1: "Again", 2: "Twice more"}.get(times, f"{times} more times")
+    return f"{more}: {words}."
+
+
+def nothing_to_redo() -> str:
+    return "There is nothing to do again: you haven't asked me to do anything yet."
+
+
+def no_step_to_redo(words: str) -> str:
+    return f"There is no step to do again: you haven't told me any steps of how to {words} yet."
+
+
+def redo_while_trying(words: str) -> str:
+    return f"I'm trying how to {words} now; say it again when I ask you."
+
+
 def nothing_to_correct() -> str:
     return "There's no step to change: I'm not learning anything right now."
 

@@ -45,6 +45,8 @@ def cli_json(capsys: pytest.CaptureFixture[str], text: str) -> dict:  # type: ig
         ("no, move to the bin", "statement", "correct", "correction"),
         ("scratch that", "statement", "correct", "correction"),
         ("start again", "statement", "correct", "correction"),
+        ("do it again", "statement", "redo", "redo"),
+        ("do that twice more", "statement", "redo", "redo"),
     ],
 )
 def test_dialogue_frames_validate_against_the_schema(

@@ -15,6 +15,8 @@ Turn state. The session routes each understood frame by what the dialogue is wai
 * questions ("how do you ...?", "what are you doing?") are answered at any time without disturbing
   the turn; "never mind" / "stop" drops the innermost pending question or lesson, or, when nothing
   is pending, cancels everything running;
+* "do it again" / "once more" / "repeat that" reruns the person's last instruction (in a lesson:
+  the last step), ``dialogue.repeating``;
 * forgetting ("forget how to ...", "forget that", "forget the last lesson", "forget that rule")
   and permitting ("you can touch the red block now") are ``dialogue.forgetting``'s;
 * anything else that is a program becomes a new job on the Lingua root.
@@ -45,7 +47,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, outcomes
+from lingua_bt.dialogue import explain, forgetting, outcomes, repeating
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -136,6 +138,7 @@ class Session:
         self.topic: f.Frame | None = None
         self.listeners: list[Listener] = []
         self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
+        self.last_instruction: f.Frame | None = None  # what "do it again" repeats
         self.ticks = 0
         self.world = WorldMemory(
             self.domain, self.runtime, self.store.directory if self.store else None
@@ -418,16 +421,28 @@ class Session:
         if isinstance(frame, (f.Affirmative, f.Negative, f.ObjectFrame)):
             self.say(messages.nothing_pending())
             return
+        if isinstance(frame, f.Redo):
+            redone = repeating.again(self, frame)
+            if redone is not None:
+                self.run_frame(redone)
+            return
         if not is_program(frame):
             self.say(f"I understood '{frame.type}', but there is nothing for me to do with it now.")
             return
+        if self.run_frame(frame) and repeating.worth_repeating(frame):
+            self.last_instruction = frame
+
+    def run_frame(self, frame: f.Frame) -> bool:
+        """Compile a program and start it as a new job; False (and the robot says why) when it
+        does not compile."""
         try:
             tree = compile_frame(frame)
         except LinguaError as err:
             self.say(err.message)
-            return
+            return False
         self.topic = topic_of(frame) or self.topic
         self.push(tree)
+        return True
 
     def _cancel(self) -> None:
         """Drop the innermost pending question or lesson ("never mind"), else stop everything."""

@@ -12,7 +12,14 @@ The frames sit below every stage (language builds them, everything else reads th
 package imports nothing of the project but itself.
 """
 
-from lingua_bt.frames.codec import FRAME_TYPES, FrameLike, frame_from_dict, map_frames, walk
+from lingua_bt.frames.codec import (
+    FRAME_TYPES,
+    FrameLike,
+    frame_from_dict,
+    map_frames,
+    redone,
+    walk,
+)
 from lingua_bt.frames.program import (
     CORRECTION_KINDS,
     FORGET_WHAT,
@@ -28,6 +35,7 @@ from lingua_bt.frames.program import (
     Not,
     Permit,
     Question,
+    Redo,
     Repeat,
     Selector,
     Sequence,
@@ -76,6 +84,7 @@ __all__ = [
     "Param",
     "Permit",
     "Question",
+    "Redo",
     "Ref",
     "Relation",
     "Repeat",
@@ -91,5 +100,6 @@ __all__ = [
     "While",
     "frame_from_dict",
     "map_frames",
+    "redone",
     "walk",
 ]

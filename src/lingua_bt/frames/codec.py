@@ -18,6 +18,7 @@ from lingua_bt.frames.program import (
     Not,
     Permit,
     Question,
+    Redo,
     Repeat,
     Selector,
     Sequence,
@@ -74,6 +75,7 @@ FRAME_TYPES: dict[str, type[Frame]] = {
         Cancel,
         Correction,
         Permit,
+        Redo,
     )
 }
 
@@ -109,6 +111,8 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
             )
         case "permit":
             return Permit(args[0])
+        case "redo":
+            return Redo(int(d.get("times", 1)))
         case "question":
             kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
             kind = kinds.get(d.get("name", ""), "other")
@@ -158,6 +162,19 @@ def map_frames(frame: Frame, fn) -> Frame:  # type: ignore[no-untyped-def]
             changes[f.name] = new
     rebuilt = replace(frame, **changes) if changes else frame  # type: ignore[type-var]
     return fn(rebuilt)
+
+
+def redone(frame: Frame, times: int = 1) -> Frame:
+    """The frame asked for again ("do it again", "do that twice more"): each of its tasks said
+    with "again", so it is done although its effects hold, ``times`` times."""
+
+    def again(x: Frame) -> Frame:
+        if isinstance(x, Task) and "again" not in x.adverbs:
+            return replace(x, adverbs=(*x.adverbs, "again"))
+        return x
+
+    frame = map_frames(frame, again)
+    return frame if times == 1 else Repeat(times, frame)
 
 
 def _map_value(value: Any, fn) -> Any:  # type: ignore[no-untyped-def]

@@ -7,7 +7,8 @@ they serialise as the contract type closest in meaning, marked by a ``"dialogue"
 as the one argument), ``ask_what_doing`` or ``ask`` (the text kept in ``"text"``); ``Forget`` the
 statement ``forget`` with its task as argument (none, and ``"what"``, for "forget that");
 ``Correction`` the statement ``correct`` (``"kind"``, and the new step as argument); ``Permit``
-the statement ``permit`` with the task it allows again.
+the statement ``permit`` with the task it allows again; ``Redo`` the statement ``redo``
+(``"times"``).
 """
 
 from __future__ import annotations
@@ -261,6 +262,28 @@ class Permit(Frame):
             "name": "permit",
             "args": [self.task.to_dict()],
             "dialogue": "permit",
+        }
+
+
+@dataclass(frozen=True)
+class Redo(Frame):
+    """ "do it again", "once more", "repeat that", "do it twice more": run the last instruction
+    the person gave ``times`` more times (in a lesson: the last step; ``dialogue.session``)."""
+
+    type: ClassVar[str] = "redo"
+    times: int = 1
+
+    def __post_init__(self) -> None:
+        if self.times < 1:
+            raise ValueError(f"a redo runs at least once (got {self.times})")
+
+    def to_dict(self) -> Json:
+        return {
+            "type": "statement",
+            "name": "redo",
+            "args": [],
+            "times": self.times,
+            "dialogue": "redo",
         }
 
 

@@ -166,6 +166,9 @@ class Words(_Section):
     permissions: tuple[str, ...]
     corrections: dict[str, Literal["replace", "drop", "restart"]]
     forget_last: dict[str, Literal["that", "lesson", "rule"]]
+    redo_heads: tuple[str, ...]
+    redo_counts: dict[str, int]
+    redo_alone: tuple[str, ...]
     duration_bounds: tuple[str, ...]
     # word classes
     amount_words: WordSet
@@ -180,6 +183,7 @@ class Words(_Section):
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    arrival_verbs: dict[str, tuple[str, ...]]
     negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet

@@ -98,6 +98,7 @@ def is_program(frame: f.Frame) -> bool:
             f.Cancel,
             f.Correction,
             f.Permit,
+            f.Redo,
             f.SetFrame,
             f.Agent,
             f.Speaker,

@@ -13,6 +13,11 @@ bell", "you reach the hallway". An event condition holds when a matching event h
 ``since`` (the number of the last event the watcher had already seen; ``None``: any event still in
 the log), so nobody misses an event for not looking at that instant.
 
+Arrivals. "you reach the office" / "you get to the office" is the state "you are at the office"
+said as a change (``Assertion.event`` on ``at``): it holds when the robot arrived there after
+``since`` (the domain's ``reaching`` event, which passing a place on the way also logs) or is
+there now, having arrived before the watcher began; its referent is the place.
+
 Quantifiers: "no block ..." holds when none does; "all/every/the blocks ..." when every one does
 (also when there are none); "two blocks ..." when at least two do; "a block" / "the block" / "it"
 when one does; a bare plural in "there are blocks on the table" when some do.
@@ -45,6 +50,7 @@ EXISTING = "existing"  # "there is a block" is Assert(block, existing)
 EMPTY = "empty"  # "the table is empty": nothing is on or in it (unless the domain says otherwise)
 PLACE = "place"  # the type of what things are put on or in
 ROBOT = "robot"  # the id every domain gives the robot itself (the subject of "you reach ...")
+AT, ARRIVING = "at", "reaching"  # the robot's place, and the event of its coming to be at one
 
 
 @dataclass(frozen=True)
@@ -152,7 +158,9 @@ def _assertion(frame: f.Assertion, kb: KnowledgeBase, since: int | None) -> Outc
     subject = ground(frame.subject, kb)
     if subject.status == "none" and subject.unresolved:
         return Outcome(False, (), messages.dont_know_referent(subject.unresolved))
-    if is_event(frame, kb):
+    if frame.event and prop.get("preposition") == AT:
+        outcome = _arrival(frame, subject, kb, since)
+    elif is_event(frame, kb):
         outcome = _assertion_event(frame, subject, kb, since)
     else:
         true_of = _true_of(frame, subject, kb)
@@ -220,6 +228,21 @@ def _assertion_event(
     if _none_wanted(frame.subject):  # "until no block appears" is odd, but means no event
         return Outcome(not happened)
     return Outcome(bool(happened), tuple(dict.fromkeys(r for _, r in happened)), "", happened)
+
+
+def _arrival(
+    frame: f.Assertion, subject: Grounding, kb: KnowledgeBase, since: int | None
+) -> Outcome:
+    """ "you reach the office": an arrival after ``since``, or being there already; of the place."""
+    places = ground(frame.property["object"], kb).candidates
+    happened = tuple(
+        (e, str(e.object))
+        for e in kb.events.since(since)
+        if e.name == ARRIVING and e.subject in subject.candidates and e.object in places
+    )
+    there = [p for p in places if any(kb.holds(AT, s, p) for s in subject.candidates)]
+    referents = tuple(dict.fromkeys([r for _, r in happened] + there))
+    return Outcome(bool(referents), referents, "", happened)
 
 
 def _negate(outcome: Outcome) -> Outcome:

@@ -166,6 +166,7 @@ class Trigger(Observer, DynamicComposite):
         if outcome.holds and outcome.events:
             event, referent = outcome.events[0]
             self.cursor = event.seq  # the next look sees the events after this one
+            self.fired_for.add(referent)  # an arrival: being there after it is the same firing
             self.fire(referent, seen)
             return True
         self.cursor = latest
@@ -226,6 +227,8 @@ def _condition_object(condition: Frame) -> Frame | None:
             return _condition_object(child)
         case Task(args=args) if args:
             return args[-1]
+        case Assertion(event=True, property={"object": Frame() as place}):
+            return place  # an arrival ("whenever you reach a place"): the place
         case Assertion(subject=subject):
             return subject
         case _:

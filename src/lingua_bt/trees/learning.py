@@ -8,7 +8,9 @@ where its expansion would go. The node is a small state machine driven by the pe
                 executed. Corrections edit the steps and say what changed: "no, ..." / "that's
                 wrong, ..." replace the last step, "undo that" / "scratch that" drop it, "start
                 again" drops them all. After a failed try they act on the step that failed, and a
-                new step goes in front of it;
+                new step goes in front of it. "do it again" / "once more" / "do that twice
+                more" is the last step given, once more (or twice), as a step of its own
+                that runs although its effects hold;
 ``trying``      after "try" / "done" / "that's it" the steps not run yet run once, generalised and
                 bound to this lesson's objects, in training mode (endless loops do one
                 iteration). A step that fails ends the try there; the steps before it count as
@@ -83,6 +85,7 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         self.steps: list[f.Frame] = []
         self.ran = 0  # how many leading steps have run (in a try, or in a nested lesson's try)
         self.failed_at: int | None = None  # the step the last try failed at, until dealt with
+        self.last_given: f.Frame | None = None  # the step the person gave last ("do it again")
         self.mode = COLLECTING
         self.was_training = False
         self.method: Method | None = None
@@ -115,6 +118,7 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
     # --- lifecycle ---------------------------------------------------------------------------
     def initialise(self) -> None:
         self.steps, self.ran, self.failed_at = [], 0, None
+        self.last_given = None
         self.mode = COLLECTING
         self.remove_all_children()
         self.port.listen(self)
@@ -166,7 +170,7 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
                 self.mode = COLLECTING  # "No, move home": not finished, and this is a next step
                 self.add_step(frame.step)
                 return True
-            if not is_program(frame) and not isinstance(frame, f.Correction):
+            if not is_program(frame) and not isinstance(frame, (f.Correction, f.Redo)):
                 self.rt.say(messages.yes_or_no(messages.did_i_finish()))
                 return True
             self.mode = COLLECTING  # another instruction means "no, and also do this"
@@ -178,6 +182,8 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
             self.start_try()
         elif isinstance(frame, f.Correction):
             self.correct(frame)
+        elif isinstance(frame, f.Redo):
+            self.redo_step(frame.times)
         elif is_program(frame):
             self.add_step(frame)
         else:
@@ -199,16 +205,26 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
             return
         at = len(self.steps) if self.failed_at is None else self.failed_at
         self.steps.insert(at, frame)
+        self.last_given = frame
         if self.failed_at is not None:
             self.failed_at += 1
             self.rt.say(messages.step_before(step_words(frame), step_words(self.steps[at + 1])))
         self.show()
         self.ask_nested(at)
 
+    def redo_step(self, times: int) -> None:
+        """ "do it again" while collecting: the last step given, again, as the next step."""
+        if self.last_given is None:
+            self.rt.say(messages.no_step_to_redo(self.words))
+            return
+        self.rt.say(messages.redoing(step_words(self.last_given), times))
+        self.add_step(f.redone(self.last_given, times))
+
     def correct(self, correction: f.Correction) -> None:
         """Edit the steps as the person says, and say what changed."""
         if correction.kind == "restart":
             self.steps, self.ran, self.failed_at = [], 0, None
+            self.last_given = None
             self.show()
             self.rt.say(messages.start_again(self.words))
             return
@@ -219,6 +235,7 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         old = step_words(self.steps[at])
         if correction.kind == "drop":
             del self.steps[at]
+            self.last_given = None
             if at < self.ran:
                 self.ran -= 1
             self.failed_at = None
@@ -229,6 +246,7 @@ class LearnMethod(FollowsRunningChild, UsesRuntime, py_trees.composites.Composit
         if not self.admit(correction.step):
             return
         self.steps[at] = correction.step
+        self.last_given = correction.step
         self.ran, self.failed_at = min(self.ran, at), None
         self.show()
         self.rt.say(messages.replaced_step(old, step_words(correction.step)))

@@ -341,6 +341,25 @@ corrections:
   start from the beginning: restart
   start all over again: restart
 
+# Repeating the last instruction ("do it again", "once more", "repeat that"; dialogue.session):
+# a head with a count ("do that twice more"), a count alone ("again"), or a phrase that needs
+# none ("repeat that"). The number is how many more runs.
+redo_heads: [do it, do that, do this, do the same, do the same thing, do so, repeat it,
+             repeat that, repeat this, repeat the last instruction, repeat the last task]
+redo_counts:
+  again: 1
+  once again: 1
+  once more: 1
+  one more time: 1
+  again once: 1
+  twice more: 2
+  again twice: 2
+  two more times: 2
+  three more times: 3
+  four more times: 4
+redo_alone: [repeat it, repeat that, repeat this, repeat the last instruction,
+             repeat the last task, do the same, do the same thing, same again]
+
 # Forgetting what was taught last: "forget that" (the last lesson, place or rule), "forget the last
 # lesson" (a method), "forget that rule" (a prohibition). "forget how to ..." names the task.
 forget_last:
@@ -469,6 +488,15 @@ with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, repla
 # with one is a yes/no question ("do you hear a bell?"), a bare one keeps no object ("look and see"),
 # and the trees test one against the world (trees/conditions.py). The one list for all of them.
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe, sense, perceive]
+# Arrivals: "when you reach the office", "once you get back to the kitchen", "until you arrive at
+# the hallway" are the robot coming to be at the place, a condition (as "you are at the office"),
+# never a step. Each verb with the prepositions before its place ([]: the place is its object).
+arrival_verbs:
+  reach: []
+  arrive: [at, in]
+  get: [to]
+  come: [to]
+  return: [to]
 # A prefix written apart from its adjective ("non-red" is read "non red") that negates it: "the
 # non-red block" is a block that is not red.
 negative_prefixes: [non]

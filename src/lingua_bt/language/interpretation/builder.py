@@ -40,6 +40,7 @@ from lingua_bt.language.semantics.drafts import (
     ForgetD,
     NPList,
     QuestionD,
+    RedoD,
     SceneD,
     Seq,
     StatementD,
@@ -94,6 +95,8 @@ class Builder:
                 return F.Forget(self.seq(body))
             case ForgetD(what=what):
                 return F.Forget(None, what)
+            case RedoD(times=times):
+                return F.Redo(times)
             case CorrectionD(kind=kind, body=body, says_no=says_no):
                 step = self.seq(body) if body is not None else None
                 return F.Correction(kind, step, says_no)
@@ -177,7 +180,7 @@ class Builder:
             self.mentions.append(Mention(subject, self.clause, True))
         pred = c.pred
         prop: dict[str, Any]
-        event = False
+        event = c.event
         if c.kind == "there":
             rel = (
                 subject.relations[0]

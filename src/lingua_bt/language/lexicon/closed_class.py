@@ -78,6 +78,8 @@ class ClosedClass:
             add(word, "AMEND" if change == "replace" else "UNDO", change, "correction")
         for word, what in words.forget_last.items():
             add(word, "FORGETLAST", what, "forget")
+        for phrase, times in _redo_phrases(words).items():
+            add(phrase, "REDO", str(times), "redo", times)
 
         by_first: dict[str, list[tuple[str, ...]]] = {}
         for key in entries:
@@ -89,3 +91,13 @@ class ClosedClass:
     def is_preposition(self, phrase: tuple[str, ...]) -> bool:
         """Whether a phrase has a preposition entry ("in", "next to")."""
         return any(entry[0] == "PREP" for entry in self.entries.get(phrase, ()))
+
+
+def _redo_phrases(words: Words) -> dict[str, int]:
+    """ "again", "do it again", "do that twice more", "repeat that": each head of a repeat with
+    each count, the counts alone, and the phrases that need no count; the number of more runs."""
+    phrases = dict(words.redo_counts)
+    for head in words.redo_heads:
+        phrases.update({f"{head} {count}": n for count, n in words.redo_counts.items()})
+    phrases.update({phrase: 1 for phrase in words.redo_alone})
+    return phrases

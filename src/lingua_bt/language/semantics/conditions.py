@@ -49,12 +49,25 @@ class ConditionRules(Rules):
         return Cond("be", c[0], Pred("adjective", self.words[start_of(c[2])], end=end_of(c[2])))
 
     def cond_you(self, c: list[Any]) -> Cond:
-        return Cond(
-            "task",
-            None,
-            Pred("verb", self.alt(c[1]).value, args=c[2]),
-            task=self.verb_task(c[1], c[2]),
+        task = self.verb_task(c[1], c[2])
+        return self.arrival(c[0], task) or Cond(
+            "task", None, Pred("verb", self.alt(c[1]).value, args=c[2]), task=task
         )
+
+    def arrival(self, you: Token, task: TaskD) -> Cond | None:
+        """ "you reach the office", "you get back to the kitchen": the robot comes to be at the
+        place, the condition "you are at the office" says, as a change (an arrival)."""
+        preps = self.closed.words.arrival_verbs.get(task.verb)
+        if preps is None or task.objs[1:] or set(task.particles) - {"back"}:
+            return None
+        if not preps and len(task.objs) == 1 and not task.pps:
+            place = task.objs[0]
+        elif preps and not task.objs and len(task.pps) == 1 and task.pps[0].prep in preps:
+            place = task.pps[0].np
+        else:
+            return None
+        subject = NP("you", start_of(you), end_of(you), word="you", text="you")
+        return Cond("be", subject, Pred("preposition", "at", obj=place, end=task.end), event=True)
 
     def cond_there(self, c: list[Any]) -> Cond:
         return Cond("there", c[-1], Pred("adjective", "existing"), negated=self._negated(c))

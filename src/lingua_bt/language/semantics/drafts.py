@@ -96,6 +96,7 @@ class Cond:
     negated: bool = False
     task: TaskD | None = None
     told: bool = False
+    event: bool = False  # a change ("you reach the office": coming to be at it), not a state
     also: list[Cond] = field(
         default_factory=list
     )  # "... and on the floor": more of the same subject
@@ -142,6 +143,13 @@ class ForgetD:
     """ "forget that" / "forget the last lesson" / "forget that rule"."""
 
     what: str
+
+
+@dataclass
+class RedoD:
+    """ "do it again", "do that twice more": the last instruction, ``times`` more times."""
+
+    times: int
 
 
 @dataclass

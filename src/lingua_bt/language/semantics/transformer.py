@@ -27,6 +27,7 @@ from lingua_bt.language.semantics.drafts import (
     NPList,
     Pred,
     QuestionD,
+    RedoD,
     SceneD,
     Seq,
     StatementD,
@@ -72,6 +73,9 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def forget_last(self, c: list[Token]) -> ForgetD:
         return ForgetD(str(self.alt(c[0]).value))
+
+    def redo(self, c: list[Token]) -> RedoD:
+        return RedoD(int(self.alt(c[0]).value))
 
     # ---- corrections of a lesson -----------------------------------------------------------
 
@@ -188,7 +192,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         """A when-clause about one of the robot's own tasks, but not about what it perceives:
         "once you see a block" / "when you hear the bell" are waited for, not done."""
         if cond.kind != "task" or cond.task is None:
-            return False
+            return False  # an arrival ("once you reach the office") is a "be" condition
         return cond.task.verb not in self.closed.words.sensing_verbs
 
     def whenever_pre(self, c: list[Any]) -> Control:

@@ -93,9 +93,15 @@ class Tagger:
             for key in cc.by_first.get(word, ()):
                 if tuple(words[i : i + len(key)]) != key:
                     continue
+                # "again" is a whole utterance's repeat, else the task's adverb ("ring it again")
+                entries = [
+                    e for e in cc.entries[key] if e[0] != "REDO" or self._alone(words, i, key)
+                ]
+                if not entries:
+                    continue
                 closed_here = closed_here or len(key) == 1
                 bonus = -c.multiword_bonus * (len(key) - 1)
-                for term, value, form, info in cc.entries[key]:
+                for term, value, form, info in entries:
                     alts.extend(self._closed_alts(term, value, form, info, key, i, words, bonus))
             if word == "'s":
                 if prev in self.words.be_after:
@@ -160,6 +166,11 @@ class Tagger:
                 self._prefer_adjective_modifier(alts, self.lexicon.readings(word))
             lattice[i] = _dedupe(alts)
         return lattice
+
+    def _alone(self, words: list[str], i: int, key: tuple[str, ...]) -> bool:
+        """Whether a phrase is the whole utterance, but for punctuation and fillers."""
+        rest = words[:i] + words[i + len(key) :]
+        return all(not w[0].isalnum() or w in self.words.fillers for w in rest)
 
     def _closed_alts(
         self,
