@@ -30,6 +30,7 @@ from lingua_bt.language.interpretation.anaphora import (
 from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.conditions import arrival_place
 from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
@@ -172,6 +173,10 @@ class Builder:
                 rest.append(frame)
             return F.Sequence((first, *rest))
         if c.kind == "task" and c.task is not None:
+            place = arrival_place(c.task, self.config.words)
+            if place is not None:  # "once you reach the office": the robot comes to be there
+                at = {"preposition": "at", "object": self.obj(place)}
+                return F.Assertion(F.Agent(), at, negated=c.negated, event=True)
             task = self.task(c.task)
             return F.Not(task) if c.negated else task
         self.clause = -2 - (c.subject.start if c.subject is not None else 0)
@@ -180,7 +185,7 @@ class Builder:
             self.mentions.append(Mention(subject, self.clause, True))
         pred = c.pred
         prop: dict[str, Any]
-        event = c.event
+        event = False
         if c.kind == "there":
             rel = (
                 subject.relations[0]

@@ -14,7 +14,8 @@ from typing import Any
 
 from lark import Token
 
-from lingua_bt.language.semantics.drafts import NP, Cond, Pred, TaskD
+from lingua_bt.language.config import Words
+from lingua_bt.language.semantics.drafts import NP, Cond, NPList, Pred, TaskD
 from lingua_bt.language.semantics.rules import Rules, end_of, start_of
 
 
@@ -49,25 +50,12 @@ class ConditionRules(Rules):
         return Cond("be", c[0], Pred("adjective", self.words[start_of(c[2])], end=end_of(c[2])))
 
     def cond_you(self, c: list[Any]) -> Cond:
-        task = self.verb_task(c[1], c[2])
-        return self.arrival(c[0], task) or Cond(
-            "task", None, Pred("verb", self.alt(c[1]).value, args=c[2]), task=task
+        return Cond(
+            "task",
+            None,
+            Pred("verb", self.alt(c[1]).value, args=c[2]),
+            task=self.verb_task(c[1], c[2]),
         )
-
-    def arrival(self, you: Token, task: TaskD) -> Cond | None:
-        """ "you reach the office", "you get back to the kitchen": the robot comes to be at the
-        place, the condition "you are at the office" says, as a change (an arrival)."""
-        preps = self.closed.words.arrival_verbs.get(task.verb)
-        if preps is None or task.objs[1:] or set(task.particles) - {"back"}:
-            return None
-        if not preps and len(task.objs) == 1 and not task.pps:
-            place = task.objs[0]
-        elif preps and not task.objs and len(task.pps) == 1 and task.pps[0].prep in preps:
-            place = task.pps[0].np
-        else:
-            return None
-        subject = NP("you", start_of(you), end_of(you), word="you", text="you")
-        return Cond("be", subject, Pred("preposition", "at", obj=place, end=task.end), event=True)
 
     def cond_there(self, c: list[Any]) -> Cond:
         return Cond("there", c[-1], Pred("adjective", "existing"), negated=self._negated(c))
@@ -115,3 +103,17 @@ class ConditionRules(Rules):
         if c[-1].type == "ADJ":
             return Pred("adjective", c[-1].value, measure=measure, end=end_of(c[-1]))
         return Pred("adjective", measure, measure=measure, end=end_of(c[-1]))
+
+
+def arrival_place(task: TaskD, words: Words) -> NP | NPList | None:
+    """ "you reach the office", "you get back to the kitchen", "you arrive at the hallway": the
+    place the robot comes to be at (an arrival, the condition "you are at the office" says as a
+    change), or None when the clause is not an arrival ("you get the cup")."""
+    preps = words.arrival_verbs.get(task.verb)
+    if preps is None or set(task.particles) - {"back"} or task.using is not None:
+        return None
+    if not preps and len(task.objs) == 1 and not task.pps:
+        return task.objs[0]
+    if preps and not task.objs and len(task.pps) == 1 and task.pps[0].prep in preps:
+        return task.pps[0].np
+    return None

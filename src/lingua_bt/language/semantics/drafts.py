@@ -96,7 +96,6 @@ class Cond:
     negated: bool = False
     task: TaskD | None = None
     told: bool = False
-    event: bool = False  # a change ("you reach the office": coming to be at it), not a state
     also: list[Cond] = field(
         default_factory=list
     )  # "... and on the floor": more of the same subject

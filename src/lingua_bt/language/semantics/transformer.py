@@ -15,7 +15,7 @@ from typing import Any
 
 from lark import Token, Transformer
 
-from lingua_bt.language.semantics.conditions import ConditionRules
+from lingua_bt.language.semantics.conditions import ConditionRules, arrival_place
 from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
@@ -192,8 +192,9 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         """A when-clause about one of the robot's own tasks, but not about what it perceives:
         "once you see a block" / "when you hear the bell" are waited for, not done."""
         if cond.kind != "task" or cond.task is None:
-            return False  # an arrival ("once you reach the office") is a "be" condition
-        return cond.task.verb not in self.closed.words.sensing_verbs
+            return False
+        words = self.closed.words
+        return cond.task.verb not in words.sensing_verbs and not arrival_place(cond.task, words)
 
     def whenever_pre(self, c: list[Any]) -> Control:
         return self._pre("whenever", c)

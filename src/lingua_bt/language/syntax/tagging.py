@@ -93,15 +93,11 @@ class Tagger:
             for key in cc.by_first.get(word, ()):
                 if tuple(words[i : i + len(key)]) != key:
                     continue
-                # "again" is a whole utterance's repeat, else the task's adverb ("ring it again")
-                entries = [
-                    e for e in cc.entries[key] if e[0] != "REDO" or self._alone(words, i, key)
-                ]
-                if not entries:
-                    continue
+                if self._redo_elsewhere(key, i, words):
+                    continue  # "again" alone repeats; in a task it is its adverb
                 closed_here = closed_here or len(key) == 1
                 bonus = -c.multiword_bonus * (len(key) - 1)
-                for term, value, form, info in entries:
+                for term, value, form, info in cc.entries[key]:
                     alts.extend(self._closed_alts(term, value, form, info, key, i, words, bonus))
             if word == "'s":
                 if prev in self.words.be_after:
@@ -167,10 +163,13 @@ class Tagger:
             lattice[i] = _dedupe(alts)
         return lattice
 
-    def _alone(self, words: list[str], i: int, key: tuple[str, ...]) -> bool:
-        """Whether a phrase is the whole utterance, but for punctuation and fillers."""
+    def _redo_elsewhere(self, key: tuple[str, ...], i: int, words: list[str]) -> bool:
+        """A phrase that only repeats the last instruction ("once more"), not the whole
+        utterance but for punctuation and fillers."""
+        if any(entry[0] != "REDO" for entry in self.closed.entries[key]):
+            return False
         rest = words[:i] + words[i + len(key) :]
-        return all(not w[0].isalnum() or w in self.words.fillers for w in rest)
+        return not all(not w[0].isalnum() or w in self.words.fillers for w in rest)
 
     def _closed_alts(
         self,
