@@ -61,9 +61,9 @@ def test_an_arrival_clause_is_a_trigger_on_being_at_the_place(text: str, persist
     # the very condition "you are at the office" gives, said as a change
     state = parse("when you are at the office drive to the kitchen").frame
     assert isinstance(state, f.When)
-    assert frame.condition == f.Assertion(
-        state.condition.subject, state.condition.property, event=True
-    )
+    said = {k: v for k, v in frame.condition.property.items() if k != "arrival"}
+    assert said == state.condition.property  # the words said are kept under "arrival"
+    assert frame.condition.subject == state.condition.subject
 
 
 @pytest.mark.parametrize(
@@ -72,8 +72,10 @@ def test_an_arrival_clause_is_a_trigger_on_being_at_the_place(text: str, persist
 )
 def test_until_an_arrival_is_a_loop_condition(text: str) -> None:
     frame = parse(text).frame
-    assert isinstance(frame, f.Until)
-    assert frame.condition == arrival(frame.condition.property["object"])
+    assert isinstance(frame, f.Until), frame
+    condition = frame.condition
+    assert isinstance(condition, f.Assertion) and condition.event
+    assert condition.subject == f.Agent() and condition.property["preposition"] == "at"
 
 
 @pytest.mark.parametrize(

@@ -175,7 +175,8 @@ class Builder:
         if c.kind == "task" and c.task is not None:
             place = arrival_place(c.task, self.config.words)
             if place is not None:  # "once you reach the office": the robot comes to be there
-                at = {"preposition": "at", "object": self.obj(place)}
+                said = [c.task.verb, *c.task.particles, *(p.prep for p in c.task.pps)]
+                at = {"preposition": "at", "object": self.obj(place), "arrival": " ".join(said)}
                 return F.Assertion(F.Agent(), at, negated=c.negated, event=True)
             task = self.task(c.task)
             return F.Not(task) if c.negated else task
