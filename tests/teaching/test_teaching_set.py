@@ -9,12 +9,7 @@ import pytest
 from teaching_set import dialogue_files, load, play
 
 # Dialogues of the frozen set that still fail, each with why (never edited to pass: fix the robot).
-KNOWN_FAILURES = {
-    "bl08_forget_a_method_that_patrol_uses": (
-        "'do the rounds' names no thing ('rounds' grounds to nothing), so no lesson starts: "
-        "'I don't know how to do the rounds.'"
-    ),
-}
+KNOWN_FAILURES: dict[str, str] = {}
 
 
 def marked(path: Path) -> object:

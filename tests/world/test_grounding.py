@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from lingua_bt.frames import Anaphora, Cardinality, ObjectFrame, Relation, SetFrame
-from lingua_bt.world.grounding import distinguishing, ground
+from lingua_bt.world.grounding import distinguishing, ground, names_a_kind
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 
@@ -117,3 +117,12 @@ def test_a_definite_description_refers_to_what_is_in_view() -> None:
     assert both.status == "ok" and both.chosen == ("block_1", "block_2")
     the = ground(obj("block"), kb)  # two in view, one wanted: still ambiguous
     assert the.status == "ambiguous" and len(the.candidates) == 2
+
+
+def test_names_a_kind_knows_types_present_or_not_things_and_their_names(kb: KnowledgeBase) -> None:
+    kb.add(Thing("shelf", "thing", names=("ledge",)))
+    kb.types.add("cone", "object")  # a kind with nothing of it here
+    for noun in ("block", "cone", "object", "shelf", "ledge", "thing"):
+        assert names_a_kind(obj(noun), kb), noun
+    for noun in ("nap", "chore", "round"):
+        assert not names_a_kind(obj(noun), kb), noun

@@ -83,7 +83,10 @@ def explain_task(task: f.Task, session: Session) -> str:
 
 
 def title(method: Method, task: f.Task) -> str:
-    """The task with its parameters as kinds: "put a block away", "put a block in a container"."""
+    """The task with its parameters as kinds: "put a block away", "put a block in a container";
+    a taught task without parameters in the person's words ("take a short break")."""
+    if method.learned and method.words and not method.params:
+        return method.words
     args = tuple(f.ObjectFrame(p.type, text=_a(p.type.replace("_", " "))) for p in method.params)
     return verb_phrase(
         f.Task(
@@ -162,7 +165,11 @@ def mention(frame: f.Frame, method: Method | None) -> str:
 
 
 def verb_phrase(task: f.Task, method: Method | None = None) -> str:
-    """ "pick it up", "move to the bin", "put the block in the container"."""
+    """ "pick it up", "move to the bin", "put the block in the container"; a task named by its
+    words ("have a rest", ``dialogue.named_tasks``) in those words."""
+    named = task.name != "_".join(filter(None, [task.verb, task.particle]))
+    if named and not task.args and task.text:
+        return task_words(task)
     parts = task.name.split("_")
     verb, rest = parts[0], parts[1:]
     particle = [rest.pop(0)] if task.particle and rest and rest[0] == task.particle else []

@@ -49,6 +49,7 @@ from lingua_bt.dialogue import explain, forgetting, outcomes
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
+from lingua_bt.dialogue.named_tasks import read_named_tasks
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
 from lingua_bt.dialogue.world_memory import WorldMemory
@@ -392,6 +393,7 @@ class Session:
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
         frame = resolve_other(frame, self.current_topic(), self.domain.kb)
+        frame = read_named_tasks(frame, self.methods, self.domain.kb)  # "do the rounds"
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
             self.say(explain.answer(frame, self))

@@ -177,6 +177,7 @@ class Words(_Section):
     goal_verbs: WordSet
     complete_object_verbs: WordSet
     creation_verbs: WordSet
+    light_verbs: WordSet
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet

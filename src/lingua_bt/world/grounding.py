@@ -178,6 +178,16 @@ def named(noun: str, kb: KnowledgeBase) -> tuple[Thing, ...]:
     )
 
 
+def names_a_kind(frame: ObjectFrame, kb: KnowledgeBase) -> bool:
+    """Does a description's noun name something this world knows: a type (whether or not one is
+    here now: "the green block"), a thing or another name of one, or a generic noun? "The rounds"
+    in a world of places and a bell does not."""
+    noun = frame.noun
+    if noun in GENERIC_NOUNS or noun in kb.types or noun.replace(" ", "_") in kb.types:
+        return True
+    return bool(named(noun, kb))
+
+
 def noun_matches(noun: str, thing: Thing, types: TypeHierarchy) -> bool:
     """Does a noun describe a thing: its type or a supertype, an extra name, or a generic noun?"""
     if noun == thing.id or noun in thing.names:

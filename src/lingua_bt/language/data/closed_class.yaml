@@ -457,6 +457,9 @@ complete_object_verbs: [pick, grab, get, take, fetch, find, grasp, hold, lift, c
 # instrument or beneficiary after it belongs to the verb ("make eggs on the stove", "make a playlist
 # with rock songs", "prepare food for me").
 creation_verbs: [make, prepare, brew, bake, build, create, assemble]
+# Light verbs: most of what they mean is in their object ("do the rounds", "take a break", "have a
+# rest"). With an object that names no kind of thing, the verb and the object together name a task.
+light_verbs: [do, take, have, make, give, get]
 # The prepositions that usually begin a destination/source for those verbs despite the default above.
 directional_prepositions: [to, in, into, "on", onto, next_to, close_to, in_front_of, from, out_of, "off", under,
                            underneath, beneath, off_of, behind, near, beside, by, over, for, inside, toward, towards, against,
