@@ -125,6 +125,16 @@ def test_a_task_named_by_its_words_is_learned_without_a_parameter(tmp_path: Path
     talk(session, "close the gripper")
     again = talk(session, "take a short break")
     assert not questions(again) and session.domain.kb.holds("open", "gripper")
+    # inside another lesson the same words call the method: no question about it
+    said = talk(session, "wipe the table", "take a short break", "close the gripper", "try")
+    assert said == ["How do I wipe the table?", "Did I finish the task?"]
+    talk(session, "yes")
+    wipe = session.methods.overloads("wipe")[0]
+    assert isinstance(wipe.body, f.Sequence)
+    assert [t.name for t in wipe.body.children if isinstance(t, f.Task)] == [
+        "take_short_break",
+        "close",
+    ]
 
 
 def test_a_known_kind_that_is_absent_keeps_its_answer() -> None:
