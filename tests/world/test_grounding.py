@@ -124,5 +124,5 @@ def test_names_a_kind_knows_types_present_or_not_things_and_their_names(kb: Know
     kb.types.add("cone", "object")  # a kind with nothing of it here
     for noun in ("block", "cone", "object", "shelf", "ledge", "thing"):
         assert names_a_kind(obj(noun), kb), noun
-    for noun in ("nap", "chore", "round"):
+    for noun in ("nap", "chore", "errand"):
         assert not names_a_kind(obj(noun), kb), noun
