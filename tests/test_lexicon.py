@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import gzip
 import os
 import subprocess
 import sys
@@ -11,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from lingua_bt.language.lexicon.datafile import BLOCK, Columns, DataFileError, encode
 from lingua_bt.language.lexicon.wordnet import Lexicon, Reading, default_lexicon
 
 REPO = Path(__file__).resolve().parents[1]
@@ -170,20 +170,73 @@ def test_a_fresh_lexicon_loads() -> None:
     assert Lexicon().readings("knives")[0].lemma == "knife"
 
 
-def test_data_file_format() -> None:
-    raw = DATA.joinpath("lexicon.tsv.gz").read_bytes()
-    assert len(raw) < 3_000_000
-    lines = gzip.decompress(raw).decode("ascii").splitlines()
-    rows = [line.split("\t") for line in lines]
-    assert all(len(row) == 5 for row in rows)
-    assert {row[1] for row in rows} == {"n", "v", "a", "r", "f", "in", "iv", "ia", "ir"}
-    assert rows == sorted(rows, key=lambda row: (row[1], row[0], row[2]))
-    keys = {f"{row[0]}\t{row[1]}" for row in rows}
-    assert {"coffee table\tn", "went\tf", "go\tiv"} <= keys
-    assert "picks\tf" not in keys  # regular forms are derived by rule, not stored
-    assert all(not row[4] for row in rows if row[1] != "v")
-    assert all(not row[3] for row in rows if row[1] not in ("n", "v", "a", "r"))
+@pytest.fixture(scope="module")
+def columns() -> Columns:
+    return Columns(DATA.joinpath("lexicon.bin").read_bytes())
+
+
+def test_data_file_format(columns: Columns) -> None:
+    assert len(DATA.joinpath("lexicon.bin").read_bytes()) < 5_000_000
+    sections = ("lemmas", "senses", "tagged", "irregular_lemmas", "irregular_forms")
+    compound = ("compound_heads", "compound_ends", "compound_rows")
+    expected = {f"{c}.{s}" for c in CODES.values() for s in sections + compound}
+    assert set(columns.names()) == expected | {"v.frames", "forms.words", "forms.readings"}
+    for code in CODES.values():
+        lemmas = list(columns.text(f"{code}.lemmas"))
+        assert lemmas == sorted(set(lemmas))  # sorted and unique: searched by bisection
+        assert len(columns.ints(f"{code}.senses")) == len(columns.ints(f"{code}.tagged"))
+        assert len(columns.ints(f"{code}.senses")) == len(lemmas)
+        irregular = list(columns.text(f"{code}.irregular_lemmas"))
+        assert irregular == sorted(set(irregular)) and set(irregular) <= set(lemmas)
+    words = list(columns.text("forms.words"))
+    assert words == sorted(set(words))
+    assert "went" in words and "picks" not in words  # regular forms are derived by rule
+    assert "coffee table" in columns.sorted_text("n.lemmas")
+    assert "go" in columns.sorted_text("v.irregular_lemmas")
     assert "derived from WordNet 3.0" in DATA.joinpath("WORDNET-LICENSE.txt").read_text()
+
+
+def test_compound_index_lists_every_compound_once_longest_first(columns: Columns) -> None:
+    for code in CODES.values():
+        lemmas = list(columns.text(f"{code}.lemmas"))
+        heads = list(columns.text(f"{code}.compound_heads"))
+        ends, rows = columns.ints(f"{code}.compound_ends"), columns.ints(f"{code}.compound_rows")
+        assert heads == sorted(set(heads)) and len(ends) == len(heads)
+        assert sorted(rows) == [i for i, lemma in enumerate(lemmas) if " " in lemma]
+        start = 0
+        for head, end in zip(heads, ends, strict=True):
+            group = [tuple(lemmas[row].split(" ")) for row in rows[start:end]]
+            assert group and all(words[0] == head for words in group)
+            assert group == sorted(group, key=lambda words: (-len(words), words))
+            start = end
+
+
+@pytest.mark.parametrize("n", [0, 1, BLOCK - 1, BLOCK, BLOCK + 1, 3 * BLOCK + 5])
+def test_columns_round_trip(n: int) -> None:
+    words = sorted(f"w{i:05d}" for i in range(n))
+    blanks = ["" if i % 3 else "x y" for i in range(n)]  # empty strings survive
+    raw = encode({"words": words, "blanks": blanks, "counts": ("u16", list(range(n)))})
+    assert raw == encode({"words": words, "blanks": blanks, "counts": ("u16", list(range(n)))})
+    read = Columns(raw)
+    assert list(read.text("words")) == words and list(read.text("blanks")) == blanks
+    assert list(read.ints("counts")) == list(range(n)) and len(read.text("words")) == n
+    found = read.sorted_text("words")
+    assert [found.row(w) for w in words] == list(range(n))
+    assert found.row("a") is None and found.row("w") is None and found.row("zz") is None
+    assert read.text("blanks")[n - 1 : n] == blanks[n - 1 : n]
+
+
+def test_columns_refuse_what_they_cannot_hold() -> None:
+    with pytest.raises(ValueError, match="newline"):
+        encode({"bad": ["a\nb"]})
+    with pytest.raises(ValueError, match="does not fit"):
+        encode({"bad": ("u8", [256])})
+    with pytest.raises(DataFileError, match="not a lingua-bt lexicon"):
+        Columns(b"lemma\tn\t1\t0\t\n")
+    with pytest.raises(DataFileError, match="no column"):
+        Columns(encode({"a": ["x"]})).text("b")
+    with pytest.raises(DataFileError, match="is u8, not text"):
+        Columns(encode({"a": ("u8", [1])})).text("a")
 
 
 HAVE_WORDNET = (WORDNET / "index.noun").exists() and LICENCE.exists()
@@ -214,7 +267,7 @@ def test_rules_plus_stored_forms_equal_the_lemminflect_reference(lexicon: Lexico
         from gen_morphology import Reference
     finally:
         sys.path.pop(0)
-    lemmas = {code: set(lexicon._rows[code]) for code in POS_FILES}
+    lemmas = {code: set(lexicon._lemmas[code]) for code in POS_FILES}
     exceptions: dict[str, dict[str, tuple[str, ...]]] = {}
     for code, name in POS_FILES.items():
         index = read_index(WORDNET / f"index.{name}")
@@ -261,13 +314,11 @@ def test_generator_is_deterministic_and_matches_committed_data(tmp_path: Path) -
             capture_output=True,
         )
         outputs.append(
-            ((out / "lexicon.tsv.gz").read_bytes(), (out / "WORDNET-LICENSE.txt").read_text())
+            ((out / "lexicon.bin").read_bytes(), (out / "WORDNET-LICENSE.txt").read_text())
         )
     assert outputs[0] == outputs[1]
     generated, licence = outputs[0]
-    committed = DATA.joinpath("lexicon.tsv.gz").read_bytes()
-    # compare contents: another zlib build may compress the same text to other bytes
-    assert gzip.decompress(generated) == gzip.decompress(committed)
+    assert generated == DATA.joinpath("lexicon.bin").read_bytes()
     assert licence == DATA.joinpath("WORDNET-LICENSE.txt").read_text()
 
 

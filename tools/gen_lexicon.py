@@ -1,4 +1,4 @@
-"""Generate ``lingua_bt/language/data/lexicon.tsv.gz`` from the WordNet 3.0 database.
+"""Generate ``lingua_bt/language/data/lexicon.bin`` from the WordNet 3.0 database.
 
 This is a developer tool, run once when the lexicon is (re)built; nothing at run time
 reads WordNet.  It parses the WordNet database files directly (format: ``man 5 wndb``):
@@ -15,24 +15,31 @@ reads WordNet.  It parses the WordNet database files directly (format: ``man 5 w
   synset, otherwise only the word with that hexadecimal number);
 * ``{noun,verb,adj,adv}.exc`` list irregular inflections ("knives knife").
 
-Output: one gzip-compressed, tab-separated line per (lemma, part of speech)::
+The lexicon is first built as rows of five fields, one per (lemma, part of speech)::
 
     lemma  pos  senses  tagged  frames
 
 with ``pos`` one of ``n v a r`` (adjective satellites folded into ``a``), multi-word
 lemmas written with spaces, and ``frames`` the sorted comma-separated verb frame
-numbers (empty except for verbs).  Irregular forms follow the same five columns::
+numbers (empty except for verbs), plus the morphology rows ``f`` and ``i{pos}`` of
+``gen_morphology.py`` (see ``wordnet.py``).  Lemmas with characters outside
+``a-z 0-9 space - ' .`` or with more than four words are skipped.
 
-    inflected  n-exc|v-exc|a-exc|r-exc  lemma  (empty)  (empty)
+The rows are written as columns (``lingua_bt.language.lexicon.datafile``; ``--tsv`` also
+writes them as readable text), per part of speech ``p``:
 
-kept only when the base form is itself a lemma of the lexicon.  Lemmas with
-characters outside ``a-z 0-9 space - ' .`` or with more than four words are skipped.
-The lines are sorted by ``pos`` column first, then lemma, so each section is contiguous
-(the run-time loader relies on this), and gzip's timestamp is fixed at 0, so
-regenerating from the same WordNet gives identical bytes.  WordNet's licence is copied
+* ``p.lemmas`` (sorted), ``p.senses``, ``p.tagged`` and, for verbs, ``v.frames``;
+* ``p.irregular_lemmas`` / ``p.irregular_forms``: the preferred inflections that are not
+  the regular ones (``go`` -> ``VBD=went|VBN=gone``);
+* the compound index, every multi-word lemma by its first word: ``p.compound_heads``
+  (sorted), ``p.compound_ends`` (where each head's group ends) and ``p.compound_rows``
+  (the row in ``p.lemmas`` of each compound, longest first, then alphabetical);
+
+and ``forms.words`` / ``forms.readings``, the surface words whose readings the regular
+rules get wrong.  The same WordNet gives the same bytes.  WordNet's licence is copied
 next to the data.
 
-Usage: ``python tools/gen_lexicon.py [--wordnet DIR] [--licence FILE] [--out DIR]``
+Usage: ``python tools/gen_lexicon.py [--wordnet DIR] [--licence FILE] [--out DIR] [--tsv FILE]``
 """
 
 from __future__ import annotations
@@ -43,12 +50,14 @@ import re
 from collections import defaultdict
 from pathlib import Path
 
+from lingua_bt.language.lexicon.datafile import Column, encode
+
 POS_FILES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
 SS_TYPES = {"1": "n", "2": "v", "3": "a", "4": "r", "5": "a"}  # sense-key ss_type, 5 = satellite
 MAX_WORDS = 4
 LEMMA_RE = re.compile(r"[a-z0-9 .'-]+")
 LICENCE_HEADER = (
-    "The lingua_bt lexicon (lexicon.tsv.gz) is derived from WordNet 3.0, "
+    "The lingua_bt lexicon (lexicon.bin) is derived from WordNet 3.0, "
     "Princeton University, under the following licence.\n\n"
 )
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "src" / "lingua_bt" / "language" / "data"
@@ -131,7 +140,7 @@ def read_exceptions(path: Path, lemmas: dict[str, int], pos: str) -> list[Row]:
 
 
 def build_rows(wordnet: Path) -> list[Row]:
-    """All lexicon rows, sorted by part of speech, then lemma (the loader relies on it)."""
+    """All lexicon rows, sorted by part of speech, then lemma."""
     rows: list[Row] = []
     tag_counts = read_tag_counts(wordnet / "cntlist.rev")
     lemma_sets: dict[str, set[str]] = {}
@@ -170,12 +179,76 @@ def morphology_rows(
     return rows
 
 
+def smallest_kind(values: list[int]) -> str:
+    """The narrowest integer column that holds ``values``."""
+    top = max(values, default=0)
+    return "u8" if top <= 0xFF else "u16" if top <= 0xFFFF else "u32"
+
+
+def compound_index(lemmas: list[str]) -> dict[str, Column]:
+    """The multi-word lemmas of one part of speech by first word, longest first."""
+    groups: dict[str, list[tuple[tuple[str, ...], int]]] = defaultdict(list)
+    for row, lemma in enumerate(lemmas):
+        words = tuple(lemma.split(" "))
+        if len(words) > 1:
+            groups[words[0]].append((words, row))
+    heads = sorted(groups)
+    ends: list[int] = []
+    members: list[int] = []
+    for head in heads:
+        members.extend(row for _, row in sorted(groups[head], key=lambda c: (-len(c[0]), c[0])))
+        ends.append(len(members))
+    return {
+        "compound_heads": heads,
+        "compound_ends": (smallest_kind(ends), ends),
+        "compound_rows": (smallest_kind(members), members),
+    }
+
+
+def lexicon_columns(rows: list[Row]) -> dict[str, Column]:
+    """The rows as the columns of the data file (see the module docstring)."""
+    sections: dict[str, list[Row]] = defaultdict(list)
+    for row in rows:
+        sections[row[1]].append(row)
+    columns: dict[str, Column] = {}
+    for code in POS_FILES:
+        entries = sorted(sections[code])
+        lemmas = columns[f"{code}.lemmas"] = unique(code, [row[0] for row in entries])
+        senses, tagged = [int(row[2]) for row in entries], [int(row[3]) for row in entries]
+        columns[f"{code}.senses"] = (smallest_kind(senses), senses)
+        columns[f"{code}.tagged"] = (smallest_kind(tagged), tagged)
+        if code == "v":
+            columns["v.frames"] = [row[4] for row in entries]
+        elif any(row[4] for row in entries):
+            raise ValueError(f"{code}: only verbs have frames")
+        columns.update({f"{code}.{k}": v for k, v in compound_index(lemmas).items()})
+        irregular = sorted(sections[f"i{code}"])
+        columns[f"{code}.irregular_lemmas"] = unique(f"i{code}", [row[0] for row in irregular])
+        columns[f"{code}.irregular_forms"] = [row[2] for row in irregular]
+    forms = sorted(sections["f"])
+    columns["forms.words"] = unique("f", [row[0] for row in forms])
+    columns["forms.readings"] = [row[2] for row in forms]
+    return columns
+
+
+def unique(section: str, words: list[str]) -> list[str]:
+    """The words of a section, which must each appear once (a lookup maps a word to one row)."""
+    if len(set(words)) != len(words):
+        raise ValueError(f"section {section}: a word is listed twice")
+    return words
+
+
 def write_lexicon(rows: list[Row], out: Path) -> Path:
-    """Write the rows as a deterministic gzip file and return its path."""
-    text = "".join("\t".join(row) + "\n" for row in rows)
-    path = out / "lexicon.tsv.gz"
-    path.write_bytes(gzip.compress(text.encode("ascii"), compresslevel=9, mtime=0))
+    """Write the rows as the lexicon data file and return its path."""
+    path = out / "lexicon.bin"
+    path.write_bytes(encode(lexicon_columns(rows)))
     return path
+
+
+def write_tsv(rows: list[Row], path: Path) -> None:
+    """The rows as gzip-compressed tab-separated text, to read or diff (never loaded)."""
+    text = "".join("\t".join(row) + "\n" for row in rows)
+    path.write_bytes(gzip.compress(text.encode("ascii"), compresslevel=9, mtime=0))
 
 
 def main() -> None:
@@ -199,11 +272,19 @@ def main() -> None:
         default=DEFAULT_OUT,
         help="output directory (default: the package's data directory)",
     )
+    parser.add_argument(
+        "--tsv",
+        type=Path,
+        metavar="FILE",
+        help="also write the rows as gzip-compressed TSV (lemma, pos, senses, tagged, frames)",
+    )
     args = parser.parse_args()
 
     args.out.mkdir(parents=True, exist_ok=True)
     rows = build_rows(args.wordnet)
     path = write_lexicon(rows, args.out)
+    if args.tsv:
+        write_tsv(rows, args.tsv)
     licence = args.licence.read_text(encoding="utf-8")
     (args.out / "WORDNET-LICENSE.txt").write_text(LICENCE_HEADER + licence, encoding="utf-8")
     print(f"{path}: {len(rows)} rows, {path.stat().st_size} bytes")

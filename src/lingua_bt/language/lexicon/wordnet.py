@@ -1,14 +1,12 @@
 """The open-class lexicon: nouns, verbs, adjectives and adverbs from WordNet 3.0.
 
-The data file ``data/lexicon.tsv.gz`` is generated once by ``tools/gen_lexicon.py``;
-nothing here touches WordNet, NLTK, lemminflect or the network.  Each line has five
-tab-separated columns, sorted by the second (the section) first:
-
-* ``lemma, n|v|a|r, senses, tagged, frames``: a WordNet lemma of a part of speech;
-* ``word, f, readings, "", ""``: a surface word whose readings the regular rules get
-  wrong, with its exact readings ``code/lemma/tag|...`` (empty: the word has none);
-* ``lemma, in|iv|ia|ir, TAG=form|..., "", ""``: a lemma's preferred inflections where
-  they are not the regular ones ("go" ``VBD=went``, "sheep" ``NNS=sheep``).
+The data file ``data/lexicon.bin`` is generated once by ``tools/gen_lexicon.py``; nothing
+here touches WordNet, NLTK, lemminflect or the network.  It holds columns
+(``datafile.py``), per part of speech: the lemmas with their sense and concordance counts
+(and the frames of verbs), the lemmas' irregular inflections ("go" ``VBD=went``, "sheep"
+``NNS=sheep``), the compound index (every multi-word lemma by its first word, longest
+first); and the surface words whose readings the regular rules get wrong, with their exact
+readings ``code/lemma/tag|...`` (empty: the word has none).
 
 Morphology without lemminflect at run time.  A surface word is analysed, per part of
 speech, as the word itself when it is a lemma (its base tag) plus every lemma whose
@@ -21,11 +19,13 @@ fraction of the size (about 23,000 words of some 300,000 forms) and with no mode
 load.  ``inflect`` likewise uses the stored irregular forms, else the regular rule; only
 a lemma WordNet does not have falls back to lemminflect, imported on first use.
 
-Loading is built for speed (about 0.2 s): the whole file is split into one flat list of
-fields, each column is a slice of it, and because every section is a contiguous block,
-one dict per part of speech maps a lemma to its row number.  The counts and stored
-readings stay strings until a word is looked up; no per-entry objects are made at load
-time.  Multi-word compounds are indexed on the first call of :meth:`Lexicon.compounds`.
+Loading is built for speed (``lingua parse`` pays it on every run; about 2 ms): the file is
+read once, the counts are ``array`` copies, and a column of strings is split into Python
+strings a block at a time, when a look-up first needs that block (``datafile.py``), so a
+command-line parse makes strings of a few thousand lemmas, not 150,000.  Lemmas are found
+by bisection in the sorted columns; nothing is parsed, sorted or indexed at load time (the
+compound index is precomputed), and the stored readings stay strings until a word is
+looked up.
 
 Weight of a reading: ``log(1 + tagged) + 0.1 * log(1 + senses)`` for its lemma and
 part of speech, where ``tagged`` is how often the lemma's senses were tagged in
@@ -37,18 +37,18 @@ their lemma's weight, so weights compare across parts of speech for one word.
 from __future__ import annotations
 
 import gc
-import gzip
 import math
-from bisect import bisect_left, bisect_right
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib.resources import files
 from pathlib import Path
 
+from lingua_bt.language.lexicon.datafile import Columns
 from lingua_bt.language.lexicon.morphology import BASE_TAG, INFLECTED_TAGS, analyse, regular_form
 
 POS_NAMES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
 READINGS_CACHED = 16384  # surface words whose readings a lexicon keeps
+COMPOUNDS_CACHED = 4096  # first words whose compounds a lexicon keeps as tuples
 _POS_CODES = {name: code for code, name in POS_NAMES.items()}
 _POS_RANK = {name: rank for rank, name in enumerate(POS_NAMES.values())}
 _ALL_TAGS = [tag for code, base in BASE_TAG.items() for tag in (base, *INFLECTED_TAGS[code])]
@@ -105,65 +105,69 @@ class VerbInfo:
     takes_pp: bool
 
 
-def _section(pos_column: list[str], pos: str) -> range:
-    """The rows of one part of speech in the (pos-sorted) data file."""
-    return range(bisect_left(pos_column, pos), bisect_right(pos_column, pos))
-
-
 class Lexicon:
     """WordNet lemmas with their counts, verb frames and morphology (see the module docstring)."""
 
     def __init__(self, path: Path | None = None) -> None:
-        """Load the lexicon from ``path`` (default: the packaged ``lexicon.tsv.gz``)."""
+        """Load the lexicon from ``path`` (default: the packaged ``lexicon.bin``)."""
         if path is None:
-            raw = files("lingua_bt.language.data").joinpath("lexicon.tsv.gz").read_bytes()
+            raw = files("lingua_bt.language.data").joinpath("lexicon.bin").read_bytes()
         else:
             raw = path.read_bytes()
-        text = gzip.decompress(raw).decode("ascii").rstrip("\n")
-        fields = text.replace("\n", "\t").split("\t")
-        lemmas, pos_column = fields[0::5], fields[1::5]
-        self._senses, self._tagged, self._frames = fields[2::5], fields[3::5], fields[4::5]
-        self._rows: dict[str, dict[str, int]] = {}  # pos code -> lemma -> row
-        self._irregular: dict[str, dict[str, str]] = {}  # pos code -> lemma -> "TAG=form|..."
-        for code in POS_NAMES:
-            rows = _section(pos_column, code)
-            self._rows[code] = dict(zip(lemmas[rows.start : rows.stop], rows, strict=True))
-            rows = _section(pos_column, f"i{code}")
-            self._irregular[code] = dict(
-                zip(
-                    lemmas[rows.start : rows.stop],
-                    self._senses[rows.start : rows.stop],
-                    strict=True,
-                )
+        columns = Columns(raw)
+        # per pos code: the lemmas, and by row their counts (and the frames of verbs)
+        self._lemmas = {code: columns.sorted_text(f"{code}.lemmas") for code in POS_NAMES}
+        self._senses = {code: columns.ints(f"{code}.senses") for code in POS_NAMES}
+        self._tagged = {code: columns.ints(f"{code}.tagged") for code in POS_NAMES}
+        self._frames = columns.text("v.frames")  # "frame,frame,..."
+        # per pos code: lemmas whose preferred inflections are irregular -> "TAG=form|..."
+        self._irregular = {
+            code: (
+                columns.sorted_text(f"{code}.irregular_lemmas"),
+                columns.text(f"{code}.irregular_forms"),
             )
-        rows = _section(pos_column, "f")
-        # surface word -> its exact readings, where the regular rules would be wrong
-        self._forms = dict(
-            zip(lemmas[rows.start : rows.stop], self._senses[rows.start : rows.stop], strict=True)
-        )
-        self._compounds: dict[str, dict[str, tuple[tuple[str, ...], ...]]] = {}
+            for code in POS_NAMES
+        }
+        # surface words whose readings the regular rules would get wrong -> the exact readings
+        self._forms = columns.sorted_text("forms.words"), columns.text("forms.readings")
+        # the compound index per pos code: first words; where each one's group ends; the rows
+        # in ``_lemmas`` of the compounds of each group, in order
+        self._compound_index = {
+            code: (
+                columns.sorted_text(f"{code}.compound_heads"),
+                columns.ints(f"{code}.compound_ends"),
+                columns.ints(f"{code}.compound_rows"),
+            )
+            for code in POS_NAMES
+        }
         # bounded, per lexicon: a long session meets many words, each looked up often
         self._readings = lru_cache(maxsize=READINGS_CACHED)(self._analysed_readings)
+        self._compounds = lru_cache(maxsize=COMPOUNDS_CACHED)(self._compounds_of)
 
     def _weight(self, code: str, lemma: str) -> float:
         """The weight of a lemma in a part of speech (see the module docstring)."""
-        row = self._rows[code][lemma]
-        return math.log1p(int(self._tagged[row])) + 0.1 * math.log1p(int(self._senses[row]))
+        row = self._lemmas[code].row(lemma)
+        if row is None:
+            raise KeyError(f"{lemma!r} is not a lemma of part of speech {code!r}")
+        return math.log1p(self._tagged[code][row]) + 0.1 * math.log1p(self._senses[code][row])
 
     def counts(self, lemma: str, pos: str = "noun") -> tuple[int, int]:
         """(senses, tagged) of a lemma in a part of speech; (0, 0) when WordNet lacks it."""
-        row = self._rows[_POS_CODES[pos]].get(lemma)
+        code = _POS_CODES[pos]
+        row = self._lemmas[code].row(lemma)
         if row is None:
             return (0, 0)
-        return (int(self._senses[row]), int(self._tagged[row]))
+        return (self._senses[code][row], self._tagged[code][row])
 
     def _analysis(self, word: str) -> list[tuple[str, str, str]]:
         """(pos code, lemma, Penn tag) triples of a surface word: stored, else regular rules."""
-        stored = self._forms.get(word)
+        words, readings = self._forms
+        stored = words.row(word)
         if stored is not None:
-            return [tuple(cell.split("/")) for cell in stored.split("|") if cell]  # type: ignore[misc]
+            cells = readings[stored].split("|")
+            return [tuple(cell.split("/")) for cell in cells if cell]  # type: ignore[misc]
         out = []
-        for code, known in self._rows.items():
+        for code, known in self._lemmas.items():
             if word in known:
                 out.append((code, word, BASE_TAG[code]))
             out.extend((code, lemma, tag) for lemma, tag in analyse(word, code) if lemma in known)
@@ -187,7 +191,7 @@ class Lexicon:
 
     def verb(self, lemma: str) -> VerbInfo | None:
         """The frames and valency of a verb lemma, or None if WordNet has no such verb."""
-        row = self._rows["v"].get(lemma.lower())
+        row = self._lemmas["v"].row(lemma.lower())
         if row is None:
             return None
         frames = frozenset(int(f) for f in self._frames[row].split(",") if f)
@@ -202,22 +206,21 @@ class Lexicon:
 
     def phrasal(self, verb_lemma: str, particle: str) -> bool:
         """True when "<verb> <particle>" is a WordNet verb lemma (pick up, turn on, put away)."""
-        return f"{verb_lemma} {particle}".lower() in self._rows["v"]
+        return f"{verb_lemma} {particle}".lower() in self._lemmas["v"]
 
     def compounds(self, first: str, pos: str = "noun") -> tuple[tuple[str, ...], ...]:
         """Multi-word lemmas of that pos starting with ``first``, as word tuples, longest first."""
-        code = _POS_CODES[pos]
-        if code not in self._compounds:
-            index: dict[str, list[tuple[str, ...]]] = {}
-            for lemma in self._rows[code]:
-                if " " in lemma:
-                    words = tuple(lemma.split(" "))
-                    index.setdefault(words[0], []).append(words)
-            self._compounds[code] = {
-                head: tuple(sorted(entries, key=lambda w: (-len(w), w)))
-                for head, entries in index.items()
-            }
-        return self._compounds[code].get(first.lower(), ())
+        return self._compounds(_POS_CODES[pos], first.lower())
+
+    def _compounds_of(self, code: str, first: str) -> tuple[tuple[str, ...], ...]:
+        """One group of the precomputed compound index (already in order)."""
+        heads, ends, rows = self._compound_index[code]
+        group = heads.row(first)
+        if group is None:
+            return ()
+        lemmas = self._lemmas[code]
+        start = ends[group - 1] if group else 0
+        return tuple(tuple(lemmas[row].split(" ")) for row in rows[start : ends[group]])
 
     def inflect(self, lemma: str, tag: str) -> str:
         """A lemma's surface form for a Penn tag: verbs inflect the first word, others the last."""
@@ -231,8 +234,10 @@ class Lexicon:
         code = _TAG_POS[tag[0]]
         if tag == BASE_TAG[code]:
             return word
-        if word in self._rows[code]:
-            for cell in self._irregular[code].get(word, "").split("|"):
+        if word in self._lemmas[code]:
+            lemmas, forms = self._irregular[code]
+            row = lemmas.row(word)
+            for cell in forms[row].split("|") if row is not None else ():
                 if cell.startswith(tag + "="):
                     return cell[len(tag) + 1 :]
             return word if tag == "VBP" else regular_form(word, tag) or word
@@ -257,9 +262,10 @@ class Lexicon:
 def default_lexicon() -> Lexicon:
     """The packaged lexicon, loaded once.
 
-    Its columns are lists of about a million strings; ``gc.freeze`` moves them out of the
-    collector's generations so a full collection during a parse does not walk them (that
-    alone cost 10-30 ms on an unlucky utterance).
+    ``gc.freeze`` moves everything made so far (the modules, the grammar, the configuration:
+    some 50,000 long-lived objects; the lexicon itself holds few) out of the collector's
+    generations, so a full collection during a parse does not walk them (measured: a full
+    collection after start-up costs 18 ms unfrozen, under 1 ms frozen).
     """
     lexicon = Lexicon()
     gc.freeze()
