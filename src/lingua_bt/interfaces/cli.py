@@ -3,6 +3,12 @@
 Exit codes: 0 success (for ``run``: the script ran to its end, whatever the robot did); 1 the input
 was not understood (``parse``); 2 a usage error (bad option, missing file, unknown domain). Errors
 are one clear line on stderr, never a traceback.
+
+Start-up time counts (``lingua parse`` is run once per instruction by scripts): this module and
+the ``add_parser`` halves of the command modules import only argparse-level things, and each
+command imports what it needs when it runs, so ``lingua --version`` loads no library stage and
+``lingua parse`` only the language stage and the tree compiler, never the session, the planner,
+the web stack or rich (``tests/cli/test_imports.py`` checks it).
 """
 
 from __future__ import annotations
@@ -14,13 +20,12 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from rich.console import Console
-
 from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
-from lingua_bt.interfaces.transcript import print_line
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from lingua_bt.language.parser import Parser
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
@@ -164,11 +169,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
-    console = Console(highlight=False, width=None if sys.stdout.isatty() else 160)
     try:
         args = build_parser().parse_args(argv)
-        return COMMANDS[args.command](args, console)
+        return COMMANDS[args.command](args)
     except LinguaError as err:
         print(f"lingua: {err.message}", file=sys.stderr)  # one line, never wrapped
         return EXIT_USAGE
@@ -176,8 +179,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
+def terminal() -> Console:
+    """The rich console of the commands that talk to a person (``parse`` prints plain lines)."""
+    from rich.console import Console
+
+    # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
+    return Console(highlight=False, width=None if sys.stdout.isatty() else 160)
+
+
 # --- commands ---------------------------------------------------------------------------------
-def cmd_parse(args: argparse.Namespace, console: Console) -> int:
+def cmd_parse(args: argparse.Namespace) -> int:
     from lingua_bt.pipeline import parse_json
 
     parser = language_parser(args.set)
@@ -215,9 +226,11 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     return Session.open(make_domain(args.domain), methods)
 
 
-def cmd_run(args: argparse.Namespace, console: Console) -> int:
+def cmd_run(args: argparse.Namespace) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.interfaces.transcript import print_line
 
+    console = terminal()
     script = _open(args.script)
     if args.btlog:
         return _run_with_btlog(args, console, list(read_script(script)))
@@ -244,6 +257,7 @@ def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> 
         raise UsageError(
             "lingua run --btlog needs BehaviorTree.CPP: pip install 'lingua-bt[btcpp]'"
         )
+    from lingua_bt.interfaces.transcript import print_line
     from lingua_bt.interop.replay import RecordingSession, differences, learned, play_btcpp, record
     from lingua_bt.memory.store import MethodStore, default_methods_dir
 
@@ -270,9 +284,11 @@ def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> 
     return EXIT_OK
 
 
-def cmd_chat(args: argparse.Namespace, console: Console) -> int:
+def cmd_chat(args: argparse.Namespace) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.interfaces.transcript import print_line
 
+    console = terminal()
     session = _session(args)
     console.print(
         f"[bold]lingua chat[/] — {session.domain.description}. "
@@ -302,13 +318,13 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
             console.print(session.tree_text(), markup=False)
 
 
-def cmd_demo(args: argparse.Namespace, console: Console) -> int:
+def cmd_demo(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces.demo import run_demo
 
-    return run_demo(console, Path(args.methods) if args.methods else None, args.show_tree)
+    return run_demo(terminal(), Path(args.methods) if args.methods else None, args.show_tree)
 
 
-def cmd_serve(args: argparse.Namespace, console: Console) -> int:
+def cmd_serve(args: argparse.Namespace) -> int:
     try:
         from lingua_bt.interfaces.web.app import serve
     except ImportError as err:
@@ -322,7 +338,7 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
         raise UsageError("lingua serve: --rate must be between 0 and 1000 ticks per second")
     session = _session(args)
     shown = f"[{args.host}]" if ":" in args.host else args.host
-    console.print(
+    terminal().print(
         f"[bold]lingua serve[/] — {session.domain.description}: "
         f"http://{shown}:{args.port}/  (Ctrl-C to stop)",
         highlight=False,
@@ -331,7 +347,8 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
     return EXIT_OK
 
 
-def cmd_bench(args: argparse.Namespace, console: Console) -> int:
+def cmd_bench(args: argparse.Namespace) -> int:
+    console = terminal()
     if args.bench_command == "planner":
         from lingua_bt.bench import planner
 
@@ -373,22 +390,22 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
-def cmd_export(args: argparse.Namespace, console: Console) -> int:
+def cmd_export(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces import interop_cli
 
-    return interop_cli.run_export(args, console)
+    return interop_cli.run_export(args, terminal())
 
 
-def cmd_import(args: argparse.Namespace, console: Console) -> int:
+def cmd_import(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces import interop_cli
 
-    return interop_cli.run_import(args, console)
+    return interop_cli.run_import(args, terminal())
 
 
-def cmd_methods(args: argparse.Namespace, console: Console) -> int:
+def cmd_methods(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces import methods_cli
 
-    return methods_cli.run(args, console)
+    return methods_cli.run(args, terminal())
 
 
 COMMANDS = {

@@ -10,10 +10,12 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-
-from rich.console import Console
+from typing import TYPE_CHECKING
 
 from lingua_bt.errors import LinguaError, UsageError
+
+if TYPE_CHECKING:  # the parsers are built for every command: only running one imports more
+    from rich.console import Console
 
 EXIT_OK, EXIT_USAGE = 0, 2
 

@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-
-from rich.console import Console
-from rich.table import Table
+from typing import TYPE_CHECKING
 
 from lingua_bt.errors import MethodFileError, UsageError
-from lingua_bt.memory.store import MethodStore, default_methods_dir, read_file
+
+if TYPE_CHECKING:  # the parser is built for every command: only running one imports more
+    from rich.console import Console
+
+    from lingua_bt.memory.store import MethodStore
 
 EXIT_OK, EXIT_USAGE = 0, 2
 
@@ -34,11 +36,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 
 def run(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
+
     store = MethodStore(Path(args.methods) if args.methods else default_methods_dir())
     return ACTIONS[args.action](store, args, console)
 
 
 def _list(store: MethodStore, args: argparse.Namespace, console: Console) -> int:
+    from rich.table import Table
+
     report = store.load()
     table = Table(title=f"Methods in {store.directory}")
     for column in ("label", "signature", "steps", "effects", "learned", "taught as"):
@@ -61,6 +67,7 @@ def _list(store: MethodStore, args: argparse.Namespace, console: Console) -> int
 
 def _show(store: MethodStore, args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.dialogue.explain import describe
+    from lingua_bt.memory.store import read_file
 
     path = _existing(store, args.name)
     methods = read_file(path)
@@ -79,6 +86,8 @@ def _forget(store: MethodStore, args: argparse.Namespace, console: Console) -> i
 
 
 def _export(store: MethodStore, args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.memory.store import MethodStore
+
     report = store.load()
     target = MethodStore(args.dir)
     labels = sorted({m.label for m in report.methods})
@@ -89,6 +98,8 @@ def _export(store: MethodStore, args: argparse.Namespace, console: Console) -> i
 
 
 def _import(store: MethodStore, args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.memory.store import read_file
+
     source = Path(args.dir)
     if not source.is_dir():
         raise UsageError(f"lingua methods import: {source} is not a directory")
