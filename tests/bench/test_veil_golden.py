@@ -49,6 +49,15 @@ def test_update_then_diff_finds_nothing(
     assert "No change against the golden." in capsys.readouterr().out
 
 
+def test_golden_written_by_one_process_is_what_workers_find(
+    small: tuple[Path, Path], capsys: pytest.CaptureFixture[str]
+) -> None:
+    data, gold = small
+    assert veil("--data", str(data), "--gold", str(gold), "--golden-update") == 0
+    assert veil("--data", str(data), "--gold", str(gold), "--golden-diff", "--jobs", "2") == 0
+    assert "No change against the golden." in capsys.readouterr().out
+
+
 def test_a_changed_tree_is_counted_and_shown_but_a_fresh_one_only_counted(
     small: tuple[Path, Path], capsys: pytest.CaptureFixture[str]
 ) -> None:

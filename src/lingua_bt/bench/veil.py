@@ -10,18 +10,27 @@ OpenCCG's parse time from ``baselines/openccg_veil.csv``.
 
 Writes ``veil_sentences.csv`` (one row per sentence), ``veil_summary.csv``, one mismatch list per
 gold set and ``veil_outcomes.png`` into the output directory, and prints the tables.
+
+``--jobs N`` parses the corpus in N worker processes (:func:`parse_all`): the sentences are dealt
+round-robin, each worker parses its share with an empty context as one process would, and the
+results are put back in corpus order, so every outcome, tree, frame and error is the same as
+with one process (``tests/bench/test_veil_jobs.py``); only the times differ, each measured in
+its worker.
 """
 
 from __future__ import annotations
 
 import csv
 import json
+import multiprocessing
 import random
 import subprocess
 import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
 from pathlib import Path
 
 from rich.console import Console
@@ -43,6 +52,8 @@ from lingua_bt.bench.veil_report import OUTCOMES
 from lingua_bt.errors import UsageError
 from lingua_bt.language.parser import Parser, default_parser
 from lingua_bt.pipeline import tree_notation
+
+COLD_RUNS = 5  # fresh processes timed for the cold start; the fastest is reported
 
 
 @dataclass(frozen=True)
@@ -122,6 +133,87 @@ def run_one(sentence: Sentence, parser: Parser | None = None) -> Result:
     )
 
 
+def parse_all(
+    corpus: Sequence[Sentence],
+    parser: Parser | None = None,
+    jobs: int = 1,
+    overrides: Sequence[str] = (),
+    console: Console | None = None,
+) -> list[Result]:
+    """Every sentence parsed and classified (:func:`run_one`), in corpus order.
+
+    With ``jobs`` > 1 the sentences are dealt round-robin to that many worker processes, forked
+    where the platform can fork, so each starts with this process's parser, loaded and warm;
+    elsewhere (spawn) each builds the packaged parser with ``overrides``. A progress bar is
+    shown on ``console``; it starts after the fork (its refresh thread must not be forked)."""
+    parser = parser or default_parser()
+    jobs = max(1, min(jobs, len(corpus)))
+    workers = _start_workers(corpus, parser, jobs, overrides) if jobs > 1 else {}
+    results: list[list[Result]] = [[] for _ in range(jobs)]
+    with Progress(console=console, transient=True, disable=console is None) as progress:
+        task = progress.add_task("VEIL-500", total=len(corpus))
+        if not workers:
+            for sentence in corpus:
+                results[0].append(run_one(sentence, parser))
+                progress.advance(task)
+        pending = {conn: k for k, conn in enumerate(workers)}
+        while pending:
+            for conn in wait(list(pending)):
+                assert isinstance(conn, Connection)
+                try:
+                    result = conn.recv()
+                except EOFError:  # the worker died: its traceback is on stderr
+                    raise RuntimeError(f"veil --jobs: worker {pending[conn]} stopped") from None
+                if result is None:  # that worker's share is done
+                    del pending[conn]
+                    continue
+                results[pending[conn]].append(result)
+                progress.advance(task)
+    for process in workers.values():
+        process.join()
+    ordered: list[Result] = [None] * len(corpus)  # type: ignore[list-item]
+    for k, share in enumerate(results):
+        ordered[k::jobs] = share
+    return ordered
+
+
+def _start_workers(
+    corpus: Sequence[Sentence], parser: Parser, jobs: int, overrides: Sequence[str]
+) -> dict[Connection, BaseProcess]:
+    """Start ``jobs`` processes, worker k parsing ``corpus[k::jobs]``: their result pipes, in
+    that order, and the processes."""
+    fork = "fork" in multiprocessing.get_all_start_methods()
+    context = multiprocessing.get_context("fork") if fork else multiprocessing.get_context("spawn")
+    # forked, a worker shares this parser (nothing is pickled); spawned, it builds its own
+    source: Parser | tuple[str, ...] = parser if fork else tuple(overrides)
+    workers: dict[Connection, BaseProcess] = {}
+    for k in range(jobs):
+        receive, send = context.Pipe(duplex=False)
+        process = context.Process(
+            target=_parse_share, args=(list(corpus[k::jobs]), source, send), daemon=True
+        )
+        process.start()
+        send.close()  # the worker holds the sending end; EOF here means it has gone
+        workers[receive] = process
+    return workers
+
+
+def _parse_share(
+    sentences: list[Sentence], source: Parser | tuple[str, ...], send: Connection
+) -> None:
+    """A worker process: send the result of each sentence, then None."""
+    if isinstance(source, Parser):
+        parser = source
+    else:
+        from lingua_bt.language.config import load_config
+
+        parser = Parser(config=load_config(source)) if source else default_parser()
+    for sentence in sentences:
+        send.send(run_one(sentence, parser))
+    send.send(None)
+    send.close()
+
+
 def output_of(text: str, parser: Parser | None = None) -> Output:
     result = (parser or default_parser()).parse(text)
     return Output(tree_notation(result), is_statement(result.frame))
@@ -143,15 +235,19 @@ def score_set(
     return score(gold, outputs)
 
 
-def cold_start_seconds() -> float:
-    """Wall time of a fresh ``lingua parse`` process (import, load, first parse)."""
-    start = time.perf_counter()
-    subprocess.run(
-        [sys.executable, "-m", "lingua_bt.interfaces.cli", "parse", "pick up the block"],
-        check=False,
-        capture_output=True,
-    )
-    return time.perf_counter() - start
+def cold_start_seconds(runs: int = COLD_RUNS) -> float:
+    """Wall time of a fresh ``lingua parse`` process (import, load, first parse), the fastest of
+    ``runs`` (other work on the machine only ever adds to it)."""
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        subprocess.run(
+            [sys.executable, "-m", "lingua_bt.interfaces.cli", "parse", "pick up the block"],
+            check=False,
+            capture_output=True,
+        )
+        times.append(time.perf_counter() - start)
+    return min(times)
 
 
 def run(
@@ -163,8 +259,10 @@ def run(
     gold_dir: Path | None = None,
     parser: Parser | None = None,
     overrides: Sequence[str] = (),
+    jobs: int = 1,
 ) -> int:
-    """The benchmark, with ``parser`` (the default one unless given: ``--set`` builds one)."""
+    """The benchmark, with ``parser`` (the default one unless given: ``--set`` builds one, and
+    ``overrides`` name its settings) and ``jobs`` worker processes."""
     parser = parser or default_parser()
     gold_dir = gold_dir or default_gold_dir()
     check_gold_dir(gold_dir)
@@ -174,12 +272,9 @@ def run(
     if overrides:
         console.print(f"Settings changed: {', '.join(overrides)}", markup=False)
     parser.parse("warm up the parser")  # cold start is measured separately, in a fresh process
-    results: list[Result] = []
-    with Progress(console=console, transient=True) as progress:
-        job = progress.add_task("VEIL-500", total=len(corpus))
-        for sentence in corpus:
-            results.append(run_one(sentence, parser))
-            progress.advance(job)
+    start = time.perf_counter()
+    results = parse_all(corpus, parser, jobs, overrides, console)
+    elapsed = time.perf_counter() - start
     known = {(r.sentence.sample_id, r.sentence.sentence_id): r.output for r in results}
     scores = {s.key: score_set(gold_dir, s, known, parser) for s in GOLD_SETS}
     sets = {
@@ -197,6 +292,12 @@ def run(
             for row in scores[gold_set.key].mismatches:
                 fh.write(json.dumps(row) + "\n")
     report.print_tables(console, summary)
+    workers = f"{jobs} worker processes" if jobs > 1 else "one process"
+    console.print(
+        f"Parsed {len(corpus)} sentences in {elapsed:.2f} s ({workers}; the wall time of the "
+        "corpus pass, not counting the gold sets, the cold start or the files).",
+        markup=False,
+    )
     chart = report.save_chart(out / "veil_outcomes.png", summary)
     console.print(
         f"Wrote {out / 'veil_sentences.csv'}, {out / 'veil_summary.csv'}, the mismatches of each "

@@ -17,13 +17,14 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from rich.console import Console
 from rich.table import Table
 
-from lingua_bt.bench.veil import Sentence, load_corpus, run_one
+from lingua_bt.bench.veil import Result, Sentence, load_corpus, parse_all, run_one
 from lingua_bt.bench.veil_gold import FRESH, load_gold
 from lingua_bt.errors import UsageError
 from lingua_bt.language.parser import Parser
@@ -37,19 +38,30 @@ Key = tuple[int, int]
 
 
 def golden_row(sentence: Sentence, parser: Parser | None = None) -> Row:
-    result = run_one(sentence, parser)
+    return row_of(run_one(sentence, parser))
+
+
+def row_of(result: Result) -> Row:
+    """A sentence's golden row: what it became, without timings."""
     return {
-        "sample_id": sentence.sample_id,
-        "sentence_id": sentence.sentence_id,
-        "sentence": sentence.text,
+        "sample_id": result.sentence.sample_id,
+        "sentence_id": result.sentence.sentence_id,
+        "sentence": result.sentence.text,
         "tree": result.tree,
         "frame": result.frame,
         "error": result.error,
     }
 
 
-def current(corpus: list[Sentence], parser: Parser | None = None) -> list[Row]:
-    return [golden_row(s, parser) for s in corpus]
+def current(
+    corpus: list[Sentence],
+    parser: Parser | None = None,
+    jobs: int = 1,
+    overrides: Sequence[str] = (),
+    console: Console | None = None,
+) -> list[Row]:
+    """The golden rows of the corpus now (in ``jobs`` worker processes: see ``veil.parse_all``)."""
+    return [row_of(r) for r in parse_all(corpus, parser, jobs, overrides, console)]
 
 
 def fresh_keys(gold_dir: Path) -> set[Key]:
@@ -129,10 +141,10 @@ def _split(rows: list[Row], fresh: set[Key]) -> tuple[list[Row], list[Row]]:
     return [r for r in rows if _key(r) not in fresh], [r for r in rows if _key(r) in fresh]
 
 
-def update(console: Console, data: Path, gold_dir: Path) -> int:
+def update(console: Console, data: Path, gold_dir: Path, jobs: int = 1) -> int:
     """Write the two golden files from the current outputs."""
     corpus = load_corpus(data)
-    rest, held_out = _split(current(corpus), fresh_keys(gold_dir))
+    rest, held_out = _split(current(corpus, None, jobs, (), console), fresh_keys(gold_dir))
     _write_atomically(gold_dir / GOLDEN, rest)
     _write_atomically(gold_dir / GOLDEN_FRESH, held_out)
     console.print(
@@ -174,17 +186,25 @@ def examples_table(d: Diff) -> Table:
     return table
 
 
-def diff(console: Console, data: Path, gold_dir: Path, parser: Parser | None = None) -> int:
+def diff(
+    console: Console,
+    data: Path,
+    gold_dir: Path,
+    parser: Parser | None = None,
+    jobs: int = 1,
+    overrides: Sequence[str] = (),
+) -> int:
     """Print what changed against the golden files; 0 if nothing did, 1 if something did.
 
-    With ``parser`` (``--set``), the diff shows what a changed setting does to every sentence."""
+    With ``parser`` (``--set``, naming ``overrides``), the diff shows what a changed setting
+    does to every sentence."""
     if not (gold_dir / GOLDEN).is_file():
         raise UsageError(
             f"No corpus golden at {gold_dir / GOLDEN}; write it with "
             "`lingua bench veil --golden-update`."
         )
     corpus = load_corpus(data)
-    rest, held_out = _split(current(corpus, parser), fresh_keys(gold_dir))
+    rest, held_out = _split(current(corpus, parser, jobs, overrides, console), fresh_keys(gold_dir))
     main = compare(read(gold_dir / GOLDEN), rest)
     fresh = compare(read(gold_dir / GOLDEN_FRESH), held_out)
     console.print(counts_table(f"Corpus golden diff ({GOLDEN})", main))

@@ -148,6 +148,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     veil.add_argument("--limit", type=int, help="a random sample of N sentences")
     veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    veil.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        metavar="N",
+        help="parse in N worker processes (default 1; the outcomes are the same)",
+    )
     golden = veil.add_mutually_exclusive_group()
     golden.add_argument(
         "--golden-diff",
@@ -365,6 +372,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.bench_command == "veil":
         from lingua_bt.bench import veil
 
+        if args.jobs < 1:
+            raise UsageError(f"--jobs {args.jobs}: give at least 1 worker process")
         data = Path(args.data) if args.data else None
         gold = Path(args.gold) if args.gold else None
         parser = language_parser(args.set)
@@ -382,10 +391,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
             veil.check_gold_dir(gold)
             data = data or veil.default_data_dir()
             if args.golden_update:
-                return veil_golden.update(console, data, gold)
-            return veil_golden.diff(console, data, gold, parser)
+                return veil_golden.update(console, data, gold, args.jobs)
+            return veil_golden.diff(console, data, gold, parser, args.jobs, args.set)
         return veil.run(
-            console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
+            console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set, args.jobs
         )
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
