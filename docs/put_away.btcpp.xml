@@ -1,38 +1,27 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4">
   <BehaviorTree ID="close">
-    <ReactiveFallback>
-      <Effects name="not open({g})" />
-      <Close />
-    </ReactiveFallback>
+    <Close />
   </BehaviorTree>
   <BehaviorTree ID="move_to">
-    <ReactiveFallback>
-      <Effects name="at(gripper, {target})" />
-      <MoveTo />
-    </ReactiveFallback>
+    <MoveTo />
   </BehaviorTree>
   <BehaviorTree ID="open">
-    <ReactiveFallback>
-      <Effects name="open({g}); empty({g})" />
-      <Open />
-    </ReactiveFallback>
+    <Open />
   </BehaviorTree>
   <BehaviorTree ID="pick_up">
-    <ReactiveFallback>
-      <Effects name="at(gripper, {x}); holding(gripper, {x}); not on({x}, table); not visible({x})" />
+    <Fallback>
+      <Effects name="at(gripper, {x}); holding(gripper, {x})" />
       <Sequence>
-        <Preconditions name="on({x}, table); visible({x})" />
         <SubTree ID="open" g="your gripper" />
         <SubTree ID="move_to" target="{x}" />
         <SubTree ID="close" g="your gripper" />
         <SubTree ID="move_to" target="home" />
       </Sequence>
-    </ReactiveFallback>
+    </Fallback>
   </BehaviorTree>
   <BehaviorTree ID="put_away">
     <Sequence>
-      <Preconditions name="on({x}, table); visible({x})" />
       <SubTree ID="pick_up" x="{x}" />
       <Fallback>
         <Inverter>
@@ -49,15 +38,15 @@
     </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="put_in">
-    <ReactiveFallback>
-      <Effects name="in({x}, {y}); not at(gripper, {x}); not holding(gripper, {x})" />
+    <Fallback>
+      <Effects name="not holding(gripper, {x}); in({x}, {y})" />
       <Sequence>
-        <Preconditions name="at(gripper, {x}); holding(gripper, {x})" />
+        <Preconditions name="holding(gripper, {x})" />
         <SubTree ID="move_to" target="{y}" />
         <SubTree ID="open" g="your gripper" />
         <SubTree ID="move_to" target="home" />
       </Sequence>
-    </ReactiveFallback>
+    </Fallback>
   </BehaviorTree>
   <TreeNodesModel>
     <Condition ID="Check">

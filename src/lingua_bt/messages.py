@@ -50,15 +50,30 @@ def dont_know_referent(word: str) -> str:
 
 
 def ambiguous(noun: str, options: Sequence[str], wanted: int = 1) -> str:
-    """ "I can see two balls: the red one or the green one?"."""
-    lead = f"I can see {count(len(options), noun)}"
+    """ "Which ball: the red one or the green one?"; options are phrases ("the red one", "the
+    kitchen")."""
     if wanted == 1:
-        return f"Which {noun}: {_or_list([f'the {o} one' for o in options])}?"
-    return f"{lead}; which {wanted} do you mean: {_or_list([f'the {o} one' for o in options])}?"
+        return f"Which {noun}: {_or_list(list(options))}?"
+    lead = f"I can see {count(len(options), noun)}"
+    return f"{lead}; which {wanted} do you mean: {_or_list(list(options))}?"
+
+
+def one(word: str) -> str:
+    """An option named by a property: "the red one"."""
+    return f"the {word} one"
 
 
 def ambiguous_plain(noun: str, n: int, wanted: int = 1) -> str:
     return f"I can see {count(n, noun)} and can't tell them apart; I need {wanted}."
+
+
+def none_left(noun: str, used: int) -> str:
+    """A repeat has used every thing its indefinite description could mean."""
+    if used == 1:
+        return f"I've already used the only {noun}, and there is no other."
+    if used == 2:
+        return f"I've already used both {plural(noun)}, and there is no other."
+    return f"I've already used all {count(used, noun)}, and there is no other."
 
 
 def too_few(noun: str, found: int, wanted: int) -> str:
@@ -75,11 +90,112 @@ def how_do_i(words: str) -> str:
 
 
 def task_failed(words: str, why: str) -> str:
+    """ "I couldn't put the blue block in the box: I can't see a blue block." """
+    if why[:2] not in ("I ", "I'") and why[:1].isupper():
+        why = why[:1].lower() + why[1:]  # one sentence: the reason follows the colon
     return f"I couldn't {words}: {why}"
 
 
-def done(words: str) -> str:
-    return f"Done: {words}."
+def could_not_do() -> str:
+    return "I couldn't do that."
+
+
+_TIMES = {1: "once", 2: "twice"}
+
+
+def done(facts: str, runs: int | None = None, already: bool = False) -> str:
+    """ "Done: the red block is in the bin." / "Done (three times): ..."."""
+    if runs is not None and runs > 1:
+        return f"Done ({_TIMES.get(runs) or count(runs, 'time')}): {facts}."
+    return f"Done: {facts}."
+
+
+Fact = tuple[str, str, str]  # subject, verb, the rest: ("the bell", "has", "rung")
+
+
+def done_plain() -> str:
+    return "Done."
+
+
+def nothing_needed() -> str:
+    """A job that ended without doing anything ("if the table is empty ..." when it is not)."""
+    return "Nothing needed doing."
+
+
+def time_up(seconds: float) -> str:
+    """ "for 30 seconds": the time given is over (whatever was under way was stopped)."""
+    if seconds >= 60 and (seconds / 60).is_integer():
+        n, unit = int(seconds / 60), "minute"
+    elif float(seconds).is_integer():
+        n, unit = int(seconds), "second"
+    else:
+        return f"Done: the {seconds:g} seconds are up."
+    return f"Done: the {unit} is up." if n == 1 else f"Done: the {count(n, unit)} are up."
+
+
+def fact(
+    predicate: str,
+    subjects: Sequence[tuple[str, int]],
+    others: Sequence[str],
+    negated: bool = False,
+    already: bool = False,
+) -> Fact:
+    """A fact that now holds, its subjects grouped: "the red block is in the bin", "three red
+    blocks are in the bin", "the bell has rung", "I am at the kitchen"."""
+    many = len(subjects) > 1 or any(n > 1 for _, n in subjects)
+    names = [("I" if s == "robot" else _the(s)) if n == 1 else count(n, s) for s, n in subjects]
+    subject = _and_list(names)
+    adverb = " already" if already else ""
+    nt = " not" if negated else ""
+    if predicate == "rung":
+        return subject, f"{'have' if many else 'has'}{adverb}{nt}", "rung"
+    be = "am" if subject == "I" else ("are" if many else _be(subject))
+    words = " ".join([predicate.replace("_", " "), *(_the(o) for o in others)])
+    return subject, f"{be}{adverb}{nt}", words
+
+
+def facts(parts: Sequence[Fact]) -> str:
+    """Facts as one clause, those about the same subject joined: "the gripper is open and
+    empty", "the red block is in the bin and the brakes are locked"."""
+    merged: dict[tuple[str, str], list[str]] = {}
+    for subject, verb, rest in parts:
+        merged.setdefault((subject, verb), []).append(rest)
+    return _and_list([f"{s} {v} {_and_list(rests)}" for (s, v), rests in merged.items()])
+
+
+def gave_up(activity: str, ticks: int, still: str) -> str:
+    """The tick budget of one instruction ran out: "I stopped ringing the bell after 2000 ticks:
+    you asked me to keep going."."""
+    return f"I stopped {activity} after {ticks} ticks: {still}."
+
+
+def time_not_up() -> str:
+    return "the time you gave me was not up yet"
+
+
+def asked_to_repeat(times: int | None, runs: int) -> str:
+    if times is None:
+        return "you asked me to keep going until you tell me to stop"
+    return f"I had done it {count(runs, 'time')} of {times}"
+
+
+def still_waiting(condition: str, until: bool) -> str:
+    if until:
+        return f"I was still waiting until {condition}"
+    return f"it was still the case that {condition}"
+
+
+def still_working() -> str:
+    return "it was taking longer than I may spend on one instruction"
+
+
+def not_a_condition(words: str) -> str:
+    return f"I understood that, but '{words}' is not something I can test."
+
+
+def cannot_test(words: str) -> str:
+    """A condition nothing in this world can make true: "(until) you finish the cake"."""
+    return f"I have no way to tell when I {words}."
 
 
 def condition_unmet(condition: str) -> str:
@@ -113,6 +229,11 @@ def _the(name: str) -> str:
 
 def _be(name: str) -> str:
     return "are" if name.endswith("s") and not name.endswith("ss") else "is"
+
+
+def be(subject: str) -> str:
+    """ "is" or "are" for a subject as said ("the brakes are", "it is", "I am")."""
+    return {"I": "am", "you": "are", "they": "are", "we": "are"}.get(subject, _be(subject))
 
 
 # What making an atom true (or false) is called: at(robot, bell) is "get to the bell".
@@ -182,6 +303,13 @@ def plan_gave_up(why: str, expanded: int) -> str:
     return f"I gave up looking for a plan ({why}, after {expanded} situations)."
 
 
+def too_many_actions(limit: int) -> str:
+    return (
+        f"I gave up looking for a plan: with this many things there are more than {limit:,} "
+        "actions I could take."
+    )
+
+
 def still_unmet(facts: str) -> str:
     """After a plan ran: "I did everything I planned, but the brakes are locked."."""
     return f"I did everything I planned, but {facts}."
@@ -194,6 +322,10 @@ def too_deep() -> str:
 # --- dialogue: asking, learning, explaining, forgetting ----------------------------------------
 def no_match(answer: str, noun: str) -> str:
     return f"None of them is {answer}."
+
+
+def not_that_many(noun: str, there: int, said: int) -> str:
+    return f"I can see {count(there, noun)}, not {NUMBER_WORDS[said] if said < 11 else said}."
 
 
 def look_alike(noun: str, n: int) -> str:
@@ -224,8 +356,57 @@ def yes_or_no(question: str) -> str:
     return f"Please say yes or no: {question}"
 
 
-def try_failed(why: str) -> str:
-    return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+def try_failed(why: str, step: str = "") -> str:
+    """A try failed (at a step): what the person can do about it."""
+    if not step:
+        return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+    return (
+        f"That didn't work at '{step}': {why} Tell me a step to do before it, change it "
+        "('no, ...'), drop it ('scratch that'), or say 'try' again."
+    )
+
+
+def replaced_step(old: str, new: str) -> str:
+    return f"OK, not '{old}' but '{new}'."
+
+
+def dropped_step(old: str) -> str:
+    return f"OK, I've dropped '{old}'."
+
+
+def start_again(words: str) -> str:
+    return f"OK, let's start again. How do I {words}?"
+
+
+def nothing_to_correct() -> str:
+    return "There's no step to change: I'm not learning anything right now."
+
+
+def no_steps_to_correct(words: str) -> str:
+    return f"You haven't told me any steps of how to {words} yet."
+
+
+def step_before(new: str, failed: str) -> str:
+    return f"OK, first '{new}', then '{failed}'."
+
+
+def ask_when_there(words: str) -> str:
+    """A step uses a task the robot does not know, which it will be taught when the try gets
+    there (not now: the steps before it have not run yet)."""
+    return f"I don't know how to {words} yet: I'll ask you when I get to that step."
+
+
+def recursive_step(step: str, words: str) -> str:
+    return (
+        f"I can't make '{step}' a step of how to {words}: I'd have to {words} again inside "
+        "itself and would never finish. To repeat steps, say 'repeatedly ...' or "
+        "'... until ...'."
+    )
+
+
+def same_for_any(thing: str, kind: str) -> str:
+    """A learned method that ignores one of its arguments (the steps name something else)."""
+    return f"None of the steps depends on {thing}, so I'll do the same for any {kind}."
 
 
 def learned(words: str) -> str:
@@ -298,6 +479,46 @@ def confirm_forget(words: str) -> str:
     return f"Do you want me to forget how to {words}?"
 
 
+def confirm_forget_used(words: str, users: Sequence[str]) -> str:
+    """Forgetting a method other methods use: name them, and ask."""
+    return (
+        f"I use it to {_and_list(list(users))}, which would stop working. "
+        f"Do you want me to forget how to {words} anyway?"
+    )
+
+
+def confirm_forget_place(name: str) -> str:
+    return f"Do you want me to forget where the {name} is?"
+
+
+def kept_place(name: str) -> str:
+    return f"OK, I still know where the {name} is."
+
+
+def forgot_place(name: str) -> str:
+    return f"OK, I've forgotten where the {name} is."
+
+
+def nothing_taught() -> str:
+    return "You haven't taught me anything I could forget yet."
+
+
+def no_rule() -> str:
+    return "You haven't given me any rule to forget."
+
+
+def no_such_rule(words: str) -> str:
+    return f"You didn't tell me not to {words}."
+
+
+def permitted(words: str) -> str:
+    return f"OK, I may {words} again."
+
+
+def rule_lifted(words: str) -> str:
+    return f"OK, I've forgotten that I mustn't {words}." if words else "OK."
+
+
 def forgot(words: str) -> str:
     return f"OK, I've forgotten how to {words}."
 
@@ -310,6 +531,77 @@ def cannot_forget_builtin(words: str) -> str:
     return f"I can't forget how to {words}: it is one of my basic skills."
 
 
+def world_not_saved(why: str) -> str:
+    """What the person taught about the world could not be written (it is still known now)."""
+    return f"{why} I still know what you told me about this world, until I stop."
+
+
+def named_place(name: str) -> str:
+    return f"OK, this is the {name}."
+
+
+def move_place(name: str) -> str:
+    return f"I know the {name} already, somewhere else. Shall I move it here?"
+
+
+def rename_place(old: str, new: str) -> str:
+    return f"This is the {old}. Shall I call it the {new} instead?"
+
+
+def place_moved(name: str) -> str:
+    return f"OK, the {name} is here now."
+
+
+def place_kept(name: str) -> str:
+    return f"OK, the {name} stays as it was."
+
+
 def told_not_to(words: str) -> str:
     """Refusing a task that breaks a "do not ..." the person said: "touch the red block"."""
     return f"You told me not to {words}."
+
+
+# --- faults: the robot says what went wrong inside it, and goes on ---------------------------
+def job_crashed(error: str) -> str:
+    return f"Something went wrong inside me ({error}), so I stopped doing that. I carry on."
+
+
+def turn_crashed(text: str, error: str) -> str:
+    return (
+        f"Something went wrong inside me while I was working out '{text}' ({error}). "
+        "I carry on; please say it another way."
+    )
+
+
+def not_saved(words: str, reason: str) -> str:
+    return (
+        f"I know how to {words} now, but I couldn't save it: {reason} I'll keep it in memory and "
+        "try again after the next lesson; type @save to retry now, or @save DIR to write what I "
+        "know to another directory (lingua methods import DIR reads it back)."
+    )
+
+
+def saved(n: int, directory: str) -> str:
+    return f"(saved {n} method file(s) to {directory})"
+
+
+def still_unsaved(n: int, reason: str) -> str:
+    return f"I still couldn't save {n} lesson(s): {reason} They are safe in memory for now."
+
+
+def store_not_updated(reason: str) -> str:
+    return f"I couldn't update my methods on disk: {reason} I keep the change in memory for now."
+
+
+def recursive_lesson(words: str, cycle: str) -> str:
+    return (
+        f"I can't learn to {words} that way: {cycle}, so it would never finish. "
+        "Tell me steps that end."
+    )
+
+
+def calls_too_deep(words: str, depth: int) -> str:
+    return (
+        f"I stopped trying to {words}: it calls other tasks more than {depth} deep, "
+        "so it would never finish."
+    )

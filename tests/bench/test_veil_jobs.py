@@ -24,7 +24,7 @@ TEXTS = [
     "please zorble the plate",
     "the the the",
     "lamps",
-    "if the light is on turn it off",
+    "if the kettle is hot pour it into the mug",
     "wait for five minutes then ring the bell",
     "bring me the knives from the drawer",
     "empty basin",
@@ -69,4 +69,5 @@ def test_without_fork_workers_are_spawned_and_build_the_same_parser(
 
 def test_jobs_must_be_at_least_one(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["bench", "veil", "--jobs", "0", "--out", str(tmp_path)]) == 2
-    assert "--jobs 0" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "--jobs" in err and "out of range" in err

@@ -24,8 +24,6 @@ import csv
 import json
 import multiprocessing
 import random
-import subprocess
-import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -36,6 +34,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.progress import Progress
 
+from lingua_bt.bench import coldstart
 from lingua_bt.bench import veil_report as report
 from lingua_bt.bench.veil_gold import (
     GOLD_SETS,
@@ -237,17 +236,9 @@ def score_set(
 
 def cold_start_seconds(runs: int = COLD_RUNS) -> float:
     """Wall time of a fresh ``lingua parse`` process (import, load, first parse), the fastest of
-    ``runs`` (other work on the machine only ever adds to it)."""
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        subprocess.run(
-            [sys.executable, "-m", "lingua_bt.interfaces.cli", "parse", "pick up the block"],
-            check=False,
-            capture_output=True,
-        )
-        times.append(time.perf_counter() - start)
-    return min(times)
+    ``runs`` (other work on the machine only ever adds to it; ``lingua bench coldstart`` has
+    the whole table)."""
+    return coldstart.parse_seconds(runs)
 
 
 def run(

@@ -19,7 +19,7 @@ from lingua_bt.language.lexicon.inflect import gerund
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.conditions import SENSING_VERBS, evaluate
 from lingua_bt.trees.control import Trigger
-from lingua_bt.trees.disambiguate import Disambiguate
+from lingua_bt.trees.disambiguate import Disambiguate, YesNo
 from lingua_bt.trees.learning import LearnMethod
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.subtree import Subtree
@@ -181,10 +181,12 @@ def condition(frame: f.Frame, method: Method | None) -> str:
         case f.Not(child=child):
             return f"not ({condition(child, method)})"
         case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
-            return f"{mention(subject, method)} {'is not' if negated else 'is'} {adjective}"
+            said = mention(subject, method)
+            return f"{said} {messages.be(said)}{' not' if negated else ''} {adjective}"
         case f.Assertion(subject=subject, property=prop, negated=negated):
+            said = mention(subject, method)
             where = f"{prop['preposition']} {mention(prop['object'], method)}"
-            return f"{mention(subject, method)} {'is not' if negated else 'is'} {where}"
+            return f"{said} {messages.be(said)}{' not' if negated else ''} {where}"
         case f.Task(verb=verb) if verb in SENSING_VERBS:
             return f"I {verb_phrase(frame, method)}"
         case f.Frame():
@@ -200,6 +202,8 @@ def what_doing(session: Session) -> str:
             return messages.learning_now(top.words)
         if isinstance(top, Disambiguate) and top.asking:
             return messages.waiting_for_answer(top.asking)
+        if isinstance(top, YesNo) and top.answer is None:
+            return messages.waiting_for_answer(top.text)
     job = next(
         (
             c

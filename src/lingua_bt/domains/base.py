@@ -7,37 +7,89 @@ physics a fixed step per tick, and understands ``@`` directives of dialogue scri
 
 from __future__ import annotations
 
-import shlex
-from collections.abc import Callable, Sequence
+import math
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import py_trees
 
+from lingua_bt.domains.directives import (
+    Converter,
+    DirectiveSpec,
+    Handler,
+    check_options,
+    parse_duration,
+    split,
+)
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
-from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.trees.actions import Action
-from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
-Directive = Callable[[list[str], dict[str, str]], str | None]
+Directive = Callable[[list[str], dict[str, Any]], str | None]
+
+# ``@advance`` moves time in at most this many steps, so any duration costs bounded work: past it,
+# each step covers more simulated time (the tree is not ticked while time jumps, and physics only
+# settles what moves by itself).
+MAX_ADVANCE_STEPS = 10_000
+MAX_ADVANCE_SECONDS = 366 * 24 * 3600.0  # a year at a time: longer is surely a typo
+
+# Words that pick a thing by where it is: (what is compared, 1 for the smallest first: the
+# leftmost, the nearest; -1 for the largest first).
+POSITIONS = {
+    "left": ("side", 1),
+    "leftmost": ("side", 1),
+    "right": ("side", -1),
+    "rightmost": ("side", -1),
+    "middle": ("middle", 1),
+    "near": ("distance", 1),
+    "nearest": ("distance", 1),
+    "close": ("distance", 1),
+    "closest": ("distance", 1),
+    "far": ("distance", -1),
+    "farthest": ("distance", -1),
+    "furthest": ("distance", -1),
+}
 
 
 def primitive(
-    label: str, params: str = "", pre: Sequence[str] = (), eff: Sequence[str] = (), doc: str = ""
+    label: str,
+    params: str = "",
+    pre: Sequence[str] = (),
+    eff: Sequence[str] = (),
+    doc: str = "",
+    when: Sequence[ConditionalEffect] = (),
 ) -> Method:
     """Declare a primitive, e.g.
-    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``."""
-    parameters = []
-    for part in (p.strip() for p in params.split(",") if p.strip()):
-        name, _, type_ = part.partition(":")
-        parameters.append(Parameter(name.strip(), type_.strip() or "thing"))
+    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``; ``when`` lists its
+    conditional effects (see ``when``)."""
     return Method(
         label,
-        tuple(parameters),
+        parameters(params),
         tuple(Condition.parse(c) for c in pre),
         tuple(Condition.parse(c) for c in eff),
         primitive=label,
         doc=doc,
+        conditional_effects=tuple(when),
+    )
+
+
+def parameters(text: str) -> tuple[Parameter, ...]:
+    """``"g: gripper, b: block"`` to typed parameters."""
+    out = []
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        name, _, type_ = part.partition(":")
+        out.append(Parameter(name.strip(), type_.strip() or "thing"))
+    return tuple(out)
+
+
+def when(conditions: str, effects: str, forall: str = "") -> ConditionalEffect:
+    """A conditional effect of a primitive, e.g. opening the gripper drops what it holds into the
+    container below: ``when("holding(?g, ?b), at(?g, ?c)", "in(?b, ?c)", "b: block,
+    c: container")`` (``forall`` types the variables that are not parameters)."""
+    return ConditionalEffect(
+        Condition.parse_all(conditions), Condition.parse_all(effects), parameters(forall)
     )
 
 
@@ -47,13 +99,16 @@ class Domain:
     name = "domain"
     tick_seconds = 0.1  # simulated time per tick
     description = ""
+    plan_axes = (0, 1)  # which coordinates of a position the map is drawn in (x, y)
 
     def __init__(self, clock: Clock | None = None) -> None:
         # Simulated time by default (a tick is ``tick_seconds``); any Clock, e.g. RealClock for a
         # robot in the world, can be injected: actions only ever read time from it.
         self.clock: Clock = clock if clock is not None else SimClock()
         self.kb = KnowledgeBase(TypeHierarchy(self.type_parents()))
-        self.directives: dict[str, Directive] = {"advance": self._advance}
+        # name -> DirectiveSpec; a plain handler put here takes no options
+        self.directives: dict[str, DirectiveSpec | Directive] = {}
+        self.add_directive("advance", self._advance, "@advance DURATION, e.g. @advance 60s")
         self.build()
 
     # --- to implement -------------------------------------------------------------------
@@ -80,6 +135,21 @@ class Domain:
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
 
+    def viewpoint(self) -> str | None:
+        """The thing distances are measured from ("the nearest block"), if any."""
+        return None
+
+    def facing(self) -> tuple[float, float] | None:
+        """The direction the robot looks in on the map, when "left" and "right" mean something."""
+        return None
+
+    def taught(self) -> list[Thing]:
+        """Things the person added to this world (named places), to keep beside the methods."""
+        return []
+
+    def restore(self, things: Sequence[Thing]) -> None:
+        """Bring back things the person taught in an earlier session."""
+
     # --- provided -----------------------------------------------------------------------
     def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
         cls = self.action_classes().get(primitive)
@@ -87,56 +157,85 @@ class Domain:
             raise KeyError(f"domain {self.name!r} has no primitive {primitive!r}")
         return cls(args)
 
-    def step(self) -> None:
-        """One tick of simulated time."""
-        self.clock.advance(self.tick_seconds)
-        self.physics(self.tick_seconds)
+    def step(self, dt: float | None = None) -> None:
+        """One tick of simulated time (``tick_seconds`` unless told)."""
+        dt = self.tick_seconds if dt is None else dt
+        self.clock.advance(dt)
+        self.physics(dt)
+
+    def add_directive(
+        self,
+        name: str,
+        handler: Handler,
+        usage: str,
+        options: Mapping[str, Converter] | None = None,
+    ) -> None:
+        """Declare a directive: its handler gets the positional words and the checked options."""
+        self.directives[name] = DirectiveSpec(handler, usage, dict(options or {}))
 
     def directive(self, line: str) -> str | None:
-        """Run one ``@name arg key=value`` line; returns a note for the transcript, if any."""
-        try:
-            words = shlex.split(line.lstrip("@"))
-        except ValueError as err:
-            raise UsageError(f"Bad directive {line!r}: {err}") from None
-        if not words:
-            raise UsageError("Empty directive.")
-        name, rest = words[0], words[1:]
-        handler = self.directives.get(name)
-        if handler is None:
+        """Run one ``@name arg key=value`` line; returns a note for the transcript, if any.
+
+        Raises ``UsageError`` (naming the valid directives or options) for anything it refuses."""
+        name, positional, pairs = split(line.strip())
+        spec = self.directives.get(name)
+        if spec is None:
             known = ", ".join("@" + d for d in sorted(self.directives))
             raise UsageError(
                 f"Unknown directive @{name} for the {self.name} domain (known: {known})."
             )
-        positional = [w for w in rest if "=" not in w]
-        options = dict(w.split("=", 1) for w in rest if "=" in w)
-        return handler(positional, options)
+        if not isinstance(spec, DirectiveSpec):
+            spec = DirectiveSpec(spec, f"@{name}")
+        return spec.handler(positional, check_options(name, spec, pairs))
+
+    def arrange(self, word: str, ids: Sequence[str]) -> list[str] | None:
+        """``ids`` in the order ``word`` picks them ("left": the leftmost first), or None when the
+        word says nothing about position in this world (no viewpoint, or not a position word)."""
+        how = POSITIONS.get(word)
+        if how is None or any(i not in self.kb for i in ids):
+            return None
+        kind, sign = how
+        viewer, facing = self.viewpoint(), self.facing()
+        if kind == "distance" and viewer is not None:
+            vx, vy, vz = self.kb[viewer].position
+            return sorted(ids, key=lambda i: sign * math.dist((vx, vy, vz), self.kb[i].position))
+        if kind in ("side", "middle") and facing is not None:
+            fx, fy = facing  # to the right of the facing direction is (fy, -fx)
+
+            def rightwards(i: str) -> float:
+                x, y, _ = self.kb[i].position
+                return x * fy - y * fx
+
+            ordered = sorted(ids, key=lambda i: sign * rightwards(i))
+            if kind == "middle":
+                if len(ordered) % 2 == 0:
+                    return None  # no middle one
+                ordered.insert(0, ordered.pop(len(ordered) // 2))
+            return ordered
+        return None
 
     def state(self) -> dict[str, Any]:
         """The ``--state-json`` document."""
         return {**self.kb.snapshot(), "time_s": round(self.clock.now(), 3)}
 
-    def _advance(self, args: list[str], options: dict[str, str]) -> str | None:
-        """``@advance 60s``: let simulated time pass (things that move by themselves move)."""
-        if not args:
-            raise UsageError("@advance needs a duration, e.g. @advance 60s")
+    def _advance(self, args: list[str], options: dict[str, Any]) -> str | None:
+        """``@advance 60s``: let simulated time pass (things that move by themselves move).
+
+        Bounded work whatever the duration: at most ``MAX_ADVANCE_STEPS`` physics steps."""
+        if len(args) != 1:
+            raise UsageError("Usage: @advance DURATION, e.g. @advance 60s")
         if not isinstance(self.clock, SimClock):
             raise UsageError("@advance only works in simulated time.")
         seconds = parse_duration(args[0])
-        steps = int(seconds / self.tick_seconds)
-        for _ in range(steps):
-            self.step()
+        if seconds > MAX_ADVANCE_SECONDS:
+            raise UsageError(
+                f"@advance {args[0]} is too long: at most {MAX_ADVANCE_SECONDS / 86400:.0f} "
+                "days at a time."
+            )
+        steps = math.ceil(seconds / self.tick_seconds - 1e-9)
+        if steps <= 0:
+            return None
+        count = min(steps, MAX_ADVANCE_STEPS)
+        for _ in range(count):
+            self.step(seconds / count)
         return None
-
-
-def parse_duration(text: str) -> float:
-    units = {"ms": 0.001, "s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0}
-    for suffix in sorted(units, key=len, reverse=True):
-        if text.endswith(suffix):
-            try:
-                return float(text[: -len(suffix)]) * units[suffix]
-            except ValueError:
-                break
-    try:
-        return float(text)
-    except ValueError:
-        raise UsageError(f"Bad duration {text!r} (try 60s, 5min, 1h).") from None

@@ -1,27 +1,33 @@
 """The ``lingua`` command: a thin layer over the library.
 
 Exit codes: 0 success (for ``run``: the script ran to its end, whatever the robot did); 1 the input
-was not understood (``parse``); 2 a usage error (bad option, missing file, unknown domain). Errors
-are one clear line on stderr, never a traceback.
+was not understood (``parse``); 2 a usage error (bad option, missing file, unknown domain, a bad
+script line, a disk that refuses a write); 70 an internal error (a bug, reported in one line); 141
+the reader of our output went away (``| head``). Errors are one clear line on stderr, never a
+traceback.
 
-Start-up time counts (``lingua parse`` is run once per instruction by scripts): this module and
-the ``add_parser`` halves of the command modules import only argparse-level things, and each
-command imports what it needs when it runs, so ``lingua --version`` loads no library stage and
-``lingua parse`` only the language stage and the tree compiler, never the session, the planner,
-the web stack or rich (``tests/cli/test_imports.py`` checks it).
+Start-up time counts (``lingua parse`` is run once per instruction by scripts): the argument
+parser (``arguments``) is argparse alone, and each command imports what it needs when it runs, so
+``lingua --version`` loads no library stage and ``lingua parse`` only the language stage and the
+tree compiler, never the session, the planner, the web stack or rich (``tests/cli/test_imports.py``
+checks it; ``lingua bench coldstart`` times it).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import logging
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
+from lingua_bt.interfaces.arguments import build_parser
+from lingua_bt.interfaces.options import fill_defaults
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -29,24 +35,8 @@ if TYPE_CHECKING:
     from lingua_bt.language.parser import Parser
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # type: ignore[override]
-        raise UsageError(f"{message} (see '{self.prog} --help')")
-
-
-def settings(cmd: argparse.ArgumentParser) -> None:
-    """``--set``: change a parser setting for this run (language/data/costs.yaml and
-    closed_class.yaml list them)."""
-    cmd.add_argument(
-        "--set",
-        metavar="NAME=VALUE",
-        action="append",
-        default=[],
-        help="change a parser setting for this run, e.g. costs.fragment_penalty=0 "
-        "(repeatable; the names are in lingua_bt/language/data/costs.yaml)",
-    )
+EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
+EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went away
 
 
 def language_parser(overrides: Sequence[str]) -> Parser | None:
@@ -59,137 +49,62 @@ def language_parser(overrides: Sequence[str]) -> Parser | None:
     return Parser(config=load_config(overrides))
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="lingua", description="Teach a robot new tasks in plain English.")
-    p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-
-    parse = sub.add_parser("parse", help="parse an instruction and print its tree")
-    parse.add_argument("text", nargs="*", help="the instruction")
-    parse.add_argument("--json", action="store_true", help="print the frame as JSON")
-    settings(parse)
-    parse.add_argument(
-        "--jsonl",
-        metavar="FILE",
-        help="parse one utterance per line of FILE ('-' for stdin), print one JSON object per line",
-    )
-
-    def robot(cmd: argparse.ArgumentParser) -> None:
-        cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-        cmd.add_argument(
-            "--methods",
-            metavar="DIR",
-            help="methods directory (default $LINGUA_METHODS or the user data directory)",
-        )
-        cmd.add_argument("--show-tree", action="store_true", help="print the tree after each turn")
-        cmd.add_argument(
-            "--max-ticks", type=int, default=20_000, help="tick budget per turn (default 20000)"
-        )
-
-    chat = sub.add_parser("chat", help="talk to a simulated robot")
-    robot(chat)
-    run = sub.add_parser("run", help="play a dialogue script")
-    robot(run)
-    run.add_argument("script", help="script file (one turn per line)")
-    run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
-    run.add_argument(
-        "--btlog",
-        metavar="FILE",
-        help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
-    )
-    demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
-    demo.add_argument(
-        "--methods",
-        metavar="DIR",
-        help="methods directory (default: a fresh, "
-        "empty temporary one, so the whole lesson is played)",
-    )
-    demo.add_argument("--show-tree", action="store_true")
-    serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
-    serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-    serve.add_argument(
-        "--methods",
-        metavar="DIR",
-        help="methods directory (default $LINGUA_METHODS or the user data directory)",
-    )
-    serve.add_argument(
-        "--host",
-        default="127.0.0.1",
-        help="address to listen on (default 127.0.0.1: this machine only)",
-    )
-    serve.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
-    serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
-    bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
-    benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
-    planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
-    planner.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write planner.csv (default ./bench-results)",
-    )
-    planner.add_argument("--quick", action="store_true", help="small problems only")
-    planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
-    planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
-    veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
-    veil.add_argument(
-        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
-    )
-    veil.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write the CSVs and the chart (default ./bench-results)",
-    )
-    veil.add_argument(
-        "--gold",
-        metavar="DIR",
-        help="folder of the hand-annotated gold sets (default benchmarks/veil of the checkout)",
-    )
-    veil.add_argument("--limit", type=int, help="a random sample of N sentences")
-    veil.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
-    veil.add_argument(
-        "--jobs",
-        type=int,
-        default=1,
-        metavar="N",
-        help="parse in N worker processes (default 1; the outcomes are the same)",
-    )
-    golden = veil.add_mutually_exclusive_group()
-    golden.add_argument(
-        "--golden-diff",
-        action="store_true",
-        help="only compare every sentence's tree and frame with the corpus golden "
-        "(exit 1 if anything changed)",
-    )
-    golden.add_argument(
-        "--golden-update",
-        action="store_true",
-        help="only rewrite the corpus golden from the current outputs (review its git diff)",
-    )
-    settings(veil)
-    from lingua_bt.interfaces import interop_cli, methods_cli
-
-    methods_cli.add_parser(sub)
-    interop_cli.add_parsers(sub)
-    return p
+def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
+    return fill_defaults(build_parser().parse_args(argv))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    _tolerant_streams()
     try:
-        args = build_parser().parse_args(argv)
+        args = parse_args(argv)
         return COMMANDS[args.command](args)
     except LinguaError as err:
         print(f"lingua: {err.message}", file=sys.stderr)  # one line, never wrapped
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
+    except (
+        BrokenPipeError
+    ):  # the reader went away (``lingua parse --jsonl f | head``): stop quietly
+        with contextlib.suppress(OSError):
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's last flush is silent
+        return EXIT_BROKEN_PIPE
+    except OSError as err:  # a disk or file fault not caught nearer: one line, never a traceback
+        where = f" ({err.filename})" if err.filename else ""
+        print(f"lingua: {err.strerror or err}{where}", file=sys.stderr)
+        return EXIT_USAGE
+    except Exception as err:
+        if os.environ.get("LINGUA_DEBUG"):
+            raise
+        logging.getLogger(__name__).debug("internal error", exc_info=err)
+        print(
+            f"lingua: internal error ({type(err).__name__}: {err}); this is a bug. "
+            "Set LINGUA_DEBUG=1 to see the traceback.",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
 
 
-def terminal() -> Console:
+def _tolerant_streams() -> None:
+    """Undecodable input and unencodable output are replaced, never a traceback."""
+    for stream, errors in (
+        (sys.stdin, "replace"),
+        (sys.stdout, "replace"),
+        (sys.stderr, "replace"),
+    ):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            with contextlib.suppress(ValueError, OSError):
+                reconfigure(errors=errors)
+
+
+def terminal(stderr: bool = False) -> Console:
     """The rich console of the commands that talk to a person (``parse`` prints plain lines)."""
     from rich.console import Console
 
+    if stderr:
+        return Console(stderr=True)
     # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
     return Console(highlight=False, width=None if sys.stdout.isatty() else 160)
 
@@ -218,8 +133,11 @@ def cmd_parse(args: argparse.Namespace) -> int:
 
 
 def _open(path: str):  # type: ignore[no-untyped-def]
+    """A text file to read line by line (a UTF-8 byte-order mark is dropped)."""
+    if Path(path).is_dir():
+        raise UsageError(f"can't read {path}: it is a directory")
     try:
-        return open(path, encoding="utf-8", errors="replace")
+        return open(path, encoding="utf-8-sig", errors="replace")
     except OSError as err:
         raise UsageError(f"can't read {path}: {err.strerror}") from None
 
@@ -227,35 +145,82 @@ def _open(path: str):  # type: ignore[no-untyped-def]
 def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from lingua_bt.dialogue.session import Session
     from lingua_bt.domains import make_domain
-    from lingua_bt.memory.store import default_methods_dir
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
 
-    methods = Path(args.methods) if args.methods else default_methods_dir()
-    return Session.open(make_domain(args.domain), methods)
+    store = MethodStore(Path(args.methods) if args.methods else default_methods_dir())
+    store.check_directory()  # --methods naming a file: one line, before anything runs
+    return Session(make_domain(args.domain, args.env), store)
+
+
+def _writable_target(path: str) -> Path:
+    """A file we will write at the end: its directory must exist now, not after the whole run."""
+    target = Path(path)
+    parent = target.parent if str(target.parent) else Path(".")
+    if target.is_dir():
+        raise UsageError(f"--state-json {path}: that is a directory, not a file")
+    if not parent.is_dir():
+        raise UsageError(f"--state-json {path}: the directory {parent} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"--state-json {path}: the directory {parent} is not writable")
+    return target
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.dialogue.script import Turn, read_script, run_script
     from lingua_bt.interfaces.transcript import print_line
 
     console = terminal()
-    script = _open(args.script)
+    state = _writable_target(args.state_json) if args.state_json else None
+    name = "stdin" if args.script == "-" else args.script
+    script = sys.stdin if args.script == "-" else _open(args.script)
     if args.btlog:
-        return _run_with_btlog(args, console, list(read_script(script)))
+        return _run_with_btlog(args, console, list(read_script(script)), state)
     session = _session(args)
-    for line in run_script(session, read_script(script), args.max_ticks):
+    bad: list[int] = []
+
+    def report(turn: Turn, err: LinguaError) -> None:  # a bad line is named; the rest still runs
+        bad.append(turn.line_no)
+        print(f"lingua: {name} line {turn.line_no}: {err.message}", file=sys.stderr)
+
+    turns = read_script(script)
+    for line in run_script(session, turns, args.max_ticks, quiet=args.quiet, on_error=report):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
-    _state_json(args, session)
-    return EXIT_OK
+    _warn_unsaved(session)
+    _write_state(state, session)
+    return EXIT_USAGE if bad else EXIT_OK
 
 
-def _state_json(args: argparse.Namespace, session) -> None:  # type: ignore[no-untyped-def]
-    if args.state_json:
-        Path(args.state_json).write_text(json.dumps(session.domain.state(), indent=1) + "\n")
+def _write_state(state: Path | None, session) -> None:  # type: ignore[no-untyped-def]
+    """The ``--state-json`` document, written atomically (its directory was checked first)."""
+    from lingua_bt.memory.files import atomic_write
+
+    if state is not None:
+        text = json.dumps(session.domain.state(), indent=1) + "\n"
+        try:
+            atomic_write(state, text.encode("utf-8"))
+        except OSError as err:
+            raise UsageError(f"can't write {state}: {err.strerror}") from None
 
 
-def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> int:  # type: ignore[type-arg]
+def _warn_unsaved(session) -> None:  # type: ignore[no-untyped-def]
+    """Lessons a disk refused are lost when the process ends: say so, once, at the end."""
+    if session.unsaved:
+        labels = ", ".join(sorted({label for label, _ in session.unsaved}))
+        print(
+            f"lingua: {len(session.unsaved)} lesson(s) could not be saved ({labels}); "
+            "type @save DIR in chat to write them elsewhere before quitting.",
+            file=sys.stderr,
+        )
+
+
+def _run_with_btlog(  # type: ignore[no-untyped-def]
+    args: argparse.Namespace,
+    console: Console,
+    turns: list,  # type: ignore[type-arg]
+    state: Path | None,
+):
     """The script as usual, then again on BehaviorTree.CPP with each job logged for Groot2."""
     from lingua_bt.domains import make_domain
     from lingua_bt.interop import engine
@@ -275,7 +240,7 @@ def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> 
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
-    _state_json(args, session)
+    _write_state(state, session)
     run = play_btcpp(args.domain, start, turns, session.exported, args.max_ticks, Path(args.btlog))
     logs = ", ".join(map(str, run.btlogs)) or "no file: nothing ran"
     console.print(
@@ -294,6 +259,7 @@ def _run_with_btlog(args: argparse.Namespace, console: Console, turns: list) -> 
 def cmd_chat(args: argparse.Namespace) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
     from lingua_bt.interfaces.transcript import print_line
+    from lingua_bt.text import clean_text
 
     console = terminal()
     session = _session(args)
@@ -306,9 +272,10 @@ def cmd_chat(args: argparse.Namespace) -> int:
     piped = not sys.stdin.isatty()
     while True:
         try:
-            text = console.input("[bold cyan]H:[/] ").strip()
+            text = clean_text(console.input("[bold cyan]H:[/] "))
         except EOFError:
             console.print()
+            _warn_unsaved(session)
             return EXIT_OK
         if piped:
             console.print(text, markup=False)  # echo what was read, so the transcript reads well
@@ -328,52 +295,55 @@ def cmd_chat(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces.demo import run_demo
 
-    return run_demo(terminal(), Path(args.methods) if args.methods else None, args.show_tree)
+    methods = Path(args.methods) if args.methods else None
+    return run_demo(terminal(), methods, args.show_tree, args.max_ticks)
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
     try:
         from lingua_bt.interfaces.web.app import serve
+        from lingua_bt.interfaces.web.security import Exposure
     except ImportError as err:
         raise UsageError(
             f"lingua serve needs the web extra ({err.name} is missing): "
             "pip install 'lingua-bt[web]'"
         ) from None
-    if not 0 <= args.port <= 65535:
-        raise UsageError(f"lingua serve: bad port {args.port}")
-    if not 0 < args.rate <= 1000:
-        raise UsageError("lingua serve: --rate must be between 0 and 1000 ticks per second")
+    exposure = Exposure.for_host(args.host, args.allow_remote, args.token, args.trust_proxy)
     session = _session(args)
     shown = f"[{args.host}]" if ":" in args.host else args.host
+    query = f"?token={exposure.token}" if exposure.token else ""
     terminal().print(
         f"[bold]lingua serve[/] — {session.domain.description}: "
-        f"http://{shown}:{args.port}/  (Ctrl-C to stop)",
+        f"http://{shown}:{args.port}/{query}  (Ctrl-C to stop)",
         highlight=False,
+        markup=True,
     )
-    serve(session, host=args.host, port=args.port, rate_hz=args.rate)
+    for warning in exposure.warnings():
+        print(f"lingua serve: WARNING: {warning}", file=sys.stderr)
+    serve(session, host=args.host, port=args.port, rate_hz=args.rate, exposure=exposure)
     return EXIT_OK
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
     console = terminal()
     if args.bench_command == "planner":
-        from lingua_bt.bench import planner
+        from lingua_bt.bench import planner, planner_report
 
         rows = planner.run(
-            Path(args.out),
             quick=args.quick,
-            repeat=max(1, args.repeat),
+            repeat=args.repeat,
             compare=not args.no_compare,
+            timeout=max(1.0, args.timeout),
+            progress=planner_report.progress(terminal(stderr=True), Path(args.out)),
         )
-        console.print(planner.table(rows))
-        console.print(planner.targets(rows))
-        console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
+        console.print(planner_report.table(rows))
+        console.print(planner_report.targets(rows))
+        for path in planner_report.save(rows, Path(args.out)):
+            console.print(f"Written: {path}", markup=False)
         return EXIT_OK
     if args.bench_command == "veil":
         from lingua_bt.bench import veil
 
-        if args.jobs < 1:
-            raise UsageError(f"--jobs {args.jobs}: give at least 1 worker process")
         data = Path(args.data) if args.data else None
         gold = Path(args.gold) if args.gold else None
         parser = language_parser(args.set)
@@ -396,6 +366,19 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return veil.run(
             console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set, args.jobs
         )
+    if args.bench_command == "household":
+        from lingua_bt.bench import household
+
+        data = Path(args.data) if args.data else None
+        return household.run(console, data, Path(args.out), args.limit, args.seed, args.jobs)
+    if args.bench_command == "soak":
+        from lingua_bt.interfaces.web import soak
+
+        return soak.run(args, console)
+    if args.bench_command == "coldstart":
+        from lingua_bt.bench import coldstart
+
+        return coldstart.run(console, Path(args.out), args.repeat)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 

@@ -10,39 +10,12 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+
+from rich.console import Console
 
 from lingua_bt.errors import LinguaError, UsageError
 
-if TYPE_CHECKING:  # the parsers are built for every command: only running one imports more
-    from rich.console import Console
-
 EXIT_OK, EXIT_USAGE = 0, 2
-
-
-def add_parsers(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    export = sub.add_parser(
-        "export", help="a method, an instruction or the library as BehaviorTree.CPP v4 XML"
-    )
-    export.add_argument("text", nargs="*", help="an instruction to export as the Main tree")
-    export.add_argument("--format", choices=("btcpp",), default="btcpp", help="BT.CPP v4 XML")
-    export.add_argument("--method", metavar="NAME", help="one method (with all it calls)")
-    export.add_argument("--library", action="store_true", help="every method, in one file")
-    export.add_argument("-o", "--output", metavar="FILE", help="write here (default stdout)")
-    _robot(export)
-    imp = sub.add_parser("import", help="the methods of a BehaviorTree.CPP v4 (Groot2) file")
-    imp.add_argument("file", help="the .xml file")
-    imp.add_argument("--dry-run", action="store_true", help="check the file, save nothing")
-    _robot(imp)
-
-
-def _robot(cmd: argparse.ArgumentParser) -> None:
-    cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-    cmd.add_argument(
-        "--methods",
-        metavar="DIR",
-        help="methods directory (default $LINGUA_METHODS or the user data directory)",
-    )
 
 
 def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
@@ -114,6 +87,7 @@ def _write(text: str, output: str | None, console: Console) -> None:
 
 def run_import(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interop.importer import import_file
+    from lingua_bt.memory.recursion import find_cycles
     from lingua_bt.memory.registry import MethodRegistry
 
     path = Path(args.file)
@@ -137,6 +111,16 @@ def run_import(args: argparse.Namespace, console: Console) -> int:
     merged = MethodRegistry(m for m in session.methods if m.primitive is None)
     for method in imported.methods:
         merged.add(method)
+    cycles = [  # methods that would call themselves for ever are refused here, as on load
+        c
+        for c in find_cycles([*merged, *session.domain.primitives()])
+        if set(labels) & set(c.labels)
+    ]
+    if cycles:
+        for cycle in cycles:
+            console.print(f"[red]I won't import: {cycle}, so it would never finish.[/]")
+        console.print("Nothing was imported.", markup=False)
+        return EXIT_USAGE
     for label in labels:
         session.store.save(label, merged.overloads(label))
     signatures = ", ".join(m.signature for m in imported.methods)

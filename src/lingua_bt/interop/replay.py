@@ -168,27 +168,34 @@ def play_btcpp(
 
 
 def _run_until_idle(engine: Engine, queue: list[Job], world: Any, max_ticks: int) -> int:
+    """Tick until quiet, as ``Session.run_until_idle``: a tick after which every job waits and
+    in which nothing ran (so each waiting trigger has looked at the world as it now is)."""
     used = 0
     while used < max_ticks:
-        _tick_queue(engine, queue)
+        busy = _tick_queue(engine, queue)
         world.step()
         used += 1
-        if all(job.waiting for job in queue):
+        if not queue or (not busy and all(job.waiting for job in queue)):
             break
     return used
 
 
-def _tick_queue(engine: Engine, queue: list[Job]) -> None:
-    """One tick of the Lingua root over BT.CPP jobs (``trees.root.LinguaRoot.tick``)."""
+def _tick_queue(engine: Engine, queue: list[Job]) -> bool:
+    """One tick of the Lingua root over BT.CPP jobs (``trees.root.LinguaRoot.tick``); whether
+    anything ran or ended in it."""
+    busy = False
     for job in list(queue):
+        was_waiting = job.waiting or job.status == "IDLE"  # a trigger's first look is no firing
         status = engine.tick(job)
         if status == "RUNNING":
             if job.waiting:
+                busy = busy or not was_waiting  # a trigger's firing ended: it looks again next
                 continue
-            break
+            return True
         queue.remove(job)
         job.close()
-        break
+        return True
+    return busy
 
 
 def _log_path(btlog: Path, index: int) -> Path:

@@ -163,6 +163,9 @@ class Words(_Section):
     fillers: tuple[str, ...]
     time_units: dict[str, int]
     dialogue: dict[str, Literal["affirmative", "negative", "terminal", "cancel"]]
+    permissions: tuple[str, ...]
+    corrections: dict[str, Literal["replace", "drop", "restart"]]
+    forget_last: dict[str, Literal["that", "lesson", "rule"]]
     duration_bounds: tuple[str, ...]
     # word classes
     amount_words: WordSet
@@ -177,6 +180,7 @@ class Words(_Section):
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet
     also_open: WordSet
@@ -186,6 +190,7 @@ class Words(_Section):
     free_relatives: WordSet
     question_words: WordSet
     copulas: WordSet
+    perfect_auxiliaries: WordSet
     do_auxiliaries: WordSet
     modals: WordSet
     partitives: WordSet
@@ -193,6 +198,7 @@ class Words(_Section):
     source_or_goal_prepositions: WordSet
     not_place_prepositions: WordSet
     await_verbs: WordSet
+    adjective_determiners: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

@@ -38,6 +38,7 @@ pronoun_nouns:
   everything: all
   anything: any
   something: any
+  nothing: "no"  # "nothing is on the table": no thing is
   all: all
   both: both
   some: any
@@ -49,6 +50,11 @@ pronoun_nouns:
   one: one
   ones: one
   rest: the
+  either: any
+  either one: any
+  either of them: any
+  whichever: any
+  whichever one: any
   everything else: all
   anything else: any
   something else: any
@@ -282,9 +288,10 @@ control:
 # never a separator of nouns, and harmless at the end of the utterance (a trailing connective).
 clause_separators: [";"]
 
-# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
-fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
-          "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
+# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks. ("again" is
+# no filler: it is kept as the task's adverb, and the robot does the work again even when it is done.)
+fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, too,
+          "robot", "okay now", "go ahead and", "can you", "could you", "you could", "you should", "would you", "will you",
           "i want you to", "i would like you to", "you need to", "you must", "try to",
           "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
           "lastly", "preferably", "immediately", "as well", "etc",
@@ -292,6 +299,68 @@ fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply,
           "together", "one at a time", "one by one",
           # verbless conditions that only say the task is optional ("turn it off if needed")
           "if needed", "if necessary", "if possible", "if required", "as needed", "as necessary"]
+
+# Permission: "you can touch the red block now" lifts a rule against it ("do not touch the red
+# block"); with no such rule it is a polite instruction, as a filler would be. The task keeps the
+# adverb "may" (dialogue.forgetting.PERMISSION), so the tree is the same either way.
+permissions: ["you can", "you may", "you are allowed to", "you are free to", "feel free to",
+              "it is ok to", "it is okay to", "it is fine to"]
+
+# Corrections of the lesson being taught: replace the last step by the instruction that follows
+# ("that's wrong, put it in the bin"; "no, ..." says it with the dialogue word "no"; "put it in the
+# bin instead"), drop it ("undo that"), or drop every step ("start again").
+corrections:
+  that is wrong: replace
+  that was wrong: replace
+  that is not right: replace
+  that was not right: replace
+  that is not what i meant: replace
+  actually: replace
+  instead: replace
+  i meant: replace
+  i mean: replace
+  rather: replace
+  undo that: drop
+  undo it: drop
+  undo the last step: drop
+  undo the last one: drop
+  scratch that: drop
+  scratch the last step: drop
+  delete that: drop
+  delete the last step: drop
+  remove that step: drop
+  remove the last step: drop
+  drop that step: drop
+  drop the last step: drop
+  forget that step: drop
+  forget the last step: drop
+  start again: restart
+  start over: restart
+  begin again: restart
+  start from scratch: restart
+  start from the beginning: restart
+  start all over again: restart
+
+# Forgetting what was taught last: "forget that" (the last lesson, place or rule), "forget the last
+# lesson" (a method), "forget that rule" (a prohibition). "forget how to ..." names the task.
+forget_last:
+  forget that: that
+  forget this: that
+  forget about that: that
+  forget what i just taught you: lesson
+  forget what i just showed you: lesson
+  forget the last lesson: lesson
+  forget that lesson: lesson
+  forget the lesson: lesson
+  forget the last thing i taught you: lesson
+  forget that rule: rule
+  forget the rule: rule
+  forget the last rule: rule
+  forget about the rule: rule
+  forget about that rule: rule
+
+# Determiners that, after another determiner, describe rather than count: "the other one".
+adjective_determiners: [other]
 
 # Time units in seconds.
 time_units:
@@ -400,6 +469,9 @@ with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, repla
 # with one is a yes/no question ("do you hear a bell?"), a bare one keeps no object ("look and see"),
 # and the trees test one against the world (trees/conditions.py). The one list for all of them.
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe, sense, perceive]
+# A prefix written apart from its adjective ("non-red" is read "non red") that negates it: "the
+# non-red block" is a block that is not red.
+negative_prefixes: [non]
 
 # ---- word lists of the tagger, the builder and the question reader ------------------------------
 # Words after which a clause may start (a fused phrasal verb is split only there).
@@ -410,7 +482,7 @@ be_after: [it, that, there, what, here, where, who, he, she, this, which]
 also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, stop, try,
             cancel, right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
             while, wrong, set, can, have, has, does, do, using, rest, more, other, few, half, first,
-            next, last, lastly]
+            second, next, last, lastly, instead, rather, actually]
 # Particles and prepositions that can also be adjectives ("the off button", "the tv is off").
 adjective_particles: ["on", "off", out, down, up, inside, outside, over]
 # Prepositions that also stand alone as adverbs of place ("the ice cream inside").
@@ -424,6 +496,8 @@ question_words: [what, where, which, who, why, how, can, could, is, are, do, doe
                  should, did, whose, when]
 # Subject-auxiliary inversion: "is the block red?", "do you see a block?", "can you take it?".
 copulas: [is, are]
+# Inverted in a question about a state a change left: "has the bell rung?".
+perfect_auxiliaries: [has, have]
 do_auxiliaries: [do, does]
 modals: [can, could, would, will]
 # A bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.

@@ -21,7 +21,9 @@ from lingua_bt.language.semantics.drafts import (
     PP,
     Cond,
     Control,
+    CorrectionD,
     Dialogue,
+    ForgetD,
     NPList,
     Pred,
     QuestionD,
@@ -68,6 +70,26 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def forget(self, c: list[Any]) -> QuestionD:
         return QuestionD("forget", next(x for x in c if isinstance(x, Seq)), "")
 
+    def forget_last(self, c: list[Token]) -> ForgetD:
+        return ForgetD(str(self.alt(c[0]).value))
+
+    # ---- corrections of a lesson -----------------------------------------------------------
+
+    def correction_no(self, c: list[Any]) -> Any:
+        """ "no, move to the bin": the step replaces the last one (and answers no)."""
+        body = next(x for x in c if isinstance(x, Seq))
+        if self.alt(c[0]).value != "negative":
+            return body  # "ok, move home": just the instruction
+        return CorrectionD("replace", body, says_no=True)
+
+    def correction_replace(self, c: list[Any]) -> CorrectionD:
+        return CorrectionD("replace", next(x for x in c if isinstance(x, Seq)))
+
+    def correction_undo(self, c: list[Token]) -> CorrectionD:
+        undo = next(t for t in c if t.type == "UNDO")
+        says_no = any(t.type == "DIALOG" and self.alt(t).value == "negative" for t in c)
+        return CorrectionD(str(self.alt(undo).value), None, says_no=says_no)
+
     def statement(self, c: list[Any]) -> StatementD:
         return StatementD("is", c[0], c[2])
 
@@ -75,6 +97,11 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         cond = Cond(
             "be", c[0], c[-1], negated=any(isinstance(t, Token) and t.type == "NOT" for t in c)
         )
+        cond.told = True
+        return cond
+
+    def told_perfect(self, c: list[Any]) -> Cond:
+        cond = self.cond_perfect(c)  # "the bell has rung" said (or asked: "has the bell rung?")
         cond.told = True
         return cond
 
@@ -150,11 +177,19 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def when_pre(self, c: list[Any]) -> Control | Seq:
         ctl = self._pre("when", c)
-        if ctl.cond is not None and ctl.cond.kind == "task" and ctl.cond.task is not None:
+        if ctl.cond is not None and self._own_step(ctl.cond):
             # "after rinsing the cups , dry them": one of the robot's own steps is not an event
             # to wait for but the step before, in execution order
+            assert ctl.cond.task is not None
             return Seq([ctl.cond.task, ctl.body], ["seq"])
         return ctl
+
+    def _own_step(self, cond: Cond) -> bool:
+        """A when-clause about one of the robot's own tasks, but not about what it perceives:
+        "once you see a block" / "when you hear the bell" are waited for, not done."""
+        if cond.kind != "task" or cond.task is None:
+            return False
+        return cond.task.verb not in self.closed.words.sensing_verbs
 
     def whenever_pre(self, c: list[Any]) -> Control:
         return self._pre("whenever", c)
@@ -240,6 +275,13 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
             return body
         return Control("not", None, body)
 
+    def permitted(self, c: list[Any]) -> Any:
+        """ "you can touch the red block now": the task, marked as allowed (``may``)."""
+        body = c[-1]
+        for task in _tasks(body):
+            task.adverbs.append("may")
+        return body
+
     def neg(self, c: list[Any]) -> str:
         return "neg"
 
@@ -273,7 +315,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def _post(self, kind: str, c: list[Any], negate: bool = False) -> Any:
         cond = next(x for x in c if isinstance(x, Cond))
         step = cond.task
-        if kind == "when" and cond.kind == "task" and step is not None:
+        if kind == "when" and step is not None and self._own_step(cond):
             return lambda body: Seq([body, step], ["seq"], last_first=True)  # B-ing first
         if negate:
             cond.negated = not cond.negated
@@ -364,3 +406,14 @@ def _floating_quantifier(first: Any, second: Any) -> bool:
 def _wait(seconds: float, pos: int) -> Control:
     """ "after ten minutes": wait that long first."""
     return Control("for", None, TaskD("wait", start=pos, end=pos + 1, text="wait"), seconds=seconds)
+
+
+def _tasks(draft: Any) -> list[TaskD]:
+    """The task drafts inside a draft (a permission applies to each)."""
+    if isinstance(draft, TaskD):
+        return [draft]
+    if isinstance(draft, Seq):
+        return [t for item in draft.items for t in _tasks(item)]
+    if isinstance(draft, Control):
+        return _tasks(draft.body)
+    return []
