@@ -11,37 +11,54 @@ takes overrides ``"section.field=value"`` (the value is YAML: ``0``, ``[see, hea
 ``lingua parse --set`` and ``lingua bench veil --set`` change or ablate a cost without editing
 code. Validation is strict (pydantic): an unknown name, a missing field, a wrong type or a word
 listed twice is a ``ConfigError`` naming the file (or the ``--set``) and the field.
+
+The sections are frozen dataclasses, checked by a pydantic ``TypeAdapter`` built when a
+configuration is loaded, so importing this module (every ``lingua parse`` does) imports neither
+pydantic nor its schemas (their names in the annotations are resolved then). The packaged
+configuration, once validated, is kept as a pickle in the user's cache directory, keyed by the
+files' text and the sections' fields, so a fresh process reads it without pydantic (a missing,
+stale or unreadable cache is rebuilt; one that cannot be written is skipped).
 """
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+import json
+import os
+import pickle
+import sys
+import tempfile
 from collections.abc import Sequence
+from dataclasses import dataclass
 from functools import lru_cache
 from importlib.resources import files
+from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from lingua_bt import __version__
 from lingua_bt.errors import ConfigError
 
 if TYPE_CHECKING:
     from importlib.resources.abc import Traversable
 
+    from pydantic import Field  # resolved in the annotations when a TypeAdapter is built
+
 FORMAT = 1
 SOURCES = {"costs": "costs.yaml", "limits": "costs.yaml", "words": "closed_class.yaml"}
 
-Terminal = Annotated[str, Field(pattern=r"^[A-Z_]+$")]  # a terminal of grammar.lark
 Cardinality = tuple[Literal["exact", "any", "all", "count"], int | None]
 WordSet = frozenset[str]
+STRICT = {"extra": "forbid"}  # pydantic's configuration of every section: no unknown names
 
 
-class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Costs(_Section):
+@dataclass(frozen=True)
+class Costs:
     """The numbers that order readings; data/costs.yaml says what each one is for."""
+
+    __pydantic_config__ = STRICT
 
     # tagging
     unknown_noun: float
@@ -126,25 +143,29 @@ class Costs(_Section):
     ellipsis_penalty: float
 
 
-class Limits(_Section):
+@dataclass(frozen=True)
+class Limits:
     """Bounds on the work per utterance (data/costs.yaml)."""
 
-    max_results: int = Field(ge=1)
-    base_expansions: int = Field(ge=1)
-    expansions_per_word: int = Field(ge=0)
-    stall_expansions: int = Field(ge=1)
-    stall_per_word: int = Field(ge=0)
-    max_scorer_calls: int = Field(ge=0)
-    max_chain: int = Field(ge=0)
-    question_words: int = Field(ge=0)
+    __pydantic_config__ = STRICT
+    max_results: Annotated[int, Field(ge=1)]
+    base_expansions: Annotated[int, Field(ge=1)]
+    expansions_per_word: Annotated[int, Field(ge=0)]
+    stall_expansions: Annotated[int, Field(ge=1)]
+    stall_per_word: Annotated[int, Field(ge=0)]
+    max_scorer_calls: Annotated[int, Field(ge=0)]
+    max_chain: Annotated[int, Field(ge=0)]
+    question_words: Annotated[int, Field(ge=0)]
 
 
-class Words(_Section):
+@dataclass(frozen=True)
+class Words:
     """The closed-class vocabulary and the word lists (data/closed_class.yaml says what each is).
 
     Sections that become tagger entries keep their order (a tuple or a mapping); lists only ever
     tested for membership are sets."""
 
+    __pydantic_config__ = STRICT
     # entries of the tagger: surface form -> what it stands for
     determiners: dict[str, Cardinality]
     pronoun_nouns: dict[str, str]
@@ -158,7 +179,7 @@ class Words(_Section):
     then_words: tuple[str, ...]
     numbers: dict[str, int | float]
     frequencies: dict[str, int]
-    control: dict[str, Terminal]
+    control: dict[str, Annotated[str, Field(pattern=r"^[A-Z_]+$")]]  # terminals of grammar.lark
     clause_separators: tuple[str, ...]
     fillers: tuple[str, ...]
     time_units: dict[str, int]
@@ -200,19 +221,12 @@ class Words(_Section):
     await_verbs: WordSet
     adjective_determiners: WordSet
 
-    @field_validator("*", mode="before")
-    @classmethod
-    def _each_word_once(cls, value: Any) -> Any:
-        if isinstance(value, list):
-            twice = [str(w) for w in dict.fromkeys(value) if value.count(w) > 1]
-            if twice:
-                raise ValueError(f"listed twice: {', '.join(twice)}")
-        return value
 
-
-class LanguageConfig(_Section):
+@dataclass(frozen=True)
+class LanguageConfig:
     """Everything the parser is configured with besides the lexicon."""
 
+    __pydantic_config__ = STRICT
     costs: Costs
     limits: Limits
     words: Words
@@ -236,24 +250,91 @@ def load_config(
         path, value = _override(item)
         _assign(raw, path, value, item)
         overridden[path] = item
-    try:
-        return LanguageConfig.model_validate(raw)
-    except ValidationError as err:
-        raise ConfigError(_explain(err, overridden)) from None
+    return _validate(raw, overridden)
 
 
 @lru_cache(maxsize=1)
 def default_config() -> LanguageConfig:
-    """The packaged configuration, loaded once (it is immutable)."""
-    return load_config()
+    """The packaged configuration, loaded once (it is immutable): from the cache when it holds
+    this configuration, else validated (and cached)."""
+    directory = files("lingua_bt.language.data")
+    texts = [_text(directory, name) for name in dict.fromkeys(SOURCES.values())]
+    path = _cache_dir() / f"config-{_fingerprint(texts)}.pickle"
+    try:
+        cached = pickle.loads(path.read_bytes())
+        if isinstance(cached, LanguageConfig):
+            return cached
+    except Exception:  # missing, unreadable or from another version: validate instead
+        pass
+    config = load_config()
+    _save(path, pickle.dumps(config, protocol=pickle.HIGHEST_PROTOCOL))
+    return config
+
+
+def _validate(raw: dict[str, Any], overridden: dict[tuple[str, ...], str]) -> LanguageConfig:
+    """The sections checked and converted by pydantic (imported only now), or a ConfigError
+    naming every problem."""
+    from pydantic import Field, TypeAdapter, ValidationError  # noqa: F401 (Field: annotations)
+
+    problems: list[Any] = _listed_twice(raw.get("words"))
+    try:
+        config = TypeAdapter(LanguageConfig).validate_python(raw)
+    except ValidationError as err:
+        problems += err.errors()
+    if problems:
+        raise ConfigError(_explain(problems, overridden))
+    return config
+
+
+def _listed_twice(words: Any) -> list[dict[str, Any]]:
+    """A word given twice in one list of the ``words`` section (a slip the sets would hide)."""
+    problems: list[dict[str, Any]] = []
+    for name, value in (words or {}).items() if isinstance(words, dict) else ():
+        if isinstance(value, list):
+            twice = [str(w) for w in dict.fromkeys(value) if value.count(w) > 1]
+            if twice:
+                message = f"Value error, listed twice: {', '.join(twice)}"
+                problems.append({"loc": ("words", name), "type": "value_error", "msg": message})
+    return problems
+
+
+def _fingerprint(texts: list[str]) -> str:
+    """What the cached configuration depends on: the files, the sections' fields, the versions."""
+    fields = {
+        cls.__name__: [(f.name, str(f.type)) for f in dataclasses.fields(cls)]
+        for cls in (LanguageConfig, Costs, Limits, Words)
+    }
+    key = json.dumps([FORMAT, __version__, sys.version, texts, fields])
+    return hashlib.sha256(key.encode("utf-8")).hexdigest()[:24]
+
+
+def _cache_dir() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "lingua-bt"
+
+
+def _save(path: Path, data: bytes) -> None:
+    """Write the cache file whole (a temporary file renamed over it), or not at all."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, temporary = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(temporary, path)
+    except OSError:  # a read-only home: every process validates, nothing else changes
+        pass
+
+
+def _text(directory: Traversable, name: str) -> str:
+    try:
+        return directory.joinpath(name).read_text("utf-8")
+    except OSError as err:
+        raise ConfigError(f"{name}: cannot be read: {err.strerror or err}") from None
 
 
 def _read(directory: Traversable, name: str) -> dict[str, Any]:
     """One YAML file, without its ``format`` line (which must be the current one)."""
-    try:
-        text = directory.joinpath(name).read_text("utf-8")
-    except OSError as err:
-        raise ConfigError(f"{name}: cannot be read: {err.strerror or err}") from None
+    text = _text(directory, name)
     try:
         data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except yaml.YAMLError as err:
@@ -289,10 +370,15 @@ def _assign(raw: dict[str, Any], path: tuple[str, ...], value: Any, item: str) -
     node[path[-1]] = value
 
 
-def _explain(err: ValidationError, overridden: dict[tuple[str, ...], str]) -> str:
-    """One line per problem, naming where the value came from and the field."""
+UNKNOWN = {"extra_forbidden", "unexpected_keyword_argument"}  # pydantic's words for it
+MISSING = {"missing", "missing_argument"}
+
+
+def _explain(problems: Sequence[Any], overridden: dict[tuple[str, ...], str]) -> str:
+    """One line per problem (pydantic's error dicts), naming where the value came from and the
+    field."""
     lines = []
-    for problem in err.errors():
+    for problem in problems:
         loc = tuple(str(part) for part in problem["loc"])
         item = next((i for path, i in overridden.items() if loc[: len(path)] == path), None)
         if item is not None:
@@ -300,6 +386,10 @@ def _explain(err: ValidationError, overridden: dict[tuple[str, ...], str]) -> st
         else:  # closed_class.yaml is the ``words`` section itself
             source = SOURCES.get(loc[0], "configuration")
             field = ".".join(loc[1:] if loc[0] == "words" else loc)
-        message = "unknown setting" if problem["type"] == "extra_forbidden" else problem["msg"]
+        message = problem["msg"]
+        if problem["type"] in UNKNOWN:
+            message = "unknown setting"
+        elif problem["type"] in MISSING:
+            message = "Field required"
         lines.append(f"{source}: {field}: {message}")
     return "\n".join(lines)
