@@ -36,7 +36,6 @@ their lemma's weight, so weights compare across parts of speech for one word.
 
 from __future__ import annotations
 
-import gc
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -260,13 +259,5 @@ class Lexicon:
 
 @lru_cache(maxsize=1)
 def default_lexicon() -> Lexicon:
-    """The packaged lexicon, loaded once.
-
-    ``gc.freeze`` moves everything made so far (the modules, the grammar, the configuration:
-    some 50,000 long-lived objects; the lexicon itself holds few) out of the collector's
-    generations, so a full collection during a parse does not walk them (measured: a full
-    collection after start-up costs 18 ms unfrozen, under 1 ms frozen).
-    """
-    lexicon = Lexicon()
-    gc.freeze()
-    return lexicon
+    """The packaged lexicon, loaded once."""
+    return Lexicon()
