@@ -1,12 +1,14 @@
 """What each command imports: ``lingua --version`` no library stage, ``lingua parse`` only the
 language stage and the tree compiler (start-up time: each command imports what it needs when it
-runs). How long a cold start takes is measured by ``lingua bench veil``, not here."""
+runs). How long a cold start takes is measured by ``lingua bench coldstart``, not here."""
 
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -28,12 +30,15 @@ NOT_FOR_PARSING = (
     "lemminflect",
     "numpy",
 )
+# Once the packaged configuration is cached (by the first parse), pydantic is not needed either.
+AFTER_THE_FIRST_PARSE = (*NOT_FOR_PARSING, "pydantic", "pydantic_core")
 # Not even the language stage: the version and the help are argparse alone.
 NOT_FOR_HELP = (*NOT_FOR_PARSING, "lingua_bt.language", "lingua_bt.trees", "py_trees", "lark")
 
 
-def modules_after(*argv: str) -> tuple[str, set[str]]:
-    """Run ``lingua ARGV`` in a fresh interpreter; its output and the modules it imported."""
+def modules_after(*argv: str, cache: Path | None = None) -> tuple[str, set[str]]:
+    """Run ``lingua ARGV`` in a fresh interpreter (with ``cache`` as its cache directory); its
+    output and the modules it imported."""
     code = (
         "import json, sys\n"
         "from lingua_bt.interfaces.cli import main\n"
@@ -43,7 +48,8 @@ def modules_after(*argv: str) -> tuple[str, set[str]]:
         "    pass\n"
         "print('\\nMODULES ' + json.dumps(sorted(sys.modules)))\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    env = {**os.environ, **({"XDG_CACHE_HOME": str(cache)} if cache else {})}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert done.returncode == 0, done.stderr
     out, _, modules = done.stdout.rpartition("\nMODULES ")
     return out, set(json.loads(modules))
@@ -58,6 +64,14 @@ def test_parse_imports_only_the_language_stage_and_the_compiler() -> None:
     assert out.strip() == 'Sequence(Subtree("pick_up", "block"), Subtree("put_in", "block", "bin"))'
     assert matching(modules, NOT_FOR_PARSING) == []
     assert "lingua_bt.language.parser" in modules and "lingua_bt.trees.compiler" in modules
+
+
+def test_a_parse_after_the_first_imports_no_pydantic(tmp_path: Path) -> None:
+    _, first = modules_after("parse", "open the door", cache=tmp_path)
+    assert "pydantic" in first  # nothing cached yet: the packaged configuration is validated
+    out, modules = modules_after("parse", "--json", "close the door", cache=tmp_path)
+    assert json.loads(out)["ok"]
+    assert matching(modules, AFTER_THE_FIRST_PARSE) == []
 
 
 def test_parse_jsonl_imports_no_more() -> None:

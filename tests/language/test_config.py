@@ -155,3 +155,34 @@ def test_cli_parse_and_bench_take_set(capsys: pytest.CaptureFixture[str]) -> Non
     assert "there is no setting costs.nope" in capsys.readouterr().err
     assert main(["bench", "veil", "--golden-update", "--set", "costs.glue=2"]) == 2
     assert "--set does not apply to --golden-update" in capsys.readouterr().err
+
+
+def test_the_packaged_configuration_is_cached_validated(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    default_config.cache_clear()
+    try:
+        first = default_config()  # validated, then written
+        (cached,) = (tmp_path / "lingua-bt").glob("config-*.pickle")
+        assert first == load_config()
+        default_config.cache_clear()
+        assert default_config() == first  # read back
+        cached.write_bytes(b"not a pickle")
+        default_config.cache_clear()
+        assert default_config() == first  # an unreadable cache is validated afresh and rewritten
+        assert cached.read_bytes() != b"not a pickle"
+    finally:
+        default_config.cache_clear()
+
+
+def test_a_cache_that_cannot_be_written_changes_nothing(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    (tmp_path / "lingua-bt").write_text("a file where the cache directory would be")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    default_config.cache_clear()
+    try:
+        assert default_config() == load_config()
+    finally:
+        default_config.cache_clear()
