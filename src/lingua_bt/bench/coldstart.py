@@ -4,8 +4,8 @@ Every row is a new interpreter, timed from outside (wall clock, start to exit), 
 the rows interleaved so that other work on the machine falls on all of them alike; the table gives
 the fastest run (other work only ever adds to it) and the median. Two floors come first, so the
 rest can be read against the machine: the bare interpreter and ``import py_trees``. Two rows are
-timed inside a fresh process instead: loading the packaged lexicon, and building the default
-parser with its first parse (imports excluded). For each ``lingua`` command a probe run records
+timed inside a fresh process instead, after its imports: loading the packaged lexicon, and
+building the default parser with its first parse. For each ``lingua`` command a probe run records
 the modules it imported and which of the session, the planner and the web stack were among them
 (``lingua parse`` must load none: ``tests/cli/test_imports.py``).
 
@@ -36,13 +36,19 @@ HEAVY = {
     "web": "lingua_bt.interfaces.web",
 }
 TIMED_INSIDE = """
-import sys, time
+import time
+{setup}
 start = time.perf_counter()
 {body}
 print(time.perf_counter() - start)
-"""
-LEXICON = "from lingua_bt.language.lexicon.wordnet import Lexicon\nLexicon()"
-FIRST_PARSE = f"default_parser().parse({SENTENCE!r})"
+"""  # the modules are imported before the clock starts
+LEXICON = TIMED_INSIDE.format(
+    setup="from lingua_bt.language.lexicon.wordnet import Lexicon", body="Lexicon()"
+)
+FIRST_PARSE = TIMED_INSIDE.format(
+    setup="from lingua_bt.language.parser import default_parser",
+    body=f"default_parser().parse({SENTENCE!r})",
+)
 PROBE = """
 import json, sys
 from lingua_bt.interfaces.cli import main
@@ -87,21 +93,9 @@ def cases() -> list[Case]:
         Case("lingua --version", (*CLI, "--version"), lingua=("--version",)),
         Case(f'lingua parse "{SENTENCE}"', (*CLI, *parse), 0.35, lingua=parse),
         Case("lingua parse --json (same)", (*CLI, *json_parse), 0.35, lingua=(*parse, "--json")),
+        Case("lexicon load, inside", (sys.executable, "-c", LEXICON), 0.05, inside=True),
         Case(
-            "lexicon load, inside a fresh process",
-            (sys.executable, "-c", TIMED_INSIDE.format(body=LEXICON)),
-            0.05,
-            inside=True,
-        ),
-        Case(
-            "default parser + first parse, inside",
-            (
-                sys.executable,
-                "-c",
-                "from lingua_bt.language.parser import default_parser\n"
-                + TIMED_INSIDE.format(body=FIRST_PARSE),
-            ),
-            inside=True,
+            "default parser + first parse, inside", (sys.executable, "-c", FIRST_PARSE), inside=True
         ),
     ]
 

@@ -27,7 +27,7 @@ TARGETS = {
     "median_ms": 3.0,
     "p99_ms": 25.0,
     "max_ms": 100.0,
-    "cold_s": 1.0,
+    "cold_s": 0.35,  # issue 16: a fresh `lingua parse` (`lingua bench coldstart` has the rows)
 }
 
 
