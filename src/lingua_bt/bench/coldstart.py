@@ -2,12 +2,13 @@
 
 Every row is a new interpreter, timed from outside (wall clock, start to exit), ``repeat`` times,
 the rows interleaved so that other work on the machine falls on all of them alike; the table gives
-the fastest run (other work only ever adds to it) and the median. Two floors come first, so the
-rest can be read against the machine: the bare interpreter and ``import py_trees``. Two rows are
-timed inside a fresh process instead, after its imports: loading the packaged lexicon, and
-building the default parser with its first parse. For each ``lingua`` command a probe run records
-the modules it imported and which of the session, the planner and the web stack were among them
-(``lingua parse`` must load none: ``tests/cli/test_imports.py``).
+the fastest run (other work only ever adds to it), the median, and the least CPU time (user +
+system, of the whole process: less sensitive to other work than the wall time). Two floors come
+first, so the rest can be read against the machine: the bare interpreter and ``import py_trees``.
+Two rows are timed inside a fresh process instead, after its imports: loading the packaged
+lexicon, and building the default parser with its first parse. For each ``lingua`` command a
+probe run records the modules it imported and which of the session, the planner and the web stack
+were among them (``lingua parse`` must load none: ``tests/cli/test_imports.py``).
 
 The targets are issue 16's: ``lingua parse`` within 0.35 s, the lexicon loaded within 50 ms.
 Writes ``coldstart.csv`` into the output directory.
@@ -17,6 +18,8 @@ from __future__ import annotations
 
 import csv
 import json
+import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -75,6 +78,7 @@ class Row:
     name: str
     fastest_s: float
     median_s: float
+    cpu_s: float  # the least CPU time (user + system) of the process, whole
     target_s: float | None
     modules: int | None  # imported by the command (None: not a lingua command)
     heavy: tuple[str, ...]  # which of HEAVY it loaded
@@ -102,14 +106,23 @@ def cases() -> list[Case]:
 
 def seconds(case: Case) -> float:
     """One fresh process of ``case``: its wall time, or the time it measured itself."""
+    return timed(case)[0]
+
+
+def timed(case: Case) -> tuple[float, float]:
+    """One fresh process of ``case``: its wall time (or the time it measured itself) and the CPU
+    time it used (user + system; less sensitive than the wall time to other work)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run(case.argv, capture_output=True, text=True, check=False)
     elapsed = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     if case.inside:
         if done.returncode != 0:
             raise RuntimeError(f"{case.name}: {done.stderr.strip()[-300:]}")
-        return float(done.stdout.split()[-1])
-    return elapsed
+        return float(done.stdout.split()[-1]), cpu
+    return elapsed, cpu
 
 
 def modules_of(arguments: tuple[str, ...]) -> list[str]:
@@ -134,9 +147,12 @@ def heavy_in(modules: list[str]) -> tuple[str, ...]:
 def measure(repeat: int) -> list[Row]:
     chosen = cases()
     times: dict[str, list[float]] = {c.name: [] for c in chosen}
+    cpu: dict[str, list[float]] = {c.name: [] for c in chosen}
     for _ in range(repeat):  # interleaved: load on the machine falls on every row alike
         for case in chosen:
-            times[case.name].append(seconds(case))
+            wall, used = timed(case)
+            times[case.name].append(wall)
+            cpu[case.name].append(used)
     rows = []
     for case in chosen:
         modules = modules_of(case.lingua) if case.lingua is not None else None
@@ -145,6 +161,7 @@ def measure(repeat: int) -> list[Row]:
                 case.name,
                 min(times[case.name]),
                 statistics.median(times[case.name]),
+                min(cpu[case.name]),
                 case.target_s,
                 len(modules) if modules is not None else None,
                 heavy_in(modules) if modules is not None else (),
@@ -155,13 +172,15 @@ def measure(repeat: int) -> list[Row]:
 
 def table(rows: list[Row], repeat: int) -> Table:
     t = Table(title=f"Cold start: fresh processes, {repeat} runs each, interleaved")
-    for column in ("", "fastest", "median", "target", "met", "modules", "session/planner/web"):
+    columns = ("", "fastest", "median", "CPU", "target", "met", "modules", "session/planner/web")
+    for column in columns:
         t.add_column(column, justify="left" if not column else "right")
     for r in rows:
         t.add_row(
             r.name,
             _s(r.fastest_s),
             _s(r.median_s),
+            _s(r.cpu_s),
             f"≤ {_s(r.target_s)}" if r.target_s is not None else "",
             {True: "yes", False: "NO", None: ""}[r.met],
             str(r.modules) if r.modules is not None else "",
@@ -175,13 +194,16 @@ def save_csv(rows: list[Row], out_dir: Path) -> Path:
     path = out_dir / "coldstart.csv"
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow(["case", "fastest_s", "median_s", "target_s", "met", "modules", "heavy"])
+        w.writerow(
+            ["case", "fastest_s", "median_s", "cpu_s", "target_s", "met", "modules", "heavy"]
+        )
         for r in rows:
             w.writerow(
                 [
                     r.name,
                     f"{r.fastest_s:.4f}",
                     f"{r.median_s:.4f}",
+                    f"{r.cpu_s:.4f}",
                     "" if r.target_s is None else r.target_s,
                     "" if r.met is None else r.met,
                     "" if r.modules is None else r.modules,
@@ -202,7 +224,8 @@ def run(console: Console, out_dir: Path, repeat: int = 7) -> int:
     console.print(table(rows, repeat))
     console.print(
         "Wall time from outside unless the row says inside; the fastest run is compared with the "
-        "target. Timings depend on the load of the machine: read them against the two floors.",
+        "target. Timings depend on the load of the machine: read them against the two floors "
+        f"(load average now {_load()}).",
         markup=False,
     )
     console.print(f"Wrote {save_csv(rows, out_dir)}", markup=False)
@@ -211,3 +234,10 @@ def run(console: Console, out_dir: Path, repeat: int = 7) -> int:
 
 def _s(value: float) -> str:
     return f"{value * 1000:.0f} ms" if value < 1 else f"{value:.2f} s"
+
+
+def _load() -> str:
+    try:
+        return " ".join(f"{x:.1f}" for x in os.getloadavg())
+    except OSError:  # pragma: no cover - not on this platform
+        return "unknown"
