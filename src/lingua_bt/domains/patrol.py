@@ -65,7 +65,7 @@ class Patrol(Domain):
         kb = self.kb
         kb.add(Thing("robot", "robot", {"moving": False}, (1.0, 1.0, 0.0)))
         kb.add(Thing("here", "spot", position=(1.0, 1.0, 0.0), names=("this", "here")))
-        kb.register_relation("at", _at)
+        kb.register_relation("at", _at, pure=True)  # both read only the knowledge base
         kb.register_relation(
             "reachable",
             lambda kb, a, b: (
@@ -74,6 +74,7 @@ class Patrol(Domain):
                 and kb.types.is_a(kb[a].type, "location")
                 and in_map(*kb[a].position[:2])
             ),
+            pure=True,
         )
         kb.events.declare("reaching", "the robot arrives at a place")
         kb.events.declare("leaving", "the robot moves away from a place")
@@ -194,6 +195,7 @@ class NamePlace(Action):
     place is moved. What is named is reported to ``Runtime.hooks["remember"]`` to be kept."""
 
     primitive = "is"
+    rerunnable = True  # ``start`` sets up each run (so for the others below)
 
     def start(self) -> None:
         self.asked: YesNo | None = None
@@ -277,6 +279,7 @@ class DriveTo(Action):
     """Drive straight to a location at ``SPEED``; RUNNING until within reach."""
 
     primitive = "drive_to"
+    rerunnable = True
 
     def __init__(self, args: Sequence[str] = (), name: str | None = None) -> None:
         super().__init__(args, name)
@@ -326,6 +329,7 @@ class DriveTo(Action):
 
 class Stop(Action):
     primitive = "stop"
+    rerunnable = True
 
     def step(self) -> Status:
         self.rt.kb["robot"].attributes["moving"] = False

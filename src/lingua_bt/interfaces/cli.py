@@ -346,6 +346,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
         for path in planner_report.save(rows, Path(args.out)):
             console.print(f"Written: {path}", markup=False)
         return EXIT_OK
+    if args.bench_command == "trees":
+        from lingua_bt.bench import trees_report
+
+        return trees_report.run(console, Path(args.out), quick=args.quick, repeats=args.repeat)
     if args.bench_command == "veil":
         from lingua_bt.bench import veil
 
