@@ -198,6 +198,7 @@ class Words:
     goal_verbs: WordSet
     complete_object_verbs: WordSet
     creation_verbs: WordSet
+    light_verbs: WordSet
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
