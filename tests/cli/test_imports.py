@@ -30,8 +30,8 @@ NOT_FOR_PARSING = (
     "lemminflect",
     "numpy",
 )
-# Once the packaged configuration is cached (by the first parse), pydantic is not needed either.
-AFTER_THE_FIRST_PARSE = (*NOT_FOR_PARSING, "pydantic", "pydantic_core")
+# Once the packaged configuration is cached (by the first parse), neither pydantic nor YAML is.
+AFTER_THE_FIRST_PARSE = (*NOT_FOR_PARSING, "pydantic", "pydantic_core", "yaml")
 # Not even the language stage: the version and the help are argparse alone.
 NOT_FOR_HELP = (*NOT_FOR_PARSING, "lingua_bt.language", "lingua_bt.trees", "py_trees", "lark")
 
@@ -66,7 +66,7 @@ def test_parse_imports_only_the_language_stage_and_the_compiler() -> None:
     assert "lingua_bt.language.parser" in modules and "lingua_bt.trees.compiler" in modules
 
 
-def test_a_parse_after_the_first_imports_no_pydantic(tmp_path: Path) -> None:
+def test_a_parse_after_the_first_imports_no_pydantic_nor_yaml(tmp_path: Path) -> None:
     _, first = modules_after("parse", "open the door", cache=tmp_path)
     assert "pydantic" in first  # nothing cached yet: the packaged configuration is validated
     out, modules = modules_after("parse", "--json", "close the door", cache=tmp_path)

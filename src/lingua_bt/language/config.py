@@ -16,8 +16,8 @@ The sections are frozen dataclasses, checked by a pydantic ``TypeAdapter`` built
 configuration is loaded, so importing this module (every ``lingua parse`` does) imports neither
 pydantic nor its schemas (their names in the annotations are resolved then). The packaged
 configuration, once validated, is kept as a pickle in the user's cache directory, keyed by the
-files' text and the sections' fields, so a fresh process reads it without pydantic (a missing,
-stale or unreadable cache is rebuilt; one that cannot be written is skipped).
+files' text and the sections' fields, so a fresh process reads it without pydantic or YAML (a
+missing, stale or unreadable cache is rebuilt; one that cannot be written is skipped).
 """
 
 from __future__ import annotations
@@ -35,8 +35,6 @@ from functools import lru_cache
 from importlib.resources import files
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Literal
-
-import yaml
 
 from lingua_bt import __version__
 from lingua_bt.errors import ConfigError
@@ -335,6 +333,8 @@ def _text(directory: Traversable, name: str) -> str:
 
 def _read(directory: Traversable, name: str) -> dict[str, Any]:
     """One YAML file, without its ``format`` line (which must be the current one)."""
+    import yaml  # only when a file is read: a cached configuration needs no YAML
+
     text = _text(directory, name)
     try:
         data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
@@ -347,6 +347,8 @@ def _read(directory: Traversable, name: str) -> dict[str, Any]:
 
 def _override(item: str) -> tuple[tuple[str, ...], Any]:
     """Split "costs.glue=2" into its path and its (YAML) value."""
+    import yaml
+
     name, sep, text = item.partition("=")
     path = tuple(name.strip().split("."))
     if not sep or len(path) < 2 or not all(path) or path[0] not in SOURCES:
