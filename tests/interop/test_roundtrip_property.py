@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from lingua_bt import frames as f
@@ -88,8 +88,27 @@ methods = st.builds(
 )
 
 
+def tidy(body: f.Frame) -> Method:
+    return Method("tidy", PARAMS, (), (), body=body)
+
+
+def move_to(thing: f.Frame) -> f.Task:
+    return f.Task("move_to", "move", None, (thing,))
+
+
+# found by hypothesis: a trigger inside a trigger, whose referent the import read as "it" (which
+# lingua binds to the OUTER trigger's referent), so the second export wrote {it} for {it_2}
+NESTED_TRIGGERS = tidy(
+    f.When(
+        f.Task("see", "see", None, (f.Param("y"),)),
+        f.When(f.Assertion(f.Param("x"), {"adjective": "red"}), move_to(f.Param("x"))),
+    )
+)
+
+
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(methods)
+@example(NESTED_TRIGGERS)
 def test_export_import_export_is_identical(method: Method) -> None:
     registry = MethodRegistry(DOMAIN.primitives())
     registry.add(method)
@@ -105,3 +124,28 @@ def test_export_import_export_is_identical(method: Method) -> None:
         method.preconditions,
         method.effects,
     )
+
+
+def round_trip(method: Method) -> Method:
+    registry = MethodRegistry(DOMAIN.primitives())
+    registry.add(method)
+    text = export_methods(registry, DOMAIN.kb, [method])
+    (back,) = import_file(text, MethodRegistry(DOMAIN.primitives())).methods
+    return back
+
+
+def test_a_nested_triggers_referent_reads_back_as_what_its_condition_is_about() -> None:
+    """{it_2} is the inner trigger's referent: read back as the inner condition's subject (what
+    lingua binds when the inner trigger fires), beside {it}, the outer one's ("it")."""
+    both = tidy(
+        f.When(
+            f.Task("see", "see", None, (parse_description("a block on the table"),)),
+            f.When(
+                f.Assertion(f.Param("x"), {"adjective": "red"}),
+                f.Sequence((move_to(f.Param("x")), move_to(f.Anaphora("it")))),
+            ),
+            persistent=True,
+        )
+    )
+    for method in (NESTED_TRIGGERS, both):
+        assert round_trip(method).body == method.body

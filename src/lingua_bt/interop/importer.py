@@ -35,6 +35,7 @@ from lingua_bt.interop.names import (
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
+from lingua_bt.trees.control import condition_object
 
 __all__ = ["ImportProblem", "Imported", "Importer", "import_file"]
 
@@ -373,8 +374,26 @@ class Importer(FileChecker):
         if give_up is not None and pointer(give_up.get("name", "")) != key:
             raise self.problem(give_up, f"<GiveUp> must name the trigger's own {{{key}}}.")
         condition = self.bound(condition, wait, scope)
-        inner = _Scope(scope.tree, scope.params, {**scope.referents, key: "it"})
+        inner = _Scope(
+            scope.tree,
+            scope.params,
+            {**scope.referents, key: self.referent(condition, wait, scope)},
+        )
         return f.When(condition, self.frame(body, inner), persistent)
+
+    def referent(self, condition: f.Frame, wait: ET.Element, scope: _Scope) -> f.Frame:
+        """What a trigger's ``{key}`` reads as in its body, so that lingua binds it to this
+        trigger's referent (``trees.control.compile_bound``): "it" for the outermost trigger;
+        inside another trigger "it" is bound by the outer one as it fires, so a nested trigger's
+        referent is what its condition is about (bound to the referent when it fires)."""
+        if not scope.referents:
+            return f.Anaphora("it")
+        about = condition_object(condition)
+        if about is None:
+            raise self.problem(
+                wait, "a trigger inside a trigger must wait for a condition about one thing."
+            )
+        return about
 
     def condition(self, node: ET.Element, scope: _Scope, told: bool = False) -> f.Frame:
         try:
@@ -402,7 +421,7 @@ class Importer(FileChecker):
             if not isinstance(part, f.Param):
                 return part
             if part.name in scope.referents:
-                return f.Anaphora(scope.referents[part.name])
+                return scope.referents[part.name]
             if part.name in scope.params:
                 return part
             raise self.problem(node, f"{{{part.name}}} is not a parameter of {scope.tree.id}.")
@@ -420,7 +439,7 @@ class Importer(FileChecker):
 class _Scope:
     tree: _Tree
     params: set[str]
-    referents: dict[str, str] = field(default_factory=dict)  # trigger keys → pronoun
+    referents: dict[str, f.Frame] = field(default_factory=dict)  # trigger keys → their frames
 
 
 def _is(node: ET.Element, tag: str, children: int | None = None) -> bool:

@@ -169,7 +169,7 @@ def compile_bound(
     """Compile a body with the condition's description bound to what made it true."""
     from lingua_bt.trees.compiler import compile_frame
 
-    described = _condition_object(condition)
+    described = condition_object(condition)
     if referent is None or described is None:
         return compile_frame(body)
     ref = Ref((referent,), arg_text(described))
@@ -186,10 +186,11 @@ def compile_bound(
     return compile_frame(map_frames(body, bind_referent))
 
 
-def _condition_object(condition: Frame) -> Frame | None:
+def condition_object(condition: Frame) -> Frame | None:
+    """What a trigger's condition is about: the frame its referent stands for in the body."""
     match condition:
         case Not(child=child):
-            return _condition_object(child)
+            return condition_object(child)
         case Task(args=args) if args:
             return args[-1]
         case Assertion(subject=subject):
