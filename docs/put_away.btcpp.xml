@@ -11,7 +11,7 @@
   </BehaviorTree>
   <BehaviorTree ID="pick_up">
     <Fallback>
-      <Effects name="at(gripper, {x}); holding(gripper, {x}); not on({x}, table); not visible({x})" />
+      <Effects name="at(gripper, {x}); holding(gripper, {x}); not on({x}, table); not visible({x})" _failureIf="redo==true" />
       <Sequence>
         <Preconditions name="on({x}, table); visible({x})" />
         <SubTree ID="open" g="your gripper" />
@@ -41,7 +41,7 @@
   </BehaviorTree>
   <BehaviorTree ID="put_in">
     <Fallback>
-      <Effects name="in({x}, {y}); not at(gripper, {x}); not holding(gripper, {x})" />
+      <Effects name="in({x}, {y}); not at(gripper, {x}); not holding(gripper, {x})" _failureIf="redo==true" />
       <Sequence>
         <Preconditions name="at(gripper, {x}); holding(gripper, {x})" />
         <SubTree ID="move_to" target="{y}" />
@@ -165,6 +165,7 @@
     </SubTree>
     <SubTree ID="pick_up">
       <input_port name="x" type="block">block</input_port>
+      <input_port name="redo" type="bool" default="false">do the work although its effects hold (a call a loop repeats, or 'again')</input_port>
       <MetadataFields>
         <Metadata description="Learned from the person: pick up the block." />
         <Metadata words="pick up the block" />
@@ -182,6 +183,7 @@
     <SubTree ID="put_in">
       <input_port name="x" type="block">block</input_port>
       <input_port name="y" type="container">container</input_port>
+      <input_port name="redo" type="bool" default="false">do the work although its effects hold (a call a loop repeats, or 'again')</input_port>
       <MetadataFields>
         <Metadata description="Learned from the person: put the block in the bin." />
         <Metadata words="put the block in the bin" />

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
+from lingua_bt import frames as f
 from lingua_bt.domains import make_domain
 from lingua_bt.domains.base import Domain
 from lingua_bt.interop import model
 from lingua_bt.interop.export import ExportError, export_methods, export_tree
 from lingua_bt.interop.importer import ImportProblem, import_file
+from lingua_bt.interop.names import parse_description
 from lingua_bt.language.parser import parse
-from lingua_bt.memory.method import Method
+from lingua_bt.memory.method import Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
 from lingua_bt.trees.compiler import compile_frame
@@ -76,7 +79,7 @@ def test_a_method_is_one_tree_with_effects_preconditions_and_calls(sorting_metho
         "type": "thing",
         "default": "{target}",
     }
-    assert [p.get("name") for p in declared["put_in"].iter("input_port")] == ["x", "y"]
+    assert [p.get("name") for p in declared["put_in"].iter("input_port")] == ["x", "y", "redo"]
 
 
 @pytest.mark.parametrize(
@@ -143,6 +146,66 @@ def test_instructions_export_their_main_tree(instruction: str, sorting_methods: 
     assert used <= builtin | declared
     called = {e.get("ID") for e in root.iter("SubTree") if e.get("ID")}
     assert called <= {t.get("ID") for t in root.iter("BehaviorTree")} & declared
+
+
+def calls_of(root: ET.Element, tree_id: str) -> list[tuple[str, str | None]]:
+    """Each call a tree makes, in order: the callee and its redo attribute."""
+    tree = next(t for t in root.iter("BehaviorTree") if t.get("ID") == tree_id)
+    return [(c.get("ID", ""), c.get("redo")) for c in tree.iter("SubTree")]
+
+
+@pytest.mark.parametrize(
+    ("instruction", "redo"),
+    [
+        ("put the red block in the bin", None),
+        ("put the red block in the bin again", "true"),
+        ("put the red block in the bin twice", "true"),
+        ("repeatedly put the red block in the bin", "true"),
+        ("put the red block in the bin for 30 seconds", "true"),
+        ("while the gripper is open put the red block in the bin", "true"),
+    ],
+)
+def test_a_call_a_loop_repeats_or_again_does_its_work_although_its_effects_hold(
+    instruction: str, redo: str | None
+) -> None:
+    """lingua skips a taught call whose effects hold, unless the person asked for it again (a
+    loop's body, "again": ``Subtree.redo``); on BT.CPP the call says redo="true", which turns the
+    callee's Effects skip off (``_failureIf``). Calls inside the method are not repeated calls."""
+    domain = make_domain("tabletop")
+    frame = parse(instruction).frame
+    assert frame is not None
+    text = export_tree(compile_frame(frame), library(domain, EXAMPLE_METHODS), domain.kb)
+    root = ET.fromstring(text)
+    assert calls_of(root, "Main") == [("put_in", redo)]
+    assert ("pick_up", None) in calls_of(root, "put_in")
+    effects = root.find("BehaviorTree[@ID='put_in']/Fallback/Effects")
+    assert effects is not None and effects.get("_failureIf") == "redo==true"
+    ports = root.findall("TreeNodesModel/SubTree[@ID='put_in']/input_port")
+    assert [(p.get("name"), p.get("default")) for p in ports] == [
+        ("x", None),
+        ("y", None),
+        ("redo", "false"),
+    ]
+
+
+def test_a_repeated_call_reads_back_as_again_outside_a_loop() -> None:
+    domain = make_domain("tabletop")
+    methods = library(domain, EXAMPLE_METHODS)
+    put_in = f.Task("put_in", "put", None, (f.Param("x"), parse_description("the bin")))
+    again = replace(put_in, adverbs=("again",))
+    body = f.Sequence((put_in, again, f.Repeat(2, put_in), f.Repeat(2, again)))
+    methods.add(Method("tidy", (Parameter("x", "block"),), (), (), body=body))
+    first = export_methods(methods, domain.kb, methods.overloads("tidy"))
+    redo = [r for _, r in calls_of(ET.fromstring(first), "tidy")]
+    assert redo == [None, "true", "true", "true"]
+    imported = import_file(first, MethodRegistry(domain.primitives())).methods
+    again_known = library(domain, None)
+    for method in imported:
+        again_known.add(method)
+    assert export_methods(again_known, domain.kb, again_known.overloads("tidy")) == first
+    (tidy,) = [m for m in imported if m.label == "tidy"]
+    # "again" inside a loop says nothing more: a loop's calls always do their work
+    assert tidy.body == f.Sequence((put_in, again, f.Repeat(2, put_in), f.Repeat(2, put_in)))
 
 
 def test_a_trigger_writes_its_referent_and_its_body_reads_it(sorting_methods: Path) -> None:
@@ -236,6 +299,11 @@ def test_a_file_drawn_by_hand_becomes_a_method() -> None:
         ("<Inverter/>", "line 4: <Inverter> takes 1 child node(s), not 0"),
         ('<MoveTo target="{x}"/>', "line 4: <MoveTo> has no port 'target'"),
         ('<Sequence _skipIf="x"><MoveTo/></Sequence>', "uses _skipIf"),
+        (
+            '<Fallback><Effects name="on({x}, table)" _failureIf="x"/><MoveTo/></Fallback>',
+            "uses _failureIf",
+        ),
+        ('<SubTree ID="move_to" target="{x}" redo="yes"/>', 'redo is "true" or "false"'),
         ('<Action ID="MoveTo"/>', 'write <MoveTo/> rather than <Action ID="...">'),
         ("<MoveTo/>", "the robot's action move_to takes target, not what tidy declares"),
         ("<Check/>", "<Check> needs a name: its condition"),

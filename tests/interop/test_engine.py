@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 from shipped import turns
 
+from lingua_bt.dialogue.script import read_script
 from lingua_bt.domains import make_domain
 from lingua_bt.interop.engine import Engine
 from lingua_bt.interop.export import export_methods
@@ -118,6 +119,19 @@ def test_scenarios_end_in_the_same_world_on_bt_cpp(
         assert ["rung", "bell"] in facts and run.btcpp.plans == 1
     else:  # jammed brakes, a bell off the map: nothing rings, and the engine says why
         assert ["rung", "bell"] not in facts and run.btcpp.said
+
+
+CONFORMANCE = REPO / "tests" / "conformance" / "scripts"
+
+
+@pytest.mark.parametrize("script", ["again.txt", "times_definite_repeats.txt"])
+def test_a_call_asked_for_again_does_its_work_on_bt_cpp_too(script: str) -> None:
+    """ "put the red block in the bin again" / "... twice": lingua does the work again although
+    its effects hold; so does BT.CPP (redo="true" on the call), in the same simulated time."""
+    lines = (CONFORMANCE / "tabletop" / script).read_text(encoding="utf-8").splitlines()
+    run = replay("tabletop", read_script(lines), EXAMPLE_METHODS)
+    assert run.same_world, "\n".join(run.differences())
+    assert run.lingua_ticks == run.btcpp.ticks and run.btcpp.state["time_s"] > 12  # two puts
 
 
 def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:

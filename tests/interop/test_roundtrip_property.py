@@ -42,8 +42,21 @@ conditions = st.one_of(
     ),
     st.builds(lambda o: f.Task("see", "see", None, (o,)), things),
 )
+# a taught method with effects: its calls may be repeated ("again", loops), so redo="true"
+WIPE = Method(
+    "wipe",
+    (Parameter("x", "block"),),
+    (),
+    (Condition.parse("at(gripper, ?x)"),),
+    body=f.Task("move_to", "move", None, (f.Param("x"),)),
+)
 calls = st.one_of(
     st.builds(lambda t: f.Task("move_to", "move", None, (t,)), things),
+    st.builds(
+        lambda t, a: f.Task("wipe", "wipe", None, (t,), adverbs=a),
+        things,
+        st.sampled_from([(), ("again",)]),
+    ),
     st.builds(lambda g: f.Task("open", "open", None, (g,)), things),
     st.just(f.Task("stop", "stop")),
 )
@@ -110,13 +123,14 @@ NESTED_TRIGGERS = tidy(
 @given(methods)
 @example(NESTED_TRIGGERS)
 def test_export_import_export_is_identical(method: Method) -> None:
-    registry = MethodRegistry(DOMAIN.primitives())
+    registry = MethodRegistry([*DOMAIN.primitives(), WIPE])
     registry.add(method)
     first = export_methods(registry, DOMAIN.kb, [method])
     imported = import_file(first, MethodRegistry(DOMAIN.primitives()))
-    (back,) = imported.methods
+    (back,) = [m for m in imported.methods if m.label == method.label]
     again = MethodRegistry(DOMAIN.primitives())
-    again.add(back)
+    for m in imported.methods:
+        again.add(m)
     assert export_methods(again, DOMAIN.kb, [back]) == first
     assert (back.label, back.params, back.preconditions, back.effects) == (
         method.label,

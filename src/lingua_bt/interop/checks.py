@@ -69,15 +69,17 @@ class FileChecker:
                 f"{low}" if low == high else f"at least {low}" if high is None else f"{low}-{high}"
             )
             raise self.problem(node, f"<{node.tag}> takes {wanted} child node(s), not {len(node)}.")
+        redo = _redo_script(node)
         for attr in node.attrib:
-            if attr in model.SCRIPTED:
+            if attr in model.SCRIPTED and attr != redo:
                 raise self.problem(
                     node, f"<{node.tag}> uses {attr}: BT.CPP scripts mean nothing to lingua."
                 )
         if node.tag == "SubTree":
             return  # checked against the callee in ``read_SubTree``
         # a primitive leaf reads its parameters from the blackboard: its ports stay unset
-        allowed = {"name", *model.IGNORED} | (set() if node.tag in self.leaves else kind.port_names)
+        allowed = {"name", *model.IGNORED, redo}
+        allowed |= set() if node.tag in self.leaves else kind.port_names
         for attr in node.attrib:
             if attr not in allowed:
                 raise self.problem(node, f"<{node.tag}> has no port {attr!r}.")
@@ -122,3 +124,10 @@ class FileChecker:
         for tree_id in trees:
             if tree_id not in state:
                 visit(tree_id, [tree_id])
+
+
+def _redo_script(node: ET.Element) -> str:
+    """``_failureIf`` when it is the one script lingua writes (an Effects skip a call's
+    redo="true" turns off, ``model.REDO_SCRIPT``), else ""."""
+    script = node.get("_failureIf", "").replace(" ", "")
+    return "_failureIf" if node.tag == "Effects" and script == model.REDO_SCRIPT else ""

@@ -3,7 +3,8 @@
 Every method is one ``<BehaviorTree>`` whose root is what a ``Subtree`` expands to::
 
     Fallback                              decided once, when the call starts (docs/semantics.md)
-      Effects "in({x}, {y})"              skip the work when its effects already hold
+      Effects "in({x}, {y})"              skip the work when its effects already hold, unless
+                                          the call says redo="true" (a loop's body, "again")
       Sequence
         Preconditions "empty(gripper)"    check, and plan when unmet
         ...body...                        the compiled body, or the primitive's leaf
@@ -135,12 +136,15 @@ class Exporter:
         if method.preconditions:
             steps = list(body) if _plain(body, "Sequence") else [body]
             work = _element("Sequence", None, _atoms("Preconditions", method.preconditions), *steps)
-        if method.effects and method.primitive is None:  # a primitive acts whenever it is called
-            return _element("Fallback", None, _atoms("Effects", method.effects), work)
+        if model.skips_done_work(method):  # a primitive acts whenever it is called
+            effects = _atoms("Effects", method.effects)
+            effects.set("_failureIf", model.REDO_SCRIPT)  # a call that repeats the work
+            return _element("Fallback", None, effects, work)
         return work
 
-    def call(self, task: f.Task, scope: _Scope) -> ET.Element:
-        """``<SubTree ID="put_in" x="{x}" y="the bin"/>``, bound to the overload that fits."""
+    def call(self, task: f.Task, scope: _Scope, redo: bool = False) -> ET.Element:
+        """``<SubTree ID="put_in" x="{x}" y="the bin"/>``, bound to the overload that fits;
+        ``redo="true"`` when the call does its work although its effects hold."""
         label = self.methods.resolve(task.name, len(task.args))
         if label is None:
             if self.strict:
@@ -153,6 +157,8 @@ class Exporter:
         element = ET.Element("SubTree", ID=self.method(method))
         for param, arg in zip(method.params, task.args, strict=True):
             element.set(port_of(param.name), format_arg(arg))
+        if redo and model.skips_done_work(method):
+            element.set(model.REDO.name, "true")
         return element
 
     def overload(self, label: str, args: tuple[f.Frame, ...], scope: _Scope) -> Method:
@@ -193,7 +199,7 @@ class Exporter:
 
     @node.register
     def _(self, node: Subtree, scope: _Scope) -> ET.Element:
-        return self.call(node.task, scope)
+        return self.call(node.task, scope, node.redo)
 
     @node.register
     def _(self, node: Trigger, scope: _Scope) -> ET.Element:

@@ -112,6 +112,8 @@ class Importer(FileChecker):
             tree_id = entry.get("ID", "")
             params = []
             for port in entry:
+                if port.tag == "input_port" and port.get("name") == model.REDO.name:
+                    continue  # not a parameter: the effects skip's switch
                 if port.tag in ("output_port", "inout_port"):
                     raise self.problem(port, f"{tree_id}: lingua methods only take input ports.")
                 if port.tag == "input_port":
@@ -262,7 +264,7 @@ class Importer(FileChecker):
         condition = self.condition(guard, scope)
         if self.condition(after if kind is f.Until else after[0], scope) != condition:
             raise self.problem(after, "a while/until loop must test the same condition twice.")
-        return kind(condition, self.steps(parts[1:], scope))
+        return kind(condition, self.steps(parts[1:], scope.looping()))
 
     def steps(self, nodes: list[ET.Element], scope: _Scope) -> f.Frame:
         frames = tuple(self.frame(n, scope) for n in nodes)
@@ -283,7 +285,7 @@ class Importer(FileChecker):
             raise self.problem(node, "num_cycles must be a number of runs, or -1 for ever.")
         if not parts:
             raise self.problem(node, "a <Repeat> with nothing to repeat.")
-        return f.Repeat(None if times == -1 else times, self.steps(parts, scope))
+        return f.Repeat(None if times == -1 else times, self.steps(parts, scope.looping()))
 
     def read_Parallel(self, node: ET.Element, scope: _Scope) -> f.Frame:
         kids = list(node)
@@ -299,7 +301,7 @@ class Importer(FileChecker):
                 seconds = parse_seconds(kids[0].get("name", ""))
             except NotationError as err:
                 raise self.problem(kids[0], f"<Deadline> name: {err}.") from None
-            return f.ForDuration(seconds, self.steps(_runs(kids[1]), scope))
+            return f.ForDuration(seconds, self.steps(_runs(kids[1]), scope.looping()))
         raise self.problem(
             node,
             "lingua reads <Parallel> only as 'for a while': Parallel(1, 1): Deadline, Repeat(-1).",
@@ -329,7 +331,8 @@ class Importer(FileChecker):
     def read_SubTree(self, node: ET.Element, scope: _Scope) -> f.Frame:
         callee_id = node.get("ID", "")
         params = self.callee_params(node, callee_id)
-        given = {k: v for k, v in node.items() if k not in ("ID", "name", *model.IGNORED)}
+        ignored = ("ID", "name", model.REDO.name, *model.IGNORED)
+        given = {k: v for k, v in node.items() if k not in ignored}
         for param in params:
             if param not in given:
                 raise self.problem(
@@ -340,7 +343,11 @@ class Importer(FileChecker):
                 raise self.problem(node, f"{callee_id} has no parameter {key!r}.")
         args = tuple(self.arg(node, given[p], scope) for p in params)
         label = callee_id.partition(".")[0]
-        return f.Task(label, label.partition("_")[0], None, args)
+        redo = node.get(model.REDO.name, "false")
+        if redo not in ("true", "false"):
+            raise self.problem(node, f'redo is "true" or "false", not {redo!r}.')
+        again = ("again",) if redo == "true" and not scope.in_loop else ()  # a loop redoes anyway
+        return f.Task(label, label.partition("_")[0], None, args, adverbs=again)
 
     def read_UnknownTask(self, node: ET.Element, scope: _Scope) -> f.Frame:
         task = self.task(node, scope)
@@ -440,6 +447,10 @@ class _Scope:
     tree: _Tree
     params: set[str]
     referents: dict[str, f.Frame] = field(default_factory=dict)  # trigger keys → their frames
+    in_loop: bool = False  # in a loop's body, whose calls always do their work (``Subtree.redo``)
+
+    def looping(self) -> _Scope:
+        return replace(self, in_loop=True)
 
 
 def _is(node: ET.Element, tag: str, children: int | None = None) -> bool:

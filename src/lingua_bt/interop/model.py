@@ -119,6 +119,24 @@ NODE_TYPES: dict[str, NodeType] = {
     )
 }
 
+# A call that must do its work although the callee's effects hold (lingua's ``Subtree.redo``: the
+# calls of a loop's body, "again") passes redo="true"; the callee's Effects skip reads it through
+# BT.CPP's own precondition script, so a C++ implementation of Effects needs nothing more.
+REDO = Port(
+    "redo",
+    "do the work although its effects hold (a call a loop repeats, or 'again')",
+    type="bool",
+    default="false",
+    required=False,
+)
+REDO_SCRIPT = "redo==true"  # the Effects node's _failureIf: FAILURE, so the Fallback does the work
+
+
+def skips_done_work(method: Method) -> bool:
+    """A taught method whose effects already hold is skipped when called (docs/semantics.md)."""
+    return method.primitive is None and bool(method.effects)
+
+
 # Attributes BT.CPP accepts on any node that lingua has no meaning for: refused by name on import
 SCRIPTED = frozenset(
     [
@@ -179,6 +197,8 @@ def tree_nodes_model(
         entry = ET.SubElement(model, "SubTree", ID=tree_id)
         for param in method.params:
             _port(entry, Port(port_of(param.name), param.type, type=param.type))
+        if skips_done_work(method):
+            _port(entry, REDO)
         _metadata(
             entry,
             {

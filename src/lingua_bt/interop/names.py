@@ -28,8 +28,9 @@ POINTER = re.compile(r"^\{([A-Za-z_][A-Za-z0-9_.]*)\}$")
 _TOKEN = re.compile(r'\s*(?:(?P<name>[A-Za-z_]\w*)|(?P<string>"(?:[^"\\]|\\.)*")|(?P<punct>[(),]))')
 
 
-# attributes BT.CPP keeps for itself: a parameter called so gets a trailing "_" as a port
-RESERVED = {"name", "ID"}
+# attributes BT.CPP keeps for itself, and the port of a call that repeats its work (``model.REDO``):
+# a parameter called so gets a trailing "_" as a port
+RESERVED = {"name", "ID", "redo"}
 
 
 def port_of(param: str) -> str:
