@@ -1,8 +1,9 @@
-"""``lingua export`` and ``lingua import``: trees out to BehaviorTree.CPP v4, and back in.
+"""``lingua export`` and ``lingua import``: trees out to BehaviorTree.CPP v4, and back in; PDDL out.
 
 A thin layer over ``lingua_bt.interop``: ``export`` writes one file (a method, an instruction's
-tree, or the whole library), ``import`` reads a BT.CPP v4 file into the methods store, checking all
-of it before it saves anything.
+tree, or the whole library), or with ``--format pddl`` the domain's methods as a PDDL domain and a
+problem for a goal; ``import`` reads a BT.CPP v4 file into the methods store, checking all of it
+before it saves anything.
 """
 
 from __future__ import annotations
@@ -20,14 +21,46 @@ EXIT_OK, EXIT_USAGE = 0, 2
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     export = sub.add_parser(
-        "export", help="a method, an instruction or the library as BehaviorTree.CPP v4 XML"
+        "export",
+        help="a method, an instruction or the library as BehaviorTree.CPP v4 XML; or PDDL",
     )
     export.add_argument("text", nargs="*", help="an instruction to export as the Main tree")
-    export.add_argument("--format", choices=("btcpp",), default="btcpp", help="BT.CPP v4 XML")
+    export.add_argument(
+        "--format",
+        choices=("btcpp", "pddl"),
+        default="btcpp",
+        help="BT.CPP v4 XML (default), or PDDL: the methods as a domain, a problem for --goal",
+    )
     export.add_argument("--method", metavar="NAME", help="one method (with all it calls)")
     export.add_argument("--library", action="store_true", help="every method, in one file")
-    export.add_argument("-o", "--output", metavar="FILE", help="write here (default stdout)")
+    export.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE|DIR",
+        help="write here (default stdout); PDDL: a folder for domain.pddl and problem.pddl, or "
+        "X.pddl for the domain with X-problem.pddl beside it",
+    )
+    pddl = export.add_argument_group("PDDL")
+    pddl.add_argument(
+        "--goal",
+        action="append",
+        default=[],
+        metavar="ATOMS",
+        help='the problem\'s goal, e.g. "in(block_1, bin); not open(gripper)" (object ids)',
+    )
+    pddl.add_argument(
+        "--world",
+        metavar="SCRIPT",
+        help="play this dialogue script first: the problem starts from the world it leaves, "
+        "and what it teaches is in the domain (nothing is saved)",
+    )
+    pddl.add_argument(
+        "--strips",
+        action="store_true",
+        help="compile negative preconditions away, for STRIPS-only planners (pyperplan)",
+    )
     _robot(export)
+    export.add_argument("--env", metavar="NAME|PATH", help="the household's home (PDDL)")
     imp = sub.add_parser("import", help="the methods of a BehaviorTree.CPP v4 (Groot2) file")
     imp.add_argument("file", help="the .xml file")
     imp.add_argument("--dry-run", action="store_true", help="check the file, save nothing")
@@ -53,24 +86,56 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
 
 
 def run_export(args: argparse.Namespace, console: Console) -> int:
-    session = _session(args)
-    chosen = sum(bool(x) for x in (args.method, args.library, args.text))
     if args.format == "pddl":
-        from lingua_bt.interop.pddl import export_pddl
+        return _pddl(args, console)
+    if args.goal or args.world or args.strips or args.env:
+        raise UsageError("lingua export: --goal, --world, --strips and --env are for --format pddl")
+    chosen = sum(bool(x) for x in (args.method, args.library, args.text))
+    if chosen != 1:
+        raise UsageError(
+            "lingua export: give one of --method NAME, --library or an instruction, e.g. "
+            'lingua export "put the block away"'
+        )
+    _write(_btcpp(_session(args), args), args.output, console)
+    return EXIT_OK
 
-        if args.method or args.text:
-            raise UsageError(
-                "lingua export --format pddl writes the whole domain: no --method/TEXT"
-            )
-        text = export_pddl(session, args.goal)
+
+def _pddl(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.dialogue.session import Session
+    from lingua_bt.domains import make_domain
+    from lingua_bt.interop.pddl import export_pddl, parse_goal, write_pddl
+    from lingua_bt.memory.store import MethodStore, default_methods_dir
+
+    if args.method or args.library or args.text:
+        raise UsageError(
+            "lingua export --format pddl writes all the domain's methods: no --method, "
+            "--library or instruction (give the goal with --goal)"
+        )
+    session = Session(make_domain(args.domain, args.env))  # no store: a --world saves nothing
+    directory = Path(args.methods) if args.methods else default_methods_dir()
+    report = MethodStore(directory).load()
+    for method in report.methods:
+        session.methods.add(method)
+    for err in report.errors:
+        print(f"Left out: {err.message}", file=sys.stderr)
+    if args.world:
+        try:
+            lines = Path(args.world).read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as err:
+            raise UsageError(f"lingua export: can't read {args.world}: {err}") from None
+        for _ in run_script(session, read_script(lines)):
+            pass
+    methods, kb = list(session.methods), session.domain.kb
+    goal = parse_goal(args.goal, kb, methods)
+    files = export_pddl(methods, kb, goal, args.domain, strips=args.strips)
+    if args.output is None:
+        sys.stdout.write(files.text())
     else:
-        if chosen != 1:
-            raise UsageError(
-                "lingua export: give one of --method NAME, --library or an instruction, e.g. "
-                'lingua export "put the block away"'
-            )
-        text = _btcpp(session, args)
-    _write(text, args.output, console)
+        written = write_pddl(files, Path(args.output))
+        console.print(f"Wrote {', '.join(map(str, written))}.", markup=False)
+    if files.problem is None:
+        print("No --goal, so no problem was written: only the domain.", file=sys.stderr)
     return EXIT_OK
 
 

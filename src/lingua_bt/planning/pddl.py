@@ -16,6 +16,11 @@ goal, so any planner that reads PDDL (Fast Downward, pyperplan, VAL) sees the sa
 * Names: PDDL names are case-insensitive letters, digits, ``-`` and ``_``, starting with a letter.
   ``Names`` maps our ids, types and predicates to valid, distinct PDDL names and back (a type
   named ``object``, PDDL's root, becomes ``object_``), so a plan read back names our objects.
+  PDDL gives a predicate one arity and an action one signature, where we allow several: a
+  predicate used with two arities (the household's ``on(x)``, switched on, and ``on(x, y)``) is
+  one predicate per arity (``on_1``, ``on_2``), and overloads of a label (``keep_in`` for any
+  container and for a garbage bag) are one action each, named with their parameter types
+  (``action_of`` reads a plan's action name back).
 * The initial state lists the facts of the predicates the domain and goal mention, from
   ``kb.facts_of`` (stored facts, or a computed relation's own listing; a computed relation that
   cannot list its facts is tested on every tuple of the argument types).
@@ -28,11 +33,14 @@ from __future__ import annotations
 
 import itertools
 import re
+from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.world.kb import Fact, KnowledgeBase, TypeHierarchy
+
+Key = tuple[str, int]  # a predicate and its arity
 
 RESERVED = {
     "object", "either", "and", "or", "not", "imply", "when", "forall", "exists", "define",
@@ -118,6 +126,19 @@ class PddlWriter:
             if isinstance(m, ActionSchema) or m.effects
         ]
         self.names = Names({TypeHierarchy.ROOT: "object"})  # our root is PDDL's root
+        self._arities: dict[str, set[int]] = {}
+        for c in (c for schema in self.schemas for c in schema.conditions()):
+            self._arities.setdefault(c.predicate, set()).add(len(c.terms))
+        uses = Counter(s.name for s in self.schemas)
+        self._action_keys = [
+            ".".join([s.name, *(p.type for p in s.params)]) if uses[s.name] > 1 else s.name
+            for s in self.schemas
+        ]
+
+    def action_of(self, name: str) -> ActionSchema:
+        """The schema a plan's action name stands for (planners print names lower-case)."""
+        ours = self.names.ours(name)
+        return self.schemas[self._action_keys.index(ours)]
 
     # --- what the domain mentions ---------------------------------------------------------
     def _constants(self) -> list[str]:
@@ -140,17 +161,16 @@ class PddlWriter:
         ancestors = self.kb.types.ancestors(a)
         return next(t for t in self.kb.types.ancestors(b) if t in ancestors)
 
-    def signatures(self, goal: Sequence[Condition] = ()) -> dict[str, list[str]]:
-        """Each predicate's argument types: the nearest common type of everything it is used with
-        in the methods and the goal."""
-        found: dict[str, list[str]] = {}
+    def signatures(self, goal: Sequence[Condition] = ()) -> dict[Key, list[str]]:
+        """Each predicate's argument types, per arity: the nearest common type of everything it is
+        used with in the methods and the goal."""
+        found: dict[Key, list[str]] = {}
 
         def use(c: Condition, params: dict[str, str]) -> None:
             types = [self._type_of(t, params) for t in c.terms]
-            seen = found.setdefault(c.predicate, types)
-            if len(seen) != len(types):
-                raise ValueError(f"predicate {c.predicate!r} is used with different arities")
-            found[c.predicate] = [self._common(a, b) for a, b in zip(seen, types, strict=True)]
+            key = (c.predicate, len(c.terms))
+            seen = found.setdefault(key, types)
+            found[key] = [self._common(a, b) for a, b in zip(seen, types, strict=True)]
 
         for s in self.schemas:
             params = {p.name: p.type for p in s.params}
@@ -160,33 +180,38 @@ class PddlWriter:
             use(c, {})
         return found
 
-    def _negated(self, goal: Sequence[Condition]) -> set[str]:
+    def _negated(self, goal: Sequence[Condition]) -> set[Key]:
         tests = [c for s in self.schemas for c in s.preconditions]
         tests += [c for s in self.schemas for clause in s.clauses for c in clause.when]
-        return {c.predicate for c in (*tests, *goal) if c.negated}
+        return {(c.predicate, len(c.terms)) for c in (*tests, *goal) if c.negated}
 
     # --- writing ----------------------------------------------------------------------------
-    def _atom(self, predicate: str, terms: Sequence[str]) -> str:
-        words = [self.names(predicate)]
-        words += [f"?{self.names(t[1:])}" if t.startswith("?") else self.names(t) for t in terms]
+    def _predicate(self, key: Key, twin: bool = False) -> str:
+        """The PDDL name of a predicate of one arity (or of its complement twin)."""
+        predicate, arity = key
+        arities = self._arities.get(predicate, set()) | {arity}
+        ours = f"{predicate}_{arity}" if len(arities) > 1 else predicate
+        # '-' never occurs in our predicates: the twin has a name of its own
+        return self.names(f"not-{ours}" if twin else ours)
+
+    def _atom(self, c: Condition, twin: bool = False) -> str:
+        words = [self._predicate((c.predicate, len(c.terms)), twin)]
+        words += [f"?{self.names(t[1:])}" if t.startswith("?") else self.names(t) for t in c.terms]
         return f"({' '.join(words)})"
 
-    def _test(self, c: Condition, negated: set[str]) -> str:
+    def _test(self, c: Condition, negated: set[Key]) -> str:
         """A literal that is tested (precondition, goal, effect condition)."""
         if not c.negated:
-            return self._atom(c.predicate, c.terms)
-        if self.negation == "complement" and c.predicate in negated:
-            return self._atom(self._twin(c.predicate), c.terms)
-        return f"(not {self._atom(c.predicate, c.terms)})"
+            return self._atom(c)
+        if self.negation == "complement" and (c.predicate, len(c.terms)) in negated:
+            return self._atom(c, twin=True)
+        return f"(not {self._atom(c)})"
 
-    def _twin(self, predicate: str) -> str:
-        return f"not-{predicate}"  # '-' never occurs in our predicates: a name of its own
-
-    def _change(self, c: Condition, negated: set[str]) -> list[str]:
-        atom = self._atom(c.predicate, c.terms)
+    def _change(self, c: Condition, negated: set[Key]) -> list[str]:
+        atom = self._atom(c)
         out = [f"(not {atom})" if c.negated else atom]
-        if self.negation == "complement" and c.predicate in negated:
-            twin = self._atom(self._twin(c.predicate), c.terms)
+        if self.negation == "complement" and (c.predicate, len(c.terms)) in negated:
+            twin = self._atom(c, twin=True)
             out.append(twin if c.negated else f"(not {twin})")
         return out
 
@@ -218,21 +243,20 @@ class PddlWriter:
             )
             lines.append(f"  (:constants {declared})")
         preds = []
-        for predicate, args in sorted(signatures.items()):
-            for name in [predicate] + ([self._twin(predicate)] if predicate in negated else []):
-                if name != predicate and self.negation != "complement":
-                    continue
-                typed = " ".join(f"?x{i} - {self.names(t)}" for i, t in enumerate(args))
-                preds.append(f"({self.names(name)}{' ' + typed if typed else ''})")
+        for key, args in sorted(signatures.items()):
+            typed = " ".join(f"?x{i} - {self.names(t)}" for i, t in enumerate(args))
+            twins = [True] if key in negated and self.negation == "complement" else []
+            for twin in [False, *twins]:
+                preds.append(f"({self._predicate(key, twin)}{' ' + typed if typed else ''})")
         lines.append(f"  (:predicates {' '.join(preds)})")
-        for s in self.schemas:
-            lines.extend(self._action(s, negated))
+        for s, action in zip(self.schemas, self._action_keys, strict=True):
+            lines.extend(self._action(s, self.names(action), negated))
         lines.append(")")
         return "\n".join(lines) + "\n"
 
-    def _action(self, s: ActionSchema, negated: set[str]) -> list[str]:
+    def _action(self, s: ActionSchema, name: str, negated: set[Key]) -> list[str]:
         params = " ".join(f"?{self.names(p.name)} - {self.names(p.type)}" for p in s.params)
-        out = [f"  (:action {self.names(s.name)}", f"   :parameters ({params})"]
+        out = [f"  (:action {name}", f"   :parameters ({params})"]
         pre = [self._test(c, negated) for c in s.preconditions]
         out.append(f"   :precondition {self._and(pre) if pre else '(and)'}")  # some need one
         effects: list[str] = []
@@ -248,7 +272,7 @@ class PddlWriter:
         out.append(f"   :effect {self._and(effects) if effects else '(and)'})")
         return out
 
-    def _types(self, signatures: dict[str, list[str]]) -> list[str]:
+    def _types(self, signatures: dict[Key, list[str]]) -> list[str]:
         used = {t.type for t in self.kb.things()}
         used |= {p.type for s in self.schemas for p in s.params}
         used |= {t for args in signatures.values() for t in args}
@@ -269,10 +293,10 @@ class PddlWriter:
         lines = [f"(define (problem {self.names(name)}) (:domain {self.names(self.name)})"]
         listed = " ".join(f"{self.names(t.id)} - {self.names(t.type)}" for t in objects)
         lines.append(f"  (:objects {listed})")
-        atoms = [self._atom(f[0], f[1:]) for f in init]
+        atoms = [self._atom(_condition(f)) for f in init]
         if self.negation == "complement":
             absent = self._complement(init, negated, signatures)
-            atoms += [self._atom(self._twin(f[0]), f[1:]) for f in absent]
+            atoms += [self._atom(_condition(f), twin=True) for f in absent]
         lines.append(f"  (:init {' '.join(atoms)})")
         lines.append(f"  (:goal {self._and([self._test(c, negated) for c in goal] or ['(and)'])})")
         lines.append(")")
@@ -281,10 +305,10 @@ class PddlWriter:
     def _typed(self, type_: str) -> list[str]:
         return [t.id for t in self.kb.things(type_)]
 
-    def initial_facts(self, signatures: dict[str, list[str]]) -> set[Fact]:
+    def initial_facts(self, signatures: dict[Key, list[str]]) -> set[Fact]:
         """The true facts of the mentioned predicates, over objects of their argument types."""
         facts: set[Fact] = set()
-        for predicate, args in signatures.items():
+        for (predicate, _), args in signatures.items():
             listed = self.kb.facts_of(predicate)
             if listed is None:  # computed and not listable: test each tuple of the right types
                 tuples = itertools.product(*(self._typed(t) for t in args))
@@ -305,13 +329,17 @@ class PddlWriter:
         return facts
 
     def _complement(
-        self, init: Sequence[Fact], negated: set[str], signatures: dict[str, list[str]]
+        self, init: Sequence[Fact], negated: set[Key], signatures: dict[Key, list[str]]
     ) -> list[Fact]:
         true = set(init)
         out: list[Fact] = []
-        for predicate in sorted(negated):
-            args = signatures.get(predicate, [])
+        for key in sorted(negated):
+            args = signatures.get(key, [])
             for ids in itertools.product(*(self._typed(t) for t in args)):
-                if (predicate, *ids) not in true:
-                    out.append((predicate, *ids))
+                if (key[0], *ids) not in true:
+                    out.append((key[0], *ids))
         return out
+
+
+def _condition(fact: Fact) -> Condition:
+    return Condition(fact[0], tuple(fact[1:]))
