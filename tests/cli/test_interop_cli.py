@@ -70,6 +70,56 @@ def test_export_problems_are_one_line(
     assert code == 2 and message in err and err.count("\n") == 1
 
 
+def test_export_pddl_to_a_folder_and_to_stdout(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    empty = str(tmp_path / "m")
+    out = tmp_path / "bell"
+    code, said, _ = run_cli(
+        capsys, "export", "--format", "pddl", "--domain", "bell", "--methods", empty,
+        "--goal", "rung(bell)", "-o", str(out),
+    )  # fmt: skip
+    assert code == 0 and f"Wrote {out / 'domain.pddl'}, {out / 'problem.pddl'}." in said
+    assert "(:action ring" in (out / "domain.pddl").read_text()
+    assert "(:goal (rung bell))" in (out / "problem.pddl").read_text()
+    code, said, err = run_cli(
+        capsys, "export", "--format", "pddl", "--domain", "bell", "--methods", empty
+    )
+    assert code == 0 and said.count("(define ") == 1 and "no problem was written" in err
+
+
+def test_export_pddl_after_a_script_with_the_taught_methods(
+    store: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    script = tmp_path / "world.txt"
+    script.write_text("@spawn block color=red on=table\nput the red block in the bin\n")
+    code, out, err = run_cli(
+        capsys, "export", "--format", "pddl", "--methods", str(store), "--world", str(script),
+        "--goal", "holding(gripper, block_1); not in(block_1, bin)",
+    )  # fmt: skip
+    assert code == 0 and "R: Done: the red block is in the bin." in err  # the script, aside
+    assert "(:action put_in" in out and "(:action pick_up" in out and "2 taught" in out
+    assert "(in block_1 bin)" in out.split("(define (problem")[1]  # the world it left
+    assert "(:goal (and (holding gripper block_1) (not (in block_1 bin))))" in out
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--format", "pddl", "--goal", "ring the bell"], "is not a list of atoms"),
+        (["--format", "pddl", "--goal", "in(block_9, bin)"], "there is no 'block_9'"),
+        (["--format", "pddl", "--method", "put_in"], "writes all the domain's methods"),
+        (["--format", "pddl", "--world", "missing.txt"], "can't read missing.txt"),
+        (["--goal", "in(block_1, bin)", "--library"], "are for --format pddl"),
+    ],
+)
+def test_export_pddl_problems_are_one_line(
+    args: list[str], message: str, store: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, _, err = run_cli(capsys, "export", "--methods", str(store), *args)
+    assert code == 2 and message in err and err.count("\n") == 1
+
+
 def test_import_a_file_into_the_store(
     store: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

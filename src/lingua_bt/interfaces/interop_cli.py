@@ -124,8 +124,8 @@ def _pddl(args: argparse.Namespace, console: Console) -> int:
             lines = Path(args.world).read_text(encoding="utf-8").splitlines()
         except (OSError, UnicodeDecodeError) as err:
             raise UsageError(f"lingua export: can't read {args.world}: {err}") from None
-        for _ in run_script(session, read_script(lines)):
-            pass
+        for line in run_script(session, read_script(lines)):
+            print(line, file=sys.stderr)  # what the script did, beside the PDDL on stdout
     methods, kb = list(session.methods), session.domain.kb
     goal = parse_goal(args.goal, kb, methods)
     files = export_pddl(methods, kb, goal, args.domain, strips=args.strips)
@@ -133,7 +133,7 @@ def _pddl(args: argparse.Namespace, console: Console) -> int:
         sys.stdout.write(files.text())
     else:
         written = write_pddl(files, Path(args.output))
-        console.print(f"Wrote {', '.join(map(str, written))}.", markup=False)
+        console.print(f"Wrote {', '.join(map(str, written))}.", markup=False, soft_wrap=True)
     if files.problem is None:
         print("No --goal, so no problem was written: only the domain.", file=sys.stderr)
     return EXIT_OK
