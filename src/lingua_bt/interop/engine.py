@@ -45,10 +45,14 @@ from lingua_bt.memory.method import Condition, Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.conditions import atoms_hold, evaluate
+from lingua_bt.trees.control import NO_REFERENT
+from lingua_bt.trees.loops import time_is_up
 from lingua_bt.trees.resolution import MAX_NESTING, Planner, plan_step
 from lingua_bt.trees.runtime import Runtime, forbidden
 from lingua_bt.trees.subtree import grounding_problem, name_grounding
 from lingua_bt.world.grounding import ground
+
+GIVEN_UP = "_given_up"  # beside a trigger's {key}: the referents it no longer fires on
 
 
 def available() -> bool:
@@ -69,6 +73,9 @@ class Job:
     logger: Any = None  # behaviortreepy.FileLogger, when recording a .btlog
     running: dict[int, str] = field(default_factory=dict)  # leaf uid → "wait" | "work"
     status: str = "IDLE"
+    since: int = 0  # the event number when it was given: its triggers count events after it
+    persistent: bool = False  # a "whenever" trigger: a budget stops its firing, not the trigger
+    fired: int = 0  # how many times a trigger in it has fired (its WaitFor succeeded)
 
     @property
     def waiting(self) -> bool:
@@ -133,7 +140,7 @@ class Engine:
             "Effects": ("condition", self.holds),
             "Holds": ("condition", self.holds),
             "Preconditions": ("stateful", self.pre_start, self.pre_running, self.pre_halted),
-            "WaitFor": ("stateful", self.wait_running, self.wait_running, self.forget),
+            "WaitFor": ("stateful", self.wait_running, self.wait_running, _keep),
             "NextTick": ("stateful", self.next_start, self.next_running, self.forget),
             "GiveUp": ("sync", self.give_up),
             "Deadline": ("stateful", self.deadline_start, self.deadline_running, self.forget),
@@ -182,7 +189,7 @@ class Engine:
         """A new tree of ``tree_id`` on a fresh blackboard (BT.CPP checks ports and remaps)."""
         self.serial += 1
         tree = self.factory.create_tree(tree_id, self.bt.Blackboard.create())
-        job = Job(self.serial, tree)
+        job = Job(self.serial, tree, since=self.domain.kb.events.cursor)
         if btlog is not None:
             job.logger = self.bt.FileLogger(tree, str(btlog))
         return job
@@ -199,6 +206,32 @@ class Engine:
         if job.status != "RUNNING":
             job.running.clear()
         return job.status
+
+    def halt(self, job: Job) -> None:
+        """Stop a job's tree: its running leaves are halted (py_trees' ``stop(INVALID)``), each
+        finding its state under this job (a plan halted from inside its Preconditions too)."""
+        self.jobs.append(job)
+        try:
+            job.tree.halt_tree()
+        finally:
+            self.jobs.pop()
+        job.running.clear()
+
+    def abandon(self, job: Job, key: str = "it") -> None:
+        """A "whenever" trigger's firing that ran too long: stopped, and never fired on that
+        referent again (``Trigger.abandon``); the trigger waits on."""
+        blackboard = job.tree.root_blackboard()
+        try:
+            referent = str(blackboard.get_string(key))
+        except Exception:  # behaviortreepy raises RuntimeError: it had not fired
+            referent = ""
+        self.halt(job)
+        if referent:
+            try:
+                given = str(blackboard.get_string(key + GIVEN_UP))
+            except Exception:
+                given = ""
+            blackboard.set_string(key + GIVEN_UP, ",".join(filter(None, [given, referent])))
 
     # --- reading the blackboard -----------------------------------------------------------
     def key(self, node: Any) -> tuple[int, int]:
@@ -311,7 +344,7 @@ class Engine:
     def pre_halted(self, node: Any) -> None:
         repair: _Repair | None = self.state.pop(self.key(node), None)
         if repair is not None and repair.plan is not None:
-            repair.plan.tree.halt_tree()
+            self.halt(repair.plan)
 
     def plan_job(self, steps: tuple[Any, ...]) -> Job:
         """The plan as a BT.CPP tree: a Sequence of calls, exported and loaded like any file."""
@@ -328,15 +361,40 @@ class Engine:
         return self.job(tree_id, log)
 
     def wait_running(self, node: Any) -> str:
+        """A trigger's look at the world, by ``Trigger.look``'s rules (docs/semantics.md): an
+        event fires once per event since the trigger was given; a state once per thing it
+        becomes true of, again only after it was seen to stop being true; never on a referent
+        given up. What it has seen is kept for the job's life, as the Trigger node keeps it."""
         condition, key = parse_wait(node.name())
-        outcome = evaluate(self.bound(node, condition), self.domain.kb)
+        kb = self.domain.kb
+        watch = self.state.setdefault(self.key(node), _Watch(self.jobs[-1].since))
+        latest = kb.events.cursor
+        outcome = evaluate(self.bound(node, condition), kb, watch.cursor)
+        if not outcome.testable:
+            raise Unbound(outcome.why)
+        if outcome.holds and outcome.events:
+            event, referent = outcome.events[0]
+            watch.cursor = event.seq  # the next look sees the events after this one
+            return self.fire(node, key, referent)
+        watch.cursor = latest
+        true_of = set(outcome.referents or (NO_REFERENT,)) if outcome.holds else set()
+        watch.fired_for &= true_of  # what stopped being true may fire again
         given_up = self.given_up(node, key)
-        fresh = [r for r in outcome.referents if r not in given_up]
-        if outcome.holds and (fresh or not outcome.referents):
-            node.config().blackboard.set_string(key, fresh[0] if fresh else "")
-            return "SUCCESS"
+        fresh = [
+            r
+            for r in (outcome.referents or (NO_REFERENT,))
+            if r in true_of and r not in watch.fired_for and r not in given_up
+        ]
+        if fresh:
+            watch.fired_for.add(fresh[0])
+            return self.fire(node, key, fresh[0])
         self.jobs[-1].running[node.uid()] = "wait"
         return "RUNNING"
+
+    def fire(self, node: Any, key: str, referent: str) -> str:
+        node.config().blackboard.set_string(key, referent)
+        self.jobs[-1].fired += 1
+        return "SUCCESS"
 
     def next_start(self, node: Any) -> str:
         if node.name() == WAITING:  # a trigger between firings: idle, as in the Lingua root
@@ -348,7 +406,7 @@ class Engine:
 
     def given_up(self, node: Any, key: str) -> list[str]:
         try:
-            text = str(node.config().blackboard.get_string(key + "_given_up"))
+            text = str(node.config().blackboard.get_string(key + GIVEN_UP))
         except Exception:  # not written yet
             return []
         return [t for t in text.split(",") if t]
@@ -358,7 +416,7 @@ class Engine:
         if key is None:
             raise Unbound(f"GiveUp names no entry: {node.name()!r}")
         given = [*self.given_up(node, key), self.entry(node, key)]
-        node.config().blackboard.set_string(key + "_given_up", ",".join(given))
+        node.config().blackboard.set_string(key + GIVEN_UP, ",".join(given))
         return "SUCCESS"
 
     def deadline_start(self, node: Any) -> str:
@@ -367,7 +425,7 @@ class Engine:
 
     def deadline_running(self, node: Any) -> str:
         elapsed = self.domain.clock.now() - self.state[self.key(node)]
-        return "SUCCESS" if elapsed >= parse_seconds(node.name()) else "RUNNING"
+        return "SUCCESS" if time_is_up(elapsed, parse_seconds(node.name())) else "RUNNING"
 
     def tell(self, node: Any) -> str:
         told = self.bound(node, parse_condition(node.name(), told=True))
@@ -380,6 +438,18 @@ class Engine:
     def unknown(self, node: Any) -> str:
         self.said.append(f"I don't know how to {parse_task(node.name()).name.replace('_', ' ')}.")
         return "FAILURE"
+
+
+@dataclass
+class _Watch:
+    """What one trigger has seen: events up to ``cursor``, states it fired on still true."""
+
+    cursor: int
+    fired_for: set[str] = field(default_factory=set)
+
+
+def _keep(node: Any) -> None:
+    """A trigger halted keeps what it has seen (``Trigger`` keeps it for the job's life)."""
 
 
 @dataclass

@@ -12,6 +12,7 @@ script that teaches does not replay to the same world (``Replay.same_world`` say
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -156,7 +157,9 @@ def play_btcpp(
         while pending is not None and pending[0] == number:
             engine.load(pending[1])
             log = _log_path(btlog, len(logs)) if btlog is not None else None
-            queue.insert(0, engine.job(MAIN, log))
+            job = engine.job(MAIN, log)
+            job.persistent = _persistent(pending[1])
+            queue.insert(0, job)
             if log is not None:
                 logs.append(log)
             loaded += 1
@@ -168,16 +171,30 @@ def play_btcpp(
 
 
 def _run_until_idle(engine: Engine, queue: list[Job], world: Any, max_ticks: int) -> int:
-    """Tick until quiet, as ``Session.run_until_idle``: a tick after which every job waits and
-    in which nothing ran (so each waiting trigger has looked at the world as it now is)."""
+    """Tick until quiet, as ``Session.run_turn``: a tick after which every job waits and in
+    which nothing ran (so each waiting trigger has looked at the world as it now is). Work still
+    busy after ``max_ticks`` is stopped: a job is dropped, a "whenever" trigger loses its firing."""
     used = 0
     while used < max_ticks:
         busy = _tick_queue(engine, queue)
         world.step()
         used += 1
         if not queue or (not busy and all(job.waiting for job in queue)):
-            break
+            return used
+    for job in [j for j in queue if not j.waiting]:
+        if job.persistent:
+            engine.abandon(job)
+        else:
+            engine.halt(job)
+            queue.remove(job)
+            job.close()
     return used
+
+
+def _persistent(text: str) -> bool:
+    """Is the exported instruction a "whenever" trigger (``export``'s Repeat named Whenever)?"""
+    main = ET.fromstring(text).find(f"BehaviorTree[@ID='{MAIN}']")
+    return main is not None and len(main) == 1 and main[0].get("name") == "Whenever"
 
 
 def _tick_queue(engine: Engine, queue: list[Job]) -> bool:
@@ -186,10 +203,13 @@ def _tick_queue(engine: Engine, queue: list[Job]) -> bool:
     busy = False
     for job in list(queue):
         was_waiting = job.waiting or job.status == "IDLE"  # a trigger's first look is no firing
+        fired = job.fired
         status = engine.tick(job)
         if status == "RUNNING":
             if job.waiting:
-                busy = busy or not was_waiting  # a trigger's firing ended: it looks again next
+                # a trigger fired (its body may be done already), or its firing ended: it
+                # looks again next tick (``LinguaRoot.tick``: the job was active)
+                busy = busy or not was_waiting or job.fired != fired
                 continue
             return True
         queue.remove(job)

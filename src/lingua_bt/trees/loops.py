@@ -217,4 +217,9 @@ class ForDuration(Repeating):
         return self.rt.clock.now() - self.started
 
     def verdict(self, between_runs: bool) -> Status | None:
-        return Status.SUCCESS if self.elapsed() >= self.seconds - 1e-9 else None
+        return Status.SUCCESS if time_is_up(self.elapsed(), self.seconds) else None
+
+
+def time_is_up(elapsed: float, seconds: float) -> bool:
+    """The clock adds float steps (a hundred 0.1 s steps are a hair under 10 s): a hair counts."""
+    return elapsed >= seconds - 1e-9
