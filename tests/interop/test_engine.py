@@ -12,6 +12,7 @@ from shipped import turns
 
 from lingua_bt.dialogue.script import read_script
 from lingua_bt.domains import make_domain
+from lingua_bt.domains.household.loader import default_data_dir
 from lingua_bt.interop.engine import Engine
 from lingua_bt.interop.export import export_methods
 from lingua_bt.interop.replay import RecordingSession, record, replay
@@ -132,6 +133,32 @@ def test_a_call_asked_for_again_does_its_work_on_bt_cpp_too(script: str) -> None
     run = replay("tabletop", read_script(lines), EXAMPLE_METHODS)
     assert run.same_world, "\n".join(run.differences())
     assert run.lingua_ticks == run.btcpp.ticks and run.btcpp.state["time_s"] > 12  # two puts
+
+
+HOUSEHOLD = pytest.mark.skipif(
+    not (default_data_dir() / "domainKnowledge.pddl").is_file(),
+    reason="the VEIL-500 data (../shared/data/veil500) is not beside the repo",
+)
+
+
+@HOUSEHOLD
+def test_the_household_library_loads_and_boiling_water_replays() -> None:
+    """The household's 210 methods (its own actions and the shipped library) load and build; the
+    boil_water scenario ends in the same world on BT.CPP (make_ramen does not: the water is
+    grounded by a leaf, without the parameter's type, docs/interop.md)."""
+    engine = engine_for("household", None)
+    text = export_methods(engine.methods, engine.domain.kb)
+    assert len(every_tree_instantiates(engine, text)) == len(list(engine.methods)) > 150
+    run = replay("household", turns("household", "boil_water.txt"))
+    assert run.same_world and run.lingua_ticks == run.btcpp.ticks and run.jobs == 1
+    assert (
+        "hot"
+        in next(o for o in run.btcpp.state["objects"] if o["id"] == "kettle")["attributes"][
+            "states"
+        ]
+    )
+    ramen = replay("household", turns("household", "make_ramen.txt"))
+    assert not ramen.same_world
 
 
 def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:
