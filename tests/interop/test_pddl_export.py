@@ -17,7 +17,7 @@ from lingua_bt.dialogue.session import Session
 from lingua_bt.domains import make_domain
 from lingua_bt.domains.household.loader import default_data_dir
 from lingua_bt.errors import UsageError
-from lingua_bt.interop.pddl import PddlFiles, export_pddl, parse_goal, write_pddl
+from lingua_bt.interop.pddl import PddlFiles, export_pddl, parse_goal, plans_with, write_pddl
 from lingua_bt.memory.method import Condition, Method
 from lingua_bt.memory.store import MethodStore
 from lingua_bt.planning import Planner
@@ -49,7 +49,7 @@ def world(name: str, goal: str, methods: Path | None = None, script: Sequence[st
     for _ in run_script(session, read_script(script)):
         pass
     known = list(session.methods)
-    taught = sum(1 for m in known if m.primitive is None and m.effects)
+    taught = sum(1 for m in known if m.primitive is None and plans_with(m))
     return World(
         name, known, session.domain.kb, parse_goal([goal], session.domain.kb, known), taught
     )
@@ -113,7 +113,7 @@ def test_the_domain_has_the_taught_methods_typed_with_their_negations(case: Worl
     domain = case.files().domain
     assert "(:types " in domain and " - object" in domain
     actions = domain.count("(:action ")
-    assert actions == sum(1 for m in case.methods if m.effects)
+    assert actions == sum(1 for m in case.methods if plans_with(m)) > 0
     assert f"{case.taught} taught" in domain.splitlines()[1]
     if case.name == "tabletop":
         assert "(:action pick_up" in domain and "(:action put_in" in domain

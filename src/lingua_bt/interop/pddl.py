@@ -55,7 +55,7 @@ def parse_goal(
                 f"--goal {text!r} is not a list of atoms: write them like "
                 '"in(block_1, bin); not open(gripper)", over the ids of things in the world.'
             ) from None
-    mentioned = {c.predicate for m in methods for c in (*m.preconditions, *m.effects)}
+    mentioned = {c.predicate for m in methods for c in ActionSchema.of(m).conditions()}
     known = mentioned | set(kb.predicates())
     for atom in goal:
         if atom.predicate not in known:
@@ -81,21 +81,28 @@ def export_pddl(
 ) -> PddlFiles:
     """The domain of ``methods`` in ``kb``'s types, and, when there is a goal, the problem of
     making it true in ``kb``'s world. ``strips``: negations compiled away (pyperplan)."""
-    writer = PddlWriter(methods, kb, name=name, negation="complement" if strips else "native")
-    header = _header(methods, writer.schemas, strips)
-    domain = header + writer.domain(goal)
+    planned = [m for m in methods if plans_with(m)]
+    negation = "complement" if strips else "native"
+    writer = PddlWriter(planned, kb, name=name, negation=negation)
+    domain = _header(methods, planned, strips) + writer.domain(goal)
     problem = writer.problem(goal, name=f"{name}-goal") if goal else None
     return PddlFiles(domain, problem)
 
 
-def _header(methods: Sequence[Method], schemas: Sequence[ActionSchema], strips: bool) -> str:
-    primitive = sum(1 for m in methods if m.effects and m.primitive is not None)
-    taught = sum(1 for m in methods if m.effects and m.primitive is None)
-    left_out = sorted({m.label for m in methods if not m.effects})
+def plans_with(method: Method) -> bool:
+    """Can a planner use the method: has its action an effect (unconditional or in a clause)?"""
+    return any(clause.effects for clause in ActionSchema.of(method).clauses)
+
+
+def _header(methods: Sequence[Method], planned: Sequence[Method], strips: bool) -> str:
+    primitive = sum(1 for m in planned if m.primitive is not None)
+    chosen = {id(m) for m in planned}
+    left_out = sorted({m.label for m in methods if id(m) not in chosen})
     lines = [
         "; written by lingua export --format pddl"
         + (" --strips (negations compiled away)" if strips else ""),
-        f"; {len(schemas)} actions: {primitive} of the robot's own, {taught} taught",
+        f"; {len(planned)} actions: {primitive} of the robot's own, "
+        f"{len(planned) - primitive} taught",
     ]
     if left_out:
         listed = ", ".join(left_out[:12]) + (
