@@ -150,7 +150,8 @@ def test_the_household_library_loads_and_boiling_water_replays() -> None:
     text = export_methods(engine.methods, engine.domain.kb)
     assert len(every_tree_instantiates(engine, text)) == len(list(engine.methods)) > 150
     run = replay("household", turns("household", "boil_water.txt"))
-    assert run.same_world and run.lingua_ticks == run.btcpp.ticks and run.jobs == 1
+    assert run.same_world, "\n".join(run.differences())
+    assert run.lingua_ticks == run.btcpp.ticks and run.jobs == 1
     assert (
         "hot"
         in next(o for o in run.btcpp.state["objects"] if o["id"] == "kettle")["attributes"][

@@ -4,6 +4,7 @@ by pyperplan and Fast Downward, which find plans as long as lingua's own planner
 from __future__ import annotations
 
 import logging
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -71,7 +72,8 @@ def case(request: pytest.FixtureRequest) -> World:
 
 
 def pyperplan_plan(files: PddlFiles, tmp: Path) -> list[str] | None:
-    """pyperplan's parser, grounding and breadth-first search, in this process."""
+    """pyperplan's parser, grounding and breadth-first search, in this process: the plan's
+    actions as ``(name args)`` (an action split for STRIPS is named ``name_N``)."""
     pytest.importorskip("pyperplan", reason="pyperplan is not installed (the bench extra)")
     from pyperplan.grounding import ground
     from pyperplan.pddl.parser import Parser
@@ -97,7 +99,7 @@ def test_pyperplan_reads_the_export_and_plans_like_lingua(case: World, tmp_path:
     found = pyperplan_plan(case.files(strips=True), tmp_path)
     assert found is not None and len(found) == len(expected) > 0
     if case.name in ("tabletop", "bell"):  # one shortest plan (patrol: drive_to or go_to)
-        assert found == expected
+        assert [re.sub(r"_\d+ ", " ", step) for step in found] == expected
 
 
 def test_fast_downward_reads_the_export_and_plans_like_lingua(case: World) -> None:
@@ -117,7 +119,20 @@ def test_the_domain_has_the_taught_methods_typed_with_their_negations(case: Worl
     assert f"{case.taught} taught" in domain.splitlines()[1]
     if case.name == "tabletop":
         assert "(:action pick_up" in domain and "(:action put_in" in domain
-        assert "(not (on ?x table))" in domain  # an effect that deletes
+        assert "(not (holding gripper ?x))" in domain  # an effect that deletes
+        assert "(when (red ?x) (and (not (holding gripper ?x)) (in ?x bin)))" in domain
+        # the robot's own: opening the gripper drops what it holds into the container below
+        assert (
+            "(forall (?b - block ?c - container) "
+            "(when (and (holding ?g ?b) (at ?g ?c)) (in ?b ?c)))"
+        ) in domain
+        strips = case.files(strips=True).domain
+        assert "(when " not in strips and "(forall " not in strips
+        assert "effects for every thing of a type (forall) left out" in strips
+        assert (
+            "(:action put_away_2\n   :parameters (?x - block)\n"
+            "   :precondition (and (red ?x) (not-blue ?x))" in strips
+        )
     if case.name == "bell":
         assert ":negative-preconditions" in domain and "(not (locked brakes))" in domain
         strips = case.files(strips=True).domain
@@ -146,6 +161,12 @@ def test_a_method_with_conditional_effects_is_written_with_when() -> None:
     )
     text = PddlWriter([toggle], kb).domain()
     assert ":conditional-effects" in text and "(when (locked brakes) (not (locked brakes)))" in text
+    split = PddlWriter([toggle], kb, negation="complement", effects="split").domain()
+    assert ":conditional-effects" not in split and "(when " not in split
+    # two ways the brakes can be, a contradictory third dropped: one action each
+    assert "(:action toggle_1\n   :parameters ()\n   :precondition (locked brakes)" in split
+    assert "(:action toggle_2\n   :parameters ()\n   :precondition (not-locked brakes)" in split
+    assert "toggle_3" not in split
 
 
 @pytest.mark.parametrize(

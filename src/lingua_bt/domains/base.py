@@ -23,9 +23,9 @@ from lingua_bt.domains.directives import (
 )
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
-from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.trees.actions import Action
-from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
+from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 Directive = Callable[[list[str], dict[str, Any]], str | None]
 
@@ -35,23 +35,61 @@ Directive = Callable[[list[str], dict[str, Any]], str | None]
 MAX_ADVANCE_STEPS = 10_000
 MAX_ADVANCE_SECONDS = 366 * 24 * 3600.0  # a year at a time: longer is surely a typo
 
+# Words that pick a thing by where it is: (what is compared, 1 for the smallest first: the
+# leftmost, the nearest; -1 for the largest first).
+POSITIONS = {
+    "left": ("side", 1),
+    "leftmost": ("side", 1),
+    "right": ("side", -1),
+    "rightmost": ("side", -1),
+    "middle": ("middle", 1),
+    "near": ("distance", 1),
+    "nearest": ("distance", 1),
+    "close": ("distance", 1),
+    "closest": ("distance", 1),
+    "far": ("distance", -1),
+    "farthest": ("distance", -1),
+    "furthest": ("distance", -1),
+}
+
 
 def primitive(
-    label: str, params: str = "", pre: Sequence[str] = (), eff: Sequence[str] = (), doc: str = ""
+    label: str,
+    params: str = "",
+    pre: Sequence[str] = (),
+    eff: Sequence[str] = (),
+    doc: str = "",
+    when: Sequence[ConditionalEffect] = (),
 ) -> Method:
     """Declare a primitive, e.g.
-    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``."""
-    parameters = []
-    for part in (p.strip() for p in params.split(",") if p.strip()):
-        name, _, type_ = part.partition(":")
-        parameters.append(Parameter(name.strip(), type_.strip() or "thing"))
+    ``primitive("move_to", "target: thing", eff=["at(gripper, ?target)"])``; ``when`` lists its
+    conditional effects (see ``when``)."""
     return Method(
         label,
-        tuple(parameters),
+        parameters(params),
         tuple(Condition.parse(c) for c in pre),
         tuple(Condition.parse(c) for c in eff),
         primitive=label,
         doc=doc,
+        conditional_effects=tuple(when),
+    )
+
+
+def parameters(text: str) -> tuple[Parameter, ...]:
+    """``"g: gripper, b: block"`` to typed parameters."""
+    out = []
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        name, _, type_ = part.partition(":")
+        out.append(Parameter(name.strip(), type_.strip() or "thing"))
+    return tuple(out)
+
+
+def when(conditions: str, effects: str, forall: str = "") -> ConditionalEffect:
+    """A conditional effect of a primitive, e.g. opening the gripper drops what it holds into the
+    container below: ``when("holding(?g, ?b), at(?g, ?c)", "in(?b, ?c)", "b: block,
+    c: container")`` (``forall`` types the variables that are not parameters)."""
+    return ConditionalEffect(
+        Condition.parse_all(conditions), Condition.parse_all(effects), parameters(forall)
     )
 
 
@@ -97,6 +135,21 @@ class Domain:
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
 
+    def viewpoint(self) -> str | None:
+        """The thing distances are measured from ("the nearest block"), if any."""
+        return None
+
+    def facing(self) -> tuple[float, float] | None:
+        """The direction the robot looks in on the map, when "left" and "right" mean something."""
+        return None
+
+    def taught(self) -> list[Thing]:
+        """Things the person added to this world (named places), to keep beside the methods."""
+        return []
+
+    def restore(self, things: Sequence[Thing]) -> None:
+        """Bring back things the person taught in an earlier session."""
+
     # --- provided -----------------------------------------------------------------------
     def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
         cls = self.action_classes().get(primitive)
@@ -134,6 +187,32 @@ class Domain:
         if not isinstance(spec, DirectiveSpec):
             spec = DirectiveSpec(spec, f"@{name}")
         return spec.handler(positional, check_options(name, spec, pairs))
+
+    def arrange(self, word: str, ids: Sequence[str]) -> list[str] | None:
+        """``ids`` in the order ``word`` picks them ("left": the leftmost first), or None when the
+        word says nothing about position in this world (no viewpoint, or not a position word)."""
+        how = POSITIONS.get(word)
+        if how is None or any(i not in self.kb for i in ids):
+            return None
+        kind, sign = how
+        viewer, facing = self.viewpoint(), self.facing()
+        if kind == "distance" and viewer is not None:
+            vx, vy, vz = self.kb[viewer].position
+            return sorted(ids, key=lambda i: sign * math.dist((vx, vy, vz), self.kb[i].position))
+        if kind in ("side", "middle") and facing is not None:
+            fx, fy = facing  # to the right of the facing direction is (fy, -fx)
+
+            def rightwards(i: str) -> float:
+                x, y, _ = self.kb[i].position
+                return x * fy - y * fx
+
+            ordered = sorted(ids, key=lambda i: sign * rightwards(i))
+            if kind == "middle":
+                if len(ordered) % 2 == 0:
+                    return None  # no middle one
+                ordered.insert(0, ordered.pop(len(ordered) // 2))
+            return ordered
+        return None
 
     def state(self) -> dict[str, Any]:
         """The ``--state-json`` document."""

@@ -5,7 +5,9 @@ one ``lingua bench planner`` uses for Fast Downward and pyperplan):
 
 * the domain: every method with effects, primitive or taught (shipped, learned, imported), as a
   typed action with its preconditions (negative ones natively, or compiled away for STRIPS-only
-  planners) and its effects (``when`` clauses where a method's effects are conditional). Methods
+  planners) and its effects (``when`` and ``forall`` clauses where a method's effects are
+  conditional; for STRIPS-only planners one action per way the conditions turn out, a clause
+  over ``forall`` variables left out and said so at the top). Methods
   without effects are left out, as lingua's planner leaves them out: nothing can be planned with
   them. A comment at the top says what went in and what was left out;
 * the problem: the world as it is (the domain's start, or after a script), with a goal given as
@@ -80,11 +82,15 @@ def export_pddl(
     strips: bool = False,
 ) -> PddlFiles:
     """The domain of ``methods`` in ``kb``'s types, and, when there is a goal, the problem of
-    making it true in ``kb``'s world. ``strips``: negations compiled away (pyperplan)."""
+    making it true in ``kb``'s world. ``strips``: negations and conditional effects compiled
+    away (pyperplan)."""
     planned = [m for m in methods if plans_with(m)]
-    negation = "complement" if strips else "native"
-    writer = PddlWriter(planned, kb, name=name, negation=negation)
-    domain = _header(methods, planned, strips) + writer.domain(goal)
+    negation, effects = ("complement", "split") if strips else ("native", "when")
+    try:
+        writer = PddlWriter(planned, kb, name=name, negation=negation, effects=effects)
+    except ValueError as err:
+        raise UsageError(f"--strips: {err}; export without --strips (with 'when').") from None
+    domain = _header(methods, planned, writer.dropped if strips else None) + writer.domain(goal)
     problem = writer.problem(goal, name=f"{name}-goal") if goal else None
     return PddlFiles(domain, problem)
 
@@ -94,16 +100,28 @@ def plans_with(method: Method) -> bool:
     return any(clause.effects for clause in ActionSchema.of(method).clauses)
 
 
-def _header(methods: Sequence[Method], planned: Sequence[Method], strips: bool) -> str:
+def _header(
+    methods: Sequence[Method], planned: Sequence[Method], dropped: Sequence[str] | None
+) -> str:
+    """What went in; ``dropped``: written for STRIPS, the actions that lost ``forall`` effects."""
     primitive = sum(1 for m in planned if m.primitive is not None)
     chosen = {id(m) for m in planned}
     left_out = sorted({m.label for m in methods if id(m) not in chosen})
     lines = [
         "; written by lingua export --format pddl"
-        + (" --strips (negations compiled away)" if strips else ""),
-        f"; {len(planned)} actions: {primitive} of the robot's own, "
+        + (
+            " --strips (negations compiled away, an action per way its conditions turn out)"
+            if dropped is not None
+            else ""
+        ),
+        f"; {len(planned)} methods: {primitive} of the robot's own, "
         f"{len(planned) - primitive} taught",
     ]
+    if dropped:
+        lines.append(
+            "; effects for every thing of a type (forall) left out, STRIPS having none: "
+            + ", ".join(dropped)
+        )
     if left_out:
         listed = ", ".join(left_out[:12]) + (
             f" and {len(left_out) - 12} more" if len(left_out) > 12 else ""

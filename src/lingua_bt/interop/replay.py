@@ -8,6 +8,10 @@ tick per simulated step, until idle, exactly as ``Session.run_until_idle`` does.
 itself (newest first, waiting triggers do not hold older work up) is the Lingua root's, kept in
 Python: BT.CPP has no job queue. Lessons and questions only exist in the py_trees run, so a
 script that teaches does not replay to the same world (``Replay.same_world`` says so).
+
+Both runs plan with a planner whose clock is its own work (``WorkClock``), not the CPU's: a
+repair spread over several ticks takes as many in both runs, on a busy machine or a quiet one,
+so the simulated time the worlds are compared on does not depend on the machine.
 """
 
 from __future__ import annotations
@@ -29,6 +33,25 @@ from lingua_bt.interop.model import MAIN
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
+from lingua_bt.planning import search
+
+
+class WorkClock:
+    """A planner's timer that counts steps of work, each as ``STEP`` seconds (about what one
+    costs on a laptop), so a slice holds the same work in every run."""
+
+    STEP = 0.0002
+
+    def __init__(self) -> None:
+        self.steps = 0
+
+    def __call__(self) -> float:
+        self.steps += 1
+        return self.steps * self.STEP
+
+
+def counted_planner() -> search.Planner:
+    return search.Planner(search.Bounds(), timer=WorkClock())
 
 
 class RecordingSession(Session):
@@ -121,6 +144,7 @@ def replay(
     turns = list(turns)
     start = MethodStore(methods_dir).load().methods if methods_dir is not None else []
     session = RecordingSession(make_domain(domain))  # no store: neither run writes a file
+    session.runtime.hooks["planner"] = counted_planner()
     for method in start:
         session.methods.add(method)
     for _ in record(session, turns, max_ticks):
@@ -144,6 +168,7 @@ def play_btcpp(
     for method in start:
         methods.add(method)
     engine = Engine(world, methods)
+    engine.runtime.hooks["planner"] = counted_planner()
     if btlog is not None:
         engine.plan_logs = lambda n: btlog.with_name(f"{btlog.stem}.plan{n}{btlog.suffix}")
     queue: list[Job] = []

@@ -10,9 +10,15 @@ goal, so any planner that reads PDDL (Fast Downward, pyperplan, VAL) sees the sa
   STRIPS-only planners such as pyperplan, compiled away (``negation="complement"``): a twin
   predicate ``not-p`` that every effect on ``p`` keeps up to date, true initially of every tuple
   of the right types where ``p`` is false (the standard compilation).
-* Effects are a list of ``EffectClause``s, each with a condition (empty: unconditional). Methods
-  have unconditional effects today; a method with per-branch effects becomes several clauses and
-  is written with ``(when ...)`` and ``:conditional-effects`` with no change to the writer.
+* Effects are a list of ``EffectClause``s, each with a condition (empty: unconditional) and
+  variables of its own (``forall``): a method's conditional effects (a learned method's per-branch
+  effects, a primitive's "opening drops what it holds into the container below") are written
+  with ``(when ...)`` and ``(forall ...)`` under ``:conditional-effects``. For STRIPS-only
+  planners (``effects="split"``) an action with ``when`` clauses becomes one action per way its
+  conditions can turn out (all of a clause's conditions hold, or the first that fails fails),
+  each with those tests as preconditions and the effects that follow: exact, as the conditions
+  are read in the state the action starts in. A clause over ``forall`` variables cannot be
+  split without grounding and is left out (``dropped`` names the actions it was in).
 * Names: PDDL names are case-insensitive letters, digits, ``-`` and ``_``, starting with a letter.
   ``Names`` maps our ids, types and predicates to valid, distinct PDDL names and back (a type
   named ``object``, PDDL's root, becomes ``object_``), so a plan read back names our objects.
@@ -35,7 +41,7 @@ import itertools
 import re
 from collections import Counter
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.world.kb import Fact, KnowledgeBase, TypeHierarchy
@@ -55,6 +61,7 @@ class EffectClause:
 
     effects: tuple[Condition, ...]
     when: tuple[Condition, ...] = ()
+    forall: tuple[Parameter, ...] = ()  # variables of the clause's own, not the action's
 
 
 @dataclass(frozen=True)
@@ -68,15 +75,64 @@ class ActionSchema:
 
     @staticmethod
     def of(method: Method) -> ActionSchema:
-        return ActionSchema(
-            method.label, method.params, method.preconditions, (EffectClause(method.effects),)
-        )
+        """A method's action: its effects, and a clause per conditional effect."""
+        clauses = [EffectClause(method.effects)] if method.effects else []
+        clauses += [EffectClause(c.effects, c.when, c.forall) for c in method.conditional_effects]
+        return ActionSchema(method.label, method.params, method.preconditions, tuple(clauses))
 
     def conditions(self) -> Iterable[Condition]:
         yield from self.preconditions
         for clause in self.clauses:
             yield from clause.when
             yield from clause.effects
+
+    def scopes(self) -> Iterable[tuple[dict[str, str], Sequence[Condition]]]:
+        """Each group of conditions with the types of the variables it may use."""
+        params = {p.name: p.type for p in self.params}
+        yield params, self.preconditions
+        for clause in self.clauses:
+            yield (
+                {**params, **{v.name: v.type for v in clause.forall}},
+                (
+                    *clause.when,
+                    *clause.effects,
+                ),
+            )
+
+    def split(self, limit: int = 64) -> list[ActionSchema]:
+        """The STRIPS actions this one is (see the module's docstring); ``clauses`` over
+        ``forall`` variables are left out. More than ``limit`` of them is a ``ValueError``."""
+        always = [
+            c
+            for clause in self.clauses
+            if not clause.when and not clause.forall
+            for c in clause.effects
+        ]
+        ways = [_outcomes(clause) for clause in self.clauses if clause.when and not clause.forall]
+        if len(list(itertools.islice(itertools.product(*ways), limit + 1))) > limit:
+            raise ValueError(f"{self.name} has more than {limit} ways its effects can turn out")
+        out = []
+        for combination in itertools.product(*ways):
+            tests = [*self.preconditions, *(c for tested, _ in combination for c in tested)]
+            effects = [*always, *(c for _, happen in combination for c in happen)]
+            if effects and not _contradictory(tests):
+                pre, happen = tuple(dict.fromkeys(tests)), tuple(dict.fromkeys(effects))
+                out.append(ActionSchema(self.name, self.params, pre, (EffectClause(happen),)))
+        return out
+
+
+def _outcomes(clause: EffectClause) -> list[tuple[tuple[Condition, ...], tuple[Condition, ...]]]:
+    """The ways a clause's conditions can turn out, as (tests, effects): all hold, or the first
+    that fails (the ones before it holding)."""
+    ways = [(clause.when, clause.effects)]
+    for i, c in enumerate(clause.when):
+        ways.append(((*clause.when[:i], replace(c, negated=not c.negated)), ()))
+    return ways
+
+
+def _contradictory(tests: Sequence[Condition]) -> bool:
+    seen = {(c.predicate, c.terms, c.negated) for c in tests}
+    return any((p, terms, not negated) in seen for p, terms, negated in seen)
 
 
 class Names:
@@ -116,35 +172,54 @@ class PddlWriter:
         kb: KnowledgeBase,
         name: str = "lingua",
         negation: str = "native",
+        effects: str = "when",
     ) -> None:
         if negation not in ("native", "complement"):
             raise ValueError(f"negation must be 'native' or 'complement', not {negation!r}")
+        if effects not in ("when", "split"):
+            raise ValueError(f"effects must be 'when' or 'split', not {effects!r}")
         self.kb, self.name, self.negation = kb, name, negation
         self.schemas = [
             m if isinstance(m, ActionSchema) else ActionSchema.of(m)
             for m in methods
-            if isinstance(m, ActionSchema) or m.effects
+            if isinstance(m, ActionSchema) or m.effects or m.conditional_effects
         ]
         self.names = Names({TypeHierarchy.ROOT: "object"})  # our root is PDDL's root
-        self._arities: dict[str, set[int]] = {}
-        for c in (c for schema in self.schemas for c in schema.conditions()):
-            self._arities.setdefault(c.predicate, set()).add(len(c.terms))
         uses = Counter(s.name for s in self.schemas)
-        self._action_keys = [
+        keys = [
             ".".join([s.name, *(p.type for p in s.params)]) if uses[s.name] > 1 else s.name
             for s in self.schemas
         ]
+        # the actions written: (name key, the schema it stands for, what is written)
+        self._actions: list[tuple[str, ActionSchema, ActionSchema]] = []
+        for key, schema in zip(keys, self.schemas, strict=True):
+            written = schema.split() if effects == "split" else [schema]
+            for n, variant in enumerate(written, 1):
+                self._actions.append((f"{key}.{n}" if len(written) > 1 else key, schema, variant))
+        self.dropped = sorted(  # actions whose forall clauses STRIPS could not keep
+            {
+                s.name
+                for s in self.schemas
+                if effects == "split" and any(c.forall for c in s.clauses)
+            }
+        )
+        self._arities: dict[str, set[int]] = {}
+        for c in (c for schema in self._written() for c in schema.conditions()):
+            self._arities.setdefault(c.predicate, set()).add(len(c.terms))
+
+    def _written(self) -> list[ActionSchema]:
+        return [written for _, _, written in self._actions]
 
     def action_of(self, name: str) -> ActionSchema:
         """The schema a plan's action name stands for (planners print names lower-case)."""
         ours = self.names.ours(name)
-        return self.schemas[self._action_keys.index(ours)]
+        return next(schema for key, schema, _ in self._actions if key == ours)
 
     # --- what the domain mentions ---------------------------------------------------------
     def _constants(self) -> list[str]:
         found = {
             t
-            for s in self.schemas
+            for s in self._written()
             for c in s.conditions()
             for t in c.terms
             if not t.startswith("?")
@@ -172,17 +247,17 @@ class PddlWriter:
             seen = found.setdefault(key, types)
             found[key] = [self._common(a, b) for a, b in zip(seen, types, strict=True)]
 
-        for s in self.schemas:
-            params = {p.name: p.type for p in s.params}
-            for c in s.conditions():
-                use(c, params)
+        for s in self._written():
+            for scope, conditions in s.scopes():
+                for c in conditions:
+                    use(c, scope)
         for c in goal:
             use(c, {})
         return found
 
     def _negated(self, goal: Sequence[Condition]) -> set[Key]:
-        tests = [c for s in self.schemas for c in s.preconditions]
-        tests += [c for s in self.schemas for clause in s.clauses for c in clause.when]
+        tests = [c for s in self._written() for c in s.preconditions]
+        tests += [c for s in self._written() for clause in s.clauses for c in clause.when]
         return {(c.predicate, len(c.terms)) for c in (*tests, *goal) if c.negated}
 
     # --- writing ----------------------------------------------------------------------------
@@ -223,7 +298,7 @@ class PddlWriter:
         needed = [":strips", ":typing"]
         if self.negation == "native" and self._negated(goal):
             needed.append(":negative-preconditions")
-        if any(clause.when for s in self.schemas for clause in s.clauses):
+        if any(clause.when or clause.forall for s in self._written() for clause in s.clauses):
             needed.append(":conditional-effects")
         return needed
 
@@ -249,8 +324,8 @@ class PddlWriter:
             for twin in [False, *twins]:
                 preds.append(f"({self._predicate(key, twin)}{' ' + typed if typed else ''})")
         lines.append(f"  (:predicates {' '.join(preds)})")
-        for s, action in zip(self.schemas, self._action_keys, strict=True):
-            lines.extend(self._action(s, self.names(action), negated))
+        for action, _, written in self._actions:
+            lines.extend(self._action(written, self.names(action), negated))
         lines.append(")")
         return "\n".join(lines) + "\n"
 
@@ -264,9 +339,17 @@ class PddlWriter:
             changes = [e for c in clause.effects for e in self._change(c, negated)]
             if not changes:
                 continue
+            effect = self._and(changes)
             if clause.when:
                 when = self._and([self._test(c, negated) for c in clause.when])
-                effects.append(f"(when {when} {self._and(changes)})")
+                effect = f"(when {when} {effect})"
+            if clause.forall:
+                typed = " ".join(
+                    f"?{self.names(v.name)} - {self.names(v.type)}" for v in clause.forall
+                )
+                effect = f"(forall ({typed}) {effect})"
+            if clause.when or clause.forall:
+                effects.append(effect)
             else:
                 effects.extend(changes)
         out.append(f"   :effect {self._and(effects) if effects else '(and)'})")
@@ -274,7 +357,8 @@ class PddlWriter:
 
     def _types(self, signatures: dict[Key, list[str]]) -> list[str]:
         used = {t.type for t in self.kb.things()}
-        used |= {p.type for s in self.schemas for p in s.params}
+        used |= {p.type for s in self._written() for p in s.params}
+        used |= {v.type for s in self._written() for clause in s.clauses for v in clause.forall}
         used |= {t for args in signatures.values() for t in args}
         declared: dict[str, str] = {}
         for t in sorted(used):
@@ -310,6 +394,10 @@ class PddlWriter:
         facts: set[Fact] = set()
         for (predicate, _), args in signatures.items():
             listed = self.kb.facts_of(predicate)
+            if listed is not None and len(args) == 1:  # a property: an attribute holds it too
+                listed += [
+                    (predicate, x) for x in self._typed(args[0]) if self.kb.holds(predicate, x)
+                ]
             if listed is None:  # computed and not listable: test each tuple of the right types
                 tuples = itertools.product(*(self._typed(t) for t in args))
                 if len(args) in (1, 2):
