@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from shipped import undeclared
 
 from lingua_bt.dialogue.script import read_script
 from lingua_bt.interop.replay import replay
@@ -61,5 +62,6 @@ def test_a_conformance_script_replays_to_the_same_world(spec: Spec) -> None:
         return
     run = replay(spec.domain, read_script(spec.lines), methods, spec.max_ticks)
     assert not run.unexported and run.jobs == run.btcpp.loaded
+    assert [undeclared(text) for text in run.files] == [[]] * len(run.files)  # Groot2 opens it
     assert run.same_world, "\n".join(run.differences())
     assert run.lingua_ticks == run.btcpp.ticks

@@ -8,7 +8,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from shipped import turns
+from shipped import turns, undeclared
 
 from lingua_bt.dialogue.script import read_script
 from lingua_bt.domains import make_domain
@@ -32,7 +32,9 @@ def engine_for(domain_name: str, directory: Path | None) -> Engine:
 
 
 def every_tree_instantiates(engine: Engine, text: str) -> list[str]:
-    """Register a file, then build each of its trees (BT.CPP checks nodes, ports, remaps)."""
+    """Register a file, then build each of its trees (BT.CPP checks nodes, ports, remaps);
+    its TreeNodesModel declares every node, call and port it uses (so Groot2 opens it)."""
+    assert undeclared(text) == []
     engine.load(text)
     ids = [t.get("ID", "") for t in ET.fromstring(text).iter("BehaviorTree")]
     for tree_id in ids:

@@ -111,6 +111,21 @@ def test_fast_downward_reads_the_export_and_plans_like_lingua(case: World) -> No
     assert outcome is not None and outcome.plan_length == len(ours(case)) > 0
 
 
+def test_fast_downward_plans_with_the_robots_own_forall_effects() -> None:
+    """Without a lesson, a block gets into the bin only through the gripper's conditional
+    effects (closing grasps what is under it, opening drops it into the container below):
+    Fast Downward reads them as written (forall, when) and plans as lingua does."""
+    if other_planners.fast_downward_script() is None:
+        pytest.skip("up-fast-downward is not installed (the bench extra)")
+    case = world("tabletop", "in(block_1, bin)", None, ["@spawn block color=red on=table"])
+    expected = ["(move_to block_1)", "(close gripper)", "(move_to bin)", "(open gripper)"]
+    assert ours(case) == expected
+    files = case.files()
+    assert files.problem is not None and "(forall (?b - block) " in files.domain
+    outcome = other_planners.fast_downward(files.domain, files.problem, timeout=120)
+    assert outcome is not None and outcome.plan_length == len(expected)
+
+
 def test_the_domain_has_the_taught_methods_typed_with_their_negations(case: World) -> None:
     domain = case.files().domain
     assert "(:types " in domain and " - object" in domain

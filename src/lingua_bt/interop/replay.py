@@ -93,6 +93,7 @@ class Replay:
     jobs: int
     unexported: list[str]
     btcpp: BtcppRun
+    files: list[str] = field(default_factory=list)  # the exported jobs, in order
 
     @property
     def same_world(self) -> bool:
@@ -151,7 +152,10 @@ def replay(
         pass
     run = play_btcpp(domain, start, turns, session.exported, max_ticks, btlog)
     jobs = len(session.exported) + len(session.unexported)
-    return Replay(domain, session.domain.state(), session.ticks, jobs, session.unexported, run)
+    files = [text for _, text in session.exported]
+    return Replay(
+        domain, session.domain.state(), session.ticks, jobs, session.unexported, run, files
+    )
 
 
 def play_btcpp(
