@@ -351,3 +351,28 @@ def test_every_node_type_is_in_the_mapping_table() -> None:
     table = (REPO / "docs" / "interop.md").read_text(encoding="utf-8")
     missing = [t for t in model.NODE_TYPES if f"`{t}`" not in table]
     assert not missing, missing
+
+
+@pytest.mark.parametrize(
+    ("instruction", "reactive"),
+    [
+        ("drive to the office until you leave the kitchen", True),
+        ("drive to the kitchen and the lounge until you reach the hallway", True),
+        ("drive to the office until you are at the office", False),  # a state: between runs
+    ],
+)
+def test_an_until_an_event_is_watched_on_every_tick(instruction: str, reactive: bool) -> None:
+    """lingua halts the run under way the moment the event happens; so does BT.CPP's
+    ReactiveFallback, which ticks the Check before the loop on every tick. As a method body
+    it reads back as the same until and writes the same file."""
+    domain = make_domain("patrol")
+    frame = parse(instruction).frame
+    assert frame is not None
+    methods = MethodRegistry(domain.primitives())
+    root = ET.fromstring(export_tree(compile_frame(frame), methods, domain.kb))
+    main = next(t for t in root.iter("BehaviorTree") if t.get("ID") == "Main")[0]
+    assert (main.tag == "ReactiveFallback") == reactive and main.get("name") == "Until"
+    methods.add(Method("rove", (), (), (), body=frame))
+    first = export_methods(methods, domain.kb)
+    imported, second = round_trip(first, domain)
+    assert second == first and isinstance(imported[0].body, f.Until)

@@ -20,7 +20,6 @@ from conformance_spec import EXAMPLES, Spec, all_specs
 
 LESSON = "a lesson: the lesson and its trial only run in lingua"
 GROUNDING = "a description is grounded by each leaf, not once when the call starts"
-EVENT_UNTIL = "an event ends lingua's until loop mid-run; BT.CPP tests it between runs"
 
 DIFFERENT = {
     "patrol/go_to_taught": LESSON,
@@ -28,9 +27,6 @@ DIFFERENT = {
     "patrol/patrol_for_minutes": LESSON,
     "patrol/until_reach_hallway_patrol": LESSON,
     "tabletop/every_time_appears_put_away": LESSON,
-    "patrol/keep_driving_until_hallway": EVENT_UNTIL,
-    "patrol/until_leave_kitchen": EVENT_UNTIL,
-    "patrol/until_reach_on_the_way": EVENT_UNTIL,
     "tabletop/all_blocks_in_box": GROUNDING,
     "tabletop/count_in_bin": GROUNDING,
     "tabletop/fails_says_why": GROUNDING,

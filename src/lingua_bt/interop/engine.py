@@ -284,7 +284,10 @@ class Engine:
 
     # --- leaves ---------------------------------------------------------------------------
     def check(self, node: Any) -> str:
-        holds = evaluate(self.bound(node, parse_condition(node.name())), self.domain.kb).holds
+        # an event counts from when the job was given, as lingua's Check under no nearer watcher
+        # (not every event the world has kept: leaving the kitchen an hour ago is not news)
+        condition = self.bound(node, parse_condition(node.name()))
+        holds = evaluate(condition, self.domain.kb, self.jobs[-1].since).holds
         return "SUCCESS" if holds else "FAILURE"
 
     def holds(self, node: Any) -> str:

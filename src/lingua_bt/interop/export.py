@@ -42,7 +42,7 @@ from lingua_bt.interop.names import (
 from lingua_bt.memory.method import Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
-from lingua_bt.trees.conditions import Check
+from lingua_bt.trees.conditions import SENSING_VERBS, Check, evaluate, is_event
 from lingua_bt.trees.control import Prohibit, Tell, Trigger, compile_bound
 from lingua_bt.trees.loops import ForDuration, Loop
 from lingua_bt.trees.naming import task_words
@@ -218,6 +218,11 @@ class Exporter:
         if node.kind == "repeat":
             return _runs(node.times if node.times is not None else -1, None, body)
         assert node.condition is not None
+        if node.kind == "until" and self.only_events(node.condition):
+            # watched on every tick, ending the loop (halting a run under way) when it happens
+            return _element(
+                "ReactiveFallback", "Until", _check(node.condition), _runs(-1, None, body)
+            )
         check = _check(node.condition)
         guard, after = (
             (check, _element("Inverter", None, _check(node.condition)))
@@ -225,6 +230,18 @@ class Exporter:
             else (_element("Inverter", None, check), _check(node.condition))
         )
         return _element("Fallback", node.kind.capitalize(), _runs(-1, None, guard, body), after)
+
+    def only_events(self, condition: f.Frame) -> bool:
+        """Is the condition one event the world can report ("you reach the hallway", "a block
+        appears"), nothing else? Its ``until`` is reactive, as lingua's."""
+        match condition:
+            case f.Task(verb=verb, negated=False) if verb not in SENSING_VERBS:
+                pass
+            case f.Assertion(negated=False) if is_event(condition, self.kb):
+                pass
+            case _:
+                return False
+        return evaluate(condition, self.kb, self.kb.events.cursor).testable
 
     @node.register
     def _(self, node: ForDuration, scope: _Scope) -> ET.Element:

@@ -235,6 +235,21 @@ class Importer(FileChecker):
         parts = self.children(node, scope)
         return parts[0] if len(parts) == 1 else f.Sequence(parts)
 
+    def read_ReactiveFallback(self, node: ET.Element, scope: _Scope) -> f.Frame:
+        """``ReactiveFallback(Check C, Repeat(-1, Sequence(A, NextTick)))``: A until the event C,
+        watched on every tick."""
+        kids = list(node)
+        if not (
+            len(kids) == 2
+            and _is(kids[0], "Check")
+            and _is(kids[1], "Repeat", 1)
+            and kids[1].get("num_cycles") == "-1"
+            and _runs(kids[1])
+        ):
+            raise self.problem(node, "<ReactiveFallback> stands only for 'A until an event'.")
+        condition = self.condition(kids[0], scope)
+        return f.Until(condition, self.steps(_runs(kids[1]), scope.looping()))
+
     def read_Fallback(self, node: ET.Element, scope: _Scope) -> f.Frame:
         kids = list(node)
         if len(kids) == 2 and kids[0].tag == "Inverter" and _is(kids[0][0], "Check"):

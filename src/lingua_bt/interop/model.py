@@ -64,7 +64,7 @@ NODE_TYPES: dict[str, NodeType] = {
         _builtin("Sequence", "Control", "py_trees Sequence(memory=True): 'A and B'"),
         _builtin("ReactiveSequence", "Control", "py_trees Sequence(memory=False)"),
         _builtin("Fallback", "Control", "py_trees Selector(memory=True): 'A or B', if"),
-        _builtin("ReactiveFallback", "Control", "py_trees Selector(memory=False): effects skip"),
+        _builtin("ReactiveFallback", "Control", "'A until an event', watched every tick"),
         _builtin(
             "Inverter", "Decorator", "py_trees Inverter: the guard of 'if C A'", children=(1, 1)
         ),
