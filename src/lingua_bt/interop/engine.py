@@ -12,7 +12,8 @@ their names (``names``) and their parameters from the blackboard of the tree the
 
 Per-node state is keyed by (job, node uid): uids are unique within one BT.CPP tree only.
 behaviortreepy is an optional dependency (the ``btcpp`` extra): import this module only when it is
-installed (``available()``). No Groot2Publisher is ever created (one kept a process from exiting).
+installed (``available()``). No Groot2Publisher is ever created (deleting one while its tree
+lives blocks for ever).
 """
 
 from __future__ import annotations
