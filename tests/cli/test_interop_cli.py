@@ -195,3 +195,33 @@ def test_imported_methods_sort_the_blocks(
     assert code == 0 and "How do I" not in out
     facts = json.loads(state.read_text())["relations"]
     assert sum(1 for r in facts if r[0] == "in") == 4
+
+
+def test_a_disk_fault_part_way_through_an_import_undoes_it(
+    store: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The second method file the disk refuses: the first, already written, is taken back."""
+    import errno
+
+    from lingua_bt.memory import store as store_module
+
+    exported = tmp_path / "both.xml"
+    run_cli(capsys, "export", "--methods", str(store), "--method", "put_in", "-o", str(exported))
+    text = exported.read_text()
+    for old, new in (("put_in", "stow_in"), ("pick_up", "grab")):
+        text = text.replace(f'"{old}"', f'"{new}"')
+    (tmp_path / "stow.xml").write_text(text)
+    before = {p.name: p.read_bytes() for p in store.glob("*.yaml")}
+    real, calls = store_module.atomic_write, []
+
+    def refuse_the_second(path: Path, data: bytes) -> None:
+        calls.append(path)
+        if len(calls) == 2:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        real(path, data)
+
+    monkeypatch.setattr(store_module, "atomic_write", refuse_the_second)
+    code, out, _ = run_cli(capsys, "import", "--methods", str(store), str(tmp_path / "stow.xml"))
+    assert code == 2 and "No space left on device" in out and "Nothing was imported" in out
+    assert len(calls) == 2  # the first file was written, then taken back
+    assert {p.name: p.read_bytes() for p in store.glob("*.yaml")} == before

@@ -11,10 +11,15 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 
-from lingua_bt.errors import LinguaError, UsageError
+from lingua_bt.errors import LinguaError, StoreError, UsageError
+
+if TYPE_CHECKING:
+    from lingua_bt.memory.registry import MethodRegistry
+    from lingua_bt.memory.store import MethodStore
 
 EXIT_OK, EXIT_USAGE = 0, 2
 
@@ -175,6 +180,20 @@ def _write(text: str, output: str | None, console: Console) -> None:
     console.print(f"Wrote {output}.", markup=False)
 
 
+def _undo(store: MethodStore, labels: list[str], before: MethodRegistry) -> str:
+    """Put back the files of ``labels`` as they were before an import (the file of a label the
+    import added is forgotten); what to tell the person."""
+    try:
+        for label in labels:
+            if before.overloads(label):
+                store.save(label, before.overloads(label))
+            else:
+                store.forget(label)
+    except StoreError as err:
+        return f"Some of the file was imported, and I could not undo it: {err.message}"
+    return "Nothing was imported."
+
+
 def run_import(args: argparse.Namespace, console: Console) -> int:
     from lingua_bt.interop.importer import import_file
     from lingua_bt.memory.recursion import find_cycles
@@ -211,8 +230,16 @@ def run_import(args: argparse.Namespace, console: Console) -> int:
             console.print(f"[red]I won't import: {cycle}, so it would never finish.[/]")
         console.print("Nothing was imported.", markup=False)
         return EXIT_USAGE
-    for label in labels:
-        session.store.save(label, merged.overloads(label))
+    before = MethodRegistry(m for m in session.methods if m.primitive is None)
+    written: list[str] = []
+    try:
+        for label in labels:
+            session.store.save(label, merged.overloads(label))
+            written.append(label)
+    except StoreError as err:  # a disk fault part-way: put back what was there
+        console.print(f"[red]{err.message}[/]", highlight=False)
+        console.print(_undo(session.store, written, before), markup=False)
+        return EXIT_USAGE
     signatures = ", ".join(m.signature for m in imported.methods)
     console.print(
         f"Imported {len(imported.methods)} method(s) into {session.store.directory}: {signatures}.",
