@@ -8,10 +8,15 @@ tick per simulated step, until idle, exactly as ``Session.run_until_idle`` does.
 itself (newest first, waiting triggers do not hold older work up) is the Lingua root's, kept in
 Python: BT.CPP has no job queue. Lessons and questions only exist in the py_trees run, so a
 script that teaches does not replay to the same world (``Replay.same_world`` says so).
+
+Both runs plan with a planner whose clock is its own work (``WorkClock``), not the CPU's: a
+repair spread over several ticks takes as many in both runs, on a busy machine or a quiet one,
+so the simulated time the worlds are compared on does not depend on the machine.
 """
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,6 +33,25 @@ from lingua_bt.interop.model import MAIN
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
+from lingua_bt.planning import search
+
+
+class WorkClock:
+    """A planner's timer that counts steps of work, each as ``STEP`` seconds (about what one
+    costs on a laptop), so a slice holds the same work in every run."""
+
+    STEP = 0.0002
+
+    def __init__(self) -> None:
+        self.steps = 0
+
+    def __call__(self) -> float:
+        self.steps += 1
+        return self.steps * self.STEP
+
+
+def counted_planner() -> search.Planner:
+    return search.Planner(search.Bounds(), timer=WorkClock())
 
 
 class RecordingSession(Session):
@@ -69,6 +93,7 @@ class Replay:
     jobs: int
     unexported: list[str]
     btcpp: BtcppRun
+    files: list[str] = field(default_factory=list)  # the exported jobs, in order
 
     @property
     def same_world(self) -> bool:
@@ -120,13 +145,17 @@ def replay(
     turns = list(turns)
     start = MethodStore(methods_dir).load().methods if methods_dir is not None else []
     session = RecordingSession(make_domain(domain))  # no store: neither run writes a file
+    session.runtime.hooks["planner"] = counted_planner()
     for method in start:
         session.methods.add(method)
     for _ in record(session, turns, max_ticks):
         pass
     run = play_btcpp(domain, start, turns, session.exported, max_ticks, btlog)
     jobs = len(session.exported) + len(session.unexported)
-    return Replay(domain, session.domain.state(), session.ticks, jobs, session.unexported, run)
+    files = [text for _, text in session.exported]
+    return Replay(
+        domain, session.domain.state(), session.ticks, jobs, session.unexported, run, files
+    )
 
 
 def play_btcpp(
@@ -143,6 +172,7 @@ def play_btcpp(
     for method in start:
         methods.add(method)
     engine = Engine(world, methods)
+    engine.runtime.hooks["planner"] = counted_planner()
     if btlog is not None:
         engine.plan_logs = lambda n: btlog.with_name(f"{btlog.stem}.plan{n}{btlog.suffix}")
     queue: list[Job] = []
@@ -156,7 +186,9 @@ def play_btcpp(
         while pending is not None and pending[0] == number:
             engine.load(pending[1])
             log = _log_path(btlog, len(logs)) if btlog is not None else None
-            queue.insert(0, engine.job(MAIN, log))
+            job = engine.job(MAIN, log)
+            job.persistent = _persistent(pending[1])
+            queue.insert(0, job)
             if log is not None:
                 logs.append(log)
             loaded += 1
@@ -168,16 +200,30 @@ def play_btcpp(
 
 
 def _run_until_idle(engine: Engine, queue: list[Job], world: Any, max_ticks: int) -> int:
-    """Tick until quiet, as ``Session.run_until_idle``: a tick after which every job waits and
-    in which nothing ran (so each waiting trigger has looked at the world as it now is)."""
+    """Tick until quiet, as ``Session.run_turn``: a tick after which every job waits and in
+    which nothing ran (so each waiting trigger has looked at the world as it now is). Work still
+    busy after ``max_ticks`` is stopped: a job is dropped, a "whenever" trigger loses its firing."""
     used = 0
     while used < max_ticks:
         busy = _tick_queue(engine, queue)
         world.step()
         used += 1
         if not queue or (not busy and all(job.waiting for job in queue)):
-            break
+            return used
+    for job in [j for j in queue if not j.waiting]:
+        if job.persistent:
+            engine.abandon(job)
+        else:
+            engine.halt(job)
+            queue.remove(job)
+            job.close()
     return used
+
+
+def _persistent(text: str) -> bool:
+    """Is the exported instruction a "whenever" trigger (``export``'s Repeat named Whenever)?"""
+    main = ET.fromstring(text).find(f"BehaviorTree[@ID='{MAIN}']")
+    return main is not None and len(main) == 1 and main[0].get("name") == "Whenever"
 
 
 def _tick_queue(engine: Engine, queue: list[Job]) -> bool:
@@ -186,10 +232,13 @@ def _tick_queue(engine: Engine, queue: list[Job]) -> bool:
     busy = False
     for job in list(queue):
         was_waiting = job.waiting or job.status == "IDLE"  # a trigger's first look is no firing
+        fired = job.fired
         status = engine.tick(job)
         if status == "RUNNING":
             if job.waiting:
-                busy = busy or not was_waiting  # a trigger's firing ended: it looks again next
+                # a trigger fired (its body may be done already), or its firing ended: it
+                # looks again next tick (``LinguaRoot.tick``: the job was active)
+                busy = busy or not was_waiting or job.fired != fired
                 continue
             return True
         queue.remove(job)
