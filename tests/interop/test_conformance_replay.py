@@ -20,17 +20,14 @@ from conformance_spec import EXAMPLES, Spec, all_specs
 
 LESSON = "a lesson: the lesson and its trial only run in lingua"
 GROUNDING = "a description is grounded by each leaf, not once when the call starts"
-ARRIVAL = "an arrival is exported as the state 'at', not as the robot's arrival event"
+ARRIVAL = "a trigger on an arrival is exported as the state 'at', not the robot's arrival event"
 
 DIFFERENT = {
     "bell/lesson_do_it_again": LESSON,
     "bell/lesson_nothing_yet": LESSON,
     "bell/once_reach_bell": ARRIVAL,
     "bell/whenever_reach_bell": ARRIVAL,
-    "patrol/keep_driving_until_hallway": ARRIVAL,
     "patrol/once_get_to_passed": ARRIVAL,
-    "patrol/until_get_to_hallway": ARRIVAL,
-    "patrol/until_reach_on_the_way": ARRIVAL,
     "patrol/whenever_reach_hallway": ARRIVAL,
     "patrol/whenever_reach_twice": ARRIVAL,
     "tabletop/repeat_that_a_block": GROUNDING,

@@ -239,6 +239,8 @@ class Exporter:
                 pass
             case f.Assertion(negated=False) if is_event(condition, self.kb):
                 pass
+            case f.Assertion(negated=False, event=True, property={"preposition": "at"}):
+                pass  # an arrival ("until you reach the hallway"): lingua halts the run too
             case _:
                 return False
         return evaluate(condition, self.kb, self.kb.events.cursor).testable
