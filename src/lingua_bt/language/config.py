@@ -185,6 +185,9 @@ class Words:
     permissions: tuple[str, ...]
     corrections: dict[str, Literal["replace", "drop", "restart"]]
     forget_last: dict[str, Literal["that", "lesson", "rule"]]
+    redo_heads: tuple[str, ...]
+    redo_counts: dict[str, int]
+    redo_alone: tuple[str, ...]
     duration_bounds: tuple[str, ...]
     # word classes
     amount_words: WordSet
@@ -200,6 +203,7 @@ class Words:
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    arrival_verbs: dict[str, tuple[str, ...]]
     negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet

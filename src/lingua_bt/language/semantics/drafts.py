@@ -145,6 +145,13 @@ class ForgetD:
 
 
 @dataclass
+class RedoD:
+    """ "do it again", "do that twice more": the last instruction, ``times`` more times."""
+
+    times: int
+
+
+@dataclass
 class QuestionD:
     kind: str  # how | what_doing | forget
     body: Seq | None

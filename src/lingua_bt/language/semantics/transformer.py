@@ -15,7 +15,7 @@ from typing import Any
 
 from lark import Token, Transformer
 
-from lingua_bt.language.semantics.conditions import ConditionRules
+from lingua_bt.language.semantics.conditions import ConditionRules, arrival_place
 from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
@@ -27,6 +27,7 @@ from lingua_bt.language.semantics.drafts import (
     NPList,
     Pred,
     QuestionD,
+    RedoD,
     SceneD,
     Seq,
     StatementD,
@@ -72,6 +73,9 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def forget_last(self, c: list[Token]) -> ForgetD:
         return ForgetD(str(self.alt(c[0]).value))
+
+    def redo(self, c: list[Token]) -> RedoD:
+        return RedoD(int(self.alt(c[0]).value))
 
     # ---- corrections of a lesson -----------------------------------------------------------
 
@@ -189,7 +193,8 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         "once you see a block" / "when you hear the bell" are waited for, not done."""
         if cond.kind != "task" or cond.task is None:
             return False
-        return cond.task.verb not in self.closed.words.sensing_verbs
+        words = self.closed.words
+        return cond.task.verb not in words.sensing_verbs and not arrival_place(cond.task, words)
 
     def whenever_pre(self, c: list[Any]) -> Control:
         return self._pre("whenever", c)
