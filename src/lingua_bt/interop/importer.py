@@ -248,6 +248,10 @@ class Importer(FileChecker):
         ):
             raise self.problem(node, "<ReactiveFallback> stands only for 'A until an event'.")
         condition = self.condition(kids[0], scope)
+        match condition:
+            case f.Assertion(negated=False, event=False, property={"preposition": "at"}):
+                # a place watched on every tick is an arrival ("until you reach the hallway")
+                condition = replace(condition, event=True)
         return f.Until(condition, self.steps(_runs(kids[1]), scope.looping()))
 
     def read_Fallback(self, node: ET.Element, scope: _Scope) -> f.Frame:
