@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,6 +17,14 @@ from lingua_bt.trees.runtime import Runtime
 
 REPO = Path(__file__).resolve().parents[1]
 EXAMPLE_METHODS = REPO / "src" / "lingua_bt" / "examples" / "tabletop" / "methods"
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """What the household's PDDL reader made of the rules is kept in pytest's own cache folder
+    (``.pytest_cache``), not the user's: read once, then every later run and process reuses it."""
+    cache = getattr(config, "cache", None)
+    if cache is not None and "LINGUA_CACHE" not in os.environ:
+        os.environ["LINGUA_CACHE"] = str(cache.mkdir("lingua-cache"))
 
 
 @dataclass

@@ -124,6 +124,20 @@ def test_replay_counts_failed_preconditions(tmp_path: Path) -> None:
     assert results[1].why == "I'm not near the kettle." and results[0].goals == []
 
 
+def test_replay_with_either_nearness_and_repeats_done_already(tmp_path: Path) -> None:
+    folder = _mini_data(tmp_path)
+    (folder / "controller_sequences_unaligned.xml").write_text(
+        "<root><point><instruction>moveto Sink</instruction>"
+        "<instruction>moveto Kettle</instruction><instruction>grasp Kettle</instruction>"
+        "<instruction>grasp Kettle</instruction><instruction>turn SinkKnob</instruction>"
+        "</point></root>"
+    )
+    (reach,) = replay(folder)
+    (visited,) = replay(folder, "visited")
+    assert not reach.ok and reach.why == "I'm not near the sink." and reach.already == 1
+    assert visited.ok and visited.nearness == "visited" and visited.already == 1
+
+
 def _mini_data(tmp_path: Path) -> Path:
     folder = tmp_path / "veil"
     (folder / "environments").mkdir(parents=True)

@@ -8,7 +8,9 @@ until the robot is idle, within ``MAX_TICKS``. Nobody answers: a "which one?" qu
 SUCCESS), *failed* with a reason class, or *not a command*; per interaction, whether the
 objective's goal conditions (``household_goals``) hold at the end, and whether they held already
 at the start (then reaching them says nothing). ``replay`` runs the 57 human controller sequences
-in every home that has their objects.
+in every home that has their objects, with the robot's nearness (what is within reach of where it
+stands) and with the corpus simulator's (the robot stays near every place it moved to: the
+sequences were recorded with it).
 
 Writes ``household_sentences.csv``, ``household_interactions.jsonl``, ``household_replay.csv``,
 ``household_summary.csv`` and ``household_outcomes.png`` (``household_report``).
@@ -41,6 +43,7 @@ from lingua_bt.dialogue.session import Line, Session
 from lingua_bt.domains.household import Household
 from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import default_data_dir
+from lingua_bt.domains.household.world import REACH_NEARNESS, VISITED_NEARNESS
 from lingua_bt.errors import UsageError
 from lingua_bt.language.parser import ParseContext
 from lingua_bt.trees.compiler import is_program
@@ -271,6 +274,8 @@ class ReplayResult:
     failed_instruction: str = ""
     why: str = ""
     goals: list[int] = field(default_factory=list)  # objectives reached (and not at the start)
+    nearness: str = REACH_NEARNESS  # the simulator's nearness it was replayed with
+    already: int = 0  # instructions refused but changing nothing: done already (a repeat)
 
 
 def load_sequences(data: Path) -> list[list[str]]:
@@ -286,13 +291,14 @@ def load_sequences(data: Path) -> list[list[str]]:
     ]
 
 
-def replay(data: Path) -> list[ReplayResult]:
-    """Each non-empty human sequence in every home that has all the objects it names."""
+def replay(data: Path, nearness: str = REACH_NEARNESS) -> list[ReplayResult]:
+    """Each non-empty human sequence in every home that has all the objects it names, with the
+    robot's nearness (``reach``) or the corpus simulator's (``visited``: ``World``)."""
     from lingua_bt.domains.household.actions import because
 
     out = []
     homes = {
-        p.stem: Household(env=p.stem, data=data)
+        p.stem: Household(env=p.stem, data=data, nearness=nearness)
         for p in sorted((data / "environments").glob("*.xml"))
     }
     starts = {env: d.world.snapshot() for env, d in homes.items()}
@@ -306,10 +312,11 @@ def replay(data: Path) -> list[ReplayResult]:
                 continue
             domain.world.restore(starts[env])
             before = reached_before[env]
-            result = ReplayResult(number, env, len(steps), True)
+            result = ReplayResult(number, env, len(steps), True, nearness=nearness)
             for index, step in enumerate(steps):
                 verb, *args = step.split()
                 outcome = domain.world.run(verb, args)
+                result.already += int(outcome.already)
                 if not outcome.ok:
                     result.ok, result.failed_step, result.failed_instruction = False, index, step
                     result.why = outcome.why or because(domain.world, outcome, domain)
@@ -343,7 +350,7 @@ def run(
             results = list(pool.map(run_interaction, tasks, chunksize=4))
     else:
         results = [run_interaction(t) for t in tasks]
-    replays = replay(data)
+    replays = replay(data) + replay(data, VISITED_NEARNESS)
     wall = time.perf_counter() - started
     planners = compare(data)
     out.mkdir(parents=True, exist_ok=True)

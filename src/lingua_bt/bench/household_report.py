@@ -31,6 +31,12 @@ TARGETS = {
 }
 
 
+NEARNESS_WORDS = {
+    "reach": "the robot's nearness (within reach of where it stands)",
+    "visited": "the corpus simulator's nearness (near every place it moved to)",
+}
+
+
 def _pct(part: int, whole: int) -> str:
     return f"{part} ({100.0 * part / whole:.1f}%)" if whole else "0"
 
@@ -76,9 +82,11 @@ def summary(
         if k
     }
     verbs_known.update({v: n for v, n in verbs.items() if v in library})
-    replay_ok = [r for r in replays if r.ok]
-    replay_fail = Counter(r.why.split(";")[0][:60] for r in replays if not r.ok)
-    demo_goals: Counter[int] = Counter(g for r in replays for g in r.goals)
+    replay_modes = {
+        mode: _replays([r for r in replays if r.nearness == mode])
+        for mode in dict.fromkeys(r.nearness for r in replays)
+    }
+    first = next(iter(replay_modes.values()), {"pairs": 0, "ok": 0})
     return {
         "sentences": len(sentences),
         "valid": len(valid),
@@ -101,11 +109,10 @@ def summary(
         "plan_median": percentile(plan, 50),
         "plan_p99": percentile(plan, 99),
         "plan_max": percentile(plan, 100),
-        "replay_pairs": len(replays),
+        "replay_pairs": first["pairs"],
         "replay_sequences": len({r.sequence for r in replays}),
-        "replay_ok": len(replay_ok),
-        "replay_failures": replay_fail.most_common(8),
-        "demo_goals": dict(sorted(demo_goals.items())),
+        "replay_ok": first["ok"],
+        "replay": replay_modes,
         "verb_tokens": sum(verbs.values()),
         "verb_tokens_covered": sum(verbs_known.values()),
         "label_tokens": labels,
@@ -113,6 +120,17 @@ def summary(
         "verbs_missing": [v for v, _ in verbs.most_common() if v not in library][:12],
         "wall_s": wall,
         "jobs": jobs,
+    }
+
+
+def _replays(runs: list[ReplayResult]) -> dict[str, Any]:
+    """The figures of the replays made with one nearness."""
+    return {
+        "pairs": len(runs),
+        "ok": sum(r.ok for r in runs),
+        "already": sum(r.already for r in runs),
+        "failures": Counter(r.why.split(";")[0][:60] for r in runs if not r.ok).most_common(6),
+        "goals": dict(sorted(Counter(g for r in runs for g in r.goals).items())),
     }
 
 
@@ -169,11 +187,16 @@ def show(
     p.add_column("measure")
     p.add_column("value", justify="right")
     p.add_row("(sequence, home) pairs", f"{s['replay_pairs']} ({s['replay_sequences']} sequences)")
-    p.add_row("ran with no failed precondition", _pct(s["replay_ok"], s["replay_pairs"]))
-    for why, n in s["replay_failures"]:
-        p.add_row(f"  failed: {why}", str(n))
-    for number, n in s["demo_goals"].items():
-        p.add_row(f"  reached objective {number}", str(n))
+    for mode, row in s["replay"].items():
+        p.add_row(
+            f"ran with no failed precondition, {NEARNESS_WORDS.get(mode, mode)}",
+            _pct(row["ok"], row["pairs"]),
+        )
+        p.add_row("  steps refused that changed nothing (done already)", str(row["already"]))
+        for why, n in row["failures"]:
+            p.add_row(f"  failed: {why}", str(n))
+        for number, n in row["goals"].items():
+            p.add_row(f"  reached objective {number}", str(n))
     console.print(p)
     k = Table(title=f"Time ({jobs} process{'es' if jobs > 1 else ''})")
     k.add_column("measure")
@@ -269,6 +292,8 @@ def write(
                 "failed_instruction",
                 "why",
                 "objectives_reached",
+                "nearness",
+                "already",
             ]
         )
         for p in replays:
@@ -282,6 +307,8 @@ def write(
                     p.failed_instruction,
                     p.why,
                     " ".join(map(str, p.goals)),
+                    p.nearness,
+                    p.already,
                 ]
             )
     totals = summary(results, replays, wall, jobs)
@@ -338,11 +365,8 @@ def save_chart(path: Path, s: dict[str, Any]) -> Path | None:
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
     labels = ["executed", *[r for r, _ in s["reasons"]], "not a command"]
     values = [s["executed_valid"], *[n for _, n in s["reasons"]], s["not_command_valid"]]
-    left.barh(
-        labels[::-1],
-        values[::-1],
-        color=["#2f6fe4"] + ["#c0504d"] * (len(labels) - 2) + ["#999999"],
-    )
+    colours = ["#2f6fe4"] + ["#c0504d"] * (len(labels) - 2) + ["#999999"]
+    left.barh(labels[::-1], values[::-1], color=colours[::-1])
     left.set_title(f"{s['valid']} valid sentences")
     names = [f"{n} {row['name']}" for n, row in s["by_objective"].items()]
     rates = [

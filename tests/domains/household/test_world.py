@@ -87,3 +87,32 @@ def test_a_skill_takes_the_time_its_distance_needs(kitchen: Household) -> None:
     assert far > 2 * STEP_SECONDS and abs(took - far) <= kitchen.tick_seconds * 2
     assert w.travel_seconds(target) == 0.0 and target in w.near_robot()
     assert SPEED > 0
+
+
+def test_an_instruction_that_would_change_nothing_is_done_already(kitchen: Household) -> None:
+    w = kitchen.world
+    for step in ("moveto Kettle", "grasp Kettle"):
+        assert w.run(step.split()[0], step.split()[1:]).ok
+    before = set(w.facts)
+    again = w.run("grasp", ["Kettle"])  # the rule refuses: the kettle is held
+    assert again.ok and again.already and w.facts == before
+    assert w.run("moveto", ["Kettle"]).ok  # the robot "goes to" what it holds
+    assert w.run("grasp", ["Kettle"]).already  # still nothing to do
+    assert not w.run("grasp", ["Stove"]).ok  # refused, and it would change things
+
+
+def test_the_robot_is_near_what_is_within_reach_of_where_it_stands(kitchen: Household) -> None:
+    w = kitchen.world
+    for step in ("moveto Kettle", "grasp Kettle", "moveto Sink", "keep Kettle On Sink"):
+        assert w.run(step.split()[0], step.split()[1:]).ok
+    assert w.run("grasp", ["Kettle"]).ok  # no (Near Robot Kettle) fact: it is within reach
+
+
+def test_the_corpus_simulator_keeps_the_robot_near_every_place_it_went(data: Path) -> None:
+    visited = Household("kitchen3", data, nearness="visited").world
+    reach = Household("kitchen3", data).world
+    for w in (visited, reach):
+        assert w.run("moveto", ["Sink"]).ok and w.run("moveto", ["Fridge"]).ok
+    assert "sink" in visited.near_robot() and "sink" not in reach.near_robot()
+    assert "moveto-leaves" not in visited.rules["moveto"].fixed
+    assert visited.run("turn", ["SinkKnob"]).ok and not reach.run("turn", ["SinkKnob"]).ok

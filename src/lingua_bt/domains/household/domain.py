@@ -34,7 +34,7 @@ from lingua_bt.domains.household.rules import ROBOT
 from lingua_bt.domains.household.skills import Skill, held_to_fill_of, skills
 from lingua_bt.domains.household.states import state_names
 from lingua_bt.domains.household.vocabulary import vocabulary
-from lingua_bt.domains.household.world import World, WorldObject
+from lingua_bt.domains.household.world import REACH_NEARNESS, World, WorldObject
 from lingua_bt.execution.clock import Clock
 from lingua_bt.language.lexicon.wordnet import default_lexicon
 from lingua_bt.memory.method import Method
@@ -80,10 +80,14 @@ class Household(Domain):
     plan_axes = (0, 2)  # x and z: y is up in these scenes
 
     def __init__(
-        self, env: str | None = None, data: Path | None = None, clock: Clock | None = None
+        self,
+        env: str | None = None,
+        data: Path | None = None,
+        clock: Clock | None = None,
+        nearness: str = REACH_NEARNESS,
     ) -> None:
         self.env = env or DEFAULT_ENV
-        self.world: World = load_world(env, data)
+        self.world: World = load_world(env, data, nearness)
         self.description = (
             f"a household robot in {self.world.scene.name} (VEIL-500): "
             "it fetches, puts, pours, fills, heats and switches things"

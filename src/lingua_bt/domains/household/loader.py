@@ -4,9 +4,9 @@
 an environment file; the rest of the data (``Objects.xml``, ``domainKnowledge.pddl``) comes from
 the folder given, else from the environment file's ``..`` folder, else from ``$LINGUA_VEIL500``,
 else ``../shared/data/veil500`` (from the working directory, then beside the repository). The
-compiled rules are cached per file (bounded), so a session or a benchmark worker parses the PDDL
-once (unified-planning's reader takes a second or more) and loading an environment takes
-milliseconds.
+compiled rules are kept per file (bounded) in memory, and what the PDDL reader made of them on disk
+(``rules_cache``), so only the first load on a machine waits for unified-planning's reader (2–10 s)
+and loading an environment takes milliseconds.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from pathlib import Path
 
 from lingua_bt.domains.household.rules import Rule, load_rules
 from lingua_bt.domains.household.scene import ClassInfo, load_catalog, load_scene
-from lingua_bt.domains.household.world import World
+from lingua_bt.domains.household.world import REACH_NEARNESS, VISITED_NEARNESS, World
 from lingua_bt.errors import UsageError
 
 DEFAULT_ENV = "kitchen3"
@@ -69,8 +69,8 @@ def _stamp(path: Path) -> tuple[str, float, int]:
 
 
 @lru_cache(maxsize=4)
-def _rules(stamp: tuple[str, float, int]) -> dict[str, Rule]:
-    return load_rules(Path(stamp[0]))
+def _rules(stamp: tuple[str, float, int], skip: tuple[str, ...]) -> dict[str, Rule]:
+    return load_rules(Path(stamp[0]), skip)
 
 
 @lru_cache(maxsize=4)
@@ -78,15 +78,20 @@ def _catalog(stamp: tuple[str, float, int]) -> dict[str, ClassInfo]:
     return load_catalog(Path(stamp[0]))
 
 
-def rules_of(folder: Path) -> dict[str, Rule]:
-    return _rules(_stamp(folder / "domainKnowledge.pddl"))
+def rules_of(folder: Path, skip: tuple[str, ...] = ()) -> dict[str, Rule]:
+    """The fixed rules of the folder's PDDL file (but the fixes named in ``skip``)."""
+    return _rules(_stamp(folder / "domainKnowledge.pddl"), skip)
 
 
 def catalog_of(folder: Path) -> dict[str, ClassInfo]:
     return _catalog(_stamp(folder / "Objects.xml"))
 
 
-def load_world(env: str | None = None, data: Path | None = None) -> World:
-    """A fresh simulated home."""
+def load_world(
+    env: str | None = None, data: Path | None = None, nearness: str = REACH_NEARNESS
+) -> World:
+    """A fresh simulated home; ``nearness`` is the robot's (``World``), "visited" as the corpus's
+    own simulator had it (moving to a place never ends being near the places before)."""
     path, folder = environment_path(env, data)
-    return World(load_scene(path), catalog_of(folder), rules_of(folder))
+    skip = ("moveto-leaves",) if nearness == VISITED_NEARNESS else ()
+    return World(load_scene(path), catalog_of(folder), rules_of(folder, skip), nearness=nearness)

@@ -1,10 +1,11 @@
 """The simulator's rules: the repaired PDDL actions, compiled for execution, with their fixes.
 
 ``load_rules(path)`` repairs the file's text (``pddl_repair``), reads it with unified-planning's
-PDDL reader, and compiles every action into a ``Rule``: parameters, a precondition (a conjunction of
-literals) and flat effects, each ``(forall variables, conditions, literal)`` — the conditional and
-universal effects of the PDDL, every condition read in the state before the action. Then the
-semantic defects found by simulating the corpus's own demonstrations are fixed (``FIXES``, each
+PDDL reader (its answer kept on disk by ``rules_cache``), and compiles every action into a
+``Rule``: parameters, a precondition (a conjunction of literals) and flat effects, each ``(forall
+variables, conditions, literal)`` — the conditional and universal effects of the PDDL, every
+condition read in the state before the action. Then the semantic defects found by simulating the
+corpus's own demonstrations are fixed (``FIXES``, each
 tested in ``tests/domains/household/test_rules.py``):
 
 * ``pour-into`` writes ``(state Ramen ?y)``/``(state Egg ?y)``: arguments reversed;
@@ -15,7 +16,9 @@ tested in ``tests/domains/household/test_rules.py``):
 * ``keep_In_FridgeLeft``/``Right`` put things in objects no environment has: in the ``Fridge``;
 * ``moveto`` clears ``Near(?o, other)`` (the *target* is no longer near anything) instead of the
   robot's own nearness, so the robot ended up near every place it visited: it clears
-  ``Near(Robot, other)`` for everything it is not holding;
+  ``Near(Robot, other)`` for everything it is not holding (the corpus's own simulator ran the rule
+  as written, and its human demonstrations rely on it: ``load_rules(..., skip=("moveto-leaves",))``
+  gives that simulator, ``World.nearness`` "visited");
 * ``pour``/``pour-into`` move eleven contents but not chips or garbage (``Chips``/``Garbage`` from
   ``HasChips``/``HasGarbage``): every content of ``states.yaml`` is poured.
 """
@@ -28,6 +31,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+from lingua_bt.domains.household import rules_cache
 from lingua_bt.domains.household.pddl_repair import read_domain, repaired_text
 from lingua_bt.domains.household.states import state_names
 from lingua_bt.errors import UsageError
@@ -51,12 +55,35 @@ class Literal:
     def negate(self) -> Literal:
         return replace(self, negated=not self.negated)
 
+    def to_dict(self) -> list[Any]:
+        return [self.predicate, list(self.terms), self.negated]
+
+    @staticmethod
+    def from_dict(d: list[Any]) -> Literal:
+        predicate, terms, negated = d
+        return Literal(str(predicate), tuple(str(t) for t in terms), bool(negated))
+
 
 @dataclass(frozen=True)
 class Effect:
     variables: tuple[str, ...]
     conditions: tuple[Literal, ...]
     literal: Literal
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "variables": list(self.variables),
+            "conditions": [c.to_dict() for c in self.conditions],
+            "literal": self.literal.to_dict(),
+        }
+
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> Effect:
+        return Effect(
+            tuple(str(v) for v in d["variables"]),
+            tuple(Literal.from_dict(c) for c in d["conditions"]),
+            Literal.from_dict(d["literal"]),
+        )
 
 
 @dataclass(frozen=True)
@@ -69,6 +96,24 @@ class Rule:
 
     def __str__(self) -> str:
         return f"{self.name}({', '.join(self.parameters)})"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The rule as read (the names of fixes are not kept: fixes are applied on loading)."""
+        return {
+            "name": self.name,
+            "parameters": list(self.parameters),
+            "precondition": [lit.to_dict() for lit in self.precondition],
+            "effects": [e.to_dict() for e in self.effects],
+        }
+
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> Rule:
+        return Rule(
+            str(d["name"]),
+            tuple(str(p) for p in d["parameters"]),
+            tuple(Literal.from_dict(lit) for lit in d["precondition"]),
+            tuple(Effect.from_dict(e) for e in d["effects"]),
+        )
 
 
 # --- from unified-planning's model ----------------------------------------------------------------
@@ -110,11 +155,26 @@ def _effect(effect: Any, names: dict[str, str]) -> Effect:
     return Effect(variables, tuple(_literals(effect.condition, names)), literal)
 
 
-def compile_rules(text: str) -> dict[str, Rule]:
-    """Repair, read with unified-planning's PDDL reader and compile; the fixes are applied after."""
+def read_rules(text: str) -> dict[str, Rule]:
+    """The repaired rules as unified-planning's PDDL reader reads them, before the fixes. The
+    reader takes seconds, so its answer is kept on disk (``rules_cache``), keyed by the repaired
+    text it was given: a change to the file or to the repairs reads it afresh."""
+    repaired, _ = repaired_text(text)
+    cached = rules_cache.load(repaired)
+    if cached is not None:
+        try:
+            return {r.name: r for r in (Rule.from_dict(d) for d in cached)}
+        except (KeyError, TypeError, ValueError):
+            pass  # not what this version writes: read the file again
+    rules = parse_rules(repaired)
+    rules_cache.save(repaired, [r.to_dict() for r in rules.values()])
+    return rules
+
+
+def parse_rules(repaired: str) -> dict[str, Rule]:
+    """Read repaired PDDL text with unified-planning's reader and compile its actions."""
     from unified_planning.io import PDDLReader  # a large library: only when a home is loaded
 
-    repaired, _ = repaired_text(text)
     predicates, raw = read_domain(repaired)
     names = {str(p[0]).lower(): str(p[0]) for p in predicates if isinstance(p, list) and p}
     written = {a.name.lower(): a.name for a in raw}
@@ -135,20 +195,33 @@ def compile_rules(text: str) -> dict[str, Rule]:
             tuple(lit for pre in action.preconditions for lit in _literals(pre, names)),
             tuple(_effect(e, names) for e in action.effects),
         )
-    for fix in FIXES:
-        for key, rule in list(rules.items()):
-            fixed = fix.apply(rule)
-            if fixed != rule:
-                rules[key] = replace(fixed, fixed=(*rule.fixed, fix.name))
     return rules
 
 
-def load_rules(path: Path) -> dict[str, Rule]:
+def fixed(rules: dict[str, Rule], skip: Iterable[str] = ()) -> dict[str, Rule]:
+    """The rules with the semantic fixes applied (but those named in ``skip``)."""
+    out = dict(rules)
+    for fix in FIXES:
+        if fix.name in skip:
+            continue
+        for key, rule in list(out.items()):
+            changed = fix.apply(rule)
+            if changed != rule:
+                out[key] = replace(changed, fixed=(*rule.fixed, fix.name))
+    return out
+
+
+def compile_rules(text: str, skip: Iterable[str] = ()) -> dict[str, Rule]:
+    """Repair, read with unified-planning's PDDL reader (or its cached answer), and fix."""
+    return fixed(read_rules(text), skip)
+
+
+def load_rules(path: Path, skip: Iterable[str] = ()) -> dict[str, Rule]:
     try:
         text = path.read_text(encoding="utf-8", errors="replace")
     except OSError as err:
         raise UsageError(f"can't read {path}: {err.strerror or err}") from None
-    return compile_rules(text)
+    return compile_rules(text, skip)
 
 
 # --- the semantic fixes --------------------------------------------------------------------------

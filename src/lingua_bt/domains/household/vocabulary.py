@@ -49,7 +49,10 @@ def vocabulary() -> Vocabulary:
             generated[(kind, name)] = _split(synonyms)
         else:
             generated[(kind, name)] = [*_split(synonyms), *_split(hypernyms), *_split(hyponyms)]
-    doc = yaml.safe_load(root.joinpath("names.yaml").read_text("utf-8"))
+    doc = yaml.load(  # the C loader where PyYAML has it (the Python one takes 0.2 s here)
+        root.joinpath("names.yaml").read_text("utf-8"),
+        Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader),
+    )
     tables: dict[str, dict[str, tuple[str, ...]]] = {"classes": {}, "contents": {}}
     for kind in tables:
         for name, spec in (doc.get(kind) or {}).items():

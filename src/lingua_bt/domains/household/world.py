@@ -8,6 +8,10 @@ Tv_1PowerButton``...) by the rule the corpus's naming convention picks: ``base_O
 domain has one for that object (``turn_StoveKnob_1``, ``keep_On_Sink``), else the generic action.
 A rule runs only when its precondition holds; its effects are computed from the state before it
 (conditions of ``when``, every binding of ``forall``), then deletions, then additions, as in PDDL.
+An instruction refused although running it would change nothing (grasping what the robot holds,
+closing what is closed, putting a thing where it already is) is done already: it succeeds and
+changes nothing (``Outcome.already``), as in the corpus's own simulator, where an instruction whose
+precondition fails leaves the home as it was.
 
 Initial state, built from the environment file as the corpus's own loader did, but on the ground
 plane: y is the vertical axis of these scenes, so distances are taken in x–z (in x–y a kettle on
@@ -17,9 +21,13 @@ container) the nearest object that affords ``IsPlaceableOn``/``IsPlaceableIn`` w
 
 Nearness is what ``moveto`` makes true (``Near Robot X``), and extends, as it does in a room, to
 what is on or in X, to what X stands on, to the parts of X and to X's owner (the fridge's doors
-are near when the fridge is), to whatever the robot holds, and to anything within ``REACH`` of
-where the robot stands (moving away leaves it, unlike the PDDL's ``moveto``): a precondition
-``(Near Robot ?o)`` reads this. Distances drive time: moving takes ``distance / SPEED`` seconds.
+are near when the fridge is) and to whatever the robot holds: a precondition ``(Near Robot ?o)``
+reads this. With the robot's nearness (``reach``, the default) the robot is also near anything
+within ``REACH`` of where it stands, and moving away leaves the old place (the rules' fix
+``moveto-leaves``). The corpus's own simulator (``visited``) kept the PDDL's ``moveto``, which
+never ends the robot's nearness to a place it moved to (grasping a thing ends it for that thing):
+its human demonstrations were recorded so, and the benchmark replays them both ways. Distances
+drive time: moving takes ``distance / SPEED`` seconds.
 """
 
 from __future__ import annotations
@@ -37,6 +45,7 @@ from lingua_bt.domains.household.states import state_names
 SUPPORT_RADIUS = 25.0  # scene units (about centimetres)
 REACH = SUPPORT_RADIUS  # what the robot can reach from where it stands: as near as "on" is
 SPEED = 60.0  # scene units per second
+REACH_NEARNESS, VISITED_NEARNESS = "reach", "visited"
 PLACEABLE_ON, PLACEABLE_IN, GRASPABLE = "IsPlaceableOn", "IsPlaceableIn", "IsGraspable"
 
 Fact = tuple[str, ...]
@@ -67,6 +76,7 @@ class Outcome:
     binding: dict[str, str] = field(default_factory=dict)  # the rule's parameters
     added: tuple[Fact, ...] = ()
     deleted: tuple[Fact, ...] = ()
+    already: bool = False  # refused, but nothing would have changed: done already
 
 
 def _key(name: str) -> str:
@@ -96,6 +106,7 @@ class World:
     robot_position: Position = (0.0, 0.0, 0.0)
     positions: dict[str, Position] = field(default_factory=dict)  # where things are now
     version: int = 0  # counts changes, so what is derived from the facts can be cached
+    nearness: str = REACH_NEARNESS  # or VISITED_NEARNESS: the corpus simulator's (docstring)
 
     def __post_init__(self) -> None:
         names = analyse_names(o.name for o in self.scene.objects)
@@ -165,25 +176,23 @@ class World:
         cached = getattr(self, "_near", None)
         if cached is not None and cached[0] == self.version:
             return cached[1]
-        near = self._near_now()
+        near = self._near_in(self.facts)
         self._near = (self.version, near)
         return near
 
-    def _near_now(self) -> set[str]:
-        targets = {f[2] for f in self.facts if f[0] == "Near" and f[1] == ROBOT}
-        near = set(targets)
-        for f in self.facts:
+    def _near_in(self, facts: set[Fact]) -> set[str]:
+        near = {f[2] for f in facts if f[0] == "Near" and f[1] == ROBOT}
+        if self.nearness == REACH_NEARNESS:
+            here = self.robot_position
+            near |= {o for o, p in self.positions.items() if self.distance(here, p) <= REACH}
+        places = set(near)
+        for f in facts:
             if f[0] in ("On", "In"):
-                if f[2] in targets:
+                if f[2] in places:
                     near.add(f[1])  # what stands on (or in) the place
-                if f[1] in targets:
+                if f[1] in places:
                     near.add(f[2])  # what the place stands on
-            elif f[0] == "Grasping" and f[1] == ROBOT:
-                near.add(f[2])
-        here = self.robot_position
-        for oid, place in self.positions.items():
-            if targets and self.distance(here, place) <= REACH:
-                near.add(oid)
+        near |= {f[2] for f in facts if f[0] == "Grasping" and f[1] == ROBOT}
         for oid in list(near):
             near.update(self.parts(oid))
             owner = self.objects[oid].owner if oid in self.objects else None
@@ -213,8 +222,29 @@ class World:
         ]
 
     def apply(self, rule: Rule, args: Iterable[str]) -> tuple[set[Fact], set[Fact]]:
-        """The effects of a rule whose precondition holds: (added, deleted), already applied.
-        A ``forall`` is bound only where it can matter (``_candidates``): the same effects as
+        """The effects of a rule whose precondition holds: (added, deleted), already applied."""
+        adds, deletes = self.effects(rule, args)
+        self.facts -= deletes
+        self.facts |= adds
+        self.version += 1
+        return adds - deletes, deletes - adds
+
+    def changes_nothing(self, rule: Rule, args: Iterable[str]) -> bool:
+        """Would running the rule leave every fact as it is (grasping what is held, closing
+        what is closed, putting a thing where it already is)?"""
+        adds, deletes = self.effects(rule, args)
+        after = (self.facts - deletes) | adds
+        if after == self.facts:
+            return True
+
+        def observed(facts: set[Fact]) -> set[Fact]:  # (Near Robot x) is read through nearness
+            return {f for f in facts if f[0] != "Near" or f[1] != ROBOT}
+
+        return observed(after) == observed(self.facts) and self._near_in(after) == self.near_robot()
+
+    def effects(self, rule: Rule, args: Iterable[str]) -> tuple[set[Fact], set[Fact]]:
+        """What the rule would add and delete now (conditions read in the present state). A
+        ``forall`` is bound only where it can matter (``_candidates``): the same effects as
         binding every object, much faster."""
         binding = dict(zip(rule.parameters, args, strict=True))
         near = self.near_robot()
@@ -228,10 +258,7 @@ class World:
                 ):
                     atom = self.ground(effect.literal, full)
                     (deletes if effect.literal.negated else adds).add(atom)
-        self.facts -= deletes
-        self.facts |= adds
-        self.version += 1
-        return adds - deletes, deletes - adds
+        return adds, deletes
 
     def _candidates(self, effect: Effect, binding: dict[str, str]) -> Iterator[dict[str, str]]:
         """Bindings of a ``forall``'s variables worth testing: when a condition is a positive
@@ -329,6 +356,8 @@ class World:
             return Outcome(False, why=found)
         rule, rule_args = found
         unmet = self.unmet(rule, rule_args)
+        if unmet and self.changes_nothing(rule, rule_args):
+            return Outcome(True, rule.name, already=True)  # it is as the instruction would leave it
         if unmet:
             binding = dict(zip(rule.parameters, rule_args, strict=True))
             return Outcome(False, rule.name, "", tuple(unmet), binding=binding)
