@@ -105,36 +105,13 @@ def classify(message: str, action_failed: bool) -> str:
     return "other"
 
 
-class PlanProbe:
-    """Wraps the session's planner to tell which ticks plan: the tick that starts a search
-    (grounding the actions and building the problem happen in it) and those that continue one."""
-
-    def __init__(self, inner: Any) -> None:
-        self.inner = inner
-        self.started = False
-        self.searches: list[Any] = []
-
-    def search(self, problem: Any) -> Any:
-        found = self.inner.search(problem)
-        self.started = True
-        self.searches.append(found)
-        return found
-
-    def planning(self) -> bool:
-        """Did the last tick plan? (and forget it)"""
-        busy = self.started or any(not s.done for s in self.searches)
-        self.started = False
-        self.searches = [s for s in self.searches if not s.done]
-        return busy
-
-
 class Player:
     """Plays sentences to one session, answering for nobody."""
 
     def __init__(self, session: Session, domain: Household, max_ticks: int = MAX_TICKS) -> None:
         self.session, self.domain, self.max_ticks = session, domain, max_ticks
-        self.probe = PlanProbe(session.runtime.hooks["planner"])
-        session.runtime.hooks["planner"] = self.probe
+        self.planning = 0.0  # seconds the repairs of the sentence being played took
+        session.runtime.hooks["planned"] = self._planned
         self.finished: list[tuple[py_trees.behaviour.Behaviour, Status]] = []
         original = session.root.on_finish
 
@@ -144,6 +121,9 @@ class Player:
                 original(job, status)
 
         session.root.on_finish = on_finish
+
+    def _planned(self, result: Any, seconds: float) -> None:
+        self.planning += seconds
 
     def play(self, sample: int, index: int, text: str, valid: bool) -> SentenceResult:
         s, d = self.session, self.domain
@@ -171,14 +151,12 @@ class Player:
             result.ms = (time.perf_counter() - start) * 1000
             return result
         self.finished.clear()
+        self.planning = 0.0
         failures_from = len(d.failures)
         s.respond(parsed.frame)
         lesson = ""
         while result.ticks < self.max_ticks:
-            before = time.perf_counter()
             s.tick()
-            if self.probe.planning():
-                result.plan_ms += (time.perf_counter() - before) * 1000
             result.ticks += 1
             top = s.listeners[-1] if s.listeners else None
             if isinstance(top, Disambiguate) and top.waiting_for_person:
@@ -191,6 +169,7 @@ class Player:
                 s.respond(f.Cancel())
             if s.root.idle and not s.awaiting and not s.inbox:
                 break
+        result.plan_ms = self.planning * 1000
         said = [line.text for line in s.transcript[said_from:] if line.speaker == "R"]
         result.detail = " | ".join(said)[:300]
         failed = [job for job, status in self.finished if status == Status.FAILURE]
@@ -222,13 +201,18 @@ class Interaction:
     sentences: tuple[tuple[int, str, bool], ...]
 
 
-def run_interaction(task: tuple[Interaction, str]) -> InteractionResult:
-    interaction, data = task
+def run_interaction(
+    interaction: Interaction, data: Path, planner: HybridPlanner | None = None
+) -> InteractionResult:
+    """One interaction in a fresh home; ``planner`` may be one that already planned in this home
+    (its caches are keyed on what it read, so an answer found in another session of the same home
+    is reused only where it still holds)."""
     started = time.perf_counter()
-    domain = Household(env=interaction.environment, data=Path(data))
+    domain = Household(env=interaction.environment, data=data)
     at_start = reached(domain, interaction.objective)
     session = Session(domain)
-    session.runtime.hooks["planner"] = HybridPlanner()  # Fast Downward for big problems
+    if planner is not None:
+        session.runtime.hooks["planner"] = planner
     player = Player(session, domain)
     results = [player.play(interaction.sample_id, i, t, v) for i, t, v in interaction.sentences]
     return InteractionResult(
@@ -242,6 +226,13 @@ def run_interaction(task: tuple[Interaction, str]) -> InteractionResult:
         domain.state(),
         time.perf_counter() - started,
     )
+
+
+def run_home(interactions: list[Interaction], data: str) -> list[InteractionResult]:
+    """The interactions of one home, one after another, with one planner (as one robot living
+    there would keep it)."""
+    planner = HybridPlanner()  # what Household.planner gives each session
+    return [run_interaction(i, Path(data), planner) for i in interactions]
 
 
 def load_interactions(data: Path) -> list[Interaction]:
@@ -343,14 +334,21 @@ def run(
             key=lambda i: i.sample_id,
         )
     started = time.perf_counter()
-    tasks = [(i, str(data)) for i in interactions]
-    results: list[InteractionResult]
+    homes: dict[str, list[Interaction]] = {}
+    for i in interactions:
+        homes.setdefault(i.environment, []).append(i)
+    batches = sorted(homes.values(), key=len, reverse=True)  # the longest first: even finish
+    modes = (REACH_NEARNESS, VISITED_NEARNESS)
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            results = list(pool.map(run_interaction, tasks, chunksize=4))
+            played = [pool.submit(run_home, b, str(data)) for b in batches]
+            replayed = [pool.submit(replay, data, mode) for mode in modes]
+            done = [r for f in played for r in f.result()]
+            replays = [r for f in replayed for r in f.result()]
     else:
-        results = [run_interaction(t) for t in tasks]
-    replays = replay(data) + replay(data, VISITED_NEARNESS)
+        done = [r for b in batches for r in run_home(b, str(data))]
+        replays = [r for mode in modes for r in replay(data, mode)]
+    results = sorted(done, key=lambda r: r.sample_id)
     wall = time.perf_counter() - started
     planners = compare(data)
     out.mkdir(parents=True, exist_ok=True)

@@ -104,7 +104,8 @@ class Session:
         self.runtime.hooks["grounding"] = self._on_grounding
         self.runtime.hooks["unknown_task"] = self._on_unknown_task
         self.runtime.hooks["outcome"] = self._finished  # each firing of a "whenever" trigger
-        install_planning(self.runtime)  # unmet preconditions are repaired by planning
+        # unmet preconditions are repaired by planning, with the domain's planner if it has one
+        install_planning(self.runtime, planner=self.domain.planner())
         self.root = LinguaRoot(on_finish=self._finished)
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()

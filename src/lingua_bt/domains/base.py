@@ -16,6 +16,7 @@ import py_trees
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
 from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.planning.search import Searcher
 from lingua_bt.trees.actions import Action
 from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
 
@@ -69,6 +70,11 @@ class Domain:
 
     def action_classes(self) -> dict[str, type[Action]]:
         return {}
+
+    def planner(self) -> Searcher | None:
+        """What repairs unmet preconditions here (the session installs it); None: the built-in
+        ``planning.Planner``. A domain whose problems can outgrow it offers another here."""
+        return None
 
     def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
         """Named areas, ``name: ((cx, cy), (half_x, half_y), height)``, for pictures."""

@@ -26,11 +26,14 @@ still false after the plan make the node fail with a sentence saying what could 
 why ("I can't find a way to get to the bell: the brakes won't unlock."). Repairs nest at most
 ``MAX_NESTING`` deep, so a world that keeps undoing the robot's work cannot recurse for ever.
 
-``install_planning(runtime)`` sets the Subtree hook that builds these nodes.
+``install_planning(runtime, planner=...)`` sets the Subtree hook that builds these nodes and the
+planner they ask (a domain may bring its own). An observer in ``runtime.hooks["planned"]`` is told
+what each repair found and the time it took (a benchmark's measure).
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator, Sequence
 
 import py_trees
@@ -52,9 +55,12 @@ MAX_NESTING = 3
 SLICE_SECONDS = 0.004  # search time per tick
 
 
-def install_planning(runtime: Runtime, bounds: search.Bounds | None = None) -> None:
-    """Let Subtrees repair their unmet preconditions by planning (called by the Session)."""
-    runtime.hooks["planner"] = search.Planner(bounds or search.Bounds())
+def install_planning(
+    runtime: Runtime, bounds: search.Bounds | None = None, planner: search.Searcher | None = None
+) -> None:
+    """Let Subtrees repair their unmet preconditions by planning (called by the Session), with
+    the domain's ``planner`` if it has one, else the built-in one."""
+    runtime.hooks["planner"] = planner or search.Planner(bounds or search.Bounds())
     runtime.hooks["preconditions"] = Preconditions
 
 
@@ -96,12 +102,23 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
         planner = rt.hooks.setdefault("planner", search.Planner())
         self.job, self.result = search.Job(planner, rt.methods, rt.kb, self.atoms), None
         self.feedback_message = ""
+        self.spent = 0.0  # seconds of this thread's time in update (the job, and why not)
 
     def update(self) -> Status:
         assert self.job is not None
-        self.result = self.job.advance(SLICE_SECONDS)
+        began = time.thread_time()
+        status = self._work(self.job)
+        self.spent += time.thread_time() - began
+        planned = self.rt.hooks.get("planned")  # an observer: what each repair found and cost
+        if status != Status.RUNNING and planned is not None:
+            assert self.result is not None
+            planned(self.result, self.spent)
+        return status
+
+    def _work(self, job: search.Job) -> Status:
+        self.result = job.advance(SLICE_SECONDS)
         if self.result is None:
-            self.feedback_message = self.progress(self.job)
+            self.feedback_message = self.progress(job)
             return Status.RUNNING
         if self.result.found:
             self.feedback_message = f"plan: {' ; '.join(map(str, self.result.steps))}"
@@ -155,11 +172,14 @@ def plan_step(step: planning.Step, kb: KnowledgeBase) -> Subtree:
 
 
 class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
-    """Holds a Planner, then the plan it found (a memory Sequence of PlanSteps)."""
+    """Holds a Planner, then the plan it found (a memory Sequence of PlanSteps). It plans for
+    every atom (the plan must leave them all true) and speaks of the ``unmet`` ones only (not
+    "make sure the mug is graspable" when it is)."""
 
-    def __init__(self, atoms: Sequence[Condition]) -> None:
+    def __init__(self, atoms: Sequence[Condition], unmet: Sequence[Condition] = ()) -> None:
         super().__init__(name="Resolution")
         self.atoms = tuple(atoms)
+        self.unmet = tuple(unmet) or self.atoms
         self.add_child(Planner(self.atoms))
         self.plan: tuple[planning.Step, ...] | None = None
 
@@ -178,7 +198,7 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
                 steps = [plan_step(s, self.rt.kb) for s in self.plan]
                 self.rt.say(
                     messages.plan_found(
-                        goal_words(self.rt.kb, self.atoms), [task_words(s.task) for s in steps]
+                        goal_words(self.rt.kb, self.unmet), [task_words(s.task) for s in steps]
                     )
                 )
                 sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)
@@ -250,7 +270,7 @@ class Preconditions(FollowsRunningChild, UsesRuntime, py_trees.composites.Compos
         elif self.nesting() >= MAX_NESTING:
             yield from self._end(Status.FAILURE, messages.too_deep())
         else:
-            self.resolution = Resolution(self.atoms)
+            self.resolution = Resolution(self.atoms, self.check.unmet)
             self.insert_child(self.resolution, 0)
             bind(self.resolution, self.runtime)
             yield from self.tick_resolution()
@@ -262,8 +282,9 @@ class Preconditions(FollowsRunningChild, UsesRuntime, py_trees.composites.Compos
 
     def _end(self, status: Status, why: str = "") -> Iterator[py_trees.behaviour.Behaviour]:
         if status == Status.FAILURE:
+            unmet = self.resolution.unmet if self.resolution is not None else self.check.unmet
             self.feedback_message = messages.cannot_achieve(
-                goal_words(self.rt.kb, self.atoms), messages.step_failed_in_plan(why)
+                goal_words(self.rt.kb, unmet or self.atoms), messages.step_failed_in_plan(why)
             )
         self.stop(status)
         self.status = status

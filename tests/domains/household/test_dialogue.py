@@ -7,6 +7,7 @@ from pathlib import Path
 from lingua_bt.dialogue.script import read_script, run_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.household import Household
+from lingua_bt.domains.household.fast_downward import HybridPlanner
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples" / "household" / "scripts"
 
@@ -69,3 +70,18 @@ def test_the_living_room_switches_and_fills(living: Household, talker) -> None: 
 def test_what_no_method_takes_is_asked_for(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
     _, say = talker(living)
     assert say("pick up the tv") == ["How do I pick up the tv?"]  # pick_up takes portable things
+
+
+def test_the_session_plans_with_the_households_planner(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    planner = session.runtime.hooks["planner"]
+    assert isinstance(planner, HybridPlanner)
+    repairs: list[tuple[str, float]] = []
+    session.runtime.hooks["planned"] = lambda result, seconds: repairs.append(
+        (result.status, seconds)
+    )
+    said = " ".join(say("put the mug in the sink"))
+    assert repairs and all(status == "found" and seconds >= 0 for status, seconds in repairs)
+    assert planner.used["builtin"] >= 1 and kitchen.kb.holds("in", "mug_1", "sink")
+    # only what was unmet is said: the mug is graspable and the sink is a container already
+    assert "I need to hold the mug first" in said and "graspable" not in said

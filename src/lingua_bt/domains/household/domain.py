@@ -22,6 +22,7 @@ import py_trees
 
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.household.actions import SkillAction
+from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
 from lingua_bt.domains.household.relations import (
     FLAG_RELATIONS,
@@ -96,6 +97,7 @@ class Household(Domain):
         self._skills: dict[tuple[str, int, tuple[str, ...]], Skill] = {}
         self.failures: list[str] = []  # every primitive that failed, with why (newest last)
         self._named: dict[str, list[str]] = {}
+        self._synced: tuple[int, tuple[float, ...]] | None = None  # the World sync() last saw
         super().__init__(clock)
 
     # --- the knowledge base ---------------------------------------------------------------------
@@ -129,18 +131,19 @@ class Household(Domain):
 
     def _relation(self, predicate: str):  # type: ignore[no-untyped-def]
         relations = self.relations
-        bags = held_to_fill_of(self.world)
-
-        def holds(kb: object, a: str, b: str | None) -> bool:
-            if predicate == "held_to_fill":
-                return b is None and a in bags
-            return relations.holds(predicate, a, b)
-
-        return holds
+        if predicate == "held_to_fill":
+            bags = held_to_fill_of(self.world)
+            return lambda kb, a, b: b is None and a in bags
+        return lambda kb, a, b: relations.holds(predicate, a, b)
 
     def sync(self) -> None:
-        """Positions and the robot's hands in the knowledge base follow the World."""
+        """Positions and the robot's hands in the knowledge base follow the World (when it has
+        changed since the last time)."""
         w = self.world
+        seen = (w.version, w.robot_position)
+        if seen == self._synced:
+            return
+        self._synced = seen
         for o in w.objects.values():
             self.kb[o.id].position = w.place_of(o.id)
         robot = self.kb[ROBOT]
@@ -170,6 +173,11 @@ class Household(Domain):
             for s in found
         }
         return found
+
+    def planner(self) -> HybridPlanner:
+        """The built-in search, and Fast Downward for the few problems too big for it (when
+        ``up-fast-downward`` is installed)."""
+        return HybridPlanner()
 
     def primitives(self) -> list[Method]:
         """The skills, then the shipped household methods (``methods/*.yaml``)."""

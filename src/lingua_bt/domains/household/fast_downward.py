@@ -1,7 +1,7 @@
 """An optional Fast Downward backend for long plans, through unified-planning.
 
-``HybridPlanner`` stands where the session's planner stands (``runtime.hooks["planner"]``): it
-answers small problems with the built-in breadth-first search and, when ``up-fast-downward`` is
+``HybridPlanner`` is the household's planner (``Household.planner``, which the session installs):
+it answers small problems with the built-in search (A* with h_max) and, when ``up-fast-downward`` is
 installed (the ``household`` extra), problems with more than ``threshold`` relevant ground actions
 with Fast Downward (``lama-first``, a satisficing search: plans may be longer than the shortest).
 The ground STRIPS problem the built-in planner would search is handed over as it is: one Boolean
@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import re
 import time
-from dataclasses import dataclass, field
 from typing import Any
 
 from lingua_bt.planning.problem import Problem
@@ -102,29 +101,21 @@ def solve(problem: Problem, timeout: float = 20.0) -> PlanResult:
     )
 
 
-@dataclass
-class HybridPlanner:
-    """The built-in planner for small problems, Fast Downward (if installed) for big ones."""
+class HybridPlanner(Planner):
+    """The built-in planner for small problems, Fast Downward (if installed) for big ones. It is
+    a ``Planner``: the repair uses its bounds, its cache of answers and of groundings."""
 
-    bounds: Bounds = field(default_factory=Bounds)
-    threshold: int = THRESHOLD
-    builtin: Planner = field(init=False)
-    used: dict[str, int] = field(default_factory=lambda: {"builtin": 0, "fast-downward": 0})
-
-    def __post_init__(self) -> None:
-        self.builtin = Planner(self.bounds)
+    def __init__(self, bounds: Bounds | None = None, threshold: int = THRESHOLD) -> None:
+        super().__init__(bounds or Bounds())
+        self.threshold = threshold
         self.fast = available()
+        self.used = {"builtin": 0, "fast-downward": 0}
 
     def search(self, problem: Problem) -> Search:
         if not self.fast or len(problem.actions) <= self.threshold or problem.unreachable:
             self.used["builtin"] += 1
-            return self.builtin.search(problem)
+            return super().search(problem)
         self.used["fast-downward"] += 1
         found = Search(problem, self.bounds)
         found.result = solve(problem, timeout=self.bounds.time_limit * 10)
         return found
-
-    def plan(self, problem: Problem) -> PlanResult:
-        result = self.search(problem).advance()
-        assert result is not None
-        return result

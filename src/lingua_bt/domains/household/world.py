@@ -173,11 +173,12 @@ class World:
     # --- truth -----------------------------------------------------------------------------
     def near_robot(self) -> set[str]:
         """Everything the robot is near now (see the module docstring)."""
+        key = (self.version, self.robot_position)  # the robot moves on its way, version or not
         cached = getattr(self, "_near", None)
-        if cached is not None and cached[0] == self.version:
+        if cached is not None and cached[0] == key:
             return cached[1]
         near = self._near_in(self.facts)
-        self._near = (self.version, near)
+        self._near = (key, near)
         return near
 
     def _near_in(self, facts: set[Fact]) -> set[str]:
