@@ -45,7 +45,7 @@ from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import default_data_dir
 from lingua_bt.domains.household.world import REACH_NEARNESS, VISITED_NEARNESS
 from lingua_bt.errors import UsageError
-from lingua_bt.language.parser import ParseContext
+from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.trees.compiler import is_program
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.learning import LearnMethod
@@ -202,15 +202,19 @@ class Interaction:
 
 
 def run_interaction(
-    interaction: Interaction, data: Path, planner: HybridPlanner | None = None
+    interaction: Interaction,
+    data: Path,
+    planner: HybridPlanner | None = None,
+    parser: Parser | None = None,
 ) -> InteractionResult:
     """One interaction in a fresh home; ``planner`` may be one that already planned in this home
     (its caches are keyed on what it read, so an answer found in another session of the same home
-    is reused only where it still holds)."""
+    is reused only where it still holds), ``parser`` one that parsed before (it keeps nothing of
+    what it read)."""
     started = time.perf_counter()
     domain = Household(env=interaction.environment, data=data)
     at_start = reached(domain, interaction.objective)
-    session = Session(domain)
+    session = Session(domain, parser=parser) if parser is not None else Session(domain)
     if planner is not None:
         session.runtime.hooks["planner"] = planner
     player = Player(session, domain)
@@ -232,7 +236,8 @@ def run_home(interactions: list[Interaction], data: str) -> list[InteractionResu
     """The interactions of one home, one after another, with one planner (as one robot living
     there would keep it)."""
     planner = HybridPlanner()  # what Household.planner gives each session
-    return [run_interaction(i, Path(data), planner) for i in interactions]
+    parser = Parser()
+    return [run_interaction(i, Path(data), planner, parser) for i in interactions]
 
 
 def load_interactions(data: Path) -> list[Interaction]:

@@ -116,3 +116,21 @@ def test_the_corpus_simulator_keeps_the_robot_near_every_place_it_went(data: Pat
     assert "sink" in visited.near_robot() and "sink" not in reach.near_robot()
     assert "moveto-leaves" not in visited.rules["moveto"].fixed
     assert visited.run("turn", ["SinkKnob"]).ok and not reach.run("turn", ["SinkKnob"]).ok
+
+
+def test_a_content_is_hot_when_what_holds_it_is(kitchen: Household) -> None:
+    """ "The water is boiling" is said of the water; the rules heat the kettle holding it."""
+    relations, world = kitchen.relations, kitchen.world
+    facts, positions, robot = world.snapshot()
+    world.restore((facts | {("state", "kettle", "Water")}, positions, robot))
+    assert relations.holders("water") == ["kettle"]
+    assert not relations.holds("hot", "water", None)
+    world.restore(
+        (
+            facts | {("state", "kettle", "Water"), ("state", "kettle", "temperatureHigh")},
+            positions,
+            robot,
+        )
+    )
+    assert relations.holds("hot", "water", None)
+    assert not relations.holds("hot", "coffee", None)  # nothing holds coffee

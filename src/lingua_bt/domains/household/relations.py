@@ -18,7 +18,9 @@ on(x, y), in(x, y)  ``(On x y)``/``(In x y)``, also of a part of y (a pot on a b
 filled_with(x, c)   ``(state x C)`` for a content C (``states.yaml``)
 hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the owner about x
                     (the fridge is open when one of its doors is; a burner is on when the
-                    stove's ``StoveFireN`` is); "boiling", "heated"... are ``SYNONYMS``
+                    stove's ``StoveFireN`` is); "boiling", "heated"... are ``SYNONYMS``; of a
+                    content, a flag of what holds it ("the water is boiling": the kettle with
+                    the water is hot)
 closed(x)           x can be opened and is not open
 empty(x)            x can hold things and holds nothing
 of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``);
@@ -205,6 +207,8 @@ class Relations:
         if b is not None:
             return False
         predicate = SYNONYMS.get(predicate, predicate)
+        if predicate in FLAG_RELATIONS and a in self.contents:  # "the water is boiling"
+            return any(self.flag(h, predicate) for h in self.holders(a))
         if predicate in FLAG_RELATIONS:
             return self.flag(a, predicate)
         if predicate == "closed":
@@ -252,6 +256,11 @@ class Relations:
         if predicate == "place":  # somewhere to go to (knobs and buttons are where their owner is)
             return o.position is not None
         return False
+
+    def holders(self, content: str) -> list[str]:
+        """The objects that hold a content now (the kettle, for the water in it)."""
+        state = self.contents.get(content)
+        return sorted(f[1] for f in self.world.facts if f[0] == "state" and f[2] == state)
 
     def sources(self, content: str) -> set[str]:
         """What supplies a content (the sink and its tap give water; so does the fridge's
