@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lingua_bt import frames as f
-from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.memory.store import MethodStore
 
 names = st.text(string.ascii_lowercase, min_size=1, max_size=8)
@@ -31,7 +31,7 @@ def methods(draw: st.DrawFn) -> Method:
     )
     steps = [
         f.Task(
-            draw(names),
+            "do_" + draw(names),  # calls of other labels (recursion is refused: test_store_limits)
             "v",
             None,
             (
@@ -42,6 +42,11 @@ def methods(draw: st.DrawFn) -> Method:
         for _ in range(draw(st.integers(1, 3)))
     ]
     body = f.Sequence(tuple(steps)) if len(steps) > 1 else steps[0]
+    clauses = st.builds(
+        ConditionalEffect,
+        st.lists(conds, max_size=2).map(tuple),
+        st.lists(conds, min_size=1, max_size=2).map(tuple),
+    )
     return Method(
         label,
         params,
@@ -51,6 +56,7 @@ def methods(draw: st.DrawFn) -> Method:
         doc=draw(words),
         learned=True,
         words=draw(words),
+        conditional_effects=tuple(draw(st.lists(clauses, max_size=2))),
     )
 
 
@@ -90,7 +96,7 @@ def test_saving_is_atomic_and_leaves_no_temporary_files(tmp_path: Path) -> None:
     method = Method("wave", (), body=f.Task("open", "open", None, ()))
     store.save("wave", [method])
     store.save("wave", [method])
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["wave.yaml"]
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != ".lock") == ["wave.yaml"]
     assert "format: 1" in (tmp_path / "wave.yaml").read_text()
 
 

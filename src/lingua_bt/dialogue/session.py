@@ -15,6 +15,8 @@ Turn state. The session routes each understood frame by what the dialogue is wai
 * questions ("how do you ...?", "what are you doing?") are answered at any time without disturbing
   the turn; "never mind" / "stop" drops the innermost pending question or lesson, or, when nothing
   is pending, cancels everything running;
+* forgetting ("forget how to ...", "forget that", "forget the last lesson", "forget that rule")
+  and permitting ("you can touch the red block now") are ``dialogue.forgetting``'s;
 * anything else that is a program becomes a new job on the Lingua root.
 
 Waiting for the person counts as idle for ``run_until_idle``, so scripts move on to their next line.
@@ -23,12 +25,16 @@ is and did not fire (so a block that appears as a script's last line is still ha
 outcome is acknowledged (``dialogue.outcomes``; ``acknowledge=False`` keeps successes quiet, never
 failures), and a job busy for more than ``max_job_ticks`` ticks in a row is stopped with a sentence
 saying so (``run_turn`` does the same for a script line that does not settle in its tick budget).
-The topic for pronouns is the innermost lesson's argument while a lesson listens, else the object of
-the last instruction (or the thing a "which one?" question settled on).
+The topic for pronouns is the innermost lesson's argument while a lesson listens, else what the
+robot last acted on (``dialogue.topic``), or the thing a "which one?" question settled on.
+
+What the person taught about the world itself (named places, told facts) is kept beside the
+methods (``memory.facts``) and brought back when a session opens on the same directory.
 """
 
 from __future__ import annotations
 
+import logging
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,26 +45,33 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, outcomes
+from lingua_bt.dialogue import explain, forgetting, outcomes
+from lingua_bt.dialogue.faults import Fault, Faults
+from lingua_bt.dialogue.forgetting import Lesson, Pending
+from lingua_bt.dialogue.keeping import Keeper
 from lingua_bt.dialogue.scoring import WorldScorer
-from lingua_bt.dialogue.topic import topic_of
+from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
+from lingua_bt.dialogue.world_memory import WorldMemory
 from lingua_bt.domains.base import Domain
-from lingua_bt.errors import LinguaError, MethodFileError
+from lingua_bt.errors import LinguaError, MethodFileError, StoreError
 from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.memory.method import Method
+from lingua_bt.memory.recursion import find_cycles
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.memory.store import MethodStore
+from lingua_bt.text import clean_text
 from lingua_bt.trees.compiler import compile_frame, is_program
 from lingua_bt.trees.control import Trigger
-from lingua_bt.trees.disambiguate import Disambiguate, Listener
+from lingua_bt.trees.disambiguate import Disambiguate, Listener, YesNo
 from lingua_bt.trees.learning import LearnMethod
-from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.render import notation, unicode_tree
 from lingua_bt.trees.resolution import install_planning
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.runtime import Runtime
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.grounding import Grounding, ground
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -84,16 +97,18 @@ class Session:
     parser: Parser = field(default_factory=Parser)
     transcript: list[Line] = field(default_factory=list)
     load_errors: list[MethodFileError] = field(default_factory=list)
+    faults: Faults = field(default_factory=Faults)
     acknowledge: bool = True  # say "Done: ..." when a job succeeds (failures are always said)
     max_job_ticks: int | None = None  # stop a job busy this many ticks in a row, and say so
 
     def __post_init__(self) -> None:
         self.methods = MethodRegistry(self.domain.primitives())
         if self.store is not None:
-            report = self.store.load()
+            report = self.store.load(self.domain.primitives())
             for method in report.methods:
                 self.methods.add(method)
             self.load_errors = report.errors
+        self.keeper = Keeper(self.store, self.say)  # lessons a full or read-only disk refused
         self.runtime = Runtime(
             kb=self.domain.kb,
             methods=self.methods,
@@ -101,18 +116,40 @@ class Session:
             actions=self.domain.action,
             say=self.say,
         )
-        self.runtime.hooks["grounding"] = self._on_grounding
-        self.runtime.hooks["unknown_task"] = self._on_unknown_task
-        self.runtime.hooks["outcome"] = self._finished  # each firing of a "whenever" trigger
+        hooks = self.runtime.hooks
+        hooks["grounding"] = self._on_grounding
+        hooks["unknown_task"] = self._on_unknown_task
+        hooks["acted_on"] = self._acted_on
+        hooks["arrange"] = self.domain.arrange
+        hooks["ask"] = self._ask
+        hooks["remember"] = self._remember
+        hooks["outcome"] = self._finished  # each firing of a "whenever" trigger
         # unmet preconditions are repaired by planning, with the domain's planner if it has one
         install_planning(self.runtime, planner=self.domain.planner())
-        self.root = LinguaRoot(on_finish=self._finished)
+        self.root = LinguaRoot(
+            on_finish=self._finished,
+            on_crash=lambda job, err: self.faults.add(
+                Fault(self.ticks, f"job {job.name}", _brief(err))
+            ),
+        )
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()
         self.topic: f.Frame | None = None
         self.listeners: list[Listener] = []
-        self.forgetting: tuple[str, list[Method]] | None = None  # (words, methods) to confirm
+        self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
         self.ticks = 0
+        self.world = WorldMemory(
+            self.domain, self.runtime, self.store.directory if self.store else None
+        )
+        self.lessons = self.world.lessons  # what the person taught, for "forget that"
+        problem = self.world.restore()  # the places and facts taught in earlier sessions
+        if problem is not None:
+            self.load_errors.append(problem)
+        self.domain.add_directive(
+            "save",
+            self.keeper.directive(lambda: self.methods),
+            "@save [DIR]: save what I was taught (again, or to DIR)",
+        )
         for err in self.load_errors:
             self.say(err.message)
 
@@ -126,21 +163,51 @@ class Session:
         self.transcript.append(Line("R", text))
 
     def hear(self, text: str) -> None:
-        """The person says something; it is handled before the next tick."""
+        """The person says something; it is handled before the next tick. The text is cleaned
+        first (no control characters, escapes or lone surrogates ever reach the transcript)."""
+        text = clean_text(text)
+        if not text:
+            return
         self.transcript.append(Line("H", text))
         self.inbox.append(text)
+
+    def directive(self, line: str) -> str | None:
+        """Run an ``@directive`` between ticks; its note (if any) goes into the transcript.
+        Raises ``UsageError`` for one the domain refuses."""
+        note = self.domain.directive(clean_text(line))
+        if note:
+            self.transcript.append(Line("#", note))
+        return note
 
     def said_since(self, index: int) -> list[str]:
         return [line.text for line in self.transcript[index:] if line.speaker == "R"]
 
     # --- running ------------------------------------------------------------------------
     def tick(self) -> None:
-        """Handle queued utterances, then tick the tree once and advance the world one step."""
+        """Handle queued utterances, then tick the tree once and advance the world one step.
+
+        Never raises for a fault inside: a job that raises fails alone (``LinguaRoot``), an
+        utterance whose handling raises is answered with an apology, and each fault is logged
+        and kept in ``faults`` (``/api/health`` shows them)."""
         while self.inbox:
-            self._handle(self.inbox.popleft())
-        self.root.tick_once()
-        self.domain.step()
+            text = self.inbox.popleft()
+            try:
+                self._handle(text)
+            except Exception as err:  # a bug on one utterance must not stop the robot
+                self._fault("handling an utterance", err)
+                self.say(messages.turn_crashed(text, _brief(err)))
+        try:
+            self.root.tick_once()
+        except Exception as err:  # the root isolates jobs; this is the last line of defence
+            self._fault("ticking the tree", err)
+            self.cancel_all()
+            self.say(messages.job_crashed(_brief(err)))
+        try:
+            self.domain.step()
+        except Exception as err:
+            self._fault("stepping the world", err)
         self.ticks += 1
+        self.world.after_tick()
         if self.max_job_ticks is not None:
             for job, streak in list(self.root.streak.items()):
                 if streak >= self.max_job_ticks:
@@ -156,6 +223,10 @@ class Session:
         if self.awaiting or not self.root.children:
             return True  # nothing left that could look at the world
         return self.root.idle and not self.root.busy
+
+    def _fault(self, where: str, err: Exception) -> None:
+        log.error("fault while %s at tick %d", where, self.ticks, exc_info=err)
+        self.faults.add(Fault(self.ticks, where, _brief(err)))
 
     def run_until_idle(self, max_ticks: int = 100_000) -> int:
         """Tick until quiet (or ``max_ticks``); returns the ticks used."""
@@ -203,7 +274,7 @@ class Session:
         if self.forgetting is not None:
             return "forgetting"
         top = self.listeners[-1] if self.listeners else None
-        if isinstance(top, Disambiguate):
+        if isinstance(top, (Disambiguate, YesNo)):
             return "answering"
         if isinstance(top, LearnMethod):
             return "confirming_lesson" if top.mode == "confirming" else "lesson"
@@ -232,14 +303,54 @@ class Session:
     def learning(self, label: str) -> bool:
         return any(isinstance(n, LearnMethod) and n.label == label for n in self.listeners)
 
-    def learned(self, method: Method) -> None:
-        """A lesson ended with "yes": remember the method, on disk too when there is a store."""
-        self.methods.add(method)
-        if self.store is not None:
-            own = [m for m in self.methods.overloads(method.label) if m.primitive is None]
-            self.store.save(method.label, own)
+    def learned(self, method: Method) -> bool:
+        """A lesson ended with "yes": remember the method, on disk too when there is a store.
 
-    # --- hooks of the Subtree ----------------------------------------------------------------
+        False (and the robot says why) when the method would call itself for ever. A disk that
+        refuses the write never loses the lesson: it stays in memory and is saved later."""
+        types = [p.type for p in method.params]
+        others = [
+            m
+            for m in self.methods
+            if m.label != method.label or [p.type for p in m.params] != types
+        ]
+        for cycle in find_cycles([*others, method]):
+            if method.label in cycle.labels:
+                self.say(messages.recursive_lesson(method.words or method.label, str(cycle)))
+                return False
+        self.methods.add(method)
+        self.lessons.add(Lesson("method", method.label, method.words))
+        self.keeper.keep(method)
+        return True
+
+    @property
+    def unsaved(self) -> dict[tuple[str, tuple[str, ...]], Method]:
+        """Lessons the disk refused so far (known in memory, saved again later)."""
+        return self.keeper.unsaved
+
+    # --- hooks of primitives and of the Subtree ------------------------------------------------
+    def _ask(self, question: str) -> YesNo:
+        """A primitive asks the person yes or no ("Shall I move the kitchen here?")."""
+        asked = YesNo(question, self)
+        self.listen(asked)
+        self.say(question)
+        return asked
+
+    def _remember(self, kind: str, key: str) -> None:
+        """A primitive taught something about the world (a place was named): keep it."""
+        if kind == "place":
+            self.world.named(key)
+
+    def _acted_on(self, subtree: Subtree, ids: list[str]) -> None:
+        """The outermost task of a job grounded its arguments: "it" is now what it acts on."""
+        node = subtree.parent
+        while node is not None:
+            if isinstance(node, (Subtree, LearnMethod, Disambiguate)):
+                return  # a step of a method, not what the person asked for
+            node = node.parent
+        if ids and ids[0] in self.domain.kb:
+            self.topic = acted_on(self.domain.kb, ids[0])
+
     def _on_grounding(
         self, subtree: Subtree, index: int, grounding: Grounding
     ) -> py_trees.behaviour.Behaviour | None:
@@ -267,8 +378,10 @@ class Session:
         return self.topic
 
     def _handle(self, text: str) -> None:
+        top = self.listeners[-1] if self.listeners else None
+        asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
         context = ParseContext(
-            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb)
+            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb, asked)
         )
         result = self.parser.parse(text, context)
         if result.frame is None:
@@ -279,6 +392,8 @@ class Session:
 
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
+        frame = resolve_other(frame, self.current_topic(), self.domain.kb)
+        frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
             self.say(explain.answer(frame, self))
             return
@@ -290,10 +405,16 @@ class Session:
         if isinstance(frame, f.Forget):
             self._start_forget(frame)
             return
+        if isinstance(frame, f.Permit):
+            self.say(forgetting.permit(frame, self))
+            return
         if self.listeners and self.listeners[-1].hear(frame):
             return
         if isinstance(frame, f.Terminal):
             self.say(messages.nothing_to_try())
+            return
+        if isinstance(frame, f.Correction):
+            self.say(messages.nothing_to_correct())
             return
         if isinstance(frame, (f.Affirmative, f.Negative, f.ObjectFrame)):
             self.say(messages.nothing_pending())
@@ -327,36 +448,43 @@ class Session:
         return n
 
     def _start_forget(self, frame: f.Forget) -> None:
-        words = task_words(frame.task) if isinstance(frame.task, f.Task) else str(frame.task)
-        methods = explain.methods_for(frame.task, self)
-        if not methods:
-            self.say(messages.unknown_task(words))
-        elif any(m.primitive is not None for m in methods):
-            self.say(messages.cannot_forget_builtin(words))
+        asked = forgetting.forget(frame, self)
+        if isinstance(asked, str):
+            self.say(asked)
         else:
-            self.forgetting = (words, methods)
-            self.say(messages.confirm_forget(words))
+            self.forgetting = asked
+            self.say(asked.question)
 
     def _confirm_forget(self, frame: f.Frame) -> bool:
         assert self.forgetting is not None
-        words, methods = self.forgetting
-        self.forgetting = None
+        pending, self.forgetting = self.forgetting, None
         if isinstance(frame, (f.Negative, f.Cancel)):
-            self.say(messages.kept(words))
+            self.say(pending.kept)
             return True
         if not isinstance(frame, f.Affirmative):
             return False  # the person moved on: the question lapses
+        self.say(pending.forget())
+        return True
+
+    def forget_methods(self, words: str, methods: list[Method]) -> str:
+        """Remove these methods (from disk too); returns what to say."""
+        self.keeper.drop(methods)
         for label in sorted({m.label for m in methods}):
             remaining = [m for m in self.methods.remove(label) if m not in methods]
             for m in remaining:
                 self.methods.add(m)
+            if not remaining:
+                self.lessons.drop("method", label)
             if self.store is not None:
-                if remaining:
-                    self.store.save(label, remaining)
-                else:
-                    self.store.forget(label)
-        self.say(messages.forgot(words))
-        return True
+                try:
+                    self.store.remove(label, [m for m in methods if m.label == label])
+                except StoreError as err:
+                    self.say(messages.store_not_updated(err.message))
+        return messages.forgot(words)
+
+    def forget_place(self, name: str) -> str:
+        self.world.forget_place(name)
+        return messages.forgot_place(name.replace("_", " "))
 
     def _finished(self, job: py_trees.behaviour.Behaviour, status: Status) -> None:
         """A job (or one firing of a trigger) ended: say how, briefly."""
@@ -372,3 +500,9 @@ class Session:
             "ticks": self.ticks,
             "transcript": [line.to_dict() for line in self.transcript],
         }
+
+
+def _brief(err: BaseException) -> str:
+    """``TypeError: ...`` on one short line, for the person and the health report."""
+    text = " ".join(str(err).split())
+    return f"{type(err).__name__}: {text}"[:200] if text else type(err).__name__

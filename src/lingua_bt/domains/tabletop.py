@@ -3,9 +3,11 @@
 World (metres): a table (also called "home") centred at the origin, a bin and a box beside it, a
 gripper above the table, and blocks spawned on the table by ``@spawn block color=red on=table``.
 Motion is simulated at a fixed speed, so a move takes several ticks; relations come from geometry:
-``on(x, table)`` and ``in(x, bin|box)`` are region tests, ``visible(x)`` holds for a block on the
-table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp
-(a held block moves with the gripper at once, so "at the block" stays true while it is carried).
+``on(x, table)`` and ``in(x, bin|box)`` are region tests (the arm looks along +x, so the bin is on
+its left, +y, and the box on its right; "the nearest block" is nearest the gripper), ``visible(x)``
+holds for a block on the table while the arm stands still, ``holding(gripper, x)`` and
+``empty(gripper)`` follow the grasp (a held block moves with the gripper at once, so "at the block"
+stays true while it is carried).
 
 Events: ``appearing(block)`` when a block is spawned ("every time a block appears ...").
 """
@@ -14,11 +16,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.domains.base import Domain, primitive, when
+from lingua_bt.domains.directives import choice, point, word
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.actions import Action
@@ -92,7 +96,12 @@ class Tabletop(Domain):
                 and _on(kb, a, "table")
             ),
         )
-        self.directives["spawn"] = self._spawn
+        self.add_directive(
+            "spawn",
+            self._spawn,
+            "@spawn block [color=<colour>] [on=table|bin|box] [at=x,y]",
+            {"color": word, "on": choice(*REGIONS), "at": point},
+        )
 
     def primitives(self) -> list[Method]:
         return [
@@ -101,12 +110,18 @@ class Tabletop(Domain):
                 "g: gripper",
                 eff=["open(?g)", "empty(?g)"],
                 doc="Open the gripper, releasing what it holds.",
+                when=[
+                    when("", "not holding(?g, ?b)", "b: block"),
+                    when("holding(?g, ?b), at(?g, ?c)", "in(?b, ?c)", "b: block, c: container"),
+                    when("holding(?g, ?b), at(?g, ?s)", "on(?b, ?s)", "b: block, s: surface"),
+                ],
             ),
             primitive(
                 "close",
                 "g: gripper",
                 eff=["not open(?g)"],
                 doc="Close the gripper, grasping what is under it.",
+                when=[when("at(?g, ?b), empty(?g)", "holding(?g, ?b), not empty(?g)", "b: block")],
             ),
             primitive(
                 "move_to",
@@ -130,28 +145,26 @@ class Tabletop(Domain):
     def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
         return dict(REGIONS)
 
+    def viewpoint(self) -> str:
+        return "gripper"
+
+    def facing(self) -> tuple[float, float]:
+        return (1.0, 0.0)  # the arm looks along +x, towards the bin and the box: left is +y
+
     def physics(self, dt: float) -> None:
         carry(self.kb)
 
     # --- directives ---------------------------------------------------------------------
-    def _spawn(self, args: list[str], options: dict[str, str]) -> str | None:
+    def _spawn(self, args: list[str], options: dict[str, Any]) -> str | None:
         """``@spawn block color=red on=table [at=x,y]``: a new block appears."""
         if args != ["block"]:
-            raise UsageError("Usage: @spawn block color=<colour> [on=table] [at=x,y]")
-        where = options.pop("on", "table")
-        if where not in REGIONS:
-            raise UsageError(f"@spawn: unknown place {where!r} (table, bin or box).")
-        spot = options.pop("at", None)
-        block_id = self.kb.new_id("block")
-        if spot:
-            try:
-                x, y = (float(v) for v in spot.split(","))
-            except ValueError:
-                raise UsageError(f"@spawn: bad position {spot!r} (try at=0.1,-0.2).") from None
-        else:
-            x, y = self._free_spot(where)
+            raise UsageError("Usage: @spawn block [color=<colour>] [on=table|bin|box] [at=x,y]")
+        where = options.get("on", "table")
+        x, y = options["at"] if "at" in options else self._free_spot(where)
+        attributes = {"color": options["color"]} if "color" in options else {}
         surface = REGIONS[where][2]
-        self.kb.add(Thing(block_id, "block", dict(options), (x, y, surface)))
+        block_id = self.kb.new_id("block")
+        self.kb.add(Thing(block_id, "block", attributes, (x, y, surface)))
         self.kb.events.record("appearing", block_id, time_s=self.clock.now())
         return f"(a {options.get('color', '')} block appears on the {where})".replace("  ", " ")
 
