@@ -40,6 +40,12 @@ def cannot_see(noun: str) -> str:
     return f"I can't see {_a(noun)}."
 
 
+def not_there(described: str, instead: str = "") -> str:
+    """A thing said to be somewhere it is not ("the pot on the stove"), and what is used instead."""
+    said = f"There is no {described}"
+    return f"{said}; I'll use {instead}." if instead else f"{said}."
+
+
 def gone(thing: str) -> str:
     """A thing the robot was working with is no longer there."""
     return f"The {thing} has gone: I can't see it any more."

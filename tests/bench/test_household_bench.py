@@ -67,6 +67,18 @@ def test_nothing_matches() -> None:
     assert _outcome(_play("kitchen3", "pick up the pillow")[0]) == ("failed", "nothing matches")
 
 
+def test_nothing_matches_whatever_the_article() -> None:
+    assert _outcome(_play("kitchen3", "pick up the armchair")[0]) == ("failed", "nothing matches")
+    assert classify("I can't see an egg.", action_failed=False) == "nothing matches"
+
+
+def test_a_thing_used_from_elsewhere_is_counted() -> None:
+    (r,) = _play("kitchen3", "pick up the mug on the stove")
+    assert _outcome(r) == ("executed", "") and r.elsewhere
+    (r,) = _play("kitchen3", "pick up the mug")
+    assert not r.elsewhere
+
+
 def test_plan_not_found() -> None:
     (r,) = _play("kitchen3", "fill the glass with coffee")  # no coffee in this kitchen
     assert _outcome(r) == ("failed", "plan not found")

@@ -52,6 +52,7 @@ from lingua_bt.trees.learning import LearnMethod
 
 MAX_TICKS = 1200  # per sentence: 600 s of simulated time
 SEPARATOR = "Change-Of-Segment"
+ELSEWHERE = messages.not_there("X").split("X")[0]  # "There is no pot on the stove; I'll use..."
 
 
 @dataclass
@@ -67,6 +68,7 @@ class SentenceResult:
     plan_ms: float = 0.0  # of which searching for plans
     ticks: int = 0
     chose: str = ""  # "any of them" answers: what the robot took
+    elsewhere: bool = False  # a thing was not where the sentence said: the robot used another
     tasks: list[str] = field(default_factory=list)  # the task labels the sentence uses
     known: list[bool] = field(default_factory=list)  # ... each with a method at the start
 
@@ -91,7 +93,7 @@ def classify(message: str, action_failed: bool) -> str:
         return "action failed"
     probes = {
         "nothing matches": [
-            messages.cannot_see("X").split("X")[0],
+            messages.cannot_see("X").split(" a X")[0],  # "a" or "an"
             messages.too_few("X", 0, 1).split("X")[0][:12],
             messages.dont_know_referent("X").split("X")[0],
         ],
@@ -171,6 +173,7 @@ class Player:
                 break
         result.plan_ms = self.planning * 1000
         said = [line.text for line in s.transcript[said_from:] if line.speaker == "R"]
+        result.elsewhere = any(line.startswith(ELSEWHERE) for line in said)
         result.detail = " | ".join(said)[:300]
         failed = [job for job, status in self.finished if status == Status.FAILURE]
         if lesson:

@@ -95,6 +95,7 @@ def summary(
         "failed_valid": sum(s.outcome == "failed" for s in valid),
         "executed_all": sum(s.outcome == "executed" for s in sentences),
         "chose_any": sum(bool(s.chose) for s in valid),
+        "elsewhere": sum(s.elsewhere and s.outcome == "executed" for s in valid),
         "reasons": reasons.most_common(),
         "examples": examples,
         "interactions": len(results),
@@ -151,6 +152,10 @@ def show(
     t.add_row("failed", _pct(s["failed_valid"], nv))
     t.add_row("not a command", _pct(s["not_command_valid"], nv))
     t.add_row("'which one?' answered 'any of them'", str(s["chose_any"]))
+    t.add_row(
+        "executed with a thing not where the sentence said ('There is no ...; I'll use ...')",
+        str(s["elsewhere"]),
+    )
     t.add_row(
         "verb tokens whose verb has a method / tasks (verb + particles) with a method",
         f"{_pct(s['verb_tokens_covered'], s['verb_tokens'])} / "
@@ -257,6 +262,7 @@ def write(
                 "plan_ms",
                 "ticks",
                 "chose",
+                "elsewhere",
                 "detail",
             ]
         )
@@ -273,6 +279,7 @@ def write(
                     f"{s.plan_ms:.1f}",
                     s.ticks,
                     s.chose,
+                    int(s.elsewhere),
                     s.detail,
                 ]
             )

@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import logging
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -354,9 +354,39 @@ class Session:
     def _on_grounding(
         self, subtree: Subtree, index: int, grounding: Grounding
     ) -> py_trees.behaviour.Behaviour | None:
+        if grounding.status == "none" and self.domain.places_may_be_stale:
+            return self._elsewhere(subtree, index)
         if grounding.status != "ambiguous":
             return None  # nothing there, or too few: the Subtree fails with the default message
         return Disambiguate(subtree.task, index, grounding, self)
+
+    def _elsewhere(self, subtree: Subtree, index: int) -> py_trees.behaviour.Behaviour | None:
+        """A thing said to be where it is not ("the pot on the stove", the pot on the counter):
+        the same description without where it was said to be, if that finds enough things; the
+        robot says there is none there, then uses the one there is or asks which."""
+        said = subtree.task.args[index]
+        if isinstance(said, f.Anaphora) and said.resolved is not None:
+            said = said.resolved  # "it", for the mug that was in the microwave
+        if not isinstance(said, f.ObjectFrame) or not said.relations:
+            return None
+        loose = ground(replace(said, relations=()), self.domain.kb)
+        if loose.status in ("none", "too_few"):
+            return None
+        words = said.text.split() or [*said.adjectives, said.noun]
+        described = " ".join(words[1:] if words[0] == said.determiner else words)
+        if loose.status == "ambiguous":
+            return Disambiguate(subtree.task, index, loose, self, messages.not_there(described))
+        chosen = loose.chosen
+        kb = self.domain.kb
+        instead = (
+            f"the {kb[chosen[0]].describe()}"
+            if len(chosen) == 1
+            else f"the {messages.count(len(chosen), loose.noun)}"
+        )
+        found = Grounding(loose.noun, chosen, len(chosen))
+        return Disambiguate(
+            subtree.task, index, found, self, messages.not_there(described, instead)
+        )
 
     def _on_unknown_task(self, subtree: Subtree) -> py_trees.behaviour.Behaviour | None:
         if self.learning(subtree.task.name):

@@ -101,6 +101,11 @@ class Domain:
     tick_seconds = 0.1  # simulated time per tick
     description = ""
     plan_axes = (0, 1)  # which coordinates of a position the map is drawn in (x, y)
+    # Where the person believes things are may not be where they are (the household's homes are
+    # not laid out as the people who spoke saw them): a thing said to be somewhere it is not is
+    # then looked for anywhere, and the robot says so (``Session``). Elsewhere "the block on the
+    # table", with none there, is a thing the robot cannot see.
+    places_may_be_stale = False
 
     def __init__(self, clock: Clock | None = None) -> None:
         # Simulated time by default (a tick is ``tick_seconds``); any Clock, e.g. RealClock for a

@@ -152,9 +152,12 @@ def question(noun: str, offered: Offer, wanted: int) -> str | None:
 class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Ask which of the candidates an argument means, then run the task with the answer."""
 
-    def __init__(self, task: f.Task, index: int, grounding: Grounding, port: Port) -> None:
+    def __init__(
+        self, task: f.Task, index: int, grounding: Grounding, port: Port, preface: str = ""
+    ) -> None:
         super().__init__(name=f"Disambiguate({grounding.noun})")
         self.task, self.index, self.grounding, self.port = task, index, grounding, port
+        self.preface = preface  # said first ("There is no table in front of the couch.")
         self.candidates = grounding.candidates
         self.wanted = grounding.wanted or 1
         self.asking = ""
@@ -177,6 +180,11 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
     def initialise(self) -> None:
         self.remove_all_children()
         self.candidates, self.dropped, self.questions = self.grounding.candidates, False, 0
+        if self.preface:
+            self.rt.say(self.preface)
+        if len(self.candidates) == self.wanted:  # nothing to ask: the preface said what is used
+            self.choose(self.candidates)
+            return
         self.ask()
 
     def ask(self) -> None:

@@ -85,3 +85,28 @@ def test_the_session_plans_with_the_households_planner(kitchen: Household, talke
     assert planner.used["builtin"] >= 1 and kitchen.kb.holds("in", "mug_1", "sink")
     # only what was unmet is said: the mug is graspable and the sink is a container already
     assert "I need to hold the mug first" in said and "graspable" not in said
+
+
+def test_a_thing_said_to_be_where_it_is_not_is_used_from_where_it_is(
+    kitchen: Household, talker
+) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    assert not kitchen.kb.holds("on", "mug_1", "stove")
+    said = say("pick up the mug on the stove")
+    assert said[0] == "There is no mug on the stove; I'll use the mug."
+    assert kitchen.kb.holds("holding", "robot", "mug_1")
+
+
+def test_several_things_elsewhere_are_asked_about(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    said = say("pick up the plate on the stove")
+    assert said[0] == "There is no plate on the stove."
+    assert len(said) > 1  # then "which plate?" (these look alike: the robot takes the first)
+    held = [p for p in ("plate_1", "plate_2") if kitchen.kb.holds("holding", "robot", p)]
+    assert len(held) == 1
+
+
+def test_a_thing_that_is_nowhere_is_still_not_seen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    said = " ".join(say("pick up the bowl on the stove"))
+    assert "I can't see a bowl" in said and "There is no" not in said
