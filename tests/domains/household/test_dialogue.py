@@ -110,3 +110,20 @@ def test_a_thing_that_is_nowhere_is_still_not_seen(kitchen: Household, talker) -
     _, say = talker(kitchen)
     said = " ".join(say("pick up the bowl on the stove"))
     assert "I can't see a bowl" in said and "There is no" not in said
+
+
+def test_picking_up_a_content_picks_up_what_holds_it(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    say("fill the mug with water")
+    say("put the mug on the counter")
+    assert not kitchen.kb.holds("holding", "robot", "mug_1")
+    assert say("pick up the water") == ["Done."]
+    assert kitchen.kb.holds("holding", "robot", "mug_1")
+    said = say("take the coffee")  # nothing in this kitchen holds coffee
+    assert said == ["I couldn't take the coffee: nothing I can pick up holds the coffee"]
+
+
+def test_ramen_goes_into_a_fixture_as_any_thing_does(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    say("put the boiled egg in the microwave")  # not "add" (that is into a vessel)
+    assert kitchen.kb.holds("in", "boiledegg_1", "microwave")

@@ -110,6 +110,17 @@ def _fetch(world: World, rel: Relations, args: Sequence[str]) -> list[Instructio
     return [("moveto", (_name(world, args[0]),)), grasp]
 
 
+def _fetch_holder(world: World, rel: Relations, args: Sequence[str]) -> list[Instruction] | str:
+    """Picking up a content ("the coffee") picks up what holds it: one already held, else one
+    within reach, else any that can be picked up."""
+    holders = [h for h in rel.holders(args[0]) if ("IsGraspable", h) in world.facts]
+    if not holders:
+        return f"nothing I can pick up holds the {args[0].replace('_', ' ')}"
+    held = [h for h in holders if ("Grasping", ROBOT, h) in world.facts]
+    near = [h for h in holders if h in world.near_robot()]
+    return _fetch(world, rel, [(held or near or holders)[0]])
+
+
 def _switch(relation: str, wanted: bool) -> Recipe:
     """turn_on / turn_off / open / close: the rules that switch the flag of the thing (or of its
     parts, or of its owner), for each one not yet as wanted; the burners of a stove with
@@ -196,6 +207,14 @@ def skills(world: World, rel: Relations) -> list[Skill]:
                 doc="Go to a thing and pick it up (the robot can hold several).",
             ),
             _fetch,
+        ),
+        Skill(
+            primitive(
+                "grasp",
+                "o: content",
+                doc="Pick up what holds a content (the mug with the coffee).",
+            ),
+            _fetch_holder,
         ),
         Skill(
             primitive(

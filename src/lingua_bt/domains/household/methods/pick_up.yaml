@@ -17,3 +17,13 @@ methods:
   learned: false
   steps:
   - grasp(?x)
+- label: pick_up
+  params:
+  - name: x
+    type: content
+  preconditions: []
+  effects: []
+  doc: Pick up what holds a content ("the coffee" is the mug with the coffee).
+  learned: false
+  steps:
+  - grasp(?x)

@@ -34,10 +34,10 @@ methods:
   - name: x
     type: ice cream
   - name: y
-    type: object
+    type: vessel
   preconditions: []
   effects: []
-  doc: Scoop ice cream into a thing with the spoon.
+  doc: Scoop ice cream into a vessel with the spoon.
   learned: false
   steps:
   - scoop(spoon, ?x)
@@ -47,10 +47,10 @@ methods:
   - name: x
     type: ramen
   - name: y
-    type: object
+    type: vessel
   preconditions: []
   effects: []
-  doc: Add the ramen to a thing.
+  doc: Add the ramen to a vessel (into a fixture it is put like any thing).
   learned: false
   steps:
   - add(?x, ?y)
@@ -59,10 +59,10 @@ methods:
   - name: x
     type: boiled egg
   - name: y
-    type: object
+    type: vessel
   preconditions: []
   effects: []
-  doc: Add the egg to a thing.
+  doc: Add the egg to a vessel.
   learned: false
   steps:
   - add(?x, ?y)
@@ -71,10 +71,10 @@ methods:
   - name: x
     type: salt
   - name: y
-    type: object
+    type: vessel
   preconditions: []
   effects: []
-  doc: Add the salt to a thing.
+  doc: Add the salt to a vessel.
   learned: false
   steps:
   - add(?x, ?y)
