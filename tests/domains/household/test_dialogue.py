@@ -127,3 +127,11 @@ def test_ramen_goes_into_a_fixture_as_any_thing_does(kitchen: Household, talker)
     _, say = talker(kitchen)
     say("put the boiled egg in the microwave")  # not "add" (that is into a vessel)
     assert kitchen.kb.holds("in", "boiledegg_1", "microwave")
+
+
+def test_making_sure_of_what_already_holds_is_done(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(living)
+    assert say("is the tv off") == ["Yes."]
+    assert not any("couldn't" in line for line in say("make sure the tv is off"))
+    say("switch the tv on")
+    assert say("is the tv off") == ["No."]

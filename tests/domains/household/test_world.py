@@ -134,3 +134,9 @@ def test_a_content_is_hot_when_what_holds_it_is(kitchen: Household) -> None:
     )
     assert relations.holds("hot", "water", None)
     assert not relations.holds("hot", "coffee", None)  # nothing holds coffee
+
+
+def test_off_is_a_switchable_thing_that_is_not_on(living: Household) -> None:
+    kb = living.kb
+    assert kb.holds("off", "tv_1") and not kb.holds("on", "tv_1")
+    assert not kb.holds("off", "pillow_1")  # a pillow is neither on nor off

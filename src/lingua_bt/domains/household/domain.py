@@ -26,6 +26,7 @@ from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
 from lingua_bt.domains.household.relations import (
     FLAG_RELATIONS,
+    OPPOSITES,
     ROOM,
     STATIC,
     SYNONYMS,
@@ -127,7 +128,7 @@ class Household(Domain):
         kb.add(Thing("person", "person", {}, w.robot_position, ("me", "us")))
         room = "kitchen" if self.world.scene.name.lower().startswith("kitchen") else "living room"
         kb.add(Thing(ROOM, "room", {}, w.robot_position, (room, "home", "house")))
-        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC, *SYNONYMS):
+        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC, *SYNONYMS, *OPPOSITES):
             kb.register_relation(predicate, self._relation(predicate))
 
     def _relation(self, predicate: str):  # type: ignore[no-untyped-def]

@@ -22,6 +22,7 @@ hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the own
                     content, a flag of what holds it ("the water is boiling": the kettle with
                     the water is hot)
 closed(x)           x can be opened and is not open
+off(x)              x can be switched and is not on (``OPPOSITES``)
 empty(x)            x can hold things and holds nothing
 of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``);
                     for a content, y holds it (a vessel's contents, "the pot of water")
@@ -55,6 +56,8 @@ SYNONYMS = {
     "running": "on",
     "lit": "on",
 }
+# Flags said by their opposite: "the tv is off" is a tv that can be switched and is not on.
+OPPOSITES = {"off": ("on", "switchable"), "switched_off": ("on", "switchable")}
 STATIC = (
     "graspable",
     "support",
@@ -207,6 +210,9 @@ class Relations:
         if b is not None:
             return False
         predicate = SYNONYMS.get(predicate, predicate)
+        if predicate in OPPOSITES:
+            flag, guard = OPPOSITES[predicate]
+            return self.static(guard, a) and not self.holds(flag, a, None)
         if predicate in FLAG_RELATIONS and a in self.contents:  # "the water is boiling"
             return any(self.flag(h, predicate) for h in self.holders(a))
         if predicate in FLAG_RELATIONS:
