@@ -357,8 +357,8 @@ def run(
         done = [r for b in batches for r in run_home(b, str(data))]
         replays = [r for mode in modes for r in replay(data, mode)]
     results = sorted(done, key=lambda r: r.sample_id)
-    wall = time.perf_counter() - started
     planners = compare(data)
+    wall = time.perf_counter() - started  # everything but starting Python and writing the files
     out.mkdir(parents=True, exist_ok=True)
     report.write(out, results, replays, wall, jobs, planners)
     report.show(console, results, replays, wall, jobs, planners)

@@ -207,7 +207,11 @@ def show(
     k.add_column("measure")
     k.add_column("value", justify="right")
     k.add_column("target", justify="right")
-    k.add_row("whole benchmark", f"{wall:.1f} s", f"≤ {TARGETS['wall_s']:.0f} s with --jobs 2")
+    k.add_row(
+        "whole benchmark (interactions, replays, planners compared)",
+        f"{wall:.1f} s",
+        f"≤ {TARGETS['wall_s']:.0f} s with --jobs 2",
+    )
     k.add_row(
         "per sentence median / p90 / p99",
         f"{s['ms_median']:.0f} / {s['ms_p90']:.0f} / {s['ms_p99']:.0f} ms",
