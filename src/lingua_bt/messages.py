@@ -40,9 +40,9 @@ def cannot_see(noun: str) -> str:
     return f"I can't see {_a(noun)}."
 
 
-def not_there(described: str, instead: str = "") -> str:
+def not_there(described: str, instead: str = "", many: bool = False) -> str:
     """A thing said to be somewhere it is not ("the pot on the stove"), and what is used instead."""
-    said = f"There is no {described}"
+    said = f"There {'are' if many else 'is'} no {described}"
     return f"{said}; I'll use {instead}." if instead else f"{said}."
 
 

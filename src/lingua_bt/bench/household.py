@@ -52,7 +52,8 @@ from lingua_bt.trees.learning import LearnMethod
 
 MAX_TICKS = 1200  # per sentence: 600 s of simulated time
 SEPARATOR = "Change-Of-Segment"
-ELSEWHERE = messages.not_there("X").split("X")[0]  # "There is no pot on the stove; I'll use..."
+# "There is no pot on the stove; I'll use the kettle.", "There are no books on the floor..."
+ELSEWHERE = tuple(messages.not_there("X", many=m).split("X")[0] for m in (False, True))
 
 
 @dataclass

@@ -69,9 +69,17 @@ from lingua_bt.trees.resolution import install_planning
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.runtime import Runtime
 from lingua_bt.trees.subtree import Subtree
-from lingua_bt.world.grounding import Grounding, ground
+from lingua_bt.world.grounding import PREPOSITIONS, Grounding, ground
 
 log = logging.getLogger(__name__)
+# The relations that say where a thing is (what a stale belief about a home gets wrong), as
+# grounding names them; "of", "with"... say what it is.
+PLACES = frozenset({"on", "in", "near", "at", "under", "in_front_of", "behind", "from", "out of"})
+
+
+def _where(preposition: str) -> str:
+    words = preposition.replace("_", " ")  # "off_of" is "off of"
+    return PREPOSITIONS.get(words, words)
 
 
 @dataclass(frozen=True)
@@ -367,15 +375,24 @@ class Session:
         said = subtree.task.args[index]
         if isinstance(said, f.Anaphora) and said.resolved is not None:
             said = said.resolved  # "it", for the mug that was in the microwave
-        if not isinstance(said, f.ObjectFrame) or not said.relations:
+        if not isinstance(said, f.ObjectFrame):
             return None
-        loose = ground(replace(said, relations=()), self.domain.kb)
+        places = [r for r in said.relations if _where(r.preposition) in PLACES]
+        if not places:
+            return None  # "the book of records", "the cup with coffee": what it is, not where
+        kept = tuple(r for r in said.relations if r not in places)
+        loose = ground(replace(said, relations=kept), self.domain.kb)
         if loose.status in ("none", "too_few"):
             return None
-        words = said.text.split() or [*said.adjectives, said.noun]
-        described = " ".join(words[1:] if words[0] == said.determiner else words)
+        many = said.cardinality.kind == "all"
+        noun = messages.plural(said.noun) if many else said.noun
+        described = " ".join([*said.adjectives, noun])
+        described += "".join(
+            f" {r.preposition.replace('_', ' ')} {r.object}" for r in said.relations
+        )
         if loose.status == "ambiguous":
-            return Disambiguate(subtree.task, index, loose, self, messages.not_there(described))
+            said_so = messages.not_there(described, many=many)
+            return Disambiguate(subtree.task, index, loose, self, said_so)
         chosen = loose.chosen
         kb = self.domain.kb
         instead = (
@@ -385,7 +402,7 @@ class Session:
         )
         found = Grounding(loose.noun, chosen, len(chosen))
         return Disambiguate(
-            subtree.task, index, found, self, messages.not_there(described, instead)
+            subtree.task, index, found, self, messages.not_there(described, instead, many)
         )
 
     def _on_unknown_task(self, subtree: Subtree) -> py_trees.behaviour.Behaviour | None:

@@ -135,3 +135,11 @@ def test_making_sure_of_what_already_holds_is_done(living: Household, talker) ->
     assert not any("couldn't" in line for line in say("make sure the tv is off"))
     say("switch the tv on")
     assert say("is the tv off") == ["No."]
+
+
+def test_only_where_a_thing_is_is_looked_past(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(living)
+    said = " ".join(say("pick up the books under the armchair"))  # where: looked past
+    assert said.startswith("There are no books under the armchair; I'll use the two books.")
+    said = " ".join(say("pick up the pillow of the television"))  # what it is: not looked past
+    assert "There is no" not in said and "I can't see a pillow" in said
