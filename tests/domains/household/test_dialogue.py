@@ -108,7 +108,7 @@ def test_several_things_elsewhere_are_asked_about(kitchen: Household, talker) ->
 
 def test_a_thing_that_is_nowhere_is_still_not_seen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
     _, say = talker(kitchen)
-    said = " ".join(say("pick up the bowl on the stove"))
+    said = " ".join(say("pick up the bowl under the fridge"))
     assert "I can't see a bowl" in said and "There is no" not in said
 
 
