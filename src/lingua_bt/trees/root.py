@@ -8,7 +8,8 @@ A one-shot selector over *jobs*, newest first:
   session uses to speak; a failed job keeps the reason ``trees.failure`` finds in its
   ``feedback_message``);
 * triggers that are waiting for their condition do not hold older work up, and persistent ones
-  ("whenever ...") stay for ever;
+  ("whenever ...") stay for ever; one that has already looked at the world as it is now is not
+  even ticked (``Trigger.looked_already``), so idle triggers cost next to nothing;
 * an event condition in a job ("if the bell rang ...") counts the events since the job was given.
 
 After each tick ``busy`` says whether anything happened: a job ran, ended, or a trigger fired. A
@@ -31,9 +32,11 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
+from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.runtime import Observer, Runtime, UsesRuntime, bind
 
+RUNNING = Status.RUNNING  # looked up once: on the tick path every lookup of a member counts
 FinishCallback = Callable[[py_trees.behaviour.Behaviour, Status], None]
 CrashCallback = Callable[[py_trees.behaviour.Behaviour, Exception], None]
 log = logging.getLogger(__name__)
@@ -90,7 +93,10 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         self.busy = False
+        streak = self.streak
         for job in list(self.children):
+            if type(job) is Trigger and job.looked_already():
+                continue  # waiting, and nothing has changed since it looked: nothing to do
             try:
                 yield from job.tick()
             except Exception as err:  # a fault in one job fails that job, never the robot
@@ -99,9 +105,10 @@ class LinguaRoot(Observer, UsesRuntime, py_trees.composites.Composite):
                 break
             if getattr(job, "active", False):
                 self.busy = True  # a trigger fired or ran its body (it may be done already)
-            if job.status == Status.RUNNING:
+            if job.status is RUNNING:
                 if getattr(job, "waiting", False):
-                    self.streak[job] = 0
+                    if streak.get(job):
+                        streak[job] = 0
                     continue  # a trigger still waiting: let older work go on
                 self.streak[job] = self.streak.get(job, 0) + 1
                 self.busy = True
