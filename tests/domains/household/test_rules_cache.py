@@ -64,3 +64,29 @@ def test_a_rule_survives_the_round_trip(data: Path) -> None:
     rules = read_rules((data / "domainKnowledge.pddl").read_text())
     for rule in rules.values():
         assert Rule.from_dict(json.loads(json.dumps(rule.to_dict()))) == rule
+
+
+def test_well_formed_json_with_broken_rules_reads_the_file_again(
+    cache: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from lingua_bt.domains.household import rules as rules_module
+
+    text = "(define (domain broken))"
+    repaired, _ = repaired_text(text)
+    for broken in ([{"name": "grasp"}], [{"name": "grasp", "params": 3, "precondition": 1}], [7]):
+        rules_cache.save(repaired, broken)
+        monkeypatch.setattr(rules_module, "parse_rules", lambda repaired: {})
+        assert read_rules(text) == {}  # read again (not the broken "grasp"), and loading went on
+
+
+def test_the_cache_is_the_users_not_the_packages(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv(rules_cache.ENV_VARIABLE, raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert rules_cache.cache_dir() == tmp_path / "xdg" / "lingua-bt"
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert rules_cache.cache_dir() == tmp_path / "home" / ".cache" / "lingua-bt"
+    package = Path(rules_cache.__file__).resolve().parents[3]  # src/ (the repository above it)
+    assert package not in rules_cache.path_for("x").resolve().parents

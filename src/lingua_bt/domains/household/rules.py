@@ -164,7 +164,7 @@ def read_rules(text: str) -> dict[str, Rule]:
     if cached is not None:
         try:
             return {r.name: r for r in (Rule.from_dict(d) for d in cached)}
-        except (KeyError, TypeError, ValueError):
+        except (AttributeError, KeyError, TypeError, ValueError):
             pass  # not what this version writes: read the file again
     rules = parse_rules(repaired)
     rules_cache.save(repaired, [r.to_dict() for r in rules.values()])
