@@ -34,7 +34,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 VEIL = REPO / "benchmarks" / "veil"
 ROOTS = ("src", "tests")
-BINARY = {".gz", ".png", ".ico", ".pyc"}
+BINARY = {".gz", ".bin", ".png", ".ico", ".pyc"}
 WORD = re.compile(r"[a-z0-9]+")
 RUN = 4
 
