@@ -235,14 +235,47 @@ def _methods(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 def _interop(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     export = sub.add_parser(
-        "export", help="a method, an instruction or the library as BehaviorTree.CPP v4 XML"
+        "export",
+        help="a method, an instruction or the library as BehaviorTree.CPP v4 XML; or PDDL",
     )
     export.add_argument("text", nargs="*", help="an instruction to export as the Main tree")
-    export.add_argument("--format", choices=("btcpp",), default="btcpp", help="BT.CPP v4 XML")
+    export.add_argument(
+        "--format",
+        choices=("btcpp", "pddl"),
+        default="btcpp",
+        help="BT.CPP v4 XML (default), or PDDL: the methods as a domain, a problem for --goal",
+    )
     export.add_argument("--method", metavar="NAME", help="one method (with all it calls)")
     export.add_argument("--library", action="store_true", help="every method, in one file")
-    export.add_argument("-o", "--output", metavar="FILE", help="write here (default stdout)")
+    export.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE|DIR",
+        help="write here (default stdout); PDDL: a folder for domain.pddl and problem.pddl, or "
+        "X.pddl for the domain with X-problem.pddl beside it",
+    )
+    pddl = export.add_argument_group("PDDL")
+    pddl.add_argument(
+        "--goal",
+        action="append",
+        default=[],
+        metavar="ATOMS",
+        help='the problem\'s goal, e.g. "in(block_1, bin); not open(gripper)" (object ids)',
+    )
+    pddl.add_argument(
+        "--world",
+        metavar="SCRIPT",
+        help="play this dialogue script first: the problem starts from the world it leaves, "
+        "and what it teaches is in the domain (nothing is saved)",
+    )
+    pddl.add_argument(
+        "--strips",
+        action="store_true",
+        help="compile negative preconditions and conditional effects away, for STRIPS-only "
+        "planners (pyperplan)",
+    )
     _robot(export)
+    export.add_argument("--env", metavar="NAME|PATH", help="the household's home (PDDL)")
     imp = sub.add_parser("import", help="the methods of a BehaviorTree.CPP v4 (Groot2) file")
     imp.add_argument("file", help="the .xml file")
     imp.add_argument("--dry-run", action="store_true", help="check the file, save nothing")

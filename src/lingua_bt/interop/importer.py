@@ -35,6 +35,7 @@ from lingua_bt.interop.names import (
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
+from lingua_bt.trees.control import condition_object
 
 __all__ = ["ImportProblem", "Imported", "Importer", "import_file"]
 
@@ -111,6 +112,8 @@ class Importer(FileChecker):
             tree_id = entry.get("ID", "")
             params = []
             for port in entry:
+                if port.tag == "input_port" and port.get("name") == model.REDO.name:
+                    continue  # not a parameter: the effects skip's switch
                 if port.tag in ("output_port", "inout_port"):
                     raise self.problem(port, f"{tree_id}: lingua methods only take input ports.")
                 if port.tag == "input_port":
@@ -232,6 +235,21 @@ class Importer(FileChecker):
         parts = self.children(node, scope)
         return parts[0] if len(parts) == 1 else f.Sequence(parts)
 
+    def read_ReactiveFallback(self, node: ET.Element, scope: _Scope) -> f.Frame:
+        """``ReactiveFallback(Check C, Repeat(-1, Sequence(A, NextTick)))``: A until the event C,
+        watched on every tick."""
+        kids = list(node)
+        if not (
+            len(kids) == 2
+            and _is(kids[0], "Check")
+            and _is(kids[1], "Repeat", 1)
+            and kids[1].get("num_cycles") == "-1"
+            and _runs(kids[1])
+        ):
+            raise self.problem(node, "<ReactiveFallback> stands only for 'A until an event'.")
+        condition = self.condition(kids[0], scope)
+        return f.Until(condition, self.steps(_runs(kids[1]), scope.looping()))
+
     def read_Fallback(self, node: ET.Element, scope: _Scope) -> f.Frame:
         kids = list(node)
         if len(kids) == 2 and kids[0].tag == "Inverter" and _is(kids[0][0], "Check"):
@@ -261,7 +279,7 @@ class Importer(FileChecker):
         condition = self.condition(guard, scope)
         if self.condition(after if kind is f.Until else after[0], scope) != condition:
             raise self.problem(after, "a while/until loop must test the same condition twice.")
-        return kind(condition, self.steps(parts[1:], scope))
+        return kind(condition, self.steps(parts[1:], scope.looping()))
 
     def steps(self, nodes: list[ET.Element], scope: _Scope) -> f.Frame:
         frames = tuple(self.frame(n, scope) for n in nodes)
@@ -282,7 +300,7 @@ class Importer(FileChecker):
             raise self.problem(node, "num_cycles must be a number of runs, or -1 for ever.")
         if not parts:
             raise self.problem(node, "a <Repeat> with nothing to repeat.")
-        return f.Repeat(None if times == -1 else times, self.steps(parts, scope))
+        return f.Repeat(None if times == -1 else times, self.steps(parts, scope.looping()))
 
     def read_Parallel(self, node: ET.Element, scope: _Scope) -> f.Frame:
         kids = list(node)
@@ -298,7 +316,7 @@ class Importer(FileChecker):
                 seconds = parse_seconds(kids[0].get("name", ""))
             except NotationError as err:
                 raise self.problem(kids[0], f"<Deadline> name: {err}.") from None
-            return f.ForDuration(seconds, self.steps(_runs(kids[1]), scope))
+            return f.ForDuration(seconds, self.steps(_runs(kids[1]), scope.looping()))
         raise self.problem(
             node,
             "lingua reads <Parallel> only as 'for a while': Parallel(1, 1): Deadline, Repeat(-1).",
@@ -328,7 +346,8 @@ class Importer(FileChecker):
     def read_SubTree(self, node: ET.Element, scope: _Scope) -> f.Frame:
         callee_id = node.get("ID", "")
         params = self.callee_params(node, callee_id)
-        given = {k: v for k, v in node.items() if k not in ("ID", "name", *model.IGNORED)}
+        ignored = ("ID", "name", model.REDO.name, *model.IGNORED)
+        given = {k: v for k, v in node.items() if k not in ignored}
         for param in params:
             if param not in given:
                 raise self.problem(
@@ -339,7 +358,11 @@ class Importer(FileChecker):
                 raise self.problem(node, f"{callee_id} has no parameter {key!r}.")
         args = tuple(self.arg(node, given[p], scope) for p in params)
         label = callee_id.partition(".")[0]
-        return f.Task(label, label.partition("_")[0], None, args)
+        redo = node.get(model.REDO.name, "false")
+        if redo not in ("true", "false"):
+            raise self.problem(node, f'redo is "true" or "false", not {redo!r}.')
+        again = ("again",) if redo == "true" and not scope.in_loop else ()  # a loop redoes anyway
+        return f.Task(label, label.partition("_")[0], None, args, adverbs=again)
 
     def read_UnknownTask(self, node: ET.Element, scope: _Scope) -> f.Frame:
         task = self.task(node, scope)
@@ -373,8 +396,26 @@ class Importer(FileChecker):
         if give_up is not None and pointer(give_up.get("name", "")) != key:
             raise self.problem(give_up, f"<GiveUp> must name the trigger's own {{{key}}}.")
         condition = self.bound(condition, wait, scope)
-        inner = _Scope(scope.tree, scope.params, {**scope.referents, key: "it"})
+        inner = _Scope(
+            scope.tree,
+            scope.params,
+            {**scope.referents, key: self.referent(condition, wait, scope)},
+        )
         return f.When(condition, self.frame(body, inner), persistent)
+
+    def referent(self, condition: f.Frame, wait: ET.Element, scope: _Scope) -> f.Frame:
+        """What a trigger's ``{key}`` reads as in its body, so that lingua binds it to this
+        trigger's referent (``trees.control.compile_bound``): "it" for the outermost trigger;
+        inside another trigger "it" is bound by the outer one as it fires, so a nested trigger's
+        referent is what its condition is about (bound to the referent when it fires)."""
+        if not scope.referents:
+            return f.Anaphora("it")
+        about = condition_object(condition)
+        if about is None:
+            raise self.problem(
+                wait, "a trigger inside a trigger must wait for a condition about one thing."
+            )
+        return about
 
     def condition(self, node: ET.Element, scope: _Scope, told: bool = False) -> f.Frame:
         try:
@@ -402,7 +443,7 @@ class Importer(FileChecker):
             if not isinstance(part, f.Param):
                 return part
             if part.name in scope.referents:
-                return f.Anaphora(scope.referents[part.name])
+                return scope.referents[part.name]
             if part.name in scope.params:
                 return part
             raise self.problem(node, f"{{{part.name}}} is not a parameter of {scope.tree.id}.")
@@ -420,7 +461,11 @@ class Importer(FileChecker):
 class _Scope:
     tree: _Tree
     params: set[str]
-    referents: dict[str, str] = field(default_factory=dict)  # trigger keys → pronoun
+    referents: dict[str, f.Frame] = field(default_factory=dict)  # trigger keys → their frames
+    in_loop: bool = False  # in a loop's body, whose calls always do their work (``Subtree.redo``)
+
+    def looping(self) -> _Scope:
+        return replace(self, in_loop=True)
 
 
 def _is(node: ET.Element, tag: str, children: int | None = None) -> bool:
