@@ -1,7 +1,7 @@
 """The layering of the package, checked: dependencies point one way.
 
-    errors < frames < language < messages < world < memory < planning, execution < trees
-    < domains, pipeline < dialogue < interop < bench < interfaces
+    errors < frames < language < messages < world < memory < planning, execution < goals
+    < trees < domains, pipeline < dialogue < interop < bench < interfaces
 
 A module may import its own package and any package of a lower layer, never a higher one; the
 language stage knows nothing of py_trees; nothing imports ``interfaces``. ``interop``
@@ -10,7 +10,12 @@ bench and the interfaces use it.
 
 Inside ``language`` the stages are layered the same way:
 
-    data, config < lexicon < syntax < semantics < interpretation < parser
+    data, config < lexicon < syntax < semantics < interpretation < requests < parser
+
+``goals`` (goal formulas, and their derivation from frames through the methods' effects) reads
+frames, the world and the methods; the trees run goals (``Achieve``), and knows nothing of them
+itself. ``requests`` (a turn of polite sentences unwrapped to instructions) is text-level work the
+parser does before and around each sentence's parse.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ LAYERS = {
     "memory": 3,
     "planning": 4,
     "execution": 4,
+    "goals": 4.5,
     "trees": 5,
     "domains": 6,
     "pipeline": 6,
@@ -47,6 +53,7 @@ LANGUAGE_LAYERS = {
     "syntax": 2,
     "semantics": 3,
     "interpretation": 4,
+    "requests": 4.5,
     "parser": 5,
 }
 
@@ -97,7 +104,7 @@ def test_dependencies_point_one_way() -> None:
 
 def test_language_knows_nothing_of_py_trees() -> None:
     for name, path in modules():
-        if name in ("frames", "language", "world", "memory", "planning"):
+        if name in ("frames", "language", "world", "memory", "planning", "goals"):
             assert not any(i.startswith("py_trees") for i in imports(path)), path
 
 

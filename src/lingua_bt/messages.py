@@ -130,6 +130,21 @@ _ACHIEVE = {
     ("rung", False): "ring {0}",
     ("in", False): "get {0} into {1}",
     ("on", False): "get {0} onto {1}",
+    # the café's predicates (the spec's names)
+    ("RobotNear", False): "go to {0}",
+    ("RobotNear", True): "keep away from {0}",
+    ("On", False): "get {0} onto {1}",
+    ("On", True): "take {0} off {1}",
+    ("Holding", False): "pick up {0}",
+    ("Holding", True): "not hold {0}",
+    ("Exists", False): "make {0}",
+    ("IsClean", False): "clean {0}",
+    ("Active", False): "turn {0} on",
+    ("Active", True): "turn {0} off",
+    ("Closed", False): "close {0}",
+    ("Closed", True): "open {0}",
+    ("Low", False): "turn {0} down",
+    ("Low", True): "turn {0} up",
 }
 
 
@@ -160,6 +175,35 @@ def achieve_all(goals: Sequence[str]) -> str:
 def plan_found(goal: str, steps: Sequence[str]) -> str:
     """ "I need to get to the bell first: I'll unlock the brakes, then drive to the bell." """
     return f"I need to {goal} first: I'll {', then '.join(steps)}."
+
+
+def will_achieve(goal: str, steps: Sequence[str]) -> str:
+    """What the robot will do for a request: "To get the coffee onto table 2, I'll ..."."""
+    return f"To {goal}, I'll {', then '.join(steps)}."
+
+
+def already_achieved() -> str:
+    return "That's already the case."
+
+
+def goal_out_of_reach(why: str) -> str:
+    return f"I can't do that: {why}" if not why.startswith("I can't") else why
+
+
+def noted_place(place: str) -> str:
+    return f"Noted: you are at the {place}."
+
+
+def offer_declined() -> str:
+    return "All right, I'll leave it."
+
+
+def welcome() -> str:
+    return "You're welcome."
+
+
+def greeting() -> str:
+    return "Hello! What can I do for you?"
 
 
 def step_failed_in_plan(why: str) -> str:

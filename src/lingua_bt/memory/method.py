@@ -25,6 +25,9 @@ from lingua_bt.frames import (
 )
 
 FORMAT = 1
+# A term standing for every object: ``not RobotNear(*)`` (driving somewhere leaves every other
+# place). Only effects use it; the planner expands it over the objects of the world.
+WILDCARD = "*"
 
 # A parameter of this type takes a *new name* ("this is the kitchen"), not a thing in the world:
 # the Subtree passes the noun through ungrounded and the type lookup lets it match.
@@ -55,6 +58,10 @@ class Condition:
     def __str__(self) -> str:
         atom = f"{self.predicate}({', '.join(self.terms)})"
         return f"not {atom}" if self.negated else atom
+
+    @property
+    def wildcard(self) -> bool:
+        return WILDCARD in self.terms
 
     def bind(self, binding: dict[str, str]) -> Condition:
         """Replace ``?param`` terms by the object ids they are bound to."""

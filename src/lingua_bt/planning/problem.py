@@ -22,9 +22,9 @@ planners do, without changing which plans exist or how short the shortest is:
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from lingua_bt.memory.method import Condition, Method
+from lingua_bt.memory.method import WILDCARD, Condition, Method
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
@@ -183,8 +183,9 @@ def instantiate(
             value = known[f] = ask(f)
         return value
 
+    everything = [t.id for t in kb.things()]
     actions: list[GroundAction] = []
-    for method in useful:
+    for method in (expand_wildcards(m, everything) for m in useful):
         objects = [
             by_type.get(p.type) or by_type.setdefault(p.type, [t.id for t in kb.things(p.type)])
             for p in method.params
@@ -192,6 +193,26 @@ def instantiate(
         static = [c for c in method.preconditions if prune_static and c.predicate not in fluent]
         actions.extend(ground_method(method, objects, static, holds, shared))
     return actions
+
+
+def expand_wildcards(method: Method, ids: Sequence[str]) -> Method:
+    """A method whose effects over every object (``not RobotNear(*)``) are written out, one
+    effect per object, as PDDL's ``forall`` effects are: deleting all, then adding one, leaves the
+    one (``GroundAction.apply`` deletes first)."""
+    if not any(c.wildcard for c in method.effects):
+        return method
+    effects: list[Condition] = []
+    for c in method.effects:
+        if not c.wildcard:
+            effects.append(c)
+            continue
+        for thing in ids:
+            effects.append(
+                Condition(
+                    c.predicate, tuple(thing if t == WILDCARD else t for t in c.terms), c.negated
+                )
+            )
+    return replace(method, effects=tuple(effects))
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,7 @@ why ("I can't find a way to get to the bell: the brakes won't unlock."). Repairs
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 import py_trees
 from py_trees.common import Status
@@ -39,7 +39,7 @@ from lingua_bt.frames import Ref, Task
 from lingua_bt.memory.method import Condition
 from lingua_bt.planning import problem as planning
 from lingua_bt.planning import search
-from lingua_bt.trees.conditions import Holds
+from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, Runtime, UsesRuntime, bind
@@ -80,9 +80,12 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     """Leaf: searches for a plan that makes the atoms true, a slice per tick. SUCCESS with
     ``result`` holding the plan; FAILURE with the reason there is none."""
 
-    def __init__(self, atoms: Sequence[Condition]) -> None:
+    def __init__(self, atoms: Sequence[Condition], primitives_only: bool = False) -> None:
         super().__init__(name=f"Planner({', '.join(map(str, atoms))})")
         self.atoms = tuple(atoms)
+        # with composites as single steps a plan trusts their declared effects alone; a goal of
+        # several parts (where the robot ends up, what it holds) needs every change modelled
+        self.primitives_only = primitives_only
         self.search: search.Search | None = None
         self.result: search.PlanResult | None = None
         self.actions: list[planning.GroundAction] = []
@@ -93,7 +96,8 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     def initialise(self) -> None:
         rt = self.rt
         planner = rt.hooks.setdefault("planner", search.Planner())
-        self.actions = planning.instantiate(rt.methods, rt.kb)
+        methods = [m for m in rt.methods if m.primitive] if self.primitives_only else rt.methods
+        self.actions = planning.instantiate(methods, rt.kb)
         problem = planning.Problem.build(
             self.actions, planning.kb_holds(rt.kb), planning.Goal.of(self.atoms)
         )
@@ -150,10 +154,16 @@ def plan_step(step: planning.Step, kb: KnowledgeBase) -> Subtree:
 class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
     """Holds a Planner, then the plan it found (a memory Sequence of PlanSteps)."""
 
-    def __init__(self, atoms: Sequence[Condition]) -> None:
+    def __init__(
+        self,
+        atoms: Sequence[Condition],
+        primitives_only: bool = False,
+        announce: Callable[[str, list[str]], str] = messages.plan_found,
+    ) -> None:
         super().__init__(name="Resolution")
         self.atoms = tuple(atoms)
-        self.add_child(Planner(self.atoms))
+        self.add_child(Planner(self.atoms, primitives_only))
+        self.announce = announce  # what the robot says when it has a plan
         self.plan: tuple[planning.Step, ...] | None = None
 
     def notation(self) -> str:
@@ -169,9 +179,10 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
                 assert child.result is not None
                 self.plan = child.result.steps
                 steps = [plan_step(s, self.rt.kb) for s in self.plan]
+                unmet = atoms_hold(self.rt.kb, self.atoms) or list(self.atoms)  # what is to change
                 self.rt.say(
-                    messages.plan_found(
-                        goal_words(self.rt.kb, self.atoms), [task_words(s.task) for s in steps]
+                    self.announce(
+                        goal_words(self.rt.kb, unmet), [task_words(s.task) for s in steps]
                     )
                 )
                 sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)

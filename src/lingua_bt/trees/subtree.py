@@ -173,7 +173,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             assert method.body is not None
             body = compile_frame(bind_parameters(method.body, binding, self.rt.kb))
         preconditions = [c.bind(binding) for c in method.preconditions]
-        effects = [c.bind(binding) for c in method.effects]
+        # an effect over every object says what else changes: no test of whether the work is done
+        effects = [c.bind(binding) for c in method.effects if not c.wildcard]
         work = body
         if preconditions:
             hook = self.rt.hooks.get("preconditions")

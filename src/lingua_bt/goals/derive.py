@@ -1,0 +1,522 @@
+"""From the frames of a request to the goal it asks for, through the methods' effects.
+
+A task frame is matched to a method of the registry (by the domain's words for its methods, see
+``Vocabulary.methods``, else by its label), its arguments are grounded in the world against the
+method's typed parameters, and the goal of the task is the method's effects with the parameters
+bound (an effect over every object, ``not RobotNear(*)``, says what else changes and is no goal).
+A condition the person states (an assertion: "the curtain is closed", "the coffee is on table 2")
+becomes the atom the domain's words for states and places name. The rest is structure:
+
+===========================  ==========================================================
+frame                        goal
+===========================  ==========================================================
+sequence A, B                A & B, where what B makes true replaces what it undoes of A
+                             ("get the cake and put it on table 2": On_Cake_Table2 only)
+selector, "or" set           A | B (the robot achieves one branch)
+if C A (else B)              C & A  (| ~C & B): the condition is part of what is wanted,
+                             as the café spec's demonstrations have it
+when / while / until C A     C & A (a condition that is a task of the robot, "while you
+                             bring the cake", is that task's goal)
+not A, "do not", "avoid"     ~A
+"the lights" (all), "a light" every one of them (&), any one (|)
+told "I am at table 3"       where the speaker is: "bring me X" then means X to table 3
+told "it is gloomy here"     an offer the domain makes ("Shall I turn on a light?")
+===========================  ==========================================================
+
+Everything here is pure: the knowledge base is only read. Problems are ``GoalError`` values with
+a sentence for the person (nothing known by that name, which one, no method for it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from itertools import permutations
+from typing import Protocol
+
+from lingua_bt import frames as F
+from lingua_bt import messages
+from lingua_bt.errors import LinguaError
+from lingua_bt.goals.formula import (
+    And,
+    Atom,
+    Formula,
+    Not,
+    Or,
+    conj,
+    disj,
+    literal,
+    negate,
+)
+from lingua_bt.memory.method import Condition, Method, Parameter
+from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.world.grounding import PREPOSITIONS, Grounding, ground
+from lingua_bt.world.kb import KnowledgeBase
+
+Accepts = Callable[[str], bool]
+
+
+class GoalError(LinguaError):
+    kind = "NoGoal"
+
+
+class AmbiguousGoal(GoalError):
+    kind = "Ambiguous"
+
+
+class UnknownRequest(GoalError):
+    """No method of the robot's is named by the request's verb (a lesson could teach one)."""
+
+    kind = "UnknownTask"
+
+
+@dataclass(frozen=True)
+class Offer:
+    """What the robot proposes about a state it was told of: the question it asks, and the
+    request it takes on if the answer is yes, in words it understands ("turn on a light")."""
+
+    question: str
+    words: str
+
+
+class Vocabulary(Protocol):
+    """What a domain that takes requests tells the derivation (the café implements it)."""
+
+    def methods(self, task: F.Task) -> list[tuple[str, bool]]:
+        """The method labels a task's verb may mean, in order, each with whether the verb asks
+        for the opposite of the method's goal ("avoid the bar": ``("drive_to", True)``)."""
+        ...
+
+    def ground(self, frame: F.Frame, kb: KnowledgeBase, accepts: Accepts) -> Grounding:
+        """The things a description names, among those ``accepts`` lets through."""
+        ...
+
+    def state(self, subject: str, word: str, kb: KnowledgeBase) -> Condition | None:
+        """The atom "<subject> is <word>" states ("Curtain", "closed": ``Closed(Curtain)``)."""
+        ...
+
+    def placement(
+        self, subject: str, preposition: str, place: str, kb: KnowledgeBase
+    ) -> Condition | None:
+        """The atom "<subject> is <preposition> <place>" states (``On(Coffee, Table2)``)."""
+        ...
+
+    def supersedes(self, later: Condition, earlier: Condition) -> bool:
+        """Whether making ``later`` true undoes ``earlier`` (an item is in one place at a time)."""
+        ...
+
+    def offer(self, told: F.Frame, kb: KnowledgeBase) -> Offer | str | None:
+        """What to offer when told a state ("it's gloomy"): an offer, or a sentence to say."""
+        ...
+
+    def name(self, thing: str, kb: KnowledgeBase) -> str:
+        """How the robot says a thing."""
+        ...
+
+
+@dataclass
+class GoalContext:
+    """What a conversation has established that later requests rely on."""
+
+    speaker_place: str | None = None
+
+
+@dataclass(frozen=True)
+class Request:
+    """What a request asks for: a goal (None if none), and offers made about told states."""
+
+    goal: Formula | None
+    offers: tuple[Offer, ...] = ()
+    said: tuple[str, ...] = ()  # what the robot answers to told states it can do nothing about
+
+
+@dataclass
+class Deriver:
+    """Derives goals against one registry, world and vocabulary (see the module docstring)."""
+
+    methods: MethodRegistry
+    kb: KnowledgeBase
+    vocabulary: Vocabulary | None = None
+    context: GoalContext = field(default_factory=GoalContext)
+
+    def __post_init__(self) -> None:
+        # predicates some method changes; a precondition on any other is static
+        self._fluent = {c.predicate for m in self.methods for c in m.effects}
+
+    # --- entry point ------------------------------------------------------------------------
+    def request(self, frame: F.Frame) -> Request:
+        offers: list[Offer] = []
+        said: list[str] = []
+        goal = self.goal(frame, offers, said)
+        return Request(goal, tuple(offers), tuple(said))
+
+    def goal(self, frame: F.Frame, offers: list[Offer], said: list[str]) -> Formula | None:
+        match frame:
+            case F.Sequence(children=children):
+                return self._sequence([self.goal(c, offers, said) for c in children])
+            case F.Selector(children=children):
+                return disj(g for c in children if (g := self.goal(c, offers, said)) is not None)
+            case F.If(condition=c, then=then, else_=else_):
+                yes = self._sequence([self.condition(c), self.goal(then, offers, said)])
+                if else_ is None:
+                    return yes
+                no = self._sequence([_not(self.condition(c)), self.goal(else_, offers, said)])
+                return disj(g for g in (yes, no) if g is not None)
+            case (
+                F.When(condition=c, body=body)
+                | F.While(condition=c, body=body)
+                | F.Until(condition=c, body=body)
+            ):
+                return self._sequence([self.condition(c), self.goal(body, offers, said)])
+            case F.Repeat(body=body) | F.ForDuration(body=body):
+                return self.goal(body, offers, said)
+            case F.Not(child=child):
+                inner = self.goal(child, offers, said)
+                return negate(inner) if inner is not None else None
+            case F.Task():
+                return self.task(frame)
+            case F.Assertion(told=True) | F.Statement():
+                self.told(frame, offers, said)
+                return None
+            case F.Assertion():
+                return self.condition(frame)
+        return None
+
+    # --- tasks ----------------------------------------------------------------------------------
+    def task(self, task: F.Task) -> Formula:
+        args = list(task.args)  # pronouns kept: one supplied by ellipsis may be dropped
+        for index, arg in enumerate(map(_unwrap, args)):
+            if isinstance(arg, F.SetFrame):  # "bring the cake and the pie": one goal per item
+                parts = [
+                    self.task(replace(task, args=_with(args, index, item))) for item in arg.items
+                ]
+                return (disj(parts) if arg.connective == "or" else conj(parts)) or _never()
+        candidates = self.vocabulary.methods(task) if self.vocabulary else []
+        if not candidates:
+            label = self.methods.resolve(task.name, len(args))
+            candidates = [(label, False)] if label else []
+        if not candidates:
+            raise UnknownRequest(f"I don't know how to {_words(task)}.")
+        problems: list[GoalError] = []
+        for label, opposite in candidates:
+            for method in self.methods.overloads(label):
+                try:
+                    goal = self._call(method, args)
+                except GoalError as why:
+                    problems.append(why)
+                    continue
+                if goal is not None:
+                    flipped = opposite != task.negated
+                    return negate(goal) if flipped else goal
+        if problems:
+            raise _best(problems)
+        raise GoalError(f"I can't {task.verb} that.")
+
+    def _call(self, method: Method, args: list[F.Frame]) -> Formula | None:
+        """The goal of calling a method with these arguments, or None when they do not fit it.
+
+        Besides the arguments as given: where the speaker sits for "me" ("bring me X" after "I'm
+        at table 3"), the place a phrase on the last object names for a missing destination
+        ("provide some chips at the third table", the phrase read as describing the chips), and
+        without the objects the parser only guessed by ellipsis ("wipe down table 1" after "the
+        chairs", read as "wipe it down table 1")."""
+        speaker = any(isinstance(_unwrap(a), F.Speaker) for a in args)
+        things = [a for a in args if not isinstance(_unwrap(a), (F.Speaker, F.Agent))]
+        guessed = [a for a in things if not (isinstance(a, F.Anaphora) and a.word == "")]
+        place = self.context.speaker_place if speaker else None
+        want = len(method.params)
+        fits: list[list[F.Frame | str]] = []
+        for given in (things, guessed) if guessed != things else (things,):
+            if want == len(given):
+                fits.append(list(given))
+            if place is not None and want == len(given) + 1:
+                fits.insert(0, [*given, place])  # "bring me X" where the speaker sits: X there
+            if want == len(given) + 1 and given:
+                fits.extend([*given[:-1], *split] for split in _placed(given[-1]))
+        problems: list[GoalError] = []
+        for fit in fits:
+            for order in _orders(fit):
+                try:
+                    binding = self._bind(method, order)
+                except GoalError as why:
+                    problems.append(why)
+                    continue
+                if binding is not None:
+                    return self._effects(method, binding)
+        if problems:
+            raise _best(problems)
+        return None
+
+    def _bind(self, method: Method, args: Sequence[F.Frame | str]) -> _Bindings | None:
+        """Each way of grounding the arguments against the method's parameters (several when a
+        description names several things), or None when an argument fits no parameter."""
+        options: list[tuple[Parameter, Grounding]] = []
+        for param, arg in zip(method.params, args, strict=True):
+            accepts = self._accepts(method, param)
+            if isinstance(arg, str):
+                if not accepts(arg):
+                    return None
+                options.append((param, Grounding(arg, (arg,), 1)))
+                continue
+            found = self._ground(arg, accepts)
+            if not found.candidates:
+                return None
+            options.append((param, found))
+        return _Bindings(options, self)
+
+    def _effects(self, method: Method, bindings: _Bindings) -> Formula:
+        """The goal of the method under each binding: its effects (wildcards left out), joined
+        as the descriptions ask (every one of "the lights", any one of "a light")."""
+        return bindings.formula(
+            lambda b: conj(literal(c.bind(b)) for c in method.effects if not c.wildcard) or _never()
+        )
+
+    def _accepts(self, method: Method, param: Parameter) -> Accepts:
+        """Things of the parameter's type that pass the method's static preconditions on it."""
+        static = [
+            c
+            for c in method.preconditions
+            if c.predicate not in self._fluent and c.terms == (f"?{param.name}",)
+        ]
+        kb = self.kb
+
+        def accepts(thing: str) -> bool:
+            if thing not in kb or not kb.types.is_a(kb[thing].type, param.type):
+                return False
+            return all(kb.holds(c.predicate, thing) != c.negated for c in static)
+
+        return accepts
+
+    def _ground(self, frame: F.Frame, accepts: Accepts) -> Grounding:
+        if isinstance(frame, F.Anaphora) and frame.resolved is None:
+            raise GoalError(f"I don't know what '{frame.word or 'it'}' refers to.")
+        frame = _unwrap(frame)
+        if self.vocabulary is not None:
+            return self.vocabulary.ground(frame, self.kb, accepts)
+        found = ground(frame, self.kb)
+        return Grounding(
+            found.noun,
+            tuple(c for c in found.candidates if accepts(c)),
+            found.wanted,
+            found.indefinite,
+        )
+
+    # --- conditions and statements -------------------------------------------------------------
+    def condition(self, frame: F.Frame) -> Formula | None:
+        """The goal a stated condition names (None when it names none, e.g. "if you see X")."""
+        match frame:
+            case F.Not(child=child):
+                return _not(self.condition(child))
+            case F.Sequence(children=children):
+                return conj(g for c in children if (g := self.condition(c)) is not None)
+            case F.Selector(children=children):
+                return disj(g for c in children if (g := self.condition(c)) is not None)
+            case F.Assertion():
+                return self.assertion(frame)
+            case F.Task(verb=verb) if verb not in _SENSING:
+                try:
+                    return self.task(frame)  # "once you have made the coffee", "while you bring"
+                except GoalError:
+                    return None
+        return None
+
+    def assertion(self, frame: F.Assertion) -> Formula:
+        subject = _unwrap(frame.subject)
+        prop = frame.property
+        if isinstance(subject, F.Agent):
+            ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
+        else:
+            found = self._ground(subject, lambda _: True)
+            if not found.candidates:
+                raise GoalError(f"I don't know anything called '{_noun(subject)}' here.")
+            ids = found.candidates
+        parts = []
+        for thing in ids:
+            if "adjective" in prop:
+                atom = self._state(thing, str(prop["adjective"]))
+            else:
+                atom = self._placement(thing, str(prop["preposition"]), prop["object"])
+            parts.append(literal(atom))
+        formula = conj(parts) or _never()
+        return negate(formula) if frame.negated else formula
+
+    def _state(self, thing: str, word: str) -> Condition:
+        atom = self.vocabulary.state(thing, word, self.kb) if self.vocabulary else None
+        if atom is None and self.vocabulary and " " in word:  # "ready for service"
+            atom = self.vocabulary.state(thing, word.split()[0], self.kb)
+        if atom is None and self.vocabulary is None:
+            atom = Condition(word, (thing,))
+        if atom is None:
+            name = self.vocabulary.name(thing, self.kb) if self.vocabulary else thing
+            raise GoalError(f"I can't make the {name} {word}.")
+        return atom
+
+    def _placement(self, thing: str, preposition: str, place_frame: F.Frame) -> Condition:
+        found = self._ground(place_frame, lambda _: True)
+        if not found.candidates:
+            raise GoalError(f"I don't know anything called '{_noun(place_frame)}' here.")
+        place = found.candidates[0]
+        if self.vocabulary is None:
+            return Condition(PREPOSITIONS.get(preposition, preposition), (thing, place))
+        atom = self.vocabulary.placement(thing, preposition, place, self.kb)
+        if atom is None:
+            raise GoalError(
+                f"I can't make the {self.vocabulary.name(thing, self.kb)} be {preposition} "
+                f"the {self.vocabulary.name(place, self.kb)}."
+            )
+        return atom
+
+    def told(self, frame: F.Assertion | F.Statement, offers: list[Offer], said: list[str]) -> None:
+        """A fact the person tells: where they are, or a state the robot may offer to change."""
+        subject = _unwrap(frame.subject) if isinstance(frame, F.Assertion) else None
+        prop = frame.property if isinstance(frame, F.Assertion) else {}
+        if isinstance(subject, F.Speaker) and "preposition" in prop:
+            kb = self.kb
+            found = self._ground(prop["object"], lambda t: kb.types.is_a(kb[t].type, "place"))
+            if found.candidates:
+                self.context.speaker_place = found.candidates[0]
+                name = self.vocabulary.name(found.candidates[0], kb) if self.vocabulary else ""
+                said.append(messages.noted_place(name or found.candidates[0]))
+            return None
+        if self.vocabulary is not None:
+            made = self.vocabulary.offer(frame, self.kb)
+            if isinstance(made, Offer):
+                offers.append(made)
+            elif made:
+                said.append(made)
+        return None
+
+    # --- sequences ------------------------------------------------------------------------
+    def _sequence(self, parts: Sequence[Formula | None]) -> Formula | None:
+        """The conjunction of what each part achieves, a later literal replacing earlier ones it
+        undoes (what holds at the end of doing them in turn)."""
+        kept: list[Formula] = []
+        for part in parts:
+            if part is None:
+                continue
+            new = _literals(part)
+            if new is not None:
+                kept = [k for k in kept if not self._undone(k, new)]
+            kept.append(part)
+        return conj(kept)
+
+    def _undone(self, earlier: Formula, later: list[Condition]) -> bool:
+        old = _literals(earlier)
+        if old is None or len(old) != 1:
+            return False
+        e = old[0]
+        for new in later:
+            if (new.predicate, new.terms) == (e.predicate, e.terms):
+                return True
+            both = not new.negated and not e.negated
+            if both and self.vocabulary is not None and self.vocabulary.supersedes(new, e):
+                return True
+        return False
+
+
+# --- helpers ---------------------------------------------------------------------------------
+_SENSING = {"see", "find", "detect", "notice", "hear", "spot", "observe", "sense"}
+
+
+class _Bindings:
+    """The bindings of a method call: one grounding per parameter, combined by how each
+    description asks (a definite singular naming several things is a question)."""
+
+    def __init__(self, options: list[tuple[Parameter, Grounding]], deriver: Deriver) -> None:
+        self.options, self.deriver = options, deriver
+        vocabulary, kb = deriver.vocabulary, deriver.kb
+        for _, g in options:
+            if g.wanted is not None and not g.indefinite and len(g.candidates) > g.wanted:
+                names = [vocabulary.name(c, kb) if vocabulary else c for c in g.candidates]
+                raise AmbiguousGoal(f"Which {g.noun} do you mean: {_or_list(names)}?")
+
+    def formula(self, goal_of: Callable[[dict[str, str]], Formula]) -> Formula:
+        def expand(i: int, binding: dict[str, str]) -> Formula:
+            if i == len(self.options):
+                return goal_of(dict(binding))
+            param, g = self.options[i]
+            parts = [expand(i + 1, {**binding, param.name: c}) for c in g.candidates]
+            joined = disj(parts) if g.indefinite else conj(parts)
+            return joined or _never()
+
+        return expand(0, {})
+
+
+PLACED = frozenset({"at", "to", "on", "onto", "in", "into", "for", "by", "near", "beside"})
+
+
+def _placed(frame: F.Frame) -> list[list[F.Frame]]:
+    """An object with a phrase of place ("the chips at table 3") as the object and the place."""
+    frame = _unwrap(frame)
+    if not isinstance(frame, F.ObjectFrame):
+        return []
+    out = []
+    for k, rel in enumerate(frame.relations):
+        if rel.preposition in PLACED:
+            bare = replace(frame, relations=frame.relations[:k] + frame.relations[k + 1 :])
+            out.append([bare, rel.object])
+    return out
+
+
+def _or_list(items: Sequence[str]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " or " + items[-1]
+
+
+def _orders(args: list[F.Frame | str]) -> list[tuple[F.Frame | str, ...]]:
+    """The arguments in the order given first, then the other orders ("serve table 2 a coffee")."""
+    return list(dict.fromkeys(permutations(args))) if len(args) <= 3 else [tuple(args)]
+
+
+def _unwrap(frame: F.Frame) -> F.Frame:
+    """A resolved pronoun stands for its antecedent."""
+    while isinstance(frame, F.Anaphora) and frame.resolved is not None:
+        frame = frame.resolved
+    return frame
+
+
+def _with(args: list[F.Frame], index: int, item: F.Frame) -> tuple[F.Frame, ...]:
+    out = list(args)
+    out[index] = item
+    return tuple(out)
+
+
+def _literals(f: Formula) -> list[Condition] | None:
+    """A conjunction of literals as conditions (None when it is anything else)."""
+    if isinstance(f, Or):
+        return None
+    parts = f.children if isinstance(f, And) else (f,)
+    out = []
+    for p in parts:
+        if isinstance(p, Atom):
+            out.append(p.condition)
+        elif isinstance(p, Not) and isinstance(p.child, Atom):
+            c = p.child.condition
+            out.append(Condition(c.predicate, c.terms, True))
+        else:
+            return None
+    return out
+
+
+def _not(f: Formula | None) -> Formula | None:
+    return negate(f) if f is not None else None
+
+
+def _never() -> Formula:
+    raise GoalError("That asks for nothing I can bring about.")
+
+
+def _noun(frame: F.Frame) -> str:
+    return frame.noun if isinstance(frame, F.ObjectFrame) else str(frame)
+
+
+def _words(task: F.Task) -> str:
+    """The task as said: "juggle the oranges"."""
+    return task.text or " ".join([task.verb, *(str(a) for a in task.args)])
+
+
+def _best(problems: list[GoalError]) -> GoalError:
+    """The most telling problem: a question about which thing first, else the first one."""
+    for p in problems:
+        if isinstance(p, AmbiguousGoal):
+            return p
+    return problems[0]
