@@ -21,7 +21,7 @@ LANGUAGE = Path(__file__).resolve().parents[2] / "src" / "lingua_bt" / "language
 
 
 def copy_data(tmp_path: Path) -> Path:
-    for name in ("costs.yaml", "closed_class.yaml"):
+    for name in ("costs.yaml", "closed_class.yaml", "requests.yaml"):
         shutil.copyfile(str(DATA.joinpath(name)), tmp_path / name)
     return tmp_path
 

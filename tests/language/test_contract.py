@@ -40,6 +40,8 @@ def cli_json(capsys: pytest.CaptureFixture[str], text: str) -> dict:  # type: ig
         ("what are you doing?", "statement", "ask_what_doing", "question"),
         ("why is the sky blue?", "statement", "ask", "question"),
         ("forget how to put the block away", "statement", "forget", "forget"),
+        ("thank you very much!", "statement", "thank", "courtesy"),
+        ("good morning.", "statement", "greet", "courtesy"),
     ],
 )
 def test_dialogue_frames_validate_against_the_schema(

@@ -6,10 +6,12 @@ from dataclasses import fields, replace
 from typing import Any
 
 from lingua_bt.frames.program import (
+    COURTESY_NAMES,
     QUESTION_NAMES,
     Affirmative,
     Assertion,
     Cancel,
+    Courtesy,
     ForDuration,
     Forget,
     If,
@@ -70,6 +72,7 @@ FRAME_TYPES: dict[str, type[Frame]] = {
         Question,
         Forget,
         Cancel,
+        Courtesy,
     )
 }
 
@@ -99,6 +102,9 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
             return Cancel()
         case "forget":
             return Forget(args[0])
+        case "courtesy":
+            kinds = {name: kind for kind, name in COURTESY_NAMES.items()}
+            return Courtesy(kinds.get(d.get("name", ""), "thanks"), d.get("text", ""))
         case "question":
             kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
             kind = kinds.get(d.get("name", ""), "other")

@@ -1,11 +1,12 @@
 """Frames for what to do: actions, conditions, control structures and dialogue words.
 
-Three dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
+Four dialogue frames have no type of their own in the JSON contract (``frames.schema.json``), so
 they serialise as the contract type closest in meaning, marked by a ``"dialogue"`` key that
 ``frame_from_dict`` reads back to rebuild the internal class: ``Cancel`` is the task ``stop``;
 ``Question`` a statement ``ask_how`` (its task as the one argument), ``ask_yes_no`` (its condition
 as the one argument), ``ask_what_doing`` or ``ask`` (the text kept in ``"text"``); ``Forget`` the
-statement ``forget`` with its task as argument.
+statement ``forget`` with its task as argument; ``Courtesy`` ("thank you", "hello") the statement
+``thank`` or ``greet`` with no arguments.
 """
 
 from __future__ import annotations
@@ -195,6 +196,28 @@ class Forget(Frame):
             "name": "forget",
             "args": [self.task.to_dict()],
             "dialogue": "forget",
+        }
+
+
+COURTESY_NAMES = {"thanks": "thank", "greeting": "greet"}
+
+
+@dataclass(frozen=True)
+class Courtesy(Frame):
+    """ "Thank you!", "Hello there.": said to be polite, asking for nothing."""
+
+    type: ClassVar[str] = "courtesy"
+    kind: str = "thanks"  # thanks | greeting
+    text: str = ""
+
+    def to_dict(self) -> Json:
+        name = COURTESY_NAMES.get(self.kind, "thank")
+        return {
+            "type": "statement",
+            "name": name,
+            "args": [],
+            "text": self.text,
+            "dialogue": "courtesy",
         }
 
 

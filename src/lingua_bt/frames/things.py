@@ -75,6 +75,13 @@ class ObjectFrame(Frame):
     negated_adjectives: tuple[str, ...] = ()
     text: str = ""
     amount: str | None = None  # "1 cup of water" keeps "1 cup" here
+    label: str | None = None  # the number that names it: "table 4", "bar no. 2" (4, 2)
+
+    def to_dict(self) -> Json:
+        out = super().to_dict()
+        if self.label is None:
+            del out["label"]  # most things have no number: the field appears only when said
+        return out
 
     def __str__(self) -> str:
         return self.text or self.noun

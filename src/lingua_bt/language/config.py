@@ -4,7 +4,9 @@ One ``LanguageConfig`` is handed to the parser (``Parser(config=...)``); the sta
 there, never from a module-level constant. It is loaded from package data, one file per section:
 
 - ``data/costs.yaml``: ``costs`` (the numbers that order readings) and ``limits`` (search bounds);
-- ``data/closed_class.yaml``: ``words``, the closed-class vocabulary and every word list.
+- ``data/closed_class.yaml``: ``words``, the closed-class vocabulary and every word list;
+- ``data/requests.yaml``: ``requests``, the words around a request (politeness, wishes,
+  constraints, choices, numbered names).
 
 Each word list has this one source (the trees read ``sensing_verbs`` from it too). ``load_config``
 takes overrides ``"section.field=value"`` (the value is YAML: ``0``, ``[see, hear]``), which is how
@@ -29,7 +31,14 @@ if TYPE_CHECKING:
     from importlib.resources.abc import Traversable
 
 FORMAT = 1
-SOURCES = {"costs": "costs.yaml", "limits": "costs.yaml", "words": "closed_class.yaml"}
+SOURCES = {
+    "costs": "costs.yaml",
+    "limits": "costs.yaml",
+    "words": "closed_class.yaml",
+    "requests": "requests.yaml",
+}
+# The files that are one section each (the others hold several sections, by name).
+WHOLE_FILES = {"closed_class.yaml": "words", "requests.yaml": "requests"}
 
 Terminal = Annotated[str, Field(pattern=r"^[A-Z_]+$")]  # a terminal of grammar.lark
 Cardinality = tuple[Literal["exact", "any", "all", "count"], int | None]
@@ -204,12 +213,48 @@ class Words(_Section):
         return value
 
 
+class Requests(_Section):
+    """The words around a request: politeness, wishes, constraints, choices, numbered names
+    (data/requests.yaml says what each list is; ``language/requests`` reads them)."""
+
+    sentence_ends: WordSet
+    clause_breaks: WordSet
+    leads: WordSet
+    courtesies: tuple[str, ...]
+    openers: tuple[str, ...]
+    closers: tuple[str, ...]
+    request_prefixes: tuple[str, ...]
+    gerund_prefixes: tuple[str, ...]
+    wish_prefixes: tuple[str, ...]
+    wish_request: str
+    state_request: str
+    negating_prefixes: tuple[str, ...]
+    avoid_gerund: tuple[str, ...]
+    negation: str
+    choice_openers: tuple[str, ...]
+    hedges_after_or: tuple[str, ...]
+    number_words: tuple[str, ...]
+    ordinals: dict[str, int]
+    state_verbs: tuple[str, ...]
+    intensifiers: tuple[str, ...]
+    copulas: WordSet
+    ambient_subjects: WordSet
+    location_verbs: tuple[str, ...]
+    wish_markers: tuple[str, ...]
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _each_phrase_once(cls, value: Any) -> Any:
+        return Words._each_word_once(value)
+
+
 class LanguageConfig(_Section):
     """Everything the parser is configured with besides the lexicon."""
 
     costs: Costs
     limits: Limits
     words: Words
+    requests: Requests
 
 
 def load_config(
@@ -221,8 +266,8 @@ def load_config(
     raw: dict[str, Any] = {}
     for name in dict.fromkeys(SOURCES.values()):
         data = _read(directory, name)
-        if name == "closed_class.yaml":
-            raw["words"] = data
+        if name in WHOLE_FILES:
+            raw[WHOLE_FILES[name]] = data
         else:
             raw.update(data)
     overridden: dict[tuple[str, ...], str] = {}
@@ -291,9 +336,9 @@ def _explain(err: ValidationError, overridden: dict[tuple[str, ...], str]) -> st
         item = next((i for path, i in overridden.items() if loc[: len(path)] == path), None)
         if item is not None:
             source, field = f"--set {item}", ".".join(loc)
-        else:  # closed_class.yaml is the ``words`` section itself
+        else:  # closed_class.yaml is the ``words`` section itself, requests.yaml ``requests``
             source = SOURCES.get(loc[0], "configuration")
-            field = ".".join(loc[1:] if loc[0] == "words" else loc)
+            field = ".".join(loc[1:] if loc[0] in WHOLE_FILES.values() else loc)
         message = "unknown setting" if problem["type"] == "extra_forbidden" else problem["msg"]
         lines.append(f"{source}: {field}: {message}")
     return "\n".join(lines)

@@ -78,6 +78,7 @@ def is_program(frame: f.Frame) -> bool:
             f.Question,
             f.Forget,
             f.Cancel,
+            f.Courtesy,
             f.SetFrame,
             f.Agent,
             f.Speaker,

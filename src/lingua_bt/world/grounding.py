@@ -134,6 +134,10 @@ def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
 
 def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
     matches = [t for t in kb.things() if noun_matches(frame.noun, t, kb.types)]
+    if frame.label is not None and any("label" in t.attributes for t in matches):
+        # "table 4": the thing numbered 4, where things are numbered (elsewhere "the second
+        # drawer" cannot be told by its number)
+        matches = [t for t in matches if str(t.attributes.get("label")) == frame.label]
     matches = [t for t in matches if all(has_property(kb, t, a) for a in frame.adjectives)]
     matches = [
         t for t in matches if not any(has_property(kb, t, a) for a in frame.negated_adjectives)

@@ -90,6 +90,9 @@ def candidates(
                 opts.append(before)
             if j > 0 and has_obj and before != 0:
                 opts.append(0)
+        # "wait for me at the entrance": "me" and "you" take no description (their frames have
+        # no relations, so a phrase attached there would be lost); it is the verb's
+        opts = [o for o in opts if o == VERB or not _person(chain.anchors[o])] or [VERB]
         options.append(opts)
     out = [Attachment(t, score(task, chain, t, lexicon, config)) for t in product(*options)]
     out.sort(key=lambda a: -a.score)
@@ -152,6 +155,10 @@ def score(
     if len(verb_preps) > 1:
         total -= c.extra_verb_pp * (len(verb_preps) - 1)
     return total
+
+
+def _person(anchor: NP | NPList | None) -> bool:
+    return isinstance(anchor, NP) and anchor.kind in ("me", "you")
 
 
 def _is_value(np: NP | NPList) -> bool:

@@ -359,6 +359,7 @@ class Builder:
             negated_adjectives=tuple(negated),
             text=text,
             amount=amount,
+            label=x.label,
         )
 
     def anaphora(self, word: str) -> F.Anaphora:

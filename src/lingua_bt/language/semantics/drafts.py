@@ -33,6 +33,7 @@ class NP:
     text: str = ""
     unknown: bool = False
     amount: str | None = None
+    label: str | None = None  # a number after the noun that names it: "table 4"
     core_end: int = -1  # end of the phrase without its prepositional phrases
 
 

@@ -217,6 +217,7 @@ class NounPhraseRules(Rules):
         lemma = " ".join([*surface, str(self.alt(nouns[-1]).value)])
         start, end = start_of(nouns[0]), max(end_of(t) for t in c)
         unknown = any(self.alt(t).unknown for t in nouns)
+        numbers = [_int(self.alt(t).info) for t in c if t.type == "NUM"]  # "table 4"
         return NP(
             "object",
             start,
@@ -226,6 +227,7 @@ class NounPhraseRules(Rules):
             plural=plural,
             text=self.text(start, end),
             unknown=unknown,
+            label=str(numbers[0]) if numbers and numbers[0] is not None else None,
         )
 
     def head_pn(self, c: list[Token]) -> NP:
