@@ -62,3 +62,40 @@ def rig(methods_dir: Path) -> Rig:
     rig.root.on_finish = lambda job, status: rig.finished.append((job.name, status.name))
     rig.root.setup(runtime=runtime)
     return rig
+
+
+# --- the café (its description is shared data beside the checkout) -----------------------------
+@pytest.fixture(scope="session")
+def cafe_spec_path() -> Path:
+    """The café description; the café's tests are skipped without it."""
+    from lingua_bt.domains.cafe import spec as cafe_spec
+
+    path = cafe_spec.default_path()
+    if not (path / cafe_spec.FILE).is_file():
+        pytest.skip("the café description (../shared/data/cafe) is not beside the repo")
+    return path
+
+
+@pytest.fixture(scope="module")
+def cafe_reader(cafe_spec_path: Path):  # type: ignore[no-untyped-def]
+    """A goal reader over a café robot (derivation only reads the world: shared per module)."""
+    from lingua_bt.dialogue.requests import GoalReader
+    from lingua_bt.domains.cafe import Cafe
+
+    cafe = Cafe(spec_path=cafe_spec_path)
+    return GoalReader(cafe, MethodRegistry(cafe.primitives()))
+
+
+def goal_text(reader, text: str, context=None) -> str:  # type: ignore[no-untyped-def]
+    """The goal of a request, or "! " and the robot's answer when there is none."""
+    from lingua_bt.goals.derive import GoalContext
+
+    result = reader.read(text, context or GoalContext())
+    if result.ok:
+        return str(result.goal)
+    return f"! {result.error.message}"
+
+
+@pytest.fixture
+def goal_of(cafe_reader):  # type: ignore[no-untyped-def]
+    return lambda text, context=None: goal_text(cafe_reader, text, context)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.bell import Bell
+from lingua_bt.domains.cafe import Cafe
 from lingua_bt.domains.patrol import Patrol
 from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.errors import UsageError
@@ -12,6 +13,7 @@ DOMAINS: dict[str, type[Domain]] = {
     "tabletop": Tabletop,
     "patrol": Patrol,
     "bell": Bell,
+    "cafe": Cafe,
 }
 
 

@@ -15,6 +15,7 @@ import py_trees
 
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
+from lingua_bt.goals.derive import Vocabulary
 from lingua_bt.memory.method import Condition, Method, Parameter
 from lingua_bt.trees.actions import Action
 from lingua_bt.world.kb import KnowledgeBase, TypeHierarchy
@@ -79,6 +80,11 @@ class Domain:
 
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
+
+    def goal_vocabulary(self) -> Vocabulary | None:
+        """How requests become goals in this domain (``goals.derive``); None: this robot takes
+        instructions, not goals."""
+        return None
 
     # --- provided -----------------------------------------------------------------------
     def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:

@@ -134,6 +134,10 @@ class KnowledgeBase:
     def retract_fact(self, *fact: str) -> None:
         self._facts.discard(tuple(fact))
 
+    def facts_of(self, predicate: str) -> list[Fact]:
+        """The stored facts of one predicate (computed relations are not listed)."""
+        return sorted(f for f in self._facts if f[0] == predicate)
+
     def holds(self, predicate: str, subject: str, obj: str | None = None) -> bool:
         fn = self._computed.get(predicate)
         if fn is not None:
