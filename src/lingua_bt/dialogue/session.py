@@ -35,6 +35,7 @@ from py_trees.common import Status
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
+from lingua_bt.dialogue.requests import GoalReader, RequestDesk
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import topic_of
 from lingua_bt.domains.base import Domain
@@ -103,6 +104,12 @@ class Session:
         self.topic: f.Frame | None = None
         self.listeners: list[Listener] = []
         self.forgetting: tuple[str, list[Method]] | None = None  # (words, methods) to confirm
+        # a robot that takes goals (the café) turns each request into a job achieving its goal
+        self.desk = (
+            RequestDesk(self, GoalReader(self.domain, self.methods, self.parser))
+            if self.domain.goal_vocabulary() is not None
+            else None
+        )
         self.ticks = 0
         for err in self.load_errors:
             self.say(err.message)
@@ -225,9 +232,11 @@ class Session:
         return self.topic
 
     def _handle(self, text: str) -> None:
-        context = ParseContext(
-            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb)
-        )
+        # A robot that takes goals reads requests as ``lingua goal`` does, without the world's
+        # scorer: the scorer's generic grounding prefers readings that drop the words it cannot
+        # test ("a soft drink" read as "a drink"), and what is run must be what ``goal`` prints.
+        scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb)
+        context = ParseContext(topic=self.current_topic(), scorer=scorer)
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None
@@ -249,6 +258,11 @@ class Session:
             self._start_forget(frame)
             return
         if self.listeners and self.listeners[-1].hear(frame):
+            return
+        if isinstance(frame, f.Courtesy):
+            self.say(messages.welcome() if frame.kind == "thanks" else messages.greeting())
+            return
+        if self.desk is not None and self.desk.respond(frame):
             return
         if isinstance(frame, f.Terminal):
             self.say(messages.nothing_to_try())

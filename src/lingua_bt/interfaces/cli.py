@@ -92,6 +92,15 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
     )
+    goal = sub.add_parser("goal", help="the goal a request asks for, in the domain's terms")
+    goal.add_argument("text", nargs="*", help="the request")
+    goal.add_argument("--domain", default="cafe", help="a robot that takes goals (default cafe)")
+    goal.add_argument(
+        "--jsonl",
+        metavar="FILE",
+        help="one request per line of FILE ('-' for stdin), one JSON object per line",
+    )
+    settings(goal)
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
     demo.add_argument(
         "--methods",
@@ -156,6 +165,18 @@ def build_parser() -> argparse.ArgumentParser:
         help="only rewrite the corpus golden from the current outputs (review its git diff)",
     )
     settings(veil)
+    cafe = benches.add_parser("cafe", help="café requests to goals: held-out first, then dev")
+    cafe.add_argument(
+        "--data", metavar="DIR", help="the café description (default ../shared/data/cafe)"
+    )
+    cafe.add_argument(
+        "--gold",
+        metavar="DIR",
+        help="folder of dev.jsonl / heldout.jsonl (default benchmarks/cafe)",
+    )
+    cafe.add_argument("--out", metavar="DIR", default="bench-results", help="where to write CSVs")
+    cafe.add_argument("--no-exec", action="store_true", help="score the goals only, run nothing")
+    settings(cafe)
     from lingua_bt.interfaces import interop_cli, methods_cli
 
     methods_cli.add_parser(sub)
@@ -197,6 +218,36 @@ def cmd_parse(args: argparse.Namespace, console: Console) -> int:
     else:
         print(out["error"]["message"], file=sys.stderr)
     return EXIT_OK if out["ok"] else EXIT_NOT_UNDERSTOOD
+
+
+def cmd_goal(args: argparse.Namespace, console: Console) -> int:
+    from lingua_bt.dialogue.requests import GoalReader
+    from lingua_bt.domains import make_domain
+    from lingua_bt.goals.derive import GoalContext
+    from lingua_bt.language.parser import default_parser
+    from lingua_bt.memory.registry import MethodRegistry
+
+    domain = make_domain(args.domain)
+    if domain.goal_vocabulary() is None:
+        raise UsageError(f"lingua goal: the {args.domain} robot takes instructions, not goals.")
+    reader = GoalReader(
+        domain, MethodRegistry(domain.primitives()), language_parser(args.set) or default_parser()
+    )
+    if args.jsonl:
+        source = sys.stdin if args.jsonl == "-" else _open(args.jsonl)
+        for line in source:
+            out = reader.read(line.rstrip("\n"), GoalContext()).to_dict()
+            print(json.dumps(out, ensure_ascii=False))
+        return EXIT_OK
+    if not args.text:
+        raise UsageError('lingua goal: give a request, e.g. lingua goal "a coffee for table 2"')
+    result = reader.read(" ".join(args.text), GoalContext())
+    if result.ok:
+        print(result.goal)
+    else:
+        assert result.error is not None
+        print(result.error.message, file=sys.stderr)
+    return EXIT_OK if result.ok else EXIT_NOT_UNDERSTOOD
 
 
 def _open(path: str):  # type: ignore[no-untyped-def]
@@ -370,6 +421,17 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         return veil.run(
             console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
         )
+    if args.bench_command == "cafe":
+        from lingua_bt.bench import cafe
+
+        return cafe.run(
+            console,
+            Path(args.data) if args.data else None,
+            Path(args.gold) if args.gold else None,
+            Path(args.out),
+            executing=not args.no_exec,
+            parser=language_parser(args.set),
+        )
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
@@ -397,6 +459,7 @@ COMMANDS = {
     "import": cmd_import,
     "bench": cmd_bench,
     "parse": cmd_parse,
+    "goal": cmd_goal,
     "run": cmd_run,
     "chat": cmd_chat,
     "demo": cmd_demo,

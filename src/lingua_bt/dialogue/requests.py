@@ -1,0 +1,186 @@
+"""Requests as goals: what ``lingua goal`` prints and what a goal-taking robot (the café) runs.
+
+``GoalReader.read`` parses a request (as ``lingua parse`` does: the words alone), derives its
+goal through the registry's methods (``goals.derive``) and returns a ``GoalResult``: the goal in
+the spec's syntax, or an error for the person (a clarifying question is one: an offer about a
+state the person mentioned, or "which table do you mean?"). The session uses the same reader, so
+what ``lingua goal`` prints is what ``lingua run`` achieves.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any, Protocol
+
+import py_trees
+
+from lingua_bt import frames as f
+from lingua_bt import messages
+from lingua_bt.domains.base import Domain
+from lingua_bt.errors import LinguaError
+from lingua_bt.goals.derive import (
+    Deriver,
+    GoalContext,
+    GoalError,
+    Offer,
+    UnknownRequest,
+    Vocabulary,
+)
+from lingua_bt.goals.formula import Formula
+from lingua_bt.language.parser import ParseContext, Parser, ParseResult
+from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.trees.achieve import Achieve
+from lingua_bt.trees.compiler import is_program
+
+
+class Clarify(LinguaError):
+    """Nothing was asked but something was said the robot could act on: it asks first."""
+
+    kind = "Clarify"
+
+
+@dataclass(frozen=True)
+class GoalResult:
+    """The goal of one request, or why there is none."""
+
+    text: str
+    goal: Formula | None
+    error: LinguaError | None = None
+    offers: tuple[Offer, ...] = ()
+    said: tuple[str, ...] = ()
+    frame: f.Frame | None = None
+    parse_ms: float = 0.0
+    goal_ms: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return self.goal is not None and self.error is None
+
+    @property
+    def asks(self) -> bool:
+        """Whether the answer is a question for the person (an offer, a "which one?")."""
+        return self.error is not None and self.error.message.rstrip().endswith("?")
+
+    def to_dict(self) -> dict[str, Any]:
+        """One line of ``lingua goal --jsonl``."""
+        out: dict[str, Any] = {"text": self.text, "ok": self.ok}
+        if self.ok:
+            out["goal"] = str(self.goal)
+        else:
+            assert self.error is not None
+            out["error"] = self.error.to_dict()
+        out["ms"] = round(self.parse_ms + self.goal_ms, 3)
+        return out
+
+
+@dataclass
+class GoalReader:
+    """Reads requests into goals for one domain (its vocabulary, methods and world)."""
+
+    domain: Domain
+    methods: MethodRegistry
+    parser: Parser = field(default_factory=Parser)
+
+    @property
+    def vocabulary(self) -> Vocabulary:
+        vocabulary = self.domain.goal_vocabulary()
+        if vocabulary is None:
+            raise LinguaError(f"The {self.domain.name} robot takes instructions, not goals.")
+        return vocabulary
+
+    def read(
+        self, text: str, context: GoalContext | None = None, topic: f.Frame | None = None
+    ) -> GoalResult:
+        """The goal of one request (``context`` carries what earlier turns established)."""
+        parsed = self.parser.parse(text, ParseContext(topic=topic))
+        return self.derive(parsed, context)
+
+    def derive(self, parsed: ParseResult, context: GoalContext | None = None) -> GoalResult:
+        if parsed.frame is None:
+            assert parsed.error is not None
+            return GoalResult(parsed.utterance, None, parsed.error, parse_ms=parsed.parse_ms)
+        result = self.derive_frame(parsed.frame, context, parsed.utterance)
+        return replace(result, parse_ms=parsed.parse_ms)
+
+    def derive_frame(
+        self, frame: f.Frame, context: GoalContext | None = None, text: str = ""
+    ) -> GoalResult:
+        """The goal of an understood request."""
+        t0 = time.perf_counter()
+        error: LinguaError | None = None
+        goal: Formula | None = None
+        offers: tuple[Offer, ...] = ()
+        said: tuple[str, ...] = ()
+        deriver = Deriver(self.methods, self.domain.kb, self.vocabulary, context or GoalContext())
+        try:
+            request = deriver.request(frame)
+            goal, offers, said = request.goal, request.offers, request.said
+            if goal is None:
+                error = _no_goal(frame, offers, said)
+        except GoalError as err:
+            error = err
+        ms = (time.perf_counter() - t0) * 1000.0
+        return GoalResult(text or str(frame), goal, error, offers, said, frame, 0.0, ms)
+
+
+def _no_goal(frame: f.Frame, offers: tuple[Offer, ...], said: tuple[str, ...]) -> LinguaError:
+    if offers:
+        return Clarify(offers[0].question)
+    if said:
+        return GoalError(said[0])
+    if not is_program(frame):
+        return GoalError("I understood that, but it does not ask me for anything.")
+    return GoalError("I understood that, but it asks for nothing I can bring about.")
+
+
+def is_unknown_request(error: LinguaError | None) -> bool:
+    """A request whose verb no method of the robot's has: a lesson can teach it."""
+    return isinstance(error, UnknownRequest)
+
+
+class Desk(Protocol):
+    """What the request desk needs of the session: to speak and to start jobs."""
+
+    def say(self, text: str) -> None: ...
+
+    def push(self, job: py_trees.behaviour.Behaviour) -> None: ...
+
+
+class RequestDesk:
+    """The session's handling of requests in a domain that takes goals: each understood request
+    becomes an ``Achieve`` job for its goal; a question (an offer, "which one?") is asked, and an
+    offer the person accepts is taken on as the request it names. What earlier turns established
+    (where the speaker sits) is kept for the later ones."""
+
+    def __init__(self, session: Desk, reader: GoalReader) -> None:
+        self.session, self.reader = session, reader
+        self.context = GoalContext()
+        self.offer: Offer | None = None
+
+    def respond(self, frame: f.Frame) -> bool:
+        """Handle a frame; False when it is not a request here (the session goes on with it)."""
+        if self.offer is not None:
+            offer, self.offer = self.offer, None
+            if isinstance(frame, f.Affirmative):
+                parsed = self.reader.parser.parse(offer.words)
+                return parsed.frame is not None and self.respond(parsed.frame)
+            if isinstance(frame, f.Negative):
+                self.session.say(messages.offer_declined())
+                return True
+        if not is_program(frame):
+            return False
+        result = self.reader.derive_frame(frame, self.context)
+        if is_unknown_request(result.error):
+            return False  # a verb it has no method for: the session can learn it
+        for sentence in result.said:
+            self.session.say(sentence)
+        if result.goal is None:
+            assert result.error is not None
+            if result.offers:
+                self.offer = result.offers[0]
+            if not result.said:
+                self.session.say(result.error.message)
+            return True
+        self.session.push(Achieve(result.goal))
+        return True

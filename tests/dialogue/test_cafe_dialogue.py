@@ -1,0 +1,88 @@
+"""The café robot end to end: the shipped scripts, and the turns of a request dialogue."""
+
+from __future__ import annotations
+
+import json
+from importlib import resources
+from pathlib import Path
+
+import pytest
+
+from lingua_bt.dialogue.script import read_script, run_script
+from lingua_bt.dialogue.session import Session
+from lingua_bt.domains.cafe import Cafe
+from lingua_bt.interfaces.cli import main
+
+pytestmark = pytest.mark.usefixtures("cafe_spec_path")
+SCRIPTS = resources.files("lingua_bt") / "examples" / "cafe" / "scripts"
+
+
+def play(lines: list[str], session: Session | None = None) -> tuple[Session, list[str]]:
+    session = session or Session(Cafe())
+    said = [str(line) for line in run_script(session, read_script(lines))]
+    return session, said
+
+
+def script(name: str) -> list[str]:
+    return (SCRIPTS / name).read_text(encoding="utf-8").splitlines()
+
+
+def holds(session: Session, *atoms: str) -> bool:
+    kb = session.domain.kb
+    out = []
+    for atom in atoms:
+        negated = atom.startswith("~")
+        predicate, *terms = atom.lstrip("~").split("_")
+        out.append(kb.holds(predicate, *terms) != negated)
+    return all(out)
+
+
+def test_a_polite_request_of_two_sentences_is_served() -> None:
+    session, said = play(script("serve.txt"))
+    assert holds(session, "On_Coffee_WindowTable4", "~On_Chips_Bar")
+    assert said[-1] == "R: You're welcome."
+    assert session.root.idle and not session.awaiting
+
+
+def test_an_offer_taken_up_is_carried_out() -> None:
+    session, said = play(script("offer.txt"))
+    assert "R: Shall I turn on a light?" in said
+    assert holds(session, "Active_TubeLight") or holds(session, "Active_HallLight")
+
+
+def test_an_offer_declined_does_nothing() -> None:
+    session, said = play(["It's rather dark in here.", "no thanks"])
+    assert said[-1] == "R: All right, I'll leave it."
+    assert holds(session, "~Active_TubeLight", "~Active_HallLight")
+
+
+def test_a_condition_that_holds_costs_nothing_and_a_choice_takes_one_branch() -> None:
+    session, _said = play(script("choice.txt"))
+    assert holds(session, "Holding_Milk", "~Closed_Curtain")  # the AC was on already
+    assert holds(session, "On_Cake_Table1") != holds(session, "On_Cake_Table2")
+
+
+def test_where_the_customer_sits_is_remembered_between_turns() -> None:
+    session, _said = play(script("seated.txt"))
+    assert holds(session, "On_Sandwiches_Table3", "IsClean_Floor", "~RobotNear_Bar")
+
+
+def test_questions_instead_of_guesses() -> None:
+    session, said = play(["Please take a cake to the table."])
+    assert said[-1] == "R: Which table do you mean: table 1, table 2 or table 3?"
+    assert session.root.idle and not session.domain.kb.holds("Holding", "Cake")
+
+
+def test_an_unknown_verb_is_taught_like_anywhere_else() -> None:
+    _session, said = play(["please spruce up the lounge area"])
+    assert said[-1] == "R: How do I spruce up the lounge area?"
+
+
+def test_lingua_run_writes_the_state_of_the_cafe(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    script_file = tmp_path / "s.txt"
+    script_file.write_text("Could you switch on the hall light, please?\n", encoding="utf-8")
+    state = tmp_path / "state.json"
+    assert main(["run", "--domain", "cafe", str(script_file), "--state-json", str(state)]) == 0
+    assert ["Active", "HallLight"] in json.loads(state.read_text())["relations"]

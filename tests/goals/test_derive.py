@@ -1,0 +1,98 @@
+"""Goals derived from frames through the methods' effects: the café's requests, sentence by
+sentence (made up here, not from the benchmark sets), and a domain without a vocabulary."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import pytest
+
+from lingua_bt.domains.bell import Bell
+from lingua_bt.goals.derive import Deriver, GoalContext
+from lingua_bt.language.parser import parse
+from lingua_bt.memory.registry import MethodRegistry
+
+pytestmark = pytest.mark.usefixtures("cafe_spec_path")
+Goal = Callable[..., str]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a method's effects, its arguments grounded against its typed parameters
+        ("carry the cake over to table three", "On_Cake_Table3"),
+        ("fetch me the newspaper", "Holding_Newspaper"),
+        ("head to the merch zone", "RobotNear_MerchZone"),
+        ("brew some coffee", "Exists_Coffee"),
+        ("mop the floor", "IsClean_Floor"),
+        ("switch the hall light on", "Active_HallLight"),
+        ("pull the blinds", "Closed_Curtain"),
+        ("turn the air conditioner up", "~Low_ACTemperature"),  # the AC stands for its control
+        # structure: what holds at the end, choices, conditions, negations
+        ("grab the tray and set it on bar 2", "On_Tray_Bar2"),
+        ("take a banana or an orange to the lounge", "On_Banana_LoungeArea | On_Orange_LoungeArea"),
+        (
+            "if the hall light is off, switch on the tube light",
+            "~Active_HallLight & Active_TubeLight",
+        ),
+        ("do not switch the tube light off", "Active_TubeLight"),
+        ("stay away from the merch zone", "~RobotNear_MerchZone"),
+        ("switch off every light", "~Active_TubeLight & ~Active_HallLight"),
+        ("turn on a light", "Active_TubeLight | Active_HallLight"),
+        # conditions stated as goals
+        ("make sure the blinds are open", "~Closed_Curtain"),
+        ("check that the chairs are tidy", "IsClean_Chairs"),
+        ("ensure that the cake is on the third table", "On_Cake_Table3"),
+    ],
+)
+def test_a_request_asks_for_the_effects_of_its_method(
+    goal_of: Goal, text: str, expected: str
+) -> None:
+    assert goal_of(text) == expected
+
+
+def test_where_the_speaker_sits_carries_over(goal_of: Goal) -> None:
+    context = GoalContext()
+    assert goal_of("we are at window table 6", context).startswith("! Noted")
+    assert goal_of("bring us a cake", context) == "On_Cake_WindowTable6"
+    assert goal_of("bring us a cake") == "Holding_Cake"  # a fresh context: no table known
+
+
+def test_a_kind_of_thing_the_cafe_has_is_that_thing(goal_of: Goal) -> None:
+    # WordNet: an espresso is a coffee, tea a drink (the café's "Drink"), crisps are chips
+    assert goal_of("bring me an espresso") == "Holding_Coffee"
+    assert goal_of("bring me a cup of tea") == "Holding_Drink"
+    assert goal_of("put the crisps on the counter") == "On_Chips_Bar"
+
+
+def test_a_phrase_of_place_on_the_object_is_the_destination(goal_of: Goal) -> None:
+    # the parser reads "at the seventh table" as describing the water: the method needs a place
+    assert goal_of("could you provide some spring water at the seventh table") == (
+        "On_SpringWater_QuietTable7"
+    )
+
+
+@pytest.mark.parametrize(
+    "text, answer",
+    [
+        ("take the cake to the table", "! Which table do you mean: table 1, table 2 or table 3?"),
+        ("it is dim in here", "! Shall I turn on a light?"),
+        ("the chairs are filthy", "! Shall I clean the chairs?"),
+        ("it is noisy in here", "! I'm sorry, that is not something I can change."),
+        ("juggle the oranges", "! I don't know how to juggle the oranges."),
+        ("bring me a cup of cocoa and a kipper", "! I can't bring that."),
+    ],
+)
+def test_no_goal_is_answered_with_a_question_or_a_reason(
+    goal_of: Goal, text: str, answer: str
+) -> None:
+    assert goal_of(text) == answer
+
+
+def test_a_domain_without_a_vocabulary_derives_by_method_labels() -> None:
+    bell = Bell()
+    methods = MethodRegistry(bell.primitives())
+    frame = parse("ring the bell and unlock your brakes").frame
+    assert frame is not None
+    request = Deriver(methods, bell.kb).request(frame)
+    assert str(request.goal) == "rung_bell & ~locked_brakes"
