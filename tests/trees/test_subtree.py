@@ -30,8 +30,10 @@ def test_pick_up_then_put_in_sorts_a_block(rig) -> None:  # type: ignore[no-unty
     job = rig.root.children[0]
     first = job.children[0]
     assert first.method is not None and first.method.label == "pick_up"
-    # Expanded as Selector(Effects, Sequence(Preconditions, body)) with the bound parameter
-    assert "Effects(holding(gripper, block_1))" in [n.name for n in first.iterate()]
+    # Effects not yet true when the call starts: expanded as Sequence(Preconditions, body), with
+    # the bound parameter, and the bound effects kept to acknowledge the outcome
+    assert [str(c) for c in first.effects] == ["holding(gripper, block_1)"]
+    assert "Preconditions(empty(gripper))" in [n.name for n in first.iterate()]
     ticks = rig.run()
     assert ticks > 20
     assert rig.domain.kb.holds("in", "block_1", "bin")
@@ -72,7 +74,7 @@ def test_failure_message_names_what_is_missing(rig) -> None:  # type: ignore[no-
     job = compile_frame(Task("pick_up", "pick", "up", (the("block", "green"),)))
     rig.root.push(job)
     rig.run()
-    assert job.status == Status.FAILURE and job.feedback_message == "I can't see a block."
+    assert job.status == Status.FAILURE and job.feedback_message == "I can't see a green block."
 
 
 def test_ambiguous_reference_fails_cleanly_without_a_dialogue(rig) -> None:  # type: ignore[no-untyped-def]

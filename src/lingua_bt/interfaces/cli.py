@@ -31,6 +31,12 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{message} (see '{self.prog} --help')")
 
 
+ENV_HELP = (
+    "household home: kitchen1..10, livingRoom1..10 (VEIL-500) or an environment file "
+    "(default kitchen3)"
+)
+
+
 def settings(cmd: argparse.ArgumentParser) -> None:
     """``--set``: change a parser setting for this run (language/data/costs.yaml and
     closed_class.yaml list them)."""
@@ -71,6 +77,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def robot(cmd: argparse.ArgumentParser) -> None:
         cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+        cmd.add_argument("--env", metavar="NAME|PATH", help=ENV_HELP)
         cmd.add_argument(
             "--methods",
             metavar="DIR",
@@ -92,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
     )
+    run.add_argument(
+        "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
+    )
     goal = sub.add_parser("goal", help="the goal a request asks for, in the domain's terms")
     goal.add_argument("text", nargs="*", help="the request")
     goal.add_argument("--domain", default="cafe", help="a robot that takes goals (default cafe)")
@@ -111,6 +121,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--show-tree", action="store_true")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
     serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+    serve.add_argument("--env", metavar="NAME|PATH", help=ENV_HELP)
     serve.add_argument(
         "--methods",
         metavar="DIR",
@@ -163,6 +174,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--golden-update",
         action="store_true",
         help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
+    household = benches.add_parser(
+        "household", help="VEIL-500 instructions carried out in their homes: task success"
+    )
+    household.add_argument(
+        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
+    )
+    household.add_argument("--limit", type=int, help="a random sample of N interactions")
+    household.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    household.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
+    household.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write the CSV, JSONL and chart (default ./bench-results)",
     )
     settings(veil)
     cafe = benches.add_parser("cafe", help="café requests to goals: held-out first, then dev")
@@ -263,7 +289,7 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from lingua_bt.memory.store import default_methods_dir
 
     methods = Path(args.methods) if args.methods else default_methods_dir()
-    return Session.open(make_domain(args.domain), methods)
+    return Session.open(make_domain(args.domain, args.env), methods)
 
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
@@ -273,7 +299,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     if args.btlog:
         return _run_with_btlog(args, console, list(read_script(script)))
     session = _session(args)
-    for line in run_script(session, read_script(script), args.max_ticks):
+    for line in run_script(session, read_script(script), args.max_ticks, quiet=args.quiet):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
@@ -421,6 +447,13 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         return veil.run(
             console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
         )
+    if args.bench_command == "household":
+        from lingua_bt.bench import household
+
+        if args.jobs < 1 or (args.limit is not None and args.limit < 1):
+            raise UsageError("lingua bench household: --jobs and --limit must be at least 1")
+        data = Path(args.data) if args.data else None
+        return household.run(console, data, Path(args.out), args.limit, args.seed, args.jobs)
     if args.bench_command == "cafe":
         from lingua_bt.bench import cafe
 

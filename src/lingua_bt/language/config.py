@@ -186,6 +186,7 @@ class Words(_Section):
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet
     also_open: WordSet
@@ -195,6 +196,7 @@ class Words(_Section):
     free_relatives: WordSet
     question_words: WordSet
     copulas: WordSet
+    perfect_auxiliaries: WordSet
     do_auxiliaries: WordSet
     modals: WordSet
     partitives: WordSet

@@ -23,21 +23,26 @@ hold, the robot plans again from where it is.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
 from lingua_bt.goals.formula import Formula, branch_conditions, dnf_branches
+from lingua_bt.memory.method import Condition
 from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.resolution import Resolution, goal_words
 from lingua_bt.trees.runtime import UsesRuntime
+from lingua_bt.world.kb import KnowledgeBase
 
 ATTEMPTS = 2
 
 
-def _announce(goal: str, steps: list[str]) -> str:
-    return messages.will_achieve(goal, steps)
+def _announce(kb: KnowledgeBase, atoms: Sequence[Condition], steps: list[str]) -> str:
+    """ "To get the coffee onto table 2, I'll ...": what is still to change, and how."""
+    return messages.will_achieve(goal_words(kb, atoms_hold(kb, atoms) or atoms), steps)
 
 
 class Achieve(UsesRuntime, py_trees.composites.Selector):

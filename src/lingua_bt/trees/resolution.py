@@ -39,7 +39,7 @@ from lingua_bt.frames import Ref, Task
 from lingua_bt.memory.method import Condition
 from lingua_bt.planning import problem as planning
 from lingua_bt.planning import search
-from lingua_bt.trees.conditions import Holds, atoms_hold
+from lingua_bt.trees.conditions import Holds
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.runtime import FollowsRunningChild, Runtime, UsesRuntime, bind
@@ -145,6 +145,14 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
             self.search = None
 
 
+Announce = Callable[[KnowledgeBase, Sequence[Condition], list[str]], str]
+
+
+def _plan_found(kb: KnowledgeBase, atoms: Sequence[Condition], steps: list[str]) -> str:
+    """ "I need to get to the bell first: I'll unlock the brakes, then drive to the bell."."""
+    return messages.plan_found(goal_words(kb, atoms), steps)
+
+
 def plan_step(step: planning.Step, kb: KnowledgeBase) -> Subtree:
     """One step of a plan: a normal Subtree (it keeps why it failed, see ``trees.failure``)."""
     args = tuple(Ref((i,), kb[i].describe() if i in kb else i) for i in step.args)
@@ -158,12 +166,12 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
         self,
         atoms: Sequence[Condition],
         primitives_only: bool = False,
-        announce: Callable[[str, list[str]], str] = messages.plan_found,
+        announce: Announce | None = None,
     ) -> None:
         super().__init__(name="Resolution")
         self.atoms = tuple(atoms)
         self.add_child(Planner(self.atoms, primitives_only))
-        self.announce = announce  # what the robot says when it has a plan
+        self.announce = announce or _plan_found  # what the robot says when it has a plan
         self.plan: tuple[planning.Step, ...] | None = None
 
     def notation(self) -> str:
@@ -179,11 +187,8 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
                 assert child.result is not None
                 self.plan = child.result.steps
                 steps = [plan_step(s, self.rt.kb) for s in self.plan]
-                unmet = atoms_hold(self.rt.kb, self.atoms) or list(self.atoms)  # what is to change
                 self.rt.say(
-                    self.announce(
-                        goal_words(self.rt.kb, unmet), [task_words(s.task) for s in steps]
-                    )
+                    self.announce(self.rt.kb, self.atoms, [task_words(s.task) for s in steps])
                 )
                 sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)
                 self.remove_all_children()

@@ -38,6 +38,7 @@ pronoun_nouns:
   everything: all
   anything: any
   something: any
+  nothing: "no"  # "nothing is on the table": no thing is
   all: all
   both: both
   some: any
@@ -282,8 +283,9 @@ control:
 # never a separator of nouns, and harmless at the end of the utterance (a trailing connective).
 clause_separators: [";"]
 
-# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks.
-fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, again, too,
+# Ignored filler words (they leave no trace); "then" and "now" may also separate tasks. ("again" is
+# no filler: it is kept as the task's adverb, and the robot does the work again even when it is done.)
+fillers: [please, now, just, carefully, kindly, gently, quickly, slowly, simply, too,
           "robot", "okay now", "go ahead and", "can you", "could you", "you can", "you could", "you should", "would you", "will you",
           "i want you to", "i would like you to", "you need to", "you must", "try to",
           "make sure to", "be sure to", "learn how to", "learn to", "begin to", "start to", "continue to", "lets", "let's", "first", "firstly", "second", "secondly",
@@ -400,6 +402,9 @@ with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, repla
 # with one is a yes/no question ("do you hear a bell?"), a bare one keeps no object ("look and see"),
 # and the trees test one against the world (trees/conditions.py). The one list for all of them.
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe, sense, perceive]
+# A prefix written apart from its adjective ("non-red" is read "non red") that negates it: "the
+# non-red block" is a block that is not red.
+negative_prefixes: [non]
 
 # ---- word lists of the tagger, the builder and the question reader ------------------------------
 # Words after which a clause may start (a fused phrasal verb is split only there).
@@ -424,6 +429,8 @@ question_words: [what, where, which, who, why, how, can, could, is, are, do, doe
                  should, did, whose, when]
 # Subject-auxiliary inversion: "is the block red?", "do you see a block?", "can you take it?".
 copulas: [is, are]
+# Inverted in a question about a state a change left: "has the bell rung?".
+perfect_auxiliaries: [has, have]
 do_auxiliaries: [do, does]
 modals: [can, could, would, will]
 # A bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.
