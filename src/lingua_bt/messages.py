@@ -143,9 +143,27 @@ def fact(
     nt = " not" if negated else ""
     if predicate == "rung":
         return subject, f"{'have' if many else 'has'}{adverb}{nt}", "rung"
+    if predicate in _ROBOT_FACTS:  # the café's RobotNear(X), Holding(X): said of the robot
+        return "I", f"am{adverb}{nt}", f"{_ROBOT_FACTS[predicate]} {subject}"
+    if predicate in _STATE_WORDS:  # the café's states: "the coffee is ready"
+        be = "are" if many else _be(subject)
+        words = " ".join([_STATE_WORDS[predicate], *(_the(o) for o in others)])
+        return subject, f"{be}{adverb}{nt}", words
     be = "am" if subject == "I" else ("are" if many else _be(subject))
     words = " ".join([predicate.replace("_", " "), *(_the(o) for o in others)])
     return subject, f"{be}{adverb}{nt}", words
+
+
+# The café spec's predicates: those said of the robot, and the words of the others' states.
+_ROBOT_FACTS = {"RobotNear": "near", "Holding": "holding"}
+_STATE_WORDS = {
+    "On": "on",
+    "Exists": "ready",
+    "IsClean": "clean",
+    "Active": "on",
+    "Closed": "closed",
+    "Low": "low",
+}
 
 
 def facts(parts: Sequence[Fact]) -> str:

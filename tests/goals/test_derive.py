@@ -32,16 +32,16 @@ Goal = Callable[..., str]
         ("grab the tray and set it on bar 2", "On_Tray_Bar2"),
         ("take a banana or an orange to the lounge", "On_Banana_LoungeArea | On_Orange_LoungeArea"),
         (
-            "if the hall light is off, switch on the tube light",
+            "if the hall light is off, put the tube light on",
             "~Active_HallLight & Active_TubeLight",
         ),
-        ("do not switch the tube light off", "Active_TubeLight"),
+        ("do not turn off the strip light", "Active_TubeLight"),
         ("stay away from the merch zone", "~RobotNear_MerchZone"),
         ("switch off every light", "~Active_TubeLight & ~Active_HallLight"),
         ("turn on a light", "Active_TubeLight | Active_HallLight"),
         # conditions stated as goals
         ("make sure the blinds are open", "~Closed_Curtain"),
-        ("check that the chairs are tidy", "IsClean_Chairs"),
+        ("check that every chair is neat", "IsClean_Chairs"),
         ("ensure that the cake is on the third table", "On_Cake_Table3"),
     ],
 )

@@ -25,6 +25,7 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
 from lingua_bt.memory.method import Condition
+from lingua_bt.trees.achieve import Achieve
 from lingua_bt.trees.conditions import atoms_hold
 from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.failure import failure_reason
@@ -48,6 +49,10 @@ def acknowledgement(job: Behaviour, status: Status, kb: KnowledgeBase) -> str | 
         return failed(job)
     if status != Status.SUCCESS:
         return None
+    if isinstance(job, Achieve):  # a request's goal: what of it holds now
+        if job.held is None:
+            return None  # "That's already the case." was said
+        return messages.done(_facts(kb, job.held)[0]) if job.held else messages.done_plain()
     made = job_calls(job)
     if not made or any(c.lesson for c in made) or all(c.task.verb == "be" for c in made):
         return None  # a told fact, a prohibition, a lesson, a name: they answer for themselves
@@ -141,6 +146,7 @@ def _name(kb: KnowledgeBase, term: str) -> str:
     if term == "robot" or term not in kb:
         return term
     thing = kb[term]
-    if term == thing.type or term.startswith(thing.type + "_"):
+    spelled = term.lower() == thing.type.replace(" ", "")  # the café's "WindowTable4"
+    if term == thing.type or term.startswith(thing.type + "_") or spelled:
         return thing.describe()
     return term.replace("_", " ")

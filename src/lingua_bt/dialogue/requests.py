@@ -93,7 +93,8 @@ class GoalReader:
         self, text: str, context: GoalContext | None = None, topic: f.Frame | None = None
     ) -> GoalResult:
         """The goal of one request (``context`` carries what earlier turns established)."""
-        parsed = self.parser.parse(text, ParseContext(topic=topic))
+        names = self.domain.nouns()
+        parsed = self.parser.parse(text, ParseContext(topic=topic, names=names))
         return self.derive(parsed, context)
 
     def derive(self, parsed: ParseResult, context: GoalContext | None = None) -> GoalResult:

@@ -277,7 +277,7 @@ class Session:
         # scorer: the scorer's generic grounding prefers readings that drop the words it cannot
         # test ("a soft drink" read as "a drink"), and what is run must be what ``goal`` prints.
         scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb)
-        context = ParseContext(topic=self.current_topic(), scorer=scorer)
+        context = ParseContext(topic=self.current_topic(), scorer=scorer, names=self.domain.nouns())
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None

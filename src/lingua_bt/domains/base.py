@@ -82,6 +82,11 @@ class Domain:
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
 
+    def nouns(self) -> frozenset[str]:
+        """Nouns of several words this world's things are called ("milk drink"): the parser
+        reads them as one noun where they are spelled out."""
+        return frozenset()
+
     def goal_vocabulary(self) -> Vocabulary | None:
         """How requests become goals in this domain (``goals.derive``); None: this robot takes
         instructions, not goals."""

@@ -82,6 +82,10 @@ class Offer:
 class Vocabulary(Protocol):
     """What a domain that takes requests tells the derivation (the café implements it)."""
 
+    def idle(self, task: F.Task) -> bool:
+        """Whether a task asks for nothing to change ("wait there", after going there)."""
+        ...
+
     def methods(self, task: F.Task) -> list[tuple[str, bool]]:
         """The method labels a task's verb may mean, in order, each with whether the verb asks
         for the opposite of the method's goal ("avoid the bar": ``("drive_to", True)``)."""
@@ -142,18 +146,21 @@ class Deriver:
     def __post_init__(self) -> None:
         # predicates some method changes; a precondition on any other is static
         self._fluent = {c.predicate for m in self.methods for c in m.effects}
+        self._places_told: set[F.Frame] = set()
 
     # --- entry point ------------------------------------------------------------------------
     def request(self, frame: F.Frame) -> Request:
         offers: list[Offer] = []
         said: list[str] = []
+        for told in _told_places(frame):  # "Bring me X? I'm in the nook.": the whole turn
+            self.told(told, offers, said)
         goal = self.goal(frame, offers, said)
         return Request(goal, tuple(offers), tuple(said))
 
     def goal(self, frame: F.Frame, offers: list[Offer], said: list[str]) -> Formula | None:
         match frame:
             case F.Sequence(children=children):
-                return self._sequence([self.goal(c, offers, said) for c in children])
+                return self._sequence(self._steps(children, offers, said))
             case F.Selector(children=children):
                 return disj(g for c in children if (g := self.goal(c, offers, said)) is not None)
             case F.If(condition=c, then=then, else_=else_):
@@ -170,6 +177,12 @@ class Deriver:
                 return self._sequence([self.condition(c), self.goal(body, offers, said)])
             case F.Repeat(body=body) | F.ForDuration(body=body):
                 return self.goal(body, offers, said)
+            # "don't go near the exit while you serve": the condition stays a condition, only
+            # what is done under it is negated
+            case F.Not(child=F.If() as scoped):
+                return self.goal(replace(scoped, then=F.Not(scoped.then)), offers, said)
+            case F.Not(child=F.While() | F.When() | F.Until() as scoped):
+                return self.goal(replace(scoped, body=F.Not(scoped.body)), offers, said)
             case F.Not(child=child):
                 inner = self.goal(child, offers, said)
                 return negate(inner) if inner is not None else None
@@ -182,14 +195,31 @@ class Deriver:
                 return self.condition(frame)
         return None
 
+    def _steps(
+        self, children: Sequence[F.Frame], offers: list[Offer], said: list[str]
+    ) -> list[Formula | None]:
+        """The goals of a sequence's parts. A check right after a task that names no state of
+        this world is the purpose the task is done for ("close the curtains so that it is not
+        so bright"): the task says what is wanted, the purpose why; it is left out."""
+        out: list[Formula | None] = []
+        for k, child in enumerate(children):
+            purpose = k > 0 and isinstance(children[k - 1], F.Task) and _check(child)
+            try:
+                out.append(self.goal(child, offers, said))
+            except GoalError:
+                if not purpose:
+                    raise
+        return out
+
     # --- tasks ----------------------------------------------------------------------------------
-    def task(self, task: F.Task) -> Formula:
+    def task(self, task: F.Task) -> Formula | None:
+        if self.vocabulary is not None and self.vocabulary.idle(task):
+            return None
         args = list(task.args)  # pronouns kept: one supplied by ellipsis may be dropped
         for index, arg in enumerate(map(_unwrap, args)):
             if isinstance(arg, F.SetFrame):  # "bring the cake and the pie": one goal per item
-                parts = [
-                    self.task(replace(task, args=_with(args, index, item))) for item in arg.items
-                ]
+                each = [self.task(replace(task, args=_with(args, index, i))) for i in arg.items]
+                parts = [p for p in each if p is not None]
                 return (disj(parts) if arg.connective == "or" else conj(parts)) or _never()
         candidates = self.vocabulary.methods(task) if self.vocabulary else []
         if not candidates:
@@ -259,6 +289,11 @@ class Deriver:
                 options.append((param, Grounding(arg, (arg,), 1)))
                 continue
             found = self._ground(arg, accepts)
+            for place in _placed_objects(arg) if not found.candidates else ():
+                # "for the customer at table 3", "to the guests in the lounge": where they are
+                found = self._ground(place, accepts)
+                if found.candidates:
+                    break
             if not found.candidates:
                 return None
             options.append((param, found))
@@ -371,6 +406,9 @@ class Deriver:
         subject = _unwrap(frame.subject) if isinstance(frame, F.Assertion) else None
         prop = frame.property if isinstance(frame, F.Assertion) else {}
         if isinstance(subject, F.Speaker) and "preposition" in prop:
+            if frame in self._places_told:
+                return None  # read already, before the rest of the turn
+            self._places_told.add(frame)
             kb = self.kb
             found = self._ground(prop["object"], lambda t: kb.types.is_a(kb[t].type, "place"))
             if found.candidates:
@@ -443,6 +481,32 @@ class _Bindings:
 
 
 PLACED = frozenset({"at", "to", "on", "onto", "in", "into", "for", "by", "near", "beside"})
+
+
+def _check(frame: F.Frame) -> bool:
+    """A condition to test (not a fact told): an assertion, or its negation."""
+    inner = frame.child if isinstance(frame, F.Not) else frame
+    return isinstance(inner, F.Assertion) and not inner.told
+
+
+def _placed_objects(frame: F.Frame) -> list[F.Frame]:
+    """The places the phrases of place on an object name ("the customer at table 3")."""
+    frame = _unwrap(frame)
+    if not isinstance(frame, F.ObjectFrame):
+        return []
+    return [r.object for r in frame.relations if r.preposition in PLACED]
+
+
+def _told_places(frame: F.Frame) -> list[F.Assertion]:
+    """The "I am at P" facts a turn tells, wherever in it they are said."""
+    return [
+        f
+        for f in F.walk(frame)
+        if isinstance(f, F.Assertion)
+        and f.told
+        and isinstance(_unwrap(f.subject), F.Speaker)
+        and "preposition" in f.property
+    ]
 
 
 def _placed(frame: F.Frame) -> list[list[F.Frame]]:

@@ -233,6 +233,13 @@ class Requests(_Section):
     negating_prefixes: tuple[str, ...]
     avoid_gerund: tuple[str, ...]
     negation: str
+    emphatic: tuple[str, ...]
+    condition_echoes: tuple[str, ...]
+    ensure_phrases: tuple[str, ...]
+    modal_states: tuple[str, ...]
+    modal_moves: tuple[str, ...]
+    needs: tuple[str, ...]
+    contrasts: tuple[str, ...]
     choice_openers: tuple[str, ...]
     hedges_after_or: tuple[str, ...]
     number_words: tuple[str, ...]
@@ -242,6 +249,7 @@ class Requests(_Section):
     copulas: WordSet
     ambient_subjects: WordSet
     location_verbs: tuple[str, ...]
+    story_subjects: WordSet
     wish_markers: tuple[str, ...]
 
     @field_validator("*", mode="before")

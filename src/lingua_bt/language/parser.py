@@ -34,9 +34,8 @@ from lingua_bt.language.interpretation.builder import Builder
 from lingua_bt.language.interpretation.questions import inverted
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
-from lingua_bt.language.requests.numbers import numbered
-from lingua_bt.language.requests.turns import combine, last_object, remap, sentences, text_of
-from lingua_bt.language.requests.wrappers import Unwrapped, Unwrapper
+from lingua_bt.language.requests.reader import TurnReader
+from lingua_bt.language.requests.wrappers import Unwrapper
 from lingua_bt.language.semantics.drafts import NP, NPList
 from lingua_bt.language.semantics.transformer import Semantics
 from lingua_bt.language.syntax.prepare import prepare
@@ -85,6 +84,8 @@ class ParseContext:
         None  # what "it"/"them" refer to when nothing earlier in the utterance does
     )
     scorer: AttachmentScorer | None = None
+    # nouns of several words the world knows ("milk drink"): read as one noun where spelled out
+    names: frozenset[str] = frozenset()
 
 
 class Parser:
@@ -98,7 +99,7 @@ class Parser:
         self.closed = ClosedClass.index(self.config.words)
         self._tagger = Tagger(self.lexicon, self.closed, self.config.costs)
         self._search = LatticeParser(grammar(), self.config.costs, self.config.limits)
-        self._unwrapper = Unwrapper(self.lexicon, self.closed, self.config)
+        self._turns = TurnReader(Unwrapper(self.lexicon, self.closed, self.config))
 
     def parse(self, text: str, context: ParseContext | None = None) -> ParseResult:
         """Parse one utterance; never raises."""
@@ -122,108 +123,11 @@ class Parser:
         tokens = prepare(tokenize(text), self.lexicon, self.closed)
         if not any(t.text[0].isalnum() for t in tokens):
             raise Unparseable("I did not hear any words.", None)
-        tokens, renamed = numbered(tokens, self.lexicon, self.closed, self.config)
-        ends = self.config.requests.sentence_ends
-        parts = [self._unwrapper.unwrap(s) for s in sentences(tokens, ends)]
-        if len(parts) == 1 and not renamed and not parts[0].changed:
-            try:
-                return self._parse(text, context)
-            except LinguaError as err:  # only then: "if C or D, A" and clauses one by one
-                rescued = self._either(parts[0], context) or self._clauses(parts[0], context)
-                if rescued is None:
-                    raise err from None
-                return rescued
-        frames: list[F.Frame] = []
-        topic = context.topic
-        courtesy = next((p.courtesy for p in parts if p.courtesy), None)
-        for part in parts:
-            if part.courtesy is None:
-                frame = self._sentence(part, replace(context, topic=topic))
-                frames.append(frame)
-                topic = last_object(frame) or topic
-        return combine(frames, courtesy)
 
-    def _sentence(self, part: Unwrapped, context: ParseContext) -> F.Frame:
-        """One unwrapped sentence; failing whole, its comma-separated clauses one by one ("It's
-        freezing in here, please turn up the heating"); a bare thing with a wish marker is
-        wanted ("A coffee for table 1, please")."""
-        try:
-            frame = self._parse(text_of(part.tokens), context)
-        except LinguaError as err:
-            clauses = self._either(part, context) or self._clauses(part, context)
-            if clauses is None:
-                raise remap(err, part.tokens) from None
-            return clauses
-        if isinstance(frame, (F.Statement, F.Assertion)) and getattr(frame, "told", True):
-            # a fact told, then more after a comma: the more is usually a request ("It's
-            # freezing in here, please turn the heating up"), which the fact must not swallow
-            clauses = self._clauses(part, context)
-            if clauses is not None and any(
-                not isinstance(c, (F.Statement, F.Assertion)) for c in F.walk(clauses)
-            ):
-                return clauses
-        if part.wish and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
-            wish = " ".join(self._unwrapper.wish_request)
-            frame = self._parse(f"{wish} {text_of(part.tokens)}", context)
-        return frame
+        def parse_one(sentence: str, topic: F.Frame | None) -> F.Frame:
+            return self._parse(sentence, replace(context, topic=topic))
 
-    def _either(self, part: Unwrapped, context: ParseContext) -> F.Frame | None:
-        """ "If the curtain is closed or the light is on, make some water": a condition of
-        alternatives, each parsed with the rest of the sentence, joined as one condition."""
-        words = [t.text for t in part.tokens]
-        lead = 0
-        while lead < len(words) and words[lead] in self.config.requests.leads:
-            lead += 1
-        if lead >= len(words) or self.config.words.control.get(words[lead]) not in ("IF", "WHEN"):
-            return None
-        comma = words.index(",", lead) if "," in words[lead:] else -1
-        ors = [k for k in range(lead + 1, comma) if words[k] == "or"]
-        if comma < 0 or not ors:
-            return None
-        bounds = [lead + 1, *(k + 1 for k in ors)]
-        ends = [*ors, comma]
-        head, rest = part.tokens[lead], part.tokens[comma:]
-        frames: list[F.If | F.When] = []
-        for start, end in zip(bounds, ends, strict=True):
-            try:
-                frame = self._parse(text_of([head, *part.tokens[start:end], *rest]), context)
-            except LinguaError:
-                return None
-            if not isinstance(frame, (F.If, F.When)):
-                return None
-            frames.append(frame)
-        return replace(frames[0], condition=F.Selector(tuple(f.condition for f in frames)))
-
-    def _clauses(self, part: Unwrapped, context: ParseContext) -> F.Frame | None:
-        pieces: list[list[Token]] = [[]]
-        for tok in part.tokens:
-            if tok.text in (",", ";"):
-                pieces.append([])
-            else:
-                pieces[-1].append(tok)
-        pieces = [p for p in pieces if any(t.text[:1].isalnum() for t in p)]
-        if len(pieces) < 2:
-            return None
-        frames = []
-        topic = context.topic
-        for piece in pieces:
-            inner = self._unwrapper.unwrap(piece)
-            if inner.courtesy is not None:
-                continue
-            try:
-                frame = self._parse(text_of(inner.tokens), replace(context, topic=topic))
-            except LinguaError:
-                if inner.tokens and inner.tokens[0].text in self.config.words.speaker:
-                    continue  # "I cut my finger, could you ...": the person's own story
-                return None
-            frames.append(frame)
-            topic = last_object(frame) or topic
-        if not frames or all(isinstance(f, (F.Statement, F.Assertion)) for f in frames):
-            return None
-        try:
-            return combine(frames, None)
-        except LinguaError:
-            return None
+        return self._turns.read(text, tokens, context.topic, parse_one)
 
     def _declarative(self, text: str, context: ParseContext) -> F.Frame | None:
         """The un-inverted reading of a question: parsed as a statement, never inverted again
@@ -250,7 +154,7 @@ class Parser:
         )
         if question is not None:
             return question
-        lattice = self._tagger.tag(tokens)
+        lattice = self._tagger.tag(tokens, context.names)
         outcome = self._search.search(lattice)
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)

@@ -67,6 +67,7 @@ class Achieve(UsesRuntime, py_trees.composites.Selector):
         super().__init__(name=f'Achieve("{goal}")', memory=True, children=[*holds, *work])
         self.branches = branches
         self.work = work
+        self.held: list[Condition] | None = None  # the branch made true (None: it already was)
 
     def initialise(self) -> None:
         """Order the work by how far each branch is from holding (see the module docstring)."""
@@ -85,6 +86,9 @@ class Achieve(UsesRuntime, py_trees.composites.Selector):
         already = self.current_child in self.children[: len(self.branches)]
         if new_status == Status.SUCCESS and already and self.runtime is not None:
             self.rt.say(messages.already_achieved())
+        if new_status == Status.SUCCESS and not already and self.current_child is not None:
+            made = self.current_child.children[-1]  # the Goal leaf of the branch that worked
+            self.held = list(made.atoms) if isinstance(made, Holds) else []
         if new_status == Status.FAILURE and self.runtime is not None:
             # what was asked, and why the last way tried did not work
             why = next(

@@ -6,14 +6,14 @@ the spec's names as ids, and its condition predicates are the knowledge base's p
 goal atom such as ``On_Coffee_Table2`` is the fact ``On(Coffee, Table2)``.
 
 Layout (metres, deterministic). The places stand on a grid in the spec's order, ``COLUMNS`` to a
-row, ``SPACING`` apart, each drawn as a ``PLACE_SIZE`` rectangle. The appliances, the curtain and
-the temperature control hang on the wall above the first row; the floor is everywhere (the robot
-is always near it); the chairs stand amid the tables (the places whose name ends in "table").
-Items start on the bar counters (the places whose name's last word is "bar"), dealt round in the
-spec's order; a *makable* does not exist until it is made, at the place whose name contains its
-own (coffee at the CoffeeStation, water at the WaterStation), else at the first place. The robot
-starts at the first place (the bar); the customer stands at the entrance. Lights, AC and
-temperature start off/high, the curtain open, the furniture not clean.
+row from the top wall down, ``SPACING`` apart, each drawn as a ``PLACE_SIZE`` rectangle. The
+appliances, the curtain and the temperature control hang on the wall above the first row; the
+floor is everywhere (the robot is always near it); the chairs stand amid the tables (the places
+whose name ends in "table"). Items start on the bar counters (the places whose name's last word
+is "bar"), dealt round in the spec's order; a *makable* does not exist until it is made, at the
+place whose name contains its own (coffee at the CoffeeStation, water at the WaterStation), else
+at the first place. The robot starts at the first place (the bar); the customer stands at the
+entrance. Lights, AC and temperature start off/high, the curtain open, the furniture not clean.
 
 Primitives (each achieves one of the spec's predicates; parameters are typed by the spec's lists):
 ``drive_to(t)`` → ``RobotNear(t)`` (and no longer near anything else), ``pick_up(x)`` (near x, x
@@ -56,6 +56,8 @@ SPACING = 3.0
 PLACE_SIZE = (1.8, 1.4)
 CUSTOMER = "customer"
 WALL_KINDS = ("appliance", "furnishing", "control")  # hung on the wall above the first row
+# The words of the picture for states a thing is in (the viewer shows them by its name).
+STATE_LABELS = {"Active": "on", "Closed": "closed", "Low": "low", "IsClean": "clean"}
 DATA = Path(__file__).resolve().parent / "data"
 # The kinds of the spec that are kinds of thing here (the knowledge base's types); the other
 # kinds an object may also be (makable, furniture) are facts, tested as static preconditions.
@@ -156,10 +158,10 @@ class Cafe(Domain):
         """Where every object stands (see the module docstring); items are placed by
         ``_stock``."""
         out: dict[str, tuple[float, float, float]] = {}
-        for index, place in enumerate(self.places):
-            row, col = divmod(index, COLUMNS)
-            out[place] = (SPACING * (col + 0.5), SPACING * (row + 0.5), 0.0)
         rows = math.ceil(len(self.places) / COLUMNS)
+        for index, place in enumerate(self.places):  # the first row along the top wall
+            row, col = divmod(index, COLUMNS)
+            out[place] = (SPACING * (col + 0.5), SPACING * (rows - row - 0.5), 0.0)
         wall = SPACING * rows + 0.6
         fixtures = [o for o in self.objects() if self.kind(o) in WALL_KINDS]
         for k, thing in enumerate(fixtures):
@@ -273,9 +275,24 @@ class Cafe(Domain):
         return (0.0, 0.0), (SPACING * COLUMNS, SPACING * rows + 1.2)
 
     def physics(self, dt: float) -> None:
-        robot = self.kb[ROBOT].position
-        for fact in self.kb.facts_of("Holding"):
-            self.kb[fact[1]].position = robot
+        """Carried items go where the robot goes; the picture's labels follow the facts (what
+        the robot holds, which appliance is on, what is clean)."""
+        kb = self.kb
+        robot = kb[ROBOT]
+        held = [f[1] for f in kb.facts_of("Holding")]
+        for item in held:
+            kb[item].position = robot.position
+        robot.attributes["holding"] = held
+        for thing in self.stateful:
+            kb[thing].attributes["states"] = [
+                w for p, w in STATE_LABELS.items() if kb.holds(p, thing)
+            ]
+
+    @cached_property
+    def stateful(self) -> list[str]:
+        """The objects a state of ``STATE_LABELS`` can be said of (the spec's lists for them)."""
+        kinds = [self.spec.predicates[p][0] for p in STATE_LABELS if p in self.spec.predicates]
+        return list(dict.fromkeys(o for k in kinds for o in self.spec.objects.get(k, ())))
 
     # --- directives ---------------------------------------------------------------------------
     def _place(self, args: list[str], options: dict[str, str]) -> str | None:
@@ -341,6 +358,14 @@ class Cafe(Domain):
     @cached_property
     def vocabulary(self) -> CafeVocabulary:
         return CafeVocabulary(self)
+
+    def nouns(self) -> frozenset[str]:
+        return self._nouns
+
+    @cached_property
+    def _nouns(self) -> frozenset[str]:
+        phrases = (n.phrase for names in self.names.names.values() for n in names)
+        return frozenset(p for p in phrases if " " in p)
 
     def goal_vocabulary(self) -> CafeVocabulary:
         """How requests become goals here (``goals.derive``): the café's words for its methods,

@@ -57,6 +57,7 @@ class VocabularyFile(_Model):
     format: Literal[1]
     methods: dict[str, list[str]]
     opposites: dict[str, list[str]]
+    idle: list[str]
     states: dict[str, States]
     placements: list[str]
     one_at_a_time: list[OneAtATime]
@@ -90,6 +91,11 @@ class CafeVocabulary:
         keys.append(task.verb)
         found = [m for key in keys for m in self._verbs.get(key, [])]
         return list(dict.fromkeys(found))
+
+    def idle(self, task: F.Task) -> bool:
+        """ "wait (there)": a verb of staying with no place asks for nothing to change."""
+        words = f"{task.verb} {task.particle}" if task.particle else task.verb
+        return not task.args and (words in self.data.idle or task.verb in self.data.idle)
 
     # --- things -------------------------------------------------------------------------------
     def ground(self, frame: F.Frame, kb: KnowledgeBase, accepts: Accepts) -> Grounding:

@@ -30,7 +30,10 @@ openers: [hello, hi, hey, hello there, hi there, good morning, good afternoon, g
           hmm, oh, ah, well, so, okay so, ok so, alright, all right, also, oh and, and also, actually,
           one more thing, by the way, if you do not mind, if you would not mind, when you get a chance,
           when you have a moment, if you have a moment, if you get a chance, if you can, if possible,
-          thanks, thank you, pls, plz]
+          when you get a moment, when you get a minute, when you have a minute, when you have a second,
+          when you have time, when you get time, whenever you can, if it is not too much trouble,
+          if it is no trouble, if that is okay, if that is ok, if that is alright, if that is all right,
+          if you would, if you please, thanks, thank you, pls, plz]
 
 # Dropped at the end of a sentence or clause.
 closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you very much, if you can,
@@ -39,7 +42,11 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           whichever is easier, whichever is easiest, whichever you prefer, either is fine,
           either one is fine, either will do, either would be fine, for me please, please and thank you,
           would you, could you, will you, can you, a bit, a little, a little bit, please and thanks,
-          right away, as soon as possible, asap, when you can, pls, plz, cheers]
+          right away, as soon as possible, asap, when you can, pls, plz, cheers, would be great,
+          would be lovely, would be nice, would be perfect, would be wonderful, would be appreciated,
+          would be good, would be fantastic, would be brilliant, if that is easier, if that is easiest,
+          if that is simpler, if that is quicker, if that is better, if it is easier, if you prefer,
+          if you like, whichever is quicker, when you get a moment, when you have a minute]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first.
@@ -59,7 +66,8 @@ request_prefixes: [could you, could you please, can you, can you please, would y
                    may i ask you to, i must ask you to, go ahead and, feel free to, you can,
                    you could, you should, you might, maybe you could, perhaps you could, just,
                    be sure to, make sure to, make sure you, be sure you, try to, please try to,
-                   quickly, now]
+                   quickly, now, could someone, can someone, would someone, could somebody,
+                   can somebody, can anyone, could anyone, go and, come and, try and, please go and]
 
 # "Would you mind closing the curtain?": the -ing verb after these is the imperative.
 gerund_prefixes: [would you mind, do you mind, would you mind maybe, how about, what about,
@@ -83,10 +91,34 @@ state_request: make sure
 # (those in ``avoid_gerund`` take an -ing verb).
 negating_prefixes: [try not to, please try not to, make sure not to, make sure you do not, be sure not to,
                     remember not to, please remember not to, take care not to, be careful not to,
-                    you do not have to, you need not, i do not need you to, i do not want you to]
+                    you do not have to, you need not, i do not need you to, i do not want you to,
+                    could you not, can you not, would you not, will you not, please not]
 avoid_gerund: [avoid, try to avoid, please avoid, try and avoid, do not bother, please do not bother,
                stop, refrain from, please refrain from]
 negation: do not
+
+# "Do bring a cake": an emphatic "do" before a verb goes (not "do not").
+emphatic: [do, please do]
+
+# "Can you check whether the light is on, and if not, switch it on": a condition that only points
+# back at the one just said, a clause of its own (a comma follows), goes: its goal is said already.
+condition_echoes: [if not, if so, if it is not, if it is, if they are not, if they are, if needed,
+                   if that is the case, if that is not the case]
+
+# "Make sure the chairs are arranged and the floor has been swept": each condition its own.
+ensure_phrases: [make sure, make sure that, ensure, ensure that, check that, see that, be sure that]
+
+# "The yogurt should be on table 2", "the tray must go to bar 2", "table 2 needs a straw": what a
+# thing or a place ought to have is wanted (a state to make sure of, or a thing to bring).
+modal_states: [should be, must be, needs to be, need to be, has to be, have to be, ought to be,
+               should stay, must stay]
+modal_moves: [should go, must go, needs to go, need to go, has to go, have to go, goes,
+              should be taken, must be taken, should be brought, must be brought]
+needs: [needs, need, would like, wants, want, is waiting for, are waiting for, could use,
+        could do with, would love, is asking for, are asking for, has asked for, have asked for]
+
+# "No need to bring a straw, just the milk drink": after a negated request, "just X" is X wanted.
+contrasts: [just, only, but just, but only, instead, rather]
 
 # "Either A or B": "either" goes when an "or" follows; "A, or perhaps B": the hedge goes.
 choice_openers: [either]
@@ -111,9 +143,16 @@ copulas: [is, are, am, was, were, be, feels, looks, seems, gets, getting, feel, 
 # where the speaker is; the place after the state adds nothing the robot can use.
 ambient_subjects: [it, everything, things]
 
+# A sentence starting with one of these tells the person's own story ("Someone got hurt", "I cut my
+# finger"): one that does not parse is left out of a turn that asks for something else.
+story_subjects: [i, we, someone, somebody, everyone, everybody, nobody, it, this, that, there, my,
+                 our, he, she, they, the, a, an]
+
 # "I'm sitting at table 3": only where the speaker is.
 location_verbs: [sitting, seated, sat, waiting, standing, over, right, based, stationed]
 
 # A sentence that is only a noun phrase is a wish when one of these is said with it ("A coffee
 # for table 1, please", "Just the bill").
-wish_markers: [please, thanks, thank you, just, for me, for us]
+wish_markers: [please, thanks, thank you, just, for me, for us, would be great, would be lovely,
+               would be nice, would be perfect, would be wonderful, would be appreciated,
+               would be good, would be fantastic, would be brilliant]

@@ -20,6 +20,7 @@ before an -ing verb starts a means clause, a serial "go" before a verb may be sk
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 from lingua_bt.language.config import Costs
@@ -52,6 +53,17 @@ _CLAUSE_BREAK = frozenset(
 )
 
 
+@lru_cache(maxsize=8)
+def _names_by_first(names: frozenset[str]) -> dict[str, list[tuple[str, ...]]]:
+    """The world's nouns of several words, by their first word (one index per set of names)."""
+    out: dict[str, list[tuple[str, ...]]] = {}
+    for name in names:
+        parts = tuple(name.split())
+        if len(parts) > 1:
+            out.setdefault(parts[0], []).append(parts)
+    return out
+
+
 @dataclass(frozen=True)
 class Alt:
     """One reading of the words at a lattice position."""
@@ -79,12 +91,15 @@ class Tagger:
         self.costs = costs
         self.near = Neighbours(lexicon, closed, costs.likely_verb_margin)
 
-    def tag(self, tokens: list[Token]) -> list[list[Alt]]:
-        """The lattice of alternatives per token position (see the module docstring)."""
+    def tag(self, tokens: list[Token], names: frozenset[str] = frozenset()) -> list[list[Alt]]:
+        """The lattice of alternatives per token position (see the module docstring). ``names``
+        are nouns of several words the world knows ("milk drink", "window table"): a compound
+        noun like WordNet's, wherever they are spelled out."""
         cc, c, near = self.closed, self.costs, self.near
         words = [t.text for t in tokens]
         n = len(words)
         lattice: list[list[Alt]] = [[] for _ in range(n)]
+        known = self._names(words, names) if names else {}
         for i, word in enumerate(words):
             alts = lattice[i]
             prev = words[i - 1] if i else ""
@@ -133,6 +148,7 @@ class Tagger:
                 penalty = c.closed_word_open_reading if closed_here else 0.0
                 alts.extend(self._open_alts(word, penalty=penalty))
                 alts.extend(self._compound_alts(i, words))
+                alts.extend(known.get(i, ()))
             if (
                 closed_here
                 and (not nxt or nxt in self.words.break_words)
@@ -280,6 +296,25 @@ class Tagger:
         return [
             min(c.reading_cost_cap, c.reading_weight_scale * (top - r.weight)) for r in readings
         ]
+
+    def _names(self, words: list[str], names: frozenset[str]) -> dict[int, list[Alt]]:
+        """Where the world's nouns of several words start, as noun readings of their span (the
+        last word may be plural: "two milk drinks")."""
+        out: dict[int, list[Alt]] = {}
+        by_first = _names_by_first(names)
+        for i, word in enumerate(words):
+            for parts in by_first.get(word, ()):
+                k = len(parts)
+                span = words[i : i + k]
+                if len(span) < k or span[:-1] != list(parts[:-1]):
+                    continue
+                last = span[-1]
+                if last != parts[-1] and self.lexicon.singular(last) != parts[-1]:
+                    continue
+                form = "NN" if last == parts[-1] else "NNS"
+                bonus = -self.costs.compound_noun_bonus
+                out.setdefault(i, []).append(Alt("NOUN", k, " ".join(parts), form, bonus))
+        return out
 
     def _compound_alts(self, i: int, words: list[str]) -> list[Alt]:
         """WordNet noun compounds spelled out over several tokens ("living room", "garbage can")."""

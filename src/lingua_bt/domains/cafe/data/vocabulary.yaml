@@ -30,10 +30,16 @@ methods:
   close: [close, shut, draw, pull, lower, close up, pull down, pull across, draw across]
   open: [open, draw back, pull back, open up, raise, pull up, pull open]
 
-# Verbs asking for the opposite of a method's goal: "avoid the bar", "stay away from the exit".
+# Verbs asking for the opposite of a method's goal: "avoid the bar", "stay away from the exit",
+# "take the chips away from table 1".
 opposites:
   drive_to: [avoid, stay away, keep away, keep clear, steer clear, keep off, stay clear,
              stay out, keep out, leave]
+  deliver: [move away, take away, clear away, get away, remove, clear off, take off, move off]
+
+# Verbs that, said with no place, ask for nothing to change: "head to the entrance and wait
+# there" (the robot is there already when it waits).
+idle: [wait, stay, remain, stand, linger, hang on, hold on, stand by]
 
 # The states an adjective (or particle, or participle) says a thing is in, per predicate: the
 # words that say it holds (is) and those that say it does not (not). "The curtain is closed", "make sure the

@@ -1,0 +1,223 @@
+"""Reading a whole turn: its sentences unwrapped, parsed one by one, joined in order.
+
+The parser hands a ``TurnReader`` its one-sentence parse (``ParseOne``: text and the topic for
+"it" -> frame); the reader decides what to parse. A turn that is one plain sentence is parsed as
+it stands. Otherwise each sentence is parsed with the topic the one before left ("Make a coffee.
+Then bring it to table 6": "it" is the coffee). When a sentence does not parse as a whole, it is
+tried, in turn, as
+
+* a condition of alternatives: "If the curtain is closed or the light is on, make some water"
+  (each alternative parsed with the rest, joined as one condition);
+* a verb left out after "and": "put the box in the hall and the lamp in the study" (the verb
+  said again: the grammar reads only phrases after a verb left out, not a whole object);
+* its comma-separated clauses one by one: "It's freezing in here, please close the window".
+
+A sentence that does not parse and tells the person's own story ("Someone got hurt", "I cut my
+finger") is left out of a turn that asks for something else; any other sentence that does not
+parse makes the turn fail with its error, pointing at the original words.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+from lingua_bt import frames as F
+from lingua_bt.errors import LinguaError, Unparseable
+from lingua_bt.language.config import LanguageConfig
+from lingua_bt.language.requests.numbers import numbered
+from lingua_bt.language.requests.phrases import made
+from lingua_bt.language.requests.rules import Unwrapped
+from lingua_bt.language.requests.turns import combine, last_object, remap, sentences, text_of
+from lingua_bt.language.requests.wrappers import Unwrapper
+from lingua_bt.language.syntax.tokens import Token
+
+ParseOne = Callable[[str, "F.Frame | None"], F.Frame]
+TOLD = (F.Statement, F.Assertion)
+
+
+@dataclass
+class TurnReader:
+    """Reads turns with one unwrapper and configuration (see the module docstring)."""
+
+    unwrapper: Unwrapper
+
+    @property
+    def config(self) -> LanguageConfig:
+        return self.unwrapper.config
+
+    def read(
+        self, text: str, tokens: list[Token], topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame:
+        u = self.unwrapper
+        tokens, renamed = numbered(tokens, u.lexicon, u.closed, self.config)
+        parts = [u.unwrap(s) for s in sentences(tokens, self.config.requests.sentence_ends)]
+        if len(parts) == 1 and not renamed and not parts[0].changed:
+            try:
+                return parse_one(text, topic)
+            except LinguaError as err:
+                rescued = self._repaired(parts[0], topic, parse_one)
+                if rescued is None:
+                    raise err from None
+                return rescued
+        frames: list[F.Frame] = []
+        stories: list[LinguaError] = []
+        courtesy = next((p.courtesy for p in parts if p.courtesy), None)
+        for part in parts:
+            if part.courtesy is not None:
+                continue
+            try:
+                frame = self.sentence(part, topic, parse_one)
+            except LinguaError as err:
+                if not self._story(part):
+                    raise
+                stories.append(err)
+                continue
+            if self._story(part) and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
+                stories.append(Unparseable("I could not understand that sentence.", None))
+                continue  # "Someone got hurt.": read as a mere noun phrase, no request
+            frames.append(frame)
+            topic = last_object(frame) or topic
+        if stories and not frames:
+            raise stories[0]
+        return combine(frames, courtesy)
+
+    def sentence(self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne) -> F.Frame:
+        """One unwrapped sentence (see the module docstring); a bare thing with a wish marker
+        is wanted ("A coffee for table 1, please")."""
+        try:
+            frame = parse_one(text_of(part.tokens), topic)
+        except LinguaError as err:
+            rescued = self._repaired(part, topic, parse_one)
+            if rescued is None:
+                raise remap(err, part.tokens) from None
+            return rescued
+        if isinstance(frame, TOLD) and getattr(frame, "told", True):
+            # a fact told, then more after a comma: the more is usually a request ("It's
+            # freezing in here, please close the window"), which the fact must not swallow
+            clauses = self._clauses(part, topic, parse_one)
+            if clauses is not None and any(not isinstance(c, TOLD) for c in F.walk(clauses)):
+                return clauses
+        return self._wished(frame, part, topic, parse_one)
+
+    def _wished(
+        self, frame: F.Frame, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame:
+        if part.wish and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
+            wish = " ".join(self.unwrapper.wish_request)
+            return parse_one(f"{wish} {text_of(part.tokens)}", topic)
+        return frame
+
+    def _repaired(
+        self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        return (
+            self._either(part, topic, parse_one)
+            or self._gapped(part, topic, parse_one)
+            or self._clauses(part, topic, parse_one)
+        )
+
+    def _story(self, part: Unwrapped) -> bool:
+        words = part.words
+        return bool(words) and words[0] in self.config.requests.story_subjects
+
+    # --- repairs ------------------------------------------------------------------------------
+    def _either(
+        self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        """ "If the curtain is closed or the light is on, make some water"."""
+        words = part.words
+        lead = self.unwrapper.lead(words)
+        if lead >= len(words) or self.config.words.control.get(words[lead]) not in ("IF", "WHEN"):
+            return None
+        comma = words.index(",", lead) if "," in words[lead:] else -1
+        ors = [k for k in range(lead + 1, comma) if words[k] == "or"]
+        if comma < 0 or not ors:
+            return None
+        head, rest = part.tokens[lead], part.tokens[comma:]
+        frames: list[F.If | F.When] = []
+        for start, end in zip([lead + 1, *(k + 1 for k in ors)], [*ors, comma], strict=True):
+            try:
+                frame = parse_one(text_of([head, *part.tokens[start:end], *rest]), topic)
+            except LinguaError:
+                return None
+            if not isinstance(frame, (F.If, F.When)):
+                return None
+            frames.append(frame)
+        return replace(frames[0], condition=F.Selector(tuple(f.condition for f in frames)))
+
+    def _gapped(
+        self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        """ "put the box in the hall and the lamp in the study": the verb (and its particle) said
+        again after each "and"/"or" that a noun phrase follows."""
+        u, words = self.unwrapper, part.words
+        start = u.lead(words)
+        if start >= len(words) or not u.verb_start(words[start]):
+            return None
+        verb = part.tokens[start : start + 1]
+        particle = words[start + 1] if start + 1 < len(words) else ""
+        if particle in self.config.words.particles and u.lexicon.phrasal(words[start], particle):
+            verb = part.tokens[start : start + 2]
+        tokens: list[Token] = []
+        changed = False
+        for k, tok in enumerate(part.tokens):
+            tokens.append(tok)
+            if k > start and tok.text in ("and", "or") and self._gap_at(words, k + 1):
+                tokens.extend(made(v.text, tok) for v in verb)
+                changed = True
+        if not changed:
+            return None
+        try:
+            return parse_one(text_of(tokens), topic)
+        except LinguaError:
+            return None
+
+    def _gap_at(self, words: list[str], i: int) -> bool:
+        """Whether a clause with its verb left out starts at ``i``: a noun phrase of a few words,
+        then a preposition ("... and the lamp in the study")."""
+        u = self.unwrapper
+        if i >= len(words) or not u.np_start(words[i]) or u.verb_start(words[i]):
+            return False
+        for k in range(i + 1, min(len(words), i + 5)):
+            if words[k] in self.config.words.prepositions:
+                return u.np_end(words[k - 1])
+            if words[k] in u.breaks or words[k] in u.ends:
+                return False
+        return False
+
+    def _clauses(
+        self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        """ "It's freezing in here, please close the window": clause by clause."""
+        pieces: list[list[Token]] = [[]]
+        for tok in part.tokens:
+            if tok.text in (",", ";"):
+                pieces.append([])
+            else:
+                pieces[-1].append(tok)
+        pieces = [p for p in pieces if any(t.text[:1].isalnum() for t in p)]
+        if len(pieces) < 2:
+            return None
+        frames = []
+        for piece in pieces:
+            inner = self.unwrapper.unwrap(piece)
+            if inner.courtesy is not None:
+                continue
+            inner.wish = inner.wish or part.wish
+            try:
+                frame = self._wished(
+                    parse_one(text_of(inner.tokens), topic), inner, topic, parse_one
+                )
+            except LinguaError:
+                if self._story(inner):
+                    continue  # "I cut my finger, could you ...": the person's own story
+                return None
+            frames.append(frame)
+            topic = last_object(frame) or topic
+        if not frames or all(isinstance(f, TOLD) for f in frames):
+            return None
+        try:
+            return combine(frames, None)
+        except LinguaError:
+            return None
