@@ -40,7 +40,7 @@ import yaml
 
 from lingua_bt.domains.base import Domain, primitive
 from lingua_bt.domains.cafe import spec as cafe_spec
-from lingua_bt.domains.cafe.actions import ACTIONS, ROBOT, near, set_on, slot
+from lingua_bt.domains.cafe.actions import ACTIONS, ROBOT, near, set_on, slot, stored
 from lingua_bt.domains.cafe.names import CafeNames, split_name
 from lingua_bt.domains.cafe.vocabulary import CafeVocabulary
 from lingua_bt.errors import UsageError
@@ -279,7 +279,7 @@ class Cafe(Domain):
         the robot holds, which appliance is on, what is clean)."""
         kb = self.kb
         robot = kb[ROBOT]
-        held = [f[1] for f in kb.facts_of("Holding")]
+        held = [f[1] for f in stored(kb, "Holding")]
         for item in held:
             kb[item].position = robot.position
         robot.attributes["holding"] = held
@@ -347,7 +347,7 @@ class Cafe(Domain):
                 kb.retract_fact("On", *terms)
         elif value:
             if predicate == "Holding":
-                for fact in [f for f in kb.facts_of("On") if f[1] == terms[0]]:
+                for fact in [f for f in stored(kb, "On") if f[1] == terms[0]]:
                     kb.retract_fact(*fact)
             kb.assert_fact(predicate, *terms)
         else:

@@ -13,11 +13,16 @@ from collections.abc import Sequence
 from py_trees.common import Status
 
 from lingua_bt.trees.actions import Action
-from lingua_bt.world.kb import KnowledgeBase, Position, Thing
+from lingua_bt.world.kb import Fact, KnowledgeBase, Position, Thing
 
 SPEED = 1.0  # m/s
 NEAR = 1.0  # m: RobotNear_X holds within this distance of X
 ROBOT = "robot"
+
+
+def stored(kb: KnowledgeBase, predicate: str) -> list[Fact]:
+    """The facts of one of the café's stored predicates (On, Holding...) that hold now."""
+    return sorted(kb.facts_of(predicate) or [])
 
 
 def distance(kb: KnowledgeBase, a: str, b: str) -> float:
@@ -118,7 +123,7 @@ class PickUp(Timed):
         problem = self.out_of_reach(item)
         if problem is not None:
             return problem
-        for fact in [f for f in kb.facts_of("On") if f[1] == item]:
+        for fact in [f for f in stored(kb, "On") if f[1] == item]:
             kb.retract_fact(*fact)
         kb.assert_fact("Holding", item)
         kb[item].position = kb[ROBOT].position
@@ -143,10 +148,10 @@ class PutOn(Timed):
 
 def set_on(kb: KnowledgeBase, item: str, place: str) -> None:
     """Put an item on a place: the fact, and a free spot of the place for the picture."""
-    for fact in [f for f in kb.facts_of("On") if f[1] == item]:
+    for fact in [f for f in stored(kb, "On") if f[1] == item]:
         kb.retract_fact(*fact)
     kb.assert_fact("On", item, place)
-    kb[item].position = slot(kb, place, sum(1 for f in kb.facts_of("On") if f[2] == place) - 1)
+    kb[item].position = slot(kb, place, sum(1 for f in stored(kb, "On") if f[2] == place) - 1)
 
 
 def slot(kb: KnowledgeBase, place: str, index: int) -> Position:
