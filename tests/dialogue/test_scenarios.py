@@ -51,9 +51,10 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
     assert sorted_correctly(restarted.domain.state())
     assert not any(line.text.startswith("How do I") for line in restarted.transcript)
 
-    # The learned put_in used up "holding the block" in its demonstration, so that is its
-    # precondition: told to put a block that is not held in the box, the robot plans to pick it
-    # up first (with the learned pick_up), and the other block it was holding stays out.
+    # The learned put_in puts the block in by opening the gripper over the container, which drops
+    # the block only if the gripper holds it: by regression that is its precondition. Told to put
+    # a block that is not held in the box, the robot plans to pick it up first (with the learned
+    # pick_up), and the other block it was holding stays out.
     planner = Session.open(Tabletop(), tmp_path)
     said = [
         line.text
@@ -72,7 +73,7 @@ def test_teaching_dialogue_sorts_blocks_and_survives_a_restart(tmp_path: Path) -
     ]
     assert said == [
         "Done: the gripper is at the blue block and holding the blue block.",
-        "I need to get to the red block and hold the red block first: I'll pick up the red block.",
+        "I need to hold the red block first: I'll pick up the red block.",
         "Done: the red block is in the box.",
     ]
     relations = planner.domain.state()["relations"]
@@ -146,7 +147,12 @@ def test_patrol_dialogue_with_the_lesson_step_given_as_a_frame(tmp_path: Path) -
         "patrol",
     ]
     list(run_script(session, read_script(turns)))
-    assert session.said_since(0) == ["Done: I am at the kitchen.", "How do I patrol?"]
+    assert session.said_since(0) == [
+        "OK, this is the kitchen.",
+        "OK, this is the lounge.",
+        "Done: I am at the kitchen.",
+        "How do I patrol?",
+    ]
     session.respond(f.Repeat(None, f.Sequence((drive("kitchen"), drive("lounge")))))
     list(run_script(session, read_script(["try", "yes", "patrol for 30 minutes"])))
     state = session.domain.state()
@@ -197,3 +203,21 @@ def test_demo_plays_the_whole_lesson_from_an_empty_methods_dir() -> None:
         "How do I pick up the block?" in text
         and "Learned methods: pick_up, put_away, put_in" in text
     )
+
+
+def test_demo_on_a_methods_dir_that_knows_the_lesson_only_sorts(tmp_path: Path) -> None:
+    import io
+
+    from rich.console import Console
+
+    from lingua_bt.interfaces.demo import run_demo
+
+    runs = []
+    for _ in range(2):
+        out = io.StringIO()
+        assert run_demo(Console(file=out, width=120), tmp_path, show_tree=False) == 0
+        runs.append(out.getvalue())
+    assert "How do I pick up the block?" in runs[0]
+    assert "already knows pick_up, put_in, put_away" in runs[1]
+    assert "How do I" not in runs[1] and "Did I finish" not in runs[1]
+    assert "Learned methods: pick_up, put_away, put_in" in runs[1]

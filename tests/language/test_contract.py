@@ -42,6 +42,11 @@ def cli_json(capsys: pytest.CaptureFixture[str], text: str) -> dict:  # type: ig
         ("forget how to put the block away", "statement", "forget", "forget"),
         ("thank you very much!", "statement", "thank", "courtesy"),
         ("good morning.", "statement", "greet", "courtesy"),
+        ("forget that", "statement", "forget", "forget"),
+        ("forget the last lesson", "statement", "forget", "forget"),
+        ("no, move to the bin", "statement", "correct", "correction"),
+        ("scratch that", "statement", "correct", "correction"),
+        ("start again", "statement", "correct", "correction"),
     ],
 )
 def test_dialogue_frames_validate_against_the_schema(

@@ -3,9 +3,11 @@
 World (metres): a table (also called "home") centred at the origin, a bin and a box beside it, a
 gripper above the table, and blocks spawned on the table by ``@spawn block color=red on=table``.
 Motion is simulated at a fixed speed, so a move takes several ticks; relations come from geometry:
-``on(x, table)`` and ``in(x, bin|box)`` are region tests, ``visible(x)`` holds for a block on the
-table while the arm stands still, ``holding(gripper, x)`` and ``empty(gripper)`` follow the grasp
-(a held block moves with the gripper at once, so "at the block" stays true while it is carried).
+``on(x, table)`` and ``in(x, bin|box)`` are region tests (the arm looks along +x, so the bin is on
+its left, +y, and the box on its right; "the nearest block" is nearest the gripper), ``visible(x)``
+holds for a block on the table while the arm stands still, ``holding(gripper, x)`` and
+``empty(gripper)`` follow the grasp (a held block moves with the gripper at once, so "at the block"
+stays true while it is carried).
 
 Events: ``appearing(block)`` when a block is spawned ("every time a block appears ...").
 """
@@ -19,7 +21,7 @@ from typing import Any
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.domains.base import Domain, primitive, when
 from lingua_bt.domains.directives import choice, point, word
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
@@ -108,12 +110,18 @@ class Tabletop(Domain):
                 "g: gripper",
                 eff=["open(?g)", "empty(?g)"],
                 doc="Open the gripper, releasing what it holds.",
+                when=[
+                    when("", "not holding(?g, ?b)", "b: block"),
+                    when("holding(?g, ?b), at(?g, ?c)", "in(?b, ?c)", "b: block, c: container"),
+                    when("holding(?g, ?b), at(?g, ?s)", "on(?b, ?s)", "b: block, s: surface"),
+                ],
             ),
             primitive(
                 "close",
                 "g: gripper",
                 eff=["not open(?g)"],
                 doc="Close the gripper, grasping what is under it.",
+                when=[when("at(?g, ?b), empty(?g)", "holding(?g, ?b), not empty(?g)", "b: block")],
             ),
             primitive(
                 "move_to",
@@ -136,6 +144,12 @@ class Tabletop(Domain):
 
     def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
         return dict(REGIONS)
+
+    def viewpoint(self) -> str:
+        return "gripper"
+
+    def facing(self) -> tuple[float, float]:
+        return (1.0, 0.0)  # the arm looks along +x, towards the bin and the box: left is +y
 
     def physics(self, dt: float) -> None:
         carry(self.kb)

@@ -14,16 +14,20 @@ package imports nothing of the project but itself.
 
 from lingua_bt.frames.codec import FRAME_TYPES, FrameLike, frame_from_dict, map_frames, walk
 from lingua_bt.frames.program import (
+    CORRECTION_KINDS,
+    FORGET_WHAT,
     QUESTION_NAMES,
     Affirmative,
     Assertion,
     Cancel,
+    Correction,
     Courtesy,
     ForDuration,
     Forget,
     If,
     Negative,
     Not,
+    Permit,
     Question,
     Repeat,
     Selector,
@@ -50,6 +54,8 @@ from lingua_bt.frames.things import (
 )
 
 __all__ = [
+    "CORRECTION_KINDS",
+    "FORGET_WHAT",
     "FRAME_TYPES",
     "QUESTION_NAMES",
     "Affirmative",
@@ -58,6 +64,7 @@ __all__ = [
     "Assertion",
     "Cancel",
     "Cardinality",
+    "Correction",
     "Courtesy",
     "ForDuration",
     "Forget",
@@ -69,6 +76,7 @@ __all__ = [
     "Not",
     "ObjectFrame",
     "Param",
+    "Permit",
     "Question",
     "Ref",
     "Relation",

@@ -11,12 +11,14 @@ from lingua_bt.frames.program import (
     Affirmative,
     Assertion,
     Cancel,
+    Correction,
     Courtesy,
     ForDuration,
     Forget,
     If,
     Negative,
     Not,
+    Permit,
     Question,
     Repeat,
     Selector,
@@ -73,6 +75,8 @@ FRAME_TYPES: dict[str, type[Frame]] = {
         Forget,
         Cancel,
         Courtesy,
+        Correction,
+        Permit,
     )
 }
 
@@ -101,10 +105,16 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
         case "cancel":
             return Cancel()
         case "forget":
-            return Forget(args[0])
+            return Forget(args[0] if args else None, d.get("what", "how"))
         case "courtesy":
             kinds = {name: kind for kind, name in COURTESY_NAMES.items()}
             return Courtesy(kinds.get(d.get("name", ""), "thanks"), d.get("text", ""))
+        case "correction":
+            return Correction(
+                d.get("kind", "replace"), args[0] if args else None, bool(d.get("says_no", False))
+            )
+        case "permit":
+            return Permit(args[0])
         case "question":
             kinds = {name: kind for kind, name in QUESTION_NAMES.items()}
             kind = kinds.get(d.get("name", ""), "other")

@@ -133,6 +133,15 @@ class ParamModel(BaseModel):
     type: TypeName = "thing"
 
 
+class ConditionalEffectModel(BaseModel):
+    """ "when red(?x): in(?x, bin)": effects that happen when the conditions hold."""
+
+    model_config = ConfigDict(extra="forbid", strict=True)
+    when: list[Condition] = Field(default_factory=list, max_length=20)
+    effects: list[Condition] = Field(min_length=1, max_length=20)
+    forall: list[ParamModel] = Field(default_factory=list, max_length=5)
+
+
 class MethodModel(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
     label: Label
@@ -146,6 +155,7 @@ class MethodModel(BaseModel):
     body: dict[str, Any] | None = None
     steps: list[Annotated[str, StringConstraints(max_length=400)]] | None = None
     step_parameters: list[list[Name]] | None = None  # derived; written for people to read
+    conditional_effects: list[ConditionalEffectModel] = Field(default_factory=list, max_length=20)
 
 
 class MethodFile(BaseModel):
@@ -229,6 +239,12 @@ def check_meaning(parsed: MethodFile, stem: str) -> list[dict[str, Any]]:
             for j, condition in enumerate(getattr(method, field)):
                 atom = condition["not"] if isinstance(condition, dict) else condition
                 _bound(atom[1:], names, f"{where}.{field}[{j}]")
+        for j, clause in enumerate(method.conditional_effects):
+            scope = names + [p.name for p in clause.forall]  # its own variables are bound too
+            for part in ("when", "effects"):
+                for k, condition in enumerate(getattr(clause, part)):
+                    atom = condition["not"] if isinstance(condition, dict) else condition
+                    _bound(atom[1:], scope, f"{where}.conditional_effects[{j}].{part}[{k}]")
         for j, step in enumerate(method.steps or []):
             match = _STEP.fullmatch(step)
             if match is None:

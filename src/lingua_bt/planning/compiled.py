@@ -12,6 +12,9 @@ finds shortest plans; no layer reaching the goal proves the state is a dead end.
 preconditions are literals of their own ("``f`` is false"), present at the start when ``f`` is
 false and made by the actions that delete ``f``. The exploration is a generator that yields every
 ``CHUNK`` steps, so one estimate over a large problem can be spread over ticks too.
+
+Conditional effects (``Clause``) are masks too, tested on the state before the action; in the
+relaxed problem each is an action of its own, needing the action's preconditions and its own.
 """
 
 from __future__ import annotations
@@ -48,6 +51,7 @@ class Compiled:
     goal_false: int
     always: list[int]  # actions with no positive precondition
     by_bit: dict[int, list[int]]
+    clauses: dict[int, list[tuple[int, int, int, int]]]  # per action: pre, pre_not, add, delete
 
     @staticmethod
     def of(problem: Problem) -> Compiled:
@@ -58,7 +62,7 @@ class Compiled:
         c = Compiled()
         atoms = set(problem.initial) | problem.goal.atoms()
         for k, a in enumerate(problem.actions):
-            atoms |= a.pre | a.pre_not | a.add | a.delete
+            atoms |= a.atoms() if a.clauses else a.pre | a.pre_not | a.add | a.delete
             if k % PAUSE_EVERY == PAUSE_EVERY - 1:
                 yield
         c.facts = sorted(atoms)
@@ -73,11 +77,16 @@ class Compiled:
             return out
 
         c.pre, c.pre_not, c.add, c.keep = [], [], [], []
+        c.clauses = {}
         for k, a in enumerate(c.actions):
             c.pre.append(mask(a.pre))
             c.pre_not.append(mask(a.pre_not))
             c.add.append(mask(a.add))
             c.keep.append(~mask(a.delete))
+            if a.clauses:
+                c.clauses[k] = [
+                    (mask(x.pre), mask(x.pre_not), mask(x.add), mask(x.delete)) for x in a.clauses
+                ]
             if k % PAUSE_EVERY == PAUSE_EVERY - 1:
                 yield
         c.initial = mask(problem.initial)
@@ -101,6 +110,7 @@ class Compiled:
         n = len(self.facts)
         tested_false = sorted(
             {index[f] for a in self.actions for f in a.pre_not}
+            | {index[f] for a in self.actions for x in a.clauses for f in x.pre_not}
             | {index[f] for f in problem.goal.false}
         )
         negative = {i: n + j for j, i in enumerate(tested_false)}
@@ -126,6 +136,24 @@ class Compiled:
                     self.needs[lit].append(k)
             if k % PAUSE_EVERY == PAUSE_EVERY - 1:
                 yield
+        # each conditional effect is a relaxed action of its own: the action's preconditions
+        # and the clause's, making what the clause adds (and the "false" of what it deletes)
+        for a in self.actions:
+            for x in a.clauses:
+                pre = [index[f] for f in a.pre | x.pre]
+                pre += [negative[index[f]] for f in a.pre_not | x.pre_not]
+                made = [index[f] for f in x.add]
+                made += [negative[index[f]] for f in x.delete if index[f] in negative]
+                relaxed = len(self.makes)
+                self.makes.append(made)
+                self.count.append(len(pre))
+                if not pre:
+                    self.free.append(relaxed)
+                elif len(pre) == 1:
+                    unary[pre[0]].update(made)
+                else:
+                    for lit in pre:
+                        self.needs[lit].append(relaxed)
         self.unary = [sorted(u) for u in unary]
         self.goal = [index[f] for f in problem.goal.true]
         self.goal += [negative[index[f]] for f in problem.goal.false]
@@ -139,7 +167,15 @@ class Compiled:
             candidates.extend(self.by_bit.get(bit, ()))
         for k in sorted(candidates):
             if state & pre[k] == pre[k] and not state & pre_not[k]:
-                yield k, (state & keep[k]) | add[k]
+                clauses = self.clauses.get(k)
+                if clauses is None:
+                    yield k, (state & keep[k]) | add[k]
+                    continue
+                gone, made = 0, add[k]  # the clauses that fire, on the state before
+                for c_pre, c_not, c_add, c_del in clauses:
+                    if state & c_pre == c_pre and not state & c_not:
+                        gone, made = gone | c_del, made | c_add
+                yield k, (state & keep[k] & ~gone) | made
 
     def satisfied(self, state: int) -> bool:
         return state & self.goal_true == self.goal_true and not state & self.goal_false

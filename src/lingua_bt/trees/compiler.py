@@ -97,6 +97,8 @@ def is_program(frame: f.Frame) -> bool:
             f.Forget,
             f.Cancel,
             f.Courtesy,
+            f.Correction,
+            f.Permit,
             f.SetFrame,
             f.Agent,
             f.Speaker,

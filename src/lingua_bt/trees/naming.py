@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from lingua_bt import frames as f
 from lingua_bt.frames import (
     Agent,
     Anaphora,
@@ -73,3 +74,61 @@ def task_words(task: Task) -> str:
     else:
         words += args[1:]
     return " ".join(w for w in words if w)
+
+
+def step_words(frame: Frame) -> str:
+    """A lesson step as the person would give it, for quoting it back: "move to the bin",
+    "if it is red put it in the bin", "drive to the kitchen and the lounge repeatedly"."""
+    match frame:
+        case Task(negated=True):
+            return "do not " + task_words(frame)
+        case Task():
+            return task_words(frame)
+        case f.Statement(text=text, name=name, args=args):
+            return text or " ".join([phrase(args[0]), name, *map(phrase, args[1:])])
+        case f.Sequence(children=children):
+            return " and ".join(step_words(c) for c in children)
+        case f.Selector(children=children):
+            return " or ".join(step_words(c) for c in children)
+        case f.Not(child=child):
+            return "do not " + step_words(child)
+        case f.If(condition=condition, then=then, else_=else_):
+            out = f"if {condition_words(condition)} {step_words(then)}"
+            return out + (f", otherwise {step_words(else_)}" if else_ is not None else "")
+        case f.When(condition=condition, body=body, persistent=persistent):
+            word = "whenever" if persistent else "when"
+            return f"{word} {condition_words(condition)} {step_words(body)}"
+        case f.While(condition=condition, body=body):
+            return f"{step_words(body)} while {condition_words(condition)}"
+        case f.Until(condition=condition, body=body):
+            return f"{step_words(body)} until {condition_words(condition)}"
+        case f.Repeat(times=times, body=body):
+            return f"{step_words(body)} {'repeatedly' if times is None else f'{times} times'}"
+        case f.ForDuration(seconds=seconds, body=body):
+            return f"{step_words(body)} for {seconds:g} seconds"
+        case f.Assertion():
+            return condition_words(frame)
+    return str(frame)
+
+
+def condition_words(frame: Frame) -> str:
+    """A condition in words: "it is red", "you see a block", "the gripper is not open"."""
+    match frame:
+        case f.Not(child=child):
+            return f"not {condition_words(child)}"
+        case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
+            return f"{phrase(subject)} {'is not' if negated else 'is'} {adjective}"
+        case f.Assertion(subject=subject, property=prop, negated=negated):
+            where = (
+                f"{prop.get('preposition', '')} {phrase(prop['object'])}"
+                if "object" in prop
+                else ""
+            )
+            return f"{phrase(subject)} {'is not' if negated else 'is'} {where}".rstrip()
+        case Task():
+            return f"you {task_words(frame)}"
+        case f.Sequence(children=children):
+            return " and ".join(condition_words(c) for c in children)
+        case f.Selector(children=children):
+            return " or ".join(condition_words(c) for c in children)
+    return str(frame)

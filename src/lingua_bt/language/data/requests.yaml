@@ -24,10 +24,11 @@ courtesies: [thanks, thank you, thanks a lot, thanks so much, thank you so much,
              thank you again, no rush, take your time, whenever you can]
 
 # Dropped at the start of a sentence (only there: "so" later may be "so that"): greetings,
-# hesitations, discourse words, conditions that only make the request polite.
+# hesitations, discourse words, conditions that only make the request polite. Not "actually":
+# it opens a correction of a lesson (closed_class.yaml ``corrections``).
 openers: [hello, hi, hey, hello there, hi there, good morning, good afternoon, good evening,
           excuse me, sorry, sorry to bother you, sorry to trouble you, pardon me, um, uh, erm, er,
-          hmm, oh, ah, well, so, okay so, ok so, alright, all right, also, oh and, and also, actually,
+          hmm, oh, ah, well, so, okay so, ok so, alright, all right, also, oh and, and also,
           one more thing, by the way, if you do not mind, if you would not mind, when you get a chance,
           when you have a moment, if you have a moment, if you get a chance, if you can, if possible,
           when you get a moment, when you get a minute, when you have a minute, when you have a second,
@@ -49,7 +50,8 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           if you like, whichever is quicker, when you get a moment, when you have a minute]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
-# could wipe ..."), longest first.
+# could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as
+# permission (closed_class.yaml ``permissions``), a polite instruction when no rule forbids it.
 request_prefixes: [could you, could you please, can you, can you please, would you, would you please,
                    will you, will you please, would you be able to, would you be so kind as to,
                    would you kindly, could you kindly, be so kind as to, would it be possible to,
@@ -63,8 +65,7 @@ request_prefixes: [could you, could you please, can you, can you please, would y
                    remember to, please remember to, do not forget to, please do not forget to,
                    could you possibly, can you possibly, could you maybe, i need you to, i want you to,
                    i would like you to, i would love you to, could i ask you to, can i ask you to,
-                   may i ask you to, i must ask you to, go ahead and, feel free to, you can,
-                   you could, you should, you might, maybe you could, perhaps you could, just,
+                   may i ask you to, i must ask you to, go ahead and, you could, you should, you might, maybe you could, perhaps you could, just,
                    be sure to, make sure to, make sure you, be sure you, try to, please try to,
                    quickly, now, could someone, can someone, would someone, could somebody,
                    can somebody, can anyone, could anyone, go and, come and, try and, please go and]

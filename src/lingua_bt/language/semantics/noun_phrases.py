@@ -112,7 +112,10 @@ class NounPhraseRules(Rules):
             head.det, head.card, head.number = det["det"], det["card"], det["number"]
         negated = [t for t in mods if t.type == "ADJ" and self._negative_prefix(t)]
         head.rels += [(True, Pred("adjective", self._adjective(t))) for t in negated]
-        head.adjectives = [self._adjective(t) for t in mods if t not in negated] + head.adjectives
+        described = det["adjectives"] if det else []  # "the other one"
+        head.adjectives = (
+            described + [self._adjective(t) for t in mods if t not in negated] + head.adjectives
+        )
         head.start = min(
             [
                 head.start,
@@ -217,7 +220,16 @@ class NounPhraseRules(Rules):
         card = tuple(self.alt(dets[0]).info) if dets and self.alt(dets[0]).info else None
         if number is not None and (det is None or det in ("the", "these", "those", "all")):
             card = ("count" if det is None else "exact", number)
-        return {"det": det, "card": card, "number": number, "start": start_of(c[0])}
+        # a second determiner that describes ("the other one") is kept as an adjective
+        describing = self.closed.words.adjective_determiners
+        adjectives = [str(t.value) for t in dets[1:] if t.value in describing]
+        return {
+            "det": det,
+            "card": card,
+            "number": number,
+            "start": start_of(c[0]),
+            "adjectives": adjectives,
+        }
 
     def head(self, c: list[Token]) -> NP:
         nouns = [t for t in c if t.type == "NOUN"]
