@@ -11,7 +11,8 @@ request) and scored by
   gold goal holds in the world it ends in (for a no-goal item: when the robot asked and did
   nothing). A gold goal that already holds in the café as it starts (the lights are off) holds at
   the end unless the robot undid it, whatever it understood: the table says how many do;
-* **latency**: parsing plus deriving, per request (median, 90th percentile).
+* **latency**: parsing plus deriving, per request (median, 90th percentile of wall-clock time;
+  and the median processor time, which a machine shared with other work does not inflate).
 
 The frozen held-out set (``benchmarks/cafe/heldout.jsonl``, written from the spec alone by
 someone who did not work on the language) is scored and printed first, aggregates only: its
@@ -26,6 +27,7 @@ from __future__ import annotations
 import csv
 import json
 import statistics
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,6 +66,7 @@ class Outcome:
     result: GoalResult
     exact: bool
     executed: bool | None  # None: not run
+    cpu_ms: float = 0.0  # processor time of parsing and deriving: the figure load does not inflate
 
     @property
     def predicted(self) -> str:
@@ -164,12 +167,11 @@ def score_set(
 ) -> list[Outcome]:
     out = []
     for item in items:
+        t0 = time.process_time()
         result = reader.read(item.text, GoalContext())
-        out.append(
-            Outcome(
-                item, result, exact(item, result), execute(item, spec_path, parser) if run else None
-            )
-        )
+        cpu_ms = (time.process_time() - t0) * 1000.0
+        ran = execute(item, spec_path, parser) if run else None
+        out.append(Outcome(item, result, exact(item, result), ran, cpu_ms))
     return out
 
 
@@ -184,6 +186,7 @@ class Figures:
     failed: int  # requests neither understood nor answered with a question
     median_ms: float
     p90_ms: float
+    cpu_median_ms: float
 
     def row(self) -> list[str]:
         def pct(k: int | None) -> str:
@@ -197,6 +200,7 @@ class Figures:
             str(self.asked),
             str(self.failed),
             f"{self.median_ms:.2f} / {self.p90_ms:.2f}",
+            f"{self.cpu_median_ms:.2f}",
         ]
 
 
@@ -212,6 +216,7 @@ def figures(name: str, outcomes: Sequence[Outcome]) -> Figures:
         sum(1 for o in outcomes if not o.result.ok and not o.result.asks),
         statistics.median(times),
         times[min(len(times) - 1, int(0.9 * len(times)))],
+        statistics.median([o.cpu_ms for o in outcomes] or [0.0]),
     )
 
 
@@ -250,6 +255,7 @@ def run(
         "asked",
         "failed",
         "ms median / p90",
+        "CPU ms median",
     ):
         table.add_column(column, justify="left" if column == "set" else "right")
     summary = []
@@ -263,7 +269,8 @@ def run(
     console.print(
         "exact goal: same DNF as the gold goal (sympy), or a question where the gold asks for "
         "none; execution: the gold goal holds when the robot is done; asked: answered with a "
-        "question; failed: neither understood nor asked. Times are parse + goal derivation."
+        "question; failed: neither understood nor asked. Times are parse + goal derivation: ms are "
+        "wall-clock, CPU ms the process's processor time (what a busy machine does not inflate)."
     )
     _summary(out / "cafe_summary.csv", summary)
     return 0
@@ -296,6 +303,7 @@ def _row(o: Outcome) -> dict[str, object]:
         "exact": int(o.exact),
         "executed": "" if o.executed is None else int(o.executed),
         "ms": round(o.ms, 3),
+        "cpu_ms": round(o.cpu_ms, 3),
     }
 
 
@@ -303,7 +311,17 @@ def _summary(path: Path, figs: Sequence[Figures]) -> None:
     with path.open("w", encoding="utf-8", newline="") as fh:
         writer = csv.writer(fh)
         writer.writerow(
-            ["set", "requests", "exact", "executed", "asked", "failed", "median_ms", "p90_ms"]
+            [
+                "set",
+                "requests",
+                "exact",
+                "executed",
+                "asked",
+                "failed",
+                "median_ms",
+                "p90_ms",
+                "cpu_median_ms",
+            ]
         )
         for f in figs:
             writer.writerow(
@@ -316,5 +334,6 @@ def _summary(path: Path, figs: Sequence[Figures]) -> None:
                     f.failed,
                     round(f.median_ms, 3),
                     round(f.p90_ms, 3),
+                    round(f.cpu_median_ms, 3),
                 ]
             )
