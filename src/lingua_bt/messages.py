@@ -345,6 +345,21 @@ def greeting() -> str:
     return "Hello! What can I do for you?"
 
 
+def no_such_thing(verb: str, noun: str) -> str:
+    """ "I can't put that: there is no shelf here." """
+    return f"I can't {verb} that: there is no {noun} here."
+
+
+def anything_else() -> str:
+    """After saying why a request names nothing the robot can bring about."""
+    return "Is there something else I can do for you?"
+
+
+def say_again() -> str:
+    """After words the robot could not read as a request."""
+    return "Could you say it another way?"
+
+
 def step_failed_in_plan(why: str) -> str:
     return why if why.endswith((".", "!", "?")) else why + "."
 

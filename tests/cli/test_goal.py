@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from lingua_bt import messages
 from lingua_bt.interfaces.cli import main
 
 pytestmark = pytest.mark.usefixtures("cafe_spec_path")
@@ -38,7 +39,7 @@ def test_goal_jsonl_gives_one_object_per_line_and_never_stops(
     assert lines[1]["error"]["kind"] == "Unparseable" and lines[1]["error"]["message"]
     assert lines[2]["error"] == {
         "kind": "UnknownWord",
-        "message": "Sorry, I don't know the word 'frobnicate'.",
+        "message": "Sorry, I don't know the word 'frobnicate'. " + messages.say_again(),
         "span": [0, 10],
     }
     assert lines[3]["goal"] == "On_Sandwiches_Table3"  # context carried within a line only

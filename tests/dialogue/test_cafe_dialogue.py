@@ -86,3 +86,30 @@ def test_lingua_run_writes_the_state_of_the_cafe(
     state = tmp_path / "state.json"
     assert main(["run", "--domain", "cafe", str(script_file), "--state-json", str(state)]) == 0
     assert ["Active", "HallLight"] in json.loads(state.read_text())["relations"]
+
+
+@pytest.mark.parametrize(
+    "request_words, answer",
+    [
+        ("put the pear on the windowsill", "I can't put that: there is no pear here."),
+        ("could you whistle a tune?", "I don't know how to whistle a tune."),
+        ("what is the wifi password?", "I can't answer that kind of question yet."),
+        ("zorble the tray", "Sorry, I don't know the word 'zorble'."),
+    ],
+)
+def test_a_request_it_cannot_serve_is_answered_with_a_question(
+    request_words: str, answer: str
+) -> None:
+    session = Session(Cafe())
+    session.hear(request_words)
+    session.run_until_idle(200)
+    (said,) = session.said_since(1)
+    assert said.startswith(answer) and said.endswith("?")
+    assert session.root.idle and not session.root.children
+
+
+def test_thanks_alone_is_answered_in_kind() -> None:
+    session = Session(Cafe())
+    session.hear("Thanks, that was lovely!")
+    session.run_until_idle(50)
+    assert session.said_since(1) == ["You're welcome."]

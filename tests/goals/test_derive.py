@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 import pytest
 
+from lingua_bt import messages
 from lingua_bt.domains.bell import Bell
 from lingua_bt.goals.derive import Deriver, GoalContext
 from lingua_bt.language.parser import parse
@@ -43,6 +44,15 @@ Goal = Callable[..., str]
         ("make sure the blinds are open", "~Closed_Curtain"),
         ("check that every chair is neat", "IsClean_Chairs"),
         ("ensure that the cake is on the third table", "On_Cake_Table3"),
+        # a place a thing is taken off or from: where it leaves, never where it goes
+        ("please take the tray off table 3", "~On_Tray_Table3"),
+        ("clear the mugs off the high seats", "~On_Mugs_HighSeats"),
+        ("fetch the mug from bar 2", "Holding_Mug"),
+        # an order: a noun phrase said for someone, with no "please"
+        ("two sandwiches for the vip lounge", "On_Sandwiches_VIPLounge"),
+        ("an apple or a banana for quiet table 7", "On_Apple_QuietTable7 | On_Banana_QuietTable7"),
+        # closers of time that ask for nothing more
+        ("wait by the entrance for the time being", "RobotNear_Entrance"),
     ],
 )
 def test_a_request_asks_for_the_effects_of_its_method(
@@ -72,18 +82,32 @@ def test_a_phrase_of_place_on_the_object_is_the_destination(goal_of: Goal) -> No
     )
 
 
+ELSE = " " + messages.anything_else()
+
+
 @pytest.mark.parametrize(
     "text, answer",
     [
         ("take the cake to the table", "! Which table do you mean: table 1, table 2 or table 3?"),
         ("it is dim in here", "! Shall I turn on a light?"),
         ("the chairs are filthy", "! Shall I clean the chairs?"),
-        ("it is noisy in here", "! I'm sorry, that is not something I can change."),
-        ("juggle the oranges", "! I don't know how to juggle the oranges."),
-        ("bring me a cup of cocoa and a kipper", "! I can't bring that."),
+        (
+            "it is noisy in here",
+            "! I'm sorry, that is not something I can change." + ELSE,
+        ),
+        (
+            "juggle the oranges",
+            "! I don't know how to juggle the oranges." + ELSE,
+        ),
+        (
+            "bring me a cup of cocoa and a kipper",
+            "! I can't bring that: there is no kipper here." + ELSE,
+        ),
+        ("thank you", "! You're welcome."),
+        ("thanks, that was delicious", "! You're welcome."),
     ],
 )
-def test_no_goal_is_answered_with_a_question_or_a_reason(
+def test_no_goal_is_answered_with_a_reason_and_a_question(
     goal_of: Goal, text: str, answer: str
 ) -> None:
     assert goal_of(text) == answer

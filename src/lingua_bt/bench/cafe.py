@@ -6,7 +6,9 @@ request) and scored by
 * **exact goal**: the derived goal and the gold goal have the same disjunctive normal form, as sets
   of sets of literals, both computed by sympy's ``to_dnf`` (independently of the robot's own
   normal form); a gold item that asks for no goal (``"goal": null``) is right when the robot asks
-  a question instead (an offer, "which table?");
+  a question instead (an offer, "which table?", what else it can do) about words it could parse,
+  or, for thanks alone, thanks back; a parse failure asked again ("could you say it another
+  way?") is never credited;
 * **execution**: the request is said to a fresh café robot, which runs until idle; right when the
   gold goal holds in the world it ends in (for a no-goal item: when the robot asked and did
   nothing). A gold goal that already holds in the café as it starts (the lights are off) holds at
@@ -44,6 +46,7 @@ from lingua_bt.goals.derive import GoalContext
 from lingua_bt.goals.formula import Formula, evaluate, parse
 from lingua_bt.language.parser import Parser, default_parser
 from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.messages import welcome
 
 HELDOUT = "heldout.jsonl"
 DEV = "dev.jsonl"
@@ -144,7 +147,9 @@ def same_goal(predicted: str, gold: str) -> bool:
 
 def exact(item: Item, result: GoalResult) -> bool:
     if item.goal is None:
-        return not result.ok and result.asks
+        # asked (or, for thanks alone, answered in kind) about words it understood: a request
+        # it could not even parse, asked again, is not credited
+        return not result.ok and (result.asks or result.courteous) and result.frame is not None
     return result.ok and same_goal(str(result.goal), item.goal)
 
 
@@ -155,7 +160,8 @@ def execute(item: Item, spec_path: Path, parser: Parser) -> bool:
     session.run_until_idle(MAX_TICKS)
     said = session.said_since(1)
     if item.goal is None:
-        return bool(said) and said[-1].rstrip().endswith("?") and not session.root.children
+        answered = bool(said) and (said[-1].rstrip().endswith("?") or said[-1] == welcome())
+        return answered and not session.root.children
     if not session.root.idle:
         return False
     kb = session.domain.kb
@@ -184,6 +190,7 @@ class Figures:
     executed: int | None
     asked: int  # requests answered with a question
     failed: int  # requests neither understood nor answered with a question
+    unparsed: int  # of the asked: words it could not read, asked to say again
     median_ms: float
     p90_ms: float
     cpu_median_ms: float
@@ -199,6 +206,7 @@ class Figures:
             pct(self.executed),
             str(self.asked),
             str(self.failed),
+            str(self.unparsed),
             f"{self.median_ms:.2f} / {self.p90_ms:.2f}",
             f"{self.cpu_median_ms:.2f}",
         ]
@@ -213,7 +221,8 @@ def figures(name: str, outcomes: Sequence[Outcome]) -> Figures:
         sum(o.exact for o in outcomes),
         sum(run) if run else None,
         sum(1 for o in outcomes if not o.result.ok and o.result.asks),
-        sum(1 for o in outcomes if not o.result.ok and not o.result.asks),
+        sum(1 for o in outcomes if not o.result.ok and not (o.result.asks or o.result.courteous)),
+        sum(1 for o in outcomes if o.result.frame is None),
         statistics.median(times),
         times[min(len(times) - 1, int(0.9 * len(times)))],
         statistics.median([o.cpu_ms for o in outcomes] or [0.0]),
@@ -254,6 +263,7 @@ def run(
         "execution",
         "asked",
         "failed",
+        "not parsed",
         "ms median / p90",
         "CPU ms median",
     ):
@@ -268,9 +278,11 @@ def run(
     console.print(table)
     console.print(
         "exact goal: same DNF as the gold goal (sympy), or a question where the gold asks for "
-        "none; execution: the gold goal holds when the robot is done; asked: answered with a "
-        "question; failed: neither understood nor asked. Times are parse + goal derivation: ms are "
-        "wall-clock, CPU ms the process's processor time (what a busy machine does not inflate)."
+        "none (about words it parsed); execution: the gold goal holds when the robot is done; "
+        "asked: answered with a question; failed: neither understood nor asked (nor, for thanks "
+        "alone, thanked back); not parsed: asked only to say it again. Times are parse + goal "
+        "derivation: ms are wall-clock, CPU ms the process's processor time (what a busy "
+        "machine does not inflate)."
     )
     _summary(out / "cafe_summary.csv", summary)
     return 0
@@ -318,6 +330,7 @@ def _summary(path: Path, figs: Sequence[Figures]) -> None:
                 "executed",
                 "asked",
                 "failed",
+                "not_parsed",
                 "median_ms",
                 "p90_ms",
                 "cpu_median_ms",
@@ -332,6 +345,7 @@ def _summary(path: Path, figs: Sequence[Figures]) -> None:
                     "" if f.executed is None else f.executed,
                     f.asked,
                     f.failed,
+                    f.unparsed,
                     round(f.median_ms, 3),
                     round(f.p90_ms, 3),
                     round(f.cpu_median_ms, 3),

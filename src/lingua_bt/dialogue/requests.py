@@ -9,6 +9,7 @@ what ``lingua goal`` prints is what ``lingua run`` achieves.
 
 from __future__ import annotations
 
+import copy
 import time
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
@@ -40,6 +41,12 @@ class Clarify(LinguaError):
     kind = "Clarify"
 
 
+class Courteous(LinguaError):
+    """Only thanks or a greeting: no goal, and the robot answers in kind."""
+
+    kind = "Courtesy"
+
+
 @dataclass(frozen=True)
 class GoalResult:
     """The goal of one request, or why there is none."""
@@ -59,8 +66,14 @@ class GoalResult:
 
     @property
     def asks(self) -> bool:
-        """Whether the answer is a question for the person (an offer, a "which one?")."""
+        """Whether the answer is a question for the person (an offer, a "which one?", what else
+        it can do)."""
         return self.error is not None and self.error.message.rstrip().endswith("?")
+
+    @property
+    def courteous(self) -> bool:
+        """Whether the turn was only thanks or a greeting, answered in kind."""
+        return isinstance(self.error, Courteous)
 
     def to_dict(self) -> dict[str, Any]:
         """One line of ``lingua goal --jsonl``."""
@@ -100,7 +113,8 @@ class GoalReader:
     def derive(self, parsed: ParseResult, context: GoalContext | None = None) -> GoalResult:
         if parsed.frame is None:
             assert parsed.error is not None
-            return GoalResult(parsed.utterance, None, parsed.error, parse_ms=parsed.parse_ms)
+            error = asking(parsed.error, messages.say_again())
+            return GoalResult(parsed.utterance, None, error, parse_ms=parsed.parse_ms)
         result = self.derive_frame(parsed.frame, context, parsed.utterance)
         return replace(result, parse_ms=parsed.parse_ms)
 
@@ -120,7 +134,7 @@ class GoalReader:
             if goal is None:
                 error = _no_goal(frame, offers, said)
         except GoalError as err:
-            error = err
+            error = asking(err, messages.anything_else())
         ms = (time.perf_counter() - t0) * 1000.0
         return GoalResult(text or str(frame), goal, error, offers, said, frame, 0.0, ms)
 
@@ -128,11 +142,31 @@ class GoalReader:
 def _no_goal(frame: f.Frame, offers: tuple[Offer, ...], said: tuple[str, ...]) -> LinguaError:
     if offers:
         return Clarify(offers[0].question)
+    if isinstance(frame, f.Courtesy):
+        return Courteous(messages.welcome() if frame.kind == "thanks" else messages.greeting())
     if said:
-        return GoalError(said[0])
+        return asking(GoalError(said[0]), messages.anything_else())
     if not is_program(frame):
-        return GoalError("I understood that, but it does not ask me for anything.")
-    return GoalError("I understood that, but it asks for nothing I can bring about.")
+        return asking(
+            GoalError("I understood that, but it does not ask me for anything."),
+            messages.anything_else(),
+        )
+    return asking(
+        GoalError("I understood that, but it asks for nothing I can bring about."),
+        messages.anything_else(),
+    )
+
+
+def asking(error: LinguaError, question: str) -> LinguaError:
+    """The error, ending in ``question`` unless it is one already: a request that names no goal
+    is answered with a question, never dropped. The error keeps its class (an unknown verb can
+    still be taught)."""
+    if error.message.rstrip().endswith("?"):
+        return error
+    out = copy.copy(error)
+    out.message = f"{error.message} {question}"
+    out.args = (out.message,)
+    return out
 
 
 def is_unknown_request(error: LinguaError | None) -> bool:
@@ -146,6 +180,8 @@ class Desk(Protocol):
     def say(self, text: str) -> None: ...
 
     def push(self, job: py_trees.behaviour.Behaviour) -> None: ...
+
+    def can_learn(self, frame: f.Frame) -> bool: ...
 
 
 class RequestDesk:
@@ -172,8 +208,8 @@ class RequestDesk:
         if not is_program(frame):
             return False
         result = self.reader.derive_frame(frame, self.context)
-        if is_unknown_request(result.error):
-            return False  # a verb it has no method for: the session can learn it
+        if is_unknown_request(result.error) and self.session.can_learn(frame):
+            return False  # a verb it has no method for, said of things it knows: a lesson
         for sentence in result.said:
             self.session.say(sentence)
         if result.goal is None:
@@ -182,6 +218,8 @@ class RequestDesk:
                 self.offer = result.offers[0]
             if not result.said:
                 self.session.say(result.error.message)
+            elif not result.said[-1].rstrip().endswith("?"):
+                self.session.say(messages.anything_else())
             return True
         self.session.push(Achieve(result.goal))
         return True

@@ -49,7 +49,7 @@ from lingua_bt.dialogue import explain, forgetting, outcomes
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
-from lingua_bt.dialogue.requests import GoalReader, RequestDesk
+from lingua_bt.dialogue.requests import GoalReader, RequestDesk, asking
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
 from lingua_bt.dialogue.world_memory import WorldMemory
@@ -303,6 +303,18 @@ class Session:
     def push(self, job: py_trees.behaviour.Behaviour) -> None:
         self.root.push(job, self.runtime)
 
+    def can_learn(self, frame: f.Frame) -> bool:
+        """Whether a task of a verb it does not know would become a lesson: every thing it is
+        said of is in the world (one, or several to ask between), as ``_on_unknown_task``
+        needs."""
+        kb = self.domain.kb
+        for task in (t for t in f.walk(frame) if isinstance(t, f.Task)):
+            for arg in task.args:
+                grounding = ground(arg, kb)
+                if grounding.status != "ambiguous" and not grounding.chosen:
+                    return False
+        return True
+
     def resolved(self, frame: f.Frame) -> None:
         self.topic = frame
 
@@ -394,7 +406,11 @@ class Session:
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None
-            self.say(result.error.message)
+            # a robot that takes requests asks for them again rather than drop them
+            error = (
+                result.error if self.desk is None else asking(result.error, messages.say_again())
+            )
+            self.say(error.message)
             return
         self.respond(result.frame)
 
@@ -403,7 +419,10 @@ class Session:
         frame = resolve_other(frame, self.current_topic(), self.domain.kb)
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
-            self.say(explain.answer(frame, self))
+            answer = explain.answer(frame, self)
+            if self.desk is not None and not answer.rstrip().endswith("?"):
+                answer = asking(LinguaError(answer), messages.anything_else()).message
+            self.say(answer)
             return
         if self.forgetting is not None and self._confirm_forget(frame):
             return

@@ -221,6 +221,8 @@ class Deriver:
                 each = [self.task(replace(task, args=_with(args, index, i))) for i in arg.items]
                 parts = [p for p in each if p is not None]
                 return (disj(parts) if arg.connective == "or" else conj(parts)) or _never()
+        task = _with_source(task)  # "clear the chips off table 1": the place an argument
+        args = list(task.args)
         candidates = self.vocabulary.methods(task) if self.vocabulary else []
         if not candidates:
             label = self.methods.resolve(task.name, len(args))
@@ -228,10 +230,14 @@ class Deriver:
         if not candidates:
             raise UnknownRequest(f"I don't know how to {_words(task)}.")
         problems: list[GoalError] = []
+        source = source_preposition(task) is not None
         for label, opposite in candidates:
+            # "take the chips off table 1": the place is where the thing leaves, never where it
+            # goes; a verb with no opposite for it ("get the tray from bar 2") just fetches
+            called = args[:-1] if source and not opposite else args
             for method in self.methods.overloads(label):
                 try:
-                    goal = self._call(method, args)
+                    goal = self._call(method, called)
                 except GoalError as why:
                     problems.append(why)
                     continue
@@ -240,7 +246,21 @@ class Deriver:
                     return negate(goal) if flipped else goal
         if problems:
             raise _best(problems)
+        unknown = self._unknown_things(args)
+        if unknown:
+            raise GoalError(messages.no_such_thing(task.verb, unknown[0]))
         raise GoalError(f"I can't {task.verb} that.")
+
+    def _unknown_things(self, args: Sequence[F.Frame]) -> list[str]:
+        """The nouns of the arguments that name nothing in this world at all ("the shelf", "a
+        croissant" where there is none): why no method could take them."""
+        return [
+            arg.noun
+            for arg in map(_unwrap, args)
+            if isinstance(arg, F.ObjectFrame)
+            and arg.noun
+            and not self._ground(arg, lambda thing: thing in self.kb).candidates
+        ]
 
     def _call(self, method: Method, args: list[F.Frame]) -> Formula | None:
         """The goal of calling a method with these arguments, or None when they do not fit it.
@@ -478,6 +498,33 @@ class _Bindings:
             return joined or _never()
 
         return expand(0, {})
+
+
+SOURCES = ("from", "off", "off_of", "out_of", "away_from")  # what a thing is taken off or out of
+
+
+def source_preposition(task: F.Task) -> str | None:
+    """The preposition of a place a task takes something from ("take_off", "clear_from"), in
+    words ("off", "out of"); None when its last argument is not such a place."""
+    if len(task.args) < 2:
+        return None
+    return next(
+        (p.replace("_", " ") for p in SOURCES if task.name.endswith(f"_{p}")),
+        None,
+    )
+
+
+def _with_source(task: F.Task) -> F.Task:
+    """A task whose last thing is said to be off or from a place ("clear the chips off table 1",
+    the phrase read as describing the chips) as the task of taking it from there."""
+    last = _unwrap(task.args[-1]) if len(task.args) == 1 else None
+    if not isinstance(last, F.ObjectFrame) or source_preposition(task) is not None:
+        return task
+    for k, rel in enumerate(last.relations):
+        if rel.preposition in SOURCES:
+            bare = replace(last, relations=last.relations[:k] + last.relations[k + 1 :])
+            return replace(task, name=f"{task.name}_{rel.preposition}", args=(bare, rel.object))
+    return task
 
 
 PLACED = frozenset({"at", "to", "on", "onto", "in", "into", "for", "by", "near", "beside"})

@@ -20,7 +20,7 @@ from lingua_bt import frames as F
 from lingua_bt.domains.cafe.actions import ROBOT
 from lingua_bt.domains.cafe.names import split_name
 from lingua_bt.errors import UsageError
-from lingua_bt.goals.derive import Accepts, Offer
+from lingua_bt.goals.derive import Accepts, Offer, source_preposition
 from lingua_bt.memory.method import Condition
 from lingua_bt.world.grounding import INDEFINITE, Grounding
 from lingua_bt.world.kb import KnowledgeBase
@@ -86,8 +86,12 @@ class CafeVocabulary:
 
     # --- methods ----------------------------------------------------------------------------
     def methods(self, task: F.Task) -> list[tuple[str, bool]]:
-        """The methods of the verb with its particle ("turn on"), then of the verb alone."""
+        """The methods of the verb with the preposition of a place it takes from ("clear off"),
+        with its particle ("turn on"), then of the verb alone."""
         keys = [f"{task.verb} {task.particle}"] if task.particle else []
+        source = source_preposition(task)
+        if source is not None:  # "take X off P": the verb with its preposition first
+            keys.insert(0, f"{task.verb} {source}")
         keys.append(task.verb)
         found = [m for key in keys for m in self._verbs.get(key, [])]
         return list(dict.fromkeys(found))

@@ -21,7 +21,9 @@ courtesies: [thanks, thank you, thanks a lot, thanks so much, thank you so much,
              hello there, hi there, hey there, good morning, good afternoon, good evening, excuse me,
              sorry, sorry to bother you, sorry to trouble you, pardon me, please, oh, um, uh,
              erm, er, hmm, well, you are a star, appreciate it, i appreciate it, thanks again,
-             thank you again, no rush, take your time, whenever you can]
+             thank you again, no rush, take your time, whenever you can, that was great,
+             that was lovely, that was perfect, that was wonderful, that was delicious,
+             that was brilliant, that was kind, that is kind, that is lovely, you are very kind]
 
 # Dropped at the start of a sentence (only there: "so" later may be "so that"): greetings,
 # hesitations, discourse words, conditions that only make the request polite. Not "actually":
@@ -47,7 +49,9 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           would be lovely, would be nice, would be perfect, would be wonderful, would be appreciated,
           would be good, would be fantastic, would be brilliant, if that is easier, if that is easiest,
           if that is simpler, if that is quicker, if that is better, if it is easier, if you prefer,
-          if you like, whichever is quicker, when you get a moment, when you have a minute]
+          if you like, whichever is quicker, when you get a moment, when you have a minute,
+          if it is no trouble, if it is not too much trouble, if that is okay, if that is ok,
+          for now, for the moment, for the time being, for a moment, for the minute]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as

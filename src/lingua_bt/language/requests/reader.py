@@ -14,7 +14,9 @@ tried, in turn, as
 
 A sentence that does not parse and tells the person's own story ("Someone got hurt", "I cut my
 finger") is left out of a turn that asks for something else; any other sentence that does not
-parse makes the turn fail with its error, pointing at the original words.
+parse makes the turn fail with its error, pointing at the original words. A sentence that is
+only a noun phrase is a wish when a wish marker is said with it ("A coffee, please") or when it is
+an order, a thing said to be for someone ("A slice of cake for the lounge").
 """
 
 from __future__ import annotations
@@ -34,6 +36,17 @@ from lingua_bt.language.syntax.tokens import Token
 
 ParseOne = Callable[[str, "F.Frame | None"], F.Frame]
 TOLD = (F.Statement, F.Assertion)
+ORDER = "for"  # "A slice of cake for the lounge": a noun phrase said for someone is an order
+
+
+def ordered(frame: F.Frame) -> bool:
+    """A noun phrase (or a choice of them) that one of its things is said to be for: an order
+    ("A slice of cake for the lounge", "a tea or a juice for table 2")."""
+    items = frame.items if isinstance(frame, F.SetFrame) else (frame,)
+    return any(
+        isinstance(i, F.ObjectFrame) and any(r.preposition == ORDER for r in i.relations)
+        for i in items
+    )
 
 
 @dataclass
@@ -54,12 +67,13 @@ class TurnReader:
         parts = [u.unwrap(s) for s in sentences(tokens, self.config.requests.sentence_ends)]
         if len(parts) == 1 and not renamed and not parts[0].changed:
             try:
-                return parse_one(text, topic)
+                frame = parse_one(text, topic)
             except LinguaError as err:
                 rescued = self._repaired(parts[0], topic, parse_one)
                 if rescued is None:
                     raise err from None
                 return rescued
+            return self._wished(frame, parts[0], topic, parse_one)
         frames: list[F.Frame] = []
         stories: list[LinguaError] = []
         courtesy = next((p.courtesy for p in parts if p.courtesy), None)
@@ -74,6 +88,7 @@ class TurnReader:
                 stories.append(err)
                 continue
             if self._story(part) and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
+                # (an order, "a cake for the lounge", was made a request by ``_wished``)
                 stories.append(Unparseable("I could not understand that sentence.", None))
                 continue  # "Someone got hurt.": read as a mere noun phrase, no request
             frames.append(frame)
@@ -103,7 +118,7 @@ class TurnReader:
     def _wished(
         self, frame: F.Frame, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
     ) -> F.Frame:
-        if part.wish and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
+        if isinstance(frame, (F.ObjectFrame, F.SetFrame)) and (part.wish or ordered(frame)):
             wish = " ".join(self.unwrapper.wish_request)
             return parse_one(f"{wish} {text_of(part.tokens)}", topic)
         return frame

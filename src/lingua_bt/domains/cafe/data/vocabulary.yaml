@@ -35,7 +35,8 @@ methods:
 opposites:
   drive_to: [avoid, stay away, keep away, keep clear, steer clear, keep off, stay clear,
              stay out, keep out, leave]
-  deliver: [move away, take away, clear away, get away, remove, clear off, take off, move off]
+  deliver: [move away, take away, clear away, get away, remove, clear off, take off, move off,
+            clear from, lift off, clean off, wipe off, move from, carry off, carry away]
 
 # Verbs that, said with no place, ask for nothing to change: "head to the entrance and wait
 # there" (the robot is there already when it waits).
