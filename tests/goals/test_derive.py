@@ -53,6 +53,14 @@ Goal = Callable[..., str]
         ("an apple or a banana for quiet table 7", "On_Apple_QuietTable7 | On_Banana_QuietTable7"),
         # closers of time that ask for nothing more
         ("wait by the entrance for the time being", "RobotNear_Entrance"),
+        ("switch on the hall light when you are finished", "Active_HallLight"),
+        ("could I trouble you for a banana?", "Holding_Banana"),
+        # "A to P, or B": B another thing for P, or another place, by what it names
+        (
+            "put the mug on window table 6, or perhaps a teacup",
+            "On_Mug_WindowTable6 | On_Teacup_WindowTable6",
+        ),
+        ("take the kettle to bar 2, or else the counter", "On_Kettle_Bar2 | On_Kettle_Bar"),
     ],
 )
 def test_a_request_asks_for_the_effects_of_its_method(

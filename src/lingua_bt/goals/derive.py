@@ -218,7 +218,7 @@ class Deriver:
         args = list(task.args)  # pronouns kept: one supplied by ellipsis may be dropped
         for index, arg in enumerate(map(_unwrap, args)):
             if isinstance(arg, F.SetFrame):  # "bring the cake and the pie": one goal per item
-                each = [self.task(replace(task, args=_with(args, index, i))) for i in arg.items]
+                each = [self._each(task, args, index, arg, i) for i in arg.items]
                 parts = [p for p in each if p is not None]
                 return (disj(parts) if arg.connective == "or" else conj(parts)) or _never()
         task = _with_source(task)  # "clear the chips off table 1": the place an argument
@@ -250,6 +250,33 @@ class Deriver:
         if unknown:
             raise GoalError(messages.no_such_thing(task.verb, unknown[0]))
         raise GoalError(f"I can't {task.verb} that.")
+
+    def _each(
+        self, task: F.Task, args: list[F.Frame], index: int, choice: F.SetFrame, item: F.Frame
+    ) -> Formula | None:
+        """The goal of a task for one item of a set among its arguments. An alternative that
+        cannot stand where the set does is another thing for the place its first item names:
+        "take some bread to the lounge, or a sandwich" (the grammar reads "the lounge or a
+        sandwich" as the places)."""
+        if (
+            choice.connective == "or"
+            and index > 0
+            and item is not choice.items[0]
+            and self._kinds(item) & self._kinds(args[index - 1])
+            and not self._kinds(item) & self._kinds(choice.items[0])
+        ):
+            first = _with(args, index, choice.items[0])
+            return self.task(replace(task, args=_with(list(first), index - 1, item)))
+        return self.task(replace(task, args=_with(args, index, item)))
+
+    def _kinds(self, frame: F.Frame) -> set[str]:
+        """The kinds (types just below ``thing``: item, place...) of what a phrase names."""
+        frame = _unwrap(frame)
+        if not isinstance(frame, F.ObjectFrame):
+            return set()
+        found = self._ground(frame, lambda thing: thing in self.kb).candidates
+        lines = [self.kb.types.ancestors(self.kb[c].type) for c in found]
+        return {line[-2] if len(line) > 1 else line[-1] for line in lines}
 
     def _unknown_things(self, args: Sequence[F.Frame]) -> list[str]:
         """The nouns of the arguments that name nothing in this world at all ("the shelf", "a

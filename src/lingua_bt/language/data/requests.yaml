@@ -36,7 +36,9 @@ openers: [hello, hi, hey, hello there, hi there, good morning, good afternoon, g
           when you get a moment, when you get a minute, when you have a minute, when you have a second,
           when you have time, when you get time, whenever you can, if it is not too much trouble,
           if it is no trouble, if that is okay, if that is ok, if that is alright, if that is all right,
-          if you would, if you please, thanks, thank you, pls, plz]
+          if you would, if you please, thanks, thank you, pls, plz, when you are done,
+          when you are finished, once you are done, once you are finished, when you are free,
+          when you are ready]
 
 # Dropped at the end of a sentence or clause.
 closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you very much, if you can,
@@ -51,7 +53,9 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           if that is simpler, if that is quicker, if that is better, if it is easier, if you prefer,
           if you like, whichever is quicker, when you get a moment, when you have a minute,
           if it is no trouble, if it is not too much trouble, if that is okay, if that is ok,
-          for now, for the moment, for the time being, for a moment, for the minute]
+          for now, for the moment, for the time being, for a moment, for the minute,
+          when you are done, when you are finished, once you are done, once you are finished,
+          when you are free, when you are ready, once you are free]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as
@@ -88,7 +92,8 @@ wish_prefixes: [i would like, i would love, i would like to have, i would love t
                 i would like to get, i would like to order, i would like to try, could i please have,
                 can i please have, may i please have, could i please get, can i please get,
                 i would prefer, i would rather have, i am after, i am looking for, we are after,
-                i could use, i could do with, i fancy]
+                i could use, i could do with, i fancy, could i trouble you for, can i trouble you for,
+                could we trouble you for, i would be grateful for, we would be grateful for]
 wish_request: bring me
 state_request: make sure
 
@@ -128,7 +133,7 @@ contrasts: [just, only, but just, but only, instead, rather]
 # "Either A or B": "either" goes when an "or" follows; "A, or perhaps B": the hedge goes.
 choice_openers: [either]
 hedges_after_or: [perhaps, maybe, possibly, alternatively, otherwise, if not, failing that,
-                  instead, even]
+                  instead, even, else, if you prefer, if that is easier]
 
 # "table number two", "bar no. 2", "table #4": the word between a noun and its number goes.
 number_words: [number, "no", num, nr]
