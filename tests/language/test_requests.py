@@ -35,6 +35,14 @@ def tree(text: str) -> str:
         ("Hey, um, wash the mug, thanks!", "wash the mug"),
         ("Excuse me. Could you dry the plates, if you can?", "dry the plates"),
         ("is it possible for you to sweep the porch?", "sweep the porch"),
+        # closers inside a sentence, before "and" / "then"
+        ("rinse the jug a little and dry it", "rinse the jug and dry it"),
+        (
+            "grab the lamp, if you can, and put it on the desk",
+            "grab the lamp and put it on the desk",
+        ),
+        ("water the plants please and then feed the cat", "water the plants and then feed the cat"),
+        ("fold the towels when you are done", "fold the towels"),
     ],
 )
 def test_politeness_around_an_instruction_is_no_part_of_it(polite: str, plain: str) -> None:

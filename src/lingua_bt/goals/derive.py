@@ -457,7 +457,15 @@ class Deriver:
                 return None  # read already, before the rest of the turn
             self._places_told.add(frame)
             kb = self.kb
-            found = self._ground(prop["object"], lambda t: kb.types.is_a(kb[t].type, "place"))
+
+            def is_place(thing: str) -> bool:
+                return kb.types.is_a(kb[thing].type, "place")
+
+            found = self._ground(prop["object"], is_place)
+            for inner in _placed_objects(prop["object"]) if not found.candidates else ():
+                found = self._ground(inner, is_place)  # "by the window at table 5": table 5
+                if found.candidates:
+                    break
             if found.candidates:
                 self.context.speaker_place = found.candidates[0]
                 name = self.vocabulary.name(found.candidates[0], kb) if self.vocabulary else ""

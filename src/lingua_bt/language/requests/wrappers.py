@@ -17,7 +17,7 @@ said                                        read as
 "Try not to hang around the bar"            "do not hang around the bar"
 "Either A or B", "A, or perhaps B"          "A or B"
 "I'm sitting at table 3"                    "I am at table 3"
-"..., thanks", "..., if you can"            (closers dropped)
+"..., thanks", "..., if you can"            (closers dropped; before "and"/"but"/"then" too)
 ==========================================  ==================================================
 
 The clause rules (request prefixes, negations, "avoid") apply at the start of the sentence and
@@ -31,6 +31,8 @@ from lingua_bt.language.requests.phrases import made
 from lingua_bt.language.requests.rules import Unwrapped
 from lingua_bt.language.requests.wishes import Wishes
 from lingua_bt.language.syntax.tokens import Token
+
+INNER_ENDS = ("and", "but", "then")  # words that may follow a closer inside a sentence
 
 
 class Unwrapper(Wishes):
@@ -47,6 +49,7 @@ class Unwrapper(Wishes):
         out.wish = any(self.lists["wish_markers"].at(words, i) for i in range(len(words)))
         self._strip_openers(out)
         self._strip_closers(out)
+        self._strip_inner_closers(out)
         self.wish(out)
         self.modal(out)
         self.contrast(out)
@@ -88,6 +91,25 @@ class Unwrapper(Wishes):
                 start -= 1
             del out.tokens[start:end]
             out.changed = True
+
+    def _strip_inner_closers(self, out: Unwrapped) -> None:
+        """Closers that end a clause before "and", "but" or "then" ("lower the temperature a
+        little and turn on the light")."""
+        closers = self.lists["closers"]
+        k = 1
+        while k < len(out.tokens):
+            words = [t.text for t in out.tokens]
+            comma_then = words[k] == "," and k + 1 < len(words) and words[k + 1] in INNER_ENDS
+            before = words[k] in INNER_ENDS or comma_then
+            n = closers.ending_at(words, k) if before else 0
+            start = k - n
+            if n and start > 0 and (words[start - 1] == "," or words[start - 1] not in self.breaks):
+                if words[start - 1] == ",":
+                    start -= 1
+                del out.tokens[start:k]
+                out.changed = True
+                k = start
+            k += 1
 
     # --- clause starts -------------------------------------------------------------------------
     def _clauses(self, out: Unwrapped) -> None:
