@@ -61,12 +61,24 @@ Goal = Callable[..., str]
             "On_Mug_WindowTable6 | On_Teacup_WindowTable6",
         ),
         ("take the kettle to bar 2, or else the counter", "On_Kettle_Bar2 | On_Kettle_Bar"),
+        ("fetch me a glass, or else a mug", "Holding_Glass | Holding_Mug"),
+        # "or else" before a verb is still the other branch of a condition
+        (
+            "if the hall light is on, open the curtain, or else close it",
+            "(Active_HallLight & ~Closed_Curtain) | (~Active_HallLight & Closed_Curtain)",
+        ),
+        ("crank the aircon down a notch", "Low_ACTemperature"),
     ],
 )
 def test_a_request_asks_for_the_effects_of_its_method(
     goal_of: Goal, text: str, expected: str
 ) -> None:
     assert goal_of(text) == expected
+
+
+def test_a_thing_wished_after_and_is_for_where_the_speaker_sits(goal_of: Goal) -> None:
+    said = "we are at quiet table 9. may we have a kettle? and a teacup as well, thanks"
+    assert goal_of(said) == "On_Kettle_QuietTable9 & On_Teacup_QuietTable9"
 
 
 def test_where_the_speaker_sits_carries_over(goal_of: Goal) -> None:

@@ -55,7 +55,8 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           if it is no trouble, if it is not too much trouble, if that is okay, if that is ok,
           for now, for the moment, for the time being, for a moment, for the minute,
           when you are done, when you are finished, once you are done, once you are finished,
-          when you are free, when you are ready, once you are free]
+          when you are free, when you are ready, once you are free, too, as well, whichever you have,
+          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as
@@ -133,7 +134,7 @@ contrasts: [just, only, but just, but only, instead, rather]
 # "Either A or B": "either" goes when an "or" follows; "A, or perhaps B": the hedge goes.
 choice_openers: [either]
 hedges_after_or: [perhaps, maybe, possibly, alternatively, otherwise, if not, failing that,
-                  instead, even, else, if you prefer, if that is easier]
+                  instead, even, if you prefer, if that is easier]
 
 # "table number two", "bar no. 2", "table #4": the word between a noun and its number goes.
 number_words: [number, "no", num, nr]

@@ -120,7 +120,8 @@ class TurnReader:
     ) -> F.Frame:
         if isinstance(frame, (F.ObjectFrame, F.SetFrame)) and (part.wish or ordered(frame)):
             wish = " ".join(self.unwrapper.wish_request)
-            return parse_one(f"{wish} {text_of(part.tokens)}", topic)
+            start = self.unwrapper.lead(part.words)  # "And a spoon, please": after the "and"
+            return parse_one(f"{wish} {text_of(part.tokens[start:])}", topic)
         return frame
 
     def _repaired(

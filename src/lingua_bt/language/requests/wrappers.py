@@ -196,6 +196,10 @@ class Unwrapper(Wishes):
             return
 
     # --- choices ------------------------------------------------------------------------------
+    def _thing_at(self, words: list[str], i: int) -> bool:
+        """Whether a noun phrase, not a verb, starts at ``i``."""
+        return i < len(words) and self.np_start(words[i]) and not self.verb_start(words[i])
+
     def _choices(self, out: Unwrapped) -> None:
         words = [t.text for t in out.tokens]
         openers = set(self.config.requests.choice_openers)
@@ -207,7 +211,10 @@ class Unwrapper(Wishes):
         k = 0
         while k < len(out.tokens):
             if out.tokens[k].text == "or":
-                n = hedges.at([t.text for t in out.tokens], k + 1)
+                words = [t.text for t in out.tokens]
+                n = hedges.at(words, k + 1)
+                if not n and words[k + 1 : k + 2] == ["else"] and self._thing_at(words, k + 2):
+                    n = 1  # "..., or else a sandwich": a choice; "or else open it" is ELSE
                 if n:
                     del out.tokens[k + 1 : k + 1 + n]
                     if k + 1 < len(out.tokens) and out.tokens[k + 1].text == ",":

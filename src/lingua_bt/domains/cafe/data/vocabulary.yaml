@@ -25,8 +25,10 @@ methods:
   turn_on: [turn on, switch on, put on, start, run, activate, power on, light, start up, flip on]
   turn_off: [turn off, switch off, stop, deactivate, power off, shut off, shut down, put out, kill,
              flip off, turn out]
-  turn_down: [turn down, lower, reduce, decrease, drop, cool, cool down, bring down, dial down]
-  turn_up: [turn up, raise, increase, warm, warm up, boost, bring up, dial up, heat up]
+  turn_down: [turn down, lower, reduce, decrease, drop, cool, cool down, bring down, dial down,
+              crank down, nudge down]
+  turn_up: [turn up, raise, increase, warm, warm up, boost, bring up, dial up, heat up, crank up,
+            push up, nudge up]
   close: [close, shut, draw, pull, lower, close up, pull down, pull across, draw across]
   open: [open, draw back, pull back, open up, raise, pull up, pull open]
 
