@@ -174,3 +174,17 @@ def test_request_frames_keep_the_contract(text: str) -> None:
     if not SCHEMA_PATH.is_file():
         pytest.skip("shared/docs/frames.schema.json is not beside the repository")
     jsonschema.validate(parse_json(text), json.loads(SCHEMA_PATH.read_text()))
+
+
+@pytest.mark.parametrize(
+    "said, meant",
+    [
+        ("make sure there is soup ready", "make sure the soup is ready"),
+        (
+            "check that there are towels folded and the door is shut",
+            "check that the towels are folded and the door is shut",
+        ),
+    ],
+)
+def test_there_is_a_thing_in_a_state_is_the_thing_in_it(said: str, meant: str) -> None:
+    assert tree(said) == tree(meant)

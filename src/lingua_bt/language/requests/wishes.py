@@ -188,6 +188,29 @@ class Wishes(Rules):
                     out.changed = True
             k -= 1
 
+    def there_is(self, out: Unwrapped) -> None:
+        """ "Make sure there is coffee ready": the thing is the subject of the state ("make sure
+        coffee is ready")."""
+        words = out.words
+        ensure = self.lists["ensure_phrases"]
+        for k in range(len(words)):
+            n = ensure.at(words, k)
+            there = k + n
+            if not n or words[there : there + 1] != ["there"]:
+                continue
+            if words[there + 1 : there + 2] not in (["is"], ["are"]):
+                continue
+            end = self.clause_end(words, there + 2)
+            while end and words[end - 1] in (*self.ends, ","):
+                end -= 1
+            if end - there < 4 or not self.is_state(words[end - 1]):
+                return
+            copula = out.tokens[there + 1]
+            subject = out.tokens[there + 2 : end - 1]
+            out.tokens[there:end] = [*subject, copula, out.tokens[end - 1]]
+            out.changed = True
+            return
+
     def contrast(self, out: Unwrapped) -> None:
         """ "No need to bring a straw, just the milk drink": the thing after "just" is wanted,
         by the verb the negation was about."""

@@ -55,6 +55,7 @@ class Unwrapper(Wishes):
         self.contrast(out)
         self._clauses(out)
         self.ensure_each(out)
+        self.there_is(out)
         self._choices(out)
         self._degrees(out)
         if out.request and out.tokens and out.tokens[-1].text == "?":
