@@ -60,7 +60,10 @@ Goal = Callable[..., str]
             "put the mug on window table 6, or perhaps a teacup",
             "On_Mug_WindowTable6 | On_Teacup_WindowTable6",
         ),
-        ("take the kettle to bar 2, or else the counter", "On_Kettle_Bar2 | On_Kettle_Bar"),
+        (
+            "take the kettle to the second bar, or else the counter",
+            "On_Kettle_Bar2 | On_Kettle_Bar",
+        ),
         ("fetch me a glass, or else a mug", "Holding_Glass | Holding_Mug"),
         # "or else" before a verb is still the other branch of a condition
         (

@@ -179,7 +179,7 @@ def test_request_frames_keep_the_contract(text: str) -> None:
 @pytest.mark.parametrize(
     "said, meant",
     [
-        ("make sure there is soup ready", "make sure the soup is ready"),
+        ("ensure there's soup ready", "ensure the soup is ready"),
         (
             "check that there are towels folded and the door is shut",
             "check that the towels are folded and the door is shut",

@@ -255,6 +255,8 @@ class Requests(_Section):
     location_verbs: tuple[str, ...]
     story_subjects: WordSet
     wish_markers: tuple[str, ...]
+    closer_followers: WordSet
+    order_prepositions: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

@@ -40,7 +40,9 @@ openers: [hello, hi, hey, hello there, hi there, good morning, good afternoon, g
           when you are finished, once you are done, once you are finished, when you are free,
           when you are ready]
 
-# Dropped at the end of a sentence or clause.
+# Dropped at the end of a sentence or clause; inside a sentence, before one of
+# ``closer_followers`` ("lower it a little and ...", "..., if you can, and ...").
+closer_followers: [and, but, then]
 closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you very much, if you can,
           if you could, if you do not mind, if you would not mind, when you get a chance,
           when you have a moment, if you have a moment, if possible, if it is possible, if you have time,
@@ -161,6 +163,10 @@ story_subjects: [i, we, someone, somebody, everyone, everybody, nobody, it, this
 
 # "I'm sitting at table 3": only where the speaker is.
 location_verbs: [sitting, seated, sat, waiting, standing, over, right, based, stationed]
+
+# A sentence that is only a noun phrase is an order when one of its things is said with one of
+# these prepositions ("A slice of cake for the lounge"): a wish, as with a marker below.
+order_prepositions: [for]
 
 # A sentence that is only a noun phrase is a wish when one of these is said with it ("A coffee
 # for table 1, please", "Just the bill").

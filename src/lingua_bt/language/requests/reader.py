@@ -36,15 +36,14 @@ from lingua_bt.language.syntax.tokens import Token
 
 ParseOne = Callable[[str, "F.Frame | None"], F.Frame]
 TOLD = (F.Statement, F.Assertion)
-ORDER = "for"  # "A slice of cake for the lounge": a noun phrase said for someone is an order
 
 
-def ordered(frame: F.Frame) -> bool:
+def ordered(frame: F.Frame, prepositions: frozenset[str]) -> bool:
     """A noun phrase (or a choice of them) that one of its things is said to be for: an order
     ("A slice of cake for the lounge", "a tea or a juice for table 2")."""
     items = frame.items if isinstance(frame, F.SetFrame) else (frame,)
     return any(
-        isinstance(i, F.ObjectFrame) and any(r.preposition == ORDER for r in i.relations)
+        isinstance(i, F.ObjectFrame) and any(r.preposition in prepositions for r in i.relations)
         for i in items
     )
 
@@ -118,7 +117,9 @@ class TurnReader:
     def _wished(
         self, frame: F.Frame, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
     ) -> F.Frame:
-        if isinstance(frame, (F.ObjectFrame, F.SetFrame)) and (part.wish or ordered(frame)):
+        if isinstance(frame, (F.ObjectFrame, F.SetFrame)) and (
+            part.wish or ordered(frame, self.config.requests.order_prepositions)
+        ):
             wish = " ".join(self.unwrapper.wish_request)
             start = self.unwrapper.lead(part.words)  # "And a spoon, please": after the "and"
             return parse_one(f"{wish} {text_of(part.tokens[start:])}", topic)

@@ -189,8 +189,8 @@ class Wishes(Rules):
             k -= 1
 
     def there_is(self, out: Unwrapped) -> None:
-        """ "Make sure there is coffee ready": the thing is the subject of the state ("make sure
-        coffee is ready")."""
+        """ "Ensure there's coffee ready": the thing is the subject of the state ("ensure coffee
+        is ready")."""
         words = out.words
         ensure = self.lists["ensure_phrases"]
         for k in range(len(words)):

@@ -32,8 +32,6 @@ from lingua_bt.language.requests.rules import Unwrapped
 from lingua_bt.language.requests.wishes import Wishes
 from lingua_bt.language.syntax.tokens import Token
 
-INNER_ENDS = ("and", "but", "then")  # words that may follow a closer inside a sentence
-
 
 class Unwrapper(Wishes):
     """The rules of the module docstring (and of ``wishes``), over one configuration."""
@@ -94,14 +92,15 @@ class Unwrapper(Wishes):
             out.changed = True
 
     def _strip_inner_closers(self, out: Unwrapped) -> None:
-        """Closers that end a clause before "and", "but" or "then" ("lower the temperature a
-        little and turn on the light")."""
+        """Closers that end a clause before "and", "but" or "then" (``closer_followers``:
+        "lower the temperature a little and turn on the light")."""
         closers = self.lists["closers"]
+        followers = self.config.requests.closer_followers
         k = 1
         while k < len(out.tokens):
             words = [t.text for t in out.tokens]
-            comma_then = words[k] == "," and k + 1 < len(words) and words[k + 1] in INNER_ENDS
-            before = words[k] in INNER_ENDS or comma_then
+            comma_then = words[k] == "," and k + 1 < len(words) and words[k + 1] in followers
+            before = words[k] in followers or comma_then
             n = closers.ending_at(words, k) if before else 0
             start = k - n
             if n and start > 0 and (words[start - 1] == "," or words[start - 1] not in self.breaks):
