@@ -40,7 +40,7 @@ REPO = Path(__file__).resolve().parents[2]
 VEIL = REPO / "benchmarks" / "veil"
 CAFE = REPO / "benchmarks" / "cafe"
 ROOTS = ("src", "tests")
-BINARY = {".gz", ".png", ".ico", ".pyc"}
+BINARY = {".gz", ".bin", ".png", ".ico", ".pyc"}
 WORD = re.compile(r"[a-z0-9]+")
 RUN = 4
 

@@ -92,7 +92,7 @@ def test_lingua_run_writes_the_state_of_the_cafe(
     "request_words, answer",
     [
         ("put the pear on the windowsill", "I can't put that: there is no pear here."),
-        ("could you whistle a tune?", "I don't know how to whistle a tune."),
+        ("could you dance with the kipper?", "I don't know how to dance with the kipper."),
         ("what is the wifi password?", "I can't answer that kind of question yet."),
         ("zorble the tray", "Sorry, I don't know the word 'zorble'."),
     ],
@@ -106,6 +106,13 @@ def test_a_request_it_cannot_serve_is_answered_with_a_question(
     (said,) = session.said_since(1)
     assert said.startswith(answer) and said.endswith("?")
     assert session.root.idle and not session.root.children
+
+
+def test_a_task_named_by_its_words_is_a_lesson() -> None:
+    session = Session(Cafe())
+    session.hear("could you whistle a tune?")
+    session.run_until_idle(50)
+    assert session.said_since(1) == ["How do I whistle a tune?"]
 
 
 def test_thanks_alone_is_answered_in_kind() -> None:

@@ -3,6 +3,7 @@ tokens, and small tests of a word ("can it end a noun phrase?", "is it a state?"
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -39,7 +40,8 @@ class Rules:
 
     def __post_init__(self) -> None:
         r = self.config.requests
-        for name, value in r:  # every list of phrases, matched longest first
+        for f in dataclasses.fields(r):  # every list of phrases, matched longest first
+            name, value = f.name, getattr(r, f.name)
             if isinstance(value, tuple) and all(isinstance(v, str) for v in value):
                 self.lists[name] = Phrases.of(value)
         self.thanks = {w for p in r.courtesies if "thank" in p for w in words_of(p)}
