@@ -2,8 +2,9 @@
 
 * Fast Downward: the ``fast-downward.py`` driver shipped (with its compiled search binary) in the
   ``up-fast-downward`` package, run as a user runs it: one process per problem, reading the PDDL
-  files, translating and searching with an optimal configuration (``astar(lmcut())`` by
-  default). The whole process is timed, from start to exit.
+  files, translating and searching with an optimal configuration (``astar(lmcut())``,
+  or ``astar(hmax())`` for a domain with conditional effects). The whole process is timed,
+  from start to exit.
 * pyperplan: its parser, grounding and A* search with its h_max heuristic (the same heuristic as
   ours), in a forked child so a run can be stopped at the timeout; timed inside the child, so the
   fork is not counted against it.
@@ -48,12 +49,16 @@ def fast_downward_script() -> Path | None:
 
 
 def fast_downward(
-    domain: str, problem: str, timeout: float, search: str = "astar(lmcut())"
+    domain: str, problem: str, timeout: float, search: str | None = None
 ) -> Outcome | None:
-    """Fast Downward on the PDDL texts; raises ``TimedOut`` past ``timeout`` seconds."""
+    """Fast Downward on the PDDL texts; raises ``TimedOut`` past ``timeout`` seconds. The search
+    is optimal: A* with LM-cut, or with h_max where there are conditional effects (which LM-cut
+    does not support)."""
     script = fast_downward_script()
     if script is None:
         return None
+    if search is None:
+        search = "astar(hmax())" if ":conditional-effects" in domain else "astar(lmcut())"
     with tempfile.TemporaryDirectory() as tmp:
         Path(tmp, "domain.pddl").write_text(domain)
         Path(tmp, "problem.pddl").write_text(problem)

@@ -3,7 +3,8 @@
 Every method is one ``<BehaviorTree>`` whose root is what a ``Subtree`` expands to::
 
     Fallback                              decided once, when the call starts (docs/semantics.md)
-      Effects "in({x}, {y})"              skip the work when its effects already hold
+      Effects "in({x}, {y})"              skip the work when its effects already hold, unless
+                                          the call says redo="true" (a loop's body, "again")
       Sequence
         Preconditions "empty(gripper)"    check, and plan when unmet
         ...body...                        the compiled body, or the primitive's leaf
@@ -41,7 +42,7 @@ from lingua_bt.interop.names import (
 from lingua_bt.memory.method import Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.compiler import compile_frame
-from lingua_bt.trees.conditions import Check
+from lingua_bt.trees.conditions import SENSING_VERBS, Check, evaluate, is_event
 from lingua_bt.trees.control import Prohibit, Tell, Trigger, compile_bound
 from lingua_bt.trees.loops import ForDuration, Loop
 from lingua_bt.trees.naming import task_words
@@ -135,12 +136,15 @@ class Exporter:
         if method.preconditions:
             steps = list(body) if _plain(body, "Sequence") else [body]
             work = _element("Sequence", None, _atoms("Preconditions", method.preconditions), *steps)
-        if method.effects and method.primitive is None:  # a primitive acts whenever it is called
-            return _element("Fallback", None, _atoms("Effects", method.effects), work)
+        if model.skips_done_work(method):  # a primitive acts whenever it is called
+            effects = _atoms("Effects", method.effects)
+            effects.set("_failureIf", model.REDO_SCRIPT)  # a call that repeats the work
+            return _element("Fallback", None, effects, work)
         return work
 
-    def call(self, task: f.Task, scope: _Scope) -> ET.Element:
-        """``<SubTree ID="put_in" x="{x}" y="the bin"/>``, bound to the overload that fits."""
+    def call(self, task: f.Task, scope: _Scope, redo: bool = False) -> ET.Element:
+        """``<SubTree ID="put_in" x="{x}" y="the bin"/>``, bound to the overload that fits;
+        ``redo="true"`` when the call does its work although its effects hold."""
         label = self.methods.resolve(task.name, len(task.args))
         if label is None:
             if self.strict:
@@ -153,6 +157,8 @@ class Exporter:
         element = ET.Element("SubTree", ID=self.method(method))
         for param, arg in zip(method.params, task.args, strict=True):
             element.set(port_of(param.name), format_arg(arg))
+        if redo and model.skips_done_work(method):
+            element.set(model.REDO.name, "true")
         return element
 
     def overload(self, label: str, args: tuple[f.Frame, ...], scope: _Scope) -> Method:
@@ -193,7 +199,7 @@ class Exporter:
 
     @node.register
     def _(self, node: Subtree, scope: _Scope) -> ET.Element:
-        return self.call(node.task, scope)
+        return self.call(node.task, scope, node.redo)
 
     @node.register
     def _(self, node: Trigger, scope: _Scope) -> ET.Element:
@@ -212,6 +218,11 @@ class Exporter:
         if node.kind == "repeat":
             return _runs(node.times if node.times is not None else -1, None, body)
         assert node.condition is not None
+        if node.kind == "until" and self.only_events(node.condition):
+            # watched on every tick, ending the loop (halting a run under way) when it happens
+            return _element(
+                "ReactiveFallback", "Until", _check(node.condition), _runs(-1, None, body)
+            )
         check = _check(node.condition)
         guard, after = (
             (check, _element("Inverter", None, _check(node.condition)))
@@ -219,6 +230,18 @@ class Exporter:
             else (_element("Inverter", None, check), _check(node.condition))
         )
         return _element("Fallback", node.kind.capitalize(), _runs(-1, None, guard, body), after)
+
+    def only_events(self, condition: f.Frame) -> bool:
+        """Is the condition one event the world can report ("you reach the hallway", "a block
+        appears"), nothing else? Its ``until`` is reactive, as lingua's."""
+        match condition:
+            case f.Task(verb=verb, negated=False) if verb not in SENSING_VERBS:
+                pass
+            case f.Assertion(negated=False) if is_event(condition, self.kb):
+                pass
+            case _:
+                return False
+        return evaluate(condition, self.kb, self.kb.events.cursor).testable
 
     @node.register
     def _(self, node: ForDuration, scope: _Scope) -> ET.Element:
