@@ -155,9 +155,27 @@ def fact(
     nt = " not" if negated else ""
     if predicate == "rung":
         return subject, f"{'have' if many else 'has'}{adverb}{nt}", "rung"
+    if predicate in _ROBOT_FACTS:  # the café's RobotNear(X), Holding(X): said of the robot
+        return "I", f"am{adverb}{nt}", f"{_ROBOT_FACTS[predicate]} {subject}"
+    if predicate in _STATE_WORDS:  # the café's states: "the coffee is ready"
+        be = "are" if many else _be(subject)
+        words = " ".join([_STATE_WORDS[predicate], *(_the(o) for o in others)])
+        return subject, f"{be}{adverb}{nt}", words
     be = "am" if subject == "I" else ("are" if many else _be(subject))
     words = " ".join([predicate.replace("_", " "), *(_the(o) for o in others)])
     return subject, f"{be}{adverb}{nt}", words
+
+
+# The café spec's predicates: those said of the robot, and the words of the others' states.
+_ROBOT_FACTS = {"RobotNear": "near", "Holding": "holding"}
+_STATE_WORDS = {
+    "On": "on",
+    "Exists": "ready",
+    "IsClean": "clean",
+    "Active": "on",
+    "Closed": "closed",
+    "Low": "low",
+}
 
 
 def facts(parts: Sequence[Fact]) -> str:
@@ -257,6 +275,21 @@ _ACHIEVE = {
     ("rung", False): "ring {0}",
     ("in", False): "get {0} into {1}",
     ("on", False): "get {0} onto {1}",
+    # the café's predicates (the spec's names)
+    ("RobotNear", False): "go to {0}",
+    ("RobotNear", True): "keep away from {0}",
+    ("On", False): "get {0} onto {1}",
+    ("On", True): "take {0} off {1}",
+    ("Holding", False): "pick up {0}",
+    ("Holding", True): "not hold {0}",
+    ("Exists", False): "make {0}",
+    ("IsClean", False): "clean {0}",
+    ("Active", False): "turn {0} on",
+    ("Active", True): "turn {0} off",
+    ("Closed", False): "close {0}",
+    ("Closed", True): "open {0}",
+    ("Low", False): "turn {0} down",
+    ("Low", True): "turn {0} up",
 }
 
 
@@ -287,6 +320,50 @@ def achieve_all(goals: Sequence[str]) -> str:
 def plan_found(goal: str, steps: Sequence[str]) -> str:
     """ "I need to get to the bell first: I'll unlock the brakes, then drive to the bell." """
     return f"I need to {goal} first: I'll {', then '.join(steps)}."
+
+
+def will_achieve(goal: str, steps: Sequence[str]) -> str:
+    """What the robot will do for a request: "To get the coffee onto table 2, I'll ..."."""
+    return f"To {goal}, I'll {', then '.join(steps)}."
+
+
+def already_achieved() -> str:
+    return "That's already the case."
+
+
+def goal_out_of_reach(why: str) -> str:
+    return f"I can't do that: {why}" if not why.startswith("I can't") else why
+
+
+def noted_place(place: str) -> str:
+    return f"Noted: you are at the {place}."
+
+
+def offer_declined() -> str:
+    return "All right, I'll leave it."
+
+
+def welcome() -> str:
+    return "You're welcome."
+
+
+def greeting() -> str:
+    return "Hello! What can I do for you?"
+
+
+def no_such_thing(verb: str, noun: str) -> str:
+    """ "I can't put that: there is no shelf here." """
+    return f"I can't {verb} that: there is no {noun} here."
+
+
+def anything_else() -> str:
+    """After saying why a request names nothing the robot can bring about."""
+    return "Is there something else I can do for you?"
+
+
+def say_again() -> str:
+    """After words the robot could not read as a request."""
+    return "Could you say it another way?"
 
 
 def step_failed_in_plan(why: str) -> str:

@@ -52,6 +52,7 @@ from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
 from lingua_bt.dialogue.named_tasks import read_named_tasks
+from lingua_bt.dialogue.requests import GoalReader, RequestDesk, asking
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
 from lingua_bt.dialogue.world_memory import WorldMemory
@@ -149,6 +150,12 @@ class Session:
         self.listeners: list[Listener] = []
         self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
         self.last_instruction: f.Frame | None = None  # what "do it again" repeats
+        # a robot that takes goals (the café) turns each request into a job achieving its goal
+        self.desk = (
+            RequestDesk(self, GoalReader(self.domain, self.methods, self.parser))
+            if self.domain.goal_vocabulary() is not None
+            else None
+        )
         self.ticks = 0
         self.world = WorldMemory(
             self.domain, self.runtime, self.store.directory if self.store else None
@@ -309,6 +316,18 @@ class Session:
     def push(self, job: py_trees.behaviour.Behaviour) -> None:
         self.root.push(job, self.runtime)
 
+    def can_learn(self, frame: f.Frame) -> bool:
+        """Whether a task of a verb it does not know would become a lesson: every thing it is
+        said of is in the world (one, or several to ask between), as ``_on_unknown_task``
+        needs."""
+        kb = self.domain.kb
+        for task in (t for t in f.walk(frame) if isinstance(t, f.Task)):
+            for arg in task.args:
+                grounding = ground(arg, kb)
+                if grounding.status != "ambiguous" and not grounding.chosen:
+                    return False
+        return True
+
     def resolved(self, frame: f.Frame) -> None:
         self.topic = frame
 
@@ -429,15 +448,21 @@ class Session:
         return self.topic
 
     def _handle(self, text: str) -> None:
+        # A robot that takes goals reads requests as ``lingua goal`` does, without the world's
+        # scorer: the scorer's generic grounding prefers readings that drop the words it cannot
+        # test ("a soft drink" read as "a drink"), and what is run must be what ``goal`` prints.
         top = self.listeners[-1] if self.listeners else None
         asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
-        context = ParseContext(
-            topic=self.current_topic(), scorer=WorldScorer(self.methods, self.domain.kb, asked)
-        )
+        scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb, asked)
+        context = ParseContext(topic=self.current_topic(), scorer=scorer, names=self.domain.nouns())
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None
-            self.say(result.error.message)
+            # a robot that takes requests asks for them again rather than drop them
+            error = (
+                result.error if self.desk is None else asking(result.error, messages.say_again())
+            )
+            self.say(error.message)
             return
         self.respond(result.frame)
 
@@ -447,7 +472,10 @@ class Session:
         frame = read_named_tasks(frame, self.methods, self.domain.kb)  # "do the rounds"
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
-            self.say(explain.answer(frame, self))
+            answer = explain.answer(frame, self)
+            if self.desk is not None and not answer.rstrip().endswith("?"):
+                answer = asking(LinguaError(answer), messages.anything_else()).message
+            self.say(answer)
             return
         if self.forgetting is not None and self._confirm_forget(frame):
             return
@@ -461,6 +489,11 @@ class Session:
             self.say(forgetting.permit(frame, self))
             return
         if self.listeners and self.listeners[-1].hear(frame):
+            return
+        if isinstance(frame, f.Courtesy):
+            self.say(messages.welcome() if frame.kind == "thanks" else messages.greeting())
+            return
+        if self.desk is not None and self.desk.respond(frame):
             return
         if isinstance(frame, f.Terminal):
             self.say(messages.nothing_to_try())

@@ -23,6 +23,7 @@ from lingua_bt.domains.directives import (
 )
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
+from lingua_bt.goals.derive import Vocabulary
 from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
 from lingua_bt.planning.search import Searcher
 from lingua_bt.trees.actions import Action
@@ -145,6 +146,16 @@ class Domain:
 
     def physics(self, dt: float) -> None:
         """Advance anything that moves by itself."""
+
+    def nouns(self) -> frozenset[str]:
+        """Nouns of several words this world's things are called ("milk drink"): the parser
+        reads them as one noun where they are spelled out."""
+        return frozenset()
+
+    def goal_vocabulary(self) -> Vocabulary | None:
+        """How requests become goals in this domain (``goals.derive``); None: this robot takes
+        instructions, not goals."""
+        return None
 
     def viewpoint(self) -> str | None:
         """The thing distances are measured from ("the nearest block"), if any."""

@@ -6,11 +6,13 @@ from dataclasses import fields, replace
 from typing import Any
 
 from lingua_bt.frames.program import (
+    COURTESY_NAMES,
     QUESTION_NAMES,
     Affirmative,
     Assertion,
     Cancel,
     Correction,
+    Courtesy,
     ForDuration,
     Forget,
     If,
@@ -73,6 +75,7 @@ FRAME_TYPES: dict[str, type[Frame]] = {
         Question,
         Forget,
         Cancel,
+        Courtesy,
         Correction,
         Permit,
         Redo,
@@ -105,6 +108,9 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
             return Cancel()
         case "forget":
             return Forget(args[0] if args else None, d.get("what", "how"))
+        case "courtesy":
+            kinds = {name: kind for kind, name in COURTESY_NAMES.items()}
+            return Courtesy(kinds.get(d.get("name", ""), "thanks"), d.get("text", ""))
         case "correction":
             return Correction(
                 d.get("kind", "replace"), args[0] if args else None, bool(d.get("says_no", False))

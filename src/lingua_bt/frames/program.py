@@ -8,7 +8,8 @@ as the one argument), ``ask_what_doing`` or ``ask`` (the text kept in ``"text"``
 statement ``forget`` with its task as argument (none, and ``"what"``, for "forget that");
 ``Correction`` the statement ``correct`` (``"kind"``, and the new step as argument); ``Permit``
 the statement ``permit`` with the task it allows again; ``Redo`` the statement ``redo``
-(``"times"``).
+(``"times"``); ``Courtesy`` ("thank you", "hello") the statement ``thank`` or ``greet`` with no
+arguments.
 """
 
 from __future__ import annotations
@@ -262,6 +263,28 @@ class Permit(Frame):
             "name": "permit",
             "args": [self.task.to_dict()],
             "dialogue": "permit",
+        }
+
+
+COURTESY_NAMES = {"thanks": "thank", "greeting": "greet"}
+
+
+@dataclass(frozen=True)
+class Courtesy(Frame):
+    """ "Thank you!", "Hello there.": said to be polite, asking for nothing."""
+
+    type: ClassVar[str] = "courtesy"
+    kind: str = "thanks"  # thanks | greeting
+    text: str = ""
+
+    def to_dict(self) -> Json:
+        name = COURTESY_NAMES.get(self.kind, "thank")
+        return {
+            "type": "statement",
+            "name": name,
+            "args": [],
+            "text": self.text,
+            "dialogue": "courtesy",
         }
 
 

@@ -54,6 +54,15 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
     )
+    goal = sub.add_parser("goal", help="the goal a request asks for, in the domain's terms")
+    goal.add_argument("text", nargs="*", help="the request")
+    goal.add_argument("--domain", default="cafe", help="a robot that takes goals (default cafe)")
+    goal.add_argument(
+        "--jsonl",
+        metavar="FILE",
+        help="one request per line of FILE ('-' for stdin), one JSON object per line",
+    )
+    settings(goal)
     demo = sub.add_parser(
         "demo",
         help="the tabletop robot sorting blocks (--methods default: a fresh, empty temporary "
@@ -180,11 +189,27 @@ def build_parser() -> argparse.ArgumentParser:
         help="where to write the CSV, JSONL and chart (default ./bench-results)",
     )
     settings(veil)
+    _cafe(benches)
     _soak(benches)
     _coldstart(benches)
     _methods(sub)
     _interop(sub)
     return p
+
+
+def _cafe(benches: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    cafe = benches.add_parser("cafe", help="café requests to goals: held-out first, then dev")
+    cafe.add_argument(
+        "--data", metavar="DIR", help="the café description (default ../shared/data/cafe)"
+    )
+    cafe.add_argument(
+        "--gold",
+        metavar="DIR",
+        help="folder of dev.jsonl / heldout.jsonl (default benchmarks/cafe)",
+    )
+    cafe.add_argument("--out", metavar="DIR", default="bench-results", help="where to write CSVs")
+    cafe.add_argument("--no-exec", action="store_true", help="score the goals only, run nothing")
+    settings(cafe)
 
 
 def _soak(benches: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]

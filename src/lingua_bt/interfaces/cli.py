@@ -133,6 +133,36 @@ def cmd_parse(args: argparse.Namespace) -> int:
     return EXIT_OK if out["ok"] else EXIT_NOT_UNDERSTOOD
 
 
+def cmd_goal(args: argparse.Namespace) -> int:
+    from lingua_bt.dialogue.requests import GoalReader
+    from lingua_bt.domains import make_domain
+    from lingua_bt.goals.derive import GoalContext
+    from lingua_bt.language.parser import default_parser
+    from lingua_bt.memory.registry import MethodRegistry
+
+    domain = make_domain(args.domain)
+    if domain.goal_vocabulary() is None:
+        raise UsageError(f"lingua goal: the {args.domain} robot takes instructions, not goals.")
+    reader = GoalReader(
+        domain, MethodRegistry(domain.primitives()), language_parser(args.set) or default_parser()
+    )
+    if args.jsonl:
+        source = sys.stdin if args.jsonl == "-" else _open(args.jsonl)
+        for line in source:
+            out = reader.read(line.rstrip("\n"), GoalContext()).to_dict()
+            print(json.dumps(out, ensure_ascii=False))
+        return EXIT_OK
+    if not args.text:
+        raise UsageError('lingua goal: give a request, e.g. lingua goal "a coffee for table 2"')
+    result = reader.read(" ".join(args.text), GoalContext())
+    if result.ok:
+        print(result.goal)
+    else:
+        assert result.error is not None
+        print(result.error.message, file=sys.stderr)
+    return EXIT_OK if result.ok else EXIT_NOT_UNDERSTOOD
+
+
 def _open(path: str):  # type: ignore[no-untyped-def]
     """A text file to read line by line (a UTF-8 byte-order mark is dropped)."""
     if Path(path).is_dir():
@@ -384,6 +414,17 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from lingua_bt.interfaces.web import soak
 
         return soak.run(args, console)
+    if args.bench_command == "cafe":
+        from lingua_bt.bench import cafe
+
+        return cafe.run(
+            console,
+            Path(args.data) if args.data else None,
+            Path(args.gold) if args.gold else None,
+            Path(args.out),
+            executing=not args.no_exec,
+            parser=language_parser(args.set),
+        )
     if args.bench_command == "coldstart":
         from lingua_bt.bench import coldstart
 
@@ -415,6 +456,7 @@ COMMANDS = {
     "import": cmd_import,
     "bench": cmd_bench,
     "parse": cmd_parse,
+    "goal": cmd_goal,
     "run": cmd_run,
     "chat": cmd_chat,
     "demo": cmd_demo,

@@ -4,7 +4,9 @@ One ``LanguageConfig`` is handed to the parser (``Parser(config=...)``); the sta
 there, never from a module-level constant. It is loaded from package data, one file per section:
 
 - ``data/costs.yaml``: ``costs`` (the numbers that order readings) and ``limits`` (search bounds);
-- ``data/closed_class.yaml``: ``words``, the closed-class vocabulary and every word list.
+- ``data/closed_class.yaml``: ``words``, the closed-class vocabulary and every word list;
+- ``data/requests.yaml``: ``requests``, the words around a request (politeness, wishes,
+  constraints, choices, numbered names).
 
 Each word list has this one source (the trees read ``sensing_verbs`` from it too). ``load_config``
 takes overrides ``"section.field=value"`` (the value is YAML: ``0``, ``[see, hear]``), which is how
@@ -45,7 +47,14 @@ if TYPE_CHECKING:
     from pydantic import Field  # resolved in the annotations when a TypeAdapter is built
 
 FORMAT = 1
-SOURCES = {"costs": "costs.yaml", "limits": "costs.yaml", "words": "closed_class.yaml"}
+SOURCES = {
+    "costs": "costs.yaml",
+    "limits": "costs.yaml",
+    "words": "closed_class.yaml",
+    "requests": "requests.yaml",
+}
+# The files that are one section each (the others hold several sections, by name).
+WHOLE_FILES = {"closed_class.yaml": "words", "requests.yaml": "requests"}
 
 Cardinality = tuple[Literal["exact", "any", "all", "count"], int | None]
 WordSet = frozenset[str]
@@ -226,6 +235,48 @@ class Words:
 
 
 @dataclass(frozen=True)
+class Requests:
+    """The words around a request: politeness, wishes, constraints, choices, numbered names
+    (data/requests.yaml says what each list is; ``language/requests`` reads them)."""
+
+    __pydantic_config__ = STRICT
+    sentence_ends: WordSet
+    clause_breaks: WordSet
+    leads: WordSet
+    courtesies: tuple[str, ...]
+    openers: tuple[str, ...]
+    closers: tuple[str, ...]
+    request_prefixes: tuple[str, ...]
+    gerund_prefixes: tuple[str, ...]
+    wish_prefixes: tuple[str, ...]
+    wish_request: str
+    state_request: str
+    negating_prefixes: tuple[str, ...]
+    avoid_gerund: tuple[str, ...]
+    negation: str
+    emphatic: tuple[str, ...]
+    condition_echoes: tuple[str, ...]
+    ensure_phrases: tuple[str, ...]
+    modal_states: tuple[str, ...]
+    modal_moves: tuple[str, ...]
+    needs: tuple[str, ...]
+    contrasts: tuple[str, ...]
+    choice_openers: tuple[str, ...]
+    hedges_after_or: tuple[str, ...]
+    number_words: tuple[str, ...]
+    ordinals: dict[str, int]
+    state_verbs: tuple[str, ...]
+    intensifiers: tuple[str, ...]
+    copulas: WordSet
+    ambient_subjects: WordSet
+    location_verbs: tuple[str, ...]
+    story_subjects: WordSet
+    wish_markers: tuple[str, ...]
+    closer_followers: WordSet
+    order_prepositions: WordSet
+
+
+@dataclass(frozen=True)
 class LanguageConfig:
     """Everything the parser is configured with besides the lexicon."""
 
@@ -233,6 +284,7 @@ class LanguageConfig:
     costs: Costs
     limits: Limits
     words: Words
+    requests: Requests
 
 
 def load_config(
@@ -244,8 +296,8 @@ def load_config(
     raw: dict[str, Any] = {}
     for name in dict.fromkeys(SOURCES.values()):
         data = _read(directory, name)
-        if name == "closed_class.yaml":
-            raw["words"] = data
+        if name in WHOLE_FILES:
+            raw[WHOLE_FILES[name]] = data
         else:
             raw.update(data)
     overridden: dict[tuple[str, ...], str] = {}
@@ -279,7 +331,9 @@ def _validate(raw: dict[str, Any], overridden: dict[tuple[str, ...], str]) -> La
     naming every problem."""
     from pydantic import Field, TypeAdapter, ValidationError  # noqa: F401 (Field: annotations)
 
-    problems: list[Any] = _listed_twice(raw.get("words"))
+    problems: list[Any] = [
+        p for section in WHOLE_FILES.values() for p in _listed_twice(raw.get(section), section)
+    ]
     try:
         config = TypeAdapter(LanguageConfig).validate_python(raw)
     except ValidationError as err:
@@ -289,15 +343,15 @@ def _validate(raw: dict[str, Any], overridden: dict[tuple[str, ...], str]) -> La
     return config
 
 
-def _listed_twice(words: Any) -> list[dict[str, Any]]:
-    """A word given twice in one list of the ``words`` section (a slip the sets would hide)."""
+def _listed_twice(words: Any, section: str) -> list[dict[str, Any]]:
+    """A word given twice in one list of a word section (a slip the sets would hide)."""
     problems: list[dict[str, Any]] = []
     for name, value in (words or {}).items() if isinstance(words, dict) else ():
         if isinstance(value, list):
             twice = [str(w) for w in dict.fromkeys(value) if value.count(w) > 1]
             if twice:
                 message = f"Value error, listed twice: {', '.join(twice)}"
-                problems.append({"loc": ("words", name), "type": "value_error", "msg": message})
+                problems.append({"loc": (section, name), "type": "value_error", "msg": message})
     return problems
 
 
@@ -305,7 +359,7 @@ def _fingerprint(texts: list[str]) -> str:
     """What the cached configuration depends on: the files, the sections' fields, the versions."""
     fields = {
         cls.__name__: [(f.name, str(f.type)) for f in dataclasses.fields(cls)]
-        for cls in (LanguageConfig, Costs, Limits, Words)
+        for cls in (LanguageConfig, Costs, Limits, Words, Requests)
     }
     key = json.dumps([FORMAT, __version__, sys.version, texts, fields])
     return hashlib.sha256(key.encode("utf-8")).hexdigest()[:24]
@@ -390,9 +444,9 @@ def _explain(problems: Sequence[Any], overridden: dict[tuple[str, ...], str]) ->
         item = next((i for path, i in overridden.items() if loc[: len(path)] == path), None)
         if item is not None:
             source, field = f"--set {item}", ".".join(loc)
-        else:  # closed_class.yaml is the ``words`` section itself
+        else:  # closed_class.yaml is the ``words`` section itself, requests.yaml ``requests``
             source = SOURCES.get(loc[0], "configuration")
-            field = ".".join(loc[1:] if loc[0] == "words" else loc)
+            field = ".".join(loc[1:] if loc[0] in WHOLE_FILES.values() else loc)
         message = problem["msg"]
         if problem["type"] in UNKNOWN:
             message = "unknown setting"

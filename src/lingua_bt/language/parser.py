@@ -1,6 +1,8 @@
 """The language stage's public entry point: text -> ParseResult (a frame or a typed error).
 
-Pipeline: tokens.tokenize (normalise, spans, length bound) -> tagging.tag (a lattice of categories
+Pipeline: tokens.tokenize (normalise, spans, length bound) -> requests (a turn of several
+sentences cut into sentences, each unwrapped of its politeness; see ``language/requests``) ->
+per sentence: tagging.tag (a lattice of categories
 per
 word from the closed-class data and the WordNet lexicon) -> search.LatticeParser (bounded best-first
 search over the lattice with lark's LALR table; up to a few complete parses) -> semantics.Semantics
@@ -21,7 +23,7 @@ InputTooLong); an unexpected exception becomes an Unparseable result carrying th
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Any, Protocol
 
@@ -32,6 +34,8 @@ from lingua_bt.language.interpretation.builder import Builder
 from lingua_bt.language.interpretation.questions import inverted
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
+from lingua_bt.language.requests.reader import TurnReader
+from lingua_bt.language.requests.wrappers import Unwrapper
 from lingua_bt.language.semantics.drafts import NP, NPList
 from lingua_bt.language.semantics.transformer import Semantics
 from lingua_bt.language.syntax.prepare import prepare
@@ -80,6 +84,8 @@ class ParseContext:
         None  # what "it"/"them" refer to when nothing earlier in the utterance does
     )
     scorer: AttachmentScorer | None = None
+    # nouns of several words the world knows ("milk drink"): read as one noun where spelled out
+    names: frozenset[str] = frozenset()
 
 
 class Parser:
@@ -93,13 +99,14 @@ class Parser:
         self.closed = ClosedClass.index(self.config.words)
         self._tagger = Tagger(self.lexicon, self.closed, self.config.costs)
         self._search = LatticeParser(grammar(), self.config.costs, self.config.limits)
+        self._turns = TurnReader(Unwrapper(self.lexicon, self.closed, self.config))
 
     def parse(self, text: str, context: ParseContext | None = None) -> ParseResult:
         """Parse one utterance; never raises."""
         t0 = time.perf_counter()
         context = context or ParseContext()
         try:
-            frame = self._parse(text if isinstance(text, str) else str(text), context)
+            frame = self._turn(text if isinstance(text, str) else str(text), context)
             error: LinguaError | None = None
         except LinguaError as e:
             frame, error = None, e
@@ -109,6 +116,18 @@ class Parser:
                 "Sorry, something went wrong while I read that.", None, internal=repr(e)
             )
         return ParseResult(text, frame, error, (time.perf_counter() - t0) * 1000.0)
+
+    def _turn(self, text: str, context: ParseContext) -> F.Frame:
+        """A whole turn: its sentences unwrapped and parsed in order, the topic carried from one
+        to the next (``language/requests``). One plain sentence is parsed as it stands."""
+        tokens = prepare(tokenize(text), self.lexicon, self.closed)
+        if not any(t.text[0].isalnum() for t in tokens):
+            raise Unparseable("I did not hear any words.", None)
+
+        def parse_one(sentence: str, topic: F.Frame | None) -> F.Frame:
+            return self._parse(sentence, replace(context, topic=topic))
+
+        return self._turns.read(text, tokens, context.topic, parse_one)
 
     def _declarative(self, text: str, context: ParseContext) -> F.Frame | None:
         """The un-inverted reading of a question: parsed as a statement, never inverted again
@@ -135,7 +154,7 @@ class Parser:
         )
         if question is not None:
             return question
-        lattice = self._tagger.tag(tokens)
+        lattice = self._tagger.tag(tokens, context.names)
         outcome = self._search.search(lattice)
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)

@@ -32,6 +32,9 @@ from lingua_bt.frames import (
 )
 
 FORMAT = 1
+# A term standing for every object: ``not RobotNear(*)`` (driving somewhere leaves every other
+# place). Only effects use it; the planner expands it over the objects of the world.
+WILDCARD = "*"
 
 # A parameter of this type takes a *new name* ("this is the kitchen"), not a thing in the world:
 # the Subtree passes the noun through ungrounded and the type lookup lets it match.
@@ -62,6 +65,10 @@ class Condition:
     def __str__(self) -> str:
         atom = f"{self.predicate}({', '.join(self.terms)})"
         return f"not {atom}" if self.negated else atom
+
+    @property
+    def wildcard(self) -> bool:
+        return WILDCARD in self.terms
 
     def bind(self, binding: dict[str, str]) -> Condition:
         """Replace ``?param`` terms by the object ids they are bound to."""
@@ -172,8 +179,9 @@ class Method:
         """The effects that tell this call is done, with ``binding``, in the world ``holds``
         tests: the unconditional ones and those of each conditional effect whose conditions hold
         now (a red block is put away when it is in the bin). Effects for every binding of free
-        variables are not included: they describe what happens to other things."""
-        out = [c.bind(binding) for c in self.effects]
+        variables, or over every object (``not RobotNear(*)``), are not included: they describe
+        what happens to other things."""
+        out = [c.bind(binding) for c in self.effects if not c.wildcard]
         for clause in self.conditional_effects:
             bound = clause.bind(binding)
             if not clause.forall and all(holds(c) for c in bound.when):

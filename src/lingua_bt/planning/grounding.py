@@ -38,7 +38,7 @@ from collections.abc import Generator, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from lingua_bt.memory.method import Condition, ConditionalEffect, Method
+from lingua_bt.memory.method import WILDCARD, Condition, ConditionalEffect, Method
 from lingua_bt.planning.problem import (
     Clause,
     Goal,
@@ -189,6 +189,7 @@ class Grounder:
         self._rank: list[tuple[tuple[int, ...], int]] = []  # sort key, order built
         self._position: dict[str, dict[str, int]] = {}
         self._parts: dict[int, tuple[list[Template], ...]] = {}  # templates by kind, per schema
+        self._everything: list[str] | None = None  # every object, for effects over all of them
         for s in schemas:
             for e in s.effects:
                 self._achievers.setdefault((e[0], not e[2]), []).append((s, e, -1))
@@ -329,7 +330,7 @@ class Grounder:
         binding: list[str | None] = [None] * len(types)
         for t, value in zip(terms, f[1:], strict=True):
             if isinstance(t, str):
-                if t != value:
+                if t not in (value, WILDCARD):  # an effect over every object matches any
                     return None
             elif binding[t] is None:
                 if not self._is_a(value, types[t]):
@@ -405,7 +406,9 @@ class Grounder:
                 [t for t in s.effects if not t[2]],
                 [t for t in s.effects if t[2]],
             )
-        pre, pre_not, add, delete = (frozenset([_ground(t, ids) for t in ts]) for ts in parts)
+        pre, pre_not, add, delete = (
+            frozenset(f for t in ts for f in self._ground_all(t, ids)) for ts in parts
+        )
         binding = dict(zip(s.names, ids, strict=True))
         ground = tuple(clauses(s.conditional, binding, self.typed)) if s.conditional else ()
         return GroundAction(Step(s.label, ids), pre, pre_not, add, delete, ground)
@@ -424,6 +427,21 @@ class Grounder:
         """The ground instances of one conditional effect for these arguments."""
         one = (s.conditional[clause],)
         return list(clauses(one, dict(zip(s.names, ids, strict=True)), self.typed, forall=fixed))
+
+    def _ground_all(self, template: Template, ids: Sequence[str]) -> list[Fact]:
+        """A template's facts: one, or one per object for an effect over every object
+        (``not RobotNear(*)``, as PDDL's ``forall``)."""
+        if WILDCARD not in template[1]:
+            return [_ground(template, ids)]
+        if self._everything is None:
+            self._everything = [t.id for t in self.kb.things()]
+        return [
+            _ground(
+                (template[0], tuple(x if t == WILDCARD else t for t in template[1]), template[2]),
+                ids,
+            )
+            for x in self._everything
+        ]
 
     def achieving(self, f: Fact, want: bool) -> list[GroundAction]:
         """The actions whose effects make ``f`` true (``want``) or false, at most

@@ -35,10 +35,10 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TypeVar
 
-from lingua_bt.memory.method import Condition, ConditionalEffect, Method
+from lingua_bt.memory.method import WILDCARD, Condition, ConditionalEffect, Method
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
@@ -274,12 +274,33 @@ def instantiate(
     def objects_of(type_: str) -> list[str]:
         return by_type.get(type_) or by_type.setdefault(type_, [t.id for t in kb.things(type_)])
 
+    everything = [t.id for t in kb.things()]
     actions: list[GroundAction] = []
-    for method in useful:
+    for method in (expand_wildcards(m, everything) for m in useful):
         objects = [objects_of(p.type) for p in method.params]
         static = [c for c in method.preconditions if prune_static and c.predicate not in fluent]
         actions.extend(ground_method(method, objects, static, holds, shared, objects_of))
     return actions
+
+
+def expand_wildcards(method: Method, ids: Sequence[str]) -> Method:
+    """A method whose effects over every object (``not RobotNear(*)``) are written out, one
+    effect per object, as PDDL's ``forall`` effects are: deleting all, then adding one, leaves the
+    one (``GroundAction.apply`` deletes first)."""
+    if not any(c.wildcard for c in method.effects):
+        return method
+    effects: list[Condition] = []
+    for c in method.effects:
+        if not c.wildcard:
+            effects.append(c)
+            continue
+        for thing in ids:
+            effects.append(
+                Condition(
+                    c.predicate, tuple(thing if t == WILDCARD else t for t in c.terms), c.negated
+                )
+            )
+    return replace(method, effects=tuple(effects))
 
 
 def all_effects(method: Method) -> list[Condition]:

@@ -96,6 +96,7 @@ def is_program(frame: f.Frame) -> bool:
             f.Question,
             f.Forget,
             f.Cancel,
+            f.Courtesy,
             f.Correction,
             f.Permit,
             f.Redo,

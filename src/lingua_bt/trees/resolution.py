@@ -34,7 +34,7 @@ what each repair found and the time it took (a benchmark's measure).
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 import py_trees
 from py_trees.common import Status
@@ -88,9 +88,12 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     """Leaf: searches for a plan that makes the atoms true, a slice per tick. SUCCESS with
     ``result`` holding the plan; FAILURE with the reason there is none."""
 
-    def __init__(self, atoms: Sequence[Condition]) -> None:
+    def __init__(self, atoms: Sequence[Condition], primitives_only: bool = False) -> None:
         super().__init__(name=f"Planner({', '.join(map(str, atoms))})")
         self.atoms = tuple(atoms)
+        # with composites as single steps a plan trusts their declared effects alone; a goal of
+        # several parts (where the robot ends up, what it holds) needs every change modelled
+        self.primitives_only = primitives_only
         self.job: search.Job | None = None
         self.result: search.PlanResult | None = None
 
@@ -100,7 +103,8 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
     def initialise(self) -> None:
         rt = self.rt
         planner = rt.hooks.setdefault("planner", search.Planner())
-        self.job, self.result = search.Job(planner, rt.methods, rt.kb, self.atoms), None
+        methods = [m for m in rt.methods if m.primitive] if self.primitives_only else rt.methods
+        self.job, self.result = search.Job(planner, methods, rt.kb, self.atoms), None
         self.feedback_message = ""
         self.spent = 0.0  # seconds of this thread's time in update (the job, and why not)
 
@@ -165,6 +169,14 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
             self.job = None
 
 
+Announce = Callable[[KnowledgeBase, Sequence[Condition], list[str]], str]
+
+
+def _plan_found(kb: KnowledgeBase, atoms: Sequence[Condition], steps: list[str]) -> str:
+    """ "I need to get to the bell first: I'll unlock the brakes, then drive to the bell."."""
+    return messages.plan_found(goal_words(kb, atoms), steps)
+
+
 def plan_step(step: planning.Step, kb: KnowledgeBase) -> Subtree:
     """One step of a plan: a normal Subtree (it keeps why it failed, see ``trees.failure``)."""
     args = tuple(Ref((i,), kb[i].describe() if i in kb else i) for i in step.args)
@@ -176,11 +188,18 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
     every atom (the plan must leave them all true) and speaks of the ``unmet`` ones only (not
     "make sure the mug is graspable" when it is)."""
 
-    def __init__(self, atoms: Sequence[Condition], unmet: Sequence[Condition] = ()) -> None:
+    def __init__(
+        self,
+        atoms: Sequence[Condition],
+        unmet: Sequence[Condition] = (),
+        primitives_only: bool = False,
+        announce: Announce | None = None,
+    ) -> None:
         super().__init__(name="Resolution")
         self.atoms = tuple(atoms)
         self.unmet = tuple(unmet) or self.atoms
-        self.add_child(Planner(self.atoms))
+        self.add_child(Planner(self.atoms, primitives_only))
+        self.announce = announce or _plan_found  # what the robot says when it has a plan
         self.plan: tuple[planning.Step, ...] | None = None
 
     def notation(self) -> str:
@@ -197,9 +216,7 @@ class Resolution(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite
                 self.plan = child.result.steps
                 steps = [plan_step(s, self.rt.kb) for s in self.plan]
                 self.rt.say(
-                    messages.plan_found(
-                        goal_words(self.rt.kb, self.unmet), [task_words(s.task) for s in steps]
-                    )
+                    self.announce(self.rt.kb, self.unmet, [task_words(s.task) for s in steps])
                 )
                 sequence = py_trees.composites.Sequence("Plan", memory=True, children=steps)
                 self.remove_all_children()

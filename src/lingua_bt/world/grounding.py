@@ -133,6 +133,10 @@ def ground(frame: Frame, kb: KnowledgeBase) -> Grounding:
 
 def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
     matches = list(named(frame.noun, kb))
+    if frame.label is not None and any("label" in t.attributes for t in matches):
+        # "table 4": the thing numbered 4, where things are numbered (elsewhere "the second
+        # drawer" cannot be told by its number)
+        matches = [t for t in matches if str(t.attributes.get("label")) == frame.label]
     for adjective in frame.adjectives:
         true_of = _described_by(kb, adjective, matches)
         matches = [t for t in matches if t.id in true_of]

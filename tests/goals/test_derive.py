@@ -1,0 +1,145 @@
+"""Goals derived from frames through the methods' effects: the café's requests, sentence by
+sentence (made up here, not from the benchmark sets), and a domain without a vocabulary."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import pytest
+
+from lingua_bt import messages
+from lingua_bt.domains.bell import Bell
+from lingua_bt.goals.derive import Deriver, GoalContext
+from lingua_bt.language.parser import parse
+from lingua_bt.memory.registry import MethodRegistry
+
+pytestmark = pytest.mark.usefixtures("cafe_spec_path")
+Goal = Callable[..., str]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a method's effects, its arguments grounded against its typed parameters
+        ("carry the cake over to table three", "On_Cake_Table3"),
+        ("fetch me the newspaper", "Holding_Newspaper"),
+        ("head to the merch zone", "RobotNear_MerchZone"),
+        ("brew some coffee", "Exists_Coffee"),
+        ("mop the floor", "IsClean_Floor"),
+        ("switch the hall light on", "Active_HallLight"),
+        ("pull the blinds", "Closed_Curtain"),
+        ("turn the air conditioner up", "~Low_ACTemperature"),  # the AC stands for its control
+        # structure: what holds at the end, choices, conditions, negations
+        ("grab the tray and set it on bar 2", "On_Tray_Bar2"),
+        ("take a banana or an orange to the lounge", "On_Banana_LoungeArea | On_Orange_LoungeArea"),
+        (
+            "if the hall light is off, put the tube light on",
+            "~Active_HallLight & Active_TubeLight",
+        ),
+        ("do not turn off the strip light", "Active_TubeLight"),
+        ("stay away from the merch zone", "~RobotNear_MerchZone"),
+        ("switch off every light", "~Active_TubeLight & ~Active_HallLight"),
+        ("turn on a light", "Active_TubeLight | Active_HallLight"),
+        # conditions stated as goals
+        ("make sure the blinds are open", "~Closed_Curtain"),
+        ("check that every chair is neat", "IsClean_Chairs"),
+        ("ensure that the cake is on the third table", "On_Cake_Table3"),
+        # a place a thing is taken off or from: where it leaves, never where it goes
+        ("please take the tray off table 3", "~On_Tray_Table3"),
+        ("clear the mugs off the high seats", "~On_Mugs_HighSeats"),
+        ("fetch the mug from bar 2", "Holding_Mug"),
+        # an order: a noun phrase said for someone, with no "please"
+        ("two sandwiches for the vip lounge", "On_Sandwiches_VIPLounge"),
+        ("an apple or a banana for quiet table 7", "On_Apple_QuietTable7 | On_Banana_QuietTable7"),
+        # closers of time that ask for nothing more
+        ("wait by the entrance for the time being", "RobotNear_Entrance"),
+        ("switch on the hall light when you are finished", "Active_HallLight"),
+        ("could I trouble you for a banana?", "Holding_Banana"),
+        # "A to P, or B": B another thing for P, or another place, by what it names
+        (
+            "put the mug on window table 6, or perhaps a teacup",
+            "On_Mug_WindowTable6 | On_Teacup_WindowTable6",
+        ),
+        (
+            "take the kettle to the second bar, or else the counter",
+            "On_Kettle_Bar2 | On_Kettle_Bar",
+        ),
+        ("fetch me a glass, or else a mug", "Holding_Glass | Holding_Mug"),
+        # "or else" before a verb is still the other branch of a condition
+        (
+            "if the hall light is on, open the curtain, or else close it",
+            "(Active_HallLight & ~Closed_Curtain) | (~Active_HallLight & Closed_Curtain)",
+        ),
+        ("crank the aircon down a notch", "Low_ACTemperature"),
+    ],
+)
+def test_a_request_asks_for_the_effects_of_its_method(
+    goal_of: Goal, text: str, expected: str
+) -> None:
+    assert goal_of(text) == expected
+
+
+def test_a_thing_wished_after_and_is_for_where_the_speaker_sits(goal_of: Goal) -> None:
+    said = "we are at quiet table 9. may we have a kettle? and a teacup as well, thanks"
+    assert goal_of(said) == "On_Kettle_QuietTable9 & On_Teacup_QuietTable9"
+
+
+def test_where_the_speaker_sits_carries_over(goal_of: Goal) -> None:
+    context = GoalContext()
+    assert goal_of("we are at window table 6", context).startswith("! Noted")
+    assert goal_of("bring us a cake", context) == "On_Cake_WindowTable6"
+    assert goal_of("bring us a cake") == "Holding_Cake"  # a fresh context: no table known
+
+
+def test_a_kind_of_thing_the_cafe_has_is_that_thing(goal_of: Goal) -> None:
+    # WordNet: an espresso is a coffee, tea a drink (the café's "Drink"), crisps are chips
+    assert goal_of("bring me an espresso") == "Holding_Coffee"
+    assert goal_of("bring me a cup of tea") == "Holding_Drink"
+    assert goal_of("put the crisps on the counter") == "On_Chips_Bar"
+
+
+def test_a_phrase_of_place_on_the_object_is_the_destination(goal_of: Goal) -> None:
+    # the parser reads "at the seventh table" as describing the water: the method needs a place
+    assert goal_of("could you provide some spring water at the seventh table") == (
+        "On_SpringWater_QuietTable7"
+    )
+
+
+ELSE = " " + messages.anything_else()
+
+
+@pytest.mark.parametrize(
+    "text, answer",
+    [
+        ("take the cake to the table", "! Which table do you mean: table 1, table 2 or table 3?"),
+        ("it is dim in here", "! Shall I turn on a light?"),
+        ("the chairs are filthy", "! Shall I clean the chairs?"),
+        (
+            "it is noisy in here",
+            "! I'm sorry, that is not something I can change." + ELSE,
+        ),
+        (
+            "juggle the oranges",
+            "! I don't know how to juggle the oranges." + ELSE,
+        ),
+        (
+            "bring me a cup of cocoa and a kipper",
+            "! I can't bring that: there is no kipper here." + ELSE,
+        ),
+        ("thank you", "! You're welcome."),
+        ("thanks, that was delicious", "! You're welcome."),
+    ],
+)
+def test_no_goal_is_answered_with_a_reason_and_a_question(
+    goal_of: Goal, text: str, answer: str
+) -> None:
+    assert goal_of(text) == answer
+
+
+def test_a_domain_without_a_vocabulary_derives_by_method_labels() -> None:
+    bell = Bell()
+    methods = MethodRegistry(bell.primitives())
+    frame = parse("ring the bell and unlock your brakes").frame
+    assert frame is not None
+    request = Deriver(methods, bell.kb).request(frame)
+    assert str(request.goal) == "rung_bell & ~locked_brakes"
