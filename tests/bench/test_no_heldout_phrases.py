@@ -13,10 +13,10 @@ tuning gold set (``veil_gold.jsonl``) proves nothing, since anyone may read and 
 ("put it in the", "fill it with water", "the bag of chips" are there). No hand-made allow-list of
 common phrases is kept.
 
-``PENDING`` lists runs that predate the freeze in docstrings, comments and a word list of
-``src/lingua_bt/language/``, which this round may not edit (it is being restructured by issue 12
-item 1, and its files may move): they are tolerated in the package only. Each is to be reworded
-and then deleted here; a test fails as soon as one no longer occurs, so the list only shrinks.
+``PENDING`` lists runs that predate the freeze and remain in ``src/lingua_bt/`` (tolerated in the
+package only). The comments and docstrings that quoted the set were reworded; what is left is a
+word-list entry (see its comment in ``language/data/closed_class.yaml``). A test fails as soon as
+one no longer occurs, so the list only shrinks.
 This file itself is not scanned: it quotes the pending runs.
 """
 
@@ -40,17 +40,7 @@ RUN = 4
 
 PACKAGE = "src/lingua_bt/"
 PENDING = {
-    "and ginger ale to",
-    "for a few minutes",
-    "get the water pour",
-    "it to the pot",
     "look to see where",
-    "move the couch to",
-    "out the ice cream",
-    "place the ice cream",
-    "take out the ice",
-    "the ice cream and",
-    "to who wants it",
 }
 
 

@@ -258,7 +258,10 @@ control:
   ensure that: ENSURE
   check that: ENSURE
   check if: ENSURE
-  # sensing wrappers around a condition: "look to see if / where ...", "check whether ..."
+  # sensing wrappers around a condition: "look to see if / where ...", "check whether ...".
+  # The "where" forms predate the fresh held-out freeze and one of them also occurs in a fresh
+  # sentence (tests/bench/test_no_heldout_phrases.py tolerates it): kept, since without them
+  # such a sentence of the tuning corpus reads as a statement about "look".
   check whether: ENSURE
   check where: ENSURE
   check to see if: ENSURE
@@ -413,7 +416,7 @@ also_open: [keep, begin, start, continue, time, once, after, forget, there, done
             next, last, lastly]
 # Particles and prepositions that can also be adjectives ("the off button", "the tv is off").
 adjective_particles: ["on", "off", out, down, up, inside, outside, over]
-# Prepositions that also stand alone as adverbs of place ("the ice cream inside").
+# Prepositions that also stand alone as adverbs of place ("grab the sorbet inside").
 locative_adverbs: [inside, outside, underneath, beneath, below, above, behind, near]
 # "go get the cup": a serial verb before another verb, with no destination, is no task of its own.
 serial_verbs: [go, come]

@@ -1,7 +1,7 @@
 """Pronouns, bare quantifiers and shared objects: which earlier object a clause refers to.
 
 Drafts are read in sentence order, so a pronoun sees exactly the objects mentioned before it
-(``Mention``): "get a pot and fill it with water" resolves "it" to the pot. Earlier clauses'
+(``Mention``): "get a pot and fill it with water": "it" is the pot. Earlier clauses'
 direct objects come first (most recent first), then their PP objects, with number agreement
 ("them" prefers a plural or a set; an amount such as "two scoops of ice cream" agrees with
 both). Two refinements:

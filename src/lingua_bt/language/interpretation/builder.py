@@ -290,7 +290,7 @@ class Builder:
         bare = x.det == x.lemma and not (x.adjectives or x.pps or x.rels or x.nouns[:-1])
         partitive = x.lemma in self.config.words.partitives
         if bare and partitive and any(m.clause != self.clause for m in self.mentions):
-            # "take out the ice cream and scoop some onto a plate", "if you find any": a bare
+            # "fetch the sorbet and scoop some onto a plate", "if you find any": a bare
             # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
             return self.anaphora(x.lemma)
         pair = both(self.mentions, self.clause) if bare and x.lemma == "both" else None

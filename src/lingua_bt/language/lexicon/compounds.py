@@ -68,7 +68,7 @@ def compound_over_rare_verb(
 ) -> bool:
     """Whether token ``i`` starts a noun compound rather than a clause with a rare verb.
 
-    "give the tea and ginger ale to the man": "ginger" has a verb sense (to spice, to liven
+    "serve the lemonade and ginger ale": "ginger" has a verb sense (to spice, to liven
     up) but WordNet's concordance barely attests it, while "ginger ale" is a noun of its own;
     after "and" the compound continues the list of objects. A verb attested in use keeps its
     clause ("put the pot down and water plants", "take the soap and hand cream"): the rule

@@ -192,7 +192,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def await_event_timed(self, c: list[Any]) -> Any:
         """'wait a few minutes for it to cook': the awaited event, bounded by the duration.
 
-        The same reading as 'wait for it to cook for a few minutes' (the duration as a post). The
+        The same reading as 'wait for it to cook for two minutes' (the duration as a post). The
         rule starts from the whole task (not the verb) so the grammar stays LALR: the duration is
         an ordinary post of the "wait" task, and AWAIT (tagged only after "wait" and a duration)
         decides."""

@@ -23,7 +23,7 @@ def prepare(tokens: list[Token], lexicon: Lexicon, closed: ClosedClass) -> list[
             word in words.free_relatives
             or (word == "who" and out and out[-1].text in words.prepositions)
         ):
-            # "give it to whoever wants it", "... to who wants it": a free relative names a
+            # "give it to whoever wants it", "hand it to who asks": a free relative names a
             # person by what they do: "a person who" (the relative clause rules apply)
             out.extend((Token("person", tok.start, tok.end), Token("who", tok.start, tok.end)))
             continue

@@ -12,8 +12,8 @@ inlined repetition node in place (an optimisation for left recursion), so the gr
 with a tree class that hands out a copy of its children list instead (``_UnsharedTree``), and no
 path ever changes a tree another path holds.
 
-Besides the lattice, the search may insert a GLUE token (a missing conjunction: "get the water pour
-it into the bowl") before a word that can be a verb, at a cost.
+Besides the lattice, the search may insert a GLUE token (a missing conjunction: "fetch a glass fill
+it with milk") before a word that can be a verb, at a cost.
 
 The work is bounded three times (``config.Limits``): at most ``max_results`` complete parses, at
 most ``base_expansions`` plus ``expansions_per_word`` per word node expansions, and, before the

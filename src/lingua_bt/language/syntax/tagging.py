@@ -224,7 +224,7 @@ class Tagger:
             # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
             out.append(Alt("TOV", 1, "to", "control", c.purpose_to))
         if key == ("to",) and term == "PREP" and near.place_preposition_at(words, i + 1):
-            # "move the couch to in front of the tv": the goal "to" before a place is redundant
+            # "push the sofa to in front of the tv": the goal "to" before a place is redundant
             out.append(Alt(None, 1, "to", "redundant", c.redundant_to))
         if key == ("of",) and near.clause_verb_before(words, i):
             # "dispose of the cans and bottles": "of" after a clause-initial verb is that verb's
