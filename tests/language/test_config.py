@@ -119,7 +119,16 @@ def test_no_word_list_or_cost_is_a_module_constant_of_the_language_stage() -> No
     """Every word list and cost lives in the configuration: no module of ``language`` binds a
     set or list of words, or a float, at module level (tables of grammar terminals and Penn
     tags are code, and are named as such)."""
-    allowed = {"_FORM_TERMS", "_CLAUSE_BREAK", "_NO_GLUE_AFTER", "_DIALOGUE", "_PRONOUN_LEMMAS"}
+    allowed = {
+        "_FORM_TERMS",
+        "_CLAUSE_BREAK",
+        "_NO_GLUE_AFTER",
+        "_DIALOGUE",
+        "_PRONOUN_LEMMAS",
+        "_STRUCTURE",
+        "MODIFIER_FORMS",
+        "_STATES",
+    }
     found = []
     for path in sorted(LANGUAGE.rglob("*.py")):
         if path.name in ("config.py", "tokens.py", "morphology.py", "wordnet.py"):

@@ -118,7 +118,9 @@ def test_conjoined_subjects_and_purpose_clauses_build_one_check_per_item() -> No
     frame = parse("push the boxes and crates so that they are by the door").frame
     assert isinstance(frame, F.Sequence)
     checks = [c for c in frame.children if isinstance(c, F.Assertion)]
-    assert [c.subject.noun for c in checks] == ["box", "crate"]  # type: ignore[attr-defined]
+    # each check keeps the pronoun it was said with, resolved to its own item
+    assert all(isinstance(c.subject, F.Anaphora) for c in checks)
+    assert [c.subject.resolved.noun for c in checks] == ["box", "crate"]  # type: ignore[attr-defined,union-attr]
     assert all(c.property["preposition"] == "by" for c in checks)
     # a plural subject's base-form verb is a condition too
     frame = parse("turn the lamps so the shades face the wall").frame

@@ -124,6 +124,7 @@ class Costs(_Section):
     scorer_weight: float
     fragment_penalty: float
     ellipsis_penalty: float
+    dropped_word: float
 
 
 class Limits(_Section):
@@ -193,6 +194,8 @@ class Words(_Section):
     source_or_goal_prepositions: WordSet
     not_place_prepositions: WordSet
     await_verbs: WordSet
+    articles: WordSet
+    floating_quantifiers: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

@@ -20,6 +20,7 @@ InputTooLong); an unexpected exception becomes an Unparseable result carrying th
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass
 from functools import lru_cache
@@ -29,6 +30,7 @@ from lingua_bt import frames as F
 from lingua_bt.errors import LinguaError, UnknownWord, Unparseable
 from lingua_bt.language.config import LanguageConfig, default_config
 from lingua_bt.language.interpretation.builder import Builder
+from lingua_bt.language.interpretation.coverage import MODIFIER_FORMS, Coverage, Use, coverage
 from lingua_bt.language.interpretation.questions import inverted
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
@@ -110,6 +112,15 @@ class Parser:
             )
         return ParseResult(text, frame, error, (time.perf_counter() - t0) * 1000.0)
 
+    def account(self, text: str, context: ParseContext | None = None) -> Coverage | None:
+        """How each word is accounted for in the reading ``parse`` chooses: the frame part that
+        holds it or why it needs none (``interpretation/coverage.py``); None when no reading
+        was chosen (an error, a question to the robot)."""
+        found: list[Coverage] = []
+        with contextlib.suppress(LinguaError):  # refused: it says why, no reading was chosen
+            self._parse(text, context or ParseContext(), accounts=found)
+        return found[-1] if found else None
+
     def _declarative(self, text: str, context: ParseContext) -> F.Frame | None:
         """The un-inverted reading of a question: parsed as a statement, never inverted again
         (a candidate that starts with a copula too, "is is ...", would otherwise recurse)."""
@@ -118,7 +129,13 @@ class Parser:
         except Exception:
             return None
 
-    def _parse(self, text: str, context: ParseContext, questions: bool = True) -> F.Frame:
+    def _parse(
+        self,
+        text: str,
+        context: ParseContext,
+        questions: bool = True,
+        accounts: list[Coverage] | None = None,
+    ) -> F.Frame:
         tokens = prepare(tokenize(text), self.lexicon, self.closed)
         if not any(t.text[0].isalnum() for t in tokens):
             raise Unparseable("I did not hear any words.", None)
@@ -141,19 +158,28 @@ class Parser:
             return self._fallback(text, tokens, lattice, outcome.furthest)
         costs = self.config.costs
         readings: list[tuple[float, Any, F.Frame, Builder]] = []
+        covered: dict[int, Coverage] = {}
         for parse in outcome.parses:
             draft = self._semantics(lattice, words).transform(parse.tree)
-            builder = self._builder(words, context)
+            builder = self._builder(words, context, _loose(parse.skipped, lattice, words))
             frame = builder.build(draft)
+            cov = coverage(
+                frame, parse.tree, parse.skipped, lattice, words, self.lexicon, self.config.words
+            )
+            covered[id(parse.tree)] = cov
             score = -parse.cost - costs.ellipsis_penalty * _ellipses(frame) - builder.penalty
+            score -= costs.dropped_word * len(cov.dropped)
             if isinstance(draft, (NP, NPList)):
                 score -= costs.fragment_penalty
             readings.append((score, parse.tree, frame, builder))
         if context.scorer is not None:
             readings = _scored(readings, context.scorer, costs.scorer_weight)
         best = max(readings, key=lambda r: r[0])
+        if accounts is not None:
+            accounts.append(covered[id(best[1])])
         if isinstance(best[2], _DIALOGUE):
             return best[2]
+        _check_dropped(covered[id(best[1])], tokens)
         if isinstance(best[3].root, (NP, NPList)):
             _check_fragment(best[3].root, tokens)
         if context.scorer is not None:
@@ -179,7 +205,7 @@ class Parser:
                 if calls >= self.config.limits.max_scorer_calls:
                     return frame
                 trial = {**choices, clause: k}
-                b = self._builder(words, context, trial)
+                b = self._builder(words, context, builder.loose, trial)
                 f = b.build(self._semantics(lattice, words).transform(tree))
                 calls += 1
                 s = context.scorer(f) * weight + _default(b, trial)
@@ -191,10 +217,20 @@ class Parser:
         return Semantics(lattice, words, self.lexicon, self.closed)
 
     def _builder(
-        self, words: list[str], context: ParseContext, choices: dict[int, int] | None = None
+        self,
+        words: list[str],
+        context: ParseContext,
+        loose: dict[int, str],
+        choices: dict[int, int] | None = None,
     ) -> Builder:
         return Builder(
-            self.lexicon, self.closed, self.config, words, context.topic, choices=choices or {}
+            self.lexicon,
+            self.closed,
+            self.config,
+            words,
+            context.topic,
+            choices=choices or {},
+            loose=loose,
         )
 
     def _fallback(
@@ -225,6 +261,21 @@ class Parser:
         )
 
 
+def _loose(
+    skipped: tuple[tuple[int, int], ...], lattice: list[list[Alt]], words: list[str]
+) -> dict[int, str]:
+    """The skipped words that modify a task (``coverage.MODIFIER_FORMS``): an adverb the grammar
+    has no place for ("fill it halfway with water"), a distance ("4 feet in front of"), a
+    stranded preposition ("grab the sorbet inside"), by position; the builder gives each to the
+    clause it stands in, as one of the task's adverbs."""
+    out: dict[int, str] = {}
+    for pos, k in skipped:
+        alt = lattice[pos][k]
+        if alt.form in MODIFIER_FORMS:
+            out[pos] = " ".join(words[pos : pos + alt.length])
+    return out
+
+
 def _scored(
     readings: list[tuple[float, Any, F.Frame, Builder]], scorer: AttachmentScorer, weight: float
 ) -> list[tuple[float, Any, F.Frame, Builder]]:
@@ -250,6 +301,27 @@ def _default(builder: Builder, choices: dict[int, int]) -> float:
 
 def _ellipses(frame: F.Frame) -> int:
     return sum(1 for f in F.walk(frame) if isinstance(f, F.Anaphora) and f.word == "")
+
+
+def _check_dropped(cov: Coverage, tokens: list[Token]) -> None:
+    """A reading that leaves words out would do something else than asked: refuse it, naming
+    the words (docs/notation.md, "Every word counts")."""
+    dropped = cov.dropped
+    if not dropped:
+        return
+    phrases: list[list[Use]] = []
+    for use in dropped:
+        if phrases and phrases[-1][-1].end == use.start:
+            phrases[-1].append(use)
+        else:
+            phrases.append([use])
+    quoted = " and ".join(f"'{' '.join(u.word for u in p)}'" for p in phrases[:3])
+    start, end = tokens[dropped[0].start].start, tokens[dropped[0].end - 1].end
+    raise Unparseable(
+        f"Sorry, I understood the rest, but not what {quoted} should change.",
+        (start, end),
+        dropped=[u.word for u in dropped],
+    )
 
 
 def _check_fragment(draft: NP | NPList, tokens: list[Token]) -> None:

@@ -439,3 +439,7 @@ source_or_goal_prepositions: [to, from, out_of, "off", off_of, for]
 not_place_prepositions: [from, out_of, "off", off_of, with, for]
 # "wait (a minute) for the water to boil": the surface forms before an awaited event.
 await_verbs: [wait, waits]
+# Articles: after another determiner ("all the cups") they add nothing to it (the frame keeps one).
+articles: [the, a, an]
+# Quantifiers that float after a pronoun and leave it unchanged ("put them all on the desk").
+floating_quantifiers: [all, both, each]

@@ -98,6 +98,7 @@ costs:
   scorer_weight: 10.0             # the world scorer's opinion, weighted to dominate
   fragment_penalty: 3.0           # a reading that is a bare noun phrase, not an instruction
   ellipsis_penalty: 0.5           # per object assumed unsaid
+  dropped_word: 2.0               # per word a reading leaves out of its frame (coverage.py)
 
 limits:
   max_results: 4                  # complete parses the search collects before it stops

@@ -79,15 +79,16 @@ def candidates(
 ) -> list[Attachment]:
     """All bounded attachments of the chain, best default score first."""
     options: list[list[int]] = []
-    has_obj = chain.anchors[0] is not None
+    has_obj = _describable(chain.anchors[0])
     for j, pp in enumerate(chain.pps):
         before = j if j > 0 else 0  # anchor just before PP j
+        near = before if _describable(chain.anchors[before]) else None
         if j >= config.limits.max_chain or pp.prep == "of":
-            opts = [before] if (j > 0 or has_obj) else [VERB]
+            opts = [near] if near is not None else [VERB]
         else:
             opts = [VERB]
-            if j > 0 or has_obj:
-                opts.append(before)
+            if near is not None:
+                opts.append(near)
             if j > 0 and has_obj and before != 0:
                 opts.append(0)
         options.append(opts)
@@ -152,6 +153,13 @@ def score(
     if len(verb_preps) > 1:
         total -= c.extra_verb_pp * (len(verb_preps) - 1)
     return total
+
+
+def _describable(anchor: NP | NPList | None) -> bool:
+    """Whether a phrase can take a describing PP: a description of a thing, not a pronoun, "you"
+    or "me" ("wash it in the sink": the sink is where to wash, "it" needs no locating)."""
+    last = anchor.items[-1] if isinstance(anchor, NPList) else anchor
+    return isinstance(last, NP) and last.kind == "object"
 
 
 def _is_value(np: NP | NPList) -> bool:

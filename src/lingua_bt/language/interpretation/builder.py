@@ -28,6 +28,7 @@ from lingua_bt.language.interpretation.anaphora import (
     share_objects,
 )
 from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
+from lingua_bt.language.interpretation.properties import pred_end, state_property
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.drafts import (
@@ -68,6 +69,8 @@ class Builder:
     verb: str = ""  # the verb of the clause being built (pronouns read it)
     root: Any = None
     penalty: float = 0.0  # implausible choices the parse forced (compared across parses)
+    loose: dict[int, str] = field(default_factory=dict)  # skipped modifiers by position
+    given: set[int] = field(default_factory=set)  # ... the positions already given to a task
 
     # ---- entry ---------------------------------------------------------------------------------
 
@@ -182,19 +185,19 @@ class Builder:
                 prop = {"preposition": rel.preposition, "object": rel.object}
             else:
                 prop = {"adjective": "existing"}  # "there is X": X exists
-        elif pred.kind == "preposition" and pred.obj is not None:
-            prop = {"preposition": pred.value, "object": self.obj(pred.obj)}
-        elif pred.kind == "verb":
-            objs = pred.args.objs if pred.args is not None else []
-            if objs:
-                prop = {"preposition": pred.value, "object": self.obj(objs[0])}
-            else:
-                prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
         else:
-            prop = {"adjective": pred.value}
+            prop = state_property(pred, self.lexicon, self.obj)
+        start = c.subject.start if c.subject is not None else pred_end(pred)
+        adverbs = self._loose_within(start, pred_end(pred))
+        if adverbs:
+            prop["adverbs"] = adverbs
         items = resolved(subject) if isinstance(subject, F.Anaphora) else subject
         if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
-            checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in items.items)
+            each = [
+                F.Anaphora(subject.word, i) if isinstance(subject, F.Anaphora) else i
+                for i in items.items
+            ]
+            checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in each)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
         return F.Assertion(subject, prop, negated=c.negated, told=c.told)
 
@@ -248,7 +251,28 @@ class Builder:
         preps = [_canon(pp.prep) for pp in verb_pps]
         name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
         particle = "_".join(t.particles) or None
-        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, tuple(t.adverbs))
+        adverbs = (*self._modifiers(t), *t.adverbs)
+        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, adverbs)
+
+    def _loose_within(self, start: int, end: int) -> list[str]:
+        """The skipped modifiers inside a condition ("... face directly away from the tv")."""
+        taken = sorted(p for p in self.loose if start <= p < end and p not in self.given)
+        self.given.update(taken)
+        return [self.loose[p] for p in taken]
+
+    def _modifiers(self, t: TaskD) -> list[str]:
+        """The skipped modifiers standing before the end of this clause, or after it before the
+        next clause starts, and not yet given to an earlier one ("also , bring the salt", "fill
+        it halfway with water", "take the tray inside"), in order."""
+        breaks = self.config.words.break_words
+        taken = sorted(
+            pos
+            for pos in self.loose
+            if pos not in self.given
+            and (pos < t.end or not any(w in breaks for w in self.words[t.end : pos]))
+        )
+        self.given.update(taken)
+        return [self.loose[pos] for pos in taken]
 
     def _noun_too(self, t: TaskD) -> bool:
         """Whether the clause's verb word has a noun reading not far below its verb one."""
@@ -294,7 +318,7 @@ class Builder:
             # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
             return self.anaphora(x.lemma)
         pair = both(self.mentions, self.clause) if bare and x.lemma == "both" else None
-        return pair if pair is not None else self.object_frame(x)
+        return F.Anaphora("both", pair) if pair is not None else self.object_frame(x)
 
     def object_frame(self, x: NP) -> F.Frame:
         classes = self.config.words
@@ -323,7 +347,7 @@ class Builder:
                 )
             if x.lemma in classes.quantifier_words and not x.adjectives:
                 inner.pps.extend(pps[1:])
-                inner.det = x.lemma if x.lemma != "rest" else "the"
+                inner.det = x.lemma  # "the rest of the chips": determiner "rest", all of them
                 inner.card = _card(x) if x.lemma not in ("one",) else ("exact", 1)
                 if x.lemma in ("all", "both", "each", "every", "rest"):
                     inner.card = ("all", None) if x.lemma != "both" else ("exact", 2)
@@ -336,16 +360,14 @@ class Builder:
         adjectives = list(x.adjectives)
         negated: list[str] = []
         for neg, pred in x.rels:
-            if pred.kind == "adjective":
-                (negated if neg else adjectives).append(pred.value)
-            elif pred.kind == "preposition" and pred.obj is not None:
-                relations.append(
-                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.obj))
-                )
-            elif pred.kind == "verb" and pred.args is not None and pred.args.objs:
-                relations.append(
-                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.args.objs[0]))
-                )
+            # a relative clause says what an assertion would: "that is red", "that comes to
+            # waste", "that holds water"; its state is an adjective or a relation of the thing
+            prop = state_property(pred, self.lexicon, self.obj)
+            if "preposition" in prop:
+                name = ("not_" if neg else "") + prop["preposition"]
+                relations.append(F.Relation(name, prop["object"]))
+            else:
+                (negated if neg else adjectives).append(prop["adjective"])
         kind, n = _card(x)
         core_end = x.core_end if x.core_end >= 0 else x.end
         end = max([core_end, *(p.end for p in pps)])
@@ -379,12 +401,13 @@ def _particle_is_destination(t: TaskD, classes: Words) -> bool:
 
 
 def _card(x: NP) -> tuple[str, int | None]:
+    first = x.det.split()[0] if x.det else None  # "the other chairs": as "the chairs"
     if x.card is not None:
         kind, n = x.card
-        if x.det == "the" and x.plural and x.number is None:
+        if first == "the" and x.plural and x.number is None:
             return ("all", None)
         return (kind, n)
-    if x.det in ("the", "this", "that") and x.plural:
+    if first in ("the", "this", "that") and x.plural:
         return ("all", None)
     return ("all", None) if x.plural else ("exact", 1)
 

@@ -81,7 +81,8 @@ class ConditionRules(Rules):
         ):
             # "the lights are turned on", "the tv is switched off": the particle is the device's
             # state; "the cup is picked up" stays "picked" (being up is not what was meant)
-            return Pred("adjective", args.particles[0], end=end)
+            participle = self.words[start_of(c[0])]
+            return Pred("adjective", args.particles[0], end=end, participle=participle)
         return Pred("adjective", self.words[start_of(c[0])], args=args, end=end)
 
     def pred_pp(self, c: list[Any]) -> Pred:

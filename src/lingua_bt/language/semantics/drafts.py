@@ -84,6 +84,7 @@ class Pred:
     args: TaskD | None = None
     measure: str | None = None
     end: int = 0
+    participle: str = ""  # "the tv is turned off": how the device got into its state
 
 
 @dataclass

@@ -200,10 +200,15 @@ class NounPhraseRules(Rules):
     def det(self, c: list[Token]) -> dict[str, Any]:
         dets = [t for t in c if t.type in ("DET", "PN")]
         nums = [t for t in c if t.type == "NUM"]
-        det = dets[0].value if dets else None
+        # "the other chair", "all other items": the determiner phrase is the frame's determiner;
+        # an article after another determiner adds nothing ("all the cups" is "all")
+        said = [str(t.value) for t in dets[:1]] + [
+            str(t.value) for t in dets[1:] if t.value not in self.closed.words.articles
+        ]
+        det = " ".join(said) if said else None
         number = _int(self.alt(nums[0]).info) if nums else None
         card = tuple(self.alt(dets[0]).info) if dets and self.alt(dets[0]).info else None
-        if number is not None and (det is None or det in ("the", "these", "those", "all")):
+        if number is not None and (not said or said[0] in ("the", "these", "those", "all")):
             card = ("count" if det is None else "exact", number)
         return {"det": det, "card": card, "number": number, "start": start_of(c[0])}
 
@@ -217,6 +222,9 @@ class NounPhraseRules(Rules):
         lemma = " ".join([*surface, str(self.alt(nouns[-1]).value)])
         start, end = start_of(nouns[0]), max(end_of(t) for t in c)
         unknown = any(self.alt(t).unknown for t in nouns)
+        # "plate 2", "channel three": the number names which one; the notation writes the noun
+        # alone, the frame keeps the number as what tells the thing apart
+        label = [str(self.alt(t).value) for t in c if t.type == "NUM"]
         return NP(
             "object",
             start,
@@ -226,6 +234,7 @@ class NounPhraseRules(Rules):
             plural=plural,
             text=self.text(start, end),
             unknown=unknown,
+            adjectives=label,
         )
 
     def head_pn(self, c: list[Token]) -> NP:
@@ -251,11 +260,17 @@ class NounPhraseRules(Rules):
     def rel_part(self, c: list[Any]) -> tuple[bool, Pred]:
         """'the bowl filled with chips': a reduced passive relative describes the noun.
 
-        Kept as the relation its preposition names (the participle itself is not written, like
-        an adjective); only one noun phrase follows, so a list after it ("and bag of chips")
-        stays a list of the verb's objects."""
+        Kept as a relation named by the participle and its preposition ("filled_with",
+        "related_to"); the notation writes only the noun. Only one noun phrase follows, so a
+        list after it ("and bag of chips") stays a list of the verb's objects."""
         obj: NP = c[2]
-        return (False, Pred("preposition", str(self.alt(c[1]).value), obj=obj, end=obj.end))
+        name = f"{self.words[start_of(c[0])]}_{self.alt(c[1]).value}"
+        return (False, Pred("preposition", name, obj=obj, end=obj.end))
+
+    def rel_ing(self, c: list[Any]) -> tuple[bool, Pred]:
+        """'the couch facing the tv': a present participle after a noun describes it, as the
+        relative clause 'that faces the tv' would."""
+        return (False, Pred("verb", self.alt(c[0]).value, args=c[1], end=c[1].end or end_of(c[0])))
 
     def rel_do_not(self, c: list[Any]) -> tuple[bool, Pred]:
         return (True, Pred("verb", self.alt(c[3]).value, args=c[4], end=c[4].end or end_of(c[3])))

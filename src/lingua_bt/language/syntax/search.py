@@ -66,6 +66,10 @@ _NO_GLUE_AFTER = frozenset(
 )
 
 
+# The skipped readings of a search path, newest first, as a linked list shared between paths.
+_Skips = tuple[tuple[int, int], "_Skips"] | None
+
+
 class _UnsharedTree(Tree[Token]):
     """A lark tree whose ``children`` list is never shared: each read returns a copy.
 
@@ -105,10 +109,13 @@ def glue_positions(lattice: list[list[Alt]]) -> set[int]:
 
 @dataclass(frozen=True)
 class Parse:
-    """One complete parse: the lark tree and the summed cost of its categories."""
+    """One complete parse: the lark tree, the summed cost of its categories, and the words it
+    skipped (``(position, alternative index)`` of each skipping reading: fillers, "go" in "go
+    get", a vocative...), which the tree cannot show."""
 
     tree: Tree
     cost: float
+    skipped: tuple[tuple[int, int], ...] = ()
 
 
 @dataclass
@@ -131,13 +138,15 @@ class LatticeParser:
         limits = self._limits
         n = len(lattice)
         glue_before = glue_positions(lattice)
-        heap: list[tuple[float, int, int, int, InteractiveParser, bool]] = []
+        heap: list[tuple[float, int, int, int, InteractiveParser, bool, _Skips]] = []
         ticket = itertools.count()  # ties on cost and progress go first-in, first-out
 
-        def push(cost: float, pos: int, parser: InteractiveParser, glued: bool) -> None:
-            heapq.heappush(heap, (cost, -pos, next(ticket), pos, parser, glued))
+        def push(
+            cost: float, pos: int, parser: InteractiveParser, glued: bool, skips: _Skips
+        ) -> None:
+            heapq.heappush(heap, (cost, -pos, next(ticket), pos, parser, glued, skips))
 
-        push(0.0, 0, self._start, False)
+        push(0.0, 0, self._start, False, None)
         parses: list[Parse] = []
         furthest = 0
         expansions = 0
@@ -147,31 +156,40 @@ class LatticeParser:
         while heap and expansions < max_expansions and len(parses) < limits.max_results:
             if not parses and expansions - advanced_at > stall:
                 break
-            cost, _, _, pos, parser, glued = heapq.heappop(heap)
+            cost, _, _, pos, parser, glued, skips = heapq.heappop(heap)
             expansions += 1
             if pos > furthest:
                 furthest, advanced_at = pos, expansions
             if pos == n:
                 tree = _fed(parser, Token("$END", "", 0, 0, 0), end=True)
                 if isinstance(tree, Tree):
-                    parses.append(Parse(tree, cost))
+                    parses.append(Parse(tree, cost, _unlinked(skips)))
                 continue
             accepted = parser.choices()
             for k, alt in enumerate(lattice[pos]):
                 if alt.term is None:
-                    push(cost + alt.cost, pos + alt.length, parser, False)
+                    push(cost + alt.cost, pos + alt.length, parser, False, ((pos, k), skips))
                     continue
                 if alt.term not in accepted:
                     continue
                 tok = Token(alt.term, alt.value, start_pos=pos, line=pos + alt.length, column=k)
                 fed = _fed(parser, tok)
                 if isinstance(fed, InteractiveParser):
-                    push(cost + alt.cost, pos + alt.length, fed, False)
+                    push(cost + alt.cost, pos + alt.length, fed, False, skips)
             if pos in glue_before and not glued and "GLUE" in accepted:
                 fed = _fed(parser, Token("GLUE", "", start_pos=pos))
                 if isinstance(fed, InteractiveParser):
-                    push(cost + self._glue_cost, pos, fed, True)
+                    push(cost + self._glue_cost, pos, fed, True, skips)
         return SearchOutcome(parses, furthest, expansions)
+
+
+def _unlinked(skips: _Skips) -> tuple[tuple[int, int], ...]:
+    """The skipped readings of a path, in sentence order."""
+    out: list[tuple[int, int]] = []
+    while skips is not None:
+        out.append(skips[0])
+        skips = skips[1]
+    return tuple(reversed(out))
 
 
 def _fed(parser: InteractiveParser, token: Token, end: bool = False) -> Any:
