@@ -196,6 +196,9 @@ class Words(_Section):
     await_verbs: WordSet
     articles: WordSet
     floating_quantifiers: WordSet
+    auxiliaries: WordSet
+    perfect_auxiliaries: WordSet
+    negative_quantifiers: dict[str, str]
 
     @field_validator("*", mode="before")
     @classmethod

@@ -50,6 +50,9 @@ pronoun_nouns:
   ones: one
   rest: the
   everything else: all
+  no one: none
+  noone: none
+  none: none
   anything else: any
   something else: any
 
@@ -430,7 +433,7 @@ copulas: [is, are]
 do_auxiliaries: [do, does]
 modals: [can, could, would, will]
 # A bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.
-partitives: [some, any]
+partitives: [some, any, none]
 # Sources: with a destination on the verb, a source describes the object ("from the shelf").
 source_prepositions: [from, out_of, off_of]
 # A complete-object verb ("take", "get") takes these on the verb; other PPs describe the object.
@@ -443,3 +446,16 @@ await_verbs: [wait, waits]
 articles: [the, a, an]
 # Quantifiers that float after a pronoun and leave it unchanged ("put them all on the desk").
 floating_quantifiers: [all, both, each]
+# Auxiliaries are never nouns ("has" is not the plural of "ha", "does" not of "doe").
+auxiliaries: [has, have, had, does, do, did, is, are, was, were, am, be, been, being]
+# A past participle right after these is a perfect ("once the oven has warmed up").
+perfect_auxiliaries: [has, have, had]
+# Negative quantifiers: a condition about "no cup", "nothing", "nobody" is a negated one about any
+# such thing. Each maps to the noun it stands for ("" for a determiner or a pronoun).
+negative_quantifiers:
+  "no": ""
+  none: ""
+  nothing: thing
+  nobody: person
+  no one: person
+  noone: person

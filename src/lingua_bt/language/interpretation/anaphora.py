@@ -33,6 +33,7 @@ class Mention:
     clause: int  # start token of the clause it belongs to
     direct: bool  # a direct object or a condition's subject
     prep: str = ""  # the verb's preposition for a PP object
+    kind: bool = False  # only a kind is named ("if there is no bread"): "some", not "it"
 
 
 def resolve(
@@ -45,7 +46,8 @@ def resolve(
 ) -> F.Anaphora:
     """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``."""
     plural = word in ("them", "they", "these", "those")
-    earlier = [m for m in mentions if m.clause != clause]
+    partitive = word in words.partitives
+    earlier = [m for m in mentions if m.clause != clause and (partitive or not m.kind)]
     ranked = [m for m in reversed(earlier) if m.direct] + [
         m for m in reversed(earlier) if not m.direct
     ]
@@ -58,7 +60,7 @@ def resolve(
             if m.clause == last and not m.direct and m.prep not in words.not_place_prepositions
         ]
         ranked = places + [m for m in ranked if m not in places]
-    for want in (False,) if word in words.partitives else (True, False):  # "some": any number
+    for want in (False,) if partitive else (True, False):  # "some": any number
         for m in ranked:
             if not want or _agrees(m.frame, plural):
                 return F.Anaphora(word, resolved(m.frame))

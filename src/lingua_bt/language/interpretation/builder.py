@@ -28,7 +28,11 @@ from lingua_bt.language.interpretation.anaphora import (
     share_objects,
 )
 from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
-from lingua_bt.language.interpretation.properties import pred_end, state_property
+from lingua_bt.language.interpretation.properties import (
+    negative_quantifier,
+    pred_end,
+    state_property,
+)
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.drafts import (
@@ -169,8 +173,10 @@ class Builder:
             return F.Not(task) if c.negated else task
         self.clause = -2 - (c.subject.start if c.subject is not None else 0)
         subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
-        if c.subject is not None:
-            self.mentions.append(Mention(subject, self.clause, True))
+        subject, none = negative_quantifier(subject, self.config.words)
+        negated = c.negated != none  # "if no cup is on the table": no cup is, so none is
+        if c.subject is not None:  # "no bread" names a kind for "some", nothing for "it"
+            self.mentions.append(Mention(subject, self.clause, True, kind=none))
         pred = c.pred
         prop: dict[str, Any]
         if c.kind == "there":
@@ -187,19 +193,24 @@ class Builder:
                 prop = {"adjective": "existing"}  # "there is X": X exists
         else:
             prop = state_property(pred, self.lexicon, self.obj)
+            if isinstance(prop.get("object"), F.Frame):  # "if the cup has no lid"
+                prop["object"], none = negative_quantifier(prop["object"], self.config.words)
+                negated = negated != none
         start = c.subject.start if c.subject is not None else pred_end(pred)
         adverbs = self._loose_within(start, pred_end(pred))
         if adverbs:
             prop["adverbs"] = adverbs
+        if isinstance(prop.get("object"), F.Frame):  # "if the gate is open , lock it"
+            self.mentions.append(Mention(prop["object"], self.clause, False, pred.value))
         items = resolved(subject) if isinstance(subject, F.Anaphora) else subject
         if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
             each = [
                 F.Anaphora(subject.word, i) if isinstance(subject, F.Anaphora) else i
                 for i in items.items
             ]
-            checks = tuple(F.Assertion(i, prop, c.negated, c.told) for i in each)
+            checks = tuple(F.Assertion(i, prop, negated, c.told) for i in each)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
-        return F.Assertion(subject, prop, negated=c.negated, told=c.told)
+        return F.Assertion(subject, prop, negated=negated, told=c.told)
 
     # ---- tasks ---------------------------------------------------------------------------------
 

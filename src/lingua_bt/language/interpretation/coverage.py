@@ -242,7 +242,7 @@ def slots(frame: F.Frame | None) -> Iterator[tuple[str, str]]:
             yield from slots(subject)
             if negated:
                 yield ("not", "structure")
-            for key in ("adjective", "preposition", "particle", "participle", "measure"):
+            for key in ("adjective", "preposition", "particle", "participle", "measure", "event"):
                 yield from _words(prop.get(key), "property")
             for adverb in prop.get("adverbs", ()):
                 yield from _words(adverb, "adverb")

@@ -11,6 +11,8 @@ condition is lost:
 - a verb's direct object is the object of a relation named by the verb ("the temperature gets
   100 degrees": (``get``, degree)), as before; a state's object likewise ("the robot is holding
   a cup": (``holding``, cup));
+- an event after an aspect ("the water has finished boiling") is kept beside the state
+  (``event``), which stays the one tested ("finished");
 - a participle that only says how a device got into its state ("the tv is turned off") is kept
   beside the state (``participle``), which stays the one tested ("off");
 - a degree or measure ("80 percent full") is kept beside it (``measure``), and so are adverbs
@@ -22,9 +24,11 @@ Consumers read ``adjective`` or ``preposition`` + ``object``; the other keys onl
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 from lingua_bt import frames as F
+from lingua_bt.language.config import Words
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.drafts import NP, NPList, Pred
 
@@ -42,7 +46,12 @@ def state_property(pred: Pred, lexicon: Lexicon, to_frame: ToFrame) -> dict[str,
     verb = pred.kind == "verb"
     state = lexicon.inflect(pred.value, "VBG") if verb else pred.value
     prop: dict[str, Any]
-    if objs:
+    gerund = _gerund(objs[0], lexicon) if len(objs) == 1 else None
+    if gerund is not None:
+        # "the water has finished boiling", "the stove is done cooking": the state of the
+        # event is tested; the event is kept beside it
+        prop = {"adjective": state, "event": gerund}
+    elif objs:
         prop = {"preposition": pred.value if verb else state, "object": to_frame(objs[0])}
     elif pps:
         name = "_".join([state, *particles, pps[0].prep.replace(" ", "_")])
@@ -56,6 +65,41 @@ def state_property(pred: Pred, lexicon: Lexicon, to_frame: ToFrame) -> dict[str,
     if pred.measure and pred.measure != prop.get("adjective"):
         prop["measure"] = pred.measure
     return prop
+
+
+def _gerund(obj: NP | NPList, lexicon: Lexicon) -> str | None:
+    """The word of a bare -ing form standing as an object ("finished boiling"), else None."""
+    if not isinstance(obj, NP) or obj.kind != "object" or obj.det or obj.adjectives or obj.pps:
+        return None
+    word = obj.text
+    if " " in word or not any(r.form == "VBG" for r in lexicon.readings(word)):
+        return None
+    return word
+
+
+def negative_quantifier(thing: F.Frame, words: Words) -> tuple[F.Frame, bool]:
+    """A thing said with a negative quantifier, as the thing and whether the test is negated.
+
+    "no cup is on the table", "nothing is on the shelf", "nobody is at the door", "none of the
+    lights are on", "if there is none": the assertion is about *any* such thing, negated (no
+    cup is on the table: it is not so that a cup is). The negative word stays in the frame as
+    the determiner ("no", "none") or the noun's source (``negative_quantifiers``: nothing is
+    "thing", nobody is "person").
+    """
+    if isinstance(thing, F.Anaphora) and thing.word in words.negative_quantifiers:
+        return thing, True  # "make coffee if there is none": none of the coffee
+    if not isinstance(thing, F.ObjectFrame):
+        return thing, False
+    first = (thing.determiner or "").split(" ")[0]
+    noun = words.negative_quantifiers.get(thing.noun)
+    if first not in words.negative_quantifiers and not noun:
+        return thing, False
+    return replace(
+        thing,
+        noun=noun or thing.noun,
+        determiner=thing.determiner if not noun else thing.noun,
+        cardinality=F.Cardinality("any", None),
+    ), True
 
 
 def pred_end(pred: Pred) -> int:

@@ -43,12 +43,21 @@ class ConditionRules(Rules):
     def cond_have(self, c: list[Any]) -> Cond:
         return Cond("verb", c[0], Pred("verb", "have", args=c[2]))
 
+    def cond_perfect(self, c: list[Any]) -> Cond:
+        """'once the soup has cooled': a perfect says the event is over, so what holds is its
+        result, the participle ("cooled", "finished"), not the -ing form of an ongoing event."""
+        pred = Pred("adjective", self.words[start_of(c[2])], args=c[3])
+        pred.end = max(end_of(c[2]), c[3].end)
+        return Cond("be", c[0], pred)
+
     def cond_you(self, c: list[Any]) -> Cond:
+        """'if you find a key', 'when you have finished the soup': one of the robot's own tasks."""
+        verb, args = c[-2], c[-1]
         return Cond(
             "task",
             None,
-            Pred("verb", self.alt(c[1]).value, args=c[2]),
-            task=self.verb_task(c[1], c[2]),
+            Pred("verb", self.alt(verb).value, args=args),
+            task=self.verb_task(verb, args),
         )
 
     def cond_there(self, c: list[Any]) -> Cond:

@@ -185,7 +185,9 @@ class NounPhraseRules(Rules):
             nouns=[word],
             lemma=word,
             text=word,
-            det=word if word in ("this", "these", "those", "all", "both", "some", "any") else None,
+            det=word
+            if word in ("this", "these", "those", "all", "both", "some", "any", "none")
+            else None,
         )
         np.card = self._pronoun_cardinality(det)
         np.det = np.det if np.det is not None else None

@@ -150,11 +150,24 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def when_pre(self, c: list[Any]) -> Control | Seq:
         ctl = self._pre("when", c)
-        if ctl.cond is not None and ctl.cond.kind == "task" and ctl.cond.task is not None:
+        if self._own_step(ctl.cond) and ctl.cond is not None and ctl.cond.task is not None:
             # "after rinsing the cups , dry them": one of the robot's own steps is not an event
             # to wait for but the step before, in execution order
             return Seq([ctl.cond.task, ctl.body], ["seq"])
         return ctl
+
+    def _own_step(self, cond: Cond | None) -> bool:
+        """Whether a condition is one of the robot's own steps rather than an event to wait for.
+
+        "when you hear a knock", "as soon as you notice a cup": perceiving is not something the
+        robot does first, it is what triggers the body (a sensing verb); "after washing the
+        cups", "when you have finished the soup" are steps of its own, done before."""
+        return (
+            cond is not None
+            and cond.kind == "task"
+            and cond.task is not None
+            and cond.task.verb not in self.closed.words.sensing_verbs
+        )
 
     def whenever_pre(self, c: list[Any]) -> Control:
         return self._pre("whenever", c)
@@ -273,7 +286,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def _post(self, kind: str, c: list[Any], negate: bool = False) -> Any:
         cond = next(x for x in c if isinstance(x, Cond))
         step = cond.task
-        if kind == "when" and cond.kind == "task" and step is not None:
+        if kind == "when" and self._own_step(cond) and step is not None:
             return lambda body: Seq([body, step], ["seq"], last_first=True)  # B-ing first
         if negate:
             cond.negated = not cond.negated

@@ -153,6 +153,13 @@ class Tagger:
                 # "the bowl filled with chips", "everything related to the xbox": a past
                 # participle after a noun and before its preposition describes the noun
                 alts.append(Alt("VPART", 1, word, "VBN", c.reduced_relative))
+            perfect = [r for r in self.lexicon.readings(word) if r.form == "VBN"]
+            if prev in self.words.perfect_auxiliaries and perfect:
+                # "once the soup has cooled": a participle after "has" is a perfect, never a
+                # noun ("the washing machine has finished")
+                alts.append(Alt("VPERF", 1, perfect[0].lemma, "VBN", 0.0))
+            if word in self.words.auxiliaries:  # "has", "does" are never nouns ("ha", "doe")
+                alts[:] = [a for a in alts if a.term != "NOUN"]
             if not alts and word[0].isalnum():
                 alts.append(Alt("NOUN", 1, word, "NN", c.unknown_noun, unknown=True))
             self._contextual(alts, i, words, lattice)
