@@ -47,6 +47,7 @@ class Costs(_Section):
     unknown_noun: float
     fallback_noun: float
     multiword_bonus: float
+    then_in_place_phrase: float
     genitive_plural: float
     genitive_is: float
     number_noun: float
@@ -102,6 +103,7 @@ class Costs(_Section):
     noun_verb_margin: float
     particle_as_destination: float
     object_before_recipient: float
+    placed_list_item: float
     # attachment
     of_to_noun: float
     with_content_to_noun: float

@@ -17,6 +17,7 @@ costs:
   unknown_noun: 2.5               # a word the lexicon lacks, read as a noun ("plug in the xbox")
   fallback_noun: 3.5              # a known word with no noun reading, read as a noun all the same
   multiword_bonus: 0.3            # per extra word of a closed-class phrase ("next to", "as soon as")
+  then_in_place_phrase: 1.0       # "next" as "then" where "next to" is a phrase of place
   genitive_plural: 0.8            # "'s" as a plural ending ("the cd's")
   genitive_is: 1.5                # "'s" as "is" after a noun ("the pot's hot")
   number_noun: 0.5                # a number alone after a preposition is the whole noun phrase ("to 50")
@@ -74,6 +75,7 @@ costs:
   noun_verb_margin: 2.0           # ... "as much": its noun weight within this of its verb weight
   particle_as_destination: 1.0    # "put on burner" after an object was named: read as phrasal
   object_before_recipient: 1.5    # "give the dog a bone" (two objects, the thing first)
+  placed_list_item: 1.0           # a place list whose last item has a place ("... and the plate in the sink")
 
   # ---- attachment of prepositional phrases (interpretation/attachment.py) ---------------------
   of_to_noun: 3.0                 # "of" describes the noun before it

@@ -17,12 +17,13 @@ both). Two refinements:
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 from lingua_bt import frames as F
 from lingua_bt.language.config import Words
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
-from lingua_bt.language.semantics.drafts import Seq, TaskD
+from lingua_bt.language.semantics.drafts import Control, Seq, TaskD
 
 
 @dataclass
@@ -87,17 +88,20 @@ def both(mentions: list[Mention], clause: int) -> F.SetFrame | None:
 def share_objects(s: Seq, words: list[str], lexicon: Lexicon, closed: ClosedClass) -> None:
     """Right-node raising: "peel and throw out the shell" peels the shell too.
 
-    A bare transitive verb joined by just "and" to a clause with an object shares that
-    object (ellipsis otherwise looks back, and there is nothing before the first clause to
-    look at). Verbs of motion or waiting and control words keep no object: "wait and pick up the
-    cup", "stop and pick up the cup".
+    A bare transitive verb (a particle may go with it: "turn on and check the oven") joined
+    by just "and" to a clause with an object shares that object (ellipsis otherwise looks
+    back, and there is nothing before the first clause to look at), and the modifiers after
+    that object apply to both: "lock and unlock the door twice" repeats the pair. Verbs of
+    motion or waiting and control words keep no object: "wait and pick up the cup", "stop and
+    pick up the cup".
     """
     classes = closed.words
     for k in range(len(s.items) - 1):
-        bare, nxt = s.items[k], s.items[k + 1]
+        bare, wrapped = s.items[k], s.items[k + 1]
+        nxt = _innermost(wrapped)
         if not (isinstance(bare, TaskD) and isinstance(nxt, TaskD)) or s.conns[k] != "seq":
             continue
-        if bare.objs or bare.pps or bare.particles or bare.using is not None or not nxt.objs:
+        if bare.objs or bare.pps or bare.using is not None or not nxt.objs:
             continue
         if nxt.start - bare.end > 1 or words[bare.end : nxt.start] not in ([], ["and"]):
             continue
@@ -107,6 +111,37 @@ def share_objects(s: Seq, words: list[str], lexicon: Lexicon, closed: ClosedClas
         if bare.verb in classes.sensing_verbs or words[bare.start] in closed.by_first:
             continue  # "stop and pick up the cup": a control/dialogue word, not "stop the cup"
         bare.objs = [nxt.objs[0]]
+        if wrapped is not nxt:  # the modifiers after the shared object cover both verbs
+            s.items[k : k + 2] = [_around(wrapped, Seq([bare, nxt], ["seq"]))]
+            s.conns[k : k + 1] = []
+            return share_objects(s, words, lexicon, closed)
+    return None
+
+
+def _innermost(item: Any) -> Any:
+    """The task a chain of post-modifiers wraps ("unlock the door twice": the unlocking)."""
+    while _modifies(item):
+        item = item.body
+        if isinstance(item, Seq) and len(item.items) == 1:
+            item = item.items[0]
+    return item
+
+
+def _around(item: Any, new: Any) -> Any:
+    """``item`` with the task its post-modifiers wrap replaced by ``new``."""
+    if not _modifies(item):
+        return new
+    child = item.body
+    if isinstance(child, Seq) and len(child.items) == 1:
+        child.items[0] = _around(child.items[0], new)
+    else:
+        item.body = _around(child, new)
+    return item
+
+
+def _modifies(item: Any) -> bool:
+    """Whether ``item`` is a modifier said after its task ("twice", "until ...", "for ...")."""
+    return isinstance(item, Control) and (item.post or item.kind in ("repeat", "for"))
 
 
 def resolved(frame: F.Frame) -> F.Frame | None:

@@ -15,7 +15,7 @@ best by default score. The parser varies it when an AttachmentScorer is given.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from lingua_bt import frames as F
@@ -216,8 +216,9 @@ class Builder:
 
     def task(self, t: TaskD) -> F.Frame:
         costs, classes = self.config.costs, self.config.words
-        if t.gap:
-            self.penalty += costs.gap  # a verbless clause with no task before it to repeat
+        if t.gap or t.bare_gap:
+            # a verbless clause with no task before it to repeat, or one of an object alone
+            self.penalty += costs.gap
         chain = flatten(t)
         options = candidates(t, chain, self.lexicon, self.config)
         self.options[t.start] = options
@@ -229,6 +230,10 @@ class Builder:
                 last = anchor.items[-1] if isinstance(anchor, NPList) else anchor
                 last.pps.append(chain.pps[j])
         verb_pps = [chain.pps[j] for j, target in enumerate(chosen.targets) if target == VERB]
+        if any(_placed_list(pp, classes) for pp in verb_pps):
+            # "put the cup on the shelf and the plate in the sink": a place whose last item has
+            # a place of its own is rather a second task, its verb unsaid (gapping)
+            self.penalty += costs.placed_list_item
         if t.using is not None:
             verb_pps.append(PP("with", t.using, t.end, t.end))
         previous = [m for m in self.mentions if m.direct and m.clause != t.start]
@@ -315,7 +320,11 @@ class Builder:
     def obj(self, x: NP | NPList) -> F.Frame:
         match x:
             case NPList(items=items, connective=connective):
-                return F.SetFrame(tuple(self.obj(i) for i in items), connective)
+                frames: list[F.Frame] = []
+                for item in items:  # "the big box and the small one": one box
+                    frame = self.obj(item)
+                    frames.append(_one_of(frame, frames[-1] if frames else None))
+                return F.SetFrame(tuple(frames), connective)
             case NP(kind="you"):
                 return F.Agent()
             case NP(kind="me"):
@@ -329,7 +338,10 @@ class Builder:
             # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
             return self.anaphora(x.lemma)
         pair = both(self.mentions, self.clause) if bare and x.lemma == "both" else None
-        return F.Anaphora("both", pair) if pair is not None else self.object_frame(x)
+        if pair is not None:
+            return F.Anaphora("both", pair)
+        earlier = [m.frame for m in self.mentions if m.direct and m.clause != self.clause]
+        return _one_of(self.object_frame(x), earlier[-1] if earlier else None)
 
     def object_frame(self, x: NP) -> F.Frame:
         classes = self.config.words
@@ -396,6 +408,32 @@ class Builder:
 
     def anaphora(self, word: str) -> F.Anaphora:
         return resolve(word, self.mentions, self.clause, self.verb, self.topic, self.config.words)
+
+
+def _one_of(frame: F.Frame, before: F.Frame | None) -> F.Frame:
+    """ "the blue one" after "the red block": a blue block, the noun of the object before.
+
+    Only a described "one" ("the blue one", "a bigger one") stands for a noun; the object
+    before is the nearest direct object of an earlier clause or the item before in a list.
+    Like a pronoun, the word is kept: an anaphora "one" resolved to the described thing."""
+    antecedent = resolved(before) if before is not None else None
+    if not (
+        isinstance(frame, F.ObjectFrame)
+        and frame.noun in ("one", "ones")
+        and frame.adjectives
+        and isinstance(antecedent, F.ObjectFrame)
+        and antecedent.noun not in ("one", "ones")
+    ):
+        return frame
+    return F.Anaphora(frame.noun, replace(frame, noun=antecedent.noun))
+
+
+def _placed_list(pp: PP, classes: Words) -> bool:
+    """A verb's place that is a list whose last item has a place phrase of its own."""
+    if not isinstance(pp.np, NPList):
+        return False
+    last = pp.np.items[-1]
+    return any(inner.prep in classes.directional_prepositions for inner in last.pps)
 
 
 def _particle_is_destination(t: TaskD, classes: Words) -> bool:

@@ -45,6 +45,7 @@ _STRUCTURE = frozenset(
         "NPCOMMA",
         "THEN",
         "GLUE",
+        "GAPAND",
         "STOP",
         "QMARK",
         "BE",

@@ -72,6 +72,7 @@ class TaskD:
     end: int = 0
     text: str = ""
     gap: bool = False  # a verbless clause of phrases, the task before it repeated (gapping)
+    bare_gap: bool = False  # ... of an object alone, with no phrase of its own
 
 
 @dataclass

@@ -35,7 +35,8 @@ def ungap(gap: Any, before: Any) -> Any:
     if isinstance(source, TaskD) and source.verb:
         target.verb = source.verb
         target.particles = list(source.particles)
-        target.objs = [_without_phrases(o) for o in copy.deepcopy(source.objs)]
+        if not target.objs:  # "... and the blue one in the box" names its own object
+            target.objs = [_without_phrases(o) for o in copy.deepcopy(source.objs)]
         first = target.pps[0].prep if target.pps else ""
         if first in target.particles:
             # "turn on the tv and on the radio": the gap repeats the particle with its object,

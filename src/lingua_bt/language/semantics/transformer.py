@@ -87,6 +87,8 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         items: list[Any] = []
         conns: list[str] = []
         for x in c:
+            if isinstance(x, Token) and x.type == "GAPAND":
+                x = "seq"  # "... and the blue one in the box"
             if isinstance(x, str):
                 if len(items) > len(conns):
                     conns.append(x)
@@ -97,11 +99,23 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return Seq(items, conns[: len(items) - 1])
 
     def gap(self, c: list[Any]) -> Any:
-        """'... and near the counter': the phrases of a task whose verb and objects are unsaid."""
+        """'... and near the counter': the phrases of a task whose verb and object are unsaid."""
         pps = [x for x in c if isinstance(x, PP)]
         draft = TaskD(verb="", pps=pps, start=pps[0].start, end=pps[-1].end, gap=True)
         draft.text = self.text(draft.start, draft.end)
         return self.plain([draft, *(x for x in c if not isinstance(x, PP))])
+
+    def gap_object(self, c: list[Any]) -> Any:
+        """'... and the blue one in the box': a new object with its own phrases, the verb unsaid
+        (the phrases are the noun phrase's until attachment takes them out). Without a phrase
+        it would only repeat a list of objects ("and the plate"), which "and" between nouns
+        reads already: ``bare_gap`` makes the builder charge for it."""
+        obj = c[0]
+        last = obj.items[-1] if isinstance(obj, NPList) else obj
+        draft = TaskD(verb="", objs=[obj], start=obj.start, end=obj.end, gap=True)
+        draft.bare_gap = not last.pps
+        draft.text = self.text(draft.start, draft.end)
+        return self.plain([draft, *c[1:]])
 
     def conn(self, c: list[Token]) -> str:
         types = {t.type for t in c}

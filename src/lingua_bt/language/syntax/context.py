@@ -131,6 +131,21 @@ class Neighbours:
                 return True
         return False
 
+    def object_gap_ahead(self, words: list[str], j: int) -> bool:
+        """Whether a new object of an unsaid verb may start at ``j`` after "and".
+
+        "... and the blue one in the box" (a determiner), "... and egg on plate" (a noun that
+        is not likely a verb, then a preposition); "... and place it on the table" is a task."""
+        if j >= len(words):
+            return False
+        word = words[j]
+        if word in self.closed.words.determiners or word in self.closed.words.possessives:
+            return True
+        nouns = any(r.pos == "noun" for r in self.lexicon.readings(word))
+        after = words[j + 1] if j + 1 < len(words) else ""
+        place_next = any(self.closed.is_preposition(k) for k in self.closed.by_first.get(after, ()))
+        return nouns and place_next and not self.likely_verb(word)
+
     def distance_before_place(self, words: list[str], i: int) -> bool:
         """Whether a number at ``i`` starts a distance ("4 feet") just before a place phrase.
 

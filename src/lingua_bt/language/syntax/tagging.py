@@ -90,12 +90,17 @@ class Tagger:
             prev = words[i - 1] if i else ""
             nxt = words[i + 1] if i + 1 < n else ""
             closed_here = False
+            place_phrase = False  # "next to", "on top of": a phrase of place starts here
             for key in cc.by_first.get(word, ()):
                 if tuple(words[i : i + len(key)]) != key:
                     continue
                 closed_here = closed_here or len(key) == 1
+                place_phrase = place_phrase or (len(key) > 1 and cc.is_preposition(key))
                 bonus = -c.multiword_bonus * (len(key) - 1)
                 for term, value, form, info in cc.entries[key]:
+                    if term == "THEN" and place_phrase:
+                        # "... and the knife next to the glass": "next" is not "then" here
+                        bonus += c.then_in_place_phrase
                     alts.extend(self._closed_alts(term, value, form, info, key, i, words, bonus))
             if word == "'s":
                 if prev in self.words.be_after:
@@ -245,6 +250,9 @@ class Tagger:
             out.append(Alt("BEFORE", 1, "before", "control", 0.0))
         if key == ("and",) and term == "AND":
             out.append(Alt("CAND", 1, "and", "conjunction", c.condition_and))
+            if near.object_gap_ahead(words, i + 1):
+                # "... and the blue one in the box": a new object for the verb before, unsaid
+                out.append(Alt("GAPAND", 1, "and", "conjunction", c.conjunction_mismatch))
         if (
             key in (("after",), ("in",), ("within",))
             and term in ("WHEN", "PREP")
