@@ -31,7 +31,7 @@ def test_semicolon_joins_clauses(text: str, expected: str) -> None:
 
 
 def test_vocative_name_before_an_imperative_is_dropped() -> None:
-    assert tree("maria , bring me the towel") == 'Subtree("bring", "me", "towel")'
+    assert tree("maria , bring me the towel") == 'Subtree("bring_to", "towel", "me")'
     # counter-example: a verb before the comma is the first task, not a name
     assert tree("stir , then serve it") == 'Sequence(Subtree("stir", "it"), Subtree("serve", "it"))'
 

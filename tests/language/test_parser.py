@@ -54,8 +54,9 @@ def nouns(t: F.Task) -> list[str]:
         ("put the book next to the lamp", "put_next_to", ["book", "lamp"]),
         ("move couch in front of television", "move_in_front_of", ["couch", "television"]),
         ("put the cup on top of the box", "put_on", ["cup", "box"]),
-        ("give me the cup", "give", ["speaker", "cup"]),
-        ("bring us the coke", "bring", ["speaker", "coke"]),
+        # one order whatever the surface: the thing, then the recipient marked by "to"
+        ("give me the cup", "give_to", ["cup", "speaker"]),
+        ("bring us the coke", "bring_to", ["coke", "speaker"]),
         ("open the fridge", "open", ["fridge"]),
         ("put the game controller and remote on the desk", "put_on", ["set", "desk"]),
     ],
@@ -146,7 +147,7 @@ def test_amounts() -> None:
     milk = task("put 1 cup of milk in the pan").args[0]
     assert isinstance(milk, F.ObjectFrame)
     assert (milk.noun, milk.amount) == ("milk", "1 cup")
-    pretzels = task("give me a bag of pretzels").args[1]
+    pretzels = task("give me a bag of pretzels").args[0]
     assert isinstance(pretzels, F.ObjectFrame)
     assert (pretzels.noun, pretzels.amount) == ("pretzel", "bag")
 
@@ -224,7 +225,13 @@ def test_ellipsis() -> None:
 
 def test_you_and_me() -> None:
     t = task("bring me the cup")
-    assert isinstance(t.args[0], F.Speaker)
+    assert isinstance(t.args[1], F.Speaker)
+    other = task("bring the cup to me")
+    assert (other.name, other.args[0].to_dict()["noun"], other.args[1]) == (
+        "bring_to",
+        "cup",
+        F.Speaker(),
+    )
 
 
 # ---- control -------------------------------------------------------------------------------------

@@ -103,6 +103,7 @@ class Costs(_Section):
     noun_verb_margin: float
     particle_as_destination: float
     object_before_recipient: float
+    double_object: float
     placed_list_item: float
     # attachment
     of_to_noun: float
@@ -201,6 +202,7 @@ class Words(_Section):
     auxiliaries: WordSet
     perfect_auxiliaries: WordSet
     negative_quantifiers: dict[str, str]
+    recipient_to_verbs: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

@@ -459,3 +459,6 @@ negative_quantifiers:
   nobody: person
   no one: person
   noone: person
+# "throw me the ball" is "throw the ball to me": verbs whose recipient is a "to" argument although
+# WordNet lists no "Somebody ----s something to somebody" frame for them (others take "for").
+recipient_to_verbs: [throw, toss, serve, feed, pass, hand, mail, email, return]

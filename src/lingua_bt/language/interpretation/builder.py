@@ -247,8 +247,19 @@ class Builder:
             # "give me the cup" is usual; "give the dog a bone" is rarer
             self.penalty += costs.object_before_recipient
         args: list[F.Frame] = [self.obj(o) for o in t.objs]
-        for frame in args:
-            self.mentions.append(Mention(frame, t.start, True))
+        role = ""
+        if len(args) == 2 and self._recipient(t.verb, args[0]):
+            # "bring me the cup" is "bring the cup to me", "get me a towel" is "get a towel for
+            # me": one order, the thing first and the recipient marked by its preposition
+            role = self._recipient_role(t.verb)
+            args.reverse()
+            self.mentions.append(Mention(args[0], t.start, True))
+            self.mentions.append(Mention(args[1], t.start, False, role))
+        else:
+            if len(args) == 2:  # two things side by side, neither a recipient: a misreading
+                self.penalty += costs.double_object
+            for frame in args:
+                self.mentions.append(Mention(frame, t.start, True))
         prepositional = bool(verb_pps) and verb_pps[0].prep == "of"  # "dispose of X" has no object
         if not t.objs and not prepositional and self._elliptic(t, bool(previous)):
             antecedent = resolved(previous[-1].frame) if previous else self.topic
@@ -264,7 +275,7 @@ class Builder:
             # rather one more item of the list before it (instructions hardly end on "and coke"
             # meaning "and turn into coke"); "wait" and other plain intransitives are verbs first
             self.penalty += costs.bare_noun_verb
-        preps = [_canon(pp.prep) for pp in verb_pps]
+        preps = [role] * bool(role) + [_canon(pp.prep) for pp in verb_pps]
         name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
         particle = "_".join(t.particles) or None
         adverbs = (*self._modifiers(t), *t.adverbs)
@@ -289,6 +300,24 @@ class Builder:
         )
         self.given.update(taken)
         return [self.loose[pos] for pos in taken]
+
+    def _recipient(self, verb: str, first: F.Frame) -> bool:
+        """Whether the first of two objects is a recipient: a person ("me", "us", "you", "them"),
+        or anything after a verb that gives (WordNet's double-object frames, "give the dog a
+        bone")."""
+        if isinstance(first, (F.Speaker, F.Agent, F.Anaphora)):
+            return True
+        info = self.lexicon.verb(verb)
+        gives = info is not None and bool(info.frames & {14, 15})
+        return gives or verb in self.config.words.recipient_to_verbs
+
+    def _recipient_role(self, verb: str) -> str:
+        """ "to" for a verb that gives something to someone (WordNet's frame "Somebody ----s
+        something to somebody", or ``recipient_to_verbs``), else "for" (one that gets, makes
+        or prepares something for someone)."""
+        info = self.lexicon.verb(verb)
+        gives = info is not None and 15 in info.frames
+        return "to" if gives or verb in self.config.words.recipient_to_verbs else "for"
 
     def _noun_too(self, t: TaskD) -> bool:
         """Whether the clause's verb word has a noun reading not far below its verb one."""
