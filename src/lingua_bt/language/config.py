@@ -203,6 +203,7 @@ class Words(_Section):
     perfect_auxiliaries: WordSet
     negative_quantifiers: dict[str, str]
     recipient_to_verbs: WordSet
+    goal_prepositions: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

@@ -462,3 +462,6 @@ negative_quantifiers:
 # "throw me the ball" is "throw the ball to me": verbs whose recipient is a "to" argument although
 # WordNet lists no "Somebody ----s something to somebody" frame for them (others take "for").
 recipient_to_verbs: [throw, toss, serve, feed, pass, hand, mail, email, return]
+# Prepositions said as the goal of a motion, not only a place: a place said before one of these
+# is where the thing is now ("drop each sock on the bed into the basket").
+goal_prepositions: [to, into, onto, towards, toward, over to, in to, on to]

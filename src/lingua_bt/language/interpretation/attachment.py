@@ -19,9 +19,9 @@ dialogue's AttachmentScorer, come from:
 - the lexicon's verb frames (takes_pp, transitivity);
 - general preferences: "of" binds to the noun before it; a bare number ("to 50") goes to the verb;
   a verb rarely takes two PPs; with a source and a destination the verb takes the destination
-  and the source describes the object (docs/notation.md), and so does a place before a "to" goal
-  ("everything on the floor to the shelf"); a with-verb's "with" phrase is its argument, not a
-  modifier of the object.
+  and the source describes the object (docs/notation.md), and so does a place before a goal
+  ("everything on the floor to the shelf", "each sock on the bed into the basket"); a
+  with-verb's "with" phrase is its argument, not a modifier of the object.
 """
 
 from __future__ import annotations
@@ -168,7 +168,11 @@ def _is_value(np: NP | NPList) -> bool:
 
 
 def _goal_after(chain: Chain, targets: tuple[int, ...], j: int) -> bool:
-    """Whether a later PP is the verb's "to" goal: PP ``j``, a place, is then where it starts."""
-    return chain.pps[j].prep != "to" and any(
-        chain.pps[k].prep == "to" and targets[k] == VERB for k in range(j + 1, len(targets))
+    """Whether a later PP is the verb's goal ("to", "into", "onto"): PP ``j``, a place said
+    before it, is then where the thing is now ("drop each pen on the desk into the drawer")."""
+    place = chain.pps[j]
+    return (
+        not place.goal
+        and not isinstance(place.np, NPList)  # "on the table and scoop ice cream into it": a task
+        and any(chain.pps[k].goal and targets[k] == VERB for k in range(j + 1, len(targets)))
     )

@@ -55,6 +55,7 @@ class PP:
     np: NP | NPList
     start: int
     end: int
+    goal: bool = False  # said as a goal of motion ("into", "onto", "to"), not only a place
 
 
 @dataclass

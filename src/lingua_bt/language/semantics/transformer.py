@@ -371,7 +371,9 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return PP("using", c[1], start_of(c[0]), c[1].end)
 
     def pp(self, c: list[Any]) -> PP:
-        return PP(self.alt(c[0]).value, c[1], start_of(c[0]), c[1].end)
+        said = self.text(start_of(c[0]), end_of(c[0]))
+        goal = said in self.closed.words.goal_prepositions  # "into" is in, and a goal
+        return PP(self.alt(c[0]).value, c[1], start_of(c[0]), c[1].end, goal=goal)
 
     def of_pp(self, c: list[Any]) -> PP:
         return PP("of", c[1], start_of(c[0]), c[1].end)

@@ -1,0 +1,37 @@
+"""Where a phrase attaches is settled by the world when the words alone cannot settle it.
+
+"put the block on the table inside the box": the table is not in the box, the block is on the table,
+so the block goes into the box (the dialogue's world scorer prefers the reading whose things
+exist). Sentences made up for the test.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from lingua_bt.dialogue.script import read_script, run_script
+from lingua_bt.dialogue.session import Session
+from lingua_bt.domains.tabletop import Tabletop
+
+METHODS = (
+    Path(__file__).resolve().parents[2] / "src" / "lingua_bt" / "examples" / "tabletop" / "methods"
+)
+
+
+def run(lines: list[str]) -> Session:
+    session = Session.open(Tabletop(), METHODS)
+    session.store = None  # never write into the shipped examples
+    list(run_script(session, read_script(lines)))
+    return session
+
+
+def test_a_place_that_locates_the_thing_is_not_the_destination() -> None:
+    session = run(["@spawn block color=red on=table", "H: put the block on the table inside the box"])
+    assert session.domain.kb.holds("in", "block_1", "box")
+
+
+def test_a_goal_after_a_place_is_the_destination() -> None:
+    session = run(
+        ["@spawn block color=blue on=table", "H: put the block on the table into the bin"]
+    )
+    assert session.domain.kb.holds("in", "block_1", "bin")

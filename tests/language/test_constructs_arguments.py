@@ -1,0 +1,71 @@
+"""Arguments read right: where a phrase attaches, recipients, manner, unknown nouns, compounds,
+exceptions and choices.
+
+Every sentence here is made up for the test; each class has several of its own.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from lingua_bt import frames as F
+from lingua_bt.language.parser import parse
+from lingua_bt.pipeline import tree_notation
+
+
+def tree(text: str) -> str | None:
+    result = parse(text)
+    assert result.ok, (text, result.error and result.error.message)
+    return tree_notation(result)
+
+
+def task(text: str) -> F.Task:
+    frame = parse(text).frame
+    assert isinstance(frame, F.Task), frame
+    return frame
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a goal of motion after a place: the place says where the thing is now
+        ("drop each sock on the bed into the basket", 'Subtree("drop_in", "sock", "basket")'),
+        ("put everything on the desk onto the shelf", 'Subtree("put_on", "everything", "shelf")'),
+        ("pour the milk in the jug into the glass", 'Subtree("pour_in", "milk", "glass")'),
+        ("move the toys on the rug to the box", 'Subtree("move_to", "toy", "box")'),
+        # a place after the destination describes the destination
+        ("put the lamp on the table near the sofa", 'Subtree("put_on", "lamp", "table")'),
+        ("hang the coat in the closet in the hall", 'Subtree("hang_in", "coat", "closet")'),
+    ],
+)
+def test_a_phrase_locating_the_thing_or_the_destination(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+def test_the_located_thing_keeps_its_place() -> None:
+    sock = task("drop each sock on the bed into the basket").args[0]
+    assert isinstance(sock, F.ObjectFrame)
+    assert [(r.preposition, r.object.to_dict()["noun"]) for r in sock.relations] == [("on", "bed")]
+
+
+@pytest.mark.parametrize(
+    ("one", "other", "expected"),
+    [
+        ("hand me the scissors", "hand the scissors to me", 'Subtree("hand_to", "scissors", "me")'),
+        (
+            "give the cat its dinner",
+            "give its dinner to the cat",
+            'Subtree("give_to", "dinner", "cat")',
+        ),
+        ("show us the map", "show the map to us", 'Subtree("show_to", "map", "me")'),
+        ("fetch me a blanket", "fetch a blanket for me", 'Subtree("fetch_for", "blanket", "me")'),
+        ("cook us some rice", "cook some rice for us", 'Subtree("cook_for", "rice", "me")'),
+    ],
+)
+def test_one_argument_order_for_a_recipient_whatever_the_surface(
+    one: str, other: str, expected: str
+) -> None:
+    assert tree(one) == expected
+    assert tree(other) == expected
+    a, b = task(one), task(other)
+    assert (a.name, [x.type for x in a.args]) == (b.name, [x.type for x in b.args])
