@@ -26,7 +26,9 @@ def run(lines: list[str]) -> Session:
 
 
 def test_a_place_that_locates_the_thing_is_not_the_destination() -> None:
-    session = run(["@spawn block color=red on=table", "H: put the block on the table inside the box"])
+    session = run(
+        ["@spawn block color=red on=table", "H: put the block on the table inside the box"]
+    )
     assert session.domain.kb.holds("in", "block_1", "box")
 
 

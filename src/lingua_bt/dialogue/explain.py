@@ -181,10 +181,12 @@ def condition(frame: f.Frame, method: Method | None) -> str:
         case f.Not(child=child):
             return f"not ({condition(child, method)})"
         case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
-            return f"{mention(subject, method)} {'is not' if negated else 'is'} {adjective}"
+            said = mention(subject, method)
+            return f"{said} {messages.be(said)}{' not' if negated else ''} {adjective}"
         case f.Assertion(subject=subject, property=prop, negated=negated):
+            said = mention(subject, method)
             where = f"{prop['preposition']} {mention(prop['object'], method)}"
-            return f"{mention(subject, method)} {'is not' if negated else 'is'} {where}"
+            return f"{said} {messages.be(said)}{' not' if negated else ''} {where}"
         case f.Task(verb=verb) if verb in SENSING_VERBS:
             return f"I {verb_phrase(frame, method)}"
         case f.Frame():

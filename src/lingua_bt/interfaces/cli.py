@@ -31,6 +31,12 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{message} (see '{self.prog} --help')")
 
 
+ENV_HELP = (
+    "household home: kitchen1..10, livingRoom1..10 (VEIL-500) or an environment file "
+    "(default kitchen3)"
+)
+
+
 def settings(cmd: argparse.ArgumentParser) -> None:
     """``--set``: change a parser setting for this run (language/data/costs.yaml and
     closed_class.yaml list them)."""
@@ -71,6 +77,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def robot(cmd: argparse.ArgumentParser) -> None:
         cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+        cmd.add_argument("--env", metavar="NAME|PATH", help=ENV_HELP)
         cmd.add_argument(
             "--methods",
             metavar="DIR",
@@ -92,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
     )
+    run.add_argument(
+        "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
+    )
     demo = sub.add_parser("demo", help="the tabletop robot sorting blocks")
     demo.add_argument(
         "--methods",
@@ -102,6 +112,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--show-tree", action="store_true")
     serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
     serve.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
+    serve.add_argument("--env", metavar="NAME|PATH", help=ENV_HELP)
     serve.add_argument(
         "--methods",
         metavar="DIR",
@@ -116,16 +127,26 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--rate", type=float, default=20.0, help="ticks per second (default 20)")
     bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
     benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=_Parser)
-    planner = benches.add_parser("planner", help="plan search time vs plan length and methods")
+    planner = benches.add_parser(
+        "planner", help="the planner beside Fast Downward and pyperplan as problems grow"
+    )
     planner.add_argument(
         "--out",
         metavar="DIR",
         default="bench-results",
-        help="where to write planner.csv (default ./bench-results)",
+        help="where to write planner.csv and planner_growth.png (default ./bench-results)",
     )
     planner.add_argument("--quick", action="store_true", help="small problems only")
-    planner.add_argument("--repeat", type=int, default=5, help="runs per problem (default 5)")
-    planner.add_argument("--no-compare", action="store_true", help="skip pyperplan")
+    planner.add_argument("--repeat", type=int, default=3, help="runs per problem (default 3)")
+    planner.add_argument(
+        "--no-compare", action="store_true", help="skip Fast Downward and pyperplan"
+    )
+    planner.add_argument(
+        "--timeout",
+        type=float,
+        default=120.0,
+        help="seconds another planner may take on one problem (default 120)",
+    )
     veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
     veil.add_argument(
         "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
@@ -154,6 +175,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--golden-update",
         action="store_true",
         help="only rewrite the corpus golden from the current outputs (review its git diff)",
+    )
+    household = benches.add_parser(
+        "household", help="VEIL-500 instructions carried out in their homes: task success"
+    )
+    household.add_argument(
+        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
+    )
+    household.add_argument("--limit", type=int, help="a random sample of N interactions")
+    household.add_argument("--seed", type=int, default=0, help="seed of the sample (default 0)")
+    household.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
+    household.add_argument(
+        "--out",
+        metavar="DIR",
+        default="bench-results",
+        help="where to write the CSV, JSONL and chart (default ./bench-results)",
     )
     settings(veil)
     from lingua_bt.interfaces import interop_cli, methods_cli
@@ -212,7 +248,7 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from lingua_bt.memory.store import default_methods_dir
 
     methods = Path(args.methods) if args.methods else default_methods_dir()
-    return Session.open(make_domain(args.domain), methods)
+    return Session.open(make_domain(args.domain, args.env), methods)
 
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
@@ -222,7 +258,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     if args.btlog:
         return _run_with_btlog(args, console, list(read_script(script)))
     session = _session(args)
-    for line in run_script(session, read_script(script), args.max_ticks):
+    for line in run_script(session, read_script(script), args.max_ticks, quiet=args.quiet):
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
@@ -333,17 +369,19 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     if args.bench_command == "planner":
-        from lingua_bt.bench import planner
+        from lingua_bt.bench import planner, planner_report
 
         rows = planner.run(
-            Path(args.out),
             quick=args.quick,
             repeat=max(1, args.repeat),
             compare=not args.no_compare,
+            timeout=max(1.0, args.timeout),
+            progress=planner_report.progress(Console(stderr=True), Path(args.out)),
         )
-        console.print(planner.table(rows))
-        console.print(planner.targets(rows))
-        console.print(f"CSV written to {Path(args.out) / 'planner.csv'}", markup=False)
+        console.print(planner_report.table(rows))
+        console.print(planner_report.targets(rows))
+        for path in planner_report.save(rows, Path(args.out)):
+            console.print(f"Written: {path}", markup=False)
         return EXIT_OK
     if args.bench_command == "veil":
         from lingua_bt.bench import veil
@@ -370,6 +408,13 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         return veil.run(
             console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
         )
+    if args.bench_command == "household":
+        from lingua_bt.bench import household
+
+        if args.jobs < 1 or (args.limit is not None and args.limit < 1):
+            raise UsageError("lingua bench household: --jobs and --limit must be at least 1")
+        data = Path(args.data) if args.data else None
+        return household.run(console, data, Path(args.out), args.limit, args.seed, args.jobs)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 

@@ -142,7 +142,11 @@ class Importer(FileChecker):
         node = tree.element[0]
         effects: tuple[Condition, ...] = ()
         preconditions: tuple[Condition, ...] = ()
-        if node.tag == "ReactiveFallback" and len(node) == 2 and node[0].tag == "Effects":
+        if (
+            node.tag in ("Fallback", "ReactiveFallback")
+            and len(node) == 2
+            and node[0].tag == "Effects"
+        ):
             effects = self.atoms(node[0], scope)
             node = node[1]
         steps = [node]

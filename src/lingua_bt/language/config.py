@@ -181,6 +181,7 @@ class Words(_Section):
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    negative_prefixes: WordSet
     break_words: WordSet
     be_after: WordSet
     also_open: WordSet
@@ -190,6 +191,7 @@ class Words(_Section):
     free_relatives: WordSet
     question_words: WordSet
     copulas: WordSet
+    perfect_auxiliaries: WordSet
     do_auxiliaries: WordSet
     modals: WordSet
     partitives: WordSet
@@ -200,7 +202,6 @@ class Words(_Section):
     articles: WordSet
     floating_quantifiers: WordSet
     auxiliaries: WordSet
-    perfect_auxiliaries: WordSet
     negative_quantifiers: dict[str, str]
     recipient_to_verbs: WordSet
     goal_prepositions: WordSet

@@ -179,6 +179,7 @@ class Builder:
             self.mentions.append(Mention(subject, self.clause, True, kind=none))
         pred = c.pred
         prop: dict[str, Any]
+        event = False
         if c.kind == "there":
             rel = (
                 subject.relations[0]
@@ -193,6 +194,8 @@ class Builder:
                 prop = {"adjective": "existing"}  # "there is X": X exists
         else:
             prop = state_property(pred, self.lexicon, self.obj)
+            # "the bell rings", "a block appears": phrased as a change, not a state
+            event = pred.kind == "verb" and not (pred.args is not None and pred.args.objs)
             if isinstance(prop.get("object"), F.Frame):  # "if the cup has no lid"
                 prop["object"], none = negative_quantifier(prop["object"], self.config.words)
                 negated = negated != none
@@ -208,9 +211,9 @@ class Builder:
                 F.Anaphora(subject.word, i) if isinstance(subject, F.Anaphora) else i
                 for i in items.items
             ]
-            checks = tuple(F.Assertion(i, prop, negated, c.told) for i in each)
+            checks = tuple(F.Assertion(i, prop, negated, c.told, event) for i in each)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
-        return F.Assertion(subject, prop, negated=negated, told=c.told)
+        return F.Assertion(subject, prop, negated=negated, told=c.told, event=event)
 
     # ---- tasks ---------------------------------------------------------------------------------
 
