@@ -113,12 +113,22 @@ def test_a_negative_quantifier_negates_the_condition(text: str, expected: str) -
     assert tree(text) == expected
 
 
-def test_a_negative_quantifier_asks_about_any_such_thing() -> None:
+def test_a_negative_quantifier_asks_for_none_of_the_things() -> None:
+    """The subject asks for none (exactly 0: the trees test that no such thing has the property);
+    the negative word stays its determiner; "nothing" is no thing."""
     frame = parse("if no cup is on the tray , set the table").frame
     assert isinstance(frame, F.If) and isinstance(frame.condition, F.Assertion)
     cond = frame.condition
-    assert cond.negated and isinstance(cond.subject, F.ObjectFrame)
-    assert cond.subject.determiner == "no" and cond.subject.cardinality.kind == "any"
+    assert not cond.negated and isinstance(cond.subject, F.ObjectFrame)
+    assert cond.subject.determiner == "no"
+    assert cond.subject.cardinality == F.Cardinality("exact", 0)
+    frame = parse("if nothing is in the basket , fill it").frame
+    assert isinstance(frame, F.If) and isinstance(frame.condition, F.Assertion)
+    assert isinstance(frame.condition.subject, F.ObjectFrame)
+    assert (frame.condition.subject.noun, frame.condition.subject.determiner) == (
+        "thing",
+        "nothing",
+    )
 
 
 @pytest.mark.parametrize(

@@ -80,7 +80,7 @@ def test_non_negates_the_adjective_it_is_written_with(
 ) -> None:
     task = frame(text)
     assert isinstance(task, F.Task)
-    thing = task.args[-1]
+    thing = task.args[0]  # "bring me a non red apple": the apple first, then the recipient
     assert isinstance(thing, F.ObjectFrame)
     assert thing.negated_adjectives == negated and thing.adjectives == kept
 

@@ -242,7 +242,10 @@ def condition_notation(frame: f.Frame) -> str:
                     f'Assert("{arg_text(subject)}", "{prop["preposition"]}", '
                     f'"{arg_text(prop["object"])}")'
                 )
-            return f"Inverter({inner})" if negated else inner
+            # "no block is on the table" holds when it is not so that a block is (the "no" is
+            # the subject's, and the notation writes it as the inverted assertion)
+            shown = negated != _none_wanted(subject)
+            return f"Inverter({inner})" if shown else inner
         case f.Task(name=name, args=args, negated=negated):
             inner = f'Subtree("{name}"' + "".join(f', "{arg_text(a)}"' for a in args) + ")"
             return f"Inverter({inner})" if negated else inner

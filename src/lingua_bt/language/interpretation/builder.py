@@ -173,8 +173,8 @@ class Builder:
             return F.Not(task) if c.negated else task
         self.clause = -2 - (c.subject.start if c.subject is not None else 0)
         subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
-        subject, none = negative_quantifier(subject, self.config.words)
-        negated = c.negated != none  # "if no cup is on the table": no cup is, so none is
+        subject, negate, none = negative_quantifier(subject, self.config.words, subject=True)
+        negated = c.negated != negate  # "if there is none": none of it is, so it is not
         if c.subject is not None:  # "no bread" names a kind for "some", nothing for "it"
             self.mentions.append(Mention(subject, self.clause, True, kind=none))
         pred = c.pred
@@ -197,8 +197,10 @@ class Builder:
             # "the bell rings", "a block appears": phrased as a change, not a state
             event = pred.kind == "verb" and not (pred.args is not None and pred.args.objs)
             if isinstance(prop.get("object"), F.Frame):  # "if the cup has no lid"
-                prop["object"], none = negative_quantifier(prop["object"], self.config.words)
-                negated = negated != none
+                prop["object"], negate, _ = negative_quantifier(
+                    prop["object"], self.config.words, subject=False
+                )
+                negated = negated != negate
         start = c.subject.start if c.subject is not None else pred_end(pred)
         adverbs = self._loose_within(start, pred_end(pred))
         if adverbs:

@@ -77,29 +77,30 @@ def _gerund(obj: NP | NPList, lexicon: Lexicon) -> str | None:
     return word
 
 
-def negative_quantifier(thing: F.Frame, words: Words) -> tuple[F.Frame, bool]:
-    """A thing said with a negative quantifier, as the thing and whether the test is negated.
+def negative_quantifier(thing: F.Frame, words: Words, subject: bool) -> tuple[F.Frame, bool, bool]:
+    """A thing said with a negative quantifier: (the thing, whether the test is negated, whether
+    the quantifier was negative).
 
-    "no cup is on the table", "nothing is on the shelf", "nobody is at the door", "none of the
-    lights are on", "if there is none": the assertion is about *any* such thing, negated (no
-    cup is on the table: it is not so that a cup is). The negative word stays in the frame as
-    the determiner ("no", "none") or the noun's source (``negative_quantifiers``: nothing is
-    "thing", nobody is "person").
+    As a condition's subject ("no cup is on the table", "nothing is on the shelf", "nobody is at
+    the door", "none of the lights are on") the thing asks for none: cardinality exactly 0, which
+    the trees test as "no such thing has the property" and write as the negated assertion. The
+    negative word stays in the frame as the determiner ("no", "none", "nothing"); the noun is
+    what it stands for (``negative_quantifiers``: nothing is "thing", nobody is "person"). As the
+    object of a property ("the jar has no lid") and as a pronoun ("if there is none") the test
+    itself is negated: it is not so that the jar has a lid.
     """
     if isinstance(thing, F.Anaphora) and thing.word in words.negative_quantifiers:
-        return thing, True  # "make coffee if there is none": none of the coffee
+        return thing, True, True  # "make coffee if there is none": none of the coffee
     if not isinstance(thing, F.ObjectFrame):
-        return thing, False
+        return thing, False, False
     first = (thing.determiner or "").split(" ")[0]
     noun = words.negative_quantifiers.get(thing.noun)
     if first not in words.negative_quantifiers and not noun:
-        return thing, False
-    return replace(
-        thing,
-        noun=noun or thing.noun,
-        determiner=thing.determiner if not noun else thing.noun,
-        cardinality=F.Cardinality("any", None),
-    ), True
+        return thing, False, False
+    card = F.Cardinality("exact", 0) if subject else F.Cardinality("any", None)
+    said = thing.noun if noun else thing.determiner
+    described = replace(thing, noun=noun or thing.noun, determiner=said, cardinality=card)
+    return described, not subject, True
 
 
 def pred_end(pred: Pred) -> int:

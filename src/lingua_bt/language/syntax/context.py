@@ -132,19 +132,28 @@ class Neighbours:
         return False
 
     def object_gap_ahead(self, words: list[str], j: int) -> bool:
-        """Whether a new object of an unsaid verb may start at ``j`` after "and".
+        """Whether a new object of an unsaid verb, with a place of its own, starts at ``j``.
 
         "... and the blue one in the box" (a determiner), "... and egg on plate" (a noun that
-        is not likely a verb, then a preposition); "... and place it on the table" is a task."""
+        is not likely a verb): a preposition follows within a few words, before any break; "...
+        and the lounge twice" is one more object of the same task, "... and place it on the
+        table" a task of its own."""
         if j >= len(words):
             return False
         word = words[j]
-        if word in self.closed.words.determiners or word in self.closed.words.possessives:
-            return True
+        determiner = word in self.closed.words.determiners or word in self.closed.words.possessives
         nouns = any(r.pos == "noun" for r in self.lexicon.readings(word))
-        after = words[j + 1] if j + 1 < len(words) else ""
-        place_next = any(self.closed.is_preposition(k) for k in self.closed.by_first.get(after, ()))
-        return nouns and place_next and not self.likely_verb(word)
+        if not determiner and not (nouns and not self.likely_verb(word)):
+            return False
+        reach = 5 if determiner else 2  # a bare noun: its place right after it ("egg on plate")
+        for k in range(j + 1, min(len(words), j + reach)):
+            if words[k] in self.closed.words.break_words:
+                return False
+            keys = self.closed.by_first.get(words[k], ())
+            if any(self.closed.is_preposition(key) for key in keys):
+                # "... and the lounge for a minute": a duration, not a place of its own
+                return not self.duration_ahead(words, k + 1)
+        return False
 
     def distance_before_place(self, words: list[str], i: int) -> bool:
         """Whether a number at ``i`` starts a distance ("4 feet") just before a place phrase.
