@@ -69,3 +69,45 @@ def test_one_argument_order_for_a_recipient_whatever_the_surface(
     assert tree(other) == expected
     a, b = task(one), task(other)
     assert (a.name, [x.type for x in a.args]) == (b.name, [x.type for x in b.args])
+
+
+@pytest.mark.parametrize(
+    ("text", "expected", "manner"),
+    [
+        ("serve the soup hot", 'Subtree("serve", "soup")', "hot"),
+        ("serve it cold", 'Subtree("serve", "it")', "cold"),
+        ("paint the gate green", 'Subtree("paint", "gate")', "green"),
+        ("keep the milk cold", 'Subtree("keep", "milk")', "cold"),
+        ("leave the window open", 'Subtree("leave", "window")', "open"),
+    ],
+)
+def test_a_manner_word_after_the_object_is_no_object(text: str, expected: str, manner: str) -> None:
+    assert tree(text) == expected
+    assert manner in task(text).adverbs
+
+
+def test_a_property_before_its_verb_is_still_a_verb() -> None:
+    assert tree("fill the cup , open the door") == (
+        'Sequence(Subtree("fill", "cup"), Subtree("open", "door"))'
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "noun"),
+    [
+        ("wipe the kitchen counter", "kitchen counter"),
+        ("grab the remote control", "remote control"),
+        ("tie up the trash bag", "trash bag"),
+        ("dust the coffee table", "coffee table"),
+        ("bring me a soft drink", "soft drink"),
+        # a property before its noun describes it, even where WordNet lists the pair
+        ("pour the hot water", "water"),
+        ("brew some green tea", "tea"),
+        # an amount gives way to what it holds
+        ("give me a cup of tea", "tea"),
+    ],
+)
+def test_compounds_stay_whole(text: str, noun: str) -> None:
+    frame = task(text)
+    nouns = [a.noun for a in frame.args if isinstance(a, F.ObjectFrame)]
+    assert nouns[0] == noun, nouns

@@ -56,11 +56,13 @@ class Costs(_Section):
     reading_weight_scale: float
     reading_cost_cap: float
     adverb_skipped: float
+    noun_first_adverb: float
     compound_noun_bonus: float
     stranded_preposition: float
     serial_verb: float
     vocative: float
     reduced_relative: float
+    manner_adjective: float
     dialogue_word_in_sentence: float
     dialogue_word_alone: float
     conjunction_mismatch: float
@@ -205,6 +207,7 @@ class Words(_Section):
     negative_quantifiers: dict[str, str]
     recipient_to_verbs: WordSet
     goal_prepositions: WordSet
+    property_adjectives: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

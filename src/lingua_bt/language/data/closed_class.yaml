@@ -471,3 +471,9 @@ recipient_to_verbs: [throw, toss, serve, feed, pass, hand, mail, email, return]
 # Prepositions said as the goal of a motion, not only a place: a place said before one of these
 # is where the thing is now ("drop each sock on the bed into the basket").
 goal_prepositions: [to, into, onto, towards, toward, over to, in to, on to]
+# Properties the robot can see or feel (colours, temperatures, sizes, states): before a noun they
+# describe it, even where WordNet lists the pair ("hot water", "green tea"); another adjective
+# with its noun in WordNet names a kind of thing of its own ("remote control", "soft drink").
+property_adjectives: [red, green, blue, yellow, black, white, brown, orange, purple, pink, grey, gray,
+                      hot, cold, warm, cool, big, small, large, little, tall, short, long, clean, dirty,
+                      empty, full, wet, dry, fresh, old, new, open, closed, sweet, sour, heavy, light]

@@ -25,12 +25,14 @@ costs:
   closed_word_open_reading: 1.0   # a control word's ordinary reading ("keep", "start", "left")
   reading_weight_scale: 0.4       # cost per unit of lexicon weight below the word's likeliest reading
   reading_cost_cap: 2.0           # ... at most this much
-  adverb_skipped: 0.3             # an adverb left out of the meaning, beside keeping it
+  adverb_skipped: 0.3             # an adverb the grammar has no place for, kept as the task's
+  noun_first_adverb: 1.5          # an adverb reading of a word that is a noun first ("counter")
   compound_noun_bonus: 0.2        # a WordNet compound over several tokens ("living room")
   stranded_preposition: 2.0       # a preposition with no object says where ("the ice cream inside")
   serial_verb: 0.3                # the serial "go" in "go get the cup", skipped
   vocative: 0.5                   # a name before an imperative, skipped ("dave , take the cup")
   reduced_relative: 0.6           # a participle describing a noun ("the bowl filled with chips")
+  manner_adjective: 0.3           # an adjective after the object says how ("serve it cold")
   dialogue_word_in_sentence: 1.0  # "stop", "try", "done" inside a longer utterance: ordinary words
   dialogue_word_alone: 1.0        # ... alone: dialogue words (a bonus)
   conjunction_mismatch: 0.6       # "and" joining tasks before a noun, or nouns before a verb

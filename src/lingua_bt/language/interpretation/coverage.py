@@ -97,7 +97,7 @@ _CONTROL = {
     "NPOR": ("or",),
 }
 # Skipped words that modify their clause: the builder keeps them as the task's adverbs.
-MODIFIER_FORMS = frozenset({"RB", "RBR", "RBS", "distance", "stranded"})
+MODIFIER_FORMS = frozenset({"RB", "RBR", "RBS", "distance", "stranded", "manner"})
 # Frame parts that may hold a verb in its -ing form ("the water boils": "boiling").
 _STATES = ("property", "relation", "adjective")
 # Why a skipped word carries nothing the frame should hold (tagging forms of skipping readings).

@@ -16,12 +16,20 @@ from lingua_bt.language.lexicon.wordnet import Lexicon
 
 
 def noun_compound(
-    i: int, words: list[str], lexicon: Lexicon, lexicalised_senses: int
+    i: int,
+    words: list[str],
+    lexicon: Lexicon,
+    lexicalised_senses: int,
+    properties: frozenset[str] = frozenset(),
 ) -> tuple[int, str, str] | None:
     """The WordNet noun compound starting at token ``i``: (tokens, lemma, Penn tag), or None.
 
-    An adjective + noun compound counts only when lexicalised: with at least
-    ``lexicalised_senses`` senses of its own (see ``lexicalised``)."""
+    A compound whose first word is a property the robot can see or feel (``properties``:
+    colours, temperatures, sizes, states: "hot water", "green tea") or a participle ("boiled
+    egg") is the literal description unless lexicalised; so is an amount ("a cup of tea": the
+    amount words are among ``properties`` too): with at least ``lexicalised_senses``
+    senses of its own (see ``lexicalised``). Another adjective makes a kind of thing of its own:
+    "remote control", "soft drink", "electric blanket" stay whole."""
     for parts in lexicon.compounds(words[i], "noun"):
         k = len(parts)
         if k < 2 or k > 3 or i + k > len(words):
@@ -33,7 +41,12 @@ def noun_compound(
         if last != parts[-1] and lexicon.singular(last) != parts[-1]:
             continue
         lemma = " ".join(parts)
-        modified = any(_modifier_first(lexicon.readings(w)) for w in span[:-1])
+        if parts[0] in properties and "of" in parts:
+            continue  # "a cup of tea": an amount of tea (an amount word is listed with them)
+        modified = any(
+            _modifier_first(lexicon.readings(w)) and (w in properties or _participle(w, lexicon))
+            for w in span[:-1]
+        )
         if modified and not lexicalised(lexicon.counts(lemma), lexicalised_senses):
             # "hot water", "boiled egg": an adjective or participle modifying a noun, not a
             # noun-noun compound (docs/notation.md writes only the head noun) -- unless WordNet
@@ -41,6 +54,11 @@ def noun_compound(
             continue
         return (k, lemma, "NNS" if last != parts[-1] else "NN")
     return None
+
+
+def _participle(word: str, lexicon: Lexicon) -> bool:
+    """Whether ``word`` can be a participle ("boiled", "fried", "living")."""
+    return any(r.form in ("VBN", "VBD", "VBG") for r in lexicon.readings(word))
 
 
 def _modifier_first(readings: tuple[Any, ...]) -> bool:
@@ -64,7 +82,12 @@ def lexicalised(counts: tuple[int, int], min_senses: int) -> bool:
 
 
 def compound_over_rare_verb(
-    i: int, words: list[str], lexicon: Lexicon, rare_verb_weight: float, lexicalised_senses: int
+    i: int,
+    words: list[str],
+    lexicon: Lexicon,
+    rare_verb_weight: float,
+    lexicalised_senses: int,
+    properties: frozenset[str] = frozenset(),
 ) -> bool:
     """Whether token ``i`` starts a noun compound rather than a clause with a rare verb.
 
@@ -75,7 +98,7 @@ def compound_over_rare_verb(
     needs both the compound and a verb reading too rare to outweigh it: one weighing less than
     ``rare_verb_weight`` (log(1 + tagged): tagged less than about twice).
     """
-    if i >= len(words) or noun_compound(i, words, lexicon, lexicalised_senses) is None:
+    if i >= len(words) or noun_compound(i, words, lexicon, lexicalised_senses, properties) is None:
         return False
     readings = lexicon.readings(words[i])
     verbs = [r.weight for r in readings if r.pos == "verb"]

@@ -131,6 +131,19 @@ class Neighbours:
                 return True
         return False
 
+    def manner_after_object(self, words: list[str], i: int, before: set[str | None]) -> bool:
+        """Whether ``words[i]``, a property (a colour, a temperature, a state), stands after an
+        object at the end of its clause ("serve it cold", "paint the fence white"): it says how
+        the thing is served or ends up, not a second thing."""
+        if words[i] not in self.closed.words.property_adjectives:
+            return False
+        if not before & {"NOUN", "PRON", "PN", "PLURAL_S"}:
+            return False
+        after = words[i + 1] if i + 1 < len(words) else ""
+        if after in self.closed.words.determiners or after in self.closed.words.possessives:
+            return False  # "... cup open the freezer": a verb with its object
+        return not after or after in self.closed.words.break_words or after in self.closed.by_first
+
     def object_gap_ahead(self, words: list[str], j: int) -> bool:
         """Whether a new object of an unsaid verb, with a place of its own, starts at ``j``.
 

@@ -78,6 +78,8 @@ class Tagger:
         self.words = closed.words
         self.costs = costs
         self.near = Neighbours(lexicon, closed, costs.likely_verb_margin)
+        # first words that make a WordNet compound a literal description (lexicon/compounds.py)
+        self.literal_words = self.words.property_adjectives | self.words.amount_words
 
     def tag(self, tokens: list[Token]) -> list[list[Alt]]:
         """The lattice of alternatives per token position (see the module docstring)."""
@@ -165,6 +167,10 @@ class Tagger:
                 alts.append(Alt("VPERF", 1, perfect[0].lemma, "VBN", 0.0))
             if word in self.words.auxiliaries:  # "has", "does" are never nouns ("ha", "doe")
                 alts[:] = [a for a in alts if a.term != "NOUN"]
+            if i and near.manner_after_object(words, i, {a.term for a in lattice[i - 1]}):
+                # "serve it cold", "paint the fence white": how the thing is served or ends up,
+                # not a second thing; kept as the task's adverb
+                alts.append(Alt(None, 1, word, "manner", c.manner_adjective))
             if not alts and word[0].isalnum():
                 alts.append(Alt("NOUN", 1, word, "NN", c.unknown_noun, unknown=True))
             self._contextual(alts, i, words, lattice)
@@ -201,7 +207,12 @@ class Tagger:
             final_verb = key == ("and",) and near.final_verb_after_pp(words, i)
             # "and ginger ale": a compound noun outweighs a barely attested verb reading
             compound_next = compound_over_rare_verb(
-                i + length, words, lexicon, c.rare_verb_weight, c.lexicalised_senses
+                i + length,
+                words,
+                lexicon,
+                c.rare_verb_weight,
+                c.lexicalised_senses,
+                self.literal_words,
             )
             verb_next = (near.likely_verb(nxt) and not compound_next) or final_verb
             wants_task = term in ("AND", "OR", "COMMA")
@@ -281,7 +292,11 @@ class Tagger:
                 if term is None:
                     continue
                 cost += penalty
-                if term == "ADV":
+                if term == "ADV" and readings[0].pos == "noun":
+                    cost += self.costs.noun_first_adverb  # "the kitchen counter": a noun
+                elif term == "ADV":
+                    # an adverb the grammar has no place for ("fill it halfway"), kept as the
+                    # task's adverb
                     out.append(Alt(None, 1, r.lemma, r.form, cost + self.costs.adverb_skipped))
                 out.append(Alt(term, 1, r.lemma, r.form, cost))
             if not any(a.term == "NOUN" for a in out):
@@ -298,7 +313,9 @@ class Tagger:
 
     def _compound_alts(self, i: int, words: list[str]) -> list[Alt]:
         """WordNet noun compounds spelled out over several tokens ("living room", "garbage can")."""
-        found = noun_compound(i, words, self.lexicon, self.costs.lexicalised_senses)
+        found = noun_compound(
+            i, words, self.lexicon, self.costs.lexicalised_senses, self.literal_words
+        )
         if found is None:
             return []
         length, lemma, form = found
