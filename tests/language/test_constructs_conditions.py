@@ -163,3 +163,26 @@ def test_the_robots_own_earlier_step_still_goes_first() -> None:
     assert tree("when you have ironed the shirt , fold it") == (
         'Sequence(Subtree("iron", "shirt"), Subtree("fold", "shirt"))'
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "container"),
+    [
+        ("tip the rice into the jar until it is full", "jar"),
+        ("pour the juice into the jug until it is full", "jug"),
+        ("fill the bucket from the hose until it is full", "bucket"),
+        ("scoop the sand out of the box until it is empty", "box"),
+    ],
+)
+def test_a_pronoun_agrees_with_what_its_state_is_said_of(text: str, container: str) -> None:
+    frame = parse(text).frame
+    assert isinstance(frame, F.Until) and isinstance(frame.condition, F.Assertion)
+    subject = frame.condition.subject
+    assert isinstance(subject, F.Anaphora) and isinstance(subject.resolved, F.ObjectFrame)
+    assert subject.resolved.noun == container
+
+
+def test_a_state_of_the_thing_itself_still_finds_the_thing() -> None:
+    assert tree("stir the stew until it is thick") == (
+        'Until(Assert("stew", "thick"), Subtree("stir", "stew"))'
+    )

@@ -208,6 +208,8 @@ class Words(_Section):
     recipient_to_verbs: WordSet
     goal_prepositions: WordSet
     property_adjectives: WordSet
+    container_states: WordSet
+    filling_verbs: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

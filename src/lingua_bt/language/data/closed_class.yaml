@@ -477,3 +477,7 @@ goal_prepositions: [to, into, onto, towards, toward, over to, in to, on to]
 property_adjectives: [red, green, blue, yellow, black, white, brown, orange, purple, pink, grey, gray,
                       hot, cold, warm, cool, big, small, large, little, tall, short, long, clean, dirty,
                       empty, full, wet, dry, fresh, old, new, open, closed, sweet, sour, heavy, light]
+# States of containers: "until it is full" means the container things go into or the one being
+# filled ("tip the beans into the jar until it is full": the jar), not what is poured.
+container_states: [full, empty, overflowing, half full, filled]
+filling_verbs: [fill, refill, top, empty]

@@ -35,6 +35,7 @@ class Mention:
     direct: bool  # a direct object or a condition's subject
     prep: str = ""  # the verb's preposition for a PP object
     kind: bool = False  # only a kind is named ("if there is no bread"): "some", not "it"
+    verb: str = ""  # the verb of the clause that named it
 
 
 def resolve(
@@ -44,8 +45,10 @@ def resolve(
     verb: str,
     topic: F.Frame | None,
     words: Words,
+    state: str = "",
 ) -> F.Anaphora:
-    """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``."""
+    """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``;
+    ``state`` is what a condition says of it ("until it is full": containers get full)."""
     plural = word in ("them", "they", "these", "those")
     partitive = word in words.partitives
     earlier = [m for m in mentions if m.clause != clause and (partitive or not m.kind)]
@@ -61,6 +64,17 @@ def resolve(
             if m.clause == last and not m.direct and m.prep not in words.not_place_prepositions
         ]
         ranked = places + [m for m in ranked if m not in places]
+    if state in words.container_states:
+        # "tip the beans into the jar until it is full", "fill the kettle until it is full",
+        # "scoop the sand out of the box until it is empty": what gets full or empty is the
+        # container things go into or come out of, or the one being filled or emptied
+        holds = {"in", *words.source_prepositions}
+        containers = [
+            m
+            for m in ranked
+            if (not m.direct and m.prep in holds) or (m.direct and m.verb in words.filling_verbs)
+        ]
+        ranked = containers + [m for m in ranked if m not in containers]
     for want in (False,) if partitive else (True, False):  # "some": any number
         for m in ranked:
             if not want or _agrees(m.frame, plural):

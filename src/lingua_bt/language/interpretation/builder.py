@@ -42,6 +42,7 @@ from lingua_bt.language.semantics.drafts import (
     Control,
     Dialogue,
     NPList,
+    Pred,
     QuestionD,
     SceneD,
     Seq,
@@ -160,19 +161,22 @@ class Builder:
     def cond(self, c: Cond) -> F.Frame:
         if c.also:
             first = self.cond(Cond(c.kind, c.subject, c.pred, c.negated, c.task, c.told))
-            subject = first.subject if isinstance(first, F.Assertion) else None
+            shared = first.subject if isinstance(first, F.Assertion) else None
             rest = []
             for more in c.also:
                 frame = self.cond(more)
-                if isinstance(frame, F.Assertion) and subject is not None:
-                    frame = F.Assertion(subject, frame.property, frame.negated, frame.told)
+                if isinstance(frame, F.Assertion) and shared is not None:
+                    frame = F.Assertion(shared, frame.property, frame.negated, frame.told)
                 rest.append(frame)
             return F.Sequence((first, *rest))
         if c.kind == "task" and c.task is not None:
             task = self.task(c.task)
             return F.Not(task) if c.negated else task
         self.clause = -2 - (c.subject.start if c.subject is not None else 0)
-        subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
+        if isinstance(c.subject, NP) and c.subject.kind == "pronoun" and pred_state(c.pred):
+            subject: F.Frame = self.anaphora(c.subject.word, pred_state(c.pred))
+        else:
+            subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
         subject, negate, none = negative_quantifier(subject, self.config.words, subject=True)
         negated = c.negated != negate  # "if there is none": none of it is, so it is not
         if c.subject is not None:  # "no bread" names a kind for "some", nothing for "it"
@@ -258,13 +262,13 @@ class Builder:
             # me": one order, the thing first and the recipient marked by its preposition
             role = self._recipient_role(t.verb)
             args.reverse()
-            self.mentions.append(Mention(args[0], t.start, True))
+            self.mentions.append(Mention(args[0], t.start, True, verb=t.verb))
             self.mentions.append(Mention(args[1], t.start, False, role))
         else:
             if len(args) == 2:  # two things side by side, neither a recipient: a misreading
                 self.penalty += costs.double_object
             for frame in args:
-                self.mentions.append(Mention(frame, t.start, True))
+                self.mentions.append(Mention(frame, t.start, True, verb=t.verb))
         prepositional = bool(verb_pps) and verb_pps[0].prep == "of"  # "dispose of X" has no object
         if not t.objs and not prepositional and self._elliptic(t, bool(previous)):
             antecedent = resolved(previous[-1].frame) if previous else self.topic
@@ -272,7 +276,7 @@ class Builder:
         for pp in verb_pps:
             frame = self.obj(pp.np)
             args.append(frame)
-            self.mentions.append(Mention(frame, t.start, False, pp.prep))
+            self.mentions.append(Mention(frame, t.start, False, pp.prep, verb=t.verb))
         if t.verb in classes.goal_verbs and not t.particles and not verb_pps and t.objs:
             self.penalty += costs.goal_missing  # "put the cans, bottles and chip bag in ..."
         if not args and not t.particles and self._noun_too(t):
@@ -440,8 +444,14 @@ class Builder:
             amount=amount,
         )
 
-    def anaphora(self, word: str) -> F.Anaphora:
-        return resolve(word, self.mentions, self.clause, self.verb, self.topic, self.config.words)
+    def anaphora(self, word: str, state: str = "") -> F.Anaphora:
+        words = self.config.words
+        return resolve(word, self.mentions, self.clause, self.verb, self.topic, words, state)
+
+
+def pred_state(pred: Pred) -> str:
+    """The adjective a predicate says ("it is full": "full"), else ""."""
+    return pred.value if pred.kind == "adjective" else ""
 
 
 def _one_of(frame: F.Frame, before: F.Frame | None) -> F.Frame:
