@@ -201,3 +201,32 @@ def test_a_scene_is_only_at_the_start() -> None:
 )
 def test_a_compound_continues_a_list_over_a_rare_verb(text: str, expected: str) -> None:
     assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # "do not" goes to the tasks, inside what says when or for how long
+        (
+            "don't vacuum while the dog is asleep",
+            'While(Assert("dog", "asleep"), Not(Subtree("vacuum")))',
+        ),
+        ("never open the gate for an hour", 'ForDuration("3600", Not(Subtree("open", "gate")))'),
+        (
+            "do not ring the bell when the baby sleeps",
+            'When(Assert("baby", "sleeping"), Not(Subtree("ring", "bell")))',
+        ),
+        ("don't touch the lamp", 'Not(Subtree("touch", "lamp"))'),
+    ],
+)
+def test_a_prohibition_is_of_the_tasks(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text", ["don't knock twice", "do not ring the bell forever", "never clap three times"]
+)
+def test_a_prohibited_count_is_refused_not_guessed(text: str) -> None:
+    out = parse_json(text)
+    assert not out["ok"] and out["tree"] is None
+    assert "instead" in out["error"]["message"]

@@ -180,6 +180,7 @@ class Parser:
         if isinstance(best[2], _DIALOGUE):
             return best[2]
         _check_dropped(covered[id(best[1])], tokens)
+        _check_prohibitions(best[2])
         if isinstance(best[3].root, (NP, NPList)):
             _check_fragment(best[3].root, tokens)
         if context.scorer is not None:
@@ -322,6 +323,32 @@ def _check_dropped(cov: Coverage, tokens: list[Token]) -> None:
         (start, end),
         dropped=[u.word for u in dropped],
     )
+
+
+_UNPROHIBITABLE = (
+    F.Repeat,
+    F.Sequence,
+    F.Selector,
+    F.If,
+    F.When,
+    F.While,
+    F.Until,
+    F.ForDuration,
+    F.Not,
+)
+
+
+def _check_prohibitions(frame: F.Frame) -> None:
+    """A prohibition is of tasks (semantics pushes "do not" inside what says when or how long).
+    What is left, "do not knock twice", "don't wash it and then dry it", has no one meaning
+    (not at all? at most once? not in that order?): refuse it rather than guess."""
+    for node in F.walk(frame):
+        if isinstance(node, F.Not) and isinstance(node.child, _UNPROHIBITABLE):
+            raise Unparseable(
+                "Sorry, I can only be told not to do a thing, not how often or in which order "
+                "not to do it: say what I should do instead.",
+                None,
+            )
 
 
 def _check_fragment(draft: NP | NPList, tokens: list[Token]) -> None:

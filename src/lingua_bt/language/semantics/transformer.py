@@ -261,11 +261,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return first
 
     def negated(self, c: list[Any]) -> Any:
-        body = c[-1]
-        if isinstance(body, TaskD):
-            body.negated = not body.negated
-            return body
-        return Control("not", None, body)
+        return _negate(c[-1])
 
     def neg(self, c: list[Any]) -> str:
         return "neg"
@@ -377,6 +373,29 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
 
     def of_pp(self, c: list[Any]) -> PP:
         return PP("of", c[1], start_of(c[0]), c[1].end)
+
+
+def _negate(body: Any) -> Any:
+    """ "do not A": the prohibition goes to the tasks, inside what only says when or how long.
+
+    "don't vacuum while the dog is asleep" is: while the dog is asleep, do not vacuum; "never
+    open the gate for an hour" is: for an hour, do not open it; "do not touch the stove or the
+    oven" prohibits each. A counted or endless repeat is negated whole (there is no tree for it:
+    the parse says so rather than guess)."""
+    match body:
+        case TaskD():
+            body.negated = not body.negated
+            return body
+        case (
+            Control(kind="while" | "until" | "if" | "when" | "whenever", post=True)
+            | Control(kind="for")
+        ):
+            body.body = _negate(body.body)
+            return body
+        case Seq(conns=conns) if all(c in ("seq", "or") for c in conns):
+            body.items = [_negate(item) for item in body.items]
+            return body
+    return Control("not", None, body)
 
 
 def _floating_quantifier(first: Any, second: Any) -> bool:
