@@ -50,11 +50,17 @@ def dont_know_referent(word: str) -> str:
 
 
 def ambiguous(noun: str, options: Sequence[str], wanted: int = 1) -> str:
-    """ "I can see two balls: the red one or the green one?"."""
-    lead = f"I can see {count(len(options), noun)}"
+    """ "Which ball: the red one or the green one?"; options are phrases ("the red one", "the
+    kitchen")."""
     if wanted == 1:
-        return f"Which {noun}: {_or_list([f'the {o} one' for o in options])}?"
-    return f"{lead}; which {wanted} do you mean: {_or_list([f'the {o} one' for o in options])}?"
+        return f"Which {noun}: {_or_list(list(options))}?"
+    lead = f"I can see {count(len(options), noun)}"
+    return f"{lead}; which {wanted} do you mean: {_or_list(list(options))}?"
+
+
+def one(word: str) -> str:
+    """An option named by a property: "the red one"."""
+    return f"the {word} one"
 
 
 def ambiguous_plain(noun: str, n: int, wanted: int = 1) -> str:
@@ -318,6 +324,10 @@ def no_match(answer: str, noun: str) -> str:
     return f"None of them is {answer}."
 
 
+def not_that_many(noun: str, there: int, said: int) -> str:
+    return f"I can see {count(there, noun)}, not {NUMBER_WORDS[said] if said < 11 else said}."
+
+
 def look_alike(noun: str, n: int) -> str:
     return f"I can see {count(n, noun)} that look the same to me; I'll take the first one."
 
@@ -346,8 +356,57 @@ def yes_or_no(question: str) -> str:
     return f"Please say yes or no: {question}"
 
 
-def try_failed(why: str) -> str:
-    return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+def try_failed(why: str, step: str = "") -> str:
+    """A try failed (at a step): what the person can do about it."""
+    if not step:
+        return f"That didn't work: {why} Tell me more steps, or say 'try' again."
+    return (
+        f"That didn't work at '{step}': {why} Tell me a step to do before it, change it "
+        "('no, ...'), drop it ('scratch that'), or say 'try' again."
+    )
+
+
+def replaced_step(old: str, new: str) -> str:
+    return f"OK, not '{old}' but '{new}'."
+
+
+def dropped_step(old: str) -> str:
+    return f"OK, I've dropped '{old}'."
+
+
+def start_again(words: str) -> str:
+    return f"OK, let's start again. How do I {words}?"
+
+
+def nothing_to_correct() -> str:
+    return "There's no step to change: I'm not learning anything right now."
+
+
+def no_steps_to_correct(words: str) -> str:
+    return f"You haven't told me any steps of how to {words} yet."
+
+
+def step_before(new: str, failed: str) -> str:
+    return f"OK, first '{new}', then '{failed}'."
+
+
+def ask_when_there(words: str) -> str:
+    """A step uses a task the robot does not know, which it will be taught when the try gets
+    there (not now: the steps before it have not run yet)."""
+    return f"I don't know how to {words} yet: I'll ask you when I get to that step."
+
+
+def recursive_step(step: str, words: str) -> str:
+    return (
+        f"I can't make '{step}' a step of how to {words}: I'd have to {words} again inside "
+        "itself and would never finish. To repeat steps, say 'repeatedly ...' or "
+        "'... until ...'."
+    )
+
+
+def same_for_any(thing: str, kind: str) -> str:
+    """A learned method that ignores one of its arguments (the steps name something else)."""
+    return f"None of the steps depends on {thing}, so I'll do the same for any {kind}."
 
 
 def learned(words: str) -> str:
@@ -420,6 +479,46 @@ def confirm_forget(words: str) -> str:
     return f"Do you want me to forget how to {words}?"
 
 
+def confirm_forget_used(words: str, users: Sequence[str]) -> str:
+    """Forgetting a method other methods use: name them, and ask."""
+    return (
+        f"I use it to {_and_list(list(users))}, which would stop working. "
+        f"Do you want me to forget how to {words} anyway?"
+    )
+
+
+def confirm_forget_place(name: str) -> str:
+    return f"Do you want me to forget where the {name} is?"
+
+
+def kept_place(name: str) -> str:
+    return f"OK, I still know where the {name} is."
+
+
+def forgot_place(name: str) -> str:
+    return f"OK, I've forgotten where the {name} is."
+
+
+def nothing_taught() -> str:
+    return "You haven't taught me anything I could forget yet."
+
+
+def no_rule() -> str:
+    return "You haven't given me any rule to forget."
+
+
+def no_such_rule(words: str) -> str:
+    return f"You didn't tell me not to {words}."
+
+
+def permitted(words: str) -> str:
+    return f"OK, I may {words} again."
+
+
+def rule_lifted(words: str) -> str:
+    return f"OK, I've forgotten that I mustn't {words}." if words else "OK."
+
+
 def forgot(words: str) -> str:
     return f"OK, I've forgotten how to {words}."
 
@@ -432,6 +531,77 @@ def cannot_forget_builtin(words: str) -> str:
     return f"I can't forget how to {words}: it is one of my basic skills."
 
 
+def world_not_saved(why: str) -> str:
+    """What the person taught about the world could not be written (it is still known now)."""
+    return f"{why} I still know what you told me about this world, until I stop."
+
+
+def named_place(name: str) -> str:
+    return f"OK, this is the {name}."
+
+
+def move_place(name: str) -> str:
+    return f"I know the {name} already, somewhere else. Shall I move it here?"
+
+
+def rename_place(old: str, new: str) -> str:
+    return f"This is the {old}. Shall I call it the {new} instead?"
+
+
+def place_moved(name: str) -> str:
+    return f"OK, the {name} is here now."
+
+
+def place_kept(name: str) -> str:
+    return f"OK, the {name} stays as it was."
+
+
 def told_not_to(words: str) -> str:
     """Refusing a task that breaks a "do not ..." the person said: "touch the red block"."""
     return f"You told me not to {words}."
+
+
+# --- faults: the robot says what went wrong inside it, and goes on ---------------------------
+def job_crashed(error: str) -> str:
+    return f"Something went wrong inside me ({error}), so I stopped doing that. I carry on."
+
+
+def turn_crashed(text: str, error: str) -> str:
+    return (
+        f"Something went wrong inside me while I was working out '{text}' ({error}). "
+        "I carry on; please say it another way."
+    )
+
+
+def not_saved(words: str, reason: str) -> str:
+    return (
+        f"I know how to {words} now, but I couldn't save it: {reason} I'll keep it in memory and "
+        "try again after the next lesson; type @save to retry now, or @save DIR to write what I "
+        "know to another directory (lingua methods import DIR reads it back)."
+    )
+
+
+def saved(n: int, directory: str) -> str:
+    return f"(saved {n} method file(s) to {directory})"
+
+
+def still_unsaved(n: int, reason: str) -> str:
+    return f"I still couldn't save {n} lesson(s): {reason} They are safe in memory for now."
+
+
+def store_not_updated(reason: str) -> str:
+    return f"I couldn't update my methods on disk: {reason} I keep the change in memory for now."
+
+
+def recursive_lesson(words: str, cycle: str) -> str:
+    return (
+        f"I can't learn to {words} that way: {cycle}, so it would never finish. "
+        "Tell me steps that end."
+    )
+
+
+def calls_too_deep(words: str, depth: int) -> str:
+    return (
+        f"I stopped trying to {words}: it calls other tasks more than {depth} deep, "
+        "so it would never finish."
+    )

@@ -48,10 +48,12 @@ CONTROL = {
     "FOR": {"for_duration", "until"},  # "for 10 minutes"; "wait for it to cool"
     "NOT": {"not"},
     "NEVER": {"not"},
+    "PERMIT": {"permitted"},  # "you can ...": the task marked "may"
 }
 # control terminals that only shape the sentence
 SHAPE = {"BE", "DO", "HAVE", "TO", "REL", "THERE", "ENSURE", "PURPOSE", "USING", "ELSE", "COMMA"}
 SHAPE |= {"STOP", "QMARK", "GEN", "HOW", "WHAT", "FORGET", "KEEP", "BEGIN"}
+SHAPE |= {"AMEND", "UNDO", "FORGETLAST"}  # a correction's words: the frame is the correction
 # "wait before serving it", "open it by pulling the handle": steps of a sequence
 ORDER = {"before", "after", "by"}
 QUESTIONS = {"ask", "ask_what_doing"}  # questions the robot answers it cannot take
@@ -75,6 +77,7 @@ class Checker:
             for p, term in words.control.items()
             if " " in str(p) and term in CONTROL
         }
+        self.control |= {tuple(p.split()): "PERMIT" for p in words.permissions}
         # multi-word prepositions and numbers, longest first: "on top of", "a few"
         self.phrases = sorted(
             [tuple(p.split()) for p in (*words.prepositions, *words.numbers) if " " in p],
@@ -166,6 +169,8 @@ def _collect(node: Any, words: set[str], types: set[str]) -> None:
             words.update({"speaker": ["me"], "agent": ["you"]}.get(kind, []))
         if node.get("negated") is True:
             types.add("not")
+        if "may" in node.get("adverbs", ()):
+            types.add("permitted")
         if node.get("dialogue") == "question":
             types.add("question")
         test = node.get("condition")

@@ -17,6 +17,8 @@ will not unlock any more), ``@advance 60s``.
 
 from __future__ import annotations
 
+from typing import Any
+
 from py_trees.common import Status
 
 from lingua_bt.domains.base import primitive
@@ -61,7 +63,7 @@ class Bell(Patrol):
         kb.events.declare("ringing", "the bell rings")
         kb.events.declare("hearing", "the robot hears the bell")
         for name in ("lock", "unlock", "jam"):
-            self.directives[name] = self._brakes_directive(name)
+            self.add_directive(name, self._brakes_directive(name), f"@{name} brakes")
 
     def primitives(self) -> list[Method]:
         return [
@@ -104,7 +106,7 @@ class Bell(Patrol):
         return rang_at is not None and self.clock.now() - rang_at <= RINGING_SECONDS + 1e-9
 
     def _brakes_directive(self, name: str):  # type: ignore[no-untyped-def]
-        def handler(args: list[str], options: dict[str, str]) -> str | None:
+        def handler(args: list[str], options: dict[str, Any]) -> str | None:
             if args != ["brakes"]:
                 raise UsageError(f"Usage: @{name} brakes")
             brakes = self.kb["brakes"].attributes

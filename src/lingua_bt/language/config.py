@@ -169,6 +169,9 @@ class Words(_Section):
     fillers: tuple[str, ...]
     time_units: dict[str, int]
     dialogue: dict[str, Literal["affirmative", "negative", "terminal", "cancel"]]
+    permissions: tuple[str, ...]
+    corrections: dict[str, Literal["replace", "drop", "restart"]]
+    forget_last: dict[str, Literal["that", "lesson", "rule"]]
     duration_bounds: tuple[str, ...]
     # word classes
     amount_words: WordSet
@@ -210,6 +213,7 @@ class Words(_Section):
     property_adjectives: WordSet
     container_states: WordSet
     filling_verbs: WordSet
+    adjective_determiners: WordSet
 
     @field_validator("*", mode="before")
     @classmethod

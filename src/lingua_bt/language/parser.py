@@ -161,7 +161,11 @@ class Parser:
         covered: dict[int, Coverage] = {}
         for parse in outcome.parses:
             draft = self._semantics(lattice, words).transform(parse.tree)
-            builder = self._builder(words, context, _loose(parse.skipped, lattice, words))
+            builder = self._builder(
+                words,
+                context,
+                _loose(parse.skipped, lattice, words, self.config.words.negative_prefixes),
+            )
             frame = builder.build(draft)
             cov = coverage(
                 frame, parse.tree, parse.skipped, lattice, words, self.lexicon, self.config.words
@@ -263,16 +267,20 @@ class Parser:
 
 
 def _loose(
-    skipped: tuple[tuple[int, int], ...], lattice: list[list[Alt]], words: list[str]
+    skipped: tuple[tuple[int, int], ...],
+    lattice: list[list[Alt]],
+    words: list[str],
+    prefixes: frozenset[str],
 ) -> dict[int, str]:
     """The skipped words that modify a task (``coverage.MODIFIER_FORMS``): an adverb the grammar
     has no place for ("fill it halfway with water"), a distance ("4 feet in front of"), a
     stranded preposition ("grab the sorbet inside"), by position; the builder gives each to the
-    clause it stands in, as one of the task's adverbs."""
+    clause it stands in, as one of the task's adverbs. A negative prefix ("non red") is its
+    adjective's, not the task's."""
     out: dict[int, str] = {}
     for pos, k in skipped:
         alt = lattice[pos][k]
-        if alt.form in MODIFIER_FORMS:
+        if alt.form in MODIFIER_FORMS and words[pos] not in prefixes:
             out[pos] = " ".join(words[pos : pos + alt.length])
     return out
 

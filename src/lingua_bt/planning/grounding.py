@@ -23,6 +23,10 @@ relevance does:
    ``max_actions`` actions are built (``capped`` says the bound was hit), so memory stays
    bounded whatever the world's size.
 
+Conditional effects are achievers too: a needed literal matched against a clause's effect binds
+the method's parameters (and the clause's ``forall`` variables), and the clause's conditions are
+then needed as well; every action is built with all its ground clauses (``problem.clauses``).
+
 The result (``actions``) is sorted in method order, then by the objects' order in the knowledge
 base, so ties between equally short plans fall the same way as with ``instantiate``.
 """
@@ -34,8 +38,18 @@ from collections.abc import Generator, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from lingua_bt.memory.method import Condition, Method
-from lingua_bt.planning.problem import Goal, GroundAction, Holds, Step, drain, kb_holds
+from lingua_bt.memory.method import Condition, ConditionalEffect, Method
+from lingua_bt.planning.problem import (
+    Clause,
+    Goal,
+    GroundAction,
+    Holds,
+    Step,
+    all_effects,
+    clauses,
+    drain,
+    kb_holds,
+)
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 CHUNK = 256  # candidates tried (or facts indexed) between yields
@@ -55,10 +69,15 @@ class Schema:
     fluent: tuple[Template, ...]
     static: tuple[Template, ...]
     effects: tuple[Template, ...]
+    # conditional effects: each with its effects as templates over the parameters and then its
+    # ``forall`` variables (positions after the parameters); empty for most methods
+    conditional: tuple[ConditionalEffect, ...] = ()
+    clause_effects: tuple[tuple[Template, ...], ...] = ()
+    names: tuple[str, ...] = ()  # the parameters' names (what conditional effects refer to)
 
     @property
     def shape(self) -> tuple[object, ...]:
-        return (self.types, self.fluent, self.static, self.effects)
+        return (self.types, self.fluent, self.static, self.effects, self.conditional)
 
 
 def _template(c: Condition, index: dict[str, int]) -> Template | None:
@@ -85,14 +104,15 @@ def schemas_sliced(
     methods: Iterable[Method], goal: Sequence[Condition] | Goal = (), keep_static: bool = False
 ) -> Generator[None, None, list[Schema]]:
     """``schemas``, pausing every ``CHUNK`` methods."""
-    useful = [m for m in methods if m.effects]
-    fluent = {c.predicate for m in useful for c in m.effects}
+    useful = [m for m in methods if m.effects or m.conditional_effects]
+    fluent = {c.predicate for m in useful for c in all_effects(m)}
     if keep_static:
         fluent |= {c.predicate for m in useful for c in m.preconditions}
     goal_predicates = (
         {f[0] for f in goal.atoms()} if isinstance(goal, Goal) else {c.predicate for c in goal}
     )
     tested = {c.predicate for m in useful for c in m.preconditions} | goal_predicates
+    tested |= {c.predicate for m in useful for x in m.conditional_effects for c in x.when}
     out: list[Schema] = []
     seen: set[tuple[object, ...]] = set()
     yield
@@ -104,6 +124,7 @@ def schemas_sliced(
         eff = [_template(c, index) for c in m.effects if c.predicate in tested]
         if any(t is None for t in (*pre, *eff)):
             continue
+        conditional = tuple(x for x in m.conditional_effects if _groundable(x, index))
         schema = Schema(
             order,
             m.label,
@@ -111,11 +132,29 @@ def schemas_sliced(
             tuple(t for t in pre if t is not None and t[0] in fluent),
             tuple(t for t in pre if t is not None and t[0] not in fluent),
             tuple(t for t in eff if t is not None),
+            conditional,
+            tuple(_clause_templates(x, index) for x in conditional),
+            tuple(p.name for p in m.params),
         )
-        if schema.effects and schema.shape not in seen:
+        if (schema.effects or schema.conditional) and schema.shape not in seen:
             seen.add(schema.shape)
             out.append(schema)
     return out
+
+
+def _clause_index(clause: ConditionalEffect, index: dict[str, int]) -> dict[str, int]:
+    """Positions of a clause's terms: the method's parameters, then its ``forall`` variables."""
+    return {**index, **{v.name: len(index) + k for k, v in enumerate(clause.forall)}}
+
+
+def _groundable(clause: ConditionalEffect, index: dict[str, int]) -> bool:
+    positions = _clause_index(clause, index)
+    return all(_template(c, positions) is not None for c in (*clause.when, *clause.effects))
+
+
+def _clause_templates(clause: ConditionalEffect, index: dict[str, int]) -> tuple[Template, ...]:
+    positions = _clause_index(clause, index)
+    return tuple(t for c in clause.effects if (t := _template(c, positions)) is not None)
 
 
 def _ground(template: Template, binding: Sequence[Any]) -> Fact:
@@ -145,13 +184,17 @@ class Grounder:
         self._typed: dict[str, list[str]] = {}
         self._typed_set: dict[str, set[str]] = {}
         self._lookup: dict[tuple[str, int], dict[tuple[str, ...], list[str]]] = {}
-        self._achievers: dict[tuple[str, bool], list[tuple[Schema, Template]]] = {}
+        # (schema, effect, clause: its index among the schema's conditional effects, or -1)
+        self._achievers: dict[tuple[str, bool], list[tuple[Schema, Template, int]]] = {}
         self._rank: list[tuple[tuple[int, ...], int]] = []  # sort key, order built
         self._position: dict[str, dict[str, int]] = {}
         self._parts: dict[int, tuple[list[Template], ...]] = {}  # templates by kind, per schema
         for s in schemas:
             for e in s.effects:
-                self._achievers.setdefault((e[0], not e[2]), []).append((s, e))
+                self._achievers.setdefault((e[0], not e[2]), []).append((s, e, -1))
+            for k, effects in enumerate(s.clause_effects):
+                for e in effects:
+                    self._achievers.setdefault((e[0], not e[2]), []).append((s, e, k))
 
     # --- the knowledge base, asked as little as possible -------------------------------------
     def typed(self, type_: str) -> list[str]:
@@ -273,22 +316,31 @@ class Grounder:
                 yield from self._bindings(s, binding)
         binding[i] = None
 
-    def _unify(self, s: Schema, effect: Template, f: Fact) -> list[str | None] | None:
+    def _unify(
+        self, s: Schema, effect: Template, f: Fact, clause: int = -1
+    ) -> list[str | None] | None:
+        """The binding an effect needs to make ``f``: the parameters, then (for a conditional
+        effect) the clause's ``forall`` variables."""
         terms = effect[1]
         if len(terms) != len(f) - 1:
             return None
-        binding: list[str | None] = [None] * len(s.types)
+        free = s.conditional[clause].forall if clause >= 0 else ()
+        types = [*s.types, *(v.type for v in free)]
+        binding: list[str | None] = [None] * len(types)
         for t, value in zip(terms, f[1:], strict=True):
             if isinstance(t, str):
                 if t != value:
                     return None
             elif binding[t] is None:
-                if not self._is_a(value, s.types[t]):
+                if not self._is_a(value, types[t]):
                     return None
                 binding[t] = value
             elif binding[t] != value:
                 return None
-        return binding if self._checks(s, binding, None) else None
+        params = binding[: len(s.types)]
+        if not self._checks(s, params, None):
+            return None
+        return binding
 
     # --- the search backwards from the goal ------------------------------------------------
     def run(self) -> Iterator[None]:
@@ -309,20 +361,27 @@ class Grounder:
         steps = 0  # achievers matched and actions built: the costly steps
         while needed:
             f, want = needed.popleft()
-            for s, effect in self._achievers.get((f[0], want), ()):
+            for s, effect, clause in self._achievers.get((f[0], want), ()):
                 steps += 1
                 if steps % STEPS == 0:
                     yield
-                binding = self._unify(s, effect, f)
+                binding = self._unify(s, effect, f, clause)
                 if binding is None:
                     continue
-                for ids in self._bindings(s, binding):
+                fixed = self._forall(s, clause, binding)
+                for ids in self._bindings(s, binding[: len(s.types)]):
                     if ids is None:
                         yield
                         continue
                     steps += 1
                     if steps % STEPS == 0:
                         yield
+                    if clause >= 0:  # what the clause that makes ``f`` depends on
+                        for c in self._clause(s, clause, ids, fixed):
+                            for p in sorted(c.pre):
+                                need(p, True)
+                            for p in sorted(c.pre_not):
+                                need(p, False)
                     if (s.order, ids) in self.built:
                         continue
                     if len(self.built) >= self.max_actions:
@@ -347,17 +406,34 @@ class Grounder:
                 [t for t in s.effects if t[2]],
             )
         pre, pre_not, add, delete = (frozenset([_ground(t, ids) for t in ts]) for ts in parts)
-        return GroundAction(Step(s.label, ids), pre, pre_not, add, delete)
+        binding = dict(zip(s.names, ids, strict=True))
+        ground = tuple(clauses(s.conditional, binding, self.typed)) if s.conditional else ()
+        return GroundAction(Step(s.label, ids), pre, pre_not, add, delete, ground)
+
+    def _forall(self, s: Schema, clause: int, binding: list[str | None]) -> dict[str, str]:
+        """The ``forall`` variables of a clause that unifying its effect bound."""
+        if clause < 0:
+            return {}
+        free = s.conditional[clause].forall
+        n = len(s.types)
+        return {v.name: str(binding[n + k]) for k, v in enumerate(free) if binding[n + k]}
+
+    def _clause(
+        self, s: Schema, clause: int, ids: tuple[str, ...], fixed: dict[str, str]
+    ) -> list[Clause]:
+        """The ground instances of one conditional effect for these arguments."""
+        one = (s.conditional[clause],)
+        return list(clauses(one, dict(zip(s.names, ids, strict=True)), self.typed, forall=fixed))
 
     def achieving(self, f: Fact, want: bool) -> list[GroundAction]:
         """The actions whose effects make ``f`` true (``want``) or false, at most
         ``max_actions``, without following their preconditions."""
         out: list[GroundAction] = []
-        for s, effect in self._achievers.get((f[0], want), ()):
-            binding = self._unify(s, effect, f)
+        for s, effect, clause in self._achievers.get((f[0], want), ()):
+            binding = self._unify(s, effect, f, clause)
             if binding is None:
                 continue
-            for ids in self._bindings(s, binding):
+            for ids in self._bindings(s, binding[: len(s.types)]):
                 if ids is not None:
                     out.append(self._build(s, ids))
                     if len(out) >= self.max_actions:

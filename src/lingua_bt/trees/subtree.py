@@ -7,19 +7,20 @@ argument types, binds the parameters and expands to::
     Sequence(Preconditions(P), body)    # otherwise, with preconditions
     body                                # neither
 
-Whether the work is skipped is decided once, when the call starts: once begun, every step runs
-(``pick_up`` still lifts the block home after the grasp has made ``holding`` true). Only taught
-(composite) methods are skipped: a primitive is one act, done when asked ("ring the bell" rings
-it although it has rung before), and a call the person asked to repeat (``redo``: the body of a
-loop, "again") always runs. An indefinite argument ("a block") picks, among the things it could
-mean, one for which the work is not done yet, and never one in ``avoid`` (the things earlier runs
-of a repeat used: "put a block in the bin three times" takes three blocks). An argument whose
-parameter is of type ``name``
-(``is(x: spot, name: name)``: "this is the kitchen") is not grounded: the noun is passed on as the
-id of the thing it is about to name. ``body`` is the domain action of a primitive or the
-compiled body of a composite method. An argument that grounds to several objects where the method
-takes one expands into one call per object. The children are cleared at ``terminate``, so every run
-expands afresh against the world as it is then.
+Whether the work is skipped is decided once, when the call starts (the effects E of a method with
+conditional effects include those whose conditions hold then: a red block is put away when it is in
+the bin): once begun, every step runs (``pick_up`` still lifts the block home after the grasp has
+made ``holding`` true). Only taught (composite) methods are skipped: a primitive is one act, done
+when asked ("ring the bell" rings it although it has rung before), and a call the person asked to
+repeat (``redo``: the body of a loop, "again") always runs. An indefinite argument ("a block")
+picks, among the things it could mean, one for which the work is not done yet, and never one in
+``avoid`` (the things earlier runs of a repeat used: "put a block in the bin three times" takes
+three blocks). An argument whose parameter is of type ``name`` (``is(x: spot, name: name)``: "this
+is the kitchen") is not grounded: the noun is passed on as the id of the thing it is about to name.
+``body`` is the domain action of a primitive or the compiled body of a composite method. An
+argument that grounds to several objects where the method takes one expands into one call per
+object. The children are cleared at ``terminate``, so every run expands afresh against the world as
+it is then.
 
 Problems (nothing to ground, an ambiguous reference, an unknown task) are reported as FAILURE with a
 ``feedback_message``, unless the session installed a hook that turns them into dialogue (a
@@ -44,6 +45,8 @@ from lingua_bt.trees.naming import arg_text, task_words
 from lingua_bt.trees.runtime import UsesRuntime, bind, forbidden
 from lingua_bt.world.grounding import Grounding, ground
 from lingua_bt.world.kb import KnowledgeBase
+
+MAX_CALL_DEPTH = 40  # methods calling methods: deeper than any lesson, far below the stack limit
 
 
 class Expansion(Exception):
@@ -124,6 +127,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
     # --- expansion -----------------------------------------------------------------------
     def expand(self) -> py_trees.behaviour.Behaviour:
         rt = self.rt
+        if self.call_depth() > MAX_CALL_DEPTH:  # a recursion that no check caught before
+            raise Expansion(messages.calls_too_deep(task_words(self.task), MAX_CALL_DEPTH))
         label = self.resolve_label(len(self.task.args))
         if label is None:
             hook = rt.hooks.get("unknown_task")
@@ -149,6 +154,9 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             if len(grounding.chosen) > 1:
                 return self.one_call_each(index, grounding)
         ids = [g.chosen[0] for g in groundings]
+        acted_on = rt.hooks.get("acted_on")  # the dialogue follows what is acted on ("it")
+        if acted_on is not None:
+            acted_on(self, ids)
         broken = forbidden(rt, label, ids)
         if broken is not None:
             raise Expansion(messages.told_not_to(broken))
@@ -193,6 +201,15 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
 
         return replace(grounding, candidates=tuple(sorted(left, key=done)))
 
+    def call_depth(self) -> int:
+        """How many Subtrees enclose this one (itself included)."""
+        depth = 0
+        node: py_trees.behaviour.Behaviour | None = self
+        while node is not None:
+            depth += isinstance(node, Subtree)
+            node = node.parent
+        return depth
+
     def resolve_label(self, arity: int) -> str | None:
         """The task's own label, or the one method label that extends it with a preposition
         ("move home" is ``move_to``), when that is unambiguous."""
@@ -226,7 +243,10 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             assert method.body is not None
             body = compile_frame(bind_parameters(method.body, binding, self.rt.kb))
         preconditions = [c.bind(binding) for c in method.preconditions]
-        self.effects = [c.bind(binding) for c in method.effects]
+        kb = self.rt.kb  # a conditional effect counts when its conditions hold now
+        self.effects = method.effects_now(
+            binding, lambda c: kb.holds(c.predicate, *c.terms[:2]) != c.negated
+        )
         skippable = method.primitive is None and self.effects and not self.redo
         if skippable and not atoms_hold(self.rt.kb, self.effects):
             self.already = True

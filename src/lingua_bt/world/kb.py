@@ -160,7 +160,18 @@ class KnowledgeBase:
                 return False
             return fn(self, subject, obj)
         fact = (predicate, subject) if obj is None else (predicate, subject, obj)
-        return fact in self._facts
+        if fact in self._facts:
+            return True
+        thing = self._things.get(subject) if obj is None else None
+        # "red(block_1)": a one-place predicate also holds as an attribute value or a true flag
+        return thing is not None and any(
+            value == predicate or (value is True and key == predicate)
+            for key, value in thing.attributes.items()
+        )
+
+    def stored_facts(self) -> set[Fact]:
+        """The facts that were asserted (told or set by the domain), not computed ones."""
+        return set(self._facts)
 
     def facts_of(self, predicate: str) -> list[Fact] | None:
         """The facts of one predicate that hold now: the stored ones, or a computed relation's

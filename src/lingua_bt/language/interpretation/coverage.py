@@ -73,6 +73,10 @@ _STRUCTURE = frozenset(
         "FORGET",
         "ELSE",
         "DIALOG",
+        "AMEND",  # a correction's words: the Correction frame is what they say
+        "UNDO",
+        "FORGETLAST",
+        "PERMIT",  # "you can ...": the task's "may"
     }
 )
 # Control terminals: accounted for by a node of the kind they make (the structure slot named).
@@ -156,11 +160,20 @@ def coverage(
             available[spelling] += 1
             parts.setdefault(spelling, part)
     uses: list[Use] = []
+    negated = {
+        a for x in F.walk(frame) if isinstance(x, F.ObjectFrame) for a in x.negated_adjectives
+    }
     for pos, k in skipped:
         alt = lattice[pos][k]
         text = " ".join(words[pos : pos + alt.length])
         key = text.replace(" ", "_")
-        if alt.form in MODIFIER_FORMS:  # kept as a task's adverb (or a condition's) if found
+        if (
+            text in classes.negative_prefixes
+            and words[pos + 1 : pos + 2]
+            and words[pos + 1] in negated
+        ):
+            part = "negative prefix"  # "the non-green cup": the object's negated adjective
+        elif alt.form in MODIFIER_FORMS:  # kept as a task's adverb (or a condition's) if found
             part = "adverb" if available[key] > 0 else ""
             available[key] -= bool(part)
         else:
@@ -296,8 +309,10 @@ def slots(frame: F.Frame | None) -> Iterator[tuple[str, str]]:
         case F.ForDuration(body=body):
             yield ("duration", "structure")
             yield from slots(body)
-        case F.Question(task=task) | F.Forget(task=task):
+        case F.Question(task=task) | F.Forget(task=task) | F.Permit(task=task):
             yield from slots(task)
+        case F.Correction(step=step):
+            yield from slots(step)
         case F.Affirmative() | F.Negative() | F.Terminal() | F.Cancel() | F.Param() | F.Ref():
             return  # dialogue words; a parameter or a grounded thing from the dialogue's topic
         case _:
