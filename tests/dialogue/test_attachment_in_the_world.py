@@ -37,3 +37,18 @@ def test_a_goal_after_a_place_is_the_destination() -> None:
         ["@spawn block color=blue on=table", "H: put the block on the table into the bin"]
     )
     assert session.domain.kb.holds("in", "block_1", "bin")
+
+
+def test_an_exception_leaves_its_things_out() -> None:
+    session = run(
+        [
+            "@spawn block color=red on=table",
+            "@spawn block color=blue on=table",
+            "@spawn block color=green on=table",
+            "H: put all the blocks except the green one in the bin",
+        ]
+    )
+    kb = session.domain.kb
+    in_bin = {b for b in ("block_1", "block_2", "block_3") if kb.holds("in", b, "bin")}
+    assert in_bin == {"block_1", "block_2"}
+    assert kb.holds("on", "block_3", "table")

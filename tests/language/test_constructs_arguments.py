@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 from lingua_bt import frames as F
+from lingua_bt.language.interpretation.anaphora import resolved
 from lingua_bt.language.parser import parse
 from lingua_bt.pipeline import tree_notation
 
@@ -111,3 +112,36 @@ def test_compounds_stay_whole(text: str, noun: str) -> None:
     frame = task(text)
     nouns = [a.noun for a in frame.args if isinstance(a, F.ObjectFrame)]
     assert nouns[0] == noun, nouns
+
+
+@pytest.mark.parametrize(
+    ("text", "expected", "excepted"),
+    [
+        ("pick up everything but the spoons", 'Subtree("pick_up", "everything")', "spoon"),
+        ("wash every plate apart from the big one", 'Subtree("wash", "plate")', "plate"),
+        (
+            "put all the toys except the ball in the box",
+            'Subtree("put_in", "toy", "box")',
+            "ball",
+        ),
+        (
+            "move every chair other than the red one to the wall",
+            'Subtree("move_to", "chair", "wall")',
+            "chair",
+        ),
+        ("dust all the shelves except for the top one", 'Subtree("dust", "shelf")', "shelf"),
+    ],
+)
+def test_an_exception_describes_the_object_never_the_verb(
+    text: str, expected: str, excepted: str
+) -> None:
+    assert tree(text) == expected
+    (relation,) = task(text).args[0].relations  # type: ignore[attr-defined]
+    assert relation.preposition == "except"
+    assert resolved(relation.object).noun == excepted  # type: ignore[union-attr]
+
+
+def test_but_between_clauses_still_joins_them() -> None:
+    assert tree("wash the cups but do not dry them") == (
+        'Sequence(Subtree("wash", "cup"), Not(Subtree("dry", "cup")))'
+    )

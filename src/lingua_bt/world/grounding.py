@@ -140,6 +140,10 @@ def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
         true_of = _described_by(kb, adjective, matches)
         matches = [t for t in matches if t.id not in true_of]
     for relation in frame.relations:
+        if relation.preposition == "except":  # "everything but the plates": those left out
+            left_out = set(ground(relation.object, kb).candidates)
+            matches = [t for t in matches if t.id not in left_out]
+            continue
         predicate = PREPOSITIONS.get(relation.preposition, relation.preposition)
         others = ground(relation.object, kb).candidates
         matches = [t for t in matches if any(_related(kb, predicate, t.id, o) for o in others)]

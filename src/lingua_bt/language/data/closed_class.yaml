@@ -131,6 +131,14 @@ prepositions:
   about: "about"
   after: "after"
   before: "before"
+  # an exception: the things of the object phrase except these ("everything but the plates");
+  # it only ever describes the clause's object (attachment.py), never the verb
+  except: "except"
+  except for: "except"
+  apart from: "except"
+  other than: "except"
+  but: "except"
+  excluding: "except"
 
 # Particles of phrasal verbs ("pick up", "throw out", "turn on", "put away").
 particles: [up, down, "on", "off", in, out, away, back, over, around, aside, apart, through, along, outside]

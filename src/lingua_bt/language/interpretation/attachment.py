@@ -17,7 +17,8 @@ dialogue's AttachmentScorer, come from:
 - creation verbs (make, prepare...) take the PP right after their object: what is made is not yet
   anywhere, so the PP cannot describe it;
 - the lexicon's verb frames (takes_pp, transitivity);
-- general preferences: "of" binds to the noun before it; a bare number ("to 50") goes to the verb;
+- general preferences: "of" binds to the noun before it, an exception ("but", "apart from") to
+  the clause's object; a bare number ("to 50") goes to the verb;
   a verb rarely takes two PPs; with a source and a destination the verb takes the destination
   and the source describes the object (docs/notation.md), and so does a place before a goal
   ("everything on the floor to the shelf", "each sock on the bed into the basket"); a
@@ -83,7 +84,10 @@ def candidates(
     for j, pp in enumerate(chain.pps):
         before = j if j > 0 else 0  # anchor just before PP j
         near = before if _describable(chain.anchors[before]) else None
-        if j >= config.limits.max_chain or pp.prep == "of":
+        if pp.prep == "except" and (has_obj or near is not None):
+            # "everything on the counter apart from the plates": what is left out of the object
+            opts = [0 if has_obj or near is None else near]
+        elif j >= config.limits.max_chain or pp.prep == "of":
             opts = [near] if near is not None else [VERB]
         else:
             opts = [VERB]

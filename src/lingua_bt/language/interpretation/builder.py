@@ -388,6 +388,14 @@ class Builder:
         earlier = [m.frame for m in self.mentions if m.direct and m.clause != self.clause]
         return _one_of(self.object_frame(x), earlier[-1] if earlier else None)
 
+    def _related(self, pp: PP, x: NP) -> F.Frame:
+        """The object of a phrase describing ``x``; in an exception a described "one" is one of
+        the things excepted from ("all the cups but the green one": a green cup)."""
+        frame = self.obj(pp.np)
+        if _canon(pp.prep) == "except":
+            return _one_of(frame, F.ObjectFrame(x.lemma))
+        return frame
+
     def object_frame(self, x: NP) -> F.Frame:
         classes = self.config.words
         pps = list(x.pps)
@@ -422,7 +430,7 @@ class Builder:
                 frame = self.object_frame(inner)
                 assert isinstance(frame, F.ObjectFrame)
                 return F.ObjectFrame(**{**frame.__dict__, "text": x.text or frame.text})
-        relations = [F.Relation(_canon(pp.prep), self.obj(pp.np)) for pp in pps]
+        relations = [F.Relation(_canon(pp.prep), self._related(pp, x)) for pp in pps]
         if x.possessor is not None:
             relations.insert(0, F.Relation("of", self.obj(x.possessor)))
         adjectives = list(x.adjectives)
