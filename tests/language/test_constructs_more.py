@@ -230,3 +230,34 @@ def test_a_prohibited_count_is_refused_not_guessed(text: str) -> None:
     out = parse_json(text)
     assert not out["ok"] and out["tree"] is None
     assert "instead" in out["error"]["message"]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "quit whatever you are doing",
+        "quit whatever you're doing",
+        "cancel all of it",
+        "please halt everything",
+        "abort your task",
+        "stop doing that",
+        "robot , cancel what you are doing",
+    ],
+)
+def test_cancelling_what_is_running(text: str) -> None:
+    out = parse_json(text)
+    assert out["ok"] and out["tree"] is None
+    assert out["frame"]["dialogue"] == "cancel"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a cancel verb with any other object is a task
+        ("stop the blender", 'Subtree("stop", "blender")'),
+        ("halt the conveyor", 'Subtree("halt", "conveyor")'),
+        ("wash the cup and then stop", 'Sequence(Subtree("wash", "cup"), Subtree("stop"))'),
+    ],
+)
+def test_a_cancel_verb_with_a_thing_is_a_task(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -169,6 +169,8 @@ class Words(_Section):
     fillers: tuple[str, ...]
     time_units: dict[str, int]
     dialogue: dict[str, Literal["affirmative", "negative", "terminal", "cancel"]]
+    cancel_verbs: tuple[str, ...]
+    current_activity: tuple[str, ...]
     permissions: tuple[str, ...]
     corrections: dict[str, Literal["replace", "drop", "restart"]]
     forget_last: dict[str, Literal["that", "lesson", "rule"]]

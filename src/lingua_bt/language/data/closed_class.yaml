@@ -428,16 +428,19 @@ dialogue:
   that is everything: terminal
   i am done: terminal
   finished: terminal
-  stop: cancel
-  stop everything: cancel
-  stop it: cancel
-  stop that: cancel
-  cancel that: cancel
   never mind: cancel
   nevermind: cancel
-  cancel: cancel
   forget it: cancel
-  abort: cancel
+
+# Cancelling: a cancel verb alone ("stop") or with what the robot is doing as its object ("quit
+# whatever you are doing", "cancel all of it"); each pair is a dialogue word "cancel". A cancel
+# verb with any other object is a task ("stop the blender").
+cancel_verbs: [stop, quit, cancel, abort, halt]
+current_activity: [everything, it, that, this, all, "all of it", "all of that", "all that", "all this",
+                   "what you are doing", "whatever you are doing", "everything you are doing",
+                   "doing that", "doing it", "doing this", "doing everything", "the task", "your task",
+                   "the job", "your job", "the lot", "all of this", "all the tasks", "all your tasks",
+                   "all tasks", "what you are up to", "everything you do"]
 
 # Verbs of motion that take a destination but no object ("walk to the fridge").
 motion_verbs: [go, walk, come, run, drive, head, return, travel, proceed, step, navigate, sit, stand, wait,
@@ -493,8 +496,8 @@ break_words: [",", and, then, or, ";", "."]
 # "'s" after these is "is", not a genitive.
 be_after: [it, that, there, what, here, where, who, he, she, this, which]
 # Closed-class words that are also ordinary words and keep their lexicon readings.
-also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, stop, try,
-            cancel, right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
+also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, try,
+            right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
             while, wrong, set, can, have, has, does, do, using, rest, more, other, few, half, first,
             second, next, last, lastly, instead, rather, actually]
 # Particles and prepositions that can also be adjectives ("the off button", "the tv is off").

@@ -72,6 +72,10 @@ class ClosedClass:
             add(word, "TIMEUNIT", str(word), "time_unit", seconds)
         for word, reply in words.dialogue.items():
             add(word, "DIALOG", reply, "dialogue")
+        for verb in words.cancel_verbs:  # "stop", "quit whatever you are doing"
+            add(verb, "DIALOG", "cancel", "dialogue")
+            for activity in words.current_activity:
+                add(f"{verb} {activity}", "DIALOG", "cancel", "dialogue")
         for word in words.permissions:
             add(word, "PERMIT", "may", "permission")
         for word, change in words.corrections.items():

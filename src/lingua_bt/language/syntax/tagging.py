@@ -136,7 +136,7 @@ class Tagger:
                     for a in self._open_alts(word, penalty=c.closed_word_adjective)
                     if a.term == "ADJ"
                 )
-            elif (not closed_here or word in self.words.also_open) and not is_number(word):
+            elif (not closed_here or self._also_open(word)) and not is_number(word):
                 penalty = c.closed_word_open_reading if closed_here else 0.0
                 alts.extend(self._open_alts(word, penalty=penalty))
                 alts.extend(self._compound_alts(i, words))
@@ -281,6 +281,10 @@ class Tagger:
             elif term == "PREP" and ahead:
                 out = [Alt("PREP", 1, "for", "preposition", c.for_duration_preposition)]
         return out
+
+    def _also_open(self, word: str) -> bool:
+        """A closed-class word that is also an ordinary word (a cancel verb: "stop the fan")."""
+        return word in self.words.also_open or word in self.words.cancel_verbs
 
     def _open_alts(self, word: str, penalty: float) -> list[Alt]:
         """Alternatives from the lexicon's open-class readings."""
