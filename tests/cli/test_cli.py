@@ -47,6 +47,28 @@ def test_parse_prints_the_tree(capsys: pytest.CaptureFixture[str]) -> None:
     assert out.strip() == 'Sequence(Subtree("pick_up", "block"), Subtree("put_in", "block", "bin"))'
 
 
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        (
+            "don't mop while the cat is asleep",
+            'While(Assert("cat", "asleep"), Not(Subtree("mop")))',
+        ),
+        ("sure", "Affirmative()"),
+        ("halt whatever you are doing", "Cancel()"),
+        ("how do you fold a towel?", 'Question("how", Subtree("fold", "towel"))'),
+        ("forget how to dust the lamp", 'Forget("how", Subtree("dust", "lamp"))'),
+        ("no, rinse the spoon", 'Correction("replace", Subtree("rinse", "spoon"))'),
+        ("the small jug", 'Object("jug")'),
+    ],
+)
+def test_parse_prints_a_notation_for_every_frame(
+    capsys: pytest.CaptureFixture[str], text: str, expected: str
+) -> None:
+    code, out, _ = run_cli(capsys, "parse", text)
+    assert (code, out.strip()) == (0, expected)
+
+
 def test_parse_json_throw_out_a_set_of_three(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = run_cli(capsys, "parse", "--json", "throw out the bottle , can and chips")
     obj = json.loads(out)

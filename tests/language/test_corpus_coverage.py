@@ -245,3 +245,21 @@ def test_the_check_finds_a_missing_word(checker: Checker) -> None:
     twice = {"type": "repeat", "times": 2, "body": frame}
     assert checker.missing("put the cup on the shelf twice", frame) == ["twice"]
     assert checker.missing("put the cup on the shelf twice", twice) == []
+
+
+def test_every_understood_corpus_sentence_prints_a_notation() -> None:
+    """``lingua parse`` prints a tree for a program and a frame notation for the rest: never a
+    program without a tree (which would print nothing the person can read)."""
+    from lingua_bt.frames.codec import frame_from_dict
+    from lingua_bt.pipeline import frame_notation
+    from lingua_bt.trees.compiler import is_program
+
+    for name in (GOLDEN, GOLDEN_FRESH):
+        for row in rows(name):
+            if row["frame"] is None or row["tree"]:
+                continue
+            frame = frame_from_dict(row["frame"])
+            assert not is_program(frame), "a program without a tree (fresh rows not shown)" + (
+                f": {row['sentence']!r}" if name == GOLDEN else ""
+            )
+            assert frame_notation(frame)

@@ -280,7 +280,8 @@ def _tolerant_streams() -> None:
 
 # --- commands ---------------------------------------------------------------------------------
 def cmd_parse(args: argparse.Namespace, console: Console) -> int:
-    from lingua_bt.pipeline import parse_json
+    from lingua_bt.language.parser import default_parser
+    from lingua_bt.pipeline import parse_json, utterance_notation
 
     parser = language_parser(args.set)
     if args.jsonl:
@@ -291,14 +292,20 @@ def cmd_parse(args: argparse.Namespace, console: Console) -> int:
         return EXIT_OK
     if not args.text:
         raise UsageError('lingua parse: give an instruction, e.g. lingua parse "pick up the block"')
-    out = parse_json(" ".join(args.text), parser=parser)
+    text = " ".join(args.text)
     if args.json:
+        out = parse_json(text, parser=parser)
         print(json.dumps(out, ensure_ascii=False))
-    elif out["ok"]:
-        print(out["tree"] or json.dumps(out["frame"]))  # plain print: never wrapped
-    else:
-        print(out["error"]["message"], file=sys.stderr)
-    return EXIT_OK if out["ok"] else EXIT_NOT_UNDERSTOOD
+        return EXIT_OK if out["ok"] else EXIT_NOT_UNDERSTOOD
+    result = (parser or default_parser()).parse(text)
+    if result.error is not None or result.frame is None:
+        print(
+            result.error.message if result.error else "Sorry, I did not understand that.",
+            file=sys.stderr,
+        )
+        return EXIT_NOT_UNDERSTOOD
+    print(utterance_notation(result))  # plain print: never wrapped
+    return EXIT_OK
 
 
 def _open(path: str):  # type: ignore[no-untyped-def]
