@@ -157,7 +157,7 @@ def test_cli_parse_and_bench_take_set(capsys: pytest.CaptureFixture[str]) -> Non
     assert main(["parse", "empty dishwasher"]) == 0
     assert capsys.readouterr().out.strip() == 'Subtree("empty", "dishwasher")'
     assert main(["parse", "--set", "costs.fragment_penalty=0", "empty dishwasher"]) == 0
-    assert capsys.readouterr().out.startswith('{"type": "object", "noun": "dishwasher"')
+    assert capsys.readouterr().out.strip() == 'Object("dishwasher")'
     assert main(["parse", "--set", "costs.nope=1", "empty dishwasher"]) == 2
     assert "there is no setting costs.nope" in capsys.readouterr().err
     assert main(["bench", "veil", "--set", "costs.nope=1"]) == 2

@@ -261,3 +261,36 @@ def test_cancelling_what_is_running(text: str) -> None:
 )
 def test_a_cancel_verb_with_a_thing_is_a_task(text: str, expected: str) -> None:
     assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # "A by B-ing": the means are the steps, done first; B's pronouns mean A's things
+        (
+            "make a salad by chopping the lettuce",
+            'Sequence(Subtree("chop", "lettuce"), Subtree("make", "salad"))',
+        ),
+        (
+            "brew tea by pouring hot water into the pot",
+            'Sequence(Subtree("pour_in", "water", "pot"), Subtree("brew", "tea"))',
+        ),
+        (
+            "heat the soup by putting it in the microwave",
+            'Sequence(Subtree("put_in", "soup", "microwave"), Subtree("heat", "soup"))',
+        ),
+        # a purpose is the step after the action (docs/notation.md says why)
+        (
+            "put the plate in the dishwasher to clean it",
+            'Sequence(Subtree("put_in", "plate", "dishwasher"), Subtree("clean", "plate"))',
+        ),
+        (
+            "go to the garden in order to water the roses",
+            'Sequence(Subtree("go_to", "garden"), Subtree("water", "rose"))',
+        ),
+        # counter-example: "by" before a place is a preposition
+        ("stand by the door", 'Subtree("stand_by", "door")'),
+    ],
+)
+def test_means_and_purpose(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -77,6 +77,7 @@ class Costs(_Section):
     preposition_of_phrasal: float
     purpose_to: float
     redundant_to: float
+    by_gerund_preposition: float
     verb_preposition_of: float
     condition_and: float
     delay_bonus: float

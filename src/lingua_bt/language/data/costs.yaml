@@ -47,6 +47,7 @@ costs:
   preposition_of_phrasal: 0.3     # a phrasal verb's particle read as a preposition
   purpose_to: 0.8                 # "to" before a verb starting a purpose ("use the scoop to add ...")
   redundant_to: 0.3               # the goal "to" before a place phrase ("to in front of the tv")
+  by_gerund_preposition: 1.0      # "by pouring water": "by" before an -ing verb read as a preposition
   verb_preposition_of: 0.3        # "dispose of the cans": "of" as the verb's preposition
   condition_and: 0.5              # "and" joining two predicates of one condition subject
   delay_bonus: 0.5                # "after ten minutes , ...": a delay before the task

@@ -168,8 +168,10 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return Seq([body, c[-1]], ["seq"])
 
     def by_means(self, c: list[Any]) -> Any:
-        means = self.verb_task(c[1], c[2])  # "A by B-ing": B is how A is done, so B comes first
-        return lambda body: Seq([means, body], ["seq"])
+        # "A by B-ing": B is how A is done, so B comes first; built in sentence order, so B's
+        # pronouns mean A's things ("clean the table by wiping it")
+        means = self.verb_task(c[1], c[2])
+        return lambda body: Seq([body, means], ["seq"], last_first=True)
 
     def before_ing(self, c: list[Any]) -> Any:
         step = self.verb_task(c[1], c[2])  # "A before B-ing": B is the next step

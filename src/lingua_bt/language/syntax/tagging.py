@@ -19,7 +19,7 @@ before an -ing verb starts a means clause, a serial "go" before a verb may be sk
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from lingua_bt.language.config import Costs
@@ -243,8 +243,9 @@ class Tagger:
         out = [Alt(term, length, value, form, cost, info)]
         if term == "NUM" and length == 1 and near.distance_before_place(words, i):
             out.append(Alt(None, 2, value, "distance", 0.0))  # "two feet in front of"
-        if key == ("to",) and near.likely_verb(nxt):
-            # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
+        if key == ("to",) and (near.likely_verb(nxt) or self._verb_with_object(words, i + 1)):
+            # "to" before a verb may start a purpose clause: "use the scoop to add ice cream",
+            # "go out to water the roses" (a noun-first word before a determiner is a verb)
             out.append(Alt("TOV", 1, "to", "control", c.purpose_to))
         if key == ("to",) and term == "PREP" and near.place_preposition_at(words, i + 1):
             # "push the sofa to in front of the tv": the goal "to" before a place is redundant
@@ -254,7 +255,9 @@ class Tagger:
             # preposition, taking a whole list, not a noun's "of" ("a bag of chips")
             out.append(Alt("PREP", 1, "of", "preposition", c.verb_preposition_of))
         if key == ("by",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
-            # "open it by pulling the handle": a means clause, done first
+            # "open it by pulling the handle": a means clause, done first ("by" as a
+            # preposition of a gerund noun is the rarer reading: "make tea by boiling water")
+            out = [replace(a, cost=a.cost + c.by_gerund_preposition) for a in out]
             out.append(Alt("BY", 1, "by", "control", 0.0))
         if key == ("before",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
             # "wait a minute before serving it": the -ing clause is the next step
@@ -281,6 +284,14 @@ class Tagger:
             elif term == "PREP" and ahead:
                 out = [Alt("PREP", 1, "for", "preposition", c.for_duration_preposition)]
         return out
+
+    def _verb_with_object(self, words: list[str], i: int) -> bool:
+        """Whether ``words[i]`` can be a base verb and a determiner or possessive follows it."""
+        after = words[i + 1] if i + 1 < len(words) else ""
+        return (after in self.words.determiners or after in self.words.possessives) and any(
+            r.form in ("VB", "VBP")
+            for r in self.lexicon.readings(words[i] if i < len(words) else "")
+        )
 
     def _also_open(self, word: str) -> bool:
         """A closed-class word that is also an ordinary word (a cancel verb: "stop the fan")."""
