@@ -12,7 +12,7 @@ TYPED = """\
 pick up the block
 the red one
 @fly
-frobnicate the block
+please frobnicate
 """
 
 

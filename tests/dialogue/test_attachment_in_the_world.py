@@ -1,4 +1,5 @@
-"""Where a phrase attaches is settled by the world when the words alone cannot settle it.
+"""Where a phrase attaches is settled by the world when the words alone cannot settle it; what
+an exception leaves out and what an unknown verb asks, in a dialogue.
 
 "put the block on the table inside the box": the table is not in the box, the block is on the table,
 so the block goes into the box (the dialogue's world scorer prefers the reading whose things
@@ -52,3 +53,11 @@ def test_an_exception_leaves_its_things_out() -> None:
     in_bin = {b for b in ("block_1", "block_2", "block_3") if kb.holds("in", b, "bin")}
     assert in_bin == {"block_1", "block_2"}
     assert kb.holds("on", "block_3", "table")
+
+
+def test_a_verb_nobody_knows_is_asked_about() -> None:
+    session = Session.open(Tabletop(), METHODS)
+    session.store = None
+    script = ["@spawn block color=red on=table", "frobnicate the block"]
+    said = list(run_script(session, read_script(script)))
+    assert any("How do I frobnicate the block?" in str(line) for line in said), said

@@ -145,3 +145,27 @@ def test_but_between_clauses_still_joins_them() -> None:
     assert tree("wash the cups but do not dry them") == (
         'Sequence(Subtree("wash", "cup"), Not(Subtree("dry", "cup")))'
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a word the lexicon lacks, where the syntax wants a noun, is a noun
+        ("plug in the zorblat", 'Subtree("plug_in", "zorblat")'),
+        ("put the cup in the blicket", 'Subtree("put_in", "cup", "blicket")'),
+        # ... and opening a clause before its object, a verb to learn (the robot asks how)
+        ("frobnicate the lamp", 'Subtree("frobnicate", "lamp")'),
+        (
+            "pick up the cup and zorble it",
+            'Sequence(Subtree("pick_up", "cup"), Subtree("zorble", "cup"))',
+        ),
+    ],
+)
+def test_an_unknown_word_takes_the_place_the_syntax_gives_it(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize("text", ["frobnicate", "asdf qwer zxcv"])
+def test_an_unknown_word_with_no_place_is_named(text: str) -> None:
+    result = parse(text)
+    assert not result.ok and result.error is not None and result.error.kind == "UnknownWord"

@@ -45,6 +45,7 @@ class Costs(_Section):
 
     # tagging
     unknown_noun: float
+    unknown_verb: float
     fallback_noun: float
     multiword_bonus: float
     then_in_place_phrase: float

@@ -15,6 +15,7 @@ format: 1
 costs:
   # ---- tagging: the readings of a word (syntax/tagging.py) ------------------------------------
   unknown_noun: 2.5               # a word the lexicon lacks, read as a noun ("plug in the xbox")
+  unknown_verb: 2.5               # ... read as the verb opening a clause, before its object: learnt
   fallback_noun: 3.5              # a known word with no noun reading, read as a noun all the same
   multiword_bonus: 0.3            # per extra word of a closed-class phrase ("next to", "as soon as")
   then_in_place_phrase: 1.0       # "next" as "then" where "next to" is a phrase of place

@@ -160,9 +160,6 @@ def coverage(
             available[spelling] += 1
             parts.setdefault(spelling, part)
     uses: list[Use] = []
-    negated = {
-        a for x in F.walk(frame) if isinstance(x, F.ObjectFrame) for a in x.negated_adjectives
-    }
     for pos, k in skipped:
         alt = lattice[pos][k]
         text = " ".join(words[pos : pos + alt.length])
@@ -170,7 +167,7 @@ def coverage(
         if (
             text in classes.negative_prefixes
             and words[pos + 1 : pos + 2]
-            and words[pos + 1] in negated
+            and words[pos + 1] in _negated_adjectives(frame)
         ):
             part = "negative prefix"  # "the non-green cup": the object's negated adjective
         elif alt.form in MODIFIER_FORMS:  # kept as a task's adverb (or a condition's) if found
@@ -198,6 +195,10 @@ def coverage(
         before = tok.type
     uses.sort(key=lambda u: u.start)
     return Coverage(tuple(uses))
+
+
+def _negated_adjectives(frame: F.Frame) -> set[str]:
+    return {a for x in F.walk(frame) if isinstance(x, F.ObjectFrame) for a in x.negated_adjectives}
 
 
 def _part(

@@ -173,6 +173,9 @@ class Tagger:
                 alts.append(Alt(None, 1, word, "manner", c.manner_adjective))
             if not alts and word[0].isalnum():
                 alts.append(Alt("NOUN", 1, word, "NN", c.unknown_noun, unknown=True))
+                if self._opens_clause(words, i) and self._object_follows(nxt):
+                    # "frobnicate the block": a verb the robot does not know yet; it asks how
+                    alts.append(Alt("VERB", 1, word, "VB", c.unknown_verb, unknown=True))
             self._contextual(alts, i, words, lattice)
             if self._noun_may_follow(nxt):
                 self._prefer_adjective_modifier(alts, self.lexicon.readings(word))
@@ -292,6 +295,21 @@ class Tagger:
             r.form in ("VB", "VBP")
             for r in self.lexicon.readings(words[i] if i < len(words) else "")
         )
+
+    def _opens_clause(self, words: list[str], i: int) -> bool:
+        """Whether position ``i`` starts a clause: first, or after a filler, comma or "then"."""
+        before = words[i - 1] if i else ""
+        return (
+            not i
+            or before in (",", "and")
+            or before in self.words.fillers
+            or (before in self.words.then_words)
+        )
+
+    def _object_follows(self, word: str) -> bool:
+        """Whether ``word`` opens an object: a determiner, possessive or pronoun."""
+        w = self.words
+        return word in w.determiners or word in w.possessives or word in w.pronouns
 
     def _also_open(self, word: str) -> bool:
         """A closed-class word that is also an ordinary word (a cancel verb: "stop the fan")."""
