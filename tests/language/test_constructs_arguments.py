@@ -169,3 +169,26 @@ def test_an_unknown_word_takes_the_place_the_syntax_gives_it(text: str, expected
 def test_an_unknown_word_with_no_place_is_named(text: str) -> None:
     result = parse(text)
     assert not result.ok and result.error is not None and result.error.kind == "UnknownWord"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # "or" between things or places is a choice: one of them will do
+        (
+            "fetch a spoon or a fork",
+            'Selector(Subtree("fetch", "spoon"), Subtree("fetch", "fork"))',
+        ),
+        (
+            "carry the tray to the den or the porch",
+            'Selector(Subtree("carry_to", "tray", "den"), Subtree("carry_to", "tray", "porch"))',
+        ),
+        # under a prohibition neither is done
+        (
+            "never touch the knife or open the oven",
+            'Sequence(Not(Subtree("touch", "knife")), Not(Subtree("open", "oven")))',
+        ),
+    ],
+)
+def test_or_is_a_choice(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -97,7 +97,7 @@ _CONTROL = {
     "DELAY": ("duration",),
     "NOT": ("not",),
     "NEVER": ("not",),
-    "OR": ("or",),
+    "OR": ("or", "not"),  # "never A or B": both prohibited
     "NPOR": ("or",),
 }
 # Skipped words that modify their clause: the builder keeps them as the task's adverbs.

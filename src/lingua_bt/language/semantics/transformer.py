@@ -123,7 +123,14 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
                 items.append(ungap(x, items[-1]))
             else:
                 items.append(x)
-        return Seq(items, conns[: len(items) - 1])
+        conns = conns[: len(items) - 1]
+        for k, conn in enumerate(conns):
+            before, after = items[k], items[k + 1]
+            if conn == "or" and isinstance(before, TaskD) and before.negated:
+                # "never touch the knife or open the oven": neither is done
+                if isinstance(after, TaskD) and not after.negated:
+                    after.negated, conns[k] = True, "seq"
+        return Seq(items, conns)
 
     def gap(self, c: list[Any]) -> Any:
         """'... and near the counter': the phrases of a task whose verb and object are unsaid."""
