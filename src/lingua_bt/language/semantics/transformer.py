@@ -126,10 +126,10 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         conns = conns[: len(items) - 1]
         for k, conn in enumerate(conns):
             before, after = items[k], items[k + 1]
-            if conn == "or" and isinstance(before, TaskD) and before.negated:
-                # "never touch the knife or open the oven": neither is done
-                if isinstance(after, TaskD) and not after.negated:
-                    after.negated, conns[k] = True, "seq"
+            # "never touch the knife or open the oven": neither is done
+            negated_before = isinstance(before, TaskD) and before.negated
+            if conn == "or" and negated_before and isinstance(after, TaskD) and not after.negated:
+                after.negated, conns[k] = True, "seq"
         return Seq(items, conns)
 
     def gap(self, c: list[Any]) -> Any:
