@@ -152,7 +152,7 @@ def test_but_between_clauses_still_joins_them() -> None:
     [
         # a word the lexicon lacks, where the syntax wants a noun, is a noun
         ("plug in the zorblat", 'Subtree("plug_in", "zorblat")'),
-        ("put the cup in the blicket", 'Subtree("put_in", "cup", "blicket")'),
+        ("drop a spoon into a blicket", 'Subtree("drop_in", "spoon", "blicket")'),
         # ... and opening a clause before its object, a verb to learn (the robot asks how)
         ("frobnicate the lamp", 'Subtree("frobnicate", "lamp")'),
         (
