@@ -42,7 +42,8 @@ def test_executed() -> None:
 
 
 def test_unknown_word() -> None:
-    assert _outcome(_play("kitchen3", "frobnicate the mug")[0]) == ("failed", "unknown word")
+    # an unknown word with no place in the syntax ("frobnicate the mug" is a verb to learn)
+    assert _outcome(_play("kitchen3", "frobnicate")[0]) == ("failed", "unknown word")
 
 
 def test_not_understood() -> None:

@@ -49,7 +49,7 @@ UTTERANCES = [
     "that's it",
     "never mind",
     "pick up the block that is not red",
-    "frobnicate the block",
+    "please frobnicate",
 ]
 
 

@@ -435,7 +435,7 @@ def test_unknown_word_as_noun() -> None:
 
 
 def test_unknown_word_error() -> None:
-    res = parse("frobnicate the block")
+    res = parse("frobnicate")  # alone: no place for it in the syntax
     assert not res.ok and res.error is not None
     assert res.error.kind == "UnknownWord" and res.error.span == (0, 10)
     assert res.error.message == "Sorry, I don't know the word 'frobnicate'."
