@@ -157,8 +157,7 @@ class Parser:
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)
         costs = self.config.costs
-        readings: list[tuple[float, Any, F.Frame, Builder]] = []
-        covered: dict[int, Coverage] = {}
+        built: list[tuple[float, Any, F.Frame, Builder]] = []
         for parse in outcome.parses:
             draft = self._semantics(lattice, words).transform(parse.tree)
             builder = self._builder(
@@ -167,15 +166,27 @@ class Parser:
                 _loose(parse.skipped, lattice, words, self.config.words.negative_prefixes),
             )
             frame = builder.build(draft)
+            score = -parse.cost - costs.ellipsis_penalty * _ellipses(frame) - builder.penalty
+            if isinstance(draft, (NP, NPList)):
+                score -= costs.fragment_penalty
+            built.append((score, parse, frame, builder))
+        # dropped words only lower a score: without a scorer, a reading already below the best
+        # one so far cannot win, and its coverage need not be worked out
+        covered: dict[int, Coverage] = {}
+        kept: list[tuple[int, tuple[float, Any, F.Frame, Builder]]] = []
+        top: float | None = None
+        for k in sorted(range(len(built)), key=lambda k: -built[k][0]):
+            score, parse, frame, builder = built[k]
+            if context.scorer is None and top is not None and score < top:
+                break
             cov = coverage(
                 frame, parse.tree, parse.skipped, lattice, words, self.lexicon, self.config.words
             )
             covered[id(parse.tree)] = cov
-            score = -parse.cost - costs.ellipsis_penalty * _ellipses(frame) - builder.penalty
             score -= costs.dropped_word * len(cov.dropped)
-            if isinstance(draft, (NP, NPList)):
-                score -= costs.fragment_penalty
-            readings.append((score, parse.tree, frame, builder))
+            kept.append((k, (score, parse.tree, frame, builder)))
+            top = score if top is None else max(top, score)
+        readings = [r for _, r in sorted(kept, key=lambda x: x[0])]  # first of equals wins
         if context.scorer is not None:
             readings = _scored(readings, context.scorer, costs.scorer_weight)
         best = max(readings, key=lambda r: r[0])
