@@ -5,12 +5,19 @@ was not understood (``parse``); 2 a usage error (bad option, missing file, unkno
 script line, a disk that refuses a write); 70 an internal error (a bug, reported in one line); 141
 the reader of our output went away (``| head``). Errors are one clear line on stderr, never a
 traceback.
+
+Start-up time counts (``lingua parse`` is run once per instruction by scripts): the argument
+parser (``arguments``) is argparse alone, and each command imports what it needs when it runs, so
+``lingua --version`` loads no library stage and ``lingua parse`` only the language stage and the
+tree compiler, never the session, the planner, the web stack or rich (``tests/cli/test_imports.py``
+checks it; ``lingua bench coldstart`` times it).
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import json
 import logging
 import os
@@ -19,45 +26,18 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from rich.console import Console
-
-from lingua_bt import __version__
 from lingua_bt.errors import LinguaError, UsageError
-from lingua_bt.interfaces.options import (
-    CommandParser,
-    fill_defaults,
-    int_in,
-    positive_seconds,
-    rate,
-    shared,
-)
-from lingua_bt.interfaces.transcript import print_line
+from lingua_bt.interfaces.arguments import build_parser
+from lingua_bt.interfaces.options import fill_defaults
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from lingua_bt.language.parser import Parser
 
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
 EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went away
-
-
-ENV_HELP = (
-    "household home: kitchen1..10, livingRoom1..10 (VEIL-500) or an environment file "
-    "(default kitchen3)"
-)
-
-
-def settings(cmd: argparse.ArgumentParser) -> None:
-    """``--set``: change a parser setting for this run (language/data/costs.yaml and
-    closed_class.yaml list them)."""
-    cmd.add_argument(
-        "--set",
-        metavar="NAME=VALUE",
-        action="append",
-        default=[],
-        help="change a parser setting for this run, e.g. costs.fragment_penalty=0 "
-        "(repeatable; the names are in lingua_bt/language/data/costs.yaml)",
-    )
 
 
 def language_parser(overrides: Sequence[str]) -> Parser | None:
@@ -70,173 +50,15 @@ def language_parser(overrides: Sequence[str]) -> Parser | None:
     return Parser(config=load_config(overrides))
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = CommandParser(prog="lingua", description="Teach a robot new tasks in plain English.")
-    p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=CommandParser)
-
-    parse = sub.add_parser("parse", help="parse an instruction and print its tree")
-    parse.add_argument("text", nargs="*", help="the instruction")
-    parse.add_argument("--json", action="store_true", help="print the frame as JSON")
-    parse.add_argument(
-        "--jsonl",
-        metavar="FILE",
-        help="parse one utterance per line of FILE ('-' for stdin), print one JSON object per line",
-    )
-    settings(parse)
-
-    robot = ("domain", "env", "methods", "show_tree", "max_ticks")
-    shared(sub.add_parser("chat", help="talk to a simulated robot"), *robot)
-    run = shared(sub.add_parser("run", help="play a dialogue script"), *robot)
-    run.add_argument("script", help="script file (one turn per line; '-' for stdin)")
-    run.add_argument("--state-json", metavar="FILE", help="write the final world state here")
-    run.add_argument(
-        "--btlog",
-        metavar="FILE",
-        help="also replay the script on BehaviorTree.CPP and record a Groot2 .btlog of it",
-    )
-    run.add_argument(
-        "--quiet", action="store_true", help="no 'Done: ...' after each job (failures are said)"
-    )
-    demo = sub.add_parser(
-        "demo",
-        help="the tabletop robot sorting blocks (--methods default: a fresh, empty temporary "
-        "directory, so the whole lesson is played)",
-    )
-    shared(demo, "methods", "show_tree", "max_ticks")
-    serve = sub.add_parser("serve", help="live web viewer: talk to the robot, watch its tree")
-    shared(serve, "domain", "env", "methods")
-    serve.add_argument(
-        "--host",
-        default="127.0.0.1",
-        help="address to listen on (default 127.0.0.1: this machine only)",
-    )
-    serve.add_argument(
-        "--port", type=int_in(0, 65535), default=8000, help="port (default 8000; 0: any free)"
-    )
-    serve.add_argument(
-        "--rate", type=rate, default=20.0, help="ticks per second, up to 1000 (default 20)"
-    )
-    serve.add_argument(
-        "--allow-remote",
-        action="store_true",
-        help="allow a --host beyond this machine; every request then needs the access token",
-    )
-    serve.add_argument(
-        "--token",
-        help="the access token for --allow-remote (default $LINGUA_TOKEN, else a random one)",
-    )
-    serve.add_argument(
-        "--trust-proxy",
-        metavar="ADDR",
-        help="trust X-Forwarded-For from this proxy address (default: trust no proxy)",
-    )
-    bench = sub.add_parser("bench", help="benchmarks (print a table, write CSV)")
-    benches = bench.add_subparsers(dest="bench_command", required=True, parser_class=CommandParser)
-    planner = benches.add_parser(
-        "planner", help="the planner beside Fast Downward and pyperplan as problems grow"
-    )
-    planner.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write planner.csv and planner_growth.png (default ./bench-results)",
-    )
-    planner.add_argument("--quick", action="store_true", help="small problems only")
-    planner.add_argument(
-        "--repeat", type=int_in(1, 1000), default=3, help="runs per problem (default 3)"
-    )
-    planner.add_argument(
-        "--no-compare", action="store_true", help="skip Fast Downward and pyperplan"
-    )
-    planner.add_argument(
-        "--timeout",
-        type=positive_seconds,
-        default=120.0,
-        help="seconds another planner may take on one problem (default 120)",
-    )
-    trees = benches.add_parser(
-        "trees", help="a tick of compiled trees vs plain py_trees; idle waiting triggers"
-    )
-    trees.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write trees.csv and trees.png (default ./bench-results)",
-    )
-    trees.add_argument("--quick", action="store_true", help="small shapes, short timings")
-    trees.add_argument(
-        "--repeat", type=int_in(1, 100), default=3, help="interleaved repeats (default 3)"
-    )
-    veil = benches.add_parser("veil", help="the language stage on VEIL-500, beside the original")
-    veil.add_argument(
-        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
-    )
-    veil.add_argument(
-        "--gold",
-        metavar="DIR",
-        help="folder of the hand-annotated gold sets (default benchmarks/veil of the checkout)",
-    )
-    veil.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write the CSVs and the chart (default ./bench-results)",
-    )
-    veil.add_argument("--limit", type=int_in(1), help="a random sample of N sentences")
-    veil.add_argument("--seed", type=int_in(0), default=0, help="seed of the sample (default 0)")
-    golden = veil.add_mutually_exclusive_group()
-    golden.add_argument(
-        "--golden-diff",
-        action="store_true",
-        help="only compare every sentence's tree and frame with the corpus golden "
-        "(exit 1 if anything changed)",
-    )
-    golden.add_argument(
-        "--golden-update",
-        action="store_true",
-        help="only rewrite the corpus golden from the current outputs (review its git diff)",
-    )
-    household = benches.add_parser(
-        "household", help="VEIL-500 instructions carried out in their homes: task success"
-    )
-    household.add_argument(
-        "--data", metavar="DIR", help="VEIL-500 folder (default ../shared/data/veil500)"
-    )
-    household.add_argument("--limit", type=int_in(1), help="a random sample of N interactions")
-    household.add_argument(
-        "--seed", type=int_in(0), default=0, help="seed of the sample (default 0)"
-    )
-    household.add_argument(
-        "--jobs", type=int_in(1, 64), default=1, help="worker processes (default 1)"
-    )
-    household.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write the CSV, JSONL and chart (default ./bench-results)",
-    )
-    settings(veil)
-    from lingua_bt.interfaces import interop_cli, methods_cli
-    from lingua_bt.interfaces.web import soak
-
-    soak.add_parser(benches)
-    methods_cli.add_parser(sub, shared)
-    interop_cli.add_parsers(sub)
-    return p
-
-
 def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
     return fill_defaults(build_parser().parse_args(argv))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     _tolerant_streams()
-    # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
-    console = Console(highlight=False, width=None if sys.stdout.isatty() else 160)
     try:
         args = parse_args(argv)
-        return COMMANDS[args.command](args, console)
+        return COMMANDS[args.command](args)
     except LinguaError as err:
         print(f"lingua: {err.message}", file=sys.stderr)  # one line, never wrapped
         return EXIT_USAGE
@@ -278,8 +100,18 @@ def _tolerant_streams() -> None:
                 reconfigure(errors=errors)
 
 
+def terminal(stderr: bool = False) -> Console:
+    """The rich console of the commands that talk to a person (``parse`` prints plain lines)."""
+    from rich.console import Console
+
+    if stderr:
+        return Console(stderr=True)
+    # piped output (files, CI logs) gets wide lines rather than rich's 80-column default
+    return Console(highlight=False, width=None if sys.stdout.isatty() else 160)
+
+
 # --- commands ---------------------------------------------------------------------------------
-def cmd_parse(args: argparse.Namespace, console: Console) -> int:
+def cmd_parse(args: argparse.Namespace) -> int:
     from lingua_bt.language.parser import default_parser
     from lingua_bt.pipeline import parse_json, utterance_notation
 
@@ -341,9 +173,11 @@ def _writable_target(path: str) -> Path:
     return target
 
 
-def cmd_run(args: argparse.Namespace, console: Console) -> int:
+def cmd_run(args: argparse.Namespace) -> int:
     from lingua_bt.dialogue.script import Turn, read_script, run_script
+    from lingua_bt.interfaces.transcript import print_line
 
+    console = terminal()
     state = _writable_target(args.state_json) if args.state_json else None
     name = "stdin" if args.script == "-" else args.script
     script = sys.stdin if args.script == "-" else _open(args.script)
@@ -403,6 +237,7 @@ def _run_with_btlog(  # type: ignore[no-untyped-def]
         raise UsageError(
             "lingua run --btlog needs BehaviorTree.CPP: pip install 'lingua-bt[btcpp]'"
         )
+    from lingua_bt.interfaces.transcript import print_line
     from lingua_bt.interop.replay import RecordingSession, differences, learned, play_btcpp, record
     from lingua_bt.memory.store import MethodStore, default_methods_dir
 
@@ -429,10 +264,12 @@ def _run_with_btlog(  # type: ignore[no-untyped-def]
     return EXIT_OK
 
 
-def cmd_chat(args: argparse.Namespace, console: Console) -> int:
+def cmd_chat(args: argparse.Namespace) -> int:
     from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.interfaces.transcript import print_line
     from lingua_bt.text import clean_text
 
+    console = terminal()
     session = _session(args)
     console.print(
         f"[bold]lingua chat[/] — {session.domain.description}. "
@@ -463,14 +300,14 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
             console.print(session.tree_text(), markup=False)
 
 
-def cmd_demo(args: argparse.Namespace, console: Console) -> int:
+def cmd_demo(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces.demo import run_demo
 
     methods = Path(args.methods) if args.methods else None
-    return run_demo(console, methods, args.show_tree, args.max_ticks)
+    return run_demo(terminal(), methods, args.show_tree, args.max_ticks)
 
 
-def cmd_serve(args: argparse.Namespace, console: Console) -> int:
+def cmd_serve(args: argparse.Namespace) -> int:
     try:
         from lingua_bt.interfaces.web.app import serve
         from lingua_bt.interfaces.web.security import Exposure
@@ -483,7 +320,7 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
     session = _session(args)
     shown = f"[{args.host}]" if ":" in args.host else args.host
     query = f"?token={exposure.token}" if exposure.token else ""
-    console.print(
+    terminal().print(
         f"[bold]lingua serve[/] — {session.domain.description}: "
         f"http://{shown}:{args.port}/{query}  (Ctrl-C to stop)",
         highlight=False,
@@ -491,11 +328,16 @@ def cmd_serve(args: argparse.Namespace, console: Console) -> int:
     )
     for warning in exposure.warnings():
         print(f"lingua serve: WARNING: {warning}", file=sys.stderr)
+    # This process now lives to tick: what start-up made (modules, grammar, lexicon, domain, some
+    # 57,000 objects) is moved out of the collector's generations, so a full collection during a
+    # tick does not walk it (measured under load: 26-35 ms of CPU unfrozen, under 0.1 ms frozen).
+    gc.freeze()
     serve(session, host=args.host, port=args.port, rate_hz=args.rate, exposure=exposure)
     return EXIT_OK
 
 
-def cmd_bench(args: argparse.Namespace, console: Console) -> int:
+def cmd_bench(args: argparse.Namespace) -> int:
+    console = terminal()
     if args.bench_command == "planner":
         from lingua_bt.bench import planner, planner_report
 
@@ -504,7 +346,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             repeat=args.repeat,
             compare=not args.no_compare,
             timeout=max(1.0, args.timeout),
-            progress=planner_report.progress(Console(stderr=True), Path(args.out)),
+            progress=planner_report.progress(terminal(stderr=True), Path(args.out)),
         )
         console.print(planner_report.table(rows))
         console.print(planner_report.targets(rows))
@@ -535,10 +377,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             veil.check_gold_dir(gold)
             data = data or veil.default_data_dir()
             if args.golden_update:
-                return veil_golden.update(console, data, gold)
-            return veil_golden.diff(console, data, gold, parser)
+                return veil_golden.update(console, data, gold, args.jobs)
+            return veil_golden.diff(console, data, gold, parser, args.jobs, args.set)
         return veil.run(
-            console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set
+            console, data, Path(args.out), args.limit, args.seed, gold, parser, args.set, args.jobs
         )
     if args.bench_command == "household":
         from lingua_bt.bench import household
@@ -549,25 +391,29 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from lingua_bt.interfaces.web import soak
 
         return soak.run(args, console)
+    if args.bench_command == "coldstart":
+        from lingua_bt.bench import coldstart
+
+        return coldstart.run(console, Path(args.out), args.repeat)
     raise UsageError(f"lingua bench: unknown benchmark {args.bench_command!r}")
 
 
-def cmd_export(args: argparse.Namespace, console: Console) -> int:
+def cmd_export(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces import interop_cli
 
-    return interop_cli.run_export(args, console)
+    return interop_cli.run_export(args, terminal())
 
 
-def cmd_import(args: argparse.Namespace, console: Console) -> int:
+def cmd_import(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces import interop_cli
 
-    return interop_cli.run_import(args, console)
+    return interop_cli.run_import(args, terminal())
 
 
-def cmd_methods(args: argparse.Namespace, console: Console) -> int:
+def cmd_methods(args: argparse.Namespace) -> int:
     from lingua_bt.interfaces import methods_cli
 
-    return methods_cli.run(args, console)
+    return methods_cli.run(args, terminal())
 
 
 COMMANDS = {

@@ -18,31 +18,6 @@ from lingua_bt.errors import LinguaError, UsageError
 EXIT_OK, EXIT_USAGE = 0, 2
 
 
-def add_parsers(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    export = sub.add_parser(
-        "export", help="a method, an instruction or the library as BehaviorTree.CPP v4 XML"
-    )
-    export.add_argument("text", nargs="*", help="an instruction to export as the Main tree")
-    export.add_argument("--format", choices=("btcpp",), default="btcpp", help="BT.CPP v4 XML")
-    export.add_argument("--method", metavar="NAME", help="one method (with all it calls)")
-    export.add_argument("--library", action="store_true", help="every method, in one file")
-    export.add_argument("-o", "--output", metavar="FILE", help="write here (default stdout)")
-    _robot(export)
-    imp = sub.add_parser("import", help="the methods of a BehaviorTree.CPP v4 (Groot2) file")
-    imp.add_argument("file", help="the .xml file")
-    imp.add_argument("--dry-run", action="store_true", help="check the file, save nothing")
-    _robot(imp)
-
-
-def _robot(cmd: argparse.ArgumentParser) -> None:
-    cmd.add_argument("--domain", default="tabletop", help="simulated robot (default tabletop)")
-    cmd.add_argument(
-        "--methods",
-        metavar="DIR",
-        help="methods directory (default $LINGUA_METHODS or the user data directory)",
-    )
-
-
 def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from lingua_bt.dialogue.session import Session
     from lingua_bt.domains import make_domain
