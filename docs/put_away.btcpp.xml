@@ -11,7 +11,7 @@
   </BehaviorTree>
   <BehaviorTree ID="pick_up">
     <Fallback>
-      <Effects name="at(gripper, {x}); holding(gripper, {x})" />
+      <Effects name="at(gripper, {x}); holding(gripper, {x})" _failureIf="redo==true" />
       <Sequence>
         <SubTree ID="open" g="your gripper" />
         <SubTree ID="move_to" target="{x}" />
@@ -39,7 +39,7 @@
   </BehaviorTree>
   <BehaviorTree ID="put_in">
     <Fallback>
-      <Effects name="not holding(gripper, {x}); in({x}, {y})" />
+      <Effects name="not holding(gripper, {x}); in({x}, {y})" _failureIf="redo==true" />
       <Sequence>
         <Preconditions name="holding(gripper, {x})" />
         <SubTree ID="move_to" target="{y}" />
@@ -163,6 +163,7 @@
     </SubTree>
     <SubTree ID="pick_up">
       <input_port name="x" type="block">block</input_port>
+      <input_port name="redo" type="bool" default="false">do the work although its effects hold (a call a loop repeats, or 'again')</input_port>
       <MetadataFields>
         <Metadata description="Learned from the person: pick up the block." />
         <Metadata words="pick up the block" />
@@ -180,6 +181,7 @@
     <SubTree ID="put_in">
       <input_port name="x" type="block">block</input_port>
       <input_port name="y" type="container">container</input_port>
+      <input_port name="redo" type="bool" default="false">do the work although its effects hold (a call a loop repeats, or 'again')</input_port>
       <MetadataFields>
         <Metadata description="Learned from the person: put the block in the bin." />
         <Metadata words="put the block in the bin" />

@@ -8,9 +8,11 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from shipped import turns
+from shipped import turns, undeclared
 
+from lingua_bt.dialogue.script import read_script
 from lingua_bt.domains import make_domain
+from lingua_bt.domains.household.loader import default_data_dir
 from lingua_bt.interop.engine import Engine
 from lingua_bt.interop.export import export_methods
 from lingua_bt.interop.replay import RecordingSession, record, replay
@@ -30,7 +32,9 @@ def engine_for(domain_name: str, directory: Path | None) -> Engine:
 
 
 def every_tree_instantiates(engine: Engine, text: str) -> list[str]:
-    """Register a file, then build each of its trees (BT.CPP checks nodes, ports, remaps)."""
+    """Register a file, then build each of its trees (BT.CPP checks nodes, ports, remaps);
+    its TreeNodesModel declares every node, call and port it uses (so Groot2 opens it)."""
+    assert undeclared(text) == []
     engine.load(text)
     ids = [t.get("ID", "") for t in ET.fromstring(text).iter("BehaviorTree")]
     for tree_id in ids:
@@ -118,6 +122,46 @@ def test_scenarios_end_in_the_same_world_on_bt_cpp(
         assert ["rung", "bell"] in facts and run.btcpp.plans == 1
     else:  # jammed brakes, a bell off the map: nothing rings, and the engine says why
         assert ["rung", "bell"] not in facts and run.btcpp.said
+
+
+CONFORMANCE = REPO / "tests" / "conformance" / "scripts"
+
+
+@pytest.mark.parametrize("script", ["again.txt", "times_definite_repeats.txt"])
+def test_a_call_asked_for_again_does_its_work_on_bt_cpp_too(script: str) -> None:
+    """ "put the red block in the bin again" / "... twice": lingua does the work again although
+    its effects hold; so does BT.CPP (redo="true" on the call), in the same simulated time."""
+    lines = (CONFORMANCE / "tabletop" / script).read_text(encoding="utf-8").splitlines()
+    run = replay("tabletop", read_script(lines), EXAMPLE_METHODS)
+    assert run.same_world, "\n".join(run.differences())
+    assert run.lingua_ticks == run.btcpp.ticks and run.btcpp.state["time_s"] > 12  # two puts
+
+
+HOUSEHOLD = pytest.mark.skipif(
+    not (default_data_dir() / "domainKnowledge.pddl").is_file(),
+    reason="the VEIL-500 data (../shared/data/veil500) is not beside the repo",
+)
+
+
+@HOUSEHOLD
+def test_the_household_library_loads_and_boiling_water_replays() -> None:
+    """The household's 210 methods (its own actions and the shipped library) load and build; the
+    boil_water scenario ends in the same world on BT.CPP (make_ramen does not: the water is
+    grounded by a leaf, without the parameter's type, docs/interop.md)."""
+    engine = engine_for("household", None)
+    text = export_methods(engine.methods, engine.domain.kb)
+    assert len(every_tree_instantiates(engine, text)) == len(list(engine.methods)) > 150
+    run = replay("household", turns("household", "boil_water.txt"))
+    assert run.same_world, "\n".join(run.differences())
+    assert run.lingua_ticks == run.btcpp.ticks and run.jobs == 1
+    assert (
+        "hot"
+        in next(o for o in run.btcpp.state["objects"] if o["id"] == "kettle")["attributes"][
+            "states"
+        ]
+    )
+    ramen = replay("household", turns("household", "make_ramen.txt"))
+    assert not ramen.same_world
 
 
 def test_a_script_that_teaches_does_not_replay_and_says_why() -> None:
