@@ -14,7 +14,8 @@ from typing import Any
 
 from lark import Token
 
-from lingua_bt.language.semantics.drafts import NP, Cond, Pred, TaskD
+from lingua_bt.language.config import Words
+from lingua_bt.language.semantics.drafts import NP, Cond, NPList, Pred, TaskD
 from lingua_bt.language.semantics.rules import Rules, end_of, start_of
 
 
@@ -107,3 +108,17 @@ class ConditionRules(Rules):
         if c[-1].type == "ADJ":
             return Pred("adjective", c[-1].value, measure=measure, end=end_of(c[-1]))
         return Pred("adjective", measure, measure=measure, end=end_of(c[-1]))
+
+
+def arrival_place(task: TaskD, words: Words) -> NP | NPList | None:
+    """ "you reach the office", "you get back to the kitchen", "you arrive at the hallway": the
+    place the robot comes to be at (an arrival, the condition "you are at the office" says as a
+    change), or None when the clause is not an arrival ("you get the cup")."""
+    preps = words.arrival_verbs.get(task.verb)
+    if preps is None or set(task.particles) - {"back"} or task.using is not None:
+        return None
+    if not preps and len(task.objs) == 1 and not task.pps:
+        return task.objs[0]
+    if preps and not task.objs and len(task.pps) == 1 and task.pps[0].prep in preps:
+        return task.pps[0].np
+    return None
