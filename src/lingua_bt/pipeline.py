@@ -47,6 +47,8 @@ def frame_notation(frame: f.Frame) -> str:
     match frame:
         case f.Affirmative() | f.Negative() | f.Terminal() | f.Cancel():
             return f"{type(frame).__name__}()"
+        case f.Redo(times=times):
+            return f'Redo("{times}")'
         case f.Question(kind=kind, task=task):
             return f'Question("{kind}"{inner(task)})'
         case f.Forget(what=what, task=task):

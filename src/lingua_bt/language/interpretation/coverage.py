@@ -77,6 +77,7 @@ _STRUCTURE = frozenset(
         "UNDO",
         "FORGETLAST",
         "PERMIT",  # "you can ...": the task's "may"
+        "REDO",  # "do it again", "twice more": the Redo frame is what it says
     }
 )
 # Control terminals: accounted for by a node of the kind they make (the structure slot named).
@@ -257,7 +258,15 @@ def slots(frame: F.Frame | None) -> Iterator[tuple[str, str]]:
             yield from slots(subject)
             if negated:
                 yield ("not", "structure")
-            for key in ("adjective", "preposition", "particle", "participle", "measure", "event"):
+            for key in (
+                "adjective",
+                "preposition",
+                "particle",
+                "participle",
+                "measure",
+                "event",
+                "arrival",
+            ):
                 yield from _words(prop.get(key), "property")
             for adverb in prop.get("adverbs", ()):
                 yield from _words(adverb, "adverb")
@@ -314,7 +323,15 @@ def slots(frame: F.Frame | None) -> Iterator[tuple[str, str]]:
             yield from slots(task)
         case F.Correction(step=step):
             yield from slots(step)
-        case F.Affirmative() | F.Negative() | F.Terminal() | F.Cancel() | F.Param() | F.Ref():
+        case (
+            F.Affirmative()
+            | F.Negative()
+            | F.Terminal()
+            | F.Cancel()
+            | F.Redo()
+            | F.Param()
+            | F.Ref()
+        ):
             return  # dialogue words; a parameter or a grounded thing from the dialogue's topic
         case _:
             raise TypeError(f"no slots for frame {frame!r}")
