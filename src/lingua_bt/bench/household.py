@@ -8,7 +8,9 @@ until the robot is idle, within ``MAX_TICKS``. Nobody answers: a "which one?" qu
 SUCCESS), *failed* with a reason class, or *not a command*; per interaction, whether the
 objective's goal conditions (``household_goals``) hold at the end, and whether they held already
 at the start (then reaching them says nothing). ``replay`` runs the 57 human controller sequences
-in every home that has their objects.
+in every home that has their objects, with the robot's nearness (what is within reach of where it
+stands) and with the corpus simulator's (the robot stays near every place it moved to: the
+sequences were recorded with it).
 
 Writes ``household_sentences.csv``, ``household_interactions.jsonl``, ``household_replay.csv``,
 ``household_summary.csv`` and ``household_outcomes.png`` (``household_report``).
@@ -41,14 +43,17 @@ from lingua_bt.dialogue.session import Line, Session
 from lingua_bt.domains.household import Household
 from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import default_data_dir
+from lingua_bt.domains.household.world import REACH_NEARNESS, VISITED_NEARNESS
 from lingua_bt.errors import UsageError
-from lingua_bt.language.parser import ParseContext
+from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.trees.compiler import is_program
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.learning import LearnMethod
 
 MAX_TICKS = 1200  # per sentence: 600 s of simulated time
 SEPARATOR = "Change-Of-Segment"
+# "There is no pot on the stove; I'll use the kettle.", "There are no books on the floor..."
+ELSEWHERE = tuple(messages.not_there("X", many=m).split("X")[0] for m in (False, True))
 
 
 @dataclass
@@ -64,6 +69,7 @@ class SentenceResult:
     plan_ms: float = 0.0  # of which searching for plans
     ticks: int = 0
     chose: str = ""  # "any of them" answers: what the robot took
+    elsewhere: bool = False  # a thing was not where the sentence said: the robot used another
     tasks: list[str] = field(default_factory=list)  # the task labels the sentence uses
     known: list[bool] = field(default_factory=list)  # ... each with a method at the start
 
@@ -88,7 +94,7 @@ def classify(message: str, action_failed: bool) -> str:
         return "action failed"
     probes = {
         "nothing matches": [
-            messages.cannot_see("X").split("X")[0],
+            messages.cannot_see("X").split(" a X")[0],  # "a" or "an"
             messages.too_few("X", 0, 1).split("X")[0][:12],
             messages.dont_know_referent("X").split("X")[0],
         ],
@@ -102,36 +108,13 @@ def classify(message: str, action_failed: bool) -> str:
     return "other"
 
 
-class PlanProbe:
-    """Wraps the session's planner to tell which ticks plan: the tick that starts a search
-    (grounding the actions and building the problem happen in it) and those that continue one."""
-
-    def __init__(self, inner: Any) -> None:
-        self.inner = inner
-        self.started = False
-        self.searches: list[Any] = []
-
-    def search(self, problem: Any) -> Any:
-        found = self.inner.search(problem)
-        self.started = True
-        self.searches.append(found)
-        return found
-
-    def planning(self) -> bool:
-        """Did the last tick plan? (and forget it)"""
-        busy = self.started or any(not s.done for s in self.searches)
-        self.started = False
-        self.searches = [s for s in self.searches if not s.done]
-        return busy
-
-
 class Player:
     """Plays sentences to one session, answering for nobody."""
 
     def __init__(self, session: Session, domain: Household, max_ticks: int = MAX_TICKS) -> None:
         self.session, self.domain, self.max_ticks = session, domain, max_ticks
-        self.probe = PlanProbe(session.runtime.hooks["planner"])
-        session.runtime.hooks["planner"] = self.probe
+        self.planning = 0.0  # seconds the repairs of the sentence being played took
+        session.runtime.hooks["planned"] = self._planned
         self.finished: list[tuple[py_trees.behaviour.Behaviour, Status]] = []
         original = session.root.on_finish
 
@@ -141,6 +124,9 @@ class Player:
                 original(job, status)
 
         session.root.on_finish = on_finish
+
+    def _planned(self, result: Any, seconds: float) -> None:
+        self.planning += seconds
 
     def play(self, sample: int, index: int, text: str, valid: bool) -> SentenceResult:
         s, d = self.session, self.domain
@@ -168,14 +154,12 @@ class Player:
             result.ms = (time.perf_counter() - start) * 1000
             return result
         self.finished.clear()
+        self.planning = 0.0
         failures_from = len(d.failures)
         s.respond(parsed.frame)
         lesson = ""
         while result.ticks < self.max_ticks:
-            before = time.perf_counter()
             s.tick()
-            if self.probe.planning():
-                result.plan_ms += (time.perf_counter() - before) * 1000
             result.ticks += 1
             top = s.listeners[-1] if s.listeners else None
             if isinstance(top, Disambiguate) and top.waiting_for_person:
@@ -188,7 +172,9 @@ class Player:
                 s.respond(f.Cancel())
             if s.root.idle and not s.awaiting and not s.inbox:
                 break
+        result.plan_ms = self.planning * 1000
         said = [line.text for line in s.transcript[said_from:] if line.speaker == "R"]
+        result.elsewhere = any(line.startswith(ELSEWHERE) for line in said)
         result.detail = " | ".join(said)[:300]
         failed = [job for job, status in self.finished if status == Status.FAILURE]
         if lesson:
@@ -219,13 +205,22 @@ class Interaction:
     sentences: tuple[tuple[int, str, bool], ...]
 
 
-def run_interaction(task: tuple[Interaction, str]) -> InteractionResult:
-    interaction, data = task
+def run_interaction(
+    interaction: Interaction,
+    data: Path,
+    planner: HybridPlanner | None = None,
+    parser: Parser | None = None,
+) -> InteractionResult:
+    """One interaction in a fresh home; ``planner`` may be one that already planned in this home
+    (its caches are keyed on what it read, so an answer found in another session of the same home
+    is reused only where it still holds), ``parser`` one that parsed before (it keeps nothing of
+    what it read)."""
     started = time.perf_counter()
-    domain = Household(env=interaction.environment, data=Path(data))
+    domain = Household(env=interaction.environment, data=data)
     at_start = reached(domain, interaction.objective)
-    session = Session(domain)
-    session.runtime.hooks["planner"] = HybridPlanner()  # Fast Downward for big problems
+    session = Session(domain, parser=parser) if parser is not None else Session(domain)
+    if planner is not None:
+        session.runtime.hooks["planner"] = planner
     player = Player(session, domain)
     results = [player.play(interaction.sample_id, i, t, v) for i, t, v in interaction.sentences]
     return InteractionResult(
@@ -239,6 +234,14 @@ def run_interaction(task: tuple[Interaction, str]) -> InteractionResult:
         domain.state(),
         time.perf_counter() - started,
     )
+
+
+def run_home(interactions: list[Interaction], data: str) -> list[InteractionResult]:
+    """The interactions of one home, one after another, with one planner (as one robot living
+    there would keep it)."""
+    planner = HybridPlanner()  # what Household.planner gives each session
+    parser = Parser()
+    return [run_interaction(i, Path(data), planner, parser) for i in interactions]
 
 
 def load_interactions(data: Path) -> list[Interaction]:
@@ -271,6 +274,8 @@ class ReplayResult:
     failed_instruction: str = ""
     why: str = ""
     goals: list[int] = field(default_factory=list)  # objectives reached (and not at the start)
+    nearness: str = REACH_NEARNESS  # the simulator's nearness it was replayed with
+    already: int = 0  # instructions refused but changing nothing: done already (a repeat)
 
 
 def load_sequences(data: Path) -> list[list[str]]:
@@ -286,13 +291,14 @@ def load_sequences(data: Path) -> list[list[str]]:
     ]
 
 
-def replay(data: Path) -> list[ReplayResult]:
-    """Each non-empty human sequence in every home that has all the objects it names."""
+def replay(data: Path, nearness: str = REACH_NEARNESS) -> list[ReplayResult]:
+    """Each non-empty human sequence in every home that has all the objects it names, with the
+    robot's nearness (``reach``) or the corpus simulator's (``visited``: ``World``)."""
     from lingua_bt.domains.household.actions import because
 
     out = []
     homes = {
-        p.stem: Household(env=p.stem, data=data)
+        p.stem: Household(env=p.stem, data=data, nearness=nearness)
         for p in sorted((data / "environments").glob("*.xml"))
     }
     starts = {env: d.world.snapshot() for env, d in homes.items()}
@@ -306,10 +312,11 @@ def replay(data: Path) -> list[ReplayResult]:
                 continue
             domain.world.restore(starts[env])
             before = reached_before[env]
-            result = ReplayResult(number, env, len(steps), True)
+            result = ReplayResult(number, env, len(steps), True, nearness=nearness)
             for index, step in enumerate(steps):
                 verb, *args = step.split()
                 outcome = domain.world.run(verb, args)
+                result.already += int(outcome.already)
                 if not outcome.ok:
                     result.ok, result.failed_step, result.failed_instruction = False, index, step
                     result.why = outcome.why or because(domain.world, outcome, domain)
@@ -336,16 +343,23 @@ def run(
             key=lambda i: i.sample_id,
         )
     started = time.perf_counter()
-    tasks = [(i, str(data)) for i in interactions]
-    results: list[InteractionResult]
+    homes: dict[str, list[Interaction]] = {}
+    for i in interactions:
+        homes.setdefault(i.environment, []).append(i)
+    batches = sorted(homes.values(), key=len, reverse=True)  # the longest first: even finish
+    modes = (REACH_NEARNESS, VISITED_NEARNESS)
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            results = list(pool.map(run_interaction, tasks, chunksize=4))
+            played = [pool.submit(run_home, b, str(data)) for b in batches]
+            replayed = [pool.submit(replay, data, mode) for mode in modes]
+            done = [r for f in played for r in f.result()]
+            replays = [r for f in replayed for r in f.result()]
     else:
-        results = [run_interaction(t) for t in tasks]
-    replays = replay(data)
-    wall = time.perf_counter() - started
+        done = [r for b in batches for r in run_home(b, str(data))]
+        replays = [r for mode in modes for r in replay(data, mode)]
+    results = sorted(done, key=lambda r: r.sample_id)
     planners = compare(data)
+    wall = time.perf_counter() - started  # everything but starting Python and writing the files
     out.mkdir(parents=True, exist_ok=True)
     report.write(out, results, replays, wall, jobs, planners)
     report.show(console, results, replays, wall, jobs, planners)

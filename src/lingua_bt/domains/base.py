@@ -24,6 +24,7 @@ from lingua_bt.domains.directives import (
 from lingua_bt.errors import UsageError
 from lingua_bt.execution.clock import Clock, SimClock
 from lingua_bt.memory.method import Condition, ConditionalEffect, Method, Parameter
+from lingua_bt.planning.search import Searcher
 from lingua_bt.trees.actions import Action
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
@@ -100,6 +101,11 @@ class Domain:
     tick_seconds = 0.1  # simulated time per tick
     description = ""
     plan_axes = (0, 1)  # which coordinates of a position the map is drawn in (x, y)
+    # Where the person believes things are may not be where they are (the household's homes are
+    # not laid out as the people who spoke saw them): a thing said to be somewhere it is not is
+    # then looked for anywhere, and the robot says so (``Session``). Elsewhere "the block on the
+    # table", with none there, is a thing the robot cannot see.
+    places_may_be_stale = False
 
     def __init__(self, clock: Clock | None = None) -> None:
         # Simulated time by default (a tick is ``tick_seconds``); any Clock, e.g. RealClock for a
@@ -123,6 +129,11 @@ class Domain:
 
     def action_classes(self) -> dict[str, type[Action]]:
         return {}
+
+    def planner(self) -> Searcher | None:
+        """What repairs unmet preconditions here (the session installs it); None: the built-in
+        ``planning.Planner``. A domain whose problems can outgrow it offers another here."""
+        return None
 
     def regions(self) -> dict[str, tuple[tuple[float, float], tuple[float, float], float]]:
         """Named areas, ``name: ((cx, cy), (half_x, half_y), height)``, for pictures."""

@@ -7,6 +7,7 @@ from pathlib import Path
 from lingua_bt.dialogue.script import read_script, run_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.household import Household
+from lingua_bt.domains.household.fast_downward import HybridPlanner
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples" / "household" / "scripts"
 
@@ -69,3 +70,76 @@ def test_the_living_room_switches_and_fills(living: Household, talker) -> None: 
 def test_what_no_method_takes_is_asked_for(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
     _, say = talker(living)
     assert say("pick up the tv") == ["How do I pick up the tv?"]  # pick_up takes portable things
+
+
+def test_the_session_plans_with_the_households_planner(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    planner = session.runtime.hooks["planner"]
+    assert isinstance(planner, HybridPlanner)
+    repairs: list[tuple[str, float]] = []
+    session.runtime.hooks["planned"] = lambda result, seconds: repairs.append(
+        (result.status, seconds)
+    )
+    said = " ".join(say("put the mug in the sink"))
+    assert repairs and all(status == "found" and seconds >= 0 for status, seconds in repairs)
+    assert planner.used["builtin"] >= 1 and kitchen.kb.holds("in", "mug_1", "sink")
+    # only what was unmet is said: the mug is graspable and the sink is a container already
+    assert "I need to hold the mug first" in said and "graspable" not in said
+
+
+def test_a_thing_said_to_be_where_it_is_not_is_used_from_where_it_is(
+    kitchen: Household, talker
+) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    assert not kitchen.kb.holds("on", "mug_1", "stove")
+    said = say("pick up the mug on the stove")
+    assert said[0] == "There is no mug on the stove; I'll use the mug."
+    assert kitchen.kb.holds("holding", "robot", "mug_1")
+
+
+def test_several_things_elsewhere_are_asked_about(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    said = say("pick up the plate on the stove")
+    assert said[0] == "There is no plate on the stove."
+    assert len(said) > 1  # then "which plate?" (these look alike: the robot takes the first)
+    held = [p for p in ("plate_1", "plate_2") if kitchen.kb.holds("holding", "robot", p)]
+    assert len(held) == 1
+
+
+def test_a_thing_that_is_nowhere_is_still_not_seen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    said = " ".join(say("pick up the bowl under the fridge"))
+    assert "I can't see a bowl" in said and "There is no" not in said
+
+
+def test_picking_up_a_content_picks_up_what_holds_it(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    say("fill the mug with water")
+    say("put the mug on the counter")
+    assert not kitchen.kb.holds("holding", "robot", "mug_1")
+    assert say("pick up the water") == ["Done."]
+    assert kitchen.kb.holds("holding", "robot", "mug_1")
+    said = say("take the coffee")  # nothing in this kitchen holds coffee
+    assert said == ["I couldn't take the coffee: nothing I can pick up holds the coffee"]
+
+
+def test_ramen_goes_into_a_fixture_as_any_thing_does(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    say("put the boiled egg in the microwave")  # not "add" (that is into a vessel)
+    assert kitchen.kb.holds("in", "boiledegg_1", "microwave")
+
+
+def test_making_sure_of_what_already_holds_is_done(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(living)
+    assert say("is the tv off") == ["Yes."]
+    assert not any("couldn't" in line for line in say("make sure the tv is off"))
+    say("switch the tv on")
+    assert say("is the tv off") == ["No."]
+
+
+def test_only_where_a_thing_is_is_looked_past(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(living)
+    said = " ".join(say("pick up the books under the armchair"))  # where: looked past
+    assert said.startswith("There are no books under the armchair; I'll use the two books.")
+    said = " ".join(say("pick up the pillow of the television"))  # what it is: not looked past
+    assert "There is no" not in said and "I can't see a pillow" in said
