@@ -119,7 +119,16 @@ def test_no_word_list_or_cost_is_a_module_constant_of_the_language_stage() -> No
     """Every word list and cost lives in the configuration: no module of ``language`` binds a
     set or list of words, or a float, at module level (tables of grammar terminals and Penn
     tags are code, and are named as such)."""
-    allowed = {"_FORM_TERMS", "_CLAUSE_BREAK", "_NO_GLUE_AFTER", "_DIALOGUE", "_PRONOUN_LEMMAS"}
+    allowed = {
+        "_FORM_TERMS",
+        "_CLAUSE_BREAK",
+        "_NO_GLUE_AFTER",
+        "_DIALOGUE",
+        "_PRONOUN_LEMMAS",
+        "_STRUCTURE",
+        "MODIFIER_FORMS",
+        "_STATES",
+    }
     found = []
     for path in sorted(LANGUAGE.rglob("*.py")):
         if path.name in ("config.py", "tokens.py", "morphology.py", "wordnet.py"):
@@ -148,7 +157,7 @@ def test_cli_parse_and_bench_take_set(capsys: pytest.CaptureFixture[str]) -> Non
     assert main(["parse", "empty dishwasher"]) == 0
     assert capsys.readouterr().out.strip() == 'Subtree("empty", "dishwasher")'
     assert main(["parse", "--set", "costs.fragment_penalty=0", "empty dishwasher"]) == 0
-    assert capsys.readouterr().out.startswith('{"type": "object", "noun": "dishwasher"')
+    assert capsys.readouterr().out.strip() == 'Object("dishwasher")'
     assert main(["parse", "--set", "costs.nope=1", "empty dishwasher"]) == 2
     assert "there is no setting costs.nope" in capsys.readouterr().err
     assert main(["bench", "veil", "--set", "costs.nope=1"]) == 2

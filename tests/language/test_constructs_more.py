@@ -201,3 +201,96 @@ def test_a_scene_is_only_at_the_start() -> None:
 )
 def test_a_compound_continues_a_list_over_a_rare_verb(text: str, expected: str) -> None:
     assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # "do not" goes to the tasks, inside what says when or for how long
+        (
+            "don't vacuum while the dog is asleep",
+            'While(Assert("dog", "asleep"), Not(Subtree("vacuum")))',
+        ),
+        ("never open the gate for an hour", 'ForDuration("3600", Not(Subtree("open", "gate")))'),
+        (
+            "do not ring the bell when the baby sleeps",
+            'When(Assert("baby", "sleeping"), Not(Subtree("ring", "bell")))',
+        ),
+        ("don't touch the lamp", 'Not(Subtree("touch", "lamp"))'),
+    ],
+)
+def test_a_prohibition_is_of_the_tasks(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text", ["don't knock twice", "do not ring the bell forever", "never clap three times"]
+)
+def test_a_prohibited_count_is_refused_not_guessed(text: str) -> None:
+    out = parse_json(text)
+    assert not out["ok"] and out["tree"] is None
+    assert "instead" in out["error"]["message"]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "quit whatever you are doing",
+        "quit whatever you're doing",
+        "cancel all of it",
+        "please halt everything",
+        "abort your task",
+        "stop doing that",
+        "robot , cancel what you are doing",
+    ],
+)
+def test_cancelling_what_is_running(text: str) -> None:
+    out = parse_json(text)
+    assert out["ok"] and out["tree"] is None
+    assert out["frame"]["dialogue"] == "cancel"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a cancel verb with any other object is a task
+        ("stop the blender", 'Subtree("stop", "blender")'),
+        ("halt the conveyor", 'Subtree("halt", "conveyor")'),
+        ("wash the cup and then stop", 'Sequence(Subtree("wash", "cup"), Subtree("stop"))'),
+    ],
+)
+def test_a_cancel_verb_with_a_thing_is_a_task(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # "A by B-ing": the means are the steps, done first; B's pronouns mean A's things
+        (
+            "make a salad by chopping the lettuce",
+            'Sequence(Subtree("chop", "lettuce"), Subtree("make", "salad"))',
+        ),
+        (
+            "brew tea by pouring hot water into the pot",
+            'Sequence(Subtree("pour_in", "water", "pot"), Subtree("brew", "tea"))',
+        ),
+        (
+            "heat the soup by putting it in the microwave",
+            'Sequence(Subtree("put_in", "soup", "microwave"), Subtree("heat", "soup"))',
+        ),
+        # a purpose is the step after the action (docs/notation.md says why)
+        (
+            "put the plate in the dishwasher to clean it",
+            'Sequence(Subtree("put_in", "plate", "dishwasher"), Subtree("clean", "plate"))',
+        ),
+        (
+            "go to the garden in order to water the roses",
+            'Sequence(Subtree("go_to", "garden"), Subtree("water", "rose"))',
+        ),
+        # counter-example: "by" before a place is a preposition
+        ("stand by the door", 'Subtree("stand_by", "door")'),
+    ],
+)
+def test_means_and_purpose(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -69,8 +69,10 @@ class Costs:
 
     # tagging
     unknown_noun: float
+    unknown_verb: float
     fallback_noun: float
     multiword_bonus: float
+    then_in_place_phrase: float
     genitive_plural: float
     genitive_is: float
     number_noun: float
@@ -79,11 +81,13 @@ class Costs:
     reading_weight_scale: float
     reading_cost_cap: float
     adverb_skipped: float
+    noun_first_adverb: float
     compound_noun_bonus: float
     stranded_preposition: float
     serial_verb: float
     vocative: float
     reduced_relative: float
+    manner_adjective: float
     dialogue_word_in_sentence: float
     dialogue_word_alone: float
     conjunction_mismatch: float
@@ -98,6 +102,7 @@ class Costs:
     preposition_of_phrasal: float
     purpose_to: float
     redundant_to: float
+    by_gerund_preposition: float
     verb_preposition_of: float
     condition_and: float
     delay_bonus: float
@@ -126,6 +131,8 @@ class Costs:
     noun_verb_margin: float
     particle_as_destination: float
     object_before_recipient: float
+    double_object: float
+    placed_list_item: float
     # attachment
     of_to_noun: float
     with_content_to_noun: float
@@ -148,6 +155,7 @@ class Costs:
     scorer_weight: float
     fragment_penalty: float
     ellipsis_penalty: float
+    dropped_word: float
 
 
 @dataclass(frozen=True)
@@ -191,6 +199,8 @@ class Words:
     fillers: tuple[str, ...]
     time_units: dict[str, int]
     dialogue: dict[str, Literal["affirmative", "negative", "terminal", "cancel"]]
+    cancel_verbs: tuple[str, ...]
+    current_activity: tuple[str, ...]
     permissions: tuple[str, ...]
     corrections: dict[str, Literal["replace", "drop", "restart"]]
     forget_last: dict[str, Literal["that", "lesson", "rule"]]
@@ -231,6 +241,15 @@ class Words:
     source_or_goal_prepositions: WordSet
     not_place_prepositions: WordSet
     await_verbs: WordSet
+    articles: WordSet
+    floating_quantifiers: WordSet
+    auxiliaries: WordSet
+    negative_quantifiers: dict[str, str]
+    recipient_to_verbs: WordSet
+    goal_prepositions: WordSet
+    property_adjectives: WordSet
+    container_states: WordSet
+    filling_verbs: WordSet
     adjective_determiners: WordSet
 
 

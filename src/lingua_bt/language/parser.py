@@ -22,6 +22,7 @@ InputTooLong); an unexpected exception becomes an Unparseable result carrying th
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass, replace
 from functools import lru_cache
@@ -31,6 +32,7 @@ from lingua_bt import frames as F
 from lingua_bt.errors import LinguaError, UnknownWord, Unparseable
 from lingua_bt.language.config import LanguageConfig, default_config
 from lingua_bt.language.interpretation.builder import Builder
+from lingua_bt.language.interpretation.coverage import MODIFIER_FORMS, Coverage, Use, coverage
 from lingua_bt.language.interpretation.questions import inverted
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
@@ -129,6 +131,15 @@ class Parser:
 
         return self._turns.read(text, tokens, context.topic, parse_one)
 
+    def account(self, text: str, context: ParseContext | None = None) -> Coverage | None:
+        """How each word is accounted for in the reading ``parse`` chooses: the frame part that
+        holds it or why it needs none (``interpretation/coverage.py``); None when no reading
+        was chosen (an error, a question to the robot)."""
+        found: list[Coverage] = []
+        with contextlib.suppress(LinguaError):  # refused: it says why, no reading was chosen
+            self._parse(text, context or ParseContext(), accounts=found)
+        return found[-1] if found else None
+
     def _declarative(self, text: str, context: ParseContext) -> F.Frame | None:
         """The un-inverted reading of a question: parsed as a statement, never inverted again
         (a candidate that starts with a copula too, "is is ...", would otherwise recurse)."""
@@ -137,7 +148,13 @@ class Parser:
         except Exception:
             return None
 
-    def _parse(self, text: str, context: ParseContext, questions: bool = True) -> F.Frame:
+    def _parse(
+        self,
+        text: str,
+        context: ParseContext,
+        questions: bool = True,
+        accounts: list[Coverage] | None = None,
+    ) -> F.Frame:
         tokens = prepare(tokenize(text), self.lexicon, self.closed)
         if not any(t.text[0].isalnum() for t in tokens):
             raise Unparseable("I did not hear any words.", None)
@@ -159,20 +176,45 @@ class Parser:
         if not outcome.parses:
             return self._fallback(text, tokens, lattice, outcome.furthest)
         costs = self.config.costs
-        readings: list[tuple[float, Any, F.Frame, Builder]] = []
+        built: list[tuple[float, Any, F.Frame, Builder]] = []
         for parse in outcome.parses:
             draft = self._semantics(lattice, words).transform(parse.tree)
-            builder = self._builder(words, context)
+            builder = self._builder(
+                words,
+                context,
+                _loose(parse.skipped, lattice, words, self.config.words.negative_prefixes),
+            )
             frame = builder.build(draft)
             score = -parse.cost - costs.ellipsis_penalty * _ellipses(frame) - builder.penalty
             if isinstance(draft, (NP, NPList)):
                 score -= costs.fragment_penalty
-            readings.append((score, parse.tree, frame, builder))
+            built.append((score, parse, frame, builder))
+        # dropped words only lower a score: without a scorer, a reading already below the best
+        # one so far cannot win, and its coverage need not be worked out
+        covered: dict[int, Coverage] = {}
+        kept: list[tuple[int, tuple[float, Any, F.Frame, Builder]]] = []
+        top: float | None = None
+        for k in sorted(range(len(built)), key=lambda k: -built[k][0]):
+            score, parse, frame, builder = built[k]
+            if context.scorer is None and top is not None and score < top:
+                break
+            cov = coverage(
+                frame, parse.tree, parse.skipped, lattice, words, self.lexicon, self.config.words
+            )
+            covered[id(parse.tree)] = cov
+            score -= costs.dropped_word * len(cov.dropped)
+            kept.append((k, (score, parse.tree, frame, builder)))
+            top = score if top is None else max(top, score)
+        readings = [r for _, r in sorted(kept, key=lambda x: x[0])]  # first of equals wins
         if context.scorer is not None:
             readings = _scored(readings, context.scorer, costs.scorer_weight)
         best = max(readings, key=lambda r: r[0])
+        if accounts is not None:
+            accounts.append(covered[id(best[1])])
         if isinstance(best[2], _DIALOGUE):
             return best[2]
+        _check_dropped(covered[id(best[1])], tokens)
+        _check_prohibitions(best[2])
         if isinstance(best[3].root, (NP, NPList)):
             _check_fragment(best[3].root, tokens)
         if context.scorer is not None:
@@ -198,7 +240,7 @@ class Parser:
                 if calls >= self.config.limits.max_scorer_calls:
                     return frame
                 trial = {**choices, clause: k}
-                b = self._builder(words, context, trial)
+                b = self._builder(words, context, builder.loose, trial)
                 f = b.build(self._semantics(lattice, words).transform(tree))
                 calls += 1
                 s = context.scorer(f) * weight + _default(b, trial)
@@ -210,10 +252,20 @@ class Parser:
         return Semantics(lattice, words, self.lexicon, self.closed)
 
     def _builder(
-        self, words: list[str], context: ParseContext, choices: dict[int, int] | None = None
+        self,
+        words: list[str],
+        context: ParseContext,
+        loose: dict[int, str],
+        choices: dict[int, int] | None = None,
     ) -> Builder:
         return Builder(
-            self.lexicon, self.closed, self.config, words, context.topic, choices=choices or {}
+            self.lexicon,
+            self.closed,
+            self.config,
+            words,
+            context.topic,
+            choices=choices or {},
+            loose=loose,
         )
 
     def _fallback(
@@ -244,6 +296,25 @@ class Parser:
         )
 
 
+def _loose(
+    skipped: tuple[tuple[int, int], ...],
+    lattice: list[list[Alt]],
+    words: list[str],
+    prefixes: frozenset[str],
+) -> dict[int, str]:
+    """The skipped words that modify a task (``coverage.MODIFIER_FORMS``): an adverb the grammar
+    has no place for ("fill it halfway with water"), a distance ("4 feet in front of"), a
+    stranded preposition ("grab the sorbet inside"), by position; the builder gives each to the
+    clause it stands in, as one of the task's adverbs. A negative prefix ("non red") is its
+    adjective's, not the task's."""
+    out: dict[int, str] = {}
+    for pos, k in skipped:
+        alt = lattice[pos][k]
+        if alt.form in MODIFIER_FORMS and words[pos] not in prefixes:
+            out[pos] = " ".join(words[pos : pos + alt.length])
+    return out
+
+
 def _scored(
     readings: list[tuple[float, Any, F.Frame, Builder]], scorer: AttachmentScorer, weight: float
 ) -> list[tuple[float, Any, F.Frame, Builder]]:
@@ -269,6 +340,53 @@ def _default(builder: Builder, choices: dict[int, int]) -> float:
 
 def _ellipses(frame: F.Frame) -> int:
     return sum(1 for f in F.walk(frame) if isinstance(f, F.Anaphora) and f.word == "")
+
+
+def _check_dropped(cov: Coverage, tokens: list[Token]) -> None:
+    """A reading that leaves words out would do something else than asked: refuse it, naming
+    the words (docs/notation.md, "Every word counts")."""
+    dropped = cov.dropped
+    if not dropped:
+        return
+    phrases: list[list[Use]] = []
+    for use in dropped:
+        if phrases and phrases[-1][-1].end == use.start:
+            phrases[-1].append(use)
+        else:
+            phrases.append([use])
+    quoted = " and ".join(f"'{' '.join(u.word for u in p)}'" for p in phrases[:3])
+    start, end = tokens[dropped[0].start].start, tokens[dropped[0].end - 1].end
+    raise Unparseable(
+        f"Sorry, I understood the rest, but not what {quoted} should change.",
+        (start, end),
+        dropped=[u.word for u in dropped],
+    )
+
+
+_UNPROHIBITABLE = (
+    F.Repeat,
+    F.Sequence,
+    F.Selector,
+    F.If,
+    F.When,
+    F.While,
+    F.Until,
+    F.ForDuration,
+    F.Not,
+)
+
+
+def _check_prohibitions(frame: F.Frame) -> None:
+    """A prohibition is of tasks (semantics pushes "do not" inside what says when or how long).
+    What is left, "do not knock twice", "don't wash it and then dry it", has no one meaning
+    (not at all? at most once? not in that order?): refuse it rather than guess."""
+    for node in F.walk(frame):
+        if isinstance(node, F.Not) and isinstance(node.child, _UNPROHIBITABLE):
+            raise Unparseable(
+                "Sorry, I can only be told not to do a thing, not how often or in which order "
+                "not to do it: say what I should do instead.",
+                None,
+            )
 
 
 def _check_fragment(draft: NP | NPList, tokens: list[Token]) -> None:

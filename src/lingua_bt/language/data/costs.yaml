@@ -15,8 +15,10 @@ format: 1
 costs:
   # ---- tagging: the readings of a word (syntax/tagging.py) ------------------------------------
   unknown_noun: 2.5               # a word the lexicon lacks, read as a noun ("plug in the xbox")
+  unknown_verb: 2.5               # ... read as the verb opening a clause, before its object: learnt
   fallback_noun: 3.5              # a known word with no noun reading, read as a noun all the same
   multiword_bonus: 0.3            # per extra word of a closed-class phrase ("next to", "as soon as")
+  then_in_place_phrase: 1.0       # "next" as "then" where "next to" is a phrase of place
   genitive_plural: 0.8            # "'s" as a plural ending ("the cd's")
   genitive_is: 1.5                # "'s" as "is" after a noun ("the pot's hot")
   number_noun: 0.5                # a number alone after a preposition is the whole noun phrase ("to 50")
@@ -24,12 +26,14 @@ costs:
   closed_word_open_reading: 1.0   # a control word's ordinary reading ("keep", "start", "left")
   reading_weight_scale: 0.4       # cost per unit of lexicon weight below the word's likeliest reading
   reading_cost_cap: 2.0           # ... at most this much
-  adverb_skipped: 0.3             # an adverb left out of the meaning, beside keeping it
+  adverb_skipped: 0.3             # an adverb the grammar has no place for, kept as the task's
+  noun_first_adverb: 1.5          # an adverb reading of a word that is a noun first ("counter")
   compound_noun_bonus: 0.2        # a WordNet compound over several tokens ("living room")
   stranded_preposition: 2.0       # a preposition with no object says where ("the ice cream inside")
   serial_verb: 0.3                # the serial "go" in "go get the cup", skipped
   vocative: 0.5                   # a name before an imperative, skipped ("dave , take the cup")
   reduced_relative: 0.6           # a participle describing a noun ("the bowl filled with chips")
+  manner_adjective: 0.3           # an adjective after the object says how ("serve it cold")
   dialogue_word_in_sentence: 1.0  # "stop", "try", "done" inside a longer utterance: ordinary words
   dialogue_word_alone: 1.0        # ... alone: dialogue words (a bonus)
   conjunction_mismatch: 0.6       # "and" joining tasks before a noun, or nouns before a verb
@@ -44,6 +48,7 @@ costs:
   preposition_of_phrasal: 0.3     # a phrasal verb's particle read as a preposition
   purpose_to: 0.8                 # "to" before a verb starting a purpose ("use the scoop to add ...")
   redundant_to: 0.3               # the goal "to" before a place phrase ("to in front of the tv")
+  by_gerund_preposition: 1.0      # "by pouring water": "by" before an -ing verb read as a preposition
   verb_preposition_of: 0.3        # "dispose of the cans": "of" as the verb's preposition
   condition_and: 0.5              # "and" joining two predicates of one condition subject
   delay_bonus: 0.5                # "after ten minutes , ...": a delay before the task
@@ -74,6 +79,8 @@ costs:
   noun_verb_margin: 2.0           # ... "as much": its noun weight within this of its verb weight
   particle_as_destination: 1.0    # "put on burner" after an object was named: read as phrasal
   object_before_recipient: 1.5    # "give the dog a bone" (two objects, the thing first)
+  double_object: 3.0              # two objects side by side, the first no recipient
+  placed_list_item: 1.0           # a place list whose last item has a place ("... and the plate in the sink")
 
   # ---- attachment of prepositional phrases (interpretation/attachment.py) ---------------------
   of_to_noun: 3.0                 # "of" describes the noun before it
@@ -98,6 +105,7 @@ costs:
   scorer_weight: 10.0             # the world scorer's opinion, weighted to dominate
   fragment_penalty: 3.0           # a reading that is a bare noun phrase, not an instruction
   ellipsis_penalty: 0.5           # per object assumed unsaid
+  dropped_word: 2.0               # per word a reading leaves out of its frame (coverage.py)
 
 limits:
   max_results: 4                  # complete parses the search collects before it stops

@@ -17,11 +17,12 @@ dialogue's AttachmentScorer, come from:
 - creation verbs (make, prepare...) take the PP right after their object: what is made is not yet
   anywhere, so the PP cannot describe it;
 - the lexicon's verb frames (takes_pp, transitivity);
-- general preferences: "of" binds to the noun before it; a bare number ("to 50") goes to the verb;
+- general preferences: "of" binds to the noun before it, an exception ("but", "apart from") to
+  the clause's object; a bare number ("to 50") goes to the verb;
   a verb rarely takes two PPs; with a source and a destination the verb takes the destination
-  and the source describes the object (docs/notation.md), and so does a place before a "to" goal
-  ("everything on the floor to the shelf"); a with-verb's "with" phrase is its argument, not a
-  modifier of the object.
+  and the source describes the object (docs/notation.md), and so does a place before a goal
+  ("everything on the floor to the shelf", "each sock on the bed into the basket"); a
+  with-verb's "with" phrase is its argument, not a modifier of the object.
 """
 
 from __future__ import annotations
@@ -79,20 +80,21 @@ def candidates(
 ) -> list[Attachment]:
     """All bounded attachments of the chain, best default score first."""
     options: list[list[int]] = []
-    has_obj = chain.anchors[0] is not None
+    has_obj = _describable(chain.anchors[0])
     for j, pp in enumerate(chain.pps):
         before = j if j > 0 else 0  # anchor just before PP j
-        if j >= config.limits.max_chain or pp.prep == "of":
-            opts = [before] if (j > 0 or has_obj) else [VERB]
+        near = before if _describable(chain.anchors[before]) else None
+        if pp.prep == "except" and (has_obj or near is not None):
+            # "everything on the counter apart from the plates": what is left out of the object
+            opts = [0 if has_obj or near is None else near]
+        elif j >= config.limits.max_chain or pp.prep == "of":
+            opts = [near] if near is not None else [VERB]
         else:
             opts = [VERB]
-            if j > 0 or has_obj:
-                opts.append(before)
+            if near is not None:
+                opts.append(near)
             if j > 0 and has_obj and before != 0:
                 opts.append(0)
-        # "wait for me at the entrance": "me" and "you" take no description (their frames have
-        # no relations, so a phrase attached there would be lost); it is the verb's
-        opts = [o for o in opts if o == VERB or not _person(chain.anchors[o])] or [VERB]
         options.append(opts)
     out = [Attachment(t, score(task, chain, t, lexicon, config)) for t in product(*options)]
     out.sort(key=lambda a: -a.score)
@@ -157,8 +159,12 @@ def score(
     return total
 
 
-def _person(anchor: NP | NPList | None) -> bool:
-    return isinstance(anchor, NP) and anchor.kind in ("me", "you")
+def _describable(anchor: NP | NPList | None) -> bool:
+    """Whether a phrase can take a describing PP: a description of a thing, not a pronoun, "you"
+    or "me" ("wash it in the sink": the sink is where to wash, "it" needs no locating; "wait for
+    me at the entrance": the entrance is where to wait)."""
+    last = anchor.items[-1] if isinstance(anchor, NPList) else anchor
+    return isinstance(last, NP) and last.kind == "object"
 
 
 def _is_value(np: NP | NPList) -> bool:
@@ -167,7 +173,11 @@ def _is_value(np: NP | NPList) -> bool:
 
 
 def _goal_after(chain: Chain, targets: tuple[int, ...], j: int) -> bool:
-    """Whether a later PP is the verb's "to" goal: PP ``j``, a place, is then where it starts."""
-    return chain.pps[j].prep != "to" and any(
-        chain.pps[k].prep == "to" and targets[k] == VERB for k in range(j + 1, len(targets))
+    """Whether a later PP is the verb's goal ("to", "into", "onto"): PP ``j``, a place said
+    before it, is then where the thing is now ("drop each pen on the desk into the drawer")."""
+    place = chain.pps[j]
+    return (
+        not place.goal
+        and not isinstance(place.np, NPList)  # "on the table and scoop ice cream into it": a task
+        and any(chain.pps[k].goal and targets[k] == VERB for k in range(j + 1, len(targets)))
     )

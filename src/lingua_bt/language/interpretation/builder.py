@@ -15,7 +15,7 @@ best by default score. The parser varies it when an AttachmentScorer is given.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from lingua_bt import frames as F
@@ -28,6 +28,11 @@ from lingua_bt.language.interpretation.anaphora import (
     share_objects,
 )
 from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
+from lingua_bt.language.interpretation.properties import (
+    negative_quantifier,
+    pred_end,
+    state_property,
+)
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
 from lingua_bt.language.semantics.conditions import arrival_place
@@ -40,6 +45,7 @@ from lingua_bt.language.semantics.drafts import (
     Dialogue,
     ForgetD,
     NPList,
+    Pred,
     QuestionD,
     RedoD,
     SceneD,
@@ -72,6 +78,8 @@ class Builder:
     verb: str = ""  # the verb of the clause being built (pronouns read it)
     root: Any = None
     penalty: float = 0.0  # implausible choices the parse forced (compared across parses)
+    loose: dict[int, str] = field(default_factory=dict)  # skipped modifiers by position
+    given: set[int] = field(default_factory=set)  # ... the positions already given to a task
 
     # ---- entry ---------------------------------------------------------------------------------
 
@@ -164,12 +172,12 @@ class Builder:
     def cond(self, c: Cond) -> F.Frame:
         if c.also:
             first = self.cond(Cond(c.kind, c.subject, c.pred, c.negated, c.task, c.told))
-            subject = first.subject if isinstance(first, F.Assertion) else None
+            shared = first.subject if isinstance(first, F.Assertion) else None
             rest = []
             for more in c.also:
                 frame = self.cond(more)
-                if isinstance(frame, F.Assertion) and subject is not None:
-                    frame = F.Assertion(subject, frame.property, frame.negated, frame.told)
+                if isinstance(frame, F.Assertion) and shared is not None:
+                    frame = F.Assertion(shared, frame.property, frame.negated, frame.told)
                 rest.append(frame)
             return F.Sequence((first, *rest))
         if c.kind == "task" and c.task is not None:
@@ -181,9 +189,14 @@ class Builder:
             task = self.task(c.task)
             return F.Not(task) if c.negated else task
         self.clause = -2 - (c.subject.start if c.subject is not None else 0)
-        subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
-        if c.subject is not None:
-            self.mentions.append(Mention(subject, self.clause, True))
+        if isinstance(c.subject, NP) and c.subject.kind == "pronoun" and pred_state(c.pred):
+            subject: F.Frame = self.anaphora(c.subject.word, pred_state(c.pred))
+        else:
+            subject = self.obj(c.subject) if c.subject is not None else self.anaphora("it")
+        subject, negate, none = negative_quantifier(subject, self.config.words, subject=True)
+        negated = c.negated != negate  # "if there is none": none of it is, so it is not
+        if c.subject is not None:  # "no bread" names a kind for "some", nothing for "it"
+            self.mentions.append(Mention(subject, self.clause, True, kind=none))
         pred = c.pred
         prop: dict[str, Any]
         event = False
@@ -199,30 +212,38 @@ class Builder:
                 prop = {"preposition": rel.preposition, "object": rel.object}
             else:
                 prop = {"adjective": "existing"}  # "there is X": X exists
-        elif pred.kind == "preposition" and pred.obj is not None:
-            prop = {"preposition": pred.value, "object": self.obj(pred.obj)}
-        elif pred.kind == "verb":
-            objs = pred.args.objs if pred.args is not None else []
-            if objs:
-                prop = {"preposition": pred.value, "object": self.obj(objs[0])}
-            else:
-                # "the bell rings", "a block appears": phrased as a change, not a state
-                prop = {"adjective": self.lexicon.inflect(pred.value, "VBG")}
-                event = True
         else:
-            prop = {"adjective": pred.value}
+            prop = state_property(pred, self.lexicon, self.obj)
+            # "the bell rings", "a block appears": phrased as a change, not a state
+            event = pred.kind == "verb" and not (pred.args is not None and pred.args.objs)
+            if isinstance(prop.get("object"), F.Frame):  # "if the cup has no lid"
+                prop["object"], negate, _ = negative_quantifier(
+                    prop["object"], self.config.words, subject=False
+                )
+                negated = negated != negate
+        start = c.subject.start if c.subject is not None else pred_end(pred)
+        adverbs = self._loose_within(start, pred_end(pred))
+        if adverbs:
+            prop["adverbs"] = adverbs
+        if isinstance(prop.get("object"), F.Frame):  # "if the gate is open , lock it"
+            self.mentions.append(Mention(prop["object"], self.clause, False, pred.value))
         items = resolved(subject) if isinstance(subject, F.Anaphora) else subject
         if isinstance(items, F.SetFrame):  # "the cup and the bowl are empty": each of them
-            checks = tuple(F.Assertion(i, prop, c.negated, c.told, event) for i in items.items)
+            each = [
+                F.Anaphora(subject.word, i) if isinstance(subject, F.Anaphora) else i
+                for i in items.items
+            ]
+            checks = tuple(F.Assertion(i, prop, negated, c.told, event) for i in each)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
-        return F.Assertion(subject, prop, negated=c.negated, told=c.told, event=event)
+        return F.Assertion(subject, prop, negated=negated, told=c.told, event=event)
 
     # ---- tasks ---------------------------------------------------------------------------------
 
     def task(self, t: TaskD) -> F.Frame:
         costs, classes = self.config.costs, self.config.words
-        if t.gap:
-            self.penalty += costs.gap  # a verbless clause with no task before it to repeat
+        if t.gap or t.bare_gap:
+            # a verbless clause with no task before it to repeat, or one of an object alone
+            self.penalty += costs.gap
         chain = flatten(t)
         options = candidates(t, chain, self.lexicon, self.config)
         self.options[t.start] = options
@@ -234,6 +255,10 @@ class Builder:
                 last = anchor.items[-1] if isinstance(anchor, NPList) else anchor
                 last.pps.append(chain.pps[j])
         verb_pps = [chain.pps[j] for j, target in enumerate(chosen.targets) if target == VERB]
+        if any(_placed_list(pp, classes) for pp in verb_pps):
+            # "put the cup on the shelf and the plate in the sink": a place whose last item has
+            # a place of its own is rather a second task, its verb unsaid (gapping)
+            self.penalty += costs.placed_list_item
         if t.using is not None:
             verb_pps.append(PP("with", t.using, t.end, t.end))
         previous = [m for m in self.mentions if m.direct and m.clause != t.start]
@@ -247,8 +272,19 @@ class Builder:
             # "give me the cup" is usual; "give the dog a bone" is rarer
             self.penalty += costs.object_before_recipient
         args: list[F.Frame] = [self.obj(o) for o in t.objs]
-        for frame in args:
-            self.mentions.append(Mention(frame, t.start, True))
+        role = ""
+        if len(args) == 2 and self._recipient(t.verb, args[0]):
+            # "bring me the cup" is "bring the cup to me", "get me a towel" is "get a towel for
+            # me": one order, the thing first and the recipient marked by its preposition
+            role = self._recipient_role(t.verb)
+            args.reverse()
+            self.mentions.append(Mention(args[0], t.start, True, verb=t.verb))
+            self.mentions.append(Mention(args[1], t.start, False, role))
+        else:
+            if len(args) == 2:  # two things side by side, neither a recipient: a misreading
+                self.penalty += costs.double_object
+            for frame in args:
+                self.mentions.append(Mention(frame, t.start, True, verb=t.verb))
         prepositional = bool(verb_pps) and verb_pps[0].prep == "of"  # "dispose of X" has no object
         if not t.objs and not prepositional and self._elliptic(t, bool(previous)):
             antecedent = resolved(previous[-1].frame) if previous else self.topic
@@ -256,7 +292,7 @@ class Builder:
         for pp in verb_pps:
             frame = self.obj(pp.np)
             args.append(frame)
-            self.mentions.append(Mention(frame, t.start, False, pp.prep))
+            self.mentions.append(Mention(frame, t.start, False, pp.prep, verb=t.verb))
         if t.verb in classes.goal_verbs and not t.particles and not verb_pps and t.objs:
             self.penalty += costs.goal_missing  # "put the cans, bottles and chip bag in ..."
         if not args and not t.particles and self._noun_too(t):
@@ -264,10 +300,49 @@ class Builder:
             # rather one more item of the list before it (instructions hardly end on "and coke"
             # meaning "and turn into coke"); "wait" and other plain intransitives are verbs first
             self.penalty += costs.bare_noun_verb
-        preps = [_canon(pp.prep) for pp in verb_pps]
+        preps = [role] * bool(role) + [_canon(pp.prep) for pp in verb_pps]
         name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
         particle = "_".join(t.particles) or None
-        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, tuple(t.adverbs))
+        adverbs = (*self._modifiers(t), *t.adverbs)
+        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, adverbs)
+
+    def _loose_within(self, start: int, end: int) -> list[str]:
+        """The skipped modifiers inside a condition ("... face directly away from the tv")."""
+        taken = sorted(p for p in self.loose if start <= p < end and p not in self.given)
+        self.given.update(taken)
+        return [self.loose[p] for p in taken]
+
+    def _modifiers(self, t: TaskD) -> list[str]:
+        """The skipped modifiers standing before the end of this clause, or after it before the
+        next clause starts, and not yet given to an earlier one ("also , bring the salt", "fill
+        it halfway with water", "take the tray inside"), in order."""
+        breaks = self.config.words.break_words
+        taken = sorted(
+            pos
+            for pos in self.loose
+            if pos not in self.given
+            and (pos < t.end or not any(w in breaks for w in self.words[t.end : pos]))
+        )
+        self.given.update(taken)
+        return [self.loose[pos] for pos in taken]
+
+    def _recipient(self, verb: str, first: F.Frame) -> bool:
+        """Whether the first of two objects is a recipient: a person ("me", "us", "you", "them"),
+        or anything after a verb that gives (WordNet's double-object frames, "give the dog a
+        bone")."""
+        if isinstance(first, (F.Speaker, F.Agent, F.Anaphora)):
+            return True
+        info = self.lexicon.verb(verb)
+        gives = info is not None and bool(info.frames & {14, 15})
+        return gives or verb in self.config.words.recipient_to_verbs
+
+    def _recipient_role(self, verb: str) -> str:
+        """ "to" for a verb that gives something to someone (WordNet's frame "Somebody ----s
+        something to somebody", or ``recipient_to_verbs``), else "for" (one that gets, makes
+        or prepares something for someone)."""
+        info = self.lexicon.verb(verb)
+        gives = info is not None and 15 in info.frames
+        return "to" if gives or verb in self.config.words.recipient_to_verbs else "for"
 
     def _noun_too(self, t: TaskD) -> bool:
         """Whether the clause's verb word has a noun reading not far below its verb one."""
@@ -299,7 +374,11 @@ class Builder:
     def obj(self, x: NP | NPList) -> F.Frame:
         match x:
             case NPList(items=items, connective=connective):
-                return F.SetFrame(tuple(self.obj(i) for i in items), connective)
+                frames: list[F.Frame] = []
+                for item in items:  # "the big box and the small one": one box
+                    frame = self.obj(item)
+                    frames.append(_one_of(frame, frames[-1] if frames else None))
+                return F.SetFrame(tuple(frames), connective)
             case NP(kind="you"):
                 return F.Agent()
             case NP(kind="me"):
@@ -309,11 +388,22 @@ class Builder:
         bare = x.det == x.lemma and not (x.adjectives or x.pps or x.rels or x.nouns[:-1])
         partitive = x.lemma in self.config.words.partitives
         if bare and partitive and any(m.clause != self.clause for m in self.mentions):
-            # "take out the ice cream and scoop some onto a plate", "if you find any": a bare
+            # "fetch the sorbet and scoop some onto a plate", "if you find any": a bare
             # quantifier leaves its noun unsaid; like a pronoun it names an earlier object
             return self.anaphora(x.lemma)
         pair = both(self.mentions, self.clause) if bare and x.lemma == "both" else None
-        return pair if pair is not None else self.object_frame(x)
+        if pair is not None:
+            return F.Anaphora("both", pair)
+        earlier = [m.frame for m in self.mentions if m.direct and m.clause != self.clause]
+        return _one_of(self.object_frame(x), earlier[-1] if earlier else None)
+
+    def _related(self, pp: PP, x: NP) -> F.Frame:
+        """The object of a phrase describing ``x``; in an exception a described "one" is one of
+        the things excepted from ("all the cups but the green one": a green cup)."""
+        frame = self.obj(pp.np)
+        if _canon(pp.prep) == "except":
+            return _one_of(frame, F.ObjectFrame(x.lemma))
+        return frame
 
     def object_frame(self, x: NP) -> F.Frame:
         classes = self.config.words
@@ -342,29 +432,27 @@ class Builder:
                 )
             if x.lemma in classes.quantifier_words and not x.adjectives:
                 inner.pps.extend(pps[1:])
-                inner.det = x.lemma if x.lemma != "rest" else "the"
+                inner.det = x.lemma  # "the rest of the chips": determiner "rest", all of them
                 inner.card = _card(x) if x.lemma not in ("one",) else ("exact", 1)
                 if x.lemma in ("all", "both", "each", "every", "rest"):
                     inner.card = ("all", None) if x.lemma != "both" else ("exact", 2)
                 frame = self.object_frame(inner)
                 assert isinstance(frame, F.ObjectFrame)
                 return F.ObjectFrame(**{**frame.__dict__, "text": x.text or frame.text})
-        relations = [F.Relation(_canon(pp.prep), self.obj(pp.np)) for pp in pps]
+        relations = [F.Relation(_canon(pp.prep), self._related(pp, x)) for pp in pps]
         if x.possessor is not None:
             relations.insert(0, F.Relation("of", self.obj(x.possessor)))
         adjectives = list(x.adjectives)
         negated: list[str] = []
         for neg, pred in x.rels:
-            if pred.kind == "adjective":
-                (negated if neg else adjectives).append(pred.value)
-            elif pred.kind == "preposition" and pred.obj is not None:
-                relations.append(
-                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.obj))
-                )
-            elif pred.kind == "verb" and pred.args is not None and pred.args.objs:
-                relations.append(
-                    F.Relation(("not_" if neg else "") + pred.value, self.obj(pred.args.objs[0]))
-                )
+            # a relative clause says what an assertion would: "that is red", "that comes to
+            # waste", "that holds water"; its state is an adjective or a relation of the thing
+            prop = state_property(pred, self.lexicon, self.obj)
+            if "preposition" in prop:
+                name = ("not_" if neg else "") + prop["preposition"]
+                relations.append(F.Relation(name, prop["object"]))
+            else:
+                (negated if neg else adjectives).append(prop["adjective"])
         kind, n = _card(x)
         core_end = x.core_end if x.core_end >= 0 else x.end
         end = max([core_end, *(p.end for p in pps)])
@@ -381,8 +469,40 @@ class Builder:
             label=x.label,
         )
 
-    def anaphora(self, word: str) -> F.Anaphora:
-        return resolve(word, self.mentions, self.clause, self.verb, self.topic, self.config.words)
+    def anaphora(self, word: str, state: str = "") -> F.Anaphora:
+        words = self.config.words
+        return resolve(word, self.mentions, self.clause, self.verb, self.topic, words, state)
+
+
+def pred_state(pred: Pred) -> str:
+    """The adjective a predicate says ("it is full": "full"), else ""."""
+    return pred.value if pred.kind == "adjective" else ""
+
+
+def _one_of(frame: F.Frame, before: F.Frame | None) -> F.Frame:
+    """ "the blue one" after "the red block": a blue block, the noun of the object before.
+
+    Only a described "one" ("the blue one", "a bigger one") stands for a noun; the object
+    before is the nearest direct object of an earlier clause or the item before in a list.
+    Like a pronoun, the word is kept: an anaphora "one" resolved to the described thing."""
+    antecedent = resolved(before) if before is not None else None
+    if not (
+        isinstance(frame, F.ObjectFrame)
+        and frame.noun in ("one", "ones")
+        and frame.adjectives
+        and isinstance(antecedent, F.ObjectFrame)
+        and antecedent.noun not in ("one", "ones")
+    ):
+        return frame
+    return F.Anaphora(frame.noun, replace(frame, noun=antecedent.noun))
+
+
+def _placed_list(pp: PP, classes: Words) -> bool:
+    """A verb's place that is a list whose last item has a place phrase of its own."""
+    if not isinstance(pp.np, NPList):
+        return False
+    last = pp.np.items[-1]
+    return any(inner.prep in classes.directional_prepositions for inner in last.pps)
 
 
 def _particle_is_destination(t: TaskD, classes: Words) -> bool:
@@ -399,12 +519,13 @@ def _particle_is_destination(t: TaskD, classes: Words) -> bool:
 
 
 def _card(x: NP) -> tuple[str, int | None]:
+    first = x.det.split()[0] if x.det else None  # "the other chairs": as "the chairs"
     if x.card is not None:
         kind, n = x.card
-        if x.det == "the" and x.plural and x.number is None:
+        if first == "the" and x.plural and x.number is None:
             return ("all", None)
         return (kind, n)
-    if x.det in ("the", "this", "that") and x.plural:
+    if first in ("the", "this", "that") and x.plural:
         return ("all", None)
     return ("all", None) if x.plural else ("exact", 1)
 

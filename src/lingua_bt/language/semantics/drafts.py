@@ -56,6 +56,7 @@ class PP:
     np: NP | NPList
     start: int
     end: int
+    goal: bool = False  # said as a goal of motion ("into", "onto", "to"), not only a place
 
 
 @dataclass
@@ -73,6 +74,7 @@ class TaskD:
     end: int = 0
     text: str = ""
     gap: bool = False  # a verbless clause of phrases, the task before it repeated (gapping)
+    bare_gap: bool = False  # ... of an object alone, with no phrase of its own
 
 
 @dataclass
@@ -85,6 +87,7 @@ class Pred:
     args: TaskD | None = None
     measure: str | None = None
     end: int = 0
+    participle: str = ""  # "the tv is turned off": how the device got into its state
 
 
 @dataclass

@@ -118,6 +118,8 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         items: list[Any] = []
         conns: list[str] = []
         for x in c:
+            if isinstance(x, Token) and x.type == "GAPAND":
+                x = "seq"  # "... and the blue one in the box"
             if isinstance(x, str):
                 if len(items) > len(conns):
                     conns.append(x)
@@ -125,14 +127,33 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
                 items.append(ungap(x, items[-1]))
             else:
                 items.append(x)
-        return Seq(items, conns[: len(items) - 1])
+        conns = conns[: len(items) - 1]
+        for k, conn in enumerate(conns):
+            before, after = items[k], items[k + 1]
+            # "never touch the knife or open the oven": neither is done
+            negated_before = isinstance(before, TaskD) and before.negated
+            if conn == "or" and negated_before and isinstance(after, TaskD) and not after.negated:
+                after.negated, conns[k] = True, "seq"
+        return Seq(items, conns)
 
     def gap(self, c: list[Any]) -> Any:
-        """'... and near the counter': the phrases of a task whose verb and objects are unsaid."""
+        """'... and near the counter': the phrases of a task whose verb and object are unsaid."""
         pps = [x for x in c if isinstance(x, PP)]
         draft = TaskD(verb="", pps=pps, start=pps[0].start, end=pps[-1].end, gap=True)
         draft.text = self.text(draft.start, draft.end)
         return self.plain([draft, *(x for x in c if not isinstance(x, PP))])
+
+    def gap_object(self, c: list[Any]) -> Any:
+        """'... and the blue one in the box': a new object with its own phrases, the verb unsaid
+        (the phrases are the noun phrase's until attachment takes them out). Without a phrase
+        it would only repeat a list of objects ("and the plate"), which "and" between nouns
+        reads already: ``bare_gap`` makes the builder charge for it."""
+        obj = c[0]
+        last = obj.items[-1] if isinstance(obj, NPList) else obj
+        draft = TaskD(verb="", objs=[obj], start=obj.start, end=obj.end, gap=True)
+        draft.bare_gap = not last.pps
+        draft.text = self.text(draft.start, draft.end)
+        return self.plain([draft, *c[1:]])
 
     def conn(self, c: list[Token]) -> str:
         types = {t.type for t in c}
@@ -158,8 +179,10 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return Seq([body, c[-1]], ["seq"])
 
     def by_means(self, c: list[Any]) -> Any:
-        means = self.verb_task(c[1], c[2])  # "A by B-ing": B is how A is done, so B comes first
-        return lambda body: Seq([means, body], ["seq"])
+        # "A by B-ing": B is how A is done, so B comes first; built in sentence order, so B's
+        # pronouns mean A's things ("clean the table by wiping it")
+        means = self.verb_task(c[1], c[2])
+        return lambda body: Seq([body, means], ["seq"], last_first=True)
 
     def before_ing(self, c: list[Any]) -> Any:
         step = self.verb_task(c[1], c[2])  # "A before B-ing": B is the next step
@@ -232,7 +255,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     def await_event_timed(self, c: list[Any]) -> Any:
         """'wait a few minutes for it to cook': the awaited event, bounded by the duration.
 
-        The same reading as 'wait for it to cook for a few minutes' (the duration as a post). The
+        The same reading as 'wait for it to cook for two minutes' (the duration as a post). The
         rule starts from the whole task (not the verb) so the grammar stays LALR: the duration is
         an ordinary post of the "wait" task, and AWAIT (tagged only after "wait" and a duration)
         decides."""
@@ -274,11 +297,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return first
 
     def negated(self, c: list[Any]) -> Any:
-        body = c[-1]
-        if isinstance(body, TaskD):
-            body.negated = not body.negated
-            return body
-        return Control("not", None, body)
+        return _negate(c[-1])
 
     def permitted(self, c: list[Any]) -> Any:
         """ "you can touch the red block now": the task, marked as allowed (``may``)."""
@@ -391,10 +410,35 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return PP("using", c[1], start_of(c[0]), c[1].end)
 
     def pp(self, c: list[Any]) -> PP:
-        return PP(self.alt(c[0]).value, c[1], start_of(c[0]), c[1].end)
+        said = self.text(start_of(c[0]), end_of(c[0]))
+        goal = said in self.closed.words.goal_prepositions  # "into" is in, and a goal
+        return PP(self.alt(c[0]).value, c[1], start_of(c[0]), c[1].end, goal=goal)
 
     def of_pp(self, c: list[Any]) -> PP:
         return PP("of", c[1], start_of(c[0]), c[1].end)
+
+
+def _negate(body: Any) -> Any:
+    """ "do not A": the prohibition goes to the tasks, inside what only says when or how long.
+
+    "don't vacuum while the dog is asleep" is: while the dog is asleep, do not vacuum; "never
+    open the gate for an hour" is: for an hour, do not open it; "do not touch the stove or the
+    oven" prohibits each. A counted or endless repeat is negated whole (there is no tree for it:
+    the parse says so rather than guess)."""
+    match body:
+        case TaskD():
+            body.negated = not body.negated
+            return body
+        case (
+            Control(kind="while" | "until" | "if" | "when" | "whenever", post=True)
+            | Control(kind="for")
+        ):
+            body.body = _negate(body.body)
+            return body
+        case Seq(conns=conns) if all(c in ("seq", "or") for c in conns):
+            body.items = [_negate(item) for item in body.items]
+            return body
+    return Control("not", None, body)
 
 
 def _floating_quantifier(first: Any, second: Any) -> bool:

@@ -19,7 +19,7 @@ before an -ing verb starts a means clause, a serial "go" before a verb may be sk
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Any
 
@@ -90,6 +90,8 @@ class Tagger:
         self.words = closed.words
         self.costs = costs
         self.near = Neighbours(lexicon, closed, costs.likely_verb_margin)
+        # first words that make a WordNet compound a literal description (lexicon/compounds.py)
+        self.literal_words = self.words.property_adjectives | self.words.amount_words
 
     def tag(self, tokens: list[Token], names: frozenset[str] = frozenset()) -> list[list[Alt]]:
         """The lattice of alternatives per token position (see the module docstring). ``names``
@@ -105,14 +107,19 @@ class Tagger:
             prev = words[i - 1] if i else ""
             nxt = words[i + 1] if i + 1 < n else ""
             closed_here = False
+            place_phrase = False  # "next to", "on top of": a phrase of place starts here
             for key in cc.by_first.get(word, ()):
                 if tuple(words[i : i + len(key)]) != key:
                     continue
                 if self._redo_elsewhere(key, i, words):
                     continue  # "again" alone repeats; in a task it is its adverb
                 closed_here = closed_here or len(key) == 1
+                place_phrase = place_phrase or (len(key) > 1 and cc.is_preposition(key))
                 bonus = -c.multiword_bonus * (len(key) - 1)
                 for term, value, form, info in cc.entries[key]:
+                    if term == "THEN" and place_phrase:
+                        # "... and the knife next to the glass": "next" is not "then" here
+                        bonus += c.then_in_place_phrase
                     alts.extend(self._closed_alts(term, value, form, info, key, i, words, bonus))
             if word == "'s":
                 if prev in self.words.be_after:
@@ -146,7 +153,7 @@ class Tagger:
                     for a in self._open_alts(word, penalty=c.closed_word_adjective)
                     if a.term == "ADJ"
                 )
-            elif (not closed_here or word in self.words.also_open) and not is_number(word):
+            elif (not closed_here or self._also_open(word)) and not is_number(word):
                 penalty = c.closed_word_open_reading if closed_here else 0.0
                 alts.extend(self._open_alts(word, penalty=penalty))
                 alts.extend(self._compound_alts(i, words))
@@ -171,8 +178,22 @@ class Tagger:
                 # "the bowl filled with chips", "everything related to the xbox": a past
                 # participle after a noun and before its preposition describes the noun
                 alts.append(Alt("VPART", 1, word, "VBN", c.reduced_relative))
+            perfect = [r for r in self.lexicon.readings(word) if r.form == "VBN"]
+            if prev in self.words.perfect_auxiliaries and perfect:
+                # "once the soup has cooled": a participle after "has" is a perfect, never a
+                # noun ("the washing machine has finished")
+                alts.append(Alt("VPERF", 1, perfect[0].lemma, "VBN", 0.0))
+            if word in self.words.auxiliaries:  # "has", "does" are never nouns ("ha", "doe")
+                alts[:] = [a for a in alts if a.term != "NOUN"]
+            if i and near.manner_after_object(words, i, {a.term for a in lattice[i - 1]}):
+                # "serve it cold", "paint the fence white": how the thing is served or ends up,
+                # not a second thing; kept as the task's adverb
+                alts.append(Alt(None, 1, word, "manner", c.manner_adjective))
             if not alts and word[0].isalnum():
                 alts.append(Alt("NOUN", 1, word, "NN", c.unknown_noun, unknown=True))
+                if self._opens_clause(words, i) and self._object_follows(nxt):
+                    # "frobnicate the block": a verb the robot does not know yet; it asks how
+                    alts.append(Alt("VERB", 1, word, "VB", c.unknown_verb, unknown=True))
             self._contextual(alts, i, words, lattice)
             if self._noun_may_follow(nxt):
                 self._prefer_adjective_modifier(alts, self.lexicon.readings(word))
@@ -215,7 +236,12 @@ class Tagger:
             final_verb = key == ("and",) and near.final_verb_after_pp(words, i)
             # "and ginger ale": a compound noun outweighs a barely attested verb reading
             compound_next = compound_over_rare_verb(
-                i + length, words, lexicon, c.rare_verb_weight, c.lexicalised_senses
+                i + length,
+                words,
+                lexicon,
+                c.rare_verb_weight,
+                c.lexicalised_senses,
+                self.literal_words,
             )
             verb_next = (near.likely_verb(nxt) and not compound_next) or final_verb
             wants_task = term in ("AND", "OR", "COMMA")
@@ -246,24 +272,30 @@ class Tagger:
         out = [Alt(term, length, value, form, cost, info)]
         if term == "NUM" and length == 1 and near.distance_before_place(words, i):
             out.append(Alt(None, 2, value, "distance", 0.0))  # "two feet in front of"
-        if key == ("to",) and near.likely_verb(nxt):
-            # "to" before a verb may start a purpose clause: "use the scoop to add ice cream"
+        if key == ("to",) and (near.likely_verb(nxt) or self._verb_with_object(words, i + 1)):
+            # "to" before a verb may start a purpose clause: "use the scoop to add ice cream",
+            # "go out to water the roses" (a noun-first word before a determiner is a verb)
             out.append(Alt("TOV", 1, "to", "control", c.purpose_to))
         if key == ("to",) and term == "PREP" and near.place_preposition_at(words, i + 1):
-            # "move the couch to in front of the tv": the goal "to" before a place is redundant
+            # "push the sofa to in front of the tv": the goal "to" before a place is redundant
             out.append(Alt(None, 1, "to", "redundant", c.redundant_to))
         if key == ("of",) and near.clause_verb_before(words, i):
             # "dispose of the cans and bottles": "of" after a clause-initial verb is that verb's
             # preposition, taking a whole list, not a noun's "of" ("a bag of chips")
             out.append(Alt("PREP", 1, "of", "preposition", c.verb_preposition_of))
         if key == ("by",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
-            # "open it by pulling the handle": a means clause, done first
+            # "open it by pulling the handle": a means clause, done first ("by" as a
+            # preposition of a gerund noun is the rarer reading: "make tea by boiling water")
+            out = [replace(a, cost=a.cost + c.by_gerund_preposition) for a in out]
             out.append(Alt("BY", 1, "by", "control", 0.0))
         if key == ("before",) and any(r.form == "VBG" for r in lexicon.readings(nxt)):
             # "wait a minute before serving it": the -ing clause is the next step
             out.append(Alt("BEFORE", 1, "before", "control", 0.0))
         if key == ("and",) and term == "AND":
             out.append(Alt("CAND", 1, "and", "conjunction", c.condition_and))
+            if near.object_gap_ahead(words, i + 1):
+                # "... and the blue one in the box": a new object for the verb before, unsaid
+                out.append(Alt("GAPAND", 1, "and", "conjunction", c.conjunction_mismatch))
         if (
             key in (("after",), ("in",), ("within",))
             and term in ("WHEN", "PREP")
@@ -282,6 +314,33 @@ class Tagger:
                 out = [Alt("PREP", 1, "for", "preposition", c.for_duration_preposition)]
         return out
 
+    def _verb_with_object(self, words: list[str], i: int) -> bool:
+        """Whether ``words[i]`` can be a base verb and a determiner or possessive follows it."""
+        after = words[i + 1] if i + 1 < len(words) else ""
+        return (after in self.words.determiners or after in self.words.possessives) and any(
+            r.form in ("VB", "VBP")
+            for r in self.lexicon.readings(words[i] if i < len(words) else "")
+        )
+
+    def _opens_clause(self, words: list[str], i: int) -> bool:
+        """Whether position ``i`` starts a clause: first, or after a filler, comma or "then"."""
+        before = words[i - 1] if i else ""
+        return (
+            not i
+            or before in (",", "and")
+            or before in self.words.fillers
+            or (before in self.words.then_words)
+        )
+
+    def _object_follows(self, word: str) -> bool:
+        """Whether ``word`` opens an object: a determiner, possessive or pronoun."""
+        w = self.words
+        return word in w.determiners or word in w.possessives or word in w.pronouns
+
+    def _also_open(self, word: str) -> bool:
+        """A closed-class word that is also an ordinary word (a cancel verb: "stop the fan")."""
+        return word in self.words.also_open or word in self.words.cancel_verbs
+
     def _open_alts(self, word: str, penalty: float) -> list[Alt]:
         """Alternatives from the lexicon's open-class readings."""
         readings = self.lexicon.readings(word)
@@ -292,7 +351,11 @@ class Tagger:
                 if term is None:
                     continue
                 cost += penalty
-                if term == "ADV":
+                if term == "ADV" and readings[0].pos == "noun":
+                    cost += self.costs.noun_first_adverb  # "the kitchen counter": a noun
+                elif term == "ADV":
+                    # an adverb the grammar has no place for ("fill it halfway"), kept as the
+                    # task's adverb
                     out.append(Alt(None, 1, r.lemma, r.form, cost + self.costs.adverb_skipped))
                 out.append(Alt(term, 1, r.lemma, r.form, cost))
             if not any(a.term == "NOUN" for a in out):
@@ -328,7 +391,9 @@ class Tagger:
 
     def _compound_alts(self, i: int, words: list[str]) -> list[Alt]:
         """WordNet noun compounds spelled out over several tokens ("living room", "garbage can")."""
-        found = noun_compound(i, words, self.lexicon, self.costs.lexicalised_senses)
+        found = noun_compound(
+            i, words, self.lexicon, self.costs.lexicalised_senses, self.literal_words
+        )
         if found is None:
             return []
         length, lemma, form = found
