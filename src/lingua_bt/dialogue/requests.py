@@ -10,6 +10,7 @@ what ``lingua goal`` prints is what ``lingua run`` achieves.
 from __future__ import annotations
 
 import copy
+import re
 import time
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
@@ -19,7 +20,7 @@ import py_trees
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.domains.base import Domain
-from lingua_bt.errors import LinguaError
+from lingua_bt.errors import LinguaError, UnknownWord
 from lingua_bt.goals.derive import (
     Deriver,
     GoalContext,
@@ -133,10 +134,29 @@ class GoalReader:
             goal, offers, said = request.goal, request.offers, request.said
             if goal is None:
                 error = _no_goal(frame, offers, said)
+        except UnknownRequest as err:
+            word = self._unknown_word(frame, text)
+            error = (
+                asking(word, messages.say_again())
+                if word
+                else asking(err, messages.anything_else())
+            )
         except GoalError as err:
             error = asking(err, messages.anything_else())
         ms = (time.perf_counter() - t0) * 1000.0
         return GoalResult(text or str(frame), goal, error, offers, said, frame, 0.0, ms)
+
+    def _unknown_word(self, frame: f.Frame, text: str) -> UnknownWord | None:
+        """A verb no method has that is no word of the lexicon either ("zorble the tray"): the
+        parser reads it as a task to be taught, but a robot that takes goals learns no lessons
+        of words it has never met, so it says which word it does not know."""
+        for task in f.walk(frame):
+            if isinstance(task, f.Task) and not self.parser.lexicon.readings(task.verb):
+                found = re.search(rf"\b{re.escape(task.verb)}\b", text, re.IGNORECASE)
+                span = (found.start(), found.end()) if found else None
+                word = found.group(0) if found else task.verb
+                return UnknownWord(f"Sorry, I don't know the word '{word}'.", span, word=word)
+        return None
 
 
 def _no_goal(frame: f.Frame, offers: tuple[Offer, ...], said: tuple[str, ...]) -> LinguaError:
