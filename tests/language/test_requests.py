@@ -64,6 +64,28 @@ def test_constraints_are_negated_instructions(said: str, meant: str) -> None:
 
 
 @pytest.mark.parametrize(
+    "said", ["stop doing it", "please stop doing that", "stop doing this, thanks"]
+)
+def test_stopping_what_the_robot_is_doing_is_a_cancel_not_a_constraint(said: str) -> None:
+    """ "stop" + -ing is "do not" ("stop slamming the door"), but with what the robot is doing
+    as its object (``current_activity``) it cancels that work."""
+    out = parse_json(said)
+    assert out["ok"] and out["tree"] is None and out["frame"]["dialogue"] == "cancel"
+    assert tree("stop banging the lid") == 'Not(Subtree("bang", "lid"))'
+
+
+@pytest.mark.parametrize(
+    "said",
+    ["wipe the desk , so that the mugs are out of the way", "so that the rug is dry , open it"],
+)
+def test_an_opener_that_begins_a_connective_is_not_dropped(said: str) -> None:
+    """ "so" opens a request as a discourse word, but "so that" is a purpose: the unwrapping
+    leaves it to the grammar, which reads or refuses it, never reads the request without it."""
+    out = parse_json(said)
+    assert not out["ok"] and "'so'" in out["error"]["message"]
+
+
+@pytest.mark.parametrize(
     "said, meant",
     [
         ("either wipe the desk or dust the shelf", "wipe the desk or dust the shelf"),
@@ -152,12 +174,21 @@ def test_courtesy_alone_is_a_frame_of_its_own() -> None:
     assert parse("ok").frame == F.Affirmative()  # an answer, not courtesy
 
 
-def test_an_error_in_a_rewritten_sentence_points_at_the_original_words() -> None:
-    text = "Hello. Could you blorfify the teapot?"
+@pytest.mark.parametrize(
+    ("text", "kind", "word"),
+    [
+        # (an unknown verb with an object, "blorfify the teapot", is a task to be taught)
+        ("Hello. Could you blorfify?", "UnknownWord", "blorfify"),
+        ("Hello there. Could you bring the teapot to the?", "Unparseable", "the"),
+    ],
+)
+def test_an_error_in_a_rewritten_sentence_points_at_the_original_words(
+    text: str, kind: str, word: str
+) -> None:
     out = parse_json(text)
-    assert not out["ok"] and out["error"]["kind"] == "UnknownWord"
-    start, end = out["error"]["span"]
-    assert text[start:end] == "blorfify"
+    assert not out["ok"] and out["error"]["kind"] == kind
+    at = text.rindex(word)  # in the turn as said, not in the unwrapped sentence
+    assert out["error"]["span"] == [at, at + len(word)]
 
 
 def test_a_plain_sentence_is_parsed_as_before() -> None:

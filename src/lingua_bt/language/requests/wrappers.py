@@ -68,12 +68,20 @@ class Unwrapper(Wishes):
             words = [t.text for t in out.tokens]
             start = self.lead(words)
             n = openers.at(words, start)
-            if n == 0 or start + n >= len(words):
+            if n == 0 or start + n >= len(words) or self._connective_at(words, start, n):
                 return
             del out.tokens[start : start + n]
             if out.tokens[start : start + 1] and out.tokens[start].text == ",":
                 del out.tokens[start]
             out.changed = True
+
+    def _connective_at(self, words: list[str], start: int, n: int) -> bool:
+        """Whether the opener's words begin a longer connective of the grammar ("so" of "so
+        that", a purpose the grammar reads or refuses, never a discourse word to drop)."""
+        return any(
+            len(phrase) > n and tuple(words[start : start + len(phrase)]) == phrase
+            for phrase in (tuple(str(p).split()) for p in self.config.words.control)
+        )
 
     def _strip_closers(self, out: Unwrapped) -> None:
         closers = self.lists["closers"]
@@ -148,6 +156,8 @@ class Unwrapper(Wishes):
             out.request = True
             return True
         if name in ("gerund_prefixes", "avoid_gerund"):
+            if name == "avoid_gerund" and self._cancelling(words, i, n):
+                return False  # "stop doing that": cancelling what runs (closed_class.yaml)
             base = self.base_of_gerund(rest[0].text)
             if base is None:
                 return False  # "avoid the bar": a verb of its own
@@ -159,6 +169,15 @@ class Unwrapper(Wishes):
         out.tokens[i:] = [*(made(w, anchor) for w in self.negation), *rest]  # negating
         out.request = True  # "could you not ...?" asks for nothing to be answered
         return True
+
+    def _cancelling(self, words: list[str], i: int, n: int) -> bool:
+        """Whether ``words[i:i+n]`` is a cancel verb and what follows, to the clause's end, is
+        what the robot is doing ("stop doing that", "stop doing it"): a cancel, not "avoid"."""
+        w = self.config.words
+        if " ".join(words[i : i + n]) not in w.cancel_verbs:
+            return False
+        end = self.clause_end(words, i + n)
+        return " ".join(words[i + n : end]) in w.current_activity
 
     # --- wishes -----------------------------------------------------------------------------
     def _degrees(self, out: Unwrapped) -> None:
