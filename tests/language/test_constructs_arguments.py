@@ -78,13 +78,24 @@ def test_one_argument_order_for_a_recipient_whatever_the_surface(
         ("serve the soup hot", 'Subtree("serve", "soup")', "hot"),
         ("serve it cold", 'Subtree("serve", "it")', "cold"),
         ("paint the gate green", 'Subtree("paint", "gate")', "green"),
-        ("keep the milk cold", 'Subtree("keep", "milk")', "cold"),
-        ("leave the window open", 'Subtree("leave", "window")', "open"),
     ],
 )
 def test_a_manner_word_after_the_object_is_no_object(text: str, expected: str, manner: str) -> None:
     assert tree(text) == expected
     assert manner in task(text).adverbs
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("keep the milk cold", 'Assert("milk", "cold")'),
+        ("leave the window open", 'Assert("window", "open")'),
+    ],
+)
+def test_a_state_to_keep_is_a_goal_not_a_manner(text: str, expected: str) -> None:
+    """ "keep X cold", "leave X open": the state is what is asked for (made true, then kept),
+    not a way of doing a "keep" task no robot knows (``requests/wishes.py``: a state kept)."""
+    assert tree(text) == expected
 
 
 def test_a_property_before_its_verb_is_still_a_verb() -> None:
@@ -100,7 +111,7 @@ def test_a_property_before_its_verb_is_still_a_verb() -> None:
         ("grab the remote control", "remote control"),
         ("tie up the trash bag", "trash bag"),
         ("dust the coffee table", "coffee table"),
-        ("bring me a soft drink", "soft drink"),
+        ("fetch that soft drink", "soft drink"),
         # a property before its noun describes it, even where WordNet lists the pair
         ("pour the hot water", "water"),
         ("brew some green tea", "tea"),

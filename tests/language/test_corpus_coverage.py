@@ -13,7 +13,11 @@ so no parsing is needed here and the test takes a few seconds):
   under its canonical spelling, "into" as "in"), unless it only shapes the sentence (an article,
   a conjunction, a form of "be" or "do", "of", a filler of the configuration), or is a control
   word whose node is there ("if" and an ``if`` node, "twice" and a ``repeat``), a number or
-  time unit of a duration, or the name the sentence opens with to address the robot.
+  time unit of a duration, or the name the sentence opens with to address the robot;
+- a request's wrapping, where the café's unwrapping (``language/requests``) takes it: an opener, a
+  request prefix or a wish prefix at the start of a sentence or clause ("also", "go and",
+  "remember to", "i will take"), and a modal of what a thing ought to have ("needs to go"), whose
+  meaning the request made of it carries.
 
 A sentence without a frame (refused, or a question the robot cannot answer) passes: the robot
 said so. Failures on the fresh held-out rows are counted, never shown.
@@ -28,7 +32,7 @@ from typing import Any
 import pytest
 
 from lingua_bt.bench.veil_golden import GOLDEN, GOLDEN_FRESH
-from lingua_bt.language.config import Words, default_config
+from lingua_bt.language.config import LanguageConfig, default_config
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon, default_lexicon
 from lingua_bt.language.syntax.prepare import prepare
@@ -61,8 +65,14 @@ DIALOGUE = {"affirmative", "negative", "terminal"}  # a dialogue word is the who
 
 
 class Checker:
-    def __init__(self, words: Words, lexicon: Lexicon) -> None:
+    def __init__(self, config: LanguageConfig, lexicon: Lexicon) -> None:
+        words = config.words
         self.words, self.lexicon = words, lexicon
+        r = config.requests
+        # a request's wrapping at a clause start, longest first; the modals anywhere
+        self.wrapping = _phrases([*r.openers, *r.request_prefixes, *r.wish_prefixes])
+        self.modals = _phrases([*r.modal_states, *r.modal_moves])
+        self.clause_starts = {*r.clause_breaks, *r.leads}
         self.closed = ClosedClass.index(words)
         shape = {*words.articles, "and", "or", "but", "then", "so", "of", "'s"}
         shape |= {*words.fillers, *words.then_words, *words.duration_bounds}
@@ -93,6 +103,13 @@ class Checker:
         out: list[str] = []
         i = 0
         while i < len(tokens):
+            at_start = i == 0 or tokens[i - 1] in self.clause_starts
+            wrapped = next(
+                (p for p in self.wrapping if at_start and tuple(tokens[i : i + len(p)]) == p), None
+            ) or next((p for p in self.modals if tuple(tokens[i : i + len(p)]) == p), None)
+            if wrapped is not None:
+                i += len(wrapped)
+                continue
             shaping = next(
                 (p for p in self.shape_phrases if tuple(tokens[i : i + len(p)]) == p), None
             )
@@ -160,6 +177,10 @@ class Checker:
         return out
 
 
+def _phrases(texts: list[str]) -> list[tuple[str, ...]]:
+    return sorted({tuple(t.split()) for t in texts}, key=len, reverse=True)
+
+
 def _collect(node: Any, words: set[str], types: set[str]) -> None:
     """The words and node types of a frame's JSON (not its ``text``, which repeats the input)."""
     if isinstance(node, dict):
@@ -217,7 +238,7 @@ def failures(checker: Checker, name: str) -> list[tuple[str, list[str]]]:
 
 @pytest.fixture(scope="module")
 def checker() -> Checker:
-    return Checker(default_config().words, default_lexicon())
+    return Checker(default_config(), default_lexicon())
 
 
 def test_every_word_of_every_understood_corpus_sentence_is_in_its_frame(checker: Checker) -> None:
@@ -245,6 +266,9 @@ def test_the_check_finds_a_missing_word(checker: Checker) -> None:
     twice = {"type": "repeat", "times": 2, "body": frame}
     assert checker.missing("put the cup on the shelf twice", frame) == ["twice"]
     assert checker.missing("put the cup on the shelf twice", twice) == []
+    # a request's wrapping is accounted where the unwrapping takes it, at a clause start only
+    assert checker.missing("also , go and put the cup on the shelf", frame) == []
+    assert checker.missing("put the cup also on the shelf", frame) == ["also"]
 
 
 def test_every_understood_corpus_sentence_prints_a_notation() -> None:

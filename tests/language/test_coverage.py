@@ -113,14 +113,15 @@ def test_a_phrase_after_a_pronoun_belongs_to_the_verb(text: str, expected: str |
 def test_a_number_naming_a_thing_stays_with_it(text: str, label: str) -> None:
     frame = parser().parse(text).frame
     assert frame is not None
-    found = [o for o in F.walk(frame) if isinstance(o, F.ObjectFrame) and label in o.adjectives]
+    # the number is the thing's name (``ObjectFrame.label``: the café grounds "table 4" by it)
+    found = [o for o in F.walk(frame) if isinstance(o, F.ObjectFrame) and o.label == label]
     assert found, frame
+    assert not any(label in o.adjectives for o in F.walk(frame) if isinstance(o, F.ObjectFrame))
 
 
 @pytest.mark.parametrize(
     ("text", "adverb"),
     [
-        ("also , open the door", "also"),
         ("fill the jug halfway with juice", "halfway"),
         ("place the lamp 2 feet behind the sofa", "2 feet"),
         ("open the fridge and take the butter inside", "inside"),
@@ -132,6 +133,18 @@ def test_a_modifier_the_grammar_skips_is_kept_on_its_task(text: str, adverb: str
     tasks = [t for t in F.walk(frame) if isinstance(t, F.Task)]
     assert any(adverb in t.adverbs for t in tasks), tasks
     assert not account(text).dropped
+
+
+@pytest.mark.parametrize(
+    "text", ["also , open the door", "so , open the door", "oh , open the door"]
+)
+def test_a_discourse_word_opening_a_request_is_no_adverb_of_its_task(text: str) -> None:
+    """The request's unwrapping takes an opener ("also", "so": ``requests.yaml`` ``openers``)
+    and accounts for it: the task has no adverb for it, and nothing else is dropped."""
+    frame = parser().parse(text).frame
+    assert isinstance(frame, F.Task) and frame.name == "open", frame
+    assert not frame.adverbs
+    assert not account(text.split(" , ", 1)[1]).dropped
 
 
 @pytest.mark.parametrize(
