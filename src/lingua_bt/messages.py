@@ -332,6 +332,14 @@ def look_alike(noun: str, n: int) -> str:
     return f"I can see {count(n, noun)} that look the same to me; I'll take the first one."
 
 
+def feeds_itself(trigger: str, times: int) -> str:
+    """A trigger that sets itself off ("whenever you hear the bell, ring it")."""
+    return (
+        f"I stopped answering '{trigger}' after {times} times in a row: each time I did it, that "
+        "set it off again, so it would never end. I'll answer it again when it happens without me."
+    )
+
+
 def dropped(words: str) -> str:
     return f"OK, I won't {words}."
 

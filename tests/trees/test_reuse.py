@@ -14,6 +14,7 @@ from lingua_bt import frames as f
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.loops import Loop
+from lingua_bt.trees.rules import Rule
 from lingua_bt.trees.runtime import fresh_run, rerunnable
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.kb import Thing
@@ -112,7 +113,7 @@ def test_a_prohibition_given_between_runs_is_kept(rig) -> None:  # type: ignore[
     spawn(rig, "red")
     loop, _ = looping(rig, see("red"))
     rig.tick(2)
-    rig.runtime.prohibited[("see", ("block_1",))] = "see the red block"
+    rig.runtime.prohibited[Rule("see", (f.Ref(("block_1",), "block"),))] = "see the red block"
     rig.tick(1)
     assert loop.status == Status.FAILURE
     assert "You told me not to see the red block" in loop.feedback_message

@@ -19,13 +19,12 @@ from lingua_bt import messages
 from lingua_bt.memory.method import Method
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.naming import task_words
-from lingua_bt.trees.runtime import ANY_TASK
+from lingua_bt.trees.rules import ANY_TASK, Rule, fits
 from lingua_bt.world.grounding import ground
 
 if TYPE_CHECKING:
     from lingua_bt.dialogue.session import Session
 
-Rule = tuple[str, tuple[str, ...]]  # a key of ``Runtime.prohibited``
 PERMISSION = "may"  # the adverb the parser gives a task said as allowed ("you can touch it now")
 
 
@@ -143,16 +142,18 @@ def permission(frame: f.Frame, session: Session) -> f.Permit | None:
 
 
 def rules_against(task: f.Task, session: Session) -> list[Rule]:
-    """The rules ("do not touch the red block") that this task would break."""
+    """The rules ("do not touch the red block") that this task would break: said in the same
+    words, or forbidding a thing the task's words pick out now."""
     kb = session.domain.kb
     ids: set[str] = set()
     for arg in task.args:
         found = ground(arg, kb)
         ids |= set(found.chosen if found.ok else found.candidates)
     return [
-        key
-        for key in session.runtime.prohibited
-        if key[0] in (task.name, ANY_TASK) and (set(key[1]) & ids or (not key[1] and not ids))
+        rule
+        for rule in session.runtime.prohibited
+        if rule.label in (task.name, ANY_TASK)
+        and (rule.args == task.args or any(fits(kb, a, i) for a in rule.args for i in ids))
     ]
 
 

@@ -243,7 +243,12 @@ class Session:
         stopped, and the robot says so."""
         used = self.run_until_idle(max_ticks)
         if not self.quiet:
-            for job in [j for j in self.root.children if not getattr(j, "waiting", False)]:
+            jobs = [j for j in self.root.children if not getattr(j, "waiting", False)]
+            # a trigger firing again and again is waiting between firings: still say it stopped
+            looking = [
+                j for j in self.root.children if isinstance(j, Trigger) and not j.looked_already()
+            ]
+            for job in jobs or looking:
                 self.give_up(job, used)
         return used
 

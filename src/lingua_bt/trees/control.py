@@ -15,7 +15,10 @@ When a trigger fires (docs/semantics.md):
 * a one-shot trigger (when / once / as soon as) ends with its body's outcome; a persistent one
   (whenever / every time) reports each firing's outcome and goes back to waiting; a thing whose
   firing failed is not fired on again;
-* a condition nothing in this world can make true ("when you finish the cake") fails at once.
+* a condition nothing in this world can make true ("when you finish the cake") fails at once;
+* a persistent trigger on an event its own firings cause ("whenever you hear the bell, ring it")
+  would feed itself for ever: after ``MAX_CHAIN`` firings in a row, each on an event that happened
+  during the firing before, it lets that event go, says so once, and waits for one it did not cause.
 
 A waiting trigger that looked and did not fire looks again only once the knowledge base's version
 has moved (a change to anything, an event: ``world.kb``), unless its condition read a volatile
@@ -33,12 +36,14 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import Watch, condition_notation
-from lingua_bt.trees.naming import arg_text, task_words
-from lingua_bt.trees.runtime import ANY_TASK, FollowsRunningChild, Observer, UsesRuntime, bind
+from lingua_bt.trees.naming import arg_text, condition_words, step_words, task_words
+from lingua_bt.trees.rules import ANY_TASK, Rule, pinned
+from lingua_bt.trees.runtime import FollowsRunningChild, Observer, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
 
 RUNNING = Status.RUNNING  # looked up once: on the tick path every lookup of a member counts
 NO_REFERENT = ""  # the key of a condition that holds of nothing in particular ("the bell rang")
+MAX_CHAIN = 5  # firings in a row set off by the firing before: a trigger feeding itself
 
 
 class DynamicComposite(FollowsRunningChild, UsesRuntime, py_trees.composites.Composite):
@@ -77,6 +82,9 @@ class Trigger(Observer, DynamicComposite):
         self.active = False  # fired, or ran its body, on the last tick (the robot was not quiet)
         self.watch = Watch(condition)
         self.idle_at: int | None = None  # the kb version it last looked at without firing
+        self.span: tuple[int, int] | None = None  # the events during the last finished firing
+        self.fired_at_event = 0  # the event cursor when the current firing began
+        self.chain = 0  # firings in a row on an event that the firing before caused
 
     @property
     def waiting(self) -> bool:
@@ -140,6 +148,7 @@ class Trigger(Observer, DynamicComposite):
                     self.status = status
                     yield self
                     return
+                self.span = (self.fired_at_event, self.rt.kb.events.cursor)
                 report = self.rt.hooks.get("outcome")
                 if report is not None:
                     report(child, status)  # the session acknowledges each firing
@@ -166,6 +175,10 @@ class Trigger(Observer, DynamicComposite):
         if outcome.holds and outcome.events:
             event, referent = outcome.events[0]
             self.cursor = event.seq  # the next look sees the events after this one
+            if self.feeds_itself(event.seq):
+                self.cursor = latest  # what its own firings caused is let go
+                self.rt.say(messages.feeds_itself(self.words(), MAX_CHAIN))
+                return True
             self.fire(referent, seen)
             return True
         self.cursor = latest
@@ -183,6 +196,20 @@ class Trigger(Observer, DynamicComposite):
             self.idle_at = version
         return True
 
+    def feeds_itself(self, seq: int) -> bool:
+        """Count a firing on event ``seq``: True when it would be one too many in a chain of
+        firings each set off by the one before (the chain is then broken)."""
+        span = self.span if self.persistent else None
+        self.chain = self.chain + 1 if span and span[0] < seq <= span[1] else 0
+        if self.chain < MAX_CHAIN:
+            return False
+        self.chain, self.span = 0, None
+        return True
+
+    def words(self) -> str:
+        """The trigger as the person said it: "whenever you hear the bell, ring it"."""
+        return f"{self.kind.lower()} {condition_words(self.condition)}, {step_words(self.body)}"
+
     def abandon(self) -> None:
         """Stop the firing under way (it ran too long) and never fire on its referent again."""
         if self.fired_on:
@@ -191,6 +218,7 @@ class Trigger(Observer, DynamicComposite):
         self.idle_at = None
 
     def fire(self, referent: str, since: int) -> None:
+        self.fired_at_event = self.rt.kb.events.cursor
         self.fired_on = referent or None
         self.firing_since = since
         self.idle_at = None
@@ -254,15 +282,13 @@ class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
         return self.name
 
     def update(self) -> Status:
-        ids: tuple[str, ...] = ()
-        groundings = [ground(a, self.rt.kb) for a in self.task.args]
-        if all(g.ok for g in groundings):
-            ids = tuple(c for g in groundings for c in g.chosen[:1])
+        kb = self.rt.kb
+        args = tuple(pinned(a, kb) for a in self.task.args)
         label = self.task.name
-        if not self.rt.methods.arities(label) and ids:
+        if not self.rt.methods.arities(label) and args:
             label = ANY_TASK  # no task of that name: "do not touch X" leaves X alone altogether
         words = task_words(self.task)
-        self.rt.prohibited[(label, ids)] = words
+        self.rt.prohibited[Rule(label, args)] = words
         self.rt.say(messages.dropped(words))
         return Status.SUCCESS
 

@@ -16,6 +16,7 @@ from py_trees.common import Status
 
 from lingua_bt.execution.clock import Clock
 from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.trees.rules import Rule
 from lingua_bt.world.kb import KnowledgeBase
 
 
@@ -23,9 +24,6 @@ class ActionFactory(Protocol):
     """Builds the py_trees behaviour that carries out a primitive with grounded arguments."""
 
     def __call__(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour: ...
-
-
-ANY_TASK = "*"  # a prohibition on a verb the robot has no task for: "do not touch the red block"
 
 
 @dataclass
@@ -36,20 +34,16 @@ class Runtime:
     actions: ActionFactory
     say: Callable[[str], None] = lambda text: None
     training: bool = False  # endless loops run one iteration while a lesson is tried
-    # "do not A": (task label or ANY_TASK, grounded ids) -> the person's words, for the refusal
-    prohibited: dict[tuple[str, tuple[str, ...]], str] = field(default_factory=dict)
+    # "do not A": the rule (``rules``) -> the person's words, for the refusal
+    prohibited: dict[Rule, str] = field(default_factory=dict)
     hooks: dict[str, Any] = field(default_factory=dict)  # extension points (planner, dialogue)
 
 
 def forbidden(rt: Runtime, label: str, ids: Sequence[str]) -> str | None:
-    """The words of the prohibition a call breaks, if any: the same task on the same things (or on
-    anything), or a verb with no task of its own on any of the things (a block one must not touch
-    is off limits to every task)."""
-    for key in ((label, tuple(ids)), (label, ())):
-        if key in rt.prohibited:
-            return rt.prohibited[key]
-    for (name, things), words in rt.prohibited.items():
-        if name == ANY_TASK and set(things) & set(ids):
+    """The words of the prohibition the call ``label(ids)`` breaks, if any: each rule's
+    descriptions are checked against the world as it is now (``rules``)."""
+    for rule, words in rt.prohibited.items():
+        if rule.forbids(rt.kb, label, ids):
             return words
     return None
 
