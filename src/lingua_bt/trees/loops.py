@@ -13,6 +13,9 @@ one ``Until``, not an endless loop around an until loop: the compiler folds them
   different thing on each run; when none is left the loop fails and says so.
 * ``repeatedly A`` / ``keep A-ing`` / ``A forever``: runs until stopped (once while a lesson is
   tried).
+* ``A n times`` where A itself never ends (a method taught as "repeatedly drive to ..."): n runs of
+  that endless loop's body, its *laps* ("patrol twice" drives the round twice), since n runs of a
+  thing that never ends could never be counted.
 * ``A for 30 minutes``: runs A again and again and stops it, mid-run, when the time is up.
 
 The calls in a loop's body always do their work (``Subtree.redo``): told to ring the bell twice, the
@@ -30,7 +33,7 @@ from py_trees.common import Status
 from lingua_bt.frames import Frame
 from lingua_bt.memory.method import Condition
 from lingua_bt.trees.conditions import Outcome, Watch, condition_notation
-from lingua_bt.trees.control import compile_bound
+from lingua_bt.trees.control import Trigger, compile_bound
 from lingua_bt.trees.runtime import Observer, UsesRuntime, bind
 from lingua_bt.trees.subtree import Subtree
 
@@ -137,6 +140,7 @@ class Loop(Repeating):
         self.used: set[str] = set()  # what earlier runs' indefinite descriptions picked
         self.looked = 0  # the event number of the last check (a while loop's events)
         self.referent: str | None = None
+        self.laps: Loop | None = None  # the endless loop in the body whose runs this one counts
         self.watch = Watch(condition) if condition is not None else None
         # a while loop replaces its body between runs: it is built again rather than rerun
         self.rerunnable = kind != "while"
@@ -155,10 +159,15 @@ class Loop(Repeating):
         self.used.clear()
         self.looked = self.since
         self.referent = None
+        self.laps = None
 
     def verdict(self, between_runs: bool) -> Status | None:
         if self.kind == "repeat":
             limit = 1 if self.times is None and self.rt.training else self.times
+            if limit is not None and not between_runs and self.runs == 0 and self.laps is None:
+                self.laps = endless_within(self.decorated, self.rt.training)
+            if self.laps is not None and limit is not None:
+                return self.laps_done(self.laps, limit)
             done = between_runs and limit is not None and self.runs >= limit
             return Status.SUCCESS if done else None
         assert self.watch is not None
@@ -179,6 +188,16 @@ class Loop(Repeating):
         self.referent = outcome.referents[0] if outcome.referents else None
         return None
 
+    def laps_done(self, laps: Loop, limit: int) -> Status | None:
+        """SUCCESS once the endless loop inside has run ``limit`` laps (what they achieved is
+        kept, as the run they were part of is halted), else None."""
+        if laps.runs < limit:
+            return None
+        self.earlier.extend(laps.earlier)
+        self.earlier.extend(a for n in laps.iterate() for a in getattr(n, "achieved", ()))
+        self.runs = laps.runs
+        return Status.SUCCESS
+
     def untestable(self, outcome: Outcome) -> Status:
         self.feedback_message = outcome.why
         return Status.FAILURE
@@ -196,6 +215,20 @@ class Loop(Repeating):
         for call in [self.decorated, *calls(self.decorated)]:
             if isinstance(call, Subtree):
                 self.used.update(call.picked)
+
+
+def endless_within(node: Behaviour, training: bool) -> Loop | None:
+    """The endless loop running in ``node``'s current run with nothing between them to end it
+    (another loop or a trigger would): a run of ``node`` then never ends by itself."""
+    while True:
+        running = [c for c in node.children if c.status == Status.RUNNING]
+        if not running:
+            return None
+        node = running[0]
+        if isinstance(node, Loop) and node.kind == "repeat" and node.times is None:
+            return None if training else node
+        if isinstance(node, (Repeating, Trigger)):
+            return None  # it ends (or can be ended) on its own terms: a run of it is countable
 
 
 class ForDuration(Repeating):
