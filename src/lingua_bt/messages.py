@@ -340,6 +340,18 @@ def feeds_itself(trigger: str, times: int) -> str:
     )
 
 
+def unfinished_lesson(words: str, steps: list[str]) -> str:
+    """The session ended in the middle of a lesson: nothing of it is saved, but its steps are said
+    so that the person can teach them again."""
+    if not steps:
+        return f"I hadn't finished learning how to {words}, and you gave me no steps for it yet."
+    given = ", then ".join(steps)
+    return (
+        f"I hadn't finished learning how to {words}, so it is not saved. "
+        f"The steps you gave me were: {given}."
+    )
+
+
 def dropped(words: str) -> str:
     return f"OK, I won't {words}."
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from lingua_bt.dialogue.script import read_script, run_script
+from lingua_bt.dialogue.script import close, read_script, run_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains import make_domain
 
@@ -110,6 +110,7 @@ def run(spec: Spec, tmp: Path) -> tuple[Session, list[str]]:
     """Play the script in-process; the session and what the robot said."""
     session = Session.open(make_domain(spec.domain), methods_dir(spec, tmp))
     lines = list(run_script(session, read_script(spec.lines), spec.max_ticks, quiet=spec.quiet))
+    lines += close(session)
     return session, [line.text for line in lines if line.speaker == "R"]
 
 

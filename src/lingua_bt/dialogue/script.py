@@ -5,7 +5,9 @@ and every waiting trigger has looked at the world as it is now and not fired (so
 by the last line is still put away), or the robot waits for the person. That is bounded by
 ``max_ticks`` per line: work still going then is stopped, and the robot says so. ``quiet`` keeps
 the robot from acknowledging what went well ("Done: ..."); failures are always said. Scripts run
-the same way from the CLI, the tests and the web viewer.
+the same way from the CLI, the tests and the web viewer. When the script (or a chat) ends, ``close``
+names every lesson still open, with the steps given so far: none of it is saved, and the robot
+never lets that pass in silence.
 
 Lines may end in CRLF and the file may start with a UTF-8 byte-order mark; a ``# comment`` may
 follow a directive. A directive the domain refuses is reported with its line number through
@@ -17,8 +19,11 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
+from lingua_bt import messages
 from lingua_bt.dialogue.session import Line, Session
 from lingua_bt.errors import LinguaError
+from lingua_bt.trees.learning import LearnMethod
+from lingua_bt.trees.naming import step_words
 
 
 @dataclass(frozen=True)
@@ -65,3 +70,16 @@ def run_script(
         session.run_turn(max_ticks)
         yield from session.transcript[seen:]
         seen = len(session.transcript)
+
+
+def close(session: Session) -> list[Line]:
+    """The end of a script or a chat: what the robot says about the lessons left open (the
+    outermost first), as transcript lines; they are then dropped."""
+    seen = len(session.transcript)
+    lessons = [node for node in session.listeners if isinstance(node, LearnMethod)]
+    for node in lessons:
+        steps = [step_words(step) for step in node.steps]
+        session.say(messages.unfinished_lesson(node.words, steps))
+    if lessons:
+        session.cancel_all()  # the lesson's job ends with the session: the robot is left idle
+    return session.transcript[seen:]

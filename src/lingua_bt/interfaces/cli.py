@@ -335,7 +335,7 @@ def _writable_target(path: str) -> Path:
 
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
-    from lingua_bt.dialogue.script import Turn, read_script, run_script
+    from lingua_bt.dialogue.script import Turn, close, read_script, run_script
 
     state = _writable_target(args.state_json) if args.state_json else None
     name = "stdin" if args.script == "-" else args.script
@@ -354,6 +354,8 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
+    for line in close(session):
+        print_line(console, line)
     _warn_unsaved(session)
     _write_state(state, session)
     return EXIT_USAGE if bad else EXIT_OK
@@ -423,7 +425,7 @@ def _run_with_btlog(  # type: ignore[no-untyped-def]
 
 
 def cmd_chat(args: argparse.Namespace, console: Console) -> int:
-    from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.dialogue.script import close, read_script, run_script
     from lingua_bt.text import clean_text
 
     session = _session(args)
@@ -439,6 +441,8 @@ def cmd_chat(args: argparse.Namespace, console: Console) -> int:
             text = clean_text(console.input("[bold cyan]H:[/] "))
         except EOFError:
             console.print()
+            for line in close(session):
+                print_line(console, line)
             _warn_unsaved(session)
             return EXIT_OK
         if piped:
