@@ -49,3 +49,8 @@ def test_chat_asks_answers_and_explains_bad_input(methods_dir: Path) -> None:
 def test_chat_shows_the_tree_after_each_turn(methods_dir: Path) -> None:
     out = chat(methods_dir, "--show-tree").stdout
     assert "--> Lingua" in out and 'Subtree("pick_up", "block")' in out
+
+
+def test_chat_ending_in_a_lesson_says_what_is_not_saved(methods_dir: Path) -> None:
+    out = chat(methods_dir).stdout  # the typed lines end inside "frobnicate the block"
+    assert "I hadn't finished learning how to frobnicate the block" in " ".join(out.split())
