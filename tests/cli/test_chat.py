@@ -16,7 +16,7 @@ frobnicate the block
 """
 
 
-def chat(methods: Path, *flags: str) -> subprocess.CompletedProcess[str]:
+def chat(methods: Path, *flags: str, typed: str = TYPED) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [
             sys.executable,
@@ -27,7 +27,7 @@ def chat(methods: Path, *flags: str) -> subprocess.CompletedProcess[str]:
             str(methods),
             *flags,
         ],
-        input=TYPED,
+        input=typed,
         capture_output=True,
         text=True,
         timeout=120,
@@ -52,5 +52,9 @@ def test_chat_shows_the_tree_after_each_turn(methods_dir: Path) -> None:
 
 
 def test_chat_ending_in_a_lesson_says_what_is_not_saved(methods_dir: Path) -> None:
-    out = chat(methods_dir).stdout  # the typed lines end inside "frobnicate the block"
-    assert "I hadn't finished learning how to frobnicate the block" in " ".join(out.split())
+    typed = "@spawn block color=red on=table\nstow the block\nput it in the bin\n"
+    out = " ".join(chat(methods_dir, typed=typed).stdout.split())  # it ends inside the lesson
+    assert (
+        "I hadn't finished learning how to stow the block, so it is not saved. "
+        "The steps you gave me were: put it in the bin." in out
+    )
