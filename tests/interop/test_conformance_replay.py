@@ -21,7 +21,13 @@ from conformance_spec import EXAMPLES, Spec, all_specs
 LESSON = "a lesson: the lesson and its trial only run in lingua"
 GROUNDING = "a description is grounded by each leaf, not once when the call starts"
 
+RULE = "a prohibition is checked by lingua's calls; the exported tree has no rule to check"
+FEEDING = "a trigger that sets itself off is stopped by lingua's trigger; the engine's fires on"
 DIFFERENT = {
+    "patrol/times_endless_laps": LESSON,
+    "tabletop/prohibit_before_things": RULE,
+    "tabletop/prohibit_plural": RULE,
+    "bell/whenever_feeds_itself": FEEDING,
     "patrol/go_to_taught": LESSON,
     "patrol/keep_going_until_office": LESSON,
     "patrol/patrol_for_minutes": LESSON,
