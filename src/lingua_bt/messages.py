@@ -40,6 +40,12 @@ def cannot_see(noun: str) -> str:
     return f"I can't see {_a(noun)}."
 
 
+def not_there(described: str, instead: str = "", many: bool = False) -> str:
+    """A thing said to be somewhere it is not ("the pot on the stove"), and what is used instead."""
+    said = f"There {'are' if many else 'is'} no {described}"
+    return f"{said}; I'll use {instead}." if instead else f"{said}."
+
+
 def gone(thing: str) -> str:
     """A thing the robot was working with is no longer there."""
     return f"The {thing} has gone: I can't see it any more."
@@ -396,6 +402,24 @@ def dropped_step(old: str) -> str:
 
 def start_again(words: str) -> str:
     return f"OK, let's start again. How do I {words}?"
+
+
+def redoing(words: str, times: int) -> str:
+    """ "Again: ring the bell." / "Twice more: ..." (the person asked to repeat it)."""
+    more = {1: "Again", 2: "Twice more"}.get(times, f"{times} more times")
+    return f"{more}: {words}."
+
+
+def nothing_to_redo() -> str:
+    return "There is nothing to do again: you haven't asked me to do anything yet."
+
+
+def no_step_to_redo(words: str) -> str:
+    return f"There is no step to do again: you haven't told me any steps of how to {words} yet."
+
+
+def redo_while_trying(words: str) -> str:
+    return f"I'm trying how to {words} now; say it again when I ask you."
 
 
 def nothing_to_correct() -> str:

@@ -31,6 +31,12 @@ TARGETS = {
 }
 
 
+NEARNESS_WORDS = {
+    "reach": "the robot's nearness (within reach of where it stands)",
+    "visited": "the corpus simulator's nearness (near every place it moved to)",
+}
+
+
 def _pct(part: int, whole: int) -> str:
     return f"{part} ({100.0 * part / whole:.1f}%)" if whole else "0"
 
@@ -76,9 +82,11 @@ def summary(
         if k
     }
     verbs_known.update({v: n for v, n in verbs.items() if v in library})
-    replay_ok = [r for r in replays if r.ok]
-    replay_fail = Counter(r.why.split(";")[0][:60] for r in replays if not r.ok)
-    demo_goals: Counter[int] = Counter(g for r in replays for g in r.goals)
+    replay_modes = {
+        mode: _replays([r for r in replays if r.nearness == mode])
+        for mode in dict.fromkeys(r.nearness for r in replays)
+    }
+    first = next(iter(replay_modes.values()), {"pairs": 0, "ok": 0})
     return {
         "sentences": len(sentences),
         "valid": len(valid),
@@ -87,6 +95,7 @@ def summary(
         "failed_valid": sum(s.outcome == "failed" for s in valid),
         "executed_all": sum(s.outcome == "executed" for s in sentences),
         "chose_any": sum(bool(s.chose) for s in valid),
+        "elsewhere": sum(s.elsewhere and s.outcome == "executed" for s in valid),
         "reasons": reasons.most_common(),
         "examples": examples,
         "interactions": len(results),
@@ -101,11 +110,10 @@ def summary(
         "plan_median": percentile(plan, 50),
         "plan_p99": percentile(plan, 99),
         "plan_max": percentile(plan, 100),
-        "replay_pairs": len(replays),
+        "replay_pairs": first["pairs"],
         "replay_sequences": len({r.sequence for r in replays}),
-        "replay_ok": len(replay_ok),
-        "replay_failures": replay_fail.most_common(8),
-        "demo_goals": dict(sorted(demo_goals.items())),
+        "replay_ok": first["ok"],
+        "replay": replay_modes,
         "verb_tokens": sum(verbs.values()),
         "verb_tokens_covered": sum(verbs_known.values()),
         "label_tokens": labels,
@@ -113,6 +121,17 @@ def summary(
         "verbs_missing": [v for v, _ in verbs.most_common() if v not in library][:12],
         "wall_s": wall,
         "jobs": jobs,
+    }
+
+
+def _replays(runs: list[ReplayResult]) -> dict[str, Any]:
+    """The figures of the replays made with one nearness."""
+    return {
+        "pairs": len(runs),
+        "ok": sum(r.ok for r in runs),
+        "already": sum(r.already for r in runs),
+        "failures": Counter(r.why.split(";")[0][:60] for r in runs if not r.ok).most_common(6),
+        "goals": dict(sorted(Counter(g for r in runs for g in r.goals).items())),
     }
 
 
@@ -133,6 +152,10 @@ def show(
     t.add_row("failed", _pct(s["failed_valid"], nv))
     t.add_row("not a command", _pct(s["not_command_valid"], nv))
     t.add_row("'which one?' answered 'any of them'", str(s["chose_any"]))
+    t.add_row(
+        "executed with a thing not where the sentence said ('There is no ...; I'll use ...')",
+        str(s["elsewhere"]),
+    )
     t.add_row(
         "verb tokens whose verb has a method / tasks (verb + particles) with a method",
         f"{_pct(s['verb_tokens_covered'], s['verb_tokens'])} / "
@@ -169,17 +192,26 @@ def show(
     p.add_column("measure")
     p.add_column("value", justify="right")
     p.add_row("(sequence, home) pairs", f"{s['replay_pairs']} ({s['replay_sequences']} sequences)")
-    p.add_row("ran with no failed precondition", _pct(s["replay_ok"], s["replay_pairs"]))
-    for why, n in s["replay_failures"]:
-        p.add_row(f"  failed: {why}", str(n))
-    for number, n in s["demo_goals"].items():
-        p.add_row(f"  reached objective {number}", str(n))
+    for mode, row in s["replay"].items():
+        p.add_row(
+            f"ran with no failed precondition, {NEARNESS_WORDS.get(mode, mode)}",
+            _pct(row["ok"], row["pairs"]),
+        )
+        p.add_row("  steps refused that changed nothing (done already)", str(row["already"]))
+        for why, n in row["failures"]:
+            p.add_row(f"  failed: {why}", str(n))
+        for number, n in row["goals"].items():
+            p.add_row(f"  reached objective {number}", str(n))
     console.print(p)
     k = Table(title=f"Time ({jobs} process{'es' if jobs > 1 else ''})")
     k.add_column("measure")
     k.add_column("value", justify="right")
     k.add_column("target", justify="right")
-    k.add_row("whole benchmark", f"{wall:.1f} s", f"≤ {TARGETS['wall_s']:.0f} s with --jobs 2")
+    k.add_row(
+        "whole benchmark (interactions, replays, planners compared)",
+        f"{wall:.1f} s",
+        f"≤ {TARGETS['wall_s']:.0f} s with --jobs 2",
+    )
     k.add_row(
         "per sentence median / p90 / p99",
         f"{s['ms_median']:.0f} / {s['ms_p90']:.0f} / {s['ms_p99']:.0f} ms",
@@ -234,6 +266,7 @@ def write(
                 "plan_ms",
                 "ticks",
                 "chose",
+                "elsewhere",
                 "detail",
             ]
         )
@@ -250,6 +283,7 @@ def write(
                     f"{s.plan_ms:.1f}",
                     s.ticks,
                     s.chose,
+                    int(s.elsewhere),
                     s.detail,
                 ]
             )
@@ -269,6 +303,8 @@ def write(
                 "failed_instruction",
                 "why",
                 "objectives_reached",
+                "nearness",
+                "already",
             ]
         )
         for p in replays:
@@ -282,6 +318,8 @@ def write(
                     p.failed_instruction,
                     p.why,
                     " ".join(map(str, p.goals)),
+                    p.nearness,
+                    p.already,
                 ]
             )
     totals = summary(results, replays, wall, jobs)
@@ -338,11 +376,8 @@ def save_chart(path: Path, s: dict[str, Any]) -> Path | None:
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
     labels = ["executed", *[r for r, _ in s["reasons"]], "not a command"]
     values = [s["executed_valid"], *[n for _, n in s["reasons"]], s["not_command_valid"]]
-    left.barh(
-        labels[::-1],
-        values[::-1],
-        color=["#2f6fe4"] + ["#c0504d"] * (len(labels) - 2) + ["#999999"],
-    )
+    colours = ["#2f6fe4"] + ["#c0504d"] * (len(labels) - 2) + ["#999999"]
+    left.barh(labels[::-1], values[::-1], color=colours[::-1])
     left.set_title(f"{s['valid']} valid sentences")
     names = [f"{n} {row['name']}" for n, row in s["by_objective"].items()]
     rates = [

@@ -175,6 +175,7 @@ class Trigger(Observer, DynamicComposite):
         if outcome.holds and outcome.events:
             event, referent = outcome.events[0]
             self.cursor = event.seq  # the next look sees the events after this one
+            self.fired_for.add(referent)  # an arrival: being there after it is the same firing
             if self.feeds_itself(event.seq):
                 self.cursor = latest  # what its own firings caused is let go
                 self.rt.say(messages.feeds_itself(self.words(), MAX_CHAIN))
@@ -255,6 +256,8 @@ def condition_object(condition: Frame) -> Frame | None:
             return condition_object(child)
         case Task(args=args) if args:
             return args[-1]
+        case Assertion(event=True, property={"object": Frame() as place}):
+            return place  # an arrival ("whenever you reach a place"): the place
         case Assertion(subject=subject):
             return subject
         case _:

@@ -22,9 +22,11 @@ import py_trees
 
 from lingua_bt.domains.base import Domain
 from lingua_bt.domains.household.actions import SkillAction
+from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import DEFAULT_ENV, load_world
 from lingua_bt.domains.household.relations import (
     FLAG_RELATIONS,
+    OPPOSITES,
     ROOM,
     STATIC,
     SYNONYMS,
@@ -34,7 +36,7 @@ from lingua_bt.domains.household.rules import ROBOT
 from lingua_bt.domains.household.skills import Skill, held_to_fill_of, skills
 from lingua_bt.domains.household.states import state_names
 from lingua_bt.domains.household.vocabulary import vocabulary
-from lingua_bt.domains.household.world import World, WorldObject
+from lingua_bt.domains.household.world import REACH_NEARNESS, World, WorldObject
 from lingua_bt.execution.clock import Clock
 from lingua_bt.language.lexicon.wordnet import default_lexicon
 from lingua_bt.memory.method import Method
@@ -78,12 +80,17 @@ class Household(Domain):
     name = "household"
     tick_seconds = 0.5
     plan_axes = (0, 2)  # x and z: y is up in these scenes
+    places_may_be_stale = True  # the corpus's homes are not laid out as the speakers saw them
 
     def __init__(
-        self, env: str | None = None, data: Path | None = None, clock: Clock | None = None
+        self,
+        env: str | None = None,
+        data: Path | None = None,
+        clock: Clock | None = None,
+        nearness: str = REACH_NEARNESS,
     ) -> None:
         self.env = env or DEFAULT_ENV
-        self.world: World = load_world(env, data)
+        self.world: World = load_world(env, data, nearness)
         self.description = (
             f"a household robot in {self.world.scene.name} (VEIL-500): "
             "it fetches, puts, pours, fills, heats and switches things"
@@ -92,6 +99,7 @@ class Household(Domain):
         self._skills: dict[tuple[str, int, tuple[str, ...]], Skill] = {}
         self.failures: list[str] = []  # every primitive that failed, with why (newest last)
         self._named: dict[str, list[str]] = {}
+        self._synced: tuple[int, tuple[float, ...]] | None = None  # the World sync() last saw
         super().__init__(clock)
 
     # --- the knowledge base ---------------------------------------------------------------------
@@ -120,23 +128,24 @@ class Household(Domain):
         kb.add(Thing("person", "person", {}, w.robot_position, ("me", "us")))
         room = "kitchen" if self.world.scene.name.lower().startswith("kitchen") else "living room"
         kb.add(Thing(ROOM, "room", {}, w.robot_position, (room, "home", "house")))
-        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC, *SYNONYMS):
+        for predicate in (*RELATIONS, *FLAG_RELATIONS, *STATIC, *SYNONYMS, *OPPOSITES):
             kb.register_relation(predicate, self._relation(predicate))
 
     def _relation(self, predicate: str):  # type: ignore[no-untyped-def]
         relations = self.relations
-        bags = held_to_fill_of(self.world)
-
-        def holds(kb: object, a: str, b: str | None) -> bool:
-            if predicate == "held_to_fill":
-                return b is None and a in bags
-            return relations.holds(predicate, a, b)
-
-        return holds
+        if predicate == "held_to_fill":
+            bags = held_to_fill_of(self.world)
+            return lambda kb, a, b: b is None and a in bags
+        return lambda kb, a, b: relations.holds(predicate, a, b)
 
     def sync(self) -> None:
-        """Positions and the robot's hands in the knowledge base follow the World."""
+        """Positions and the robot's hands in the knowledge base follow the World (when it has
+        changed since the last time)."""
         w = self.world
+        seen = (w.version, w.robot_position)
+        if seen == self._synced:
+            return
+        self._synced = seen
         for o in w.objects.values():
             self.kb[o.id].position = w.place_of(o.id)
         robot = self.kb[ROBOT]
@@ -166,6 +175,11 @@ class Household(Domain):
             for s in found
         }
         return found
+
+    def planner(self) -> HybridPlanner:
+        """The built-in search, and Fast Downward for the few problems too big for it (when
+        ``up-fast-downward`` is installed)."""
+        return HybridPlanner()
 
     def primitives(self) -> list[Method]:
         """The skills, then the shipped household methods (``methods/*.yaml``)."""

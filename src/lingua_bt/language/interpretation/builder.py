@@ -30,6 +30,7 @@ from lingua_bt.language.interpretation.anaphora import (
 from lingua_bt.language.interpretation.attachment import VERB, Attachment, candidates, flatten
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
+from lingua_bt.language.semantics.conditions import arrival_place
 from lingua_bt.language.semantics.drafts import (
     NP,
     PP,
@@ -40,6 +41,7 @@ from lingua_bt.language.semantics.drafts import (
     ForgetD,
     NPList,
     QuestionD,
+    RedoD,
     SceneD,
     Seq,
     StatementD,
@@ -94,6 +96,8 @@ class Builder:
                 return F.Forget(self.seq(body))
             case ForgetD(what=what):
                 return F.Forget(None, what)
+            case RedoD(times=times):
+                return F.Redo(times)
             case CorrectionD(kind=kind, body=body, says_no=says_no):
                 step = self.seq(body) if body is not None else None
                 return F.Correction(kind, step, says_no)
@@ -169,6 +173,11 @@ class Builder:
                 rest.append(frame)
             return F.Sequence((first, *rest))
         if c.kind == "task" and c.task is not None:
+            place = arrival_place(c.task, self.config.words)
+            if place is not None:  # "once you reach the office": the robot comes to be there
+                said = [c.task.verb, *c.task.particles, *(p.prep for p in c.task.pps)]
+                at = {"preposition": "at", "object": self.obj(place), "arrival": " ".join(said)}
+                return F.Assertion(F.Agent(), at, negated=c.negated, event=True)
             task = self.task(c.task)
             return F.Not(task) if c.negated else task
         self.clause = -2 - (c.subject.start if c.subject is not None else 0)
