@@ -197,7 +197,7 @@ def _writable_target(path: str) -> Path:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from lingua_bt.dialogue.script import Turn, read_script, run_script
+    from lingua_bt.dialogue.script import Turn, close, read_script, run_script
     from lingua_bt.interfaces.transcript import print_line
 
     console = terminal()
@@ -218,6 +218,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         print_line(console, line)
         if args.show_tree and line.speaker == "H":
             console.print(session.tree_text(), markup=False)
+    for line in close(session):
+        print_line(console, line)
     _warn_unsaved(session)
     _write_state(state, session)
     return EXIT_USAGE if bad else EXIT_OK
@@ -288,7 +290,7 @@ def _run_with_btlog(  # type: ignore[no-untyped-def]
 
 
 def cmd_chat(args: argparse.Namespace) -> int:
-    from lingua_bt.dialogue.script import read_script, run_script
+    from lingua_bt.dialogue.script import close, read_script, run_script
     from lingua_bt.interfaces.transcript import print_line
     from lingua_bt.text import clean_text
 
@@ -306,6 +308,8 @@ def cmd_chat(args: argparse.Namespace) -> int:
             text = clean_text(console.input("[bold cyan]H:[/] "))
         except EOFError:
             console.print()
+            for line in close(session):
+                print_line(console, line)
             _warn_unsaved(session)
             return EXIT_OK
         if piped:
