@@ -2,9 +2,11 @@
 
 The parser proposes readings (where a prepositional phrase attaches, for instance) and asks a scorer
 which is best. This one prefers readings whose tasks have a known method of that arity and whose
-objects ground in the current world with the cardinality they ask for. While the robot waits for
-the answer to "Which block?", a description of some of the candidates is the likeliest reading:
-"blue" then is the blue one, not the verb "to blue".
+objects ground in the current world with the cardinality they ask for: a task's arguments, and the
+things a condition is about ("there is a red block on the table" is about a red block and the
+table, so reading "block" as a verb there, which leaves "a red" to ground, scores lower).
+While the robot waits for the answer to "Which block?", a description of some of the candidates
+is the likeliest reading: "blue" then is the blue one, not the verb "to blue".
 """
 
 from __future__ import annotations
@@ -31,10 +33,14 @@ class WorldScorer:
             if isinstance(node, f.Task):
                 if len(node.args) in self.methods.arities(node.name):
                     score += 2.0
-                for arg in node.args:
-                    if isinstance(arg, f.ObjectFrame):
-                        score += 1.0 if ground(arg, self.kb).ok else 0.0
+                score += self._grounded(node.args)
+            elif isinstance(node, f.Assertion):
+                score += self._grounded((node.subject, node.property.get("object")))
         return score
+
+    def _grounded(self, frames: tuple[object, ...]) -> float:
+        """One point for each description that grounds as it asks."""
+        return sum(1.0 for x in frames if isinstance(x, f.ObjectFrame) and ground(x, self.kb).ok)
 
     def answers(self, frame: f.Frame) -> bool:
         """Is the reading a property of some of the candidates, said alone ("blue")? (Other

@@ -1,0 +1,46 @@
+"""Constructs that must do what they say in a session: existentials with an adjective and a
+relation, corrections outside a lesson, "stop V-ing", "wait" (qa2 findings, issue 9)."""
+
+from __future__ import annotations
+
+from talking import talk
+
+from lingua_bt import frames as f
+from lingua_bt.dialogue.scoring import WorldScorer
+from lingua_bt.dialogue.session import Session
+from lingua_bt.language.parser import ParseContext
+
+
+def _condition(session: Session, text: str) -> f.Frame:
+    context = ParseContext(scorer=WorldScorer(session.methods, session.domain.kb))
+    frame = session.parser.parse(text, context).frame
+    assert isinstance(frame, (f.If, f.While)), frame
+    return frame.condition
+
+
+def test_the_world_scorer_keeps_the_noun_of_an_existential(example_session: Session) -> None:
+    """ "there is a green block in the box": a green block, not "a green" and a verb "block"."""
+    talk(example_session, "@spawn block color=green on=table")
+    for text in (
+        "if there is a green block on the table, move home",
+        "while there is a green block on the table put it in the bin",
+        "if there is a green block in the box, open your gripper",
+    ):
+        condition = _condition(example_session, text)
+        assert isinstance(condition, f.Assertion)
+        assert isinstance(condition.subject, f.ObjectFrame)
+        assert (condition.subject.noun, condition.subject.adjectives) == ("block", ("green",))
+
+
+def test_an_existential_condition_acts_as_the_question_answers(example_session: Session) -> None:
+    session = example_session
+    talk(session, "@spawn block color=green on=table", "@spawn block color=blue on=table")
+    assert talk(session, "is there a green block on the table?") == ["Yes."]
+    said = talk(session, "if there is a green block on the table, put the blue block in the box")
+    assert said == ["Done: the blue block is in the box."]
+    assert talk(session, "is there a green block in the box?") == ["No."]
+    said = talk(session, "if there is a green block in the box, put the green block in the bin")
+    assert said == ["Nothing needed doing."]
+    said = talk(session, "while there is a green block on the table, put it in the bin")
+    assert said == ["Done: the green block is in the bin."]
+    assert session.domain.kb.holds("in", "block_1", "bin")
