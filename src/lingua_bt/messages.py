@@ -378,6 +378,11 @@ def start_again(words: str) -> str:
     return f"OK, let's start again. How do I {words}?"
 
 
+def instead_of(activity: str) -> str:
+    """ "actually, ..." outside a lesson, while another job is under way or asking."""
+    return f"OK, I've stopped {activity}; I'll do that instead."
+
+
 def nothing_to_correct() -> str:
     return "There's no step to change: I'm not learning anything right now."
 

@@ -44,3 +44,39 @@ def test_an_existential_condition_acts_as_the_question_answers(example_session: 
     said = talk(session, "while there is a green block on the table, put it in the bin")
     assert said == ["Done: the green block is in the bin."]
     assert session.domain.kb.holds("in", "block_1", "bin")
+
+
+def test_a_correction_outside_a_lesson_replaces_the_running_job(example_session: Session) -> None:
+    session = example_session
+    talk(session, "@spawn block color=green on=table", "@spawn block color=blue on=table")
+    start = len(session.transcript)
+    session.hear("put the green block in the box")
+    for _ in range(3):
+        session.tick()  # under way, not finished
+    assert session.busy
+    talk(session, "actually, put the blue block in the bin instead")
+    said = session.said_since(start)
+    assert said[0] == "OK, I've stopped putting the green block in the box; I'll do that instead."
+    assert said[-1] == "Done: the blue block is in the bin."
+    kb = session.domain.kb
+    assert kb.holds("in", "block_2", "bin") and not kb.holds("in", "block_1", "box")
+    assert session.root.idle
+
+
+def test_a_correction_leaves_a_waiting_trigger_alone(example_session: Session) -> None:
+    session = example_session
+    talk(session, "whenever you see a green block put it in the bin")
+    talk(session, "@spawn block color=blue on=table")
+    said = talk(session, "actually, put the blue block in the box")
+    assert said == ["Done: the blue block is in the box."]
+    assert talk(session, "@spawn block color=green on=table") == [
+        "Done: the green block is in the bin."
+    ]
+
+
+def test_a_correction_without_an_instruction_outside_a_lesson_says_so(
+    example_session: Session,
+) -> None:
+    assert talk(example_session, "scratch that") == [
+        "There's no step to change: I'm not learning anything right now."
+    ]

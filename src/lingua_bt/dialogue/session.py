@@ -45,7 +45,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, outcomes
+from lingua_bt.dialogue import explain, forgetting, outcomes, redirect
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -415,7 +415,8 @@ class Session:
             self.say(messages.nothing_to_try())
             return
         if isinstance(frame, f.Correction):
-            self.say(messages.nothing_to_correct())
+            if not redirect.instead(frame, self):  # "actually, put it in the box"
+                self.say(messages.nothing_to_correct())
             return
         if isinstance(frame, (f.Affirmative, f.Negative, f.ObjectFrame)):
             self.say(messages.nothing_pending())
