@@ -430,6 +430,11 @@ def stopped(n: int) -> str:
     return "Stopped." if n else "I'm not doing anything."
 
 
+def not_doing(activity: str) -> str:
+    """ "stop putting blocks in the bin" when nothing is doing that."""
+    return f"I'm not {activity}."
+
+
 def stopped_what(activities: Sequence[str]) -> str:
     """ "stop": what was cancelled ("Stopped putting the red block in the box and waiting until
     I see a blue block.")."""

@@ -80,3 +80,35 @@ def test_a_correction_without_an_instruction_outside_a_lesson_says_so(
     assert talk(example_session, "scratch that") == [
         "There's no step to change: I'm not learning anything right now."
     ]
+
+
+def test_stop_v_ing_cancels_only_the_job_doing_that(example_session: Session) -> None:
+    session = example_session
+    talk(session, "whenever you see a green block put it in the bin")
+    talk(session, "whenever you see a blue block put it in the box")
+    assert talk(session, "cease putting blocks in the bin") == [
+        "Stopped putting blocks in the bin."
+    ]
+    talk(session, "@spawn block color=green on=table", "@spawn block color=blue on=table")
+    kb = session.domain.kb
+    assert kb.holds("on", "block_1", "table") and kb.holds("in", "block_2", "box")
+    assert talk(session, "stop picking up blocks") == ["I'm not picking up blocks."]
+
+
+def test_stop_v_ing_cancels_a_running_job(example_session: Session) -> None:
+    session = example_session
+    talk(session, "@spawn block color=green on=table")
+    session.hear("put the green block in the box")
+    for _ in range(3):
+        session.tick()
+    assert talk(session, "quit putting the green block in the box") == [
+        "Stopped putting the green block in the box."
+    ]
+    assert session.root.idle and not session.domain.kb.holds("in", "block_1", "box")
+
+
+def test_thats_enough_stops_a_waiting_trigger(example_session: Session) -> None:
+    session = example_session
+    talk(session, "whenever you see a block put it in the bin")
+    assert talk(session, "that's enough") == ["Stopped waiting until I see a block."]
+    assert talk(session, "@spawn block color=red on=table") == []

@@ -1,6 +1,11 @@
-"""Changing what the robot is doing without teaching it: "actually, put it in the box" /
-"... instead" outside a lesson (do that, in place of the job under way, and say which job it
-replaces). A waiting trigger is not "the job under way": a correction never silently drops one.
+"""Changing what the robot is doing without teaching it.
+
+- "actually, put it in the box" / "... instead" outside a lesson: do that, in place of the job
+  under way, and say which job it replaces. A waiting trigger is not "the job under way": a
+  correction never silently drops one.
+- "stop / quit / cease V-ing ...": cancel the jobs and triggers doing that task (the parser reads
+  the words as a task of the verb "stop"; the gerund and what follows it are read again as the
+  task they name), say which, or say that none is.
 """
 
 from __future__ import annotations
@@ -12,11 +17,17 @@ import py_trees
 from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
+from lingua_bt.dialogue.explain import gerund_phrase
+from lingua_bt.language.lexicon.wordnet import default_lexicon
 from lingua_bt.trees.compiler import is_program
 from lingua_bt.trees.control import Trigger
+from lingua_bt.trees.loops import calls
+from lingua_bt.trees.subtree import Subtree
 
 if TYPE_CHECKING:
     from lingua_bt.dialogue.session import Session
+
+STOP_VERBS = ("stop", "quit", "cease")  # + a gerund: "stop putting blocks in the bin"
 
 
 def current_job(session: Session) -> py_trees.behaviour.Behaviour | None:
@@ -37,3 +48,54 @@ def instead(correction: f.Correction, session: Session) -> bool:
         session.root.drop(job)
     session.respond(step)
     return True
+
+
+def stopped_task(frame: f.Frame, session: Session) -> f.Task | None:
+    """The task "stop V-ing ..." names (None: the frame is no such request)."""
+    if not isinstance(frame, f.Task) or frame.verb not in STOP_VERBS or not frame.text:
+        return None
+    words = frame.text.split()
+    if len(words) < 2 or not words[1].endswith("ing"):
+        return None
+    base = next((r.lemma for r in default_lexicon().readings(words[1]) if r.pos == "verb"), None)
+    if base is None:
+        return None
+    named = session.parser.parse(" ".join([base, *words[2:]])).frame
+    return named if isinstance(named, f.Task) else None
+
+
+def stop_doing(frame: f.Frame, session: Session) -> bool:
+    """Cancel every job doing the task a "stop V-ing ..." request names; False when the frame
+    is no such request."""
+    task = stopped_task(frame, session)
+    if task is None:
+        return False
+    jobs = [j for j in session.root.children if any(_same(task, t) for t in _tasks(j))]
+    doing = gerund_phrase(task.text or task.verb)
+    if not jobs:
+        session.say(messages.not_doing(doing))
+        return True
+    for job in jobs:
+        session.root.drop(job)
+    session.say(messages.stopped_what([doing]))
+    return True
+
+
+def _same(named: f.Task, done: f.Task) -> bool:
+    """Is ``done`` the task ``named``? The same task, and, where both say what kind of thing an
+    argument is, the same kind ("putting blocks in the bin" is not putting them in the box)."""
+    if named.name != done.name:
+        return False
+    return all(
+        a.noun == b.noun
+        for a, b in zip(named.args, done.args, strict=False)
+        if isinstance(a, f.ObjectFrame) and isinstance(b, f.ObjectFrame)
+    )
+
+
+def _tasks(job: py_trees.behaviour.Behaviour) -> list[f.Task]:
+    """The tasks a job calls itself (a trigger: the tasks its body names)."""
+    if isinstance(job, Trigger):
+        return [n for n in f.walk(job.body) if isinstance(n, f.Task)]
+    made = [job] if isinstance(job, Subtree) else list(calls(job))
+    return [c.task for c in made if isinstance(c.task, f.Task)]

@@ -403,6 +403,8 @@ class Session:
         if isinstance(frame, f.Cancel):
             self._cancel()
             return
+        if redirect.stop_doing(frame, self):  # "stop putting blocks in the bin"
+            return
         if isinstance(frame, f.Forget):
             self._start_forget(frame)
             return

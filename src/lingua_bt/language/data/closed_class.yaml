@@ -424,6 +424,8 @@ dialogue:
   cancel: cancel
   forget it: cancel
   abort: cancel
+  that is enough: cancel
+  enough: cancel
 
 # Verbs of motion that take a destination but no object ("walk to the fridge").
 motion_verbs: [go, walk, come, run, drive, head, return, travel, proceed, step, navigate, sit, stand, wait,
