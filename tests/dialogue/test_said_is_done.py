@@ -8,6 +8,7 @@ from talking import talk
 from lingua_bt import frames as f
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.session import Session
+from lingua_bt.domains import make_domain
 from lingua_bt.language.parser import ParseContext
 
 
@@ -112,3 +113,23 @@ def test_thats_enough_stops_a_waiting_trigger(example_session: Session) -> None:
     talk(session, "whenever you see a block put it in the bin")
     assert talk(session, "that's enough") == ["Stopped waiting until I see a block."]
     assert talk(session, "@spawn block color=red on=table") == []
+
+
+def test_wait_until_waits_for_the_world_then_goes_on() -> None:
+    """ "wait until C and then A" in the bell domain: nothing happens until C, then A."""
+    session = Session(make_domain("bell"))
+    session.hear("wait until the brakes are not locked and then ring the bell")
+    for _ in range(50):
+        session.tick()
+    kb = session.domain.kb
+    assert session.busy and kb["bell"].attributes.get("rings", 0) == 0
+    session.domain.directive("@unlock brakes")
+    session.run_until_idle(5000)
+    assert kb["bell"].attributes["rings"] == 1
+    assert session.root.idle
+
+
+def test_every_domain_knows_wait() -> None:
+    for name in ("tabletop", "patrol", "bell", "household"):
+        session = Session(make_domain(name))
+        assert talk(session, "wait for 3 seconds") == ["Done: the three seconds are up."], name

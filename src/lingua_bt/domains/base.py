@@ -12,6 +12,7 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import py_trees
+from py_trees.common import Status
 
 from lingua_bt.domains.directives import (
     Converter,
@@ -73,6 +74,31 @@ def primitive(
         doc=doc,
         conditional_effects=tuple(when),
     )
+
+
+WAIT_SECONDS = 1.0  # one "wait": a moment; "wait for 2 minutes" / "wait until ..." repeat it
+
+
+def wait_primitive() -> Method:
+    """The primitive every moving robot shares: do nothing for a moment."""
+    return primitive("wait", doc=f"Do nothing for {WAIT_SECONDS:g} s (repeated by 'for'/'until').")
+
+
+class Wait(Action):
+    """``wait``: RUNNING until ``WAIT_SECONDS`` of the clock have passed, then SUCCESS."""
+
+    primitive = "wait"
+    rerunnable = True
+
+    def start(self) -> None:
+        self.began = self.rt.clock.now()
+
+    def step(self) -> Status:
+        done = self.rt.clock.now() - self.began >= WAIT_SECONDS
+        return Status.SUCCESS if done else Status.RUNNING
+
+
+SHARED_ACTIONS: dict[str, type[Action]] = {"wait": Wait}
 
 
 def parameters(text: str) -> tuple[Parameter, ...]:
@@ -152,7 +178,7 @@ class Domain:
 
     # --- provided -----------------------------------------------------------------------
     def action(self, primitive: str, args: Sequence[str]) -> py_trees.behaviour.Behaviour:
-        cls = self.action_classes().get(primitive)
+        cls = self.action_classes().get(primitive) or SHARED_ACTIONS.get(primitive)
         if cls is None:
             raise KeyError(f"domain {self.name!r} has no primitive {primitive!r}")
         return cls(args)

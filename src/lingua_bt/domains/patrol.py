@@ -28,7 +28,7 @@ from typing import Any
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.domains.base import Domain, primitive
+from lingua_bt.domains.base import Domain, primitive, wait_primitive
 from lingua_bt.domains.directives import coordinate
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
@@ -98,6 +98,7 @@ class Patrol(Domain):
                 doc="Drive to a place at a fixed speed.",
             ),
             primitive("stop", doc="Stop moving."),
+            wait_primitive(),
         ]
 
     def drive_preconditions(self) -> list[str]:

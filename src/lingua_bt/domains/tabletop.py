@@ -22,7 +22,7 @@ from typing import Any
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.domains.base import Domain, primitive, when
+from lingua_bt.domains.base import Domain, primitive, wait_primitive, when
 from lingua_bt.domains.directives import choice, point, word
 from lingua_bt.errors import UsageError
 from lingua_bt.memory.method import Method
@@ -133,6 +133,7 @@ class Tabletop(Domain):
                 doc="Move the gripper above a thing or place.",
             ),
             primitive("see", "x: thing", doc="Succeed while a matching thing is visible."),
+            wait_primitive(),
             primitive("stop", doc="Stop moving."),
         ]
 
