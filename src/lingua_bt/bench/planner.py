@@ -181,8 +181,10 @@ def ours(case: Case) -> tuple[PlanResult, float, float]:
 
 
 def to_pddl(case: Case, negation: str = "native") -> tuple[str, str]:
-    """The case as a PDDL domain and problem (``complement`` for STRIPS-only planners)."""
-    writer = PddlWriter(case.methods, case.kb, name="synth", negation=negation)
+    """The case as a PDDL domain and problem (``complement`` for STRIPS-only planners, which
+    get conditional effects split too)."""
+    effects = "split" if negation == "complement" else "when"
+    writer = PddlWriter(case.methods, case.kb, name="synth", negation=negation, effects=effects)
     return writer.domain(case.goal), writer.problem(case.goal)
 
 

@@ -9,7 +9,6 @@ store (atomic, locked, merged).
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
 from pathlib import Path
 
 from rich.console import Console
@@ -21,27 +20,6 @@ from lingua_bt.memory.recursion import find_cycles
 from lingua_bt.memory.store import MethodStore, default_methods_dir, read_file
 
 EXIT_OK, EXIT_USAGE = 0, 2
-
-
-def add_parser(
-    sub: argparse._SubParsersAction,  # type: ignore[type-arg]
-    shared: Callable[..., argparse.ArgumentParser],
-) -> None:
-    """``--methods`` is accepted before the action and after it (``lingua methods list
-    --methods DIR`` and ``lingua methods --methods DIR list`` mean the same)."""
-    cmd = shared(
-        sub.add_parser("methods", help="list, show, forget, export or import learned methods"),
-        "methods",
-    )
-    action = cmd.add_subparsers(dest="action", required=True, parser_class=type(cmd))
-    shared(action.add_parser("list", help="one row per method"), "methods")
-    for name, help_text, arg in [
-        ("show", "a method's file and its steps in words", "name"),
-        ("forget", "delete a method's file (it is kept in the history)", "name"),
-        ("export", "copy every method file to DIR", "dir"),
-        ("import", "add the method files of DIR", "dir"),
-    ]:
-        shared(action.add_parser(name, help=help_text), "methods").add_argument(arg)
 
 
 def run(args: argparse.Namespace, console: Console) -> int:

@@ -43,7 +43,6 @@ from rich.table import Table
 from lingua_bt.dialogue.script import read_script
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.tabletop import Tabletop
-from lingua_bt.interfaces.options import int_in, rate
 from lingua_bt.interfaces.web.robot import ServedRobot
 
 LESSON = resources.files("lingua_bt") / "examples" / "tabletop" / "scripts" / "teach_sort.txt"
@@ -73,22 +72,6 @@ BAD_REQUESTS: tuple[tuple[str, str, bytes, dict[str, str]], ...] = (
     ("GET", "/api/state", b"", {"host": "evil.example"}),
     ("POST", "/api/say", b'{"text": "hi"}', {"x-forwarded-for": "10.1.2.3"}),
 )
-
-
-def add_parser(benches: Any) -> None:
-    soak = benches.add_parser("soak", help="a long served session, then the server under load")
-    soak.add_argument("--turns", type=int_in(100, 100_000), default=5000, help="(default 5000)")
-    soak.add_argument("--viewers", type=int_in(0, 200), default=50, help="SSE viewers (50)")
-    soak.add_argument("--pollers", type=int_in(0, 300), default=200, help="polling clients (200)")
-    soak.add_argument("--chatters", type=int_in(0, 300), default=200, help="chatting clients (200)")
-    soak.add_argument(
-        "--seconds", type=int_in(3, 600), default=20, help="length of each load phase (20)"
-    )
-    soak.add_argument("--rate", type=rate, default=20.0, help="target tick rate (20)")
-    soak.add_argument("--quick", action="store_true", help="1,000 turns, 6 s phases")
-    soak.add_argument(
-        "--out", metavar="DIR", default="bench-results", help="where to write soak.csv"
-    )
 
 
 # --- part 1: growth -------------------------------------------------------------------------
