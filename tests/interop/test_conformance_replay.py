@@ -20,6 +20,7 @@ from conformance_spec import EXAMPLES, Spec, all_specs
 
 LESSON = "a lesson: the lesson and its trial only run in lingua"
 GROUNDING = "a description is grounded by each leaf, not once when the call starts"
+STOPPED = "a job stopped or replaced by a later line runs whole on BehaviorTree.CPP"
 
 DIFFERENT = {
     "patrol/go_to_taught": LESSON,
@@ -40,6 +41,9 @@ DIFFERENT = {
     "tabletop/until_table_empty": GROUNDING,
     "tabletop/while_blocks_on_table": GROUNDING,
     "tabletop/while_red_in_view": GROUNDING,
+    "tabletop/correction_outside_lesson": STOPPED,
+    "tabletop/stop_doing_task": STOPPED,
+    "bell/stop_doing_task": STOPPED,
 }
 SPECS = all_specs()
 
