@@ -143,6 +143,11 @@
         <Metadata description="Stop moving." />
       </MetadataFields>
     </Action>
+    <Action ID="Wait">
+      <MetadataFields>
+        <Metadata description="Do nothing for 1 s (repeated by 'for'/'until')." />
+      </MetadataFields>
+    </Action>
     <SubTree ID="close">
       <input_port name="g" type="gripper">gripper</input_port>
       <MetadataFields>

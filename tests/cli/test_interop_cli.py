@@ -50,7 +50,7 @@ def test_export_an_instruction_and_the_library(
     assert code == 0 and 'main_tree_to_execute="Main"' in out
     assert '<SubTree ID="put_in" x="the red block" y="the bin" />' in out
     code, out, _ = run_cli(capsys, "export", "--methods", str(store), "--library")
-    assert code == 0 and out.count("<BehaviorTree ") == 7
+    assert code == 0 and out.count("<BehaviorTree ") == 8  # with the shared wait
 
 
 @pytest.mark.parametrize(
