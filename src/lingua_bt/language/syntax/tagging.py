@@ -93,6 +93,8 @@ class Tagger:
             for key in cc.by_first.get(word, ()):
                 if tuple(words[i : i + len(key)]) != key:
                     continue
+                if self._redo_elsewhere(key, i, words):
+                    continue  # "again" alone repeats; in a task it is its adverb
                 closed_here = closed_here or len(key) == 1
                 bonus = -c.multiword_bonus * (len(key) - 1)
                 for term, value, form, info in cc.entries[key]:
@@ -160,6 +162,14 @@ class Tagger:
                 self._prefer_adjective_modifier(alts, self.lexicon.readings(word))
             lattice[i] = _dedupe(alts)
         return lattice
+
+    def _redo_elsewhere(self, key: tuple[str, ...], i: int, words: list[str]) -> bool:
+        """A phrase that only repeats the last instruction ("once more"), not the whole
+        utterance but for punctuation and fillers."""
+        if any(entry[0] != "REDO" for entry in self.closed.entries[key]):
+            return False
+        rest = words[:i] + words[i + len(key) :]
+        return not all(not w[0].isalnum() or w in self.words.fillers for w in rest)
 
     def _closed_alts(
         self,
