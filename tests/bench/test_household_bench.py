@@ -67,6 +67,18 @@ def test_nothing_matches() -> None:
     assert _outcome(_play("kitchen3", "pick up the pillow")[0]) == ("failed", "nothing matches")
 
 
+def test_nothing_matches_whatever_the_article() -> None:
+    assert _outcome(_play("kitchen3", "pick up the armchair")[0]) == ("failed", "nothing matches")
+    assert classify("I can't see an egg.", action_failed=False) == "nothing matches"
+
+
+def test_a_thing_used_from_elsewhere_is_counted() -> None:
+    (r,) = _play("kitchen3", "pick up the mug on the stove")
+    assert _outcome(r) == ("executed", "") and r.elsewhere
+    (r,) = _play("kitchen3", "pick up the mug")
+    assert not r.elsewhere
+
+
 def test_plan_not_found() -> None:
     (r,) = _play("kitchen3", "fill the glass with coffee")  # no coffee in this kitchen
     assert _outcome(r) == ("failed", "plan not found")
@@ -122,6 +134,20 @@ def test_replay_counts_failed_preconditions(tmp_path: Path) -> None:
     results = replay(folder)
     assert [(r.sequence, r.ok) for r in results] == [(0, True), (1, False)]  # no tv here
     assert results[1].why == "I'm not near the kettle." and results[0].goals == []
+
+
+def test_replay_with_either_nearness_and_repeats_done_already(tmp_path: Path) -> None:
+    folder = _mini_data(tmp_path)
+    (folder / "controller_sequences_unaligned.xml").write_text(
+        "<root><point><instruction>moveto Sink</instruction>"
+        "<instruction>moveto Kettle</instruction><instruction>grasp Kettle</instruction>"
+        "<instruction>grasp Kettle</instruction><instruction>turn SinkKnob</instruction>"
+        "</point></root>"
+    )
+    (reach,) = replay(folder)
+    (visited,) = replay(folder, "visited")
+    assert not reach.ok and reach.why == "I'm not near the sink." and reach.already == 1
+    assert visited.ok and visited.nearness == "visited" and visited.already == 1
 
 
 def _mini_data(tmp_path: Path) -> Path:
