@@ -481,6 +481,11 @@ def start_again(words: str) -> str:
     return f"OK, let's start again. How do I {words}?"
 
 
+def instead_of(activity: str) -> str:
+    """ "actually, ..." outside a lesson, while another job is under way or asking."""
+    return f"OK, I've stopped {activity}; I'll do that instead."
+
+
 def redoing(words: str, times: int) -> str:
     """ "Again: ring the bell." / "Twice more: ..." (the person asked to repeat it)."""
     more = {1: "Again", 2: "Twice more"}.get(times, f"{times} more times")
@@ -544,6 +549,11 @@ def nothing_to_try() -> str:
 
 def stopped(n: int) -> str:
     return "Stopped." if n else "I'm not doing anything."
+
+
+def not_doing(activity: str) -> str:
+    """ "stop putting blocks in the bin" when nothing is doing that."""
+    return f"I'm not {activity}."
 
 
 def stopped_what(activities: Sequence[str]) -> str:
