@@ -415,6 +415,26 @@ def look_alike(noun: str, n: int) -> str:
     return f"I can see {count(n, noun)} that look the same to me; I'll take the first one."
 
 
+def feeds_itself(trigger: str, times: int) -> str:
+    """A trigger that sets itself off ("whenever you hear the bell, ring it")."""
+    return (
+        f"I stopped answering '{trigger}' after {times} times in a row: each time I did it, that "
+        "set it off again, so it would never end. I'll answer it again when it happens without me."
+    )
+
+
+def unfinished_lesson(words: str, steps: list[str]) -> str:
+    """The session ended in the middle of a lesson: nothing of it is saved, but its steps are said
+    so that the person can teach them again."""
+    if not steps:
+        return f"I hadn't finished learning how to {words}, and you gave me no steps for it yet."
+    given = ", then ".join(steps)
+    return (
+        f"I hadn't finished learning how to {words}, so it is not saved. "
+        f"The steps you gave me were: {given}."
+    )
+
+
 def dropped(words: str) -> str:
     return f"OK, I won't {words}."
 
@@ -459,6 +479,11 @@ def dropped_step(old: str) -> str:
 
 def start_again(words: str) -> str:
     return f"OK, let's start again. How do I {words}?"
+
+
+def instead_of(activity: str) -> str:
+    """ "actually, ..." outside a lesson, while another job is under way or asking."""
+    return f"OK, I've stopped {activity}; I'll do that instead."
 
 
 def redoing(words: str, times: int) -> str:
@@ -524,6 +549,11 @@ def nothing_to_try() -> str:
 
 def stopped(n: int) -> str:
     return "Stopped." if n else "I'm not doing anything."
+
+
+def not_doing(activity: str) -> str:
+    """ "stop putting blocks in the bin" when nothing is doing that."""
+    return f"I'm not {activity}."
 
 
 def stopped_what(activities: Sequence[str]) -> str:

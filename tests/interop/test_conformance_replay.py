@@ -20,8 +20,11 @@ from conformance_spec import EXAMPLES, Spec, all_specs
 
 LESSON = "a lesson: the lesson and its trial only run in lingua"
 GROUNDING = "a description is grounded by each leaf, not once when the call starts"
+STOPPED = "a job stopped or replaced by a later line runs whole on BehaviorTree.CPP"
 ARRIVAL = "a trigger on an arrival is exported as the state 'at', not the robot's arrival event"
 
+RULE = "a prohibition is checked by lingua's calls; the exported tree has no rule to check"
+FEEDING = "a trigger that sets itself off is stopped by lingua's trigger; the engine's fires on"
 DIFFERENT = {
     "bell/lesson_do_it_again": LESSON,
     "bell/lesson_nothing_yet": LESSON,
@@ -32,6 +35,10 @@ DIFFERENT = {
     "patrol/whenever_reach_twice": ARRIVAL,
     "tabletop/repeat_that_a_block": GROUNDING,
     "tabletop/twice_more": GROUNDING,
+    "patrol/times_endless_laps": LESSON,
+    "tabletop/prohibit_before_things": RULE,
+    "tabletop/prohibit_plural": RULE,
+    "bell/whenever_feeds_itself": FEEDING,
     "patrol/go_to_taught": LESSON,
     "patrol/keep_going_until_office": LESSON,
     "patrol/patrol_for_minutes": LESSON,
@@ -50,6 +57,9 @@ DIFFERENT = {
     "tabletop/until_table_empty": GROUNDING,
     "tabletop/while_blocks_on_table": GROUNDING,
     "tabletop/while_red_in_view": GROUNDING,
+    "tabletop/correction_outside_lesson": STOPPED,
+    "tabletop/stop_doing_task": STOPPED,
+    "bell/stop_doing_task": STOPPED,
 }
 SPECS = all_specs()
 

@@ -351,6 +351,23 @@ def test_inverted_copula_is_a_yes_no_question_about_the_assertion() -> None:
     assert isinstance(q, F.Question) and q.task.property["preposition"] == "on"  # type: ignore[union-attr]
 
 
+@pytest.mark.parametrize(
+    ("text", "noun", "adjectives"),
+    [
+        ("is there a yellow mug in the sink?", "mug", ("yellow",)),
+        ("is there soup in the pot?", "soup", ()),
+    ],
+)
+def test_is_there_asks_whether_the_thing_is_where_it_is_said(
+    text: str, noun: str, adjectives: tuple[str, ...]
+) -> None:
+    """The existential "there" is the question's form: every word of the rest is its content."""
+    q = _frame(text)
+    assert isinstance(q, F.Question) and q.kind == "yesno", q
+    assert isinstance(q.task, F.Assertion) and q.task.property["preposition"] == "in"
+    assert (q.task.subject.noun, q.task.subject.adjectives) == (noun, adjectives)  # type: ignore[union-attr]
+
+
 def test_do_you_see_asks_whether_the_sensing_task_succeeds() -> None:
     q = _frame("do you see a ball?")
     assert isinstance(q, F.Question) and q.kind == "yesno"

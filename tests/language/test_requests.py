@@ -67,11 +67,10 @@ def test_constraints_are_negated_instructions(said: str, meant: str) -> None:
     "said", ["stop doing it", "please stop doing that", "stop doing this, thanks"]
 )
 def test_stopping_what_the_robot_is_doing_is_a_cancel_not_a_constraint(said: str) -> None:
-    """ "stop" + -ing is "do not" ("stop slamming the door"), but with what the robot is doing
-    as its object (``current_activity``) it cancels that work."""
+    """The unwrapping leaves "stop" to the grammar: with what the robot is doing as its object
+    (``current_activity``) it cancels that work."""
     out = parse_json(said)
     assert out["ok"] and out["tree"] is None and out["frame"]["dialogue"] == "cancel"
-    assert tree("stop banging the lid") == 'Not(Subtree("bang", "lid"))'
 
 
 @pytest.mark.parametrize(

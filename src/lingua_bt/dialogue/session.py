@@ -47,7 +47,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, outcomes, repeating
+from lingua_bt.dialogue import explain, forgetting, outcomes, redirect, repeating
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -262,7 +262,12 @@ class Session:
         stopped, and the robot says so."""
         used = self.run_until_idle(max_ticks)
         if not self.quiet:
-            for job in [j for j in self.root.children if not getattr(j, "waiting", False)]:
+            jobs = [j for j in self.root.children if not getattr(j, "waiting", False)]
+            # a trigger firing again and again is waiting between firings: still say it stopped
+            looking = [
+                j for j in self.root.children if isinstance(j, Trigger) and not j.looked_already()
+            ]
+            for job in jobs or looking:
                 self.give_up(job, used)
         return used
 
@@ -482,6 +487,8 @@ class Session:
         if isinstance(frame, f.Cancel):
             self._cancel()
             return
+        if redirect.stop_doing(frame, self):  # "stop putting blocks in the bin"
+            return
         if isinstance(frame, f.Forget):
             self._start_forget(frame)
             return
@@ -499,7 +506,8 @@ class Session:
             self.say(messages.nothing_to_try())
             return
         if isinstance(frame, f.Correction):
-            self.say(messages.nothing_to_correct())
+            if not redirect.instead(frame, self):  # "actually, put it in the box"
+                self.say(messages.nothing_to_correct())
             return
         if isinstance(frame, (f.Affirmative, f.Negative, f.ObjectFrame)):
             self.say(messages.nothing_pending())

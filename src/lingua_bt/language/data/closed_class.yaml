@@ -450,6 +450,8 @@ dialogue:
   never mind: cancel
   nevermind: cancel
   forget it: cancel
+  that is enough: cancel
+  enough: cancel
 
 # Cancelling: a cancel verb alone ("stop") or with what the robot is doing as its object ("quit
 # whatever you are doing", "cancel all of it"); each pair is a dialogue word "cancel". A cancel

@@ -101,13 +101,14 @@ wish_request: bring me
 state_request: make sure
 
 # Phrasings of "do not": "try not to wake him", "make sure not to spill it", "avoid spilling it"
-# (those in ``avoid_gerund`` take an -ing verb).
+# (those in ``avoid_gerund`` take an -ing verb). "stop V-ing" is not one: said to a robot it cancels
+# the job doing it (``dialogue/redirect.py``).
 negating_prefixes: [try not to, please try not to, make sure not to, make sure you do not, be sure not to,
                     remember not to, please remember not to, take care not to, be careful not to,
                     you do not have to, you need not, i do not need you to, i do not want you to,
                     could you not, can you not, would you not, will you not, please not]
 avoid_gerund: [avoid, try to avoid, please avoid, try and avoid, do not bother, please do not bother,
-               stop, refrain from, please refrain from]
+               refrain from, please refrain from]
 negation: do not
 
 # "Do bring a cake": an emphatic "do" before a verb goes (not "do not").

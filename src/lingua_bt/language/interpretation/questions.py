@@ -2,10 +2,11 @@
 
 "is the block red?" is the question of whether "the block is red": the copula is moved back after
 each possible end of the subject and the first declarative that parses as an assertion is the
-question's content. "do you see a block?" asks whether the sensing task "you see a block" succeeds.
-"can you pick up the block?" is not a question about ability but a request: the task itself. The
-number of re-parses is bounded by the sentence length (at most ``limits.question_words``). The
-copulas, auxiliaries, modals and sensing verbs are the configuration's word lists.
+question's content ("is there a cup on the table?": whether "a cup is on the table"). "do you see
+a block?" asks whether the sensing task "you see a block" succeeds. "can you pick up the block?"
+is not a question about ability but a request: the task itself. The number of re-parses is
+bounded by the sentence length (at most ``limits.question_words``). The copulas, auxiliaries,
+modals and sensing verbs are the configuration's word lists.
 """
 
 from __future__ import annotations
@@ -32,6 +33,10 @@ def inverted(
     copula = first in classes.copulas
     perfect = first in classes.perfect_auxiliaries and asked  # "has the bell rung?"
     if (copula and asked) or (copula and len(body) <= 6) or perfect:
+        if copula and rest[0] == "there" and len(rest) > 2:
+            # "is there a red block on the table?": whether "a red block is on the table"; the
+            # existential "there" is the question's form, no word of its content
+            rest = rest[1:]
         for end in range(1, len(rest)):
             frame = declarative(" ".join([*rest[:end], first, *rest[end:]]))
             if isinstance(frame, F.Assertion):

@@ -156,8 +156,6 @@ class Unwrapper(Wishes):
             out.request = True
             return True
         if name in ("gerund_prefixes", "avoid_gerund"):
-            if name == "avoid_gerund" and self._cancelling(words, i, n):
-                return False  # "stop doing that": cancelling what runs (closed_class.yaml)
             base = self.base_of_gerund(rest[0].text)
             if base is None:
                 return False  # "avoid the bar": a verb of its own
@@ -169,15 +167,6 @@ class Unwrapper(Wishes):
         out.tokens[i:] = [*(made(w, anchor) for w in self.negation), *rest]  # negating
         out.request = True  # "could you not ...?" asks for nothing to be answered
         return True
-
-    def _cancelling(self, words: list[str], i: int, n: int) -> bool:
-        """Whether ``words[i:i+n]`` is a cancel verb and what follows, to the clause's end, is
-        what the robot is doing ("stop doing that", "stop doing it"): a cancel, not "avoid"."""
-        w = self.config.words
-        if " ".join(words[i : i + n]) not in w.cancel_verbs:
-            return False
-        end = self.clause_end(words, i + n)
-        return " ".join(words[i + n : end]) in w.current_activity
 
     # --- wishes -----------------------------------------------------------------------------
     def _degrees(self, out: Unwrapped) -> None:
