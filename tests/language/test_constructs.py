@@ -118,7 +118,9 @@ def test_conjoined_subjects_and_purpose_clauses_build_one_check_per_item() -> No
     frame = parse("push the boxes and crates so that they are by the door").frame
     assert isinstance(frame, F.Sequence)
     checks = [c for c in frame.children if isinstance(c, F.Assertion)]
-    assert [c.subject.noun for c in checks] == ["box", "crate"]  # type: ignore[attr-defined]
+    # each check keeps the pronoun it was said with, resolved to its own item
+    assert all(isinstance(c.subject, F.Anaphora) for c in checks)
+    assert [c.subject.resolved.noun for c in checks] == ["box", "crate"]  # type: ignore[attr-defined,union-attr]
     assert all(c.property["preposition"] == "by" for c in checks)
     # a plural subject's base-form verb is a condition too
     frame = parse("turn the lamps so the shades face the wall").frame
@@ -347,6 +349,23 @@ def test_inverted_copula_is_a_yes_no_question_about_the_assertion() -> None:
         assert isinstance(q.task, F.Assertion) and not q.task.told and q.task.property == prop
     q = _frame("is the cup on the shelf?")
     assert isinstance(q, F.Question) and q.task.property["preposition"] == "on"  # type: ignore[union-attr]
+
+
+@pytest.mark.parametrize(
+    ("text", "noun", "adjectives"),
+    [
+        ("is there a yellow mug in the sink?", "mug", ("yellow",)),
+        ("is there soup in the pot?", "soup", ()),
+    ],
+)
+def test_is_there_asks_whether_the_thing_is_where_it_is_said(
+    text: str, noun: str, adjectives: tuple[str, ...]
+) -> None:
+    """The existential "there" is the question's form: every word of the rest is its content."""
+    q = _frame(text)
+    assert isinstance(q, F.Question) and q.kind == "yesno", q
+    assert isinstance(q.task, F.Assertion) and q.task.property["preposition"] == "in"
+    assert (q.task.subject.noun, q.task.subject.adjectives) == (noun, adjectives)  # type: ignore[union-attr]
 
 
 def test_do_you_see_asks_whether_the_sensing_task_succeeds() -> None:

@@ -56,6 +56,9 @@ pronoun_nouns:
   whichever: any
   whichever one: any
   everything else: all
+  no one: none
+  noone: none
+  none: none
   anything else: any
   something else: any
 
@@ -128,6 +131,14 @@ prepositions:
   about: "about"
   after: "after"
   before: "before"
+  # an exception: the things of the object phrase except these ("everything but the plates");
+  # it only ever describes the clause's object (attachment.py), never the verb
+  except: "except"
+  except for: "except"
+  apart from: "except"
+  other than: "except"
+  but: "except"
+  excluding: "except"
 
 # Particles of phrasal verbs ("pick up", "throw out", "turn on", "put away").
 particles: [up, down, "on", "off", in, out, away, back, over, around, aside, apart, through, along, outside]
@@ -264,7 +275,10 @@ control:
   ensure that: ENSURE
   check that: ENSURE
   check if: ENSURE
-  # sensing wrappers around a condition: "look to see if / where ...", "check whether ..."
+  # sensing wrappers around a condition: "look to see if / where ...", "check whether ...".
+  # The "where" forms predate the fresh held-out freeze and one of them also occurs in a fresh
+  # sentence (tests/bench/test_no_heldout_phrases.py tolerates it): kept, since without them
+  # such a sentence of the tuning corpus reads as a statement about "look".
   check whether: ENSURE
   check where: ENSURE
   check to see if: ENSURE
@@ -433,18 +447,21 @@ dialogue:
   that is everything: terminal
   i am done: terminal
   finished: terminal
-  stop: cancel
-  stop everything: cancel
-  stop it: cancel
-  stop that: cancel
-  cancel that: cancel
   never mind: cancel
   nevermind: cancel
-  cancel: cancel
   forget it: cancel
-  abort: cancel
   that is enough: cancel
   enough: cancel
+
+# Cancelling: a cancel verb alone ("stop") or with what the robot is doing as its object ("quit
+# whatever you are doing", "cancel all of it"); each pair is a dialogue word "cancel". A cancel
+# verb with any other object is a task ("stop the blender").
+cancel_verbs: [stop, quit, cancel, abort, halt]
+current_activity: [everything, it, that, this, all, "all of it", "all of that", "all that", "all this",
+                   "what you are doing", "whatever you are doing", "everything you are doing",
+                   "doing that", "doing it", "doing this", "doing everything", "the task", "your task",
+                   "the job", "your job", "the lot", "all of this", "all the tasks", "all your tasks",
+                   "all tasks", "what you are up to", "everything you do"]
 
 # Verbs of motion that take a destination but no object ("walk to the fridge").
 motion_verbs: [go, walk, come, run, drive, head, return, travel, proceed, step, navigate, sit, stand, wait,
@@ -512,13 +529,13 @@ break_words: [",", and, then, or, ";", "."]
 # "'s" after these is "is", not a genitive.
 be_after: [it, that, there, what, here, where, who, he, she, this, which]
 # Closed-class words that are also ordinary words and keep their lexicon readings.
-also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, stop, try,
-            cancel, right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
+also_open: [keep, begin, start, continue, time, once, after, forget, there, done, finished, try,
+            right, correct, sure, ok, okay, back, away, aside, together, apart, one, left,
             while, wrong, set, can, have, has, does, do, using, rest, more, other, few, half, first,
             second, next, last, lastly, instead, rather, actually]
 # Particles and prepositions that can also be adjectives ("the off button", "the tv is off").
 adjective_particles: ["on", "off", out, down, up, inside, outside, over]
-# Prepositions that also stand alone as adverbs of place ("the ice cream inside").
+# Prepositions that also stand alone as adverbs of place ("grab the sorbet inside").
 locative_adverbs: [inside, outside, underneath, beneath, below, above, behind, near]
 # "go get the cup": a serial verb before another verb, with no destination, is no task of its own.
 serial_verbs: [go, come]
@@ -529,12 +546,13 @@ question_words: [what, where, which, who, why, how, can, could, is, are, do, doe
                  should, did, whose, when]
 # Subject-auxiliary inversion: "is the block red?", "do you see a block?", "can you take it?".
 copulas: [is, are]
-# Inverted in a question about a state a change left: "has the bell rung?".
-perfect_auxiliaries: [has, have]
+# Perfect auxiliaries: inverted in a question about a state a change left ("has the bell rung?"),
+# and a past participle right after one is a perfect ("once the oven has warmed up").
+perfect_auxiliaries: [has, have, had]
 do_auxiliaries: [do, does]
 modals: [can, could, would, will]
 # A bare "some"/"any" leaves its noun unsaid and refers like a pronoun of either number.
-partitives: [some, any]
+partitives: [some, any, none]
 # Sources: with a destination on the verb, a source describes the object ("from the shelf").
 source_prepositions: [from, out_of, off_of]
 # A complete-object verb ("take", "get") takes these on the verb; other PPs describe the object.
@@ -543,3 +561,34 @@ source_or_goal_prepositions: [to, from, out_of, "off", off_of, for]
 not_place_prepositions: [from, out_of, "off", off_of, with, for]
 # "wait (a minute) for the water to boil": the surface forms before an awaited event.
 await_verbs: [wait, waits]
+# Articles: after another determiner ("all the cups") they add nothing to it (the frame keeps one).
+articles: [the, a, an]
+# Quantifiers that float after a pronoun and leave it unchanged ("put them all on the desk").
+floating_quantifiers: [all, both, each]
+# Auxiliaries are never nouns ("has" is not the plural of "ha", "does" not of "doe").
+auxiliaries: [has, have, had, does, do, did, is, are, was, were, am, be, been, being]
+# Negative quantifiers: a condition about "no cup", "nothing", "nobody" is a negated one about any
+# such thing. Each maps to the noun it stands for ("" for a determiner or a pronoun).
+negative_quantifiers:
+  "no": ""
+  none: ""
+  nothing: thing
+  nobody: person
+  no one: person
+  noone: person
+# "throw me the ball" is "throw the ball to me": verbs whose recipient is a "to" argument although
+# WordNet lists no "Somebody ----s something to somebody" frame for them (others take "for").
+recipient_to_verbs: [throw, toss, serve, feed, pass, hand, mail, email, return]
+# Prepositions said as the goal of a motion, not only a place: a place said before one of these
+# is where the thing is now ("drop each sock on the bed into the basket").
+goal_prepositions: [to, into, onto, towards, toward, over to, in to, on to]
+# Properties the robot can see or feel (colours, temperatures, sizes, states): before a noun they
+# describe it, even where WordNet lists the pair ("hot water", "green tea"); another adjective
+# with its noun in WordNet names a kind of thing of its own ("remote control", "soft drink").
+property_adjectives: [red, green, blue, yellow, black, white, brown, orange, purple, pink, grey, gray,
+                      hot, cold, warm, cool, big, small, large, little, tall, short, long, clean, dirty,
+                      empty, full, wet, dry, fresh, old, new, open, closed, sweet, sour, heavy, light]
+# States of containers: "until it is full" means the container things go into or the one being
+# filled ("tip the beans into the jar until it is full": the jar), not what is poured.
+container_states: [full, empty, overflowing, half full, filled]
+filling_verbs: [fill, refill, top, empty]

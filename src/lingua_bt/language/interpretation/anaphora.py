@@ -1,7 +1,7 @@
 """Pronouns, bare quantifiers and shared objects: which earlier object a clause refers to.
 
 Drafts are read in sentence order, so a pronoun sees exactly the objects mentioned before it
-(``Mention``): "get a pot and fill it with water" resolves "it" to the pot. Earlier clauses'
+(``Mention``): "get a pot and fill it with water": "it" is the pot. Earlier clauses'
 direct objects come first (most recent first), then their PP objects, with number agreement
 ("them" prefers a plural or a set; an amount such as "two scoops of ice cream" agrees with
 both). Two refinements:
@@ -17,12 +17,13 @@ both). Two refinements:
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 from lingua_bt import frames as F
 from lingua_bt.language.config import Words
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.wordnet import Lexicon
-from lingua_bt.language.semantics.drafts import Seq, TaskD
+from lingua_bt.language.semantics.drafts import Control, Seq, TaskD
 
 
 @dataclass
@@ -33,6 +34,8 @@ class Mention:
     clause: int  # start token of the clause it belongs to
     direct: bool  # a direct object or a condition's subject
     prep: str = ""  # the verb's preposition for a PP object
+    kind: bool = False  # only a kind is named ("if there is no bread"): "some", not "it"
+    verb: str = ""  # the verb of the clause that named it
 
 
 def resolve(
@@ -42,10 +45,13 @@ def resolve(
     verb: str,
     topic: F.Frame | None,
     words: Words,
+    state: str = "",
 ) -> F.Anaphora:
-    """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``."""
+    """The antecedent of a pronoun (or bare "some"/"any") in the clause starting at ``clause``;
+    ``state`` is what a condition says of it ("until it is full": containers get full)."""
     plural = word in ("them", "they", "these", "those")
-    earlier = [m for m in mentions if m.clause != clause]
+    partitive = word in words.partitives
+    earlier = [m for m in mentions if m.clause != clause and (partitive or not m.kind)]
     ranked = [m for m in reversed(earlier) if m.direct] + [
         m for m in reversed(earlier) if not m.direct
     ]
@@ -58,7 +64,18 @@ def resolve(
             if m.clause == last and not m.direct and m.prep not in words.not_place_prepositions
         ]
         ranked = places + [m for m in ranked if m not in places]
-    for want in (False,) if word in words.partitives else (True, False):  # "some": any number
+    if state in words.container_states:
+        # "tip the beans into the jar until it is full", "fill the kettle until it is full",
+        # "scoop the sand out of the box until it is empty": what gets full or empty is the
+        # container things go into or come out of, or the one being filled or emptied
+        holds = {"in", *words.source_prepositions}
+        containers = [
+            m
+            for m in ranked
+            if (not m.direct and m.prep in holds) or (m.direct and m.verb in words.filling_verbs)
+        ]
+        ranked = containers + [m for m in ranked if m not in containers]
+    for want in (False,) if partitive else (True, False):  # "some": any number
         for m in ranked:
             if not want or _agrees(m.frame, plural):
                 return F.Anaphora(word, resolved(m.frame))
@@ -85,17 +102,20 @@ def both(mentions: list[Mention], clause: int) -> F.SetFrame | None:
 def share_objects(s: Seq, words: list[str], lexicon: Lexicon, closed: ClosedClass) -> None:
     """Right-node raising: "peel and throw out the shell" peels the shell too.
 
-    A bare transitive verb joined by just "and" to a clause with an object shares that
-    object (ellipsis otherwise looks back, and there is nothing before the first clause to
-    look at). Verbs of motion or waiting and control words keep no object: "wait and pick up the
-    cup", "stop and pick up the cup".
+    A bare transitive verb (a particle may go with it: "turn on and check the oven") joined
+    by just "and" to a clause with an object shares that object (ellipsis otherwise looks
+    back, and there is nothing before the first clause to look at), and the modifiers after
+    that object apply to both: "lock and unlock the door twice" repeats the pair. Verbs of
+    motion or waiting and control words keep no object: "wait and pick up the cup", "stop and
+    pick up the cup".
     """
     classes = closed.words
     for k in range(len(s.items) - 1):
-        bare, nxt = s.items[k], s.items[k + 1]
+        bare, wrapped = s.items[k], s.items[k + 1]
+        nxt = _innermost(wrapped)
         if not (isinstance(bare, TaskD) and isinstance(nxt, TaskD)) or s.conns[k] != "seq":
             continue
-        if bare.objs or bare.pps or bare.particles or bare.using is not None or not nxt.objs:
+        if bare.objs or bare.pps or bare.using is not None or not nxt.objs:
             continue
         if nxt.start - bare.end > 1 or words[bare.end : nxt.start] not in ([], ["and"]):
             continue
@@ -105,6 +125,37 @@ def share_objects(s: Seq, words: list[str], lexicon: Lexicon, closed: ClosedClas
         if bare.verb in classes.sensing_verbs or words[bare.start] in closed.by_first:
             continue  # "stop and pick up the cup": a control/dialogue word, not "stop the cup"
         bare.objs = [nxt.objs[0]]
+        if wrapped is not nxt:  # the modifiers after the shared object cover both verbs
+            s.items[k : k + 2] = [_around(wrapped, Seq([bare, nxt], ["seq"]))]
+            s.conns[k : k + 1] = []
+            return share_objects(s, words, lexicon, closed)
+    return None
+
+
+def _innermost(item: Any) -> Any:
+    """The task a chain of post-modifiers wraps ("unlock the door twice": the unlocking)."""
+    while _modifies(item):
+        item = item.body
+        if isinstance(item, Seq) and len(item.items) == 1:
+            item = item.items[0]
+    return item
+
+
+def _around(item: Any, new: Any) -> Any:
+    """``item`` with the task its post-modifiers wrap replaced by ``new``."""
+    if not _modifies(item):
+        return new
+    child = item.body
+    if isinstance(child, Seq) and len(child.items) == 1:
+        child.items[0] = _around(child.items[0], new)
+    else:
+        item.body = _around(child, new)
+    return item
+
+
+def _modifies(item: Any) -> bool:
+    """Whether ``item`` is a modifier said after its task ("twice", "until ...", "for ...")."""
+    return isinstance(item, Control) and (item.post or item.kind in ("repeat", "for"))
 
 
 def resolved(frame: F.Frame) -> F.Frame | None:

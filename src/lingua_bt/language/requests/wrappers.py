@@ -68,12 +68,20 @@ class Unwrapper(Wishes):
             words = [t.text for t in out.tokens]
             start = self.lead(words)
             n = openers.at(words, start)
-            if n == 0 or start + n >= len(words):
+            if n == 0 or start + n >= len(words) or self._connective_at(words, start, n):
                 return
             del out.tokens[start : start + n]
             if out.tokens[start : start + 1] and out.tokens[start].text == ",":
                 del out.tokens[start]
             out.changed = True
+
+    def _connective_at(self, words: list[str], start: int, n: int) -> bool:
+        """Whether the opener's words begin a longer connective of the grammar ("so" of "so
+        that", a purpose the grammar reads or refuses, never a discourse word to drop)."""
+        return any(
+            len(phrase) > n and tuple(words[start : start + len(phrase)]) == phrase
+            for phrase in (tuple(str(p).split()) for p in self.config.words.control)
+        )
 
     def _strip_closers(self, out: Unwrapped) -> None:
         closers = self.lists["closers"]

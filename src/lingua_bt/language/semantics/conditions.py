@@ -45,16 +45,20 @@ class ConditionRules(Rules):
         return Cond("verb", c[0], Pred("verb", "have", args=c[2]))
 
     def cond_perfect(self, c: list[Any]) -> Cond:
-        # "the bell has rung", "the water has boiled": the state the change left behind, named
-        # by the participle as said ("rung")
-        return Cond("be", c[0], Pred("adjective", self.words[start_of(c[2])], end=end_of(c[2])))
+        """'once the soup has cooled': a perfect says the event is over, so what holds is its
+        result, the participle ("cooled", "finished"), not the -ing form of an ongoing event."""
+        pred = Pred("adjective", self.words[start_of(c[2])], args=c[3])
+        pred.end = max(end_of(c[2]), c[3].end)
+        return Cond("be", c[0], pred)
 
     def cond_you(self, c: list[Any]) -> Cond:
+        """'if you find a key', 'when you have finished the soup': one of the robot's own tasks."""
+        verb, args = c[-2], c[-1]
         return Cond(
             "task",
             None,
-            Pred("verb", self.alt(c[1]).value, args=c[2]),
-            task=self.verb_task(c[1], c[2]),
+            Pred("verb", self.alt(verb).value, args=args),
+            task=self.verb_task(verb, args),
         )
 
     def cond_there(self, c: list[Any]) -> Cond:
@@ -87,7 +91,8 @@ class ConditionRules(Rules):
         ):
             # "the lights are turned on", "the tv is switched off": the particle is the device's
             # state; "the cup is picked up" stays "picked" (being up is not what was meant)
-            return Pred("adjective", args.particles[0], end=end)
+            participle = self.words[start_of(c[0])]
+            return Pred("adjective", args.particles[0], end=end, participle=participle)
         return Pred("adjective", self.words[start_of(c[0])], args=args, end=end)
 
     def pred_pp(self, c: list[Any]) -> Pred:
