@@ -18,7 +18,6 @@ from lingua_bt import frames as f
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
 from lingua_bt.dialogue.explain import gerund_phrase
-from lingua_bt.language.lexicon.wordnet import default_lexicon
 from lingua_bt.trees.compiler import is_program
 from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.loops import calls
@@ -57,7 +56,8 @@ def stopped_task(frame: f.Frame, session: Session) -> f.Task | None:
     words = frame.text.split()
     if len(words) < 2 or not words[1].endswith("ing"):
         return None
-    base = next((r.lemma for r in default_lexicon().readings(words[1]) if r.pos == "verb"), None)
+    readings = session.parser.lexicon.readings(words[1])  # the session's own lexicon
+    base = next((r.lemma for r in readings if r.pos == "verb"), None)
     if base is None:
         return None
     named = session.parser.parse(" ".join([base, *words[2:]])).frame
