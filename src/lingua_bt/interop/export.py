@@ -41,6 +41,7 @@ from lingua_bt.interop.names import (
 )
 from lingua_bt.memory.method import Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
+from lingua_bt.trees.achieve import MakeTrue
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.conditions import SENSING_VERBS, Check, evaluate, is_event
 from lingua_bt.trees.control import Prohibit, Tell, Trigger, compile_bound
@@ -196,6 +197,11 @@ class Exporter:
     @node.register
     def _(self, node: Check, scope: _Scope) -> ET.Element:
         return _check(node.condition)
+
+    @node.register
+    def _(self, node: MakeTrue, scope: _Scope) -> ET.Element:
+        # "make sure C": the exported tree checks C (a BehaviorTree.CPP engine has no planner)
+        return _check(node.assertion)
 
     @node.register
     def _(self, node: Subtree, scope: _Scope) -> ET.Element:

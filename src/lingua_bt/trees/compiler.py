@@ -14,7 +14,7 @@ while / until / n×   ``Loop`` (one loop: "keep A-ing until C" is ``Until``)
 for 30 minutes       ``ForDuration``
 statement            ``Subtree`` of the statement's method ("is")
 told assertion       ``Tell``
-goal assertion       ``Check`` ("make sure the tv is on")
+goal assertion       ``MakeTrue`` ("make sure the tv is on": checked, else planned true)
 ===================  =============================================================
 
 Compiling is pure: nothing here touches a robot; nodes bind to one at ``setup``.
@@ -26,6 +26,7 @@ import py_trees
 
 from lingua_bt import frames as f
 from lingua_bt.errors import Unparseable
+from lingua_bt.trees.achieve import MakeTrue
 from lingua_bt.trees.conditions import Check, check_condition
 from lingua_bt.trees.control import Prohibit, Tell, Trigger
 from lingua_bt.trees.loops import ForDuration, Loop
@@ -65,8 +66,8 @@ def compile_frame(frame: f.Frame) -> Behaviour:
         case f.ForDuration(seconds=seconds, body=body):
             return ForDuration(compile_frame(_one_loop(body)), seconds)
         case f.Assertion(told=told):
-            # said as a fact, the robot believes it; as a goal ("make sure C"), it checks it
-            return Tell(frame) if told else Check(frame)
+            # said as a fact, the robot believes it; as a goal ("make sure C"), it makes it true
+            return Tell(frame) if told else MakeTrue(frame)
         case f.Not(child=f.Task() as task):
             return Prohibit(task)
         case _:  # dialogue words, bare objects, questions: nothing to run

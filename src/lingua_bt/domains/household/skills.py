@@ -89,11 +89,12 @@ def _keep(how: str) -> Recipe:
         if relation == "In" and rel.only_on(y):
             relation = "On"  # "in the sink": the rules put things on it
         if relation == "On" and not world.objects[y].affordances & {"IsPlaceableOn"}:
-            # "on the stove": on one of its parts things can be put on, a free one first
+            # "on the stove": on one of its parts things can be put on; a lit burner first (a
+            # pot put on a stove that is on is put on the fire), then a free one
             spots = [p for p in world.parts(y) if "IsPlaceableOn" in world.objects[p].affordances]
-            free = [p for p in spots if not any(f[0] == "On" and f[2] == p for f in world.facts)]
+            free = {p for p in spots if not any(f[0] == "On" and f[2] == p for f in world.facts)}
             if spots:
-                target = (free or spots)[0]
+                target = min(spots, key=lambda p: (not rel.flag(p, "on"), p not in free))
         keep = ("keep", (_name(world, x), relation, _name(world, target)))
         if target in world.near_robot() or (relation == "In" and y in held_to_fill_of(world)):
             return [keep]

@@ -1,0 +1,72 @@
+"""Multi-step household tasks reach their objective's goal: dialogue scripts of our own, each
+ending in the world the objective names (``bench/household_goals.py``)."""
+
+from __future__ import annotations
+
+from lingua_bt.bench.household_goals import reached
+from lingua_bt.domains.household import Household
+
+BOILING_WATER, MAKING_RAMEN = 3, 1
+
+
+def test_a_pot_put_on_a_lit_stove_goes_on_the_fire(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    say("turn on the stove")
+    say("fill the kettle with water")
+    say("put the kettle on the stove")
+    burner = next(b for b in kitchen.named("stove fire") if kitchen.kb.holds("on", "kettle", b))
+    assert kitchen.kb.holds("on", burner) and kitchen.kb.holds("hot", "kettle")
+    assert reached(kitchen, BOILING_WATER) and session.root.idle
+
+
+def test_heating_a_thing_on_the_stove_puts_it_there_lit(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    assert say("heat the kettle on the stove")[-1].startswith("Done")
+    assert kitchen.kb.holds("on", "kettle", "stove") and kitchen.kb.holds("hot", "kettle")
+
+
+def test_boiling_the_water_on_the_stove_fills_and_heats_the_pot(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    say("boil the water on the stove")
+    assert kitchen.kb.holds("filled_with", "kettle", "water") and kitchen.kb.holds("hot", "kettle")
+    assert reached(kitchen, BOILING_WATER) and session.root.idle
+
+
+def test_boiling_water_in_the_microwave_uses_a_mug(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    say("boil the water in the microwave")
+    assert kitchen.kb.holds("in", "mug_1", "microwave") and kitchen.kb.holds("hot", "mug_1")
+    assert kitchen.kb.holds("filled_with", "mug_1", "water")
+    assert reached(kitchen, BOILING_WATER) and session.root.idle
+
+
+def test_cooking_the_ramen_in_the_pot_makes_ramen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    assert not reached(kitchen, MAKING_RAMEN)
+    say("cook the ramen in the kettle")
+    say("any of them")
+    assert reached(kitchen, MAKING_RAMEN) and session.root.idle
+
+
+def test_make_sure_plans_what_does_not_hold_yet(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(living)
+    pillows = living.named("pillow")
+    said = say("make sure the pillows are on the couch")
+    assert said[-1].startswith("Done")
+    assert all(living.kb.holds("on", p, "loveseat_1") for p in pillows)
+    assert say("make sure the pillows are on the couch") == ["That's already the case."]
+    say("make sure the tv is on")
+    assert living.kb.holds("on", "tv_1") and session.root.idle
+
+
+def test_make_sure_says_what_it_cannot_find(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(living)
+    assert say("make sure the unicorn is on the couch") == [
+        "I don't know anything called 'unicorn' here."
+    ]
+
+
+def test_make_sure_fills_and_heats_in_the_kitchen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    say("make sure the kettle is on the stove")
+    assert kitchen.kb.holds("on", "kettle", "stove") and session.root.idle
