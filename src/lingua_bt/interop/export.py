@@ -41,11 +41,11 @@ from lingua_bt.interop.names import (
 )
 from lingua_bt.memory.method import Method, Parameter
 from lingua_bt.memory.registry import MethodRegistry
-from lingua_bt.trees.achieve import MakeTrue
 from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.conditions import SENSING_VERBS, Check, evaluate, is_event
 from lingua_bt.trees.control import Prohibit, Tell, Trigger, compile_bound
 from lingua_bt.trees.loops import ForDuration, Loop
+from lingua_bt.trees.make_true import MakeTrue
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.subtree import Subtree

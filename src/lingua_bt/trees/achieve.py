@@ -23,20 +23,18 @@ hold, the robot plans again from where it is.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 
 import py_trees
 from py_trees.common import Status
 
-from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.goals.derive import Deriver, GoalError
 from lingua_bt.goals.formula import Formula, branch_conditions, dnf_branches
 from lingua_bt.memory.method import Condition
-from lingua_bt.trees.conditions import Check, Holds, atoms_hold, condition_notation
+from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.resolution import Resolution, goal_words
-from lingua_bt.trees.runtime import UsesRuntime, bind
+from lingua_bt.trees.runtime import UsesRuntime
 from lingua_bt.world.kb import KnowledgeBase
 
 ATTEMPTS = 2
@@ -101,62 +99,3 @@ class Achieve(UsesRuntime, py_trees.composites.Selector):
                 goal_words(self.rt.kb, unmet), messages.step_failed_in_plan(why)
             )
         super().terminate(new_status)
-
-
-class MakeTrue(UsesRuntime, py_trees.composites.Composite):
-    """ "make sure P": P checked, and when it does not hold, planned true. The goal is what P says
-    of the things its descriptions name *now* ("make sure the pillows are on the couch": every
-    pillow on the couch), derived as a request's goal is (``goals.derive``), then reached by an
-    ``Achieve``. A P that names no goal (a thing it cannot find, a state no method changes) is
-    said, and the node fails."""
-
-    rerunnable = True
-
-    def __init__(self, assertion: f.Assertion) -> None:
-        super().__init__(name=f"MakeTrue({condition_notation(assertion)})")
-        self.assertion = assertion
-        self.check = Check(assertion)
-        self.problem = ""
-
-    def notation(self) -> str:
-        return f"MakeTrue({condition_notation(self.assertion)})"
-
-    def rerun(self) -> None:
-        self.problem = ""
-
-    def initialise(self) -> None:
-        self.remove_all_children()
-        self.problem, self.feedback_message = "", ""
-        self.check.setup(runtime=self.runtime)
-        self.check.status = Status.INVALID
-        if self.check.update() == Status.SUCCESS:
-            self.rt.say(messages.already_achieved())  # nothing to plan
-            return
-        try:
-            goal = Deriver(self.rt.methods, self.rt.kb).condition(self.assertion)
-        except GoalError as why:
-            self.problem = why.message
-            return
-        if goal is None:
-            self.problem = self.check.feedback_message or messages.could_not_do()
-            return
-        achieve = Achieve(goal)
-        self.add_child(achieve)
-        bind(achieve, self.runtime)
-
-    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status is not Status.RUNNING:
-            self.initialise()
-        if self.problem or not self.children:
-            self.feedback_message = self.problem
-            self.stop(Status.FAILURE if self.problem else Status.SUCCESS)
-            yield self
-            return
-        child = self.children[0]
-        yield from child.tick()
-        if child.status is Status.FAILURE:
-            self.feedback_message = failure_reason(child)
-        if child.status is not Status.RUNNING:
-            self.stop(child.status)
-        self.status = child.status
-        yield self

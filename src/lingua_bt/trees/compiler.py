@@ -26,10 +26,10 @@ import py_trees
 
 from lingua_bt import frames as f
 from lingua_bt.errors import Unparseable
-from lingua_bt.trees.achieve import MakeTrue
 from lingua_bt.trees.conditions import Check, check_condition
 from lingua_bt.trees.control import Prohibit, Tell, Trigger
 from lingua_bt.trees.loops import ForDuration, Loop
+from lingua_bt.trees.make_true import MakeTrue
 from lingua_bt.trees.subtree import Subtree
 
 Behaviour = py_trees.behaviour.Behaviour
