@@ -3,10 +3,12 @@ ending in the world the objective names (``bench/household_goals.py``)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from lingua_bt.bench.household_goals import reached
 from lingua_bt.domains.household import Household
 
-BOILING_WATER, MAKING_RAMEN = 3, 1
+BOILING_WATER, MAKING_RAMEN, GAME_NIGHT = 3, 1, 6
 
 
 def test_a_pot_put_on_a_lit_stove_goes_on_the_fire(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
@@ -70,3 +72,28 @@ def test_make_sure_fills_and_heats_in_the_kitchen(kitchen: Household, talker) ->
     session, say = talker(kitchen)
     say("make sure the kettle is on the stove")
     assert kitchen.kb.holds("on", "kettle", "stove") and session.root.idle
+
+
+def test_a_thing_put_to_a_cup_goes_into_it(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    say("put the ice cream to the mug")
+    assert kitchen.kb.holds("filled_with", "mug_1", "ice_cream_content")
+    say("put the glass on the plate")  # a plate has a top: on it
+    assert any(kitchen.kb.holds("on", "glass_1", p) for p in kitchen.named("plate"))
+
+
+def test_a_game_moved_to_the_console_goes_into_it(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(living)
+    say("move the cd to the xbox")
+    say("put the beer to the garbage bin")
+    say("turn on the tv")
+    assert living.kb.holds("has_cd", "xbox_1") and reached(living, GAME_NIGHT)
+    assert living.kb.holds("in", "beer_1", "garbagebin_1") and session.root.idle
+
+
+def test_taking_a_content_out_of_a_place_takes_what_holds_it(data: Path, talker) -> None:  # type: ignore[no-untyped-def]
+    home = Household("kitchen7", data)
+    _, say = talker(home)
+    assert say("take the coffee out of the microwave")[-1] == "Done."
+    held = [h for h in home.relations.holders("coffee") if home.kb.holds("holding", "robot", h)]
+    assert held

@@ -50,3 +50,51 @@ methods:
   learned: false
   steps:
   - pour(?x, ?y)
+- label: put_on
+  params:
+  - name: x
+    type: portable
+  - name: y
+    type: vessel
+  preconditions: []
+  effects: []
+  doc: 'On a cup, a kettle or a bin: into it (it has no top to put things on).'
+  learned: false
+  steps:
+  - put_in(?x, ?y)
+- label: put_on
+  params:
+  - name: x
+    type: portable
+  - name: y
+    type: plate
+  preconditions: []
+  effects: []
+  doc: 'On a plate: on it.'
+  learned: false
+  steps:
+  - keep_on(?x, ?y)
+- label: put_on
+  params:
+  - name: x
+    type: portable
+  - name: y
+    type: bowl
+  preconditions: []
+  effects: []
+  doc: 'On a bowl: on it, as on a plate.'
+  learned: false
+  steps:
+  - keep_on(?x, ?y)
+- label: put_on
+  params:
+  - name: x
+    type: cd
+  - name: y
+    type: xbox
+  preconditions: []
+  effects: []
+  doc: A game put on the console goes into it.
+  learned: false
+  steps:
+  - put_in(?x, ?y)

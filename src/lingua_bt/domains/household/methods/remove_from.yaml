@@ -5,12 +5,12 @@ methods:
 - label: remove_from
   params:
   - name: x
-    type: portable
+    type: thing
   - name: y
     type: thing
   preconditions: []
   effects: []
-  doc: Pick a thing up (from where it is).
+  doc: Pick a thing up (from where it is; a content, what holds it).
   learned: false
   steps:
   - pick_up(?x)
