@@ -133,6 +133,7 @@ class Session:
         hooks["unknown_task"] = self._on_unknown_task
         hooks["acted_on"] = self._acted_on
         hooks["arrange"] = self.domain.arrange
+        hooks["stand_in"] = self.domain.stand_in
         hooks["ask"] = self._ask
         hooks["remember"] = self._remember
         hooks["outcome"] = self._finished  # each firing of a "whenever" trigger

@@ -236,6 +236,11 @@ class Domain:
             spec = DirectiveSpec(spec, f"@{name}")
         return spec.handler(positional, check_options(name, spec, pairs))
 
+    def stand_in(self, thing: str) -> str | None:
+        """What acts for ``thing`` where no method takes it, if anything does (the household: a
+        content, "add the ramen to the water", stands for what holds it). None: nothing."""
+        return None
+
     def arrange(self, word: str, ids: Sequence[str]) -> list[str] | None:
         """``ids`` in the order ``word`` picks them ("left": the leftmost first), or None when the
         word says nothing about position in this world (no viewpoint, or not a position word)."""

@@ -284,6 +284,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         types = [NAME_TYPE if n in names else rt.kb[i].type for n, i in enumerate(ids)]
         method = rt.methods.lookup(label, types, rt.kb.types)
         if method is None:
+            ids, method = self.stood_in(label, ids, names)
+        if method is None:
             # A known label but no overload for these types: the dialogue may learn one.
             hook = rt.hooks.get("unknown_task")
             node = hook(self) if hook else None
@@ -295,6 +297,27 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.method = method
         self.picked = tuple(i for a, i in zip(self.task.args, ids, strict=True) if any_one_of(a))
         return self.method_tree(method, ids)
+
+    def stood_in(
+        self, label: str, ids: list[str], names: set[int]
+    ) -> tuple[list[str], Method | None]:
+        """No overload takes these things: one argument replaced by what the domain says acts
+        for it (``Runtime.hooks["stand_in"]``), the last first ("add the ramen to the water": to
+        what holds the water), and the overload that takes that."""
+        stand_in = self.rt.hooks.get("stand_in")
+        if not callable(stand_in):
+            return ids, None
+        for index in reversed(range(len(ids))):
+            other = None if index in names else stand_in(ids[index])
+            if other is None or other not in self.rt.kb:
+                continue
+            swapped = [other if i == index else x for i, x in enumerate(ids)]
+            types = [NAME_TYPE if n in names else self.rt.kb[i].type for n, i in enumerate(swapped)]
+            method = self.rt.methods.lookup(label, types, self.rt.kb.types)
+            if method is not None:
+                self._call = (label, tuple(swapped))
+                return swapped, method
+        return ids, None
 
     def prefer(
         self, label: str, index: int, grounding: Grounding, groundings: list[Grounding]

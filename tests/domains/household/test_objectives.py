@@ -8,7 +8,7 @@ from pathlib import Path
 from lingua_bt.bench.household_goals import reached
 from lingua_bt.domains.household import Household
 
-BOILING_WATER, MAKING_RAMEN, GAME_NIGHT = 3, 1, 6
+MAKING_RAMEN, MAKING_AFFOGATO, BOILING_WATER, GAME_NIGHT = 1, 2, 3, 6
 
 
 def test_a_pot_put_on_a_lit_stove_goes_on_the_fire(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
@@ -97,3 +97,19 @@ def test_taking_a_content_out_of_a_place_takes_what_holds_it(data: Path, talker)
     assert say("take the coffee out of the microwave")[-1] == "Done."
     held = [h for h in home.relations.holders("coffee") if home.kb.holds("holding", "robot", h)]
     assert held
+
+
+def test_a_content_named_as_the_place_stands_for_what_holds_it(data: Path, talker) -> None:  # type: ignore[no-untyped-def]
+    home = Household("kitchen7", data)
+    session, say = talker(home)
+    assert not reached(home, MAKING_AFFOGATO)
+    say("add the ice cream to the coffee")  # into the cup the coffee is in
+    assert reached(home, MAKING_AFFOGATO) and session.root.idle
+
+
+def test_the_ramen_added_to_the_boiled_water_makes_ramen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    say("boil the water")
+    say("add the ramen to the water")
+    say("any of them")
+    assert reached(kitchen, MAKING_RAMEN) and session.root.idle

@@ -163,6 +163,16 @@ class Household(Domain):
             ]
         return self._named[noun]
 
+    def stand_in(self, thing: str) -> str | None:
+        """A content stands for what holds it ("pour the coffee over the ice cream", "add the
+        ramen to the water"): the one the robot holds, else one within reach, else the first."""
+        if thing not in self.relations.contents:
+            return None
+        holders = self.relations.holders(thing)
+        held = [h for h in holders if self.kb.holds("holding", "robot", h)]
+        near = [h for h in holders if self.kb.holds("near", "robot", h)]
+        return next(iter(held + near + holders), None)
+
     def describe(self, oid: str) -> str:
         thing = self.kb.get(oid)
         return thing.describe() if thing is not None else oid
