@@ -405,6 +405,7 @@ class Deriver:
     def assertion(self, frame: F.Assertion) -> Formula:
         subject = _unwrap(frame.subject)
         prop = frame.property
+        some = False  # "there is a book on the table": one of them will do
         if isinstance(subject, F.Agent):
             ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
         else:
@@ -412,6 +413,7 @@ class Deriver:
             if not found.candidates:
                 raise GoalError(f"I don't know anything called '{_noun(subject)}' here.")
             ids = found.candidates
+            some = found.indefinite and found.wanted == 1
         parts = []
         for thing in ids:
             if "adjective" in prop:
@@ -419,7 +421,7 @@ class Deriver:
             else:
                 atom = self._placement(thing, str(prop["preposition"]), prop["object"])
             parts.append(literal(atom))
-        formula = conj(parts) or _never()
+        formula = (disj(parts) if some else conj(parts)) or _never()
         return negate(formula) if frame.negated else formula
 
     def _state(self, thing: str, word: str) -> Condition:

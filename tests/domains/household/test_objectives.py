@@ -8,7 +8,7 @@ from pathlib import Path
 from lingua_bt.bench.household_goals import reached
 from lingua_bt.domains.household import Household
 
-MAKING_RAMEN, MAKING_AFFOGATO, BOILING_WATER, GAME_NIGHT = 1, 2, 3, 6
+MAKING_RAMEN, MAKING_AFFOGATO, BOILING_WATER, GAME_NIGHT, STUDY_NIGHT = 1, 2, 3, 6, 9
 
 
 def test_a_pot_put_on_a_lit_stove_goes_on_the_fire(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
@@ -113,3 +113,14 @@ def test_the_ramen_added_to_the_boiled_water_makes_ramen(kitchen: Household, tal
     say("add the ramen to the water")
     say("any of them")
     assert reached(kitchen, MAKING_RAMEN) and session.root.idle
+
+
+def test_make_sure_there_is_a_thing_somewhere_moves_one(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(living)
+    books = living.named("book")
+    assert len(books) > 1
+    say("make sure there is a book on the table")
+    on_table = [b for b in books if any(living.kb.holds("on", b, t) for t in living.named("table"))]
+    assert len(on_table) == 1 and reached(living, STUDY_NIGHT) == (
+        not living.kb.holds("on", "tv_1")
+    )
