@@ -61,18 +61,14 @@ def task_words(task: Task) -> str:
         return task.text
     parts = task.name.split("_")
     verb, rest = parts[0], parts[1:]
+    particle = [rest.pop(0)] if task.particle and rest and rest[0] == task.particle else []
     args = [phrase(a) for a in task.args]
-    if task.particle and rest and rest[0] == task.particle:
-        rest = rest[1:]
-        words = [verb, *args[:1], task.particle]
-    else:
-        words = [verb, *args[:1]]
-    if rest and len(args) > 1:
-        words += [" ".join(rest), *args[1:]]
-    elif rest and len(args) == 1:  # "drive_to(bell)": drive to the bell; "pick_up(x)": pick up x
-        words = [verb, " ".join(rest), args[0]]
-    else:
-        words += args[1:]
+    if not args:  # "open_gripper()": open gripper
+        words = [verb, *particle, *rest]
+    elif len(args) == 1 and rest:  # "drive_to(bell)": drive to the bell
+        words = [verb, *particle, " ".join(rest), args[0]]
+    else:  # "pick_up(x)": pick the block up; "put_in(x, y)": put the block in the box
+        words = [verb, args[0], *particle, " ".join(rest), *args[1:]]
     return " ".join(w for w in words if w)
 
 
