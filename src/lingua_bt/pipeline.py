@@ -2,66 +2,41 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from lingua_bt import frames as f
 from lingua_bt.errors import LinguaError
 from lingua_bt.language.parser import ParseContext, Parser, ParseResult, default_parser
 from lingua_bt.trees.compiler import compile_frame, is_program
-from lingua_bt.trees.naming import arg_text
+from lingua_bt.trees.naming import NOTATION
 from lingua_bt.trees.render import notation
 
 
-def tree_notation(result: ParseResult) -> str | None:
-    """The compact notation of what an understood utterance compiles to (None if not a program)."""
-    if result.frame is None or not is_program(result.frame):
+def program_notation(frame: f.Frame) -> str | None:
+    """The compact notation of the tree a frame compiles to (None if it compiles to none)."""
+    if not is_program(frame):
         return None
     try:
-        return notation(compile_frame(result.frame))
+        return notation(compile_frame(frame))
     except LinguaError:
         return None
 
 
+def tree_notation(result: ParseResult) -> str | None:
+    """The compact notation of what an understood utterance compiles to (None if not a program)."""
+    return program_notation(result.frame) if result.frame is not None else None
+
+
+# A frame that compiles to no tree (a dialogue word, a question, a correction, a bare object) in
+# a one-line notation of the same style (docs/notation.md), the programs inside it as their trees.
+frame_notation = replace(NOTATION, program=program_notation).step
+
+
 def utterance_notation(result: ParseResult) -> str | None:
-    """What ``lingua parse`` prints for an understood utterance: its tree's notation, or for
-    one that compiles to no tree (a dialogue word, a question, a correction, a bare object) a
-    one-line notation of the frame in the same style (docs/notation.md); None if not understood."""
-    if result.frame is None:
-        return None
-    return tree_notation(result) or frame_notation(result.frame)
-
-
-def frame_notation(frame: f.Frame) -> str:
-    """The notation of a frame that is not a program (see ``utterance_notation``)."""
-
-    def inner(x: f.Frame | None) -> str:
-        if x is None:
-            return ""
-        if is_program(x):
-            try:
-                return ", " + notation(compile_frame(x))
-            except LinguaError:
-                pass
-        return ", " + frame_notation(x)
-
-    match frame:
-        case f.Affirmative() | f.Negative() | f.Terminal() | f.Cancel():
-            return f"{type(frame).__name__}()"
-        case f.Redo(times=times):
-            return f'Redo("{times}")'
-        case f.Question(kind=kind, task=task):
-            return f'Question("{kind}"{inner(task)})'
-        case f.Forget(what=what, task=task):
-            return f'Forget("{what}"{inner(task)})'
-        case f.Correction(kind=kind, step=step):
-            return f'Correction("{kind}"{inner(step)})'
-        case f.Permit(task=task):
-            return f"Permit({inner(task)[2:]})"
-        case f.Not(child=child):
-            return f"Not({inner(child)[2:]})"
-        case f.ObjectFrame() | f.SetFrame() | f.Anaphora() | f.Agent() | f.Speaker():
-            return f'Object("{arg_text(frame)}")'
-    return f'{type(frame).__name__}("{frame}")'
+    """What ``lingua parse`` prints for an understood utterance: its tree's notation, else its
+    frame's (``frame_notation``); None if not understood."""
+    return frame_notation(result.frame) if result.frame is not None else None
 
 
 def parse_json(

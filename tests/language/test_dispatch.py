@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from lingua_bt import frames as f
-from lingua_bt.dialogue.explain import condition, describe, mention
+from lingua_bt.dialogue.explain import ROBOT
 from lingua_bt.language.interpretation.builder import Builder
 from lingua_bt.language.parser import Parser
 from lingua_bt.language.semantics.drafts import Cond, Control, Pred, Seq, TaskD
@@ -33,9 +33,7 @@ def test_an_unknown_frame_type_in_json_is_an_error() -> None:
         f.frame_from_dict({"type": "teleport", "args": []})
 
 
-@pytest.mark.parametrize(
-    "say", [describe, lambda x: mention(x, None), lambda x: condition(x, None)]
-)
+@pytest.mark.parametrize("say", [ROBOT.step, ROBOT.thing, ROBOT.condition])
 def test_the_robot_does_not_describe_what_is_not_a_frame(say) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(TypeError, match="not a frame"):
         say("pick up the block")
@@ -44,7 +42,7 @@ def test_the_robot_does_not_describe_what_is_not_a_frame(say) -> None:  # type: 
 def test_known_frames_are_described() -> None:
     block = f.ObjectFrame("block", text="the block")
     task = f.Task("pick_up", "pick", "up", (block,))
-    assert describe(f.Repeat(2, task)) == "I pick the block up 2 times"
-    assert describe(f.Not(task)) == "I don't pick the block up"
+    assert ROBOT.step(f.Repeat(2, task)) == "I pick the block up 2 times"
+    assert ROBOT.step(f.Not(task)) == "I don't pick the block up"
     red = f.Assertion(block, {"adjective": "red"})
-    assert condition(f.Not(red), None) == "not (the block is red)"
+    assert ROBOT.condition(f.Not(red)) == "not (the block is red)"

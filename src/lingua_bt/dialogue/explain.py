@@ -8,6 +8,7 @@ one what the arm is doing right now). Every sentence goes through ``messages``.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import py_trees
@@ -15,13 +16,14 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
+from lingua_bt.frames.words import Words
 from lingua_bt.language.lexicon.inflect import gerund
 from lingua_bt.memory.method import Method
 from lingua_bt.trees.conditions import SENSING_VERBS, evaluate
 from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.disambiguate import Disambiguate, YesNo
 from lingua_bt.trees.learning import LearnMethod
-from lingua_bt.trees.naming import task_words
+from lingua_bt.trees.naming import PERSON, task_words
 from lingua_bt.trees.subtree import Subtree
 from lingua_bt.world.grounding import ground
 
@@ -79,7 +81,7 @@ def explain_task(task: f.Task, session: Session) -> str:
     method = methods[0]
     if method.body is None:
         return messages.explain_primitive(words, method.doc)
-    return messages.explain_method(title(method, task), describe(method.body, method))
+    return messages.explain_method(title(method, task), robot_words(method).step(method.body))
 
 
 def title(method: Method, task: f.Task) -> str:
@@ -88,117 +90,49 @@ def title(method: Method, task: f.Task) -> str:
     if method.learned and method.words and not method.params:
         return method.words
     args = tuple(f.ObjectFrame(p.type, text=_a(p.type.replace("_", " "))) for p in method.params)
-    return verb_phrase(
-        f.Task(
-            task.name if task.name == method.label else method.label, task.verb, task.particle, args
-        ),
-        method,
-    )
+    name = task.name if task.name == method.label else method.label
+    return robot_words(method).verb(f.Task(name, task.verb, task.particle, args))
 
 
 def _a(noun: str) -> str:
     return f"an {noun}" if noun[:1] in "aeiou" else f"a {noun}"
 
 
-def describe(frame: f.Frame, method: Method | None = None) -> str:
-    """A body frame in words, the robot speaking in the first person."""
-    match frame:
-        case f.Sequence(children=children):
-            return ", then ".join(describe(c, method) for c in children)
-        case f.Selector(children=children):
-            return " or ".join(describe(c, method) for c in children)
-        case f.If(condition=cond, then=then, else_=other):
-            out = f"if {condition(cond, method)} {describe(then, method)}"
-            return out + (f", otherwise {describe(other, method)}" if other else "")
-        case f.When(condition=cond, body=body, persistent=persistent):
-            word = "whenever" if persistent else "when"
-            return f"{word} {condition(cond, method)} {describe(body, method)}"
-        case f.While(condition=cond, body=body):
-            return f"while {condition(cond, method)} {describe(body, method)}"
-        case f.Until(condition=cond, body=body):
-            return f"{describe(body, method)} until {condition(cond, method)}"
-        case f.Repeat(times=times, body=body):
-            again = "again and again" if times is None else f"{times} times"
-            return f"{describe(body, method)} {again}"
-        case f.ForDuration(seconds=seconds, body=body):
-            return f"{describe(body, method)} for {seconds:g} seconds"
-        case f.Not(child=f.Task() as task):
-            return f"I don't {verb_phrase(task, method)}"
-        case f.Task():
-            return f"I {verb_phrase(frame, method)}"
-        case f.Statement(name=name, args=args, text=text):
-            return f"I {verb_phrase(f.Task(name, 'be', None, args, text=text), method)}"
-        case f.Frame():
-            return str(frame)  # a condition or dialogue frame in a body: its notation
-    raise TypeError(f"not a frame: {frame!r}")
+ROBOT = Words(
+    steps={
+        **PERSON.steps,
+        "task": "I {task}",
+        "negated_task": "I {task}",
+        "statement": "I {task}",
+        "and": ", then ",
+        "not_task": "I don't {task}",
+        "not": None,  # no words of its own for these: said as the frame's text
+        "assertion": None,
+        "while": "while {condition} {body}",
+        "repeat": ("{body} {times} times", "{body} again and again"),
+    },
+    conditions={"not": "not ({condition})", "task": "I {task}"},
+    things={
+        "object": ("my {yours}", "{text}", "the {noun}"),
+        "anaphora": ("{resolved}", "{word}", ""),
+        "agent": "myself",
+        "speaker": "you",
+        "param": ("{sole}", "the {kind}"),  # a lone parameter is "it", others "the <kind>"
+        "ref": "the {kind}",
+    },
+    task=("{named}", "{words}"),  # a task named by its words ("have a rest") in those words
+    be=messages.be,
+    gerund=gerund,
+    senses=SENSING_VERBS,
+)
 
 
-def mention(frame: f.Frame, method: Method | None) -> str:
-    """An argument as the robot says it: a lone parameter is "it", others "the <kind>"."""
-    match frame:
-        case f.Param(name=name, noun=noun):
-            if method is not None and len(method.params) == 1:
-                return "it"
-            kind = (
-                next((p.type for p in method.params if p.name == name), noun)
-                if method is not None
-                else noun
-            )
-            return f"the {kind.replace('_', ' ')}"
-        case f.ObjectFrame(determiner="your", noun=noun):
-            return f"my {noun}"
-        case f.ObjectFrame(text=text, noun=noun):
-            return text or f"the {noun}"
-        case f.Anaphora(resolved=resolved, word=word):
-            return mention(resolved, method) if resolved is not None else word
-        case f.Ref(noun=noun):
-            return f"the {noun}"
-        case f.Agent():
-            return "myself"
-        case f.Speaker():
-            return "you"
-        case f.SetFrame(items=items, connective=connective):
-            return f" {connective} ".join(mention(i, method) for i in items)
-        case f.Frame():
-            return str(frame)
-    raise TypeError(f"not a frame: {frame!r}")
-
-
-def verb_phrase(task: f.Task, method: Method | None = None) -> str:
-    """ "pick it up", "move to the bin", "put the block in the container"; a task named by its
-    words ("have a rest", ``dialogue.named_tasks``) in those words."""
-    named = task.name != "_".join(filter(None, [task.verb, task.particle]))
-    if named and not task.args and task.text:
-        return task_words(task)
-    parts = task.name.split("_")
-    verb, rest = parts[0], parts[1:]
-    particle = [rest.pop(0)] if task.particle and rest and rest[0] == task.particle else []
-    args = [mention(a, method) for a in task.args]
-    if not args:
-        words = [verb, *particle, *rest]
-    elif len(args) == 1 and rest:
-        words = [verb, *particle, " ".join(rest), args[0]]
-    else:
-        words = [verb, args[0], *particle, " ".join(rest), *args[1:]]
-    return " ".join(w for w in words if w)
-
-
-def condition(frame: f.Frame, method: Method | None) -> str:
-    match frame:
-        case f.Not(child=child):
-            return f"not ({condition(child, method)})"
-        case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
-            said = mention(subject, method)
-            return f"{said} {messages.be(said)}{' not' if negated else ''} {adjective}"
-        case f.Assertion(subject=subject, property=prop, negated=negated):
-            said = mention(subject, method)
-            where = f"{prop['preposition']} {mention(prop['object'], method)}"
-            return f"{said} {messages.be(said)}{' not' if negated else ''} {where}"
-        case f.Task(verb=verb) if verb in SENSING_VERBS:
-            return f"I {verb_phrase(frame, method)}"
-        case f.Frame():
-            return str(frame)
-    raise TypeError(f"not a frame: {frame!r}")
+def robot_words(method: Method | None) -> Words:
+    """The robot's words, in the first person, saying the body of ``method`` (its parameters by
+    their kinds)."""
+    if method is None:
+        return ROBOT
+    return replace(ROBOT, params={p.name: p.type for p in method.params})
 
 
 # --- "what are you doing?" ----------------------------------------------------------------------
@@ -222,7 +156,7 @@ def what_doing(session: Session) -> str:
     if job is None:
         trigger = next((c for c in session.root.children if isinstance(c, Trigger)), None)
         if trigger is not None:
-            return messages.waiting_for(condition(trigger.condition, None))
+            return messages.waiting_for(ROBOT.condition(trigger.condition))
         return messages.doing_nothing()
     running = [n for n in _running_path(job) if isinstance(n, Subtree)]
     if not running:
@@ -237,7 +171,7 @@ def activity(job: py_trees.behaviour.Behaviour) -> str:
     """What one job of the Lingua root is about, as a gerund phrase ("putting the red block in the
     box", "waiting until I see a blue block"), for saying what "stop" stopped."""
     if isinstance(job, Trigger) and job.waiting:
-        return messages.waiting_phrase(condition(job.condition, None))
+        return messages.waiting_phrase(ROBOT.condition(job.condition))
     running = [n for n in _running_path(job) if isinstance(n, Subtree)]
     outer = running[0] if running else _first_subtree(job)
     if outer is not None:

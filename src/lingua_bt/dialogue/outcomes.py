@@ -112,7 +112,7 @@ def _still(job: Behaviour) -> str:
             if node.kind == "repeat":
                 return messages.asked_to_repeat(node.times, node.runs)
             assert node.condition is not None
-            words = explain.condition(node.condition, None)
+            words = explain.ROBOT.condition(node.condition)
             return messages.still_waiting(words, until=node.kind == "until")
     return messages.still_working()
 

@@ -58,14 +58,16 @@ def _list(store: MethodStore, args: argparse.Namespace, console: Console) -> int
 
 
 def _show(store: MethodStore, args: argparse.Namespace, console: Console) -> int:
-    from lingua_bt.dialogue.explain import describe
+    from lingua_bt.dialogue.explain import robot_words
 
     path = _existing(store, args.name)
     methods = read_file(path)
     console.print(path.read_text(encoding="utf-8"), markup=False, highlight=False)
     for m in methods:
         if m.body is not None:
-            console.print(f"[bold]{m.signature}[/]: {describe(m.body, m)}.", highlight=False)
+            console.print(
+                f"[bold]{m.signature}[/]: {robot_words(m).step(m.body)}.", highlight=False
+            )
     return EXIT_OK
 
 

@@ -37,7 +37,7 @@ from lingua_bt.errors import Unparseable
 from lingua_bt.language.config import default_config
 from lingua_bt.language.lexicon.inflect import gerund
 from lingua_bt.memory.method import Condition
-from lingua_bt.trees.naming import arg_text
+from lingua_bt.trees.naming import arg_text, subtree_notation
 from lingua_bt.trees.runtime import UsesRuntime, observation_start
 from lingua_bt.world.events import Event
 from lingua_bt.world.grounding import PREPOSITIONS, Grounding, ground, has_property
@@ -269,9 +269,8 @@ def condition_notation(frame: f.Frame) -> str:
             # the subject's, and the notation writes it as the inverted assertion)
             shown = negated != _none_wanted(subject)
             return f"Inverter({inner})" if shown else inner
-        case f.Task(name=name, args=args, negated=negated):
-            inner = f'Subtree("{name}"' + "".join(f', "{arg_text(a)}"' for a in args) + ")"
-            return f"Inverter({inner})" if negated else inner
+        case f.Task(negated=negated):
+            return f"Inverter({subtree_notation(frame)})" if negated else subtree_notation(frame)
         case _:
             raise TypeError(f"not a condition frame: {frame.type}")
 

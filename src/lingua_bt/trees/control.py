@@ -36,7 +36,13 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.frames import Anaphora, Assertion, Frame, Not, Ref, Task, map_frames
 from lingua_bt.trees.conditions import Watch, condition_notation
-from lingua_bt.trees.naming import arg_text, condition_words, step_words, task_words
+from lingua_bt.trees.naming import (
+    arg_text,
+    condition_words,
+    step_words,
+    subtree_notation,
+    task_words,
+)
 from lingua_bt.trees.rules import ANY_TASK, Rule, pinned
 from lingua_bt.trees.runtime import FollowsRunningChild, Observer, UsesRuntime, bind
 from lingua_bt.world.grounding import ground
@@ -277,8 +283,6 @@ class Prohibit(UsesRuntime, py_trees.behaviour.Behaviour):
     rerunnable = True
 
     def __init__(self, task: Task) -> None:
-        from lingua_bt.trees.subtree import subtree_notation
-
         super().__init__(name=f"Not({subtree_notation(task)})")
         self.task = task
 

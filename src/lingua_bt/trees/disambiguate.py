@@ -272,7 +272,7 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
         if narrowed is None:
             pass  # refused, and said why
         elif not narrowed:
-            self.rt.say(messages.no_match(frame_words(frame), self.grounding.noun))
+            self.rt.say(messages.no_match(phrase(frame), self.grounding.noun))
         elif len(narrowed) < self.wanted:
             self.rt.say(messages.too_few(self.grounding.noun, len(narrowed), self.wanted))
         else:
@@ -348,8 +348,3 @@ def _takes_all(frame: f.Frame) -> bool:
     return isinstance(frame, f.ObjectFrame) and (
         frame.cardinality.kind == "all" or frame.determiner == "both"
     )
-
-
-def frame_words(frame: f.Frame) -> str:
-    """An answer as the person said it ("None of them is the green one.")."""
-    return frame.text if isinstance(frame, f.ObjectFrame) and frame.text else phrase(frame)

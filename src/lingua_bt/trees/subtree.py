@@ -51,7 +51,7 @@ from lingua_bt.memory.method import NAME_TYPE, Condition, Method
 from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.failure import failure_reason
-from lingua_bt.trees.naming import arg_text, task_words
+from lingua_bt.trees.naming import subtree_notation, task_words
 from lingua_bt.trees.runtime import Runtime, UsesRuntime, bind, forbidden, fresh_run, rerunnable
 from lingua_bt.world.grounding import Grounding, ground
 from lingua_bt.world.kb import KnowledgeBase
@@ -66,10 +66,6 @@ class Expansion(Exception):
 
 
 KEPT_TREES = 4  # built trees a call keeps, for the (method, arguments) it was last expanded to
-
-
-def subtree_notation(task: Task) -> str:
-    return f'Subtree("{task.name}"' + "".join(f', "{arg_text(a)}"' for a in task.args) + ")"
 
 
 @dataclass(frozen=True)
