@@ -16,6 +16,11 @@ Inside ``language`` the stages are layered the same way:
 frames, the world and the methods; the trees run goals (``Achieve``), and knows nothing of them
 itself. ``requests`` (a turn of polite sentences unwrapped to instructions) is text-level work the
 parser does before and around each sentence's parse.
+
+``frames`` imports nothing of the project but itself: ``frames.words`` is the one walk that puts
+frames into words, and the parts that say frames (``trees.naming``: the person's words and the
+notation; ``dialogue.explain``: the robot's; ``pipeline``: the trees inside a frame's notation)
+give it only their vocabulary and hooks.
 """
 
 from __future__ import annotations
@@ -107,6 +112,12 @@ def test_language_knows_nothing_of_py_trees() -> None:
     for name, path in modules():
         if name in ("text", "frames", "language", "world", "memory", "planning", "goals"):
             assert not any(i.startswith("py_trees") for i in imports(path)), path
+
+
+def test_frames_import_nothing_of_the_project_but_themselves() -> None:
+    for name, path in modules():
+        if name == "frames":
+            assert {part(i) for i in imports(path)} <= {None, "frames"}, path
 
 
 def stage(module: str) -> str | None:

@@ -5,7 +5,8 @@ method store consume (the JSON contract is ``shared/docs/frames.md``). Every fra
 dataclass with a ``type`` tag, ``to_dict`` and a matching ``frame_from_dict``; tuples stand for
 lists so frames hash and compare by value. ``things`` holds the base class and the frames for
 things (objects, pronouns, sets, and the internal ``param``/``ref``), ``program`` the actions,
-conditions, control structures and dialogue frames, ``codec`` the JSON decoding and traversal.
+conditions, control structures and dialogue frames, ``codec`` the JSON decoding and traversal,
+``words`` the one walk that puts frames into words (in a style each sayer gives).
 Everything is re-exported here: ``from lingua_bt import frames as f`` then ``f.Task``.
 
 The frames sit below every stage (language builds them, everything else reads them), so this
