@@ -46,3 +46,15 @@ def test_known_frames_are_described() -> None:
     assert ROBOT.step(f.Not(task)) == "I don't pick the block up"
     red = f.Assertion(block, {"adjective": "red"})
     assert ROBOT.condition(f.Not(red)) == "not (the block is red)"
+
+
+def test_the_robot_says_a_condition_of_several_parts_in_words() -> None:
+    block = f.ObjectFrame("block", text="the block")
+    red, small = (
+        f.Assertion(block, {"adjective": "red"}),
+        f.Assertion(block, {"adjective": "small"}),
+    )
+    task = f.Task("pick_up", "pick", "up", (block,))
+    both = ROBOT.step(f.If(f.Sequence((red, small)), task))
+    assert both == "if the block is red and the block is small I pick the block up"
+    assert ROBOT.condition(f.Selector((red, small))) == "the block is red or the block is small"

@@ -111,7 +111,7 @@ ROBOT = Words(
         "while": "while {condition} {body}",
         "repeat": ("{body} {times} times", "{body} again and again"),
     },
-    conditions={"not": "not ({condition})", "task": "I {task}"},
+    conditions={"not": "not ({condition})", "task": "I {task}", "and": " and ", "or": " or "},
     things={
         "object": ("my {yours}", "{text}", "the {noun}"),
         "anaphora": ("{resolved}", "{word}", ""),
