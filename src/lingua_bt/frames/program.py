@@ -57,6 +57,7 @@ class Assertion(Frame):
     negated: bool = False
     told: bool = False  # said as a fact ("the block is red") rather than tested
     event: bool = False  # phrased as a change ("the bell rings"), not a state ("is ringing")
+    goal: bool = False  # "make sure ..." / "ensure ...": to be made true, not only tested
 
     def to_dict(self) -> Json:
         prop = dict(self.property)
@@ -71,6 +72,8 @@ class Assertion(Frame):
         }
         if self.event:  # written only when set, so state conditions read as they always have
             out["event"] = True
+        if self.goal:  # likewise
+            out["goal"] = True
         return out
 
     def __hash__(self) -> int:
@@ -80,6 +83,7 @@ class Assertion(Frame):
                 tuple(sorted((k, str(v)) for k, v in self.property.items())),
                 self.negated,
                 self.event,
+                self.goal,
             )
         )
 

@@ -405,7 +405,7 @@ class Deriver:
     def assertion(self, frame: F.Assertion) -> Formula:
         subject = _unwrap(frame.subject)
         prop = frame.property
-        some = False  # "there is a book on the table": one of them will do
+        some = False  # an indefinite subject ("a" one): any one of the things it names will do
         if isinstance(subject, F.Agent):
             ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
         else:

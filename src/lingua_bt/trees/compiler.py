@@ -14,6 +14,7 @@ while / until / n×   ``Loop`` (one loop: "keep A-ing until C" is ``Until``)
 for 30 minutes       ``ForDuration``
 statement            ``Subtree`` of the statement's method ("is")
 told assertion       ``Tell``
+test assertion       ``Check`` ("check whether the tv is on")
 goal assertion       ``MakeTrue`` ("make sure the tv is on": checked, else planned true)
 ===================  =============================================================
 
@@ -65,9 +66,12 @@ def compile_frame(frame: f.Frame) -> Behaviour:
             return Loop(compile_frame(body), "repeat", times=times)
         case f.ForDuration(seconds=seconds, body=body):
             return ForDuration(compile_frame(_one_loop(body)), seconds)
-        case f.Assertion(told=told):
-            # said as a fact, the robot believes it; as a goal ("make sure C"), it makes it true
-            return Tell(frame) if told else MakeTrue(frame)
+        case f.Assertion(told=True):
+            return Tell(frame)  # said as a fact, the robot believes it
+        case f.Assertion(goal=True):
+            return MakeTrue(frame)  # "make sure C": checked, made true when it is not
+        case f.Assertion():
+            return Check(frame)  # "check whether C"
         case f.Not(child=f.Task() as task):
             return Prohibit(task)
         case _:  # dialogue words, bare objects, questions: nothing to run

@@ -1,7 +1,7 @@
 """MakeTrue: "make sure P" / "ensure P", checked, and planned true when it does not hold.
 
-The goal is what P says of the things its descriptions name *now* ("make sure the pillows are on
-the couch": every pillow on the couch), derived as a request's goal is (``goals.derive``), then
+The goal is what P says of the things its descriptions name *now* ("ensure every pillow is on the
+loveseat": each one of them put there), derived as a request's goal is (``goals.derive``), then
 reached by an ``Achieve`` (``trees/achieve.py``). A P that names no goal (a thing it cannot find)
 is said, and the node fails. ``Achieve`` (and with it the planner) is loaded only when a goal is to
 be planned, so compiling and parsing stay light (``lingua bench coldstart``).

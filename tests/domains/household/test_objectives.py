@@ -36,7 +36,8 @@ def test_boiling_the_water_on_the_stove_fills_and_heats_the_pot(kitchen: Househo
 
 def test_boiling_water_in_the_microwave_uses_a_mug(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
     session, say = talker(kitchen)
-    say("boil the water in the microwave")
+    say("fill the mug with water")
+    say("boil it in the microwave")
     assert kitchen.kb.holds("in", "mug_1", "microwave") and kitchen.kb.holds("hot", "mug_1")
     assert kitchen.kb.holds("filled_with", "mug_1", "water")
     assert reached(kitchen, BOILING_WATER) and session.root.idle
@@ -45,7 +46,7 @@ def test_boiling_water_in_the_microwave_uses_a_mug(kitchen: Household, talker) -
 def test_cooking_the_ramen_in_the_pot_makes_ramen(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
     session, say = talker(kitchen)
     assert not reached(kitchen, MAKING_RAMEN)
-    say("cook the ramen in the kettle")
+    say("cook that ramen in the kettle")
     say("any of them")
     assert reached(kitchen, MAKING_RAMEN) and session.root.idle
 
@@ -53,17 +54,17 @@ def test_cooking_the_ramen_in_the_pot_makes_ramen(kitchen: Household, talker) ->
 def test_make_sure_plans_what_does_not_hold_yet(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
     session, say = talker(living)
     pillows = living.named("pillow")
-    said = say("make sure the pillows are on the couch")
+    said = say("ensure every pillow is on the loveseat")
     assert said[-1].startswith("Done")
     assert all(living.kb.holds("on", p, "loveseat_1") for p in pillows)
-    assert say("make sure the pillows are on the couch") == ["That's already the case."]
+    assert say("ensure every pillow is on the loveseat") == ["That's already the case."]
     say("make sure the tv is on")
     assert living.kb.holds("on", "tv_1") and session.root.idle
 
 
 def test_make_sure_says_what_it_cannot_find(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
     _, say = talker(living)
-    assert say("make sure the unicorn is on the couch") == [
+    assert say("ensure that the unicorn is upon the loveseat") == [
         "I don't know anything called 'unicorn' here."
     ]
 
@@ -76,7 +77,7 @@ def test_make_sure_fills_and_heats_in_the_kitchen(kitchen: Household, talker) ->
 
 def test_a_thing_put_to_a_cup_goes_into_it(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
     _, say = talker(kitchen)
-    say("put the ice cream to the mug")
+    say("carry ice cream to mug")
     assert kitchen.kb.holds("filled_with", "mug_1", "ice_cream_content")
     say("put the glass on the plate")  # a plate has a top: on it
     assert any(kitchen.kb.holds("on", "glass_1", p) for p in kitchen.named("plate"))
@@ -103,7 +104,7 @@ def test_a_content_named_as_the_place_stands_for_what_holds_it(data: Path, talke
     home = Household("kitchen7", data)
     session, say = talker(home)
     assert not reached(home, MAKING_AFFOGATO)
-    say("add the ice cream to the coffee")  # into the cup the coffee is in
+    say("add the ice cream into the coffee")  # into the cup the coffee is in
     assert reached(home, MAKING_AFFOGATO) and session.root.idle
 
 
@@ -119,7 +120,7 @@ def test_make_sure_there_is_a_thing_somewhere_moves_one(living: Household, talke
     _, say = talker(living)
     books = living.named("book")
     assert len(books) > 1
-    say("make sure there is a book on the table")
+    say("make sure one book is on the coffee table")
     on_table = [b for b in books if any(living.kb.holds("on", b, t) for t in living.named("table"))]
     assert len(on_table) == 1 and reached(living, STUDY_NIGHT) == (
         not living.kb.holds("on", "tv_1")

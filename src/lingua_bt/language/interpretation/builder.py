@@ -171,13 +171,15 @@ class Builder:
 
     def cond(self, c: Cond) -> F.Frame:
         if c.also:
-            first = self.cond(Cond(c.kind, c.subject, c.pred, c.negated, c.task, c.told))
+            first = self.cond(Cond(c.kind, c.subject, c.pred, c.negated, c.task, c.told, c.goal))
             shared = first.subject if isinstance(first, F.Assertion) else None
             rest = []
             for more in c.also:
                 frame = self.cond(more)
                 if isinstance(frame, F.Assertion) and shared is not None:
-                    frame = F.Assertion(shared, frame.property, frame.negated, frame.told)
+                    frame = F.Assertion(
+                        shared, frame.property, frame.negated, frame.told, goal=frame.goal
+                    )
                 rest.append(frame)
             return F.Sequence((first, *rest))
         if c.kind == "task" and c.task is not None:
@@ -233,9 +235,9 @@ class Builder:
                 F.Anaphora(subject.word, i) if isinstance(subject, F.Anaphora) else i
                 for i in items.items
             ]
-            checks = tuple(F.Assertion(i, prop, negated, c.told, event) for i in each)
+            checks = tuple(F.Assertion(i, prop, negated, c.told, event, c.goal) for i in each)
             return F.Selector(checks) if items.connective == "or" else F.Sequence(checks)
-        return F.Assertion(subject, prop, negated=negated, told=c.told, event=event)
+        return F.Assertion(subject, prop, negated=negated, told=c.told, event=event, goal=c.goal)
 
     # ---- tasks ---------------------------------------------------------------------------------
 

@@ -100,6 +100,7 @@ class Cond:
     negated: bool = False
     task: TaskD | None = None
     told: bool = False
+    goal: bool = False  # "make sure ...": a state to make true (a test otherwise)
     also: list[Cond] = field(
         default_factory=list
     )  # "... and on the floor": more of the same subject

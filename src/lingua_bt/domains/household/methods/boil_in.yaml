@@ -18,6 +18,19 @@ methods:
 - label: boil_in
   params:
   - name: x
+    type: portable
+  - name: y
+    type: microwave
+  preconditions: []
+  effects: []
+  doc: 'Boil water in a thing in the microwave: fill it, microwave it.'
+  learned: false
+  steps:
+  - fill_with(?x, water)
+  - microwave(?x)
+- label: boil_in
+  params:
+  - name: x
     type: content
   - name: y
     type: vessel
