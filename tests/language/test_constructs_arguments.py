@@ -88,8 +88,8 @@ def test_a_manner_word_after_the_object_is_no_object(text: str, expected: str, m
 @pytest.mark.parametrize(
     ("text", "expected"),
     [
-        ("keep the milk cold", 'MakeTrue(Assert("milk", "cold"))'),
-        ("leave the window open", 'MakeTrue(Assert("window", "open"))'),
+        ("keep the milk cold", 'Assert("milk", "cold")'),
+        ("leave the window open", 'Assert("window", "open")'),
     ],
 )
 def test_a_state_to_keep_is_a_goal_not_a_manner(text: str, expected: str) -> None:

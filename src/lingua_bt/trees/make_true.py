@@ -34,7 +34,9 @@ class MakeTrue(UsesRuntime, py_trees.composites.Composite):
         self.problem = ""
 
     def notation(self) -> str:
-        return f"MakeTrue({condition_notation(self.assertion)})"
+        # the paper's notation writes a goal assertion as the assertion ("make sure C": Assert C);
+        # the node's name (the viewer, renderings) and the frame's ``goal`` say it is made true
+        return condition_notation(self.assertion)
 
     def rerun(self) -> None:
         self.problem = ""
