@@ -45,6 +45,8 @@ def frame_notation(frame: f.Frame) -> str:
         return ", " + frame_notation(x)
 
     match frame:
+        case f.Cancel(task=task) if task is not None:  # "stop patrolling"
+            return f"Cancel({inner(task)[2:]})"
         case f.Affirmative() | f.Negative() | f.Terminal() | f.Cancel():
             return f"{type(frame).__name__}()"
         case f.Redo(times=times):

@@ -3,9 +3,8 @@
 - "actually, put it in the box" / "... instead" outside a lesson: do that, in place of the job
   under way, and say which job it replaces. A waiting trigger is not "the job under way": a
   correction never silently drops one.
-- "stop / quit / cease V-ing ...": cancel the jobs and triggers doing that task (the parser reads
-  the words as a task of the verb "stop"; the gerund and what follows it are read again as the
-  task they name), say which, or say that none is.
+- "stop / quit / cease V-ing ...": cancel the jobs and triggers doing that task (the parser
+  reads it as a Cancel frame naming the task), say which, or say that none is.
 """
 
 from __future__ import annotations
@@ -25,8 +24,6 @@ from lingua_bt.trees.subtree import Subtree
 
 if TYPE_CHECKING:
     from lingua_bt.dialogue.session import Session
-
-STOP_VERBS = ("stop", "quit", "cease")  # + a gerund: "stop putting blocks in the bin"
 
 
 def current_job(session: Session) -> py_trees.behaviour.Behaviour | None:
@@ -49,29 +46,19 @@ def instead(correction: f.Correction, session: Session) -> bool:
     return True
 
 
-def stopped_task(frame: f.Frame, session: Session) -> f.Task | None:
-    """The task "stop V-ing ..." names (None: the frame is no such request)."""
-    if not isinstance(frame, f.Task) or frame.verb not in STOP_VERBS or not frame.text:
-        return None
-    words = frame.text.split()
-    if len(words) < 2 or not words[1].endswith("ing"):
-        return None
-    readings = session.parser.lexicon.readings(words[1])  # the session's own lexicon
-    base = next((r.lemma for r in readings if r.pos == "verb"), None)
-    if base is None:
-        return None
-    named = session.parser.parse(" ".join([base, *words[2:]])).frame
-    return named if isinstance(named, f.Task) else None
-
-
-def stop_doing(frame: f.Frame, session: Session) -> bool:
+def stop_doing(frame: f.Cancel, session: Session) -> bool:
     """Cancel every job doing the task a "stop V-ing ..." request names; False when the frame
-    is no such request."""
-    task = stopped_task(frame, session)
+    names no single task (the caller cancels everything)."""
+    if frame.task is None:
+        return False
+    # "stop putting blocks in the bin twice": the task named, whatever says how often
+    task = next((t for t in f.walk(frame.task) if isinstance(t, f.Task)), None)
     if task is None:
         return False
     jobs = [j for j in session.root.children if any(_same(task, t) for t in _tasks(j))]
-    doing = gerund_phrase(task.text or task.verb)
+    said = (task.text or "").split()
+    # the person's own gerund ("stop locking the brakes") is said back as it was said
+    doing = task.text if said and said[0] != task.verb else gerund_phrase(task.text or task.verb)
     if not jobs:
         session.say(messages.not_doing(doing))
         return True

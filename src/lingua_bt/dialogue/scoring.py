@@ -39,8 +39,10 @@ class WorldScorer:
         return score
 
     def _grounded(self, frames: tuple[object, ...]) -> float:
-        """One point for each description that grounds as it asks."""
-        return sum(1.0 for x in frames if isinstance(x, f.ObjectFrame) and ground(x, self.kb).ok)
+        """One point for each description that grounds as it asks; each thing of a set counts
+        ("find the cup and the plate" grounds two things, as its two finds would)."""
+        things = [i for x in frames for i in (x.items if isinstance(x, f.SetFrame) else (x,))]
+        return sum(1.0 for x in things if isinstance(x, f.ObjectFrame) and ground(x, self.kb).ok)
 
     def answers(self, frame: f.Frame) -> bool:
         """Is the reading a property of some of the candidates, said alone ("blue")? (Other

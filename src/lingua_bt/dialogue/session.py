@@ -485,9 +485,8 @@ class Session:
         if self.forgetting is not None and self._confirm_forget(frame):
             return
         if isinstance(frame, f.Cancel):
-            self._cancel()
-            return
-        if redirect.stop_doing(frame, self):  # "stop putting blocks in the bin"
+            if not redirect.stop_doing(frame, self):  # "stop putting blocks in the bin"
+                self._cancel()
             return
         if isinstance(frame, f.Forget):
             self._start_forget(frame)

@@ -105,7 +105,7 @@ def _dialogue_from_dict(marker: str, d: Json) -> Frame:
     args = [frame_from_dict(a) for a in d.get("args", ())]
     match marker:
         case "cancel":
-            return Cancel()
+            return Cancel(args[0] if args else None)
         case "forget":
             return Forget(args[0] if args else None, d.get("what", "how"))
         case "courtesy":

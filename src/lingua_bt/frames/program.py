@@ -312,9 +312,11 @@ class Redo(Frame):
 
 @dataclass(frozen=True)
 class Cancel(Frame):
-    """ "stop", "never mind": cancel what is running or being asked."""
+    """ "stop", "never mind": cancel what is running or being asked; "stop patrolling", "quit
+    putting blocks in the bin": cancel only what does ``task``."""
 
     type: ClassVar[str] = "cancel"
+    task: Frame | None = None
 
     def to_dict(self) -> Json:
         return {
@@ -322,7 +324,7 @@ class Cancel(Frame):
             "name": "stop",
             "verb": "stop",
             "particle": None,
-            "args": [],
+            "args": [self.task.to_dict()] if self.task is not None else [],
             "negated": False,
             "dialogue": "cancel",
         }

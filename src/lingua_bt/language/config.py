@@ -87,6 +87,7 @@ class Costs:
     serial_verb: float
     vocative: float
     reduced_relative: float
+    base_form_participle: float
     manner_adjective: float
     dialogue_word_in_sentence: float
     dialogue_word_alone: float
@@ -147,6 +148,7 @@ class Costs:
     complete_object_other: float
     destination: float
     destination_other: float
+    discard_place: float
     takes_pp: float
     verb_pp_otherwise: float
     first_pp_without_object: float
@@ -246,6 +248,7 @@ class Words:
     auxiliaries: WordSet
     negative_quantifiers: dict[str, str]
     recipient_to_verbs: WordSet
+    discard_verbs: WordSet
     goal_prepositions: WordSet
     property_adjectives: WordSet
     container_states: WordSet

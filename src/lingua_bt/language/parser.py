@@ -211,7 +211,9 @@ class Parser:
         best = max(readings, key=lambda r: r[0])
         if accounts is not None:
             accounts.append(covered[id(best[1])])
-        if isinstance(best[2], _DIALOGUE):
+        if isinstance(best[2], _DIALOGUE) and not (
+            isinstance(best[2], F.Cancel) and best[2].task is not None
+        ):
             return best[2]
         _check_dropped(covered[id(best[1])], tokens)
         _check_prohibitions(best[2])

@@ -456,7 +456,7 @@ dialogue:
 # Cancelling: a cancel verb alone ("stop") or with what the robot is doing as its object ("quit
 # whatever you are doing", "cancel all of it"); each pair is a dialogue word "cancel". A cancel
 # verb with any other object is a task ("stop the blender").
-cancel_verbs: [stop, quit, cancel, abort, halt]
+cancel_verbs: [stop, quit, cancel, abort, halt, cease]
 current_activity: [everything, it, that, this, all, "all of it", "all of that", "all that", "all this",
                    "what you are doing", "whatever you are doing", "everything you are doing",
                    "doing that", "doing it", "doing this", "doing everything", "the task", "your task",
@@ -579,6 +579,11 @@ negative_quantifiers:
 # "throw me the ball" is "throw the ball to me": verbs whose recipient is a "to" argument although
 # WordNet lists no "Somebody ----s something to somebody" frame for them (others take "for").
 recipient_to_verbs: [throw, toss, serve, feed, pass, hand, mail, email, return]
+# Verbs (with their particle) that get rid of a thing: their particle says where it goes, so a
+# place after the object other than a container ("in", "into the bin") says where the thing is
+# now ("throw away the cans on the counter").
+discard_verbs: [throw away, throw out, toss away, toss out, chuck away, chuck out, clear away,
+                clear off, throw off]
 # Prepositions said as the goal of a motion, not only a place: a place said before one of these
 # is where the thing is now ("drop each sock on the bed into the basket").
 goal_prepositions: [to, into, onto, towards, toward, over to, in to, on to]

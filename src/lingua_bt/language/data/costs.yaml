@@ -33,6 +33,7 @@ costs:
   serial_verb: 0.3                # the serial "go" in "go get the cup", skipped
   vocative: 0.5                   # a name before an imperative, skipped ("dave , take the cup")
   reduced_relative: 0.6           # a participle describing a noun ("the bowl filled with chips")
+  base_form_participle: 1.5       # ... one spelled as its imperative too ("take the cd put in ...")
   manner_adjective: 0.3           # an adjective after the object says how ("serve it cold")
   dialogue_word_in_sentence: 1.0  # "stop", "try", "done" inside a longer utterance: ordinary words
   dialogue_word_alone: 1.0        # ... alone: dialogue words (a bonus)
@@ -96,6 +97,7 @@ costs:
   complete_object_other: 1.5      # ... another PP on the verb (a penalty: "on the table" is the mug's)
   destination: 2.0                # a destination verb's directional PP on the verb
   destination_other: 0.3          # ... another PP on it
+  discard_place: 3.0              # "throw away X on the counter": a place on a discarding verb (a penalty)
   takes_pp: 0.5                   # a verb whose WordNet frames take a PP, with to/in/from/toward
   verb_pp_otherwise: 0.5          # any other PP on the verb (a penalty)
   first_pp_without_object: 1.0    # the first PP of a clause without an object, on the verb

@@ -117,6 +117,7 @@ def score(
         p not in w.source_prepositions and p in w.directional_prepositions for p in verb_preps
     )
     instrument = task.using is not None  # "using X" already names the instrument
+    discards = " ".join([verb, *task.particles[:1]]) in w.discard_verbs
     for j, t in enumerate(targets):
         prep = chain.pps[j].prep
         if t != VERB:
@@ -138,6 +139,10 @@ def score(
             s += c.creation_verb_pp  # "make eggs on the stove": a thing made is not yet anywhere
         elif prep == "with":
             s += c.with_verb if verb in w.with_verbs else -c.with_other_verb
+        elif discards and has_obj and not (chain.pps[j].goal or prep == "in"):
+            # "throw away the cans on the counter": away is where they go; "on the counter"
+            # is where they are (a bin they go "in" or "into" stays a destination)
+            s -= c.discard_place
         elif verb in w.complete_object_verbs and has_obj:
             # "take the mug from the microwave" names a source; "on the table" describes the mug
             s += (

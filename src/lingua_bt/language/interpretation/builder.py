@@ -98,6 +98,8 @@ class Builder:
                 return self.cond(draft)
             case NP() | NPList():
                 return self.obj(draft)
+            case Dialogue(kind="cancel", body=body) if body is not None:
+                return F.Cancel(self.build(body))
             case Dialogue(kind=kind):
                 return _DIALOGUE[kind]()
             case QuestionD(kind="forget", body=Seq() as body):
@@ -362,7 +364,7 @@ class Builder:
             return False
         if t.verb in classes.pp_verbs or t.particles or t.using is not None:
             return True
-        return has_antecedent and not info.intransitive
+        return has_antecedent and not info.agent_intransitive
 
     # ---- objects -------------------------------------------------------------------------------
 

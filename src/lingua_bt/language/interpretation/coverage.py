@@ -100,6 +100,7 @@ _CONTROL = {
     "NEVER": ("not",),
     "OR": ("or", "not"),  # "never A or B": both prohibited
     "NPOR": ("or",),
+    "CEASE": ("cancel",),
 }
 # Skipped words that modify their clause: the builder keeps them as the task's adverbs.
 MODIFIER_FORMS = frozenset({"RB", "RBR", "RBS", "distance", "stranded", "manner"})
@@ -320,6 +321,9 @@ def slots(frame: F.Frame | None) -> Iterator[tuple[str, str]]:
             yield ("duration", "structure")
             yield from slots(body)
         case F.Question(task=task) | F.Forget(task=task) | F.Permit(task=task):
+            yield from slots(task)
+        case F.Cancel(task=task) if task is not None:  # "stop patrolling"
+            yield ("cancel", "structure")
             yield from slots(task)
         case F.Correction(step=step):
             yield from slots(step)

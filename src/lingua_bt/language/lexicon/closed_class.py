@@ -74,6 +74,7 @@ class ClosedClass:
             add(word, "DIALOG", reply, "dialogue")
         for verb in words.cancel_verbs:  # "stop", "quit whatever you are doing"
             add(verb, "DIALOG", "cancel", "dialogue")
+            add(verb, "CEASE", verb, "control")  # "stop patrolling": cancel what does that
             for activity in words.current_activity:
                 add(f"{verb} {activity}", "DIALOG", "cancel", "dialogue")
         for word in words.permissions:

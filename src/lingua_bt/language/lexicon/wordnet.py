@@ -80,6 +80,11 @@ INTRANSITIVE_FRAMES = frozenset({1, 2, 3, 4, 6, 7, 12, 13, 22, 23, 27})
 TRANSITIVE_FRAMES = frozenset({5, 8, 9, 10, 11, 14, 15, 16, 17, 18, 19, 20, 21, 24, 25, 30, 31})
 DITRANSITIVE_FRAMES = frozenset({14, 15})
 PP_FRAMES = frozenset({4, 12, 13, 15, 16, 17, 18, 19, 20, 21, 22, 27, 31})
+# Of the intransitive frames, those whose subject is a person: what an agent (the robot told
+# "sit", "wait", "play with the dog") does with no object. "Something ----s" (1, "the goods
+# distribute") or "Somebody ----s Adjective" (7, "she tested positive") is no imperative without
+# an object.
+AGENT_INTRANSITIVE_FRAMES = frozenset({2, 13, 22, 27})
 
 
 @dataclass(frozen=True)
@@ -100,6 +105,7 @@ class VerbInfo:
     frames: frozenset[int]
     intransitive: bool
     transitive: bool
+    agent_intransitive: bool  # an imperative of it may have no object (AGENT_INTRANSITIVE_FRAMES)
     ditransitive: bool
     takes_pp: bool
 
@@ -199,6 +205,7 @@ class Lexicon:
             frames=frames,
             intransitive=bool(frames & INTRANSITIVE_FRAMES),
             transitive=bool(frames & TRANSITIVE_FRAMES),
+            agent_intransitive=bool(frames & AGENT_INTRANSITIVE_FRAMES),
             ditransitive=bool(frames & DITRANSITIVE_FRAMES),
             takes_pp=bool(frames & PP_FRAMES),
         )

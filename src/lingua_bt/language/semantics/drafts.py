@@ -130,6 +130,7 @@ class Control:
 @dataclass
 class Dialogue:
     kind: str  # affirmative | negative | terminal | cancel
+    body: Any = None  # cancel: the task to stop doing ("stop patrolling"), else everything
 
 
 @dataclass

@@ -239,6 +239,10 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
             body = post(body)
         return Control("repeat", None, body, times=None)
 
+    def cease_ing(self, c: list[Any]) -> Dialogue:
+        """'stop patrolling', 'quit putting blocks in the bin': cancel what does that task."""
+        return Dialogue("cancel", self.plain([self.verb_task(c[1], c[2]), *c[3:]]))
+
     def begin_ing(self, c: list[Any]) -> Any:
         """'begin cooking the ramen': the aspect verb wraps the task it starts (gold README)."""
         return self.plain([self.verb_task(c[1], c[2]), *c[3:]])

@@ -176,8 +176,12 @@ class Tagger:
                 alts.append(Alt("EXIST", 1, "there", "control", 0.0))
             if i and near.reduced_relative(word, nxt, {a.term for a in lattice[i - 1]}):
                 # "the bowl filled with chips", "everything related to the xbox": a past
-                # participle after a noun and before its preposition describes the noun
-                alts.append(Alt("VPART", 1, word, "VBN", c.reduced_relative))
+                # participle after a noun and before its preposition describes the noun; one
+                # spelled as its imperative ("put", "set") rather starts the next task of a
+                # run-on ("grab the lid put it on the pot")
+                base = any(r.form == "VB" for r in self.lexicon.readings(word))
+                cost = c.reduced_relative + c.base_form_participle * base
+                alts.append(Alt("VPART", 1, word, "VBN", cost))
             perfect = [r for r in self.lexicon.readings(word) if r.form == "VBN"]
             if prev in self.words.perfect_auxiliaries and perfect:
                 # "once the soup has cooled": a participle after "has" is a perfect, never a
