@@ -105,3 +105,29 @@ def test_stop_doing_frame_round_trips_through_the_contract() -> None:
 
 def test_a_cancel_verb_with_a_thing_is_a_task() -> None:
     assert tree("stop the mixer") == 'Subtree("stop", "mixer")'
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a decade says which things, as an adjective does (dropped like one)
+        ("play some 90s pop songs", 'Subtree("play", "song")'),
+        ("put on the 1970s records", 'Subtree("put_on", "record")'),
+        # "closer to" is a preposition of its own, a distance before it says how much
+        (
+            "slide the lamp three inches closer to the bed",
+            'Subtree("slide_closer_to", "lamp", "bed")',
+        ),
+        ("move the sofa closer to the window", 'Subtree("move_closer_to", "sofa", "window")'),
+    ],
+)
+def test_decades_and_comparative_places(text: str, expected: str) -> None:
+    assert tree(text) == expected
+
+
+def test_a_fraction_before_a_state_is_its_degree_kept_as_an_adverb() -> None:
+    frame = parse("fill the jug 3/4 full with milk").frame
+    assert isinstance(frame, F.Task) and frame.name == "fill_with"
+    assert "3/4" in frame.adverbs
+    # a fraction that is the whole value stays the value
+    assert tree("turn the volume to 1/2") == 'Subtree("turn_to", "volume", "1/2")'

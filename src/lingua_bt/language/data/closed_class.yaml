@@ -104,6 +104,7 @@ prepositions:
   beside: "beside"
   next to: "next_to"
   close to: "close_to"
+  closer to: "closer_to"
   in front of: "in_front_of"
   in the middle of: "in_middle_of"
   in the center of: "in_center_of"
@@ -499,7 +500,7 @@ creation_verbs: [make, prepare, brew, bake, build, create, assemble]
 # rest"). With an object that names no kind of thing, the verb and the object together name a task.
 light_verbs: [do, take, have, make, give, get]
 # The prepositions that usually begin a destination/source for those verbs despite the default above.
-directional_prepositions: [to, in, into, "on", onto, next_to, close_to, in_front_of, from, out_of, "off", under,
+directional_prepositions: [to, in, into, "on", onto, next_to, close_to, closer_to, in_front_of, from, out_of, "off", under,
                            underneath, beneath, off_of, behind, near, beside, by, over, for, inside, toward, towards, against,
                            on_top_of, above, across, around, through, between, among, at, along]
 # Verbs whose "with" phrase is an argument (content, instrument or partner): fill_with, connect_with.

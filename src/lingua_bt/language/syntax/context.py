@@ -19,6 +19,17 @@ def is_number(word: str) -> bool:
     return word[:1].isdigit() and all(c.isdigit() or c in "./" for c in word)
 
 
+def is_fraction(word: str) -> bool:
+    """ "2/3", "3/4": a part of a whole, said as a degree ("fill it 2/3 full")."""
+    return is_number(word) and word.count("/") == 1 and 0 < number_value(word) < 1
+
+
+def is_decade(word: str) -> bool:
+    """ "80s", "1990s": a decade, said of things as an adjective is ("80s rock songs")."""
+    digits = word.removesuffix("s").removesuffix("'")
+    return word.endswith("s") and len(digits) in (2, 4) and digits.isdigit() and digits[-1] == "0"
+
+
 def number_value(word: str) -> float:
     try:
         if "/" in word:

@@ -27,7 +27,13 @@ from lingua_bt.language.config import Costs
 from lingua_bt.language.lexicon.closed_class import ClosedClass
 from lingua_bt.language.lexicon.compounds import compound_over_rare_verb, noun_compound
 from lingua_bt.language.lexicon.wordnet import Lexicon, Reading
-from lingua_bt.language.syntax.context import Neighbours, is_number, number_value
+from lingua_bt.language.syntax.context import (
+    Neighbours,
+    is_decade,
+    is_fraction,
+    is_number,
+    number_value,
+)
 from lingua_bt.language.syntax.tokens import Token
 
 _FORM_TERMS = {
@@ -138,12 +144,17 @@ class Tagger:
                     else "NUM"
                 )
                 alts.append(Alt(term, 1, word, "number", 0.0, number))
+                if is_fraction(word) and any(r.pos == "adj" for r in self.lexicon.readings(nxt)):
+                    # "fill the jug 3/4 full": a degree of the state, kept as the task's adverb
+                    alts.append(Alt(None, 1, word, "RB", c.adverb_skipped))
                 if near.distance_before_place(words, i):
                     alts.append(Alt(None, 2, word, "distance", 0.0))
                 if prev in self.words.prepositions and (not nxt or nxt in self.words.break_words):
                     # "turn the volume up to 50", "set the oven to 350": a number alone after a
                     # preposition is a value, the whole noun phrase
                     alts.append(Alt("NOUN", 1, word, "CD", c.number_noun, number))
+            elif is_decade(word):  # "80s music": which music, as an adjective says
+                alts.append(Alt("ADJ", 1, word, "JJ", 0.0))
             bound = near.duration_bound(words, i)
             if bound:
                 alts.append(Alt(None, bound, word, "bound", 0.0))  # "for no more than 3 minutes"
