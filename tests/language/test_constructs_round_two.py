@@ -131,3 +131,17 @@ def test_a_fraction_before_a_state_is_its_degree_kept_as_an_adverb() -> None:
     assert "3/4" in frame.adverbs
     # a fraction that is the whole value stays the value
     assert tree("turn the volume to 1/2") == 'Subtree("turn_to", "volume", "1/2")'
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # one phrasal verb, one particle: a word before the object that can describe it does
+        ("switch back left lamp off", 'Subtree("switch_off", "lamp")'),
+        ("turn the back left burner on", 'Subtree("turn_on", "burner")'),
+        # a particle alone before its object stays the verb's
+        ("turn back the blanket", 'Subtree("turn_back", "blanket")'),
+    ],
+)
+def test_particles_on_both_sides_of_the_object(text: str, expected: str) -> None:
+    assert tree(text) == expected

@@ -131,6 +131,7 @@ class Costs:
     bare_noun_verb: float
     noun_verb_margin: float
     particle_as_destination: float
+    split_particles: float
     object_before_recipient: float
     double_object: float
     placed_list_item: float

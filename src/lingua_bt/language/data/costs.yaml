@@ -79,6 +79,7 @@ costs:
   bare_noun_verb: 1.5             # a bare clause of a word that is a noun as much as a verb
   noun_verb_margin: 2.0           # ... "as much": its noun weight within this of its verb weight
   particle_as_destination: 1.0    # "put on burner" after an object was named: read as phrasal
+  split_particles: 2.0            # particles before and after the object ("turn back X on")
   object_before_recipient: 1.5    # "give the dog a bone" (two objects, the thing first)
   double_object: 3.0              # two objects side by side, the first no recipient
   placed_list_item: 1.0           # a place list whose last item has a place ("... and the plate in the sink")

@@ -270,6 +270,10 @@ class Builder:
             # "take pot, fill it, put on burner": after an object was named, a destination verb's
             # "on"/"in" starts a destination (the object unsaid), not a phrasal verb "put on"
             self.penalty += costs.particle_as_destination
+        if len(t.particles) > 1 and t.objs:
+            # "turn back right burner on": one phrasal verb has one particle; a word before the
+            # object that could be its adjective ("back") rather is
+            self.penalty += costs.split_particles
         if len(t.objs) > 1 and isinstance(t.objs[0], NP) and t.objs[0].kind == "object":
             # "give me the cup" is usual; "give the dog a bone" is rarer
             self.penalty += costs.object_before_recipient
