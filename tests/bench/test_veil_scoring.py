@@ -49,3 +49,28 @@ def test_every_item_counts_and_the_split_adds_up() -> None:
     assert (s.tree_right, s.tree_wrong, s.no_tree_right, s.no_tree_wrong) == (1, 2, 1, 1)
     assert [m["sentence_id"] for m in s.mismatches] == [1, 3, 4]
     assert s.pct == 40.0
+
+
+def test_the_older_gold_spelling_of_a_double_object_is_the_current_one() -> None:
+    # The gold sets annotated before issue 12 write the recipient first; the notation now writes
+    # it as the prepositional argument ("to" or "for"): one convention, not a misreading.
+    assert item_is_right(
+        'Subtree("give", "me", "cup")', Output('Subtree("give_to", "cup", "me")', False)
+    )
+    assert item_is_right(
+        'Subtree("get", "me", "towel")', Output('Subtree("get_for", "towel", "me")', False)
+    )
+    assert item_is_right(
+        'Sequence(Subtree("go_to", "kitchen"), Subtree("bring", "me", "coke"))',
+        Output('Sequence(Subtree("go_to", "kitchen"), Subtree("bring_to", "coke", "me"))', False),
+    )
+
+
+def test_one_spelling_still_tells_things_and_recipients_apart() -> None:
+    gold = 'Subtree("give", "me", "cup")'
+    assert not item_is_right(gold, Output('Subtree("give_to", "plate", "me")', False))
+    assert not item_is_right(gold, Output('Subtree("give_to", "cup", "dog")', False))
+    assert not item_is_right(gold, Output('Subtree("give", "cup")', False))
+    assert not item_is_right(
+        'Subtree("put_in", "cup", "box")', Output('Subtree("put_in", "box", "cup")', False)
+    )

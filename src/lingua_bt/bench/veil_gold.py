@@ -6,7 +6,11 @@ order of how much their figure generalises: the fresh held-out set first (frozen
 it measures, never read while fixing), then the older held-out set (partly tuned since), then the
 tuning set.
 
-Scoring is strict and counts every item. A gold tree is matched string for string. A gold item
+Scoring is strict and counts every item. A gold tree is matched string for string, after one
+change of spelling: the gold sets annotated before issue 12 write a double object recipient first
+(``give("me", "cup")``), the notation now writes the recipient as the prepositional argument
+(``give_to("cup", "me")``, ``get_for("towel", "me")``: docs/notation.md); both sides are read in one
+spelling, so the old convention is not counted as a misreading. A gold item
 whose tree is ``null`` ("not a command": a statement, a question, a fragment) is right only if the
 system makes no tree of it or marks it a statement (a fact told, not an action to carry out).
 """
@@ -14,6 +18,7 @@ system makes no tree of it or marks it a statement (a fact told, not an action t
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -116,10 +121,20 @@ class Score:
         return 100.0 * self.right / self.items if self.items else float("nan")
 
 
+# A recipient written as the prepositional argument ("V_to"/"V_for", thing, me), as the notation
+# does since issue 12, read in the gold sets' older spelling (V, me, thing).
+_RECIPIENT_LAST = re.compile(r'Subtree\("([a-z ]+(?:_[a-z ]+)*?)_(?:to|for)", ("[^"]*"), "me"\)')
+
+
+def one_spelling(tree: str) -> str:
+    """A tree with each double object written recipient first, as the older gold sets do."""
+    return _RECIPIENT_LAST.sub(r'Subtree("\1", "me", \2)', tree)
+
+
 def item_is_right(gold_tree: str | None, out: Output) -> bool:
     if gold_tree is None:
         return out.tree is None or out.statement
-    return out.tree == gold_tree
+    return out.tree is not None and one_spelling(out.tree) == one_spelling(gold_tree)
 
 
 def score(gold: list[dict], outputs: dict[tuple[int, int], Output]) -> Score:  # type: ignore[type-arg]
