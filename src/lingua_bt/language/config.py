@@ -225,6 +225,7 @@ class Words:
     directional_prepositions: WordSet
     with_verbs: WordSet
     sensing_verbs: WordSet
+    goal_ensures: WordSet  # the ENSURE phrases asking for a state to be made so, not tested
     arrival_verbs: dict[str, tuple[str, ...]]
     negative_prefixes: WordSet
     break_words: WordSet

@@ -510,6 +510,8 @@ with_verbs: [fill, mix, stir, cover, top, serve, wash, clean, wipe, scoop, repla
 # Sensing verbs: a clause with one of these can be a condition ("you see a block"), "do you ... ?"
 # with one is a yes/no question ("do you hear a bell?"), a bare one keeps no object ("look and see"),
 # and the trees test one against the world (trees/conditions.py). The one list for all of them.
+# Of the ENSURE phrases, those that ask for a state to be made so ("check if" only tests it).
+goal_ensures: [make sure, make sure that, ensure, ensure that, be sure, be sure that]
 sensing_verbs: [see, find, detect, notice, hear, spot, feel, smell, observe, sense, perceive]
 # Arrivals: "when you reach the office", "once you get back to the kitchen", "until you arrive at
 # the hallway" are the robot coming to be at the place, a condition (as "you are at the office"),

@@ -37,9 +37,6 @@ from lingua_bt.language.semantics.gapping import ungap
 from lingua_bt.language.semantics.noun_phrases import NounPhraseRules, _int
 from lingua_bt.language.semantics.rules import end_of, start_of
 
-# the ENSURE phrases that ask for a state to be made so ("check if" only tests it)
-GOAL_PHRASES = ("make sure", "ensure", "be sure")
-
 
 class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
     """Builds drafts for one utterance (``Rules`` holds its lattice, words and vocabulary)."""
@@ -275,7 +272,7 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         cond: Cond = c[1]
         # the ENSURE tag also covers tests ("check if", "look to see if"): only "make sure",
         # "ensure", "be sure" ask for the state to be made so, not only checked
-        if str(c[0]).lower().startswith(GOAL_PHRASES):
+        if " ".join(str(c[0]).lower().split()) in self.closed.words.goal_ensures:
             for part in (cond, *cond.also):
                 part.goal = True
         return cond
