@@ -108,11 +108,14 @@ class Compiled:
         An action with one precondition is *unary*: what it makes is listed under that literal
         (``unary``), so the exploration needs no counter for it (most actions are unary)."""
         n = len(self.facts)
-        tested_false = sorted(
-            {index[f] for a in self.actions for f in a.pre_not}
-            | {index[f] for a in self.actions for x in a.clauses for f in x.pre_not}
-            | {index[f] for f in problem.goal.false}
-        )
+        false = {index[f] for f in problem.goal.false}
+        for k, a in enumerate(self.actions):
+            false.update(index[f] for f in a.pre_not)
+            for x in a.clauses:
+                false.update(index[f] for f in x.pre_not)
+            if k % PAUSE_EVERY == PAUSE_EVERY - 1:
+                yield
+        tested_false = sorted(false)
         negative = {i: n + j for j, i in enumerate(tested_false)}
         self.negative = list(negative.items())
         self.literals = n + len(negative)
@@ -138,7 +141,9 @@ class Compiled:
                 yield
         # each conditional effect is a relaxed action of its own: the action's preconditions
         # and the clause's, making what the clause adds (and the "false" of what it deletes)
-        for a in self.actions:
+        for k, a in enumerate(self.actions):
+            if k % PAUSE_EVERY == PAUSE_EVERY - 1:
+                yield
             for x in a.clauses:
                 pre = [index[f] for f in a.pre | x.pre]
                 pre += [negative[index[f]] for f in a.pre_not | x.pre_not]

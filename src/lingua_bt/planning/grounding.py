@@ -48,6 +48,7 @@ from lingua_bt.planning.problem import (
     all_effects,
     clauses,
     drain,
+    fact_set,
     kb_holds,
 )
 from lingua_bt.world.kb import Fact, KnowledgeBase
@@ -186,10 +187,13 @@ class Grounder:
         self._lookup: dict[tuple[str, int], dict[tuple[str, ...], list[str]]] = {}
         # (schema, effect, clause: its index among the schema's conditional effects, or -1)
         self._achievers: dict[tuple[str, bool], list[tuple[Schema, Template, int]]] = {}
-        self._rank: list[tuple[tuple[int, ...], int]] = []  # sort key, order built
+        self._rank: list[int] = []  # sort keys, in the order built (``_rank_of``)
+        self._base: int | None = None
+        self._span = 1
         self._position: dict[str, dict[str, int]] = {}
         self._parts: dict[int, tuple[list[Template], ...]] = {}  # templates by kind, per schema
         self._everything: list[str] | None = None  # every object, for effects over all of them
+        self._sets: dict[frozenset[Fact], frozenset[Fact]] = {}  # see ``_shared``
         for s in schemas:
             for e in s.effects:
                 self._achievers.setdefault((e[0], not e[2]), []).append((s, e, -1))
@@ -235,7 +239,8 @@ class Grounder:
         self, predicate: str, position: int
     ) -> Generator[None, None, dict[tuple[str, ...], list[str]]]:
         found: dict[tuple[str, ...], list[str]] = {}
-        for k, f in enumerate(sorted(self._facts(predicate) or ())):
+        # in the set's order: the actions are sorted once built (``actions``)
+        for k, f in enumerate(self._facts(predicate) or ()):
             terms = f[1:]
             if position < len(terms):
                 rest = terms[:position] + terms[position + 1 :]
@@ -259,6 +264,7 @@ class Grounder:
                 yield
                 if self._facts(predicate) is None:
                     continue
+                yield  # listing the facts may have been a long step
                 for position, term in enumerate(terms):
                     if isinstance(term, int) and (predicate, position) not in self._lookup:
                         yield from self._indexing(predicate, position)
@@ -390,7 +396,7 @@ class Grounder:
                         return
                     action = self._build(s, ids)
                     self.built[(s.order, ids)] = action
-                    self._rank.append((self._rank_of(s, ids), len(self._rank)))
+                    self._rank.append(self._rank_of(s, ids))
                     for p in sorted(action.pre):
                         need(p, True)
                     for p in sorted(action.pre_not):
@@ -407,11 +413,16 @@ class Grounder:
                 [t for t in s.effects if t[2]],
             )
         pre, pre_not, add, delete = (
-            frozenset(f for t in ts for f in self._ground_all(t, ids)) for ts in parts
+            self._shared(fact_set(f for t in ts for f in self._ground_all(t, ids))) for ts in parts
         )
         binding = dict(zip(s.names, ids, strict=True))
         ground = tuple(clauses(s.conditional, binding, self.typed)) if s.conditional else ()
         return GroundAction(Step(s.label, ids), pre, pre_not, add, delete, ground)
+
+    def _shared(self, facts: frozenset[Fact]) -> frozenset[Fact]:
+        """One object per distinct fact set (``drive(a, b)`` for every ``b`` needs and deletes
+        the same ``at(robot, a)``): fewer objects for the garbage collector to walk."""
+        return self._sets.setdefault(facts, facts)
 
     def _forall(self, s: Schema, clause: int, binding: list[str | None]) -> dict[str, str]:
         """The ``forall`` variables of a clause that unifying its effect bound."""
@@ -458,21 +469,26 @@ class Grounder:
                         return out
         return out
 
-    def _rank_of(self, s: Schema, ids: tuple[str, ...]) -> tuple[int, ...]:
-        """Method order, then each object's place among the objects of its parameter's type."""
-        ranks = [s.order]
+    def _rank_of(self, s: Schema, ids: tuple[str, ...]) -> int:
+        """Method order, then each object's place among the objects of its parameter's type,
+        as one integer (digits in base: the number of objects), so sorting thousands of actions
+        compares integers, not tuples."""
+        if self._base is None:
+            self._base = len(self.kb.things()) + 2
+            self._span = self._base ** max((len(x.types) for x in self.schemas), default=0)
+        rank = 0
         for value, type_ in zip(ids, s.types, strict=True):
             table = self._position.get(type_)
             if table is None:
                 table = self._position[type_] = {x: k for k, x in enumerate(self.typed(type_))}
-            ranks.append(table.get(value, -1))
-        return tuple(ranks)
+            rank = rank * self._base + table.get(value, -1) + 1
+        return s.order * self._span + rank
 
     @property
     def actions(self) -> list[GroundAction]:
         """The actions built so far, in method order, then the objects' order."""
         built = list(self.built.values())
-        return [built[k] for _, k in sorted(self._rank)]
+        return [built[k] for k in sorted(range(len(built)), key=self._rank.__getitem__)]
 
     def still_valid(self, kb: KnowledgeBase) -> bool:
         """Whether grounding again in ``kb`` would read the same static facts (so build the same

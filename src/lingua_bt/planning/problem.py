@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import TypeVar
 
 from lingua_bt.memory.method import WILDCARD, Condition, ConditionalEffect, Method
@@ -43,6 +43,26 @@ from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
 CHUNK = 256  # atoms evaluated between pauses of a sliced build
+
+# Ground problems hold tens of thousands of fact sets that outlive many collections, and every
+# full pass of Python's cyclic collector walks each one: so the empty set is one shared object,
+# and simplifying keeps an action's own sets (and the action) where nothing is dropped.
+EMPTY: frozenset[Fact] = frozenset()
+
+
+def fact_set(facts: Iterable[Fact]) -> frozenset[Fact]:
+    """``frozenset(facts)``, the shared ``EMPTY`` when there are none."""
+    out = frozenset(facts)
+    return out if out else EMPTY
+
+
+def _within(facts: frozenset[Fact], keep: set[Fact]) -> frozenset[Fact]:
+    """The facts that are in ``keep``: the same set when all are."""
+    if not facts:
+        return EMPTY
+    if facts <= keep:
+        return facts
+    return facts & keep or EMPTY
 
 
 @dataclass(frozen=True)
@@ -204,10 +224,10 @@ def ground_method(
         binding.update(zip(names, ids, strict=True))
         yield GroundAction(
             Step(method.label, ids),
-            pre=frozenset(_ground(t, binding) for t in pre if not t[2]),
-            pre_not=frozenset(_ground(t, binding) for t in pre if t[2]),
-            add=frozenset(_ground(t, binding) for t in eff if not t[2]),
-            delete=frozenset(_ground(t, binding) for t in eff if t[2]),
+            pre=fact_set(_ground(t, binding) for t in pre if not t[2]),
+            pre_not=fact_set(_ground(t, binding) for t in pre if t[2]),
+            add=fact_set(_ground(t, binding) for t in eff if not t[2]),
+            delete=fact_set(_ground(t, binding) for t in eff if t[2]),
             clauses=tuple(clauses(method.conditional_effects, binding, objects_of)),
         )
 
@@ -235,10 +255,10 @@ def clauses(
             if any(is_param and v not in full for t in when + then for is_param, v in t[1]):
                 continue  # names a variable it does not declare: cannot be grounded
             yield Clause(
-                frozenset(_ground(t, full) for t in when if not t[2]),
-                frozenset(_ground(t, full) for t in when if t[2]),
-                frozenset(_ground(t, full) for t in then if not t[2]),
-                frozenset(_ground(t, full) for t in then if t[2]),
+                fact_set(_ground(t, full) for t in when if not t[2]),
+                fact_set(_ground(t, full) for t in when if t[2]),
+                fact_set(_ground(t, full) for t in then if not t[2]),
+                fact_set(_ground(t, full) for t in then if t[2]),
             )
 
 
@@ -363,6 +383,7 @@ class Problem:
     actions: tuple[GroundAction, ...]
     ground_actions: int = 0  # before simplification, for reports
     unreachable: tuple[Fact, ...] = ()  # goal literals no action can ever achieve
+    digest: int | None = field(default=None, compare=False)  # ``key``'s hash, if computed
 
     @staticmethod
     def build(actions: Sequence[GroundAction], holds: Holds, goal: Goal) -> Problem:
@@ -423,13 +444,42 @@ class Problem:
             )
         )
         fluent_goal = Goal(goal.true & changed, goal.false & changed)
-        reachable = yield from _reachable(list(simplified.values()), initial)
-        return Problem(initial, fluent_goal, tuple(reachable), len(actions), unreachable)
+        reachable = tuple((yield from _reachable(list(simplified.values()), initial)))
+        # the cache key's hash, a few actions at a time (hashing thousands at once is a long step)
+        digest = hash((initial, fluent_goal, unreachable))
+        for k, a in enumerate(reachable):
+            digest = hash((digest, a))
+            if k % CHUNK == CHUNK - 1:
+                yield
+        return Problem(initial, fluent_goal, reachable, len(actions), unreachable, digest)
 
     @property
-    def key(self) -> tuple[object, ...]:
+    def key(self) -> ProblemKey:
         """Cache key: the goal, the relevant initial state and the actions that matter."""
-        return (self.initial, self.goal, self.actions, self.unreachable)
+        parts = (self.initial, self.goal, self.actions, self.unreachable)
+        if self.digest is None:
+            return ProblemKey(parts, hash(parts))
+        return ProblemKey(parts, self.digest)
+
+
+class ProblemKey:
+    """A problem's parts with their hash computed once (a dictionary hashes its key on every
+    lookup and insertion; a tuple would hash every action each time)."""
+
+    __slots__ = ("digest", "parts")
+
+    def __init__(self, parts: tuple[object, ...], digest: int) -> None:
+        self.parts, self.digest = parts, digest
+
+    def __hash__(self) -> int:
+        return self.digest
+
+    def __eq__(self, other: object) -> bool:
+        return (
+            isinstance(other, ProblemKey)
+            and self.digest == other.digest
+            and self.parts == other.parts
+        )
 
 
 T = TypeVar("T")
@@ -451,20 +501,30 @@ def _simplified(
     decided (a clause that can never fire is dropped; one that always fires, when nothing it
     tests can change, becomes part of the action's own effects)."""
     clauses = []
-    add, delete = a.add & tested, a.delete & tested
+    add, delete = _within(a.add, tested), _within(a.delete, tested)
     for c in a.clauses:
         if any(f not in changed and not truth[f] for f in c.pre) or any(
             f not in changed and truth[f] for f in c.pre_not
         ):
             continue
-        kept = Clause(c.pre & changed, c.pre_not & changed, c.add & tested, c.delete & tested)
+        kept = Clause(
+            _within(c.pre, changed),
+            _within(c.pre_not, changed),
+            _within(c.add, tested),
+            _within(c.delete, tested),
+        )
         if not (kept.add or kept.delete):
             continue
         if not (kept.pre or kept.pre_not):
             add, delete = add | kept.add, delete | kept.delete
         else:
             clauses.append(kept)
-    return GroundAction(a.step, a.pre & tested, a.pre_not & tested, add, delete, tuple(clauses))
+    pre, pre_not = _within(a.pre, tested), _within(a.pre_not, tested)
+    if (pre, pre_not, add, delete) == (a.pre, a.pre_not, a.add, a.delete) and tuple(
+        clauses
+    ) == a.clauses:
+        return a  # nothing dropped: the same action, not a copy
+    return GroundAction(a.step, pre, pre_not, add, delete, tuple(clauses))
 
 
 def _relevant(

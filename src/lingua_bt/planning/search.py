@@ -44,7 +44,7 @@ from typing import Protocol
 from lingua_bt.memory.method import Condition, Method
 from lingua_bt.planning.compiled import Compiled
 from lingua_bt.planning.grounding import Grounder, schemas_sliced
-from lingua_bt.planning.problem import Goal, Problem, Step, kb_holds
+from lingua_bt.planning.problem import Goal, Problem, ProblemKey, Step, kb_holds
 from lingua_bt.world.kb import Fact, KnowledgeBase
 
 Timer = Callable[[], float]
@@ -332,10 +332,12 @@ class Job(Sliced):
         if not grounder.done:
             yield from grounder.run()
             if self.cache is not None:
+                yield
                 self.cache.remember_grounding(compiled, self.kb, self.goal, grounder)
         if grounder.capped:
             return self.stopped("action_limit")
         self.stage = "building"
+        yield
         actions = grounder.actions
         yield
         self.problem = yield from Problem.building(actions, holds, self.goal)
@@ -363,7 +365,7 @@ class Planner:
         self, bounds: Bounds = Bounds(), cache_size: int = 256, timer: Timer = time.thread_time
     ) -> None:
         self.bounds, self.timer, self.cache_size = bounds, timer, cache_size
-        self._cache: OrderedDict[tuple[object, ...], PlanResult] = OrderedDict()
+        self._cache: OrderedDict[ProblemKey, PlanResult] = OrderedDict()
         self._groundings: OrderedDict[GroundingKey, Grounder] = OrderedDict()
         self.hits = self.misses = 0
         self.grounding_hits = 0
@@ -407,7 +409,7 @@ class Planner:
         return result
 
     # --- caches ------------------------------------------------------------------------------
-    def _remember(self, key: tuple[object, ...], result: PlanResult) -> None:
+    def _remember(self, key: ProblemKey, result: PlanResult) -> None:
         if result.status not in ("found", "unsolvable"):
             return  # depends on the bounds or the machine's speed
         self._cache[key] = result
