@@ -19,6 +19,7 @@ Writes ``household_sentences.csv``, ``household_interactions.jsonl``, ``househol
 from __future__ import annotations
 
 import csv
+import gc
 import random
 import re
 import time
@@ -241,6 +242,13 @@ def run_home(interactions: list[Interaction], data: str) -> list[InteractionResu
     there would keep it)."""
     planner = HybridPlanner()  # what Household.planner gives each session
     parser = Parser()
+    if interactions:  # start-up: the lexicon, the grammar and the household's vocabulary
+        parser.parse("take the cup")
+        Household(env=interactions[0].environment, data=Path(data))
+    # then, as ``lingua serve`` does once started, what start-up made is moved out of the
+    # collector's generations, so a full collection during a tick (or a repair) does not walk it
+    gc.collect()
+    gc.freeze()
     return [run_interaction(i, Path(data), planner, parser) for i in interactions]
 
 

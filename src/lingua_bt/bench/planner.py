@@ -22,6 +22,7 @@ length. ``planner_report`` prints the tables and writes the CSV and the growth c
 
 from __future__ import annotations
 
+import gc
 import statistics
 import time
 from collections.abc import Callable, Iterator
@@ -64,7 +65,9 @@ class Row:
     expanded: int
     ms: float
     longest_tick_ms: float  # the most one slice (one tick of the Planner node) took
-    longest_tick_cpu_ms: float  # the same in the planner's own CPU time (what slicing bounds)
+    longest_tick_cpu_ms: float  # the same in this thread's CPU time (what slicing bounds)
+    longest_tick_gc_ms: float = 0.0  # the most CPU time the garbage collector took in one tick
+    full_collections: int = 0  # full passes of the collector that fell in planning ticks
     fd_ms: float | None = None
     fd_plan: int | None = None
     fd_expanded: int | None = None
@@ -167,17 +170,75 @@ def cases(quick: bool = False) -> Iterator[Case]:
             yield grid_case(w, w, k)
 
 
-def ours(case: Case) -> tuple[PlanResult, float, float]:
+class Collector:
+    """Watches the cyclic garbage collector: the CPU time its passes took, and how many full
+    (generation 2) passes there were, while ``active``."""
+
+    def __init__(self) -> None:
+        self.seconds, self.full, self.active = 0.0, 0, False
+        self._began = 0.0
+
+    def __call__(self, phase: str, info: dict[str, int]) -> None:
+        if not self.active:
+            return
+        if phase == "start":
+            self._began = time.thread_time()
+        else:
+            self.seconds += time.thread_time() - self._began
+            self.full += info["generation"] == 2
+
+    def __enter__(self) -> Collector:
+        gc.callbacks.append(self)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        gc.callbacks.remove(self)
+
+
+@dataclass
+class Ticks:
+    """The planning ticks of one run: the longest in wall and in CPU time, and the most of one
+    tick's CPU time the garbage collector took, in ms; full collections in planning ticks."""
+
+    wall: float = 0.0
+    cpu: float = 0.0
+    collector: float = 0.0
+    full_collections: int = 0
+
+
+def ours(case: Case) -> tuple[PlanResult, float, Ticks]:
     """A fresh planner (no caches), run a slice at a time as the Planner node runs it: the
-    result, the total wall time and the longest slice, in ms."""
+    result, the total wall time in ms and its ticks. Each tick's CPU time is measured around the
+    whole slice (the collector's passes in it included), not as the planner's own bookkeeping."""
     job = Planner(BOUNDS).job(case.methods, case.kb, case.goal)
-    longest, began = 0.0, time.perf_counter()
-    while True:
-        start = time.perf_counter()
-        result = job.advance(SLICE_SECONDS)
-        longest = max(longest, time.perf_counter() - start)
-        if result is not None:
-            return result, (time.perf_counter() - began) * 1000, longest * 1000
+    ticks, began = Ticks(), time.perf_counter()
+    with Collector() as collector:
+        while True:
+            gc_before, full_before = collector.seconds, collector.full
+            start, start_cpu = time.perf_counter(), time.thread_time()
+            collector.active = True
+            result = job.advance(SLICE_SECONDS)
+            collector.active = False
+            ticks.wall = max(ticks.wall, (time.perf_counter() - start) * 1000)
+            ticks.cpu = max(ticks.cpu, (time.thread_time() - start_cpu) * 1000)
+            ticks.collector = max(ticks.collector, (collector.seconds - gc_before) * 1000)
+            ticks.full_collections += collector.full - full_before
+            if result is not None:
+                return result, (time.perf_counter() - began) * 1000, ticks
+
+
+def started(case: Case) -> tuple[PlanResult, float, Ticks]:
+    """``ours`` in a process set up as a robot's is once started (``lingua serve``): what was
+    loaded before the repair (the modules, the world) is moved out of the collector's
+    generations (``gc.freeze``), so a full collection in a planning tick walks what the planning
+    made, not everything the process holds; such passes are measured, not avoided. Unfrozen
+    after, so the worlds of the problems measured before are freed."""
+    gc.collect()
+    gc.freeze()
+    try:
+        return ours(case)
+    finally:
+        gc.unfreeze()
 
 
 def to_pddl(case: Case, negation: str = "native") -> tuple[str, str]:
@@ -205,7 +266,7 @@ def run(
         # built afresh each round, one at a time: the worlds measured before are not kept alive,
         # so they neither fill memory nor lengthen the garbage collector's passes
         for index, case in enumerate(cases(quick)):
-            result, ms, longest = ours(case)
+            result, ms, ticks = started(case)
             if attempt == 0:
                 rows.append(
                     Row(
@@ -217,14 +278,16 @@ def run(
                         result.relevant_actions,
                         result.expanded,
                         ms,
-                        longest,
-                        result.longest_slice * 1000,
+                        ticks.wall,
+                        ticks.cpu,
                     )
                 )
             row = rows[index]
             row.times.setdefault("ours", []).append(ms)
-            row.times.setdefault("tick", []).append(longest)
-            row.times.setdefault("tick_cpu", []).append(result.longest_slice * 1000)
+            row.times.setdefault("tick", []).append(ticks.wall)
+            row.times.setdefault("tick_cpu", []).append(ticks.cpu)
+            row.times.setdefault("tick_gc", []).append(ticks.collector)
+            row.full_collections += ticks.full_collections
             if not compare:
                 continue
             for name, solve, negation in (
@@ -257,6 +320,7 @@ def _medians(row: Row) -> None:
     row.ms = statistics.median(row.times["ours"])
     row.longest_tick_ms = max(row.times["tick"])
     row.longest_tick_cpu_ms = max(row.times["tick_cpu"])
+    row.longest_tick_gc_ms = max(row.times["tick_gc"])
     for name in ("fd", "pyperplan"):
         measured = row.times.get(name)
         setattr(row, f"{name}_ms", statistics.median(measured) if measured else None)

@@ -34,7 +34,7 @@ def table(rows: Sequence[Row]) -> Table:
     t = Table(title="Planner beside Fast Downward (astar(lmcut())) and pyperplan (A*, h_max)")
     columns = (
         "problem", "size", "methods", "plan", "agree", "ground", "expanded (ours/FD/pp)",
-        "ours ms", "max tick ms (CPU)", "FD ms", "pyperplan ms", "FD/ours", "pp/ours",
+        "ours ms", "max tick ms (CPU, GC)", "FD ms", "pyperplan ms", "FD/ours", "pp/ours",
     )  # fmt: skip
     for column in columns:
         t.add_column(column, justify="left" if column in ("problem", "size") else "right")
@@ -49,7 +49,7 @@ def table(rows: Sequence[Row]) -> Table:
             str(r.ground_actions),
             f"{r.expanded}/{_count(r.fd_expanded)}/{_count(r.pyperplan_expanded)}",
             f"{r.ms:.2f}",
-            f"{r.longest_tick_ms:.1f} ({r.longest_tick_cpu_ms:.1f})",
+            f"{r.longest_tick_ms:.1f} ({r.longest_tick_cpu_ms:.1f}, {r.longest_tick_gc_ms:.1f})",
             _ms(r.fd_ms, "fd" in r.timeouts),
             _ms(r.pyperplan_ms, "pyperplan" in r.timeouts),
             _ratio(r.fd_ratio),
@@ -138,6 +138,13 @@ def targets(rows: Sequence[Row]) -> Table:
             f"≤ {TICK_TARGET_MS:g} ms",
             verdict(tick <= TICK_TARGET_MS),
         )
+    t.add_row(
+        "  of which the garbage collector, at most in one tick",
+        f"{max(r.longest_tick_gc_ms for r in rows):.1f} ms "
+        f"({sum(r.full_collections for r in rows)} full passes in planning ticks)",
+        "",
+        "",
+    )
     checked = [r for r in rows if r.plans_agree is not None]
     if checked:
         agree = sum(1 for r in checked if r.plans_agree)
