@@ -40,12 +40,14 @@ from typing import Any
 
 from lingua_bt.memory.method import WILDCARD, Condition, ConditionalEffect, Method
 from lingua_bt.planning.problem import (
+    Atoms,
     Clause,
     Goal,
     GroundAction,
     Holds,
     Step,
     all_effects,
+    atoms_of,
     clauses,
     drain,
     fact_set,
@@ -194,6 +196,9 @@ class Grounder:
         self._parts: dict[int, tuple[list[Template], ...]] = {}  # templates by kind, per schema
         self._everything: list[str] | None = None  # every object, for effects over all of them
         self._sets: dict[frozenset[Fact], frozenset[Fact]] = {}  # see ``_shared``
+        self._over_all: dict[tuple[object, ...], list[Fact]] = {}  # see ``_ground_all``
+        self._sorted: tuple[GroundAction, ...] | None = None  # see ``actions``
+        self._atoms: Atoms | None = None  # see ``atoms``
         for s in schemas:
             for e in s.effects:
                 self._achievers.setdefault((e[0], not e[2]), []).append((s, e, -1))
@@ -444,15 +449,23 @@ class Grounder:
         (``not RobotNear(*)``, as PDDL's ``forall``)."""
         if WILDCARD not in template[1]:
             return [_ground(template, ids)]
-        if self._everything is None:
-            self._everything = [t.id for t in self.kb.things()]
-        return [
-            _ground(
-                (template[0], tuple(x if t == WILDCARD else t for t in template[1]), template[2]),
-                ids,
-            )
-            for x in self._everything
-        ]
+        key = (template, tuple(ids[t] for t in template[1] if isinstance(t, int)))
+        found = self._over_all.get(key)  # the same for every action binding the same terms
+        if found is None:
+            if self._everything is None:
+                self._everything = [t.id for t in self.kb.things()]
+            found = self._over_all[key] = [
+                _ground(
+                    (
+                        template[0],
+                        tuple(x if t == WILDCARD else t for t in template[1]),
+                        template[2],
+                    ),
+                    ids,
+                )
+                for x in self._everything
+            ]
+        return found
 
     def achieving(self, f: Fact, want: bool) -> list[GroundAction]:
         """The actions whose effects make ``f`` true (``want``) or false, at most
@@ -485,10 +498,25 @@ class Grounder:
         return s.order * self._span + rank
 
     @property
-    def actions(self) -> list[GroundAction]:
-        """The actions built so far, in method order, then the objects' order."""
+    def actions(self) -> tuple[GroundAction, ...]:
+        """The actions built so far, in method order, then the objects' order (kept once the
+        grounding is done: a cached grounding is asked again on every repair it serves)."""
+        if self._sorted is not None:
+            return self._sorted
         built = list(self.built.values())
-        return [built[k] for k in sorted(range(len(built)), key=self._rank.__getitem__)]
+        out = tuple(built[k] for k in sorted(range(len(built)), key=self._rank.__getitem__))
+        if self.done:
+            self._sorted = out
+        return out
+
+    def atoms(self) -> Generator[None, None, Atoms]:
+        """``problem.atoms_of(self.actions)``, in slices; kept once the grounding is done."""
+        if self._atoms is not None:
+            return self._atoms
+        atoms = yield from atoms_of(self.actions)
+        if self.done:
+            self._atoms = atoms
+        return atoms
 
     def still_valid(self, kb: KnowledgeBase) -> bool:
         """Whether grounding again in ``kb`` would read the same static facts (so build the same

@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field, replace
 from typing import TypeVar
 
@@ -56,7 +57,7 @@ def fact_set(facts: Iterable[Fact]) -> frozenset[Fact]:
     return out if out else EMPTY
 
 
-def _within(facts: frozenset[Fact], keep: set[Fact]) -> frozenset[Fact]:
+def _within(facts: frozenset[Fact], keep: AbstractSet[Fact]) -> frozenset[Fact]:
     """The facts that are in ``keep``: the same set when all are."""
     if not facts:
         return EMPTY
@@ -392,20 +393,18 @@ class Problem:
 
     @staticmethod
     def building(
-        actions: Sequence[GroundAction], holds: Holds, goal: Goal
+        actions: Sequence[GroundAction],
+        holds: Holds,
+        goal: Goal,
+        atoms: Atoms | None = None,
     ) -> Generator[None, None, Problem]:
         """``build`` in small steps: yields every ``CHUNK`` atoms or actions, returns the
-        problem."""
-        mentioned: set[Fact] = goal.atoms()
-        changed: set[Fact] = set()
-        for k, a in enumerate(actions):
-            mentioned |= a.atoms() if a.clauses else a.pre | a.pre_not | a.add | a.delete
-            add, delete = a.changes()
-            changed |= add | delete
-            if k % CHUNK == CHUNK - 1:
-                yield
+        problem. ``atoms``: the actions' ``atoms_of``, if known (a grounding keeps them)."""
+        if atoms is None:
+            atoms = yield from atoms_of(actions)
+        mentioned, changed = atoms[0] | goal.atoms(), atoms[1]
         truth: dict[Fact, bool] = {}
-        for k, f in enumerate(sorted(mentioned)):
+        for k, f in enumerate(mentioned):
             truth[f] = holds(f)
             if k % CHUNK == CHUNK - 1:
                 yield
@@ -494,8 +493,38 @@ def drain(steps: Generator[None, None, T]) -> T:
             return stop.value  # type: ignore[no-any-return]
 
 
+Atoms = tuple[frozenset[Fact], frozenset[Fact]]
+
+
+def atoms_of(actions: Sequence[GroundAction]) -> Generator[None, None, Atoms]:
+    """Every atom the actions mention, and every atom they may change, in slices."""
+    mentioned: set[Fact] = set()
+    changed: set[Fact] = set()
+    # a grounding shares equal fact sets between actions: each is merged once (by identity; the
+    # actions keep them alive meanwhile)
+    in_mentioned: set[int] = set()
+    in_changed: set[int] = set()
+    for k, a in enumerate(actions):
+        if a.clauses:
+            mentioned |= a.atoms()
+            add, delete = a.changes()
+            changed |= add | delete
+        else:
+            for facts in (a.pre, a.pre_not, a.add, a.delete):
+                if id(facts) not in in_mentioned:
+                    in_mentioned.add(id(facts))
+                    mentioned |= facts
+            for facts in (a.add, a.delete):
+                if id(facts) not in in_changed:
+                    in_changed.add(id(facts))
+                    changed |= facts
+        if k % CHUNK == CHUNK - 1:
+            yield
+    return frozenset(mentioned), frozenset(changed)
+
+
 def _simplified(
-    a: GroundAction, truth: dict[Fact, bool], changed: set[Fact], tested: set[Fact]
+    a: GroundAction, truth: dict[Fact, bool], changed: AbstractSet[Fact], tested: AbstractSet[Fact]
 ) -> GroundAction:
     """The action with only the atoms that matter; its clauses with their static conditions
     decided (a clause that can never fire is dropped; one that always fires, when nothing it

@@ -340,7 +340,8 @@ class Job(Sliced):
         yield
         actions = grounder.actions
         yield
-        self.problem = yield from Problem.building(actions, holds, self.goal)
+        atoms = yield from grounder.atoms()
+        self.problem = yield from Problem.building(actions, holds, self.goal, atoms)
         self.stage = "searching"
         self.search = self.planner.search(self.problem)
         while (result := self.search.advance(0.0)) is None:  # one step of it at a time
