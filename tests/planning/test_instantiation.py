@@ -20,7 +20,7 @@ from lingua_bt.domains.tabletop import Tabletop
 from lingua_bt.memory.method import Condition
 from lingua_bt.planning import Bounds, Goal, Planner, instantiate
 from lingua_bt.planning.grounding import STEPS, Grounder, schemas
-from lingua_bt.planning.problem import drain, kb_holds
+from lingua_bt.planning.problem import EMPTY, Problem, drain, kb_holds
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 
@@ -209,3 +209,38 @@ def schemas_gen(case):  # type: ignore[no-untyped-def]
     from lingua_bt.planning.grounding import schemas_sliced
 
     return schemas_sliced(case.methods, case.goal)
+
+
+# --- few long-lived objects: what a full pass of the garbage collector walks -------------------
+def test_a_grounding_shares_equal_fact_sets_and_simplifying_keeps_unchanged_actions() -> None:
+    case = grid_case(6, 6, 0)
+    grounder = Grounder(schemas(case.methods, case.goal), case.kb, Goal.of(case.goal))
+    drain(grounder.run())
+    actions = grounder.actions
+    # drive(a, b) for every b needs and deletes the one set {at(robot, a)}
+    by_room: dict[str, set[int]] = {}
+    for a in actions:
+        by_room.setdefault(a.step.args[0], set()).update({id(a.pre), id(a.delete)})
+    assert all(len(ids) == 1 for ids in by_room.values())
+    assert all(a.pre_not is EMPTY for a in actions)
+    problem = drain(Problem.building(actions, kb_holds(case.kb), Goal.of(case.goal)))
+    assert problem.actions and set(map(id, problem.actions)) <= set(map(id, actions))
+
+
+def test_a_problem_key_hashes_once_and_compares_by_content() -> None:
+    case = grid_case(4, 4, 0)
+    one, two = (
+        drain(Problem.building(instantiate(case.methods, case.kb), kb_holds(case.kb), goal))
+        for goal in (Goal.of(case.goal), Goal.of(case.goal))
+    )
+    assert one.key == two.key and hash(one.key) == hash(two.key)
+    other = drain(
+        Problem.building(
+            instantiate(case.methods, case.kb),
+            kb_holds(case.kb),
+            Goal.of([Condition.parse("at(robot, r1_1)")]),
+        )
+    )
+    assert other.key != one.key
+    built = Problem(one.initial, one.goal, one.actions, one.ground_actions, one.unreachable)
+    assert built.key == one.key  # a problem made directly hashes its parts the same way

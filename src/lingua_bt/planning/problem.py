@@ -444,21 +444,26 @@ class Problem:
         )
         fluent_goal = Goal(goal.true & changed, goal.false & changed)
         reachable = tuple((yield from _reachable(list(simplified.values()), initial)))
-        # the cache key's hash, a few actions at a time (hashing thousands at once is a long step)
-        digest = hash((initial, fluent_goal, unreachable))
-        for k, a in enumerate(reachable):
+        problem = Problem(initial, fluent_goal, reachable, len(actions), unreachable)
+        digest = yield from problem.hashing()
+        return replace(problem, digest=digest)
+
+    def hashing(self) -> Generator[None, None, int]:
+        """The cache key's hash, a few actions at a time (hashing thousands of actions at once
+        is a long step)."""
+        digest = hash((self.initial, self.goal, self.unreachable))
+        for k, a in enumerate(self.actions):
             digest = hash((digest, a))
             if k % CHUNK == CHUNK - 1:
                 yield
-        return Problem(initial, fluent_goal, reachable, len(actions), unreachable, digest)
+        return digest
 
     @property
     def key(self) -> ProblemKey:
         """Cache key: the goal, the relevant initial state and the actions that matter."""
         parts = (self.initial, self.goal, self.actions, self.unreachable)
-        if self.digest is None:
-            return ProblemKey(parts, hash(parts))
-        return ProblemKey(parts, self.digest)
+        digest = drain(self.hashing()) if self.digest is None else self.digest
+        return ProblemKey(parts, digest)
 
 
 class ProblemKey:
