@@ -87,6 +87,7 @@ class Costs:
     serial_verb: float
     vocative: float
     reduced_relative: float
+    base_form_participle: float
     manner_adjective: float
     dialogue_word_in_sentence: float
     dialogue_word_alone: float
@@ -130,6 +131,7 @@ class Costs:
     bare_noun_verb: float
     noun_verb_margin: float
     particle_as_destination: float
+    split_particles: float
     object_before_recipient: float
     double_object: float
     placed_list_item: float
@@ -147,6 +149,7 @@ class Costs:
     complete_object_other: float
     destination: float
     destination_other: float
+    discard_place: float
     takes_pp: float
     verb_pp_otherwise: float
     first_pp_without_object: float
@@ -246,6 +249,7 @@ class Words:
     auxiliaries: WordSet
     negative_quantifiers: dict[str, str]
     recipient_to_verbs: WordSet
+    discard_verbs: WordSet
     goal_prepositions: WordSet
     property_adjectives: WordSet
     container_states: WordSet
