@@ -187,7 +187,13 @@ def _session(args: argparse.Namespace):  # type: ignore[no-untyped-def]
 
     store = MethodStore(Path(args.methods) if args.methods else default_methods_dir())
     store.check_directory()  # --methods naming a file: one line, before anything runs
-    return Session(make_domain(args.domain, args.env), store)
+    session = Session(make_domain(args.domain, args.env), store)
+    # The process now lives to tick (chat, run, serve): what start-up made (modules, grammar,
+    # domain, some 60,000 objects) is moved out of the collector's generations, so a full
+    # collection during a tick does not walk it (measured under load: 26-90 ms of CPU unfrozen,
+    # under 0.1 ms frozen). Only here, at process level: library code never freezes.
+    gc.freeze()
+    return session
 
 
 def _writable_target(path: str) -> Path:
@@ -362,10 +368,6 @@ def cmd_serve(args: argparse.Namespace) -> int:
     )
     for warning in exposure.warnings():
         print(f"lingua serve: WARNING: {warning}", file=sys.stderr)
-    # This process now lives to tick: what start-up made (modules, grammar, lexicon, domain, some
-    # 57,000 objects) is moved out of the collector's generations, so a full collection during a
-    # tick does not walk it (measured under load: 26-35 ms of CPU unfrozen, under 0.1 ms frozen).
-    gc.freeze()
     serve(session, host=args.host, port=args.port, rate_hz=args.rate, exposure=exposure)
     return EXIT_OK
 
