@@ -321,8 +321,9 @@ permissions: ["you can", "you may", "you are allowed to", "you are free to", "fe
               "it is ok to", "it is okay to", "it is fine to"]
 
 # Corrections of the lesson being taught: replace the last step by the instruction that follows
-# ("that's wrong, put it in the bin"; "no, ..." says it with the dialogue word "no"; "put it in the
-# bin instead"), drop it ("undo that"), or drop every step ("start again").
+# ("that's wrong, put it in the bin"; "oops, ..."; "no, ..." says it with the dialogue word "no",
+# also before another cue: "no, I meant ..."; "put it in the bin instead"), drop it ("undo that"),
+# or drop every step ("start again").
 corrections:
   that is wrong: replace
   that was wrong: replace
@@ -334,7 +335,17 @@ corrections:
   i meant: replace
   i mean: replace
   rather: replace
+  oops: replace
+  whoops: replace
+  my mistake: replace
+  my bad: replace
   undo that: drop
+  undo that step: drop
+  undo this step: drop
+  undo the step: drop
+  undo my last step: drop
+  cancel that step: drop
+  cancel the last step: drop
   undo it: drop
   undo the last step: drop
   undo the last one: drop
