@@ -255,7 +255,7 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
 
     # --- the person's answers (between ticks) -------------------------------------------------
     def hear(self, frame: f.Frame) -> bool:
-        if isinstance(frame, f.Negative):
+        if isinstance(frame, f.Negative) or _takes_none(frame):
             self.cancel()
             return True
         if isinstance(frame, f.Correction) and frame.step is not None:
@@ -341,6 +341,13 @@ class Disambiguate(FollowsRunningChild, UsesRuntime, py_trees.composites.Composi
         self.asking = ""
         self.port.unlisten(self)
         self.dropped = True
+
+
+def _takes_none(frame: f.Frame) -> bool:
+    """ "neither", "none of them": no candidate, so the person does not want it done."""
+    return isinstance(frame, f.ObjectFrame) and (
+        frame.noun == "neither" or frame.determiner == "none"
+    )
 
 
 def _takes_all(frame: f.Frame) -> bool:
