@@ -80,7 +80,7 @@ def failed(job: Behaviour) -> str:
     call = _failed_call(job)
     if call is None or call.task.verb == "be":
         return reason
-    words = task_words(call.task)
+    words = task_words(call.named_task())
     if words.lower() in reason.lower():
         return reason
     return messages.task_failed(words, reason)

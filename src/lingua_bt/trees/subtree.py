@@ -46,7 +46,7 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
-from lingua_bt.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
+from lingua_bt.frames import Anaphora, Frame, ObjectFrame, Param, Ref, Task, map_frames
 from lingua_bt.memory.method import NAME_TYPE, Condition, Method
 from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.disambiguate import Disambiguate
@@ -186,6 +186,19 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self.effects = list(last.effects)
         self.add_child(last.child)
         return True
+
+    def named_task(self) -> Task:
+        """The task as the person can follow it afterwards: a pronoun it was called with ("put it
+        in the box", said by a trigger or bound to the topic) named by the thing it stood for
+        ("put the blue block in the box")."""
+        if self._call is None or not any(isinstance(a, (Anaphora, Ref)) for a in self.task.args):
+            return self.task
+        kb = self.rt.kb
+        args = tuple(
+            Ref((i,), kb[i].describe()) if isinstance(a, (Anaphora, Ref)) and i in kb else a
+            for a, i in zip(self.task.args, self._call[1], strict=False)
+        )
+        return replace(self.task, args=args, text="")
 
     def acted_on(self, ids: list[str]) -> None:
         hook = self.rt.hooks.get("acted_on")  # the dialogue follows what is acted on ("it")
