@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from lingua_bt.language.lexicon.inflect import plural
+from lingua_bt.language.lexicon.inflect import past, plural
 
 
 def _a(noun: str) -> str:
@@ -100,6 +100,14 @@ def task_failed(words: str, why: str) -> str:
     if why[:2] not in ("I ", "I'") and why[:1].isupper():
         why = why[:1].lower() + why[1:]  # one sentence: the reason follows the colon
     return f"I couldn't {words}: {why}"
+
+
+def partly_done(words: str, left: str, why: str) -> str:
+    """ "I put two of the three blocks in the box, but not the red block: <why>" """
+    if why[:2] not in ("I ", "I'") and why[:1].isupper():
+        why = why[:1].lower() + why[1:]
+    verb, _, rest = words.partition(" ")
+    return f"I {past(verb)} {rest}, but not {left}: {why}"
 
 
 def could_not_do() -> str:

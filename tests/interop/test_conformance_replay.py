@@ -25,6 +25,7 @@ ARRIVAL = "a trigger on an arrival is exported as the state 'at', not the robot'
 
 RULE = "a prohibition is checked by lingua's calls; the exported tree has no rule to check"
 FEEDING = "a trigger that sets itself off is stopped by lingua's trigger; the engine's fires on"
+QUESTION = "a question ('which block?') is lingua's; the exported call's leaves fail instead"
 DIFFERENT = {
     "bell/lesson_do_it_again": LESSON,
     "bell/lesson_nothing_yet": LESSON,
@@ -38,6 +39,9 @@ DIFFERENT = {
     "patrol/times_endless_laps": LESSON,
     "tabletop/prohibit_before_things": RULE,
     "tabletop/prohibit_plural": RULE,
+    "tabletop/partly_done": RULE,
+    "tabletop/neither_answer": QUESTION,
+    "tabletop/correction_everyday_words": LESSON,
     "bell/whenever_feeds_itself": FEEDING,
     "patrol/go_to_taught": LESSON,
     "patrol/keep_going_until_office": LESSON,

@@ -18,12 +18,14 @@ Every top-level job is acknowledged briefly, so silence never hides a failure:
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 
 import py_trees
 from py_trees.common import Status
 
 from lingua_bt import messages
 from lingua_bt.dialogue import explain
+from lingua_bt.frames import ObjectFrame, Ref
 from lingua_bt.memory.method import Condition
 from lingua_bt.trees.achieve import Achieve
 from lingua_bt.trees.conditions import atoms_hold
@@ -31,7 +33,7 @@ from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.loops import ForDuration, Loop, Repeating, calls
 from lingua_bt.trees.naming import task_words
-from lingua_bt.trees.subtree import Subtree
+from lingua_bt.trees.subtree import ForEach, Subtree
 from lingua_bt.world.kb import KnowledgeBase
 
 Behaviour = py_trees.behaviour.Behaviour
@@ -80,10 +82,37 @@ def failed(job: Behaviour) -> str:
     call = _failed_call(job)
     if call is None or call.task.verb == "be":
         return reason
+    partly = _partly_done(call, reason)
+    if partly is not None:
+        return partly
     words = task_words(call.named_task())
     if words.lower() in reason.lower():
         return reason
     return messages.task_failed(words, reason)
+
+
+def _partly_done(call: Subtree, reason: str) -> str | None:
+    """ "I put two of the three blocks in the box, but not the red block: <why>" when a call on
+    several things did some of them (None when it did all or none)."""
+    each = call.each
+    if each is None or not 0 < len(each.failed) < len(each.children):
+        return None
+    kb = call.rt.kb
+    things = [t.ids[0] for t in _each_arg(each, each.children) if t.ids and t.ids[0] in kb]
+    kinds = {kb[i].type for i in things}
+    noun = kinds.pop() if len(kinds) == 1 else "thing"
+    done = len(each.children) - len(each.failed)
+    some = f"{messages.NUMBER_WORDS[done] if done < 11 else done} of the "
+    some += messages.count(len(each.children), noun)
+    args = list(call.task.args)
+    args[each.index] = ObjectFrame(noun, text=some)
+    alike = Counter(t.noun for t in _each_arg(each, each.failed))  # "the two red blocks"
+    left = " and ".join(
+        f"the {d}" if n == 1 else f"the {messages.count(n, d)}" for d, n in alike.items()
+    )
+    return messages.partly_done(
+        task_words(replace(call.task, args=tuple(args), text="")), left, reason
+    )
 
 
 def _failed_call(node: Behaviour) -> Subtree | None:
@@ -94,6 +123,12 @@ def _failed_call(node: Behaviour) -> Subtree | None:
         if child.status == Status.FAILURE:
             return _failed_call(child)
     return None
+
+
+def _each_arg(each: ForEach, calls: list[Behaviour]) -> list[Ref]:
+    """The thing each of these calls was made for."""
+    args = [c.task.args[each.index] for c in calls if isinstance(c, Subtree)]
+    return [a for a in args if isinstance(a, Ref)]
 
 
 def gave_up(job: Behaviour, ticks: int) -> str:

@@ -126,6 +126,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         self._kept = False  # this start's tree may run again (it was built or taken rerunnable)
         self._bound = False  # this start's tree was set up with the runtime already
         self._call: tuple[str, tuple[str, ...]] | None = None
+        self.each: ForEach | None = None  # the last run's one call per thing, once it ended
 
     def notation(self) -> str:
         return subtree_notation(self.task)
@@ -254,6 +255,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         if new_status == Status.INVALID:
             for child in self.children:
                 child.stop(Status.INVALID)
+        each = self.children[0] if self.children else None
+        self.each = each if isinstance(each, ForEach) else None  # kept to say what it did
         self.remove_all_children()
 
     def tip(self) -> py_trees.behaviour.Behaviour | None:
@@ -366,7 +369,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
                     text=self.task.text,
                 )
                 calls.append(Subtree(task))
-            return ForEach(calls)
+            return ForEach(calls, index)
 
         return self.reuse(("each", index, grounding.chosen, nouns), (), build)
 
@@ -457,20 +460,23 @@ def grounding_problem(grounding: Grounding, described: Frame | None = None) -> s
 class ForEach(py_trees.composites.Composite):
     """One call per object ("put all the blocks in the bin"): every call is tried, in order, even
     after one fails, so one unreachable block does not stop the others; it fails at the end, with
-    the reasons, if any call failed."""
+    the reasons, if any call failed. It keeps which calls failed, so that a partial success can
+    be said as one ("I put two of the three blocks in the box, but not the red block: ...")."""
 
     rerunnable = True
 
-    def __init__(self, calls: Sequence[py_trees.behaviour.Behaviour]) -> None:
+    def __init__(self, calls: Sequence[py_trees.behaviour.Behaviour], index: int = 0) -> None:
         super().__init__(name="ForEach", children=list(calls))
+        self.index = index  # the argument each call takes one thing of
         self.next = 0
         self.reasons: list[str] = []
+        self.failed: list[py_trees.behaviour.Behaviour] = []
 
     def rerun(self) -> None:
-        self.next, self.reasons = 0, []
+        self.next, self.reasons, self.failed = 0, [], []
 
     def initialise(self) -> None:
-        self.next, self.reasons = 0, []
+        self.next, self.reasons, self.failed = 0, [], []
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
@@ -484,6 +490,7 @@ class ForEach(py_trees.composites.Composite):
                 return
             if child.status == Status.FAILURE:
                 self.reasons.append(failure_reason(child))
+                self.failed.append(child)
             self.next += 1
         status = Status.FAILURE if self.reasons else Status.SUCCESS
         self.feedback_message = " ".join(dict.fromkeys(r for r in self.reasons if r))

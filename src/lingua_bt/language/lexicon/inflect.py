@@ -21,3 +21,9 @@ def plural(noun: str) -> str:
 def gerund(verb: str) -> str:
     """ "boil" -> "boiling"."""
     return default_lexicon().inflect(verb, "VBG")
+
+
+@lru_cache(maxsize=4096)
+def past(verb: str) -> str:
+    """ "put" -> "put", "carry" -> "carried"."""
+    return default_lexicon().inflect(verb, "VBD")
