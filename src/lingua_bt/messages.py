@@ -602,6 +602,17 @@ def explain_primitive(words: str, doc: str) -> str:
     return f"That's one of my basic skills. {doc}" if doc else f"I just {words}; it's built in."
 
 
+def capabilities(known: Sequence[str], taught: Sequence[str]) -> str:
+    """The answer to "help" / "what can you do?"."""
+    mine = "; ".join(known) if known else "nothing yet"
+    learnt = f" You taught me: {'; '.join(taught)}." if taught else ""
+    return (
+        f"I can {mine}.{learnt} Tell me what to do in plain English. If I don't know a verb, "
+        "I'll ask you how: tell me the steps one by one, then say 'try'. You can ask me "
+        "'how do you ...?', and say 'stop' to stop what I am doing."
+    )
+
+
 def cannot_answer() -> str:
     return "I can't answer that kind of question yet."
 

@@ -58,3 +58,15 @@ def test_chat_ending_in_a_lesson_says_what_is_not_saved(methods_dir: Path) -> No
         "I hadn't finished learning how to stow the block, so it is not saved. "
         "The steps you gave me were: put it in the bin." in out
     )
+
+
+def test_help_and_quit_are_the_chats_words_not_verbs_or_steps(methods_dir: Path) -> None:
+    typed = "help\n@spawn block color=red on=table\nstow the block\nput it in the bin\nQuit.\n"
+    typed += "put the red block in the box\n"  # after 'quit' nothing more is read
+    done = chat(methods_dir, typed=typed)
+    out = " ".join(done.stdout.split())
+    assert done.returncode == 0, done.stderr
+    assert "R: I can " in out and "put a block in a container" in out
+    assert "How do I help?" not in out and "How do I quit?" not in out
+    assert "The steps you gave me were: put it in the bin." in out  # 'quit' is no step
+    assert "R: Done" not in out

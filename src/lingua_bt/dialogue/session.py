@@ -47,7 +47,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, outcomes, redirect, repeating
+from lingua_bt.dialogue import explain, forgetting, helping, outcomes, redirect, repeating
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -456,6 +456,9 @@ class Session:
         # A robot that takes goals reads requests as ``lingua goal`` does, without the world's
         # scorer: the scorer's generic grounding prefers readings that drop the words it cannot
         # test ("a soft drink" read as "a drink"), and what is run must be what ``goal`` prints.
+        if helping.is_help_request(text):  # never a verb to learn, nor a step of a lesson
+            self.say(helping.capabilities(self.methods))
+            return
         top = self.listeners[-1] if self.listeners else None
         asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
         scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb, asked)

@@ -38,6 +38,7 @@ if TYPE_CHECKING:
 EXIT_OK, EXIT_NOT_UNDERSTOOD, EXIT_USAGE = 0, 1, 2
 EXIT_INTERNAL = 70  # a bug (sysexits' EX_SOFTWARE), reported in one line
 EXIT_BROKEN_PIPE = 141  # what a shell reports for a writer whose reader went away
+CHAT_QUIT = frozenset({"quit", "exit", "bye", "goodbye", "quit the chat"})  # end `lingua chat`
 
 
 def language_parser(overrides: Sequence[str]) -> Parser | None:
@@ -305,7 +306,8 @@ def cmd_chat(args: argparse.Namespace) -> int:
     session = _session(args)
     console.print(
         f"[bold]lingua chat[/] — {session.domain.description}. "
-        "Type an instruction; @directives work too; Ctrl-D to quit."
+        "Type an instruction; @directives work too; 'help' says what I can do; "
+        "'quit' or Ctrl-D ends the chat."
     )
     for line in session.transcript:
         print_line(console, line)
@@ -315,12 +317,11 @@ def cmd_chat(args: argparse.Namespace) -> int:
             text = clean_text(console.input("[bold cyan]H:[/] "))
         except EOFError:
             console.print()
-            for line in close(session):
-                print_line(console, line)
-            _warn_unsaved(session)
-            return EXIT_OK
+            break
         if piped:
             console.print(text, markup=False)  # echo what was read, so the transcript reads well
+        if " ".join(text.lower().strip(" .!").split()) in CHAT_QUIT:
+            break  # the chat's own word, never a verb to learn or a step of a lesson
         if not text:
             continue
         try:  # one line, handled exactly as a line of a script
@@ -332,6 +333,10 @@ def cmd_chat(args: argparse.Namespace) -> int:
             continue
         if args.show_tree:
             console.print(session.tree_text(), markup=False)
+    for line in close(session):
+        print_line(console, line)
+    _warn_unsaved(session)
+    return EXIT_OK
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
