@@ -602,6 +602,11 @@ def explain_primitive(words: str, doc: str) -> str:
     return f"That's one of my basic skills. {doc}" if doc else f"I just {words}; it's built in."
 
 
+def where_is_there(words: str) -> str:
+    """ "drive there" when no place was mentioned before."""
+    return f"I don't know which place 'there' is in '{words}': please name the place."
+
+
 def capabilities(known: Sequence[str], taught: Sequence[str]) -> str:
     """The answer to "help" / "what can you do?"."""
     mine = "; ".join(known) if known else "nothing yet"

@@ -47,7 +47,15 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, helping, outcomes, redirect, repeating
+from lingua_bt.dialogue import (
+    explain,
+    forgetting,
+    helping,
+    outcomes,
+    redirect,
+    repeating,
+    there,
+)
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -150,6 +158,7 @@ class Session:
         self.listeners: list[Listener] = []
         self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
         self.last_instruction: f.Frame | None = None  # what "do it again" repeats
+        self.last_place: there.Place | None = None  # what "there" is ("drive there")
         # a robot that takes goals (the café) turns each request into a job achieving its goal
         self.desk = (
             RequestDesk(self, GoalReader(self.domain, self.methods, self.parser))
@@ -477,6 +486,11 @@ class Session:
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
         frame = resolve_other(frame, self.current_topic(), self.domain.kb)
+        placed = there.resolve(frame, self.last_place, self.methods)  # "drive there"
+        if placed.unplaced:
+            self.say(messages.where_is_there(placed.unplaced))
+            return
+        frame, self.last_place = placed.frame, placed.last
         frame = read_named_tasks(frame, self.methods, self.domain.kb)  # "do the rounds"
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
