@@ -602,6 +602,10 @@ def explain_primitive(words: str, doc: str) -> str:
     return f"That's one of my basic skills. {doc}" if doc else f"I just {words}; it's built in."
 
 
+def unknown_word(word: str) -> str:
+    return f"Sorry, I don't know the word '{word}'."
+
+
 def where_is_there(words: str) -> str:
     """ "drive there" when no place was mentioned before."""
     return f"I don't know which place 'there' is in '{words}': please name the place."

@@ -63,6 +63,7 @@ from lingua_bt.dialogue.named_tasks import read_named_tasks
 from lingua_bt.dialogue.requests import GoalReader, RequestDesk, asking
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
+from lingua_bt.dialogue.unknown_words import unknown_condition_word
 from lingua_bt.dialogue.world_memory import WorldMemory
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, MethodFileError, StoreError
@@ -491,6 +492,10 @@ class Session:
             self.say(messages.where_is_there(placed.unplaced))
             return
         frame, self.last_place = placed.frame, placed.last
+        unknown = unknown_condition_word(frame, self.parser.lexicon, self.domain.kb)
+        if unknown is not None:  # "if the block is glorbish ...": never silently false
+            self.say(messages.unknown_word(unknown))
+            return
         frame = read_named_tasks(frame, self.methods, self.domain.kb)  # "do the rounds"
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):
