@@ -378,6 +378,19 @@ def step_failed_in_plan(why: str) -> str:
     return why if why.endswith((".", "!", "?")) else why + "."
 
 
+NEVER_CHANGES = ", and nothing I can do changes that."
+
+
+def never_changes(state: str) -> str:
+    """An unmet precondition no action changes: "the shed is not reachable"; said as the reason
+    itself, with no "I can't find a way to ..." before it (``is_never_changes``)."""
+    return state + NEVER_CHANGES
+
+
+def is_never_changes(why: str) -> bool:
+    return why.endswith(NEVER_CHANGES)
+
+
 def nothing_achieves(goal: str) -> str:
     return f"I don't know anything that would {goal}."
 

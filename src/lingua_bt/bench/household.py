@@ -92,6 +92,8 @@ def classify(message: str, action_failed: bool) -> str:
     """The reason class of a failed job, from what the robot said and what failed."""
     if action_failed:
         return "action failed"
+    if messages.is_never_changes(message):  # "the coffee is not available, and nothing ..."
+        return "plan not found"
     probes = {
         "nothing matches": [
             messages.cannot_see("X").split(" a X")[0],  # "a" or "an"

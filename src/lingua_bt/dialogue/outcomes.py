@@ -33,6 +33,7 @@ from lingua_bt.trees.control import Trigger
 from lingua_bt.trees.failure import failure_reason
 from lingua_bt.trees.loops import ForDuration, Loop, Repeating, calls
 from lingua_bt.trees.naming import task_words
+from lingua_bt.trees.resolution import thing_name as _name
 from lingua_bt.trees.subtree import ForEach, Subtree
 from lingua_bt.world.kb import KnowledgeBase
 
@@ -174,14 +175,3 @@ def _facts(kb: KnowledgeBase, atoms: list[Condition], already: bool = False) -> 
         for (predicate, negated, rest), subjects in groups.items()
     ]
     return messages.facts(parts), len(shown)
-
-
-def _name(kb: KnowledgeBase, term: str) -> str:
-    """How the robot names a thing: "red block" for ``block_2``, "kitchen" for a named place."""
-    if term == "robot" or term not in kb:
-        return term
-    thing = kb[term]
-    spelled = term.lower() == thing.type.replace(" ", "")  # the café's "WindowTable4"
-    if term == thing.type or term.startswith(thing.type + "_") or spelled:
-        return thing.describe()
-    return term.replace("_", " ")

@@ -81,7 +81,7 @@ def _mention(node: f.Frame) -> Place | None:
         case f.Statement(name="is", args=(f.ObjectFrame(noun="this" | "here"), place)):
             return Place(place)
         case f.Task(name=name, verb=verb, particle=particle, args=(*_, place)) if (
-            name != verb and name != f"{verb}_{particle}" and isinstance(place, f.ObjectFrame)
+            "_" in name and name != f"{verb}_{particle}" and isinstance(place, f.ObjectFrame)
         ):
             return Place(place, name.rsplit("_", 1)[1])
     return None

@@ -65,10 +65,18 @@ def install_planning(
 
 
 # --- words ---------------------------------------------------------------------------------
-def _name(kb: KnowledgeBase, term: str) -> str:
+def thing_name(kb: KnowledgeBase, term: str) -> str:
+    """How the robot names a thing: "red block" for ``block_2``, "kitchen" for a named place."""
     if term == "robot" or term not in kb:
         return term
-    return kb[term].describe()
+    thing = kb[term]
+    spelled = term.lower() == thing.type.replace(" ", "")  # the café's "WindowTable4"
+    if term == thing.type or term.startswith(thing.type + "_") or spelled:
+        return thing.describe()
+    return term.replace("_", " ")
+
+
+_name = thing_name
 
 
 def goal_words(kb: KnowledgeBase, atoms: Sequence[Condition]) -> str:
@@ -151,6 +159,8 @@ class Planner(UsesRuntime, py_trees.behaviour.Behaviour):
                     return messages.blocked_by(
                         [fact_words(kb, b, not true) for b, true in blocking]
                     )
+                if f[0] not in fluent:  # "the shed is not reachable": no action changes it
+                    return messages.never_changes(fact_words(kb, f, not want))
                 words = messages.achieve(f[0], [_name(kb, t) for t in f[1:]], not want)
                 return messages.nothing_achieves(words)
         if result.status == "unsolvable":
@@ -302,8 +312,12 @@ class Preconditions(FollowsRunningChild, UsesRuntime, py_trees.composites.Compos
     def _end(self, status: Status, why: str = "") -> Iterator[py_trees.behaviour.Behaviour]:
         if status == Status.FAILURE:
             unmet = self.resolution.unmet if self.resolution is not None else self.check.unmet
-            self.feedback_message = messages.cannot_achieve(
-                goal_words(self.rt.kb, unmet or self.atoms), messages.step_failed_in_plan(why)
+            self.feedback_message = (
+                why
+                if messages.is_never_changes(why)
+                else messages.cannot_achieve(
+                    goal_words(self.rt.kb, unmet or self.atoms), messages.step_failed_in_plan(why)
+                )
             )
         self.stop(status)
         self.status = status
