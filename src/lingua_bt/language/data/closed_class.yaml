@@ -104,6 +104,7 @@ prepositions:
   beside: "beside"
   next to: "next_to"
   close to: "close_to"
+  closer to: "closer_to"
   in front of: "in_front_of"
   in the middle of: "in_middle_of"
   in the center of: "in_center_of"
@@ -467,7 +468,7 @@ dialogue:
 # Cancelling: a cancel verb alone ("stop") or with what the robot is doing as its object ("quit
 # whatever you are doing", "cancel all of it"); each pair is a dialogue word "cancel". A cancel
 # verb with any other object is a task ("stop the blender").
-cancel_verbs: [stop, quit, cancel, abort, halt]
+cancel_verbs: [stop, quit, cancel, abort, halt, cease]
 current_activity: [everything, it, that, this, all, "all of it", "all of that", "all that", "all this",
                    "what you are doing", "whatever you are doing", "everything you are doing",
                    "doing that", "doing it", "doing this", "doing everything", "the task", "your task",
@@ -510,7 +511,7 @@ creation_verbs: [make, prepare, brew, bake, build, create, assemble]
 # rest"). With an object that names no kind of thing, the verb and the object together name a task.
 light_verbs: [do, take, have, make, give, get]
 # The prepositions that usually begin a destination/source for those verbs despite the default above.
-directional_prepositions: [to, in, into, "on", onto, next_to, close_to, in_front_of, from, out_of, "off", under,
+directional_prepositions: [to, in, into, "on", onto, next_to, close_to, closer_to, in_front_of, from, out_of, "off", under,
                            underneath, beneath, off_of, behind, near, beside, by, over, for, inside, toward, towards, against,
                            on_top_of, above, across, around, through, between, among, at, along]
 # Verbs whose "with" phrase is an argument (content, instrument or partner): fill_with, connect_with.
@@ -590,6 +591,11 @@ negative_quantifiers:
 # "throw me the ball" is "throw the ball to me": verbs whose recipient is a "to" argument although
 # WordNet lists no "Somebody ----s something to somebody" frame for them (others take "for").
 recipient_to_verbs: [throw, toss, serve, feed, pass, hand, mail, email, return]
+# Verbs (with their particle) that get rid of a thing: their particle says where it goes, so a
+# place after the object other than a container ("in", "into the bin") says where the thing is
+# now ("throw away the cans on the counter").
+discard_verbs: [throw away, throw out, toss away, toss out, chuck away, chuck out, clear away,
+                clear off, throw off]
 # Prepositions said as the goal of a motion, not only a place: a place said before one of these
 # is where the thing is now ("drop each sock on the bed into the basket").
 goal_prepositions: [to, into, onto, towards, toward, over to, in to, on to]
