@@ -143,3 +143,50 @@ def test_a_domain_without_a_vocabulary_derives_by_method_labels() -> None:
     assert frame is not None
     request = Deriver(methods, bell.kb).request(frame)
     assert str(request.goal) == "rung_bell & ~locked_brakes"
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # two deliveries in one clause, the verb left out of the second (the grammar may read
+        # the second thing as one of the first's places, or as a place of a place)
+        (
+            "carry the kettle to the high seats and the teacup to quiet table 9",
+            "On_Kettle_HighSeats & On_Teacup_QuietTable9",
+        ),
+        (
+            "pop the straws on bar 2 and the spoon on the coffee area",
+            "On_Straw_Bar2 & On_Spoon_CoffeeStation",
+        ),
+        # "see to it that S" is "make sure S"
+        ("please see to it that the strip light is off", "~Active_TubeLight"),
+        # a noun of doing, wished for a place, is that doing to the place
+        ("the floor could do with a scrub", "IsClean_Floor"),
+        ("give table 1 a wipe, please", "IsClean_Table1"),
+        ("table 3 could do with a water", "On_Water_Table3"),  # water is a thing here
+    ],
+)
+def test_requests_said_in_other_words(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, missing",
+    [
+        ("bring me a doughnut", "doughnut"),  # a kind of cake two steps down: not stocked
+        ("a brioche for the lounge, please", "brioche"),
+        ("could I get a bagel", "bagel"),
+    ],
+)
+def test_a_kind_of_an_item_two_steps_down_is_a_thing_the_cafe_lacks(
+    goal_of: Goal, text: str, missing: str
+) -> None:
+    assert goal_of(text) == f"! I can't bring that: there is no {missing} here." + ELSE
+
+
+def test_a_fixed_thing_is_named_by_its_own_words_only(goal_of: Goal) -> None:
+    # a latte (made to order) may be two steps down; a sofa is a seat, not the café's chairs;
+    # the counter is the bar, which is no furniture to clean, not a table through WordNet
+    assert goal_of("a latte for table 2") == "On_Coffee_Table2"
+    assert goal_of("hoover the sofa").startswith("! I can't hoover that.")
+    assert goal_of("wipe down the counter").startswith("! I can't wipe that.")

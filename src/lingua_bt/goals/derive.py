@@ -117,6 +117,11 @@ class Vocabulary(Protocol):
         """How the robot says a thing."""
         ...
 
+    def act(self, noun: str) -> str | None:
+        """The verb a noun of doing stands for ("a wipe": wipe) when the noun is no thing and
+        the verb is one of the domain's, else None."""
+        ...
+
 
 @dataclass
 class GoalContext:
@@ -247,9 +252,26 @@ class Deriver:
         if problems:
             raise _best(problems)
         unknown = self._unknown_things(args)
+        done = self._act(task, args, unknown)
+        if done is not None:
+            return done
         if unknown:
             raise GoalError(messages.no_such_thing(task.verb, unknown[0]))
         raise GoalError(f"I can't {task.verb} that.")
+
+    def _act(self, task: F.Task, args: list[F.Frame], unknown: list[str]) -> Formula | None:
+        """ "The table could do with a wipe" ("bring a wipe to the table"), "give the floor a
+        sweep": a thing asked for that is a noun of doing is that doing, to the rest."""
+        if self.vocabulary is None or len(args) < 2:
+            return None
+        for arg in map(_unwrap, args):
+            if not isinstance(arg, F.ObjectFrame) or arg.noun not in unknown:
+                continue
+            verb = self.vocabulary.act(arg.noun)
+            if verb is not None:
+                rest = tuple(a for a in args if _unwrap(a) is not arg)
+                return self.task(F.Task(verb, verb, None, rest, task.negated, task.text))
+        return None
 
     def _each(
         self, task: F.Task, args: list[F.Frame], index: int, choice: F.SetFrame, item: F.Frame

@@ -276,6 +276,7 @@ class Requests:
     emphatic: tuple[str, ...]
     condition_echoes: tuple[str, ...]
     ensure_phrases: tuple[str, ...]
+    ensure_paraphrases: tuple[str, ...]
     modal_states: tuple[str, ...]
     modal_moves: tuple[str, ...]
     needs: tuple[str, ...]
@@ -293,6 +294,7 @@ class Requests:
     wish_markers: tuple[str, ...]
     closer_followers: WordSet
     order_prepositions: WordSet
+    gap_prepositions: WordSet
 
 
 @dataclass(frozen=True)

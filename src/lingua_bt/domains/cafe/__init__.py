@@ -110,7 +110,9 @@ class Cafe(Domain):
     @cached_property
     def names(self) -> CafeNames:
         aliases = yaml.safe_load((DATA / "aliases.yaml").read_text(encoding="utf-8"))["aliases"]
-        return CafeNames(self.objects(), aliases, default_lexicon(), default_senses())
+        made = self.spec.objects.get("makable", ())
+        items = self.spec.objects.get("items", ())
+        return CafeNames(self.objects(), aliases, default_lexicon(), default_senses(), made, items)
 
     def objects(self) -> list[str]:
         """Every object of the spec, once, in the spec's order."""

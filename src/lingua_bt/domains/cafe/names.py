@@ -16,6 +16,15 @@ A description (an object frame: noun, adjectives, number, "by the window") match
   table by the window" is a window table);
 * its number, if it has one, is the name's.
 
+How far down WordNet a kind may be depends on the thing. A *makable* (coffee, water, dessert) is
+made to order, in whichever kind the customer names: a latte is a coffee two steps down. Anything
+else is stocked as it is, and only a kind one step down is that item (cola is a soft drink,
+cheesecake a cake, a bun bread); one two steps down is a product of its own the café does not
+stock (a croissant is a roll, a kind of bread; a doughnut is a kind of cake): the café says it has
+none rather than serve something else. A place, a piece of furniture or an appliance is one fixed
+thing, named by its own words or a word sharing a sense with them, never by a kind of it (a sofa
+is a kind of seat, not the café's chairs).
+
 Among the names that match, the best is the one said in its own words, then the one with the
 fewest steps through WordNet ("bar" is the Bar, although WordNet also calls a cake a bar), then the
 fewest words left unsaid ("table 5" is the window table 5, the only table 5; "the bar" is Bar,
@@ -34,7 +43,8 @@ from lingua_bt.frames import ObjectFrame
 from lingua_bt.language.lexicon.senses import LEXFILES, NounSenses
 from lingua_bt.language.lexicon.wordnet import Lexicon
 
-WORDNET_DEPTH = 2
+WORDNET_DEPTH = 2  # for makables; stocked items take kinds one step down (``STOCKED_DEPTH``)
+STOCKED_DEPTH = 1
 NEAR_PREPOSITIONS = ("by", "near", "beside", "next_to", "close_to")
 _CAMEL = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 
@@ -86,8 +96,12 @@ class CafeNames:
         aliases: dict[str, list[str]],
         lexicon: Lexicon,
         senses: NounSenses,
+        made_to_order: Iterable[str] = (),
+        items: Iterable[str] | None = None,
     ) -> None:
         self.lexicon, self.senses = lexicon, senses
+        self.made_to_order = frozenset(made_to_order)
+        self.items = None if items is None else frozenset(items)
         self.names: dict[str, list[Name]] = {}
         for thing in things:
             words, label = split_name(thing)
@@ -167,12 +181,15 @@ class CafeNames:
         described = self.describe(frame)
         scored: dict[str, tuple[int, int, int, int]] = {}
         for thing, names in self.names.items():
-            if not accepts(thing):
-                continue
             for name in names:
                 score = self._score(described, name)
                 if score is not None and (thing not in scored or score < scored[thing]):
                     scored[thing] = score
+        if any(s[0] == 0 for s in scored.values()):
+            # words that are a thing's own name name it, never another thing through WordNet
+            # ("wipe the counter": the bar counter, which is no furniture, not a table)
+            scored = {t: s for t, s in scored.items() if s[0] == 0}
+        scored = {t: s for t, s in scored.items() if accepts(t)}
         if not scored:
             return ()
         best = min(scored.values())
@@ -193,7 +210,7 @@ class CafeNames:
             found = self.kinds_of(d.noun).get(name.phrase)
             if found is None and d.noun != d.head:
                 found = self.kinds_of(d.head).get(name.phrase)
-            if found is None:
+            if found is None or found > self._depth(name.thing):
                 return None
             steps, said = 1 + found, set(name.words)  # a word of its own beats a WordNet sense
         for modifier in d.modifiers:
@@ -205,6 +222,12 @@ class CafeNames:
         unsaid = len(words - said) + (1 if name.label and d.label is None else 0)
         own_plural = self.names[name.thing][0].plural
         return steps, unsaid, len(set(d.nearby) - words), int(own_plural != d.plural)
+
+    def _depth(self, thing: str) -> int:
+        """How many WordNet steps down a kind of the thing may be and still name it."""
+        if thing in self.made_to_order:
+            return WORDNET_DEPTH
+        return STOCKED_DEPTH if self.items is None or thing in self.items else 0
 
     def _kinds_of(self, spoken: str) -> dict[str, int]:
         """The name phrases a spoken noun shares a sense with (0) or is a kind of (steps up)."""

@@ -21,6 +21,7 @@ from lingua_bt.domains.cafe.actions import ROBOT
 from lingua_bt.domains.cafe.names import split_name
 from lingua_bt.errors import UsageError
 from lingua_bt.goals.derive import Accepts, Offer, source_preposition
+from lingua_bt.language.lexicon.senses import LEXFILES
 from lingua_bt.memory.method import Condition
 from lingua_bt.world.grounding import INDEFINITE, Grounding
 from lingua_bt.world.kb import KnowledgeBase
@@ -28,6 +29,7 @@ from lingua_bt.world.kb import KnowledgeBase
 if TYPE_CHECKING:
     from lingua_bt.domains.cafe import Cafe
 
+THINGS = frozenset(LEXFILES.values())
 FILE = Path(__file__).resolve().parent / "data" / "vocabulary.yaml"
 
 
@@ -147,6 +149,15 @@ class CafeVocabulary:
 
     def name(self, thing: str, kb: KnowledgeBase) -> str:
         return self.cafe.names.spoken(thing) if thing in self.cafe.names.names else thing
+
+    def act(self, noun: str) -> str | None:
+        """A noun whose commonest WordNet sense is no thing one hands over (``LEXFILES``: "a
+        wipe" is an act), said as a verb of a method ("wipe" cleans); "a mop", first of all a
+        tool, is a thing asked for."""
+        senses = self.cafe.names.senses.synsets(noun)
+        if not senses or self.cafe.names.senses.lexfile(senses[0]) in THINGS:
+            return None
+        return noun if self._verbs.get(noun) else None
 
     # --- states and places ----------------------------------------------------------------------
     def state(self, subject: str, word: str, kb: KnowledgeBase) -> Condition | None:

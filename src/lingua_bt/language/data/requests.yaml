@@ -121,6 +121,9 @@ condition_echoes: [if not, if so, if it is not, if it is, if they are not, if th
 
 # "Make sure the chairs are arranged and the floor has been swept": each condition its own.
 ensure_phrases: [make sure, make sure that, ensure, ensure that, check that, see that, be sure that]
+# Other ways of saying "make sure" (the state request), said so at a clause start: "See to it that
+# the curtains are open", "would you make certain the AC is on?".
+ensure_paraphrases: [see to it that, see to it, make certain that, make certain, be certain that]
 
 # "The yogurt should be on table 2", "the tray must go to bar 2", "table 2 needs a straw": what a
 # thing or a place ought to have is wanted (a state to make sure of, or a thing to bring).
@@ -168,6 +171,11 @@ location_verbs: [sitting, seated, sat, waiting, standing, over, right, based, st
 # A sentence that is only a noun phrase is an order when one of its things is said with one of
 # these prepositions ("A slice of cake for the lounge"): a wish, as with a marker below.
 order_prepositions: [for]
+
+# "Deliver the cake to the lounge and the chocolate to table 8": a thing of a place list said with
+# one of these ("... and the chocolate to table 8") is a second delivery with its verb left out,
+# not a place of the first.
+gap_prepositions: [to, "on", onto, in, into, at]
 
 # A sentence that is only a noun phrase is a wish when one of these is said with it ("A coffee
 # for table 1, please", "Just the bill").

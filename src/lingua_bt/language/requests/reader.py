@@ -72,6 +72,7 @@ class TurnReader:
                 if rescued is None:
                     raise err from None
                 return rescued
+            frame = self._regapped(frame, parts[0], topic, parse_one)
             return self._wished(frame, parts[0], topic, parse_one)
         frames: list[F.Frame] = []
         stories: list[LinguaError] = []
@@ -106,6 +107,7 @@ class TurnReader:
             if rescued is None:
                 raise remap(err, part.tokens) from None
             return rescued
+        frame = self._regapped(frame, part, topic, parse_one)
         if isinstance(frame, TOLD) and getattr(frame, "told", True):
             # a fact told, then more after a comma: the more is usually a request ("It's
             # freezing in here, please close the window"), which the fact must not swallow
@@ -189,6 +191,34 @@ class TurnReader:
             return parse_one(text_of(tokens), topic)
         except LinguaError:
             return None
+
+    def _regapped(
+        self, frame: F.Frame, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame:
+        """ "Deliver the cake to the lounge and the chocolate to table 8" read as one delivery to
+        a list of places, one of which is a thing with a place of its own ("the chocolate to
+        table 8"): it is two deliveries, the verb left out of the second, and read so when that
+        parses."""
+        if not any(self._place_list_with_a_place(f) for f in F.walk(frame)):
+            return frame
+        return self._gapped(part, topic, parse_one) or frame
+
+    def _place_list_with_a_place(self, frame: F.Frame) -> bool:
+        """A place list (a task's last argument, or the object of a thing's place: "pop the
+        cubes on bar 2 and the straws on the station") with a thing placed in it."""
+        if isinstance(frame, F.Task) and len(frame.args) >= 2:
+            places = [frame.args[-1]]
+        elif isinstance(frame, F.ObjectFrame):
+            places = [r.object for r in frame.relations]
+        else:
+            return False
+        gaps = self.config.requests.gap_prepositions
+        return any(
+            isinstance(item, F.ObjectFrame) and any(r.preposition in gaps for r in item.relations)
+            for p in places
+            if isinstance(p, F.SetFrame) and p.connective == "and"
+            for item in p.items[1:]
+        )
 
     def _gap_at(self, words: list[str], i: int) -> bool:
         """Whether a clause with its verb left out starts at ``i``: a noun phrase of a few words,

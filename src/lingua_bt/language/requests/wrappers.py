@@ -14,6 +14,7 @@ said                                        read as
 "I'd like it delivered to table 2"          "deliver it to table 2"  (a wished participle)
 "Keep the curtains closed"                  "make sure the curtains is closed" (a state kept)
 "Avoid going near the bar"                  "do not go near the bar"  (avoid + -ing)
+"See to it that the curtains are open"      "make sure the curtains are open"
 "Try not to hang around the bar"            "do not hang around the bar"
 "Either A or B", "A, or perhaps B"          "A or B"
 "I'm sitting at table 3"                    "I am at table 3"
@@ -141,6 +142,12 @@ class Unwrapper(Wishes):
         emphatic = lists["emphatic"].at(words, i)
         if emphatic and i + emphatic < len(words) and self.verb_start(words[i + emphatic]):
             del out.tokens[i : i + emphatic]  # "do bring a cake" ("do not" is no verb)
+            return True
+        said_otherwise = lists["ensure_paraphrases"].at(words, i)
+        if said_otherwise and i + said_otherwise < len(words):
+            anchor = out.tokens[i]  # "see to it that S": "make sure S"
+            out.tokens[i : i + said_otherwise] = [made(w, anchor) for w in self.state_request]
+            out.request = True
             return True
         lengths = {
             name: lists[name].at(words, i)
