@@ -190,3 +190,21 @@ def test_a_fixed_thing_is_named_by_its_own_words_only(goal_of: Goal) -> None:
     assert goal_of("a latte for table 2") == "On_Coffee_Table2"
     assert goal_of("hoover the sofa").startswith("! I can't hoover that.")
     assert goal_of("wipe down the counter").startswith("! I can't wipe that.")
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "everything" and a kind of the spec's: each fixed thing the method takes
+        ("could you turn everything off", "~Active_AC & ~Active_TubeLight & ~Active_HallLight"),
+        ("switch every appliance on", "Active_AC & Active_TubeLight & Active_HallLight"),
+        # standing in a place blocks it
+        ("be careful not to obstruct the way in", "~RobotNear_Entrance"),
+        # a precaution says why, no state to reach
+        ("draw the blinds in case the sun comes out", "Closed_Curtain"),
+        ("ensure the strip light is on just in case", "Active_TubeLight"),
+        ("ensure there is water ready in case a customer asks", "Exists_Water"),
+    ],
+)
+def test_universals_constraints_and_precautions(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected

@@ -277,6 +277,7 @@ class Requests:
     condition_echoes: tuple[str, ...]
     ensure_phrases: tuple[str, ...]
     ensure_paraphrases: tuple[str, ...]
+    precautions: tuple[str, ...]
     modal_states: tuple[str, ...]
     modal_moves: tuple[str, ...]
     needs: tuple[str, ...]

@@ -21,6 +21,7 @@ from lingua_bt.domains.cafe.actions import ROBOT
 from lingua_bt.domains.cafe.names import split_name
 from lingua_bt.errors import UsageError
 from lingua_bt.goals.derive import Accepts, Offer, source_preposition
+from lingua_bt.language.config import default_config
 from lingua_bt.language.lexicon.senses import LEXFILES
 from lingua_bt.memory.method import Condition
 from lingua_bt.world.grounding import INDEFINITE, Grounding
@@ -137,7 +138,21 @@ class CafeVocabulary:
         card = frame.cardinality
         wanted = None if card.kind == "all" else (card.n or 1)
         indefinite = card.kind == "any" or frame.determiner in INDEFINITE
+        if not found:  # "turn everything off", "all the appliances": each thing of the kind
+            found = tuple(t for t in self._of_kind(frame.noun, kb) if accepts(t))
+            indefinite = indefinite and card.kind != "all"
         return Grounding(frame.noun, found, wanted, indefinite)
+
+    def _of_kind(self, noun: str, kb: KnowledgeBase) -> list[str]:
+        """The things a word of no name stands for: a word standing for any thing
+        ("everything", "anything") the café's fixed things (appliances, furniture...: "bring
+        everything" is no waiter's request, so not its items); the name of one of the spec's
+        kinds ("appliance", "furniture") its objects."""
+        if noun in default_config().words.pronoun_nouns:
+            items = set(self.cafe.spec.objects.get("items", ()))
+            return [t for t in self.cafe.objects() if t in kb and t not in items]
+        kinds = {k for k in self.cafe.spec.objects if split_name(k)[0] == [noun]}
+        return [t for k in kinds for t in self.cafe.spec.objects[k] if t in kb]
 
     def _controls(self, appliance: str, kb: KnowledgeBase) -> list[str]:
         words = split_name(appliance)[0]

@@ -297,6 +297,8 @@ control:
   so that: PURPOSE
   so: PURPOSE
   in order that: PURPOSE
+  in case: PURPOSE  # "close the curtains in case someone comes": a precaution, said like a purpose
+  just in case: PURPOSE
 
 # A semicolon joins two clauses ("take the bowl; throw away the bag"): a task connective like ",",
 # never a separator of nouns, and harmless at the end of the utterance (a trailing connective).

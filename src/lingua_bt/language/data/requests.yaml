@@ -58,7 +58,8 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           for now, for the moment, for the time being, for a moment, for the minute,
           when you are done, when you are finished, once you are done, once you are finished,
           when you are free, when you are ready, once you are free, too, as well, whichever you have,
-          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly]
+          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly,
+          just in case, in case]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as
@@ -121,6 +122,9 @@ condition_echoes: [if not, if so, if it is not, if it is, if they are not, if th
 
 # "Make sure the chairs are arranged and the floor has been swept": each condition its own.
 ensure_phrases: [make sure, make sure that, ensure, ensure that, check that, see that, be sure that]
+# "Close the curtains in case someone comes": what follows says why, never a state to reach (the
+# grammar reads it as a purpose; after a goal stated, which takes none, it is left out).
+precautions: [in case, just in case]
 # Other ways of saying "make sure" (the state request), said so at a clause start: "See to it that
 # the curtains are open", "would you make certain the AC is on?".
 ensure_paraphrases: [see to it that, see to it, make certain that, make certain, be certain that]

@@ -134,6 +134,7 @@ class TurnReader:
             self._either(part, topic, parse_one)
             or self._gapped(part, topic, parse_one)
             or self._clauses(part, topic, parse_one)
+            or self._precaution(part, topic, parse_one)
         )
 
     def _story(self, part: Unwrapped) -> bool:
@@ -202,6 +203,23 @@ class TurnReader:
         if not any(self._place_list_with_a_place(f) for f in F.walk(frame)):
             return frame
         return self._gapped(part, topic, parse_one) or frame
+
+    def _precaution(
+        self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        """ "Make sure the hall light is on in case someone comes": where the grammar takes no
+        precaution after the request (a goal stated), the request before it is read alone: a
+        precaution says why, no state to reach. (A purpose, "so that ...", is the grammar's to
+        read or refuse: it may name a state to reach.)"""
+        words = part.words
+        for k in range(self.unwrapper.lead(words) + 2, len(words) - 1):
+            n = self.unwrapper.precaution_at(words, k)
+            if n and k + n < len(words):
+                try:
+                    return parse_one(text_of(part.tokens[:k]), topic)
+                except LinguaError:
+                    return None
+        return None
 
     def _place_list_with_a_place(self, frame: F.Frame) -> bool:
         """A place list (a task's last argument, or the object of a thing's place: "pop the

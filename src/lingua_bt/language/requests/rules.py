@@ -62,6 +62,10 @@ class Rules:
             i += 1
         return i
 
+    def precaution_at(self, words: list[str], i: int) -> int:
+        """The length of a precaution's connective at ``i`` ("in case")."""
+        return self.lists["precautions"].at(words, i)
+
     def base_of_gerund(self, word: str) -> str | None:
         for reading in self.lexicon.readings(word):
             if reading.pos == "verb" and reading.form == "VBG":

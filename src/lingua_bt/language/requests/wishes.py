@@ -201,6 +201,7 @@ class Wishes(Rules):
             if words[there + 1 : there + 2] not in (["is"], ["are"]):
                 continue
             end = self.clause_end(words, there + 2)
+            end = next((j for j in range(there + 2, end) if self.precaution_at(words, j)), end)
             while end and words[end - 1] in (*self.ends, ","):
                 end -= 1
             if end - there < 4 or not self.is_state(words[end - 1]):

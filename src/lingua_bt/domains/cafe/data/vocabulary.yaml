@@ -3,7 +3,8 @@
 # A request's task is matched to the first method listed for its verb (with its particle: "turn
 # on", "pick up"; longest first) whose parameters its words fit: "bring X to table 2" is deliver
 # (an item and a place), "bring me X" pick_up (an item), "bring me X" after "I'm at table 3"
-# deliver again. The goal is then the method's effects (see goals/derive.py).
+# deliver again. The goal is then the method's effects (see goals/derive.py). A robot blocks or
+# crowds a place by standing at it: "try not to block the exit" is ~RobotNear_Exit.
 
 format: 1
 
@@ -16,7 +17,7 @@ methods:
   drive_to: [go, come, head, move, drive, walk, travel, proceed, return, wait, stay, meet, hang,
              hang around, hang out, approach, visit, go back, come back, come over, go over,
              head over, move over, get, remain, linger, loiter, stand, park, roll, go near,
-             come near, pop over, swing by]
+             come near, pop over, swing by, block, obstruct, crowd, clutter]
   make: [make, prepare, brew, cook, bake, fix, whip up, produce, get ready, heat, boil, pour]
   clean: [clean, clean up, wipe, wipe down, sweep, sweep up, mop, mop up, tidy, tidy up, arrange,
           rearrange, straighten, straighten up, clear, clear up, vacuum, hoover, dust, scrub,
