@@ -208,3 +208,39 @@ def test_a_fixed_thing_is_named_by_its_own_words_only(goal_of: Goal) -> None:
 )
 def test_universals_constraints_and_precautions(goal_of: Goal, text: str, expected: str) -> None:
     assert goal_of(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "X for P, or perhaps Y": Y another thing for P, past the "me" of the wish
+        (
+            "a yogurt for quiet table 7, or maybe a banana",
+            "On_Yogurt_QuietTable7 | On_Banana_QuietTable7",
+        ),
+        # a word read as another's plural ("cola" of "colon") is the word said, where only it
+        # is a thing one serves
+        ("may I have two colas", "Holding_Softdrink"),
+        # an adverb inside "could do with"
+        ("the chairs could definitely do with a clean", "IsClean_Chairs"),
+    ],
+)
+def test_choices_plurals_and_wishes(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a thing alone in a turn that asks for more is wished too; a story is left out
+        ("A banana. And an orange.", "Holding_Banana & Holding_Orange"),
+        ("Someone slipped. Could you mop the floor?", "IsClean_Floor"),
+        # "would you mind not V-ing", a tag question, persistence said in words
+        ("would you mind not parking by the exit?", "~RobotNear_Exit"),
+        ("sweep the floor, will you?", "IsClean_Floor"),
+        ("keep the curtains shut all the time", "Closed_Curtain"),
+        ("a few serviettes for bar 2", "On_Tissue_Bar2"),
+    ],
+)
+def test_turns_of_orders_and_polite_forms(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected

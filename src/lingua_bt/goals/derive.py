@@ -280,15 +280,14 @@ class Deriver:
         cannot stand where the set does is another thing for the place its first item names:
         "take some bread to the lounge, or a sandwich" (the grammar reads "the lounge or a
         sandwich" as the places)."""
-        if (
-            choice.connective == "or"
-            and index > 0
-            and item is not choice.items[0]
-            and self._kinds(item) & self._kinds(args[index - 1])
-            and not self._kinds(item) & self._kinds(choice.items[0])
-        ):
-            first = _with(args, index, choice.items[0])
-            return self.task(replace(task, args=_with(list(first), index - 1, item)))
+        if choice.connective == "or" and index > 0 and item is not choice.items[0]:
+            kinds = self._kinds(item)
+            # the argument it stands for: the nearest before of its kind ("a soft drink for
+            # table 2, or else a bottled drink": "me" of the wish between them)
+            like = next((k for k in range(index - 1, -1, -1) if kinds & self._kinds(args[k])), None)
+            if like is not None and not kinds & self._kinds(choice.items[0]):
+                first = _with(args, index, choice.items[0])
+                return self.task(replace(task, args=_with(list(first), like, item)))
         return self.task(replace(task, args=_with(args, index, item)))
 
     def _kinds(self, frame: F.Frame) -> set[str]:

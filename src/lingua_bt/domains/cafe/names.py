@@ -119,6 +119,7 @@ class CafeNames:
                 for sense in senses.synsets(n.phrase, LEXFILES.values()):
                     self._by_sense.setdefault(sense, set()).add(n.phrase)
         self.kinds_of = lru_cache(maxsize=1024)(self._kinds_of)
+        self.scores = lru_cache(maxsize=1024)(self._scores)
 
     def _singular(self, words: list[str]) -> tuple[str, ...]:
         return (*words[:-1], self.singular(words[-1])) if words else ()
@@ -142,6 +143,17 @@ class CafeNames:
             ]
             names.extend(first)
 
+    def _servable(self, lemma: str, text: str) -> str:
+        """The singular of a noun, or the word as given or said when only that is a thing one
+        serves or handles: "a cola", "two colas" are no plural of "colon"."""
+        one = self.singular(lemma)
+        words = [w.lower() for w in text.split()]
+        said = next((w for w in words if w == lemma or self.singular(w) == one), lemma)
+        for word in (one, lemma, said):
+            if self.senses.synsets(word, LEXFILES.values()):
+                return word
+        return one
+
     def spoken(self, thing: str) -> str:
         """How the robot says a thing, in the spec's words: "window table 5", "chairs"."""
         words, label = split_name(thing)
@@ -159,7 +171,7 @@ class CafeNames:
     # --- matching -------------------------------------------------------------------------
     def describe(self, frame: ObjectFrame) -> Described:
         noun_words = frame.noun.split()
-        noun_words[-1] = self.singular(noun_words[-1])
+        noun_words[-1] = self._servable(noun_words[-1], frame.text)
         near = [
             w
             for r in frame.relations
@@ -178,7 +190,16 @@ class CafeNames:
         self, frame: ObjectFrame, accepts: Callable[[str], bool] = lambda _: True
     ) -> tuple[str, ...]:
         """The things a description names best (ties kept, in the spec's order)."""
-        described = self.describe(frame)
+        scored = {t: s for t, s in self.scores(self.describe(frame)) if accepts(t)}
+        if not scored:
+            return ()
+        best = min(scored.values())
+        return tuple(t for t, s in scored.items() if s == best)
+
+    def _scores(self, described: Described) -> tuple[tuple[str, tuple[int, int, int, int]], ...]:
+        """Each thing a description fits, with its best score (see ``_score``). Words that are a
+        thing's own name name it, never another thing through WordNet ("wipe the counter": the
+        bar counter, which is no furniture, not a table)."""
         scored: dict[str, tuple[int, int, int, int]] = {}
         for thing, names in self.names.items():
             for name in names:
@@ -186,14 +207,8 @@ class CafeNames:
                 if score is not None and (thing not in scored or score < scored[thing]):
                     scored[thing] = score
         if any(s[0] == 0 for s in scored.values()):
-            # words that are a thing's own name name it, never another thing through WordNet
-            # ("wipe the counter": the bar counter, which is no furniture, not a table)
             scored = {t: s for t, s in scored.items() if s[0] == 0}
-        scored = {t: s for t, s in scored.items() if accepts(t)}
-        if not scored:
-            return ()
-        best = min(scored.values())
-        return tuple(t for t, s in scored.items() if s == best)
+        return tuple(scored.items())
 
     def _score(self, d: Described, name: Name) -> tuple[int, int, int, int] | None:
         """(WordNet steps, name words left unsaid, "by the ..." words the name lacks, whether

@@ -56,10 +56,11 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           if you like, whichever is quicker, when you get a moment, when you have a minute,
           if it is no trouble, if it is not too much trouble, if that is okay, if that is ok,
           for now, for the moment, for the time being, for a moment, for the minute,
+          at all times, all the time, the whole time,
           when you are done, when you are finished, once you are done, once you are finished,
           when you are free, when you are ready, once you are free, too, as well, whichever you have,
           whichever is available, whichever you can, a notch, a touch, a few degrees, slightly,
-          just in case, in case]
+          just in case, in case, if you have a minute, if you have a second, if you get a minute]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as
@@ -136,7 +137,9 @@ modal_states: [should be, must be, needs to be, need to be, has to be, have to b
 modal_moves: [should go, must go, needs to go, need to go, has to go, have to go, goes,
               should be taken, must be taken, should be brought, must be brought]
 needs: [needs, need, would like, wants, want, is waiting for, are waiting for, could use,
-        could do with, would love, is asking for, are asking for, has asked for, have asked for]
+        could do with, would love, is asking for, are asking for, has asked for, have asked for,
+        could really do with, could definitely do with, could certainly do with, really needs,
+        really need, badly needs, badly need, could use some, is in need of, are in need of]
 
 # "No need to bring a straw, just the milk drink": after a negated request, "just X" is X wanted.
 contrasts: [just, only, but just, but only, instead, rather]
@@ -185,4 +188,4 @@ gap_prepositions: [to, "on", onto, in, into, at]
 # for table 1, please", "Just the bill").
 wish_markers: [please, thanks, thank you, just, for me, for us, would be great, would be lovely,
                would be nice, would be perfect, would be wonderful, would be appreciated,
-               would be good, would be fantastic, would be brilliant]
+               would be good, would be fantastic, would be brilliant, too, as well, also]

@@ -77,6 +77,7 @@ class TurnReader:
         frames: list[F.Frame] = []
         stories: list[LinguaError] = []
         courtesy = next((p.courtesy for p in parts if p.courtesy), None)
+        bare: list[Unwrapped | None] = []  # per frame: its sentence, when only a thing
         for part in parts:
             if part.courtesy is not None:
                 continue
@@ -87,15 +88,36 @@ class TurnReader:
                     raise
                 stories.append(err)
                 continue
-            if self._story(part) and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
+            if self._story(part) and self._told_as_thing(frame):
                 # (an order, "a cake for the lounge", was made a request by ``_wished``)
                 stories.append(Unparseable("I could not understand that sentence.", None))
                 continue  # "Someone got hurt.": read as a mere noun phrase, no request
             frames.append(frame)
+            bare.append(part if isinstance(frame, (F.ObjectFrame, F.SetFrame)) else None)
             topic = last_object(frame) or topic
         if stories and not frames:
             raise stories[0]
-        return combine(frames, courtesy)
+        return combine(self._ordered(frames, bare, topic, parse_one), courtesy)
+
+    def _ordered(
+        self,
+        frames: list[F.Frame],
+        bare: list[Unwrapped | None],
+        topic: F.Frame | None,
+        parse_one: ParseOne,
+    ) -> list[F.Frame]:
+        """ "A coffee. Bring me a cake, please.": a sentence that is only a thing, in a turn whose
+        other sentences ask for something, is a thing wished for too (never left out)."""
+        asks = any(p is None and not isinstance(f, TOLD) for f, p in zip(frames, bare, strict=True))
+        if not asks:
+            return frames
+        out = []
+        for frame, part in zip(frames, bare, strict=True):
+            if part is not None:
+                part.wish = True
+                frame = self._wished(frame, part, topic, parse_one)
+            out.append(frame)
+        return out
 
     def sentence(self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne) -> F.Frame:
         """One unwrapped sentence (see the module docstring); a bare thing with a wish marker
@@ -136,6 +158,17 @@ class TurnReader:
             or self._clauses(part, topic, parse_one)
             or self._precaution(part, topic, parse_one)
         )
+
+    def _told_as_thing(self, frame: F.Frame) -> bool:
+        """A story the grammar read as a noun phrase: a verb in the past among its noun's words
+        ("someone got hurt"); "A coffee." is a thing, ordered when the turn asks for more."""
+        items = frame.items if isinstance(frame, F.SetFrame) else (frame,)
+        words = [w for i in items if isinstance(i, F.ObjectFrame) for w in i.noun.split()]
+        return any(self._past_verb(w) for w in words)
+
+    def _past_verb(self, word: str) -> bool:
+        readings = self.unwrapper.lexicon.readings(word)
+        return any(r.form == "VBD" for r in readings) and not any(r.pos == "noun" for r in readings)
 
     def _story(self, part: Unwrapped) -> bool:
         words = part.words

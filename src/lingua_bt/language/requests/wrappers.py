@@ -9,6 +9,7 @@ said                                        read as
 "Hi, could you please bring me X?"          "bring me X"            (opener, request prefix)
 "I'd be grateful if you could wipe it"      "wipe it"
 "Would you mind closing the curtain?"       "close the curtain"     (gerund prefix)
+"Would you mind not leaving it there?"      "do not leave it there"
 "I'd like a coffee at table 4"              "bring me a coffee at table 4"   (a wish)
 "I'd like the curtains closed"              "make sure the curtains is closed" (a wished state)
 "I'd like it delivered to table 2"          "deliver it to table 2"  (a wished participle)
@@ -46,6 +47,7 @@ class Unwrapper(Wishes):
             return Unwrapped([], courtesy=kind, changed=True)
         out = Unwrapped(list(tokens))
         out.wish = any(self.lists["wish_markers"].at(words, i) for i in range(len(words)))
+        out.wish = out.wish or words[:1] == ["and"]  # "... a coffee? And a spoon.": more wished
         self._strip_openers(out)
         self._strip_closers(out)
         self._strip_inner_closers(out)
@@ -98,7 +100,7 @@ class Unwrapper(Wishes):
             if start and words[start - 1] == ",":
                 start -= 1
             del out.tokens[start:end]
-            out.changed = True
+            out.changed = out.request = True  # "..., would you?" asks for nothing to be answered
 
     def _strip_inner_closers(self, out: Unwrapped) -> None:
         """Closers that end a clause before "and", "but" or "then" (``closer_followers``:
@@ -163,11 +165,14 @@ class Unwrapper(Wishes):
             out.request = True
             return True
         if name in ("gerund_prefixes", "avoid_gerund"):
+            negated = name == "avoid_gerund"
+            if name == "gerund_prefixes" and rest[0].text == "not" and len(rest) > 1:
+                negated, rest = True, rest[1:]  # "would you mind not leaving it there?"
             base = self.base_of_gerund(rest[0].text)
             if base is None:
                 return False  # "avoid the bar": a verb of its own
             verb = made(base, rest[0])
-            negation = [made(w, anchor) for w in self.negation] if name == "avoid_gerund" else []
+            negation = [made(w, anchor) for w in self.negation] if negated else []
             out.tokens[i:] = [*negation, verb, *rest[1:]]
             out.request = True
             return True

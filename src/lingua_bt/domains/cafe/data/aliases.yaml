@@ -21,6 +21,8 @@ aliases:
   CubeSugar: [sugar cube, sugar]
   SugarlessGum: [sugar free gum, sugar-free gum, gum]
   SpringWater: [mineral water, bottled water]
+  # the spec's only paper for the table: napkins and serviettes are what a customer asks it by
+  Tissue: [napkin, paper napkin, serviette, table napkin]
   AC: [air conditioning, air conditioner, aircon, air con, air conditioning unit]
   ACTemperature: [temperature, air conditioning temperature, air conditioner temperature, thermostat]
   TubeLight: [fluorescent light, strip light]
