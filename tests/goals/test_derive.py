@@ -244,3 +244,9 @@ def test_choices_plurals_and_wishes(goal_of: Goal, text: str, expected: str) -> 
 )
 def test_turns_of_orders_and_polite_forms(goal_of: Goal, text: str, expected: str) -> None:
     assert goal_of(text) == expected
+
+
+def test_the_weathers_it_is_the_one_state_its_word_can_say(goal_of: Goal) -> None:
+    assert goal_of("could you make it a little warmer in here?") == "~Low_ACTemperature"
+    assert goal_of("make it colder, please") == "Low_ACTemperature"
+    assert goal_of("make it tidier").startswith("! I don't know what 'it' refers to.")

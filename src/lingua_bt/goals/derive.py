@@ -426,6 +426,9 @@ class Deriver:
     def assertion(self, frame: F.Assertion) -> Formula:
         subject = _unwrap(frame.subject)
         prop = frame.property
+        ambient = self._ambient(subject, prop)
+        if ambient is not None:
+            return negate(literal(ambient)) if frame.negated else literal(ambient)
         if isinstance(subject, F.Agent):
             ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
         else:
@@ -442,6 +445,21 @@ class Deriver:
             parts.append(literal(atom))
         formula = conj(parts) or _never()
         return negate(formula) if frame.negated else formula
+
+    def _ambient(self, subject: F.Frame, prop: dict[str, object]) -> Condition | None:
+        """ "Make it warmer": an "it" that stands for nothing said is the weather's, the one
+        state of the world the word can say ("warmer": the temperature is not low)."""
+        if not isinstance(subject, F.Anaphora) or subject.resolved is not None:
+            return None
+        if self.vocabulary is None or "adjective" not in prop:
+            return None
+        word = str(prop["adjective"])
+        atoms = {
+            atom
+            for t in self.kb.things()
+            if (atom := self.vocabulary.state(t.id, word, self.kb)) is not None
+        }
+        return atoms.pop() if len(atoms) == 1 else None
 
     def _state(self, thing: str, word: str) -> Condition:
         atom = self.vocabulary.state(thing, word, self.kb) if self.vocabulary else None

@@ -39,6 +39,22 @@ class Wishes(Rules):
         out.tokens[i:end] = self.ensure(out.tokens[i + 1 : end - 1], out.tokens[end - 1])
         return True
 
+    def made_state(self, out: Unwrapped, i: int) -> bool:
+        """ "make it a bit warmer in here" -> "make sure it is warmer": "make" an "it" of the
+        weather some state (the place after it adds nothing)."""
+        words = out.words
+        if words[i : i + 2] != ["make", "it"]:
+            return False
+        k = i + 2
+        k += self.lists["intensifiers"].at(words, k)
+        if k >= len(words) or not any(r.pos == "adj" for r in self.lexicon.readings(words[k])):
+            return False
+        end = self.clause_end(words, k + 1)
+        if k + 1 < end and words[k + 1] not in self.config.words.prepositions:
+            return False  # "make it ready for table 2" is about what it is for
+        out.tokens[i:end] = self.ensure(out.tokens[i + 1 : i + 2], out.tokens[k])
+        return True
+
     def location(self, out: Unwrapped, i: int) -> bool:
         """ "I'm sitting at table 3" -> "I am at table 3"."""
         words = [t.text for t in out.tokens]

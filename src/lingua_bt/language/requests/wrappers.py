@@ -157,7 +157,7 @@ class Unwrapper(Wishes):
         }
         name, n = max(lengths.items(), key=lambda kv: kv[1])
         if n == 0 or i + n >= len(words):
-            return self.state_kept(out, i) or self.location(out, i)
+            return self.state_kept(out, i) or self.location(out, i) or self.made_state(out, i)
         anchor = out.tokens[i]
         rest = out.tokens[i + n :]
         if name == "request_prefixes":
