@@ -108,11 +108,16 @@ def test_a_request_it_cannot_serve_is_answered_with_a_question(
     assert session.root.idle and not session.root.children
 
 
-def test_a_task_named_by_its_words_is_a_lesson() -> None:
+def test_a_task_named_by_its_words_is_answered_as_lingua_goal_answers_it() -> None:
+    # no thing of the café is said: no lesson (docs/cafe.md), the robot says it cannot and
+    # asks, idle, as ``lingua goal`` does
     session = Session(Cafe())
     session.hear("could you whistle a tune?")
     session.run_until_idle(50)
-    assert session.said_since(1) == ["How do I whistle a tune?"]
+    assert session.said_since(1) == [
+        "I don't know how to whistle a tune. Is there something else I can do for you?"
+    ]
+    assert session.root.idle and not session.root.children
 
 
 def test_thanks_alone_is_answered_in_kind() -> None:

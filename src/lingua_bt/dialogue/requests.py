@@ -177,6 +177,13 @@ def _no_goal(frame: f.Frame, offers: tuple[Offer, ...], said: tuple[str, ...]) -
     )
 
 
+def _of_things(frame: f.Frame) -> bool:
+    """Whether every task of a frame is said of things: "play some jazz", a task named by its
+    words with no thing of the café ("play_jazz()"), is answered as ``lingua goal`` answers it
+    ("I don't know how to play some jazz."), not taken as a lesson."""
+    return all(t.args for t in f.walk(frame) if isinstance(t, f.Task))
+
+
 def asking(error: LinguaError, question: str) -> LinguaError:
     """The error, ending in ``question`` unless it is one already: a request that names no goal
     is answered with a question, never dropped. The error keeps its class (an unknown verb can
@@ -228,7 +235,7 @@ class RequestDesk:
         if not is_program(frame):
             return False
         result = self.reader.derive_frame(frame, self.context)
-        if is_unknown_request(result.error) and self.session.can_learn(frame):
+        if is_unknown_request(result.error) and _of_things(frame) and self.session.can_learn(frame):
             return False  # a verb it has no method for, said of things it knows: a lesson
         for sentence in result.said:
             self.session.say(sentence)
