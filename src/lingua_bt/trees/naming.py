@@ -48,7 +48,7 @@ NOTATION = Words(
         "affirmative": "Affirmative()",
         "negative": "Negative()",
         "terminal": "Terminal()",
-        "cancel": "Cancel()",
+        "cancel": ("Cancel({task})", "Cancel()"),  # "stop patrolling": what to stop
         "redo": 'Redo("{times}")',
         "question": ('Question("{kind}", {task})', 'Question("{kind}")'),
         "forget": ('Forget("{what}", {task})', 'Forget("{what}")'),
