@@ -143,3 +143,110 @@ def test_a_domain_without_a_vocabulary_derives_by_method_labels() -> None:
     assert frame is not None
     request = Deriver(methods, bell.kb).request(frame)
     assert str(request.goal) == "rung_bell & ~locked_brakes"
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # two deliveries in one clause, the verb left out of the second (the grammar may read
+        # the second thing as one of the first's places, or as a place of a place)
+        (
+            "carry the kettle to the high seats and the teacup to quiet table 9",
+            "On_Kettle_HighSeats & On_Teacup_QuietTable9",
+        ),
+        (
+            "pop the straws on bar 2 and the spoon on the coffee area",
+            "On_Straw_Bar2 & On_Spoon_CoffeeStation",
+        ),
+        # "see to it that S" is "make sure S"
+        ("please see to it that the strip light is off", "~Active_TubeLight"),
+        # a noun of doing, wished for a place, is that doing to the place
+        ("the floor could do with a scrub", "IsClean_Floor"),
+        ("give table 1 a wipe, please", "IsClean_Table1"),
+        ("table 3 could do with a water", "On_Water_Table3"),  # water is a thing here
+    ],
+)
+def test_requests_said_in_other_words(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, missing",
+    [
+        ("bring me a doughnut", "doughnut"),  # a kind of cake two steps down: not stocked
+        ("a brioche for the lounge, please", "brioche"),
+        ("could I get a bagel", "bagel"),
+    ],
+)
+def test_a_kind_of_an_item_two_steps_down_is_a_thing_the_cafe_lacks(
+    goal_of: Goal, text: str, missing: str
+) -> None:
+    assert goal_of(text) == f"! I can't bring that: there is no {missing} here." + ELSE
+
+
+def test_a_fixed_thing_is_named_by_its_own_words_only(goal_of: Goal) -> None:
+    # a latte (made to order) may be two steps down; a sofa is a seat, not the café's chairs;
+    # the counter is the bar, which is no furniture to clean, not a table through WordNet
+    assert goal_of("a latte for table 2") == "On_Coffee_Table2"
+    assert goal_of("hoover the sofa").startswith("! I can't hoover that.")
+    assert goal_of("wipe down the counter").startswith("! I can't wipe that.")
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "everything" and a kind of the spec's: each fixed thing the method takes
+        ("could you turn everything off", "~Active_AC & ~Active_TubeLight & ~Active_HallLight"),
+        ("switch every appliance on", "Active_AC & Active_TubeLight & Active_HallLight"),
+        # standing in a place blocks it
+        ("be careful not to obstruct the way in", "~RobotNear_Entrance"),
+        # a precaution says why, no state to reach
+        ("draw the blinds in case the sun comes out", "Closed_Curtain"),
+        ("ensure the strip light is on just in case", "Active_TubeLight"),
+        ("ensure there is water ready in case a customer asks", "Exists_Water"),
+    ],
+)
+def test_universals_constraints_and_precautions(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "X for P, or perhaps Y": Y another thing for P, past the "me" of the wish
+        (
+            "a yogurt for quiet table 7, or maybe a banana",
+            "On_Yogurt_QuietTable7 | On_Banana_QuietTable7",
+        ),
+        # a word read as another's plural ("cola" of "colon") is the word said, where only it
+        # is a thing one serves
+        ("may I have two colas", "Holding_Softdrink"),
+        # an adverb inside "could do with"
+        ("the chairs could definitely do with a clean", "IsClean_Chairs"),
+    ],
+)
+def test_choices_plurals_and_wishes(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a thing alone in a turn that asks for more is wished too; a story is left out
+        ("A banana. And an orange.", "Holding_Banana & Holding_Orange"),
+        ("Someone slipped. Could you mop the floor?", "IsClean_Floor"),
+        # "would you mind not V-ing", a tag question, persistence said in words
+        ("would you mind not parking by the exit?", "~RobotNear_Exit"),
+        ("sweep the floor, will you?", "IsClean_Floor"),
+        ("keep the curtains shut all the time", "Closed_Curtain"),
+        ("a few serviettes for bar 2", "On_Tissue_Bar2"),
+    ],
+)
+def test_turns_of_orders_and_polite_forms(goal_of: Goal, text: str, expected: str) -> None:
+    assert goal_of(text) == expected
+
+
+def test_the_weathers_it_is_the_one_state_its_word_can_say(goal_of: Goal) -> None:
+    assert goal_of("could you make it a little warmer in here?") == "~Low_ACTemperature"
+    assert goal_of("make it colder, please") == "Low_ACTemperature"
+    assert goal_of("make it tidier").startswith("! I don't know what 'it' refers to.")

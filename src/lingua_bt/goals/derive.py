@@ -117,6 +117,11 @@ class Vocabulary(Protocol):
         """How the robot says a thing."""
         ...
 
+    def act(self, noun: str) -> str | None:
+        """The verb a noun of doing stands for ("a wipe": wipe) when the noun is no thing and
+        the verb is one of the domain's, else None."""
+        ...
+
 
 @dataclass
 class GoalContext:
@@ -247,9 +252,26 @@ class Deriver:
         if problems:
             raise _best(problems)
         unknown = self._unknown_things(args)
+        done = self._act(task, args, unknown)
+        if done is not None:
+            return done
         if unknown:
             raise GoalError(messages.no_such_thing(task.verb, unknown[0]))
         raise GoalError(f"I can't {task.verb} that.")
+
+    def _act(self, task: F.Task, args: list[F.Frame], unknown: list[str]) -> Formula | None:
+        """ "The table could do with a wipe" ("bring a wipe to the table"), "give the floor a
+        sweep": a thing asked for that is a noun of doing is that doing, to the rest."""
+        if self.vocabulary is None or len(args) < 2:
+            return None
+        for arg in map(_unwrap, args):
+            if not isinstance(arg, F.ObjectFrame) or arg.noun not in unknown:
+                continue
+            verb = self.vocabulary.act(arg.noun)
+            if verb is not None:
+                rest = tuple(a for a in args if _unwrap(a) is not arg)
+                return self.task(F.Task(verb, verb, None, rest, task.negated, task.text))
+        return None
 
     def _each(
         self, task: F.Task, args: list[F.Frame], index: int, choice: F.SetFrame, item: F.Frame
@@ -258,15 +280,14 @@ class Deriver:
         cannot stand where the set does is another thing for the place its first item names:
         "take some bread to the lounge, or a sandwich" (the grammar reads "the lounge or a
         sandwich" as the places)."""
-        if (
-            choice.connective == "or"
-            and index > 0
-            and item is not choice.items[0]
-            and self._kinds(item) & self._kinds(args[index - 1])
-            and not self._kinds(item) & self._kinds(choice.items[0])
-        ):
-            first = _with(args, index, choice.items[0])
-            return self.task(replace(task, args=_with(list(first), index - 1, item)))
+        if choice.connective == "or" and index > 0 and item is not choice.items[0]:
+            kinds = self._kinds(item)
+            # the argument it stands for: the nearest before of its kind ("a soft drink for
+            # table 2, or else a bottled drink": "me" of the wish between them)
+            like = next((k for k in range(index - 1, -1, -1) if kinds & self._kinds(args[k])), None)
+            if like is not None and not kinds & self._kinds(choice.items[0]):
+                first = _with(args, index, choice.items[0])
+                return self.task(replace(task, args=_with(list(first), like, item)))
         return self.task(replace(task, args=_with(args, index, item)))
 
     def _kinds(self, frame: F.Frame) -> set[str]:
@@ -405,6 +426,9 @@ class Deriver:
     def assertion(self, frame: F.Assertion) -> Formula:
         subject = _unwrap(frame.subject)
         prop = frame.property
+        ambient = self._ambient(subject, prop)
+        if ambient is not None:
+            return negate(literal(ambient)) if frame.negated else literal(ambient)
         if isinstance(subject, F.Agent):
             ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
         else:
@@ -421,6 +445,21 @@ class Deriver:
             parts.append(literal(atom))
         formula = conj(parts) or _never()
         return negate(formula) if frame.negated else formula
+
+    def _ambient(self, subject: F.Frame, prop: dict[str, object]) -> Condition | None:
+        """ "Make it warmer": an "it" that stands for nothing said is the weather's, the one
+        state of the world the word can say ("warmer": the temperature is not low)."""
+        if not isinstance(subject, F.Anaphora) or subject.resolved is not None:
+            return None
+        if self.vocabulary is None or "adjective" not in prop:
+            return None
+        word = str(prop["adjective"])
+        atoms = {
+            atom
+            for t in self.kb.things()
+            if (atom := self.vocabulary.state(t.id, word, self.kb)) is not None
+        }
+        return atoms.pop() if len(atoms) == 1 else None
 
     def _state(self, thing: str, word: str) -> Condition:
         atom = self.vocabulary.state(thing, word, self.kb) if self.vocabulary else None

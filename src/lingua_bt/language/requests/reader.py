@@ -72,10 +72,12 @@ class TurnReader:
                 if rescued is None:
                     raise err from None
                 return rescued
+            frame = self._regapped(frame, parts[0], topic, parse_one)
             return self._wished(frame, parts[0], topic, parse_one)
         frames: list[F.Frame] = []
         stories: list[LinguaError] = []
         courtesy = next((p.courtesy for p in parts if p.courtesy), None)
+        bare: list[Unwrapped | None] = []  # per frame: its sentence, when only a thing
         for part in parts:
             if part.courtesy is not None:
                 continue
@@ -86,15 +88,36 @@ class TurnReader:
                     raise
                 stories.append(err)
                 continue
-            if self._story(part) and isinstance(frame, (F.ObjectFrame, F.SetFrame)):
+            if self._story(part) and self._told_as_thing(frame):
                 # (an order, "a cake for the lounge", was made a request by ``_wished``)
                 stories.append(Unparseable("I could not understand that sentence.", None))
                 continue  # "Someone got hurt.": read as a mere noun phrase, no request
             frames.append(frame)
+            bare.append(part if isinstance(frame, (F.ObjectFrame, F.SetFrame)) else None)
             topic = last_object(frame) or topic
         if stories and not frames:
             raise stories[0]
-        return combine(frames, courtesy)
+        return combine(self._ordered(frames, bare, topic, parse_one), courtesy)
+
+    def _ordered(
+        self,
+        frames: list[F.Frame],
+        bare: list[Unwrapped | None],
+        topic: F.Frame | None,
+        parse_one: ParseOne,
+    ) -> list[F.Frame]:
+        """ "A coffee. Bring me a cake, please.": a sentence that is only a thing, in a turn whose
+        other sentences ask for something, is a thing wished for too (never left out)."""
+        asks = any(p is None and not isinstance(f, TOLD) for f, p in zip(frames, bare, strict=True))
+        if not asks:
+            return frames
+        out = []
+        for frame, part in zip(frames, bare, strict=True):
+            if part is not None:
+                part.wish = True
+                frame = self._wished(frame, part, topic, parse_one)
+            out.append(frame)
+        return out
 
     def sentence(self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne) -> F.Frame:
         """One unwrapped sentence (see the module docstring); a bare thing with a wish marker
@@ -106,6 +129,7 @@ class TurnReader:
             if rescued is None:
                 raise remap(err, part.tokens) from None
             return rescued
+        frame = self._regapped(frame, part, topic, parse_one)
         if isinstance(frame, TOLD) and getattr(frame, "told", True):
             # a fact told, then more after a comma: the more is usually a request ("It's
             # freezing in here, please close the window"), which the fact must not swallow
@@ -132,7 +156,19 @@ class TurnReader:
             self._either(part, topic, parse_one)
             or self._gapped(part, topic, parse_one)
             or self._clauses(part, topic, parse_one)
+            or self._precaution(part, topic, parse_one)
         )
+
+    def _told_as_thing(self, frame: F.Frame) -> bool:
+        """A story the grammar read as a noun phrase: a verb in the past among its noun's words
+        ("someone got hurt"); "A coffee." is a thing, ordered when the turn asks for more."""
+        items = frame.items if isinstance(frame, F.SetFrame) else (frame,)
+        words = [w for i in items if isinstance(i, F.ObjectFrame) for w in i.noun.split()]
+        return any(self._past_verb(w) for w in words)
+
+    def _past_verb(self, word: str) -> bool:
+        readings = self.unwrapper.lexicon.readings(word)
+        return any(r.form == "VBD" for r in readings) and not any(r.pos == "noun" for r in readings)
 
     def _story(self, part: Unwrapped) -> bool:
         words = part.words
@@ -189,6 +225,51 @@ class TurnReader:
             return parse_one(text_of(tokens), topic)
         except LinguaError:
             return None
+
+    def _regapped(
+        self, frame: F.Frame, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame:
+        """ "Deliver the cake to the lounge and the chocolate to table 8" read as one delivery to
+        a list of places, one of which is a thing with a place of its own ("the chocolate to
+        table 8"): it is two deliveries, the verb left out of the second, and read so when that
+        parses."""
+        if not any(self._place_list_with_a_place(f) for f in F.walk(frame)):
+            return frame
+        return self._gapped(part, topic, parse_one) or frame
+
+    def _precaution(
+        self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        """ "Make sure the hall light is on in case someone comes": where the grammar takes no
+        precaution after the request (a goal stated), the request before it is read alone: a
+        precaution says why, no state to reach. (A purpose, "so that ...", is the grammar's to
+        read or refuse: it may name a state to reach.)"""
+        words = part.words
+        for k in range(self.unwrapper.lead(words) + 2, len(words) - 1):
+            n = self.unwrapper.precaution_at(words, k)
+            if n and k + n < len(words):
+                try:
+                    return parse_one(text_of(part.tokens[:k]), topic)
+                except LinguaError:
+                    return None
+        return None
+
+    def _place_list_with_a_place(self, frame: F.Frame) -> bool:
+        """A place list (a task's last argument, or the object of a thing's place: "pop the
+        cubes on bar 2 and the straws on the station") with a thing placed in it."""
+        if isinstance(frame, F.Task) and len(frame.args) >= 2:
+            places = [frame.args[-1]]
+        elif isinstance(frame, F.ObjectFrame):
+            places = [r.object for r in frame.relations]
+        else:
+            return False
+        gaps = self.config.requests.gap_prepositions
+        return any(
+            isinstance(item, F.ObjectFrame) and any(r.preposition in gaps for r in item.relations)
+            for p in places
+            if isinstance(p, F.SetFrame) and p.connective == "and"
+            for item in p.items[1:]
+        )
 
     def _gap_at(self, words: list[str], i: int) -> bool:
         """Whether a clause with its verb left out starts at ``i``: a noun phrase of a few words,

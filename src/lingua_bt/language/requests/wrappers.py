@@ -9,11 +9,13 @@ said                                        read as
 "Hi, could you please bring me X?"          "bring me X"            (opener, request prefix)
 "I'd be grateful if you could wipe it"      "wipe it"
 "Would you mind closing the curtain?"       "close the curtain"     (gerund prefix)
+"Would you mind not leaving it there?"      "do not leave it there"
 "I'd like a coffee at table 4"              "bring me a coffee at table 4"   (a wish)
 "I'd like the curtains closed"              "make sure the curtains is closed" (a wished state)
 "I'd like it delivered to table 2"          "deliver it to table 2"  (a wished participle)
 "Keep the curtains closed"                  "make sure the curtains is closed" (a state kept)
 "Avoid going near the bar"                  "do not go near the bar"  (avoid + -ing)
+"See to it that the curtains are open"      "make sure the curtains are open"
 "Try not to hang around the bar"            "do not hang around the bar"
 "Either A or B", "A, or perhaps B"          "A or B"
 "I'm sitting at table 3"                    "I am at table 3"
@@ -45,6 +47,7 @@ class Unwrapper(Wishes):
             return Unwrapped([], courtesy=kind, changed=True)
         out = Unwrapped(list(tokens))
         out.wish = any(self.lists["wish_markers"].at(words, i) for i in range(len(words)))
+        out.wish = out.wish or words[:1] == ["and"]  # "... a coffee? And a spoon.": more wished
         self._strip_openers(out)
         self._strip_closers(out)
         self._strip_inner_closers(out)
@@ -97,7 +100,7 @@ class Unwrapper(Wishes):
             if start and words[start - 1] == ",":
                 start -= 1
             del out.tokens[start:end]
-            out.changed = True
+            out.changed = out.request = True  # "..., would you?" asks for nothing to be answered
 
     def _strip_inner_closers(self, out: Unwrapped) -> None:
         """Closers that end a clause before "and", "but" or "then" (``closer_followers``:
@@ -142,13 +145,19 @@ class Unwrapper(Wishes):
         if emphatic and i + emphatic < len(words) and self.verb_start(words[i + emphatic]):
             del out.tokens[i : i + emphatic]  # "do bring a cake" ("do not" is no verb)
             return True
+        said_otherwise = lists["ensure_paraphrases"].at(words, i)
+        if said_otherwise and i + said_otherwise < len(words):
+            anchor = out.tokens[i]  # "see to it that S": "make sure S"
+            out.tokens[i : i + said_otherwise] = [made(w, anchor) for w in self.state_request]
+            out.request = True
+            return True
         lengths = {
             name: lists[name].at(words, i)
             for name in ("request_prefixes", "gerund_prefixes", "negating_prefixes", "avoid_gerund")
         }
         name, n = max(lengths.items(), key=lambda kv: kv[1])
         if n == 0 or i + n >= len(words):
-            return self.state_kept(out, i) or self.location(out, i)
+            return self.state_kept(out, i) or self.location(out, i) or self.made_state(out, i)
         anchor = out.tokens[i]
         rest = out.tokens[i + n :]
         if name == "request_prefixes":
@@ -156,11 +165,14 @@ class Unwrapper(Wishes):
             out.request = True
             return True
         if name in ("gerund_prefixes", "avoid_gerund"):
+            negated = name == "avoid_gerund"
+            if name == "gerund_prefixes" and rest[0].text == "not" and len(rest) > 1:
+                negated, rest = True, rest[1:]  # "would you mind not leaving it there?"
             base = self.base_of_gerund(rest[0].text)
             if base is None:
                 return False  # "avoid the bar": a verb of its own
             verb = made(base, rest[0])
-            negation = [made(w, anchor) for w in self.negation] if name == "avoid_gerund" else []
+            negation = [made(w, anchor) for w in self.negation] if negated else []
             out.tokens[i:] = [*negation, verb, *rest[1:]]
             out.request = True
             return True
