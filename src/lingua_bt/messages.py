@@ -46,6 +46,12 @@ def not_there(described: str, instead: str = "", many: bool = False) -> str:
     return f"{said}; I'll use {instead}." if instead else f"{said}."
 
 
+def cannot_tell(noun: str, described: str, instead: str = "") -> str:
+    """Words the robot cannot check ("the brown book", no colours known), and what it uses."""
+    said = f"I can't tell which {noun} is the {described}"
+    return f"{said}; I'll use {instead}." if instead else f"{said}."
+
+
 def gone(thing: str) -> str:
     """A thing the robot was working with is no longer there."""
     return f"The {thing} has gone: I can't see it any more."

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from lingua_bt.bench.household import Player, classify, load_sequences, replay
+from lingua_bt.bench.household import Player, classify, load_sequences, not_in_home, replay
 from lingua_bt.bench.household_goals import objectives, reached
 from lingua_bt.dialogue.session import Session
 from lingua_bt.domains.household import Household
@@ -65,12 +65,28 @@ def test_no_method_for_these_things() -> None:
 
 
 def test_nothing_matches() -> None:
-    assert _outcome(_play("kitchen3", "pick up the pillow")[0]) == ("failed", "nothing matches")
+    # the home has mugs, none of them hot: the description excludes them
+    assert _outcome(_play("kitchen3", "pick up the hot mug")[0]) == ("failed", "nothing matches")
 
 
 def test_nothing_matches_whatever_the_article() -> None:
-    assert _outcome(_play("kitchen3", "pick up the armchair")[0]) == ("failed", "nothing matches")
+    assert _outcome(_play("kitchen3", "pick up an open mug")[0]) == ("failed", "nothing matches")
     assert classify("I can't see an egg.", action_failed=False) == "nothing matches"
+
+
+def test_not_in_this_home() -> None:
+    # a kitchen has no pillow or armchair at all: still a clear sentence, counted on its own
+    for line in ("pick up the pillow", "put the mug on the armchair", "pick up the red pillow"):
+        (r,) = _play("kitchen3", line)
+        assert _outcome(r) == ("failed", "not in this home") and "I can't see a" in r.detail
+    assert not_in_home("I can't see an armchair.", Household("kitchen3", DATA))
+    assert not not_in_home("I can't see an armchair.", Household("livingRoom7", DATA))
+    assert not not_in_home("I can't see an everything.", Household("kitchen3", DATA))
+
+
+def test_a_word_the_home_cannot_check_is_counted() -> None:
+    (r,) = _play("kitchen3", "pick up the crimson kettle")
+    assert _outcome(r) == ("executed", "") and r.unchecked and not r.elsewhere
 
 
 def test_a_thing_used_from_elsewhere_is_counted() -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from lingua_bt.frames import Anaphora, Cardinality, ObjectFrame, Relation, SetFrame
-from lingua_bt.world.grounding import distinguishing, ground, names_a_kind
+from lingua_bt.world.grounding import checkable, distinguishing, ground, names_a_kind, unchecked
 from lingua_bt.world.kb import KnowledgeBase, Thing, TypeHierarchy
 
 
@@ -126,3 +126,16 @@ def test_names_a_kind_knows_types_present_or_not_things_and_their_names(kb: Know
         assert names_a_kind(obj(noun), kb), noun
     for noun in ("nap", "chore", "errand"):
         assert not names_a_kind(obj(noun), kb), noun
+
+
+def test_words_the_world_cannot_check_are_the_ones_dropped(kb: KnowledgeBase) -> None:
+    # "red" is a colour some thing has, "heavy" nothing here has or computes; "rubber" names
+    # nothing here, so "the rubber ball" is a ball; "block ball" keeps "block", which names things
+    assert checkable(kb, "red") and checkable(kb, "blue") and not checkable(kb, "heavy")
+    loose, dropped = unchecked(obj("ball", "heavy", "red"), kb)
+    assert (loose.noun, loose.adjectives, dropped) == ("ball", ("red",), ("heavy",))
+    loose, dropped = unchecked(obj("rubber ball"), kb)
+    assert (loose.noun, dropped) == ("ball", ("rubber",))
+    assert ground(loose, kb).chosen == ("ball_1",)
+    assert unchecked(obj("block ball"), kb)[1] == ()
+    assert unchecked(obj("block", "blue"), kb)[1] == ()  # checkable, even where false

@@ -45,15 +45,19 @@ from lingua_bt.domains.household.fast_downward import HybridPlanner
 from lingua_bt.domains.household.loader import default_data_dir
 from lingua_bt.domains.household.world import REACH_NEARNESS, VISITED_NEARNESS
 from lingua_bt.errors import UsageError
+from lingua_bt.language.lexicon.senses import LEXFILES, default_senses
 from lingua_bt.language.parser import ParseContext, Parser
 from lingua_bt.trees.compiler import is_program
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.learning import LearnMethod
+from lingua_bt.world.grounding import named
 
 MAX_TICKS = 1200  # per sentence: 600 s of simulated time
 SEPARATOR = "Change-Of-Segment"
 # "There is no pot on the stove; I'll use the kettle.", "There are no books on the floor..."
 ELSEWHERE = tuple(messages.not_there("X", many=m).split("X")[0] for m in (False, True))
+UNCHECKED = messages.cannot_tell("X", "Y").split("X")[0]  # "I can't tell which book is the ..."
+CANNOT_SEE = re.compile(re.escape(messages.cannot_see("X").split(" a X")[0]) + r" an? (.+?)\.$")
 
 
 @dataclass
@@ -70,6 +74,7 @@ class SentenceResult:
     ticks: int = 0
     chose: str = ""  # "any of them" answers: what the robot took
     elsewhere: bool = False  # a thing was not where the sentence said: the robot used another
+    unchecked: bool = False  # a word the home cannot check was dropped, and the robot said so
     tasks: list[str] = field(default_factory=list)  # the task labels the sentence uses
     known: list[bool] = field(default_factory=list)  # ... each with a method at the start
 
@@ -106,6 +111,22 @@ def classify(message: str, action_failed: bool) -> str:
         if any(message.startswith(p) for p in prefixes if p):
             return reason
     return "other"
+
+
+def not_in_home(message: str, domain: Household) -> bool:
+    """Is what the robot could not see ("I can't see a bowl.") a kind of thing (one of the two
+    most frequent WordNet senses of its noun is an artifact, a food, an object...) of which this
+    home has none at all, whatever the sentence said about it? "The brown book" with books
+    about is not; neither is "everything" or "the music", which are not things one has."""
+    found = CANNOT_SEE.search(message.split(": ")[-1])
+    if found is None:
+        return False
+    words = found.group(1).split()
+    if any(named(" ".join(words[i:]), domain.kb) for i in range(len(words))):
+        return False
+    senses = default_senses()
+    usual = senses.synsets(words[-1])[:2]
+    return any(senses.lexfile(sense) in LEXFILES.values() for sense in usual)
 
 
 class Player:
@@ -175,6 +196,7 @@ class Player:
         result.plan_ms = self.planning * 1000
         said = [line.text for line in s.transcript[said_from:] if line.speaker == "R"]
         result.elsewhere = any(line.startswith(ELSEWHERE) for line in said)
+        result.unchecked = any(line.startswith(UNCHECKED) for line in said)
         result.detail = " | ".join(said)[:300]
         failed = [job for job, status in self.finished if status == Status.FAILURE]
         if lesson:
@@ -186,6 +208,8 @@ class Player:
         elif failed:
             why = str(failed[0].feedback_message or "")
             result.reason = classify(why, len(d.failures) > failures_from)
+            if result.reason == "nothing matches" and not_in_home(why, d):
+                result.reason = "not in this home"
             if len(d.failures) > failures_from:
                 result.detail = d.failures[failures_from][:300]
         elif any(getattr(j, "waiting", False) for j in s.root.children):

@@ -96,6 +96,7 @@ def summary(
         "executed_all": sum(s.outcome == "executed" for s in sentences),
         "chose_any": sum(bool(s.chose) for s in valid),
         "elsewhere": sum(s.elsewhere and s.outcome == "executed" for s in valid),
+        "unchecked": sum(s.unchecked and s.outcome == "executed" for s in valid),
         "reasons": reasons.most_common(),
         "examples": examples,
         "interactions": len(results),
@@ -155,6 +156,10 @@ def show(
     t.add_row(
         "executed with a thing not where the sentence said ('There is no ...; I'll use ...')",
         str(s["elsewhere"]),
+    )
+    t.add_row(
+        "executed with a word the home cannot check ('I can't tell which ... is the ...')",
+        str(s["unchecked"]),
     )
     t.add_row(
         "verb tokens whose verb has a method / tasks (verb + particles) with a method",
@@ -267,6 +272,7 @@ def write(
                 "ticks",
                 "chose",
                 "elsewhere",
+                "unchecked",
                 "detail",
             ]
         )
@@ -284,6 +290,7 @@ def write(
                     s.ticks,
                     s.chose,
                     int(s.elsewhere),
+                    int(s.unchecked),
                     s.detail,
                 ]
             )

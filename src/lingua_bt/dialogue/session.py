@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import logging
 from collections import deque
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -51,6 +51,7 @@ from lingua_bt.dialogue import explain, forgetting, outcomes, redirect, repeatin
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
+from lingua_bt.dialogue.loosening import loosen
 from lingua_bt.dialogue.named_tasks import read_named_tasks
 from lingua_bt.dialogue.requests import GoalReader, RequestDesk, asking
 from lingua_bt.dialogue.scoring import WorldScorer
@@ -73,17 +74,9 @@ from lingua_bt.trees.resolution import install_planning
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.runtime import Runtime
 from lingua_bt.trees.subtree import Subtree
-from lingua_bt.world.grounding import PREPOSITIONS, Grounding, ground
+from lingua_bt.world.grounding import Grounding, ground
 
 log = logging.getLogger(__name__)
-# The relations that say where a thing is (what a stale belief about a home gets wrong), as
-# grounding names them; "of", "with"... say what it is.
-PLACES = frozenset({"on", "in", "near", "at", "under", "in_front_of", "behind", "from", "out of"})
-
-
-def _where(preposition: str) -> str:
-    words = preposition.replace("_", " ")  # "off_of" is "off of"
-    return PREPOSITIONS.get(words, words)
 
 
 @dataclass(frozen=True)
@@ -390,48 +383,28 @@ class Session:
     def _on_grounding(
         self, subtree: Subtree, index: int, grounding: Grounding
     ) -> py_trees.behaviour.Behaviour | None:
-        if grounding.status == "none" and self.domain.places_may_be_stale:
-            return self._elsewhere(subtree, index)
+        if grounding.status == "none":
+            return self._loosened(subtree, index)
         if grounding.status != "ambiguous":
             return None  # nothing there, or too few: the Subtree fails with the default message
         return Disambiguate(subtree.task, index, grounding, self)
 
-    def _elsewhere(self, subtree: Subtree, index: int) -> py_trees.behaviour.Behaviour | None:
-        """A thing said to be where it is not ("the pot on the stove", the pot on the counter):
-        the same description without where it was said to be, if that finds enough things; the
-        robot says there is none there, then uses the one there is or asks which."""
+    def _loosened(self, subtree: Subtree, index: int) -> py_trees.behaviour.Behaviour | None:
+        """A description that matches nothing, loosened as the domain allows
+        (``dialogue.loosening``): the robot says so, then uses what there is or asks which."""
         said = subtree.task.args[index]
         if isinstance(said, f.Anaphora) and said.resolved is not None:
             said = said.resolved  # "it", for the mug that was in the microwave
         if not isinstance(said, f.ObjectFrame):
             return None
-        places = [r for r in said.relations if _where(r.preposition) in PLACES]
-        if not places:
-            return None  # "the book of records", "the cup with coffee": what it is, not where
-        kept = tuple(r for r in said.relations if r not in places)
-        loose = ground(replace(said, relations=kept), self.domain.kb)
-        if loose.status in ("none", "too_few"):
+        d = self.domain
+        found = loosen(said, d.kb, d.places_may_be_stale, d.ignores_uncheckable_words)
+        if found is None:
             return None
-        many = said.cardinality.kind == "all"
-        noun = messages.plural(said.noun) if many else said.noun
-        described = " ".join([*said.adjectives, noun])
-        described += "".join(
-            f" {r.preposition.replace('_', ' ')} {r.object}" for r in said.relations
-        )
-        if loose.status == "ambiguous":
-            said_so = messages.not_there(described, many=many)
-            return Disambiguate(subtree.task, index, loose, self, said_so)
-        chosen = loose.chosen
-        kb = self.domain.kb
-        instead = (
-            f"the {kb[chosen[0]].describe()}"
-            if len(chosen) == 1
-            else f"the {messages.count(len(chosen), loose.noun)}"
-        )
-        found = Grounding(loose.noun, chosen, len(chosen))
-        return Disambiguate(
-            subtree.task, index, found, self, messages.not_there(described, instead, many)
-        )
+        loose = found.grounding
+        if loose.status == "ok":
+            loose = Grounding(loose.noun, loose.chosen, len(loose.chosen))
+        return Disambiguate(subtree.task, index, loose, self, found.said)
 
     def _on_unknown_task(self, subtree: Subtree) -> py_trees.behaviour.Behaviour | None:
         if self.learning(subtree.task.name):

@@ -133,6 +133,10 @@ class Domain:
     # then looked for anywhere, and the robot says so (``Session``). Elsewhere "the block on the
     # table", with none there, is a thing the robot cannot see.
     places_may_be_stale = False
+    # The world's files may not record what people see (the household's homes have no colours
+    # or sizes): a word the world cannot check is dropped from a description that matches
+    # nothing, and the robot says so (``dialogue.loosening``).
+    ignores_uncheckable_words = False
 
     def __init__(self, clock: Clock | None = None) -> None:
         # Simulated time by default (a tick is ``tick_seconds``); any Clock, e.g. RealClock for a

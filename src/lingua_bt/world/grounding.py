@@ -11,7 +11,7 @@ domain states which parts belong to what with ``of(part, whole)`` facts.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from lingua_bt.frames import (
     Agent,
@@ -161,6 +161,39 @@ def _ground_object(frame: ObjectFrame, kb: KnowledgeBase) -> Grounding:
         if len(in_view) >= wanted:
             matches = in_view
     return Grounding(frame.noun, tuple(t.id for t in matches), wanted, indefinite)
+
+
+def checkable(kb: KnowledgeBase, word: str) -> bool:
+    """Can this world tell whether ``word`` holds of a thing: some thing has it as an attribute
+    value or key (true or false now), a relation computes it, or it names things? A home whose
+    files give no colours cannot check "brown"; "open" it can, even with nothing open."""
+    if kb.has_predicate(word) or kb.having(word) or named(word, kb):
+        return True
+    return any(
+        word in (key, value) for thing in kb.things() for key, value in dict.items(thing.attributes)
+    )
+
+
+def unchecked(frame: ObjectFrame, kb: KnowledgeBase) -> tuple[ObjectFrame, tuple[str, ...]]:
+    """The description without the words this world has no way to check, and those words: the
+    adjectives (``checkable``) and the leading words of a compound noun that names nothing here
+    while its last words do, each word naming nothing itself ("the school book": a book; not
+    "the ramen cup", whose "ramen" names a thing here). Words it can check are all kept: "the
+    open fridge" stays a fridge that is open."""
+    dropped = [a for a in frame.adjectives if not checkable(kb, a)]
+    noun = frame.noun
+    words = noun.split()
+    if len(words) > 1 and not named(noun, kb):
+        for start in range(1, len(words)):
+            head, modifiers = " ".join(words[start:]), words[:start]
+            if named(head, kb) and not any(checkable(kb, m) for m in modifiers):
+                noun = head
+                dropped.extend(modifiers)
+                break
+    if not dropped:
+        return frame, ()
+    kept = tuple(a for a in frame.adjectives if a not in dropped)
+    return replace(frame, noun=noun, adjectives=kept), tuple(dropped)
 
 
 def _described_by(kb: KnowledgeBase, adjective: str, things: list[Thing]) -> set[str]:

@@ -112,6 +112,33 @@ def test_a_thing_that_is_nowhere_is_still_not_seen(kitchen: Household, talker) -
     assert "I can't see a bowl" in said and "There is no" not in said
 
 
+def test_a_word_the_home_cannot_check_is_dropped_and_said(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    # the files give no colours or makes: the one kettle is used, and the robot says why
+    _, say = talker(kitchen)
+    said = say("grab the turquoise kettle")
+    assert said[0] == "I can't tell which kettle is the turquoise kettle; I'll use the kettle."
+    assert kitchen.kb.holds("holding", "robot", "kettle")
+    say("put the kettle on the counter")
+    said = say("grab the enamel kettle under the sink")
+    assert said[0].startswith("There is no enamel kettle under the sink. I can't tell")
+    assert kitchen.kb.holds("holding", "robot", "kettle")
+
+
+def test_unchecked_words_among_several_things_are_asked_about(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    said = say("pick up the heavy plate")
+    assert said[0] == "I can't tell which plate is the heavy plate."
+    assert len(said) > 1  # then which plate (they look alike: the robot takes the first)
+    assert any(kitchen.kb.holds("holding", "robot", p) for p in ("plate_1", "plate_2"))
+
+
+def test_words_the_home_can_check_are_kept(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    _, say = talker(kitchen)
+    assert "I can't see a hot mug" in " ".join(say("pick up the hot mug"))
+    # "salt" names a thing here: "the salt plate" is not a plate whatever it is
+    assert "I can't see a salt plate" in " ".join(say("pick up the salt plate"))
+
+
 def test_picking_up_a_content_picks_up_what_holds_it(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
     _, say = talker(kitchen)
     say("fill the mug with water")

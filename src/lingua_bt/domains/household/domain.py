@@ -81,6 +81,7 @@ class Household(Domain):
     tick_seconds = 0.5
     plan_axes = (0, 2)  # x and z: y is up in these scenes
     places_may_be_stale = True  # the corpus's homes are not laid out as the speakers saw them
+    ignores_uncheckable_words = True  # ... and their files give no colours, sizes or makes
 
     def __init__(
         self,
