@@ -84,6 +84,12 @@ def test_not_in_this_home() -> None:
     assert not not_in_home("I can't see an everything.", Household("kitchen3", DATA))
 
 
+def test_a_kind_of_another_home_is_not_loosened() -> None:
+    # a living room has no instant ramen: not "the ramen" (a content) with "instant" dropped
+    (r,) = _play("livingRoom7", "pick up the instant ramen")
+    assert r.outcome == "failed" and "I can't see an instant ramen" in r.detail
+
+
 def test_a_word_the_home_cannot_check_is_counted() -> None:
     (r,) = _play("kitchen3", "pick up the crimson kettle")
     assert _outcome(r) == ("executed", "") and r.unchecked and not r.elsewhere

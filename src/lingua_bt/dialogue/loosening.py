@@ -39,19 +39,26 @@ class Loosened:
     said: str  # what the robot says first; when ``grounding`` is ok it names what it uses
 
 
-def loosen(said: f.ObjectFrame, kb: KnowledgeBase, places: bool, words: bool) -> Loosened | None:
+def loosen(
+    said: f.ObjectFrame,
+    kb: KnowledgeBase,
+    places: bool,
+    words: bool,
+    kept: frozenset[str] = frozenset(),
+) -> Loosened | None:
     """``said`` (which matches nothing) without its places (if ``places``), its unchecked words
-    (if ``words``), or both, whichever first finds enough things; None if none does."""
+    (if ``words``; never the ``kept`` ones), or both, whichever first finds enough things; None
+    if none does."""
     where = [r for r in said.relations if _where(r.preposition) in PLACES] if places else []
     unplaced = replace(said, relations=tuple(r for r in said.relations if r not in where))
-    plain, dropped = unchecked(said, kb) if words else (said, ())
+    plain, dropped = unchecked(said, kb, kept) if words else (said, ())
     tries: list[tuple[f.ObjectFrame, bool, bool]] = []
     if where:
         tries.append((unplaced, True, False))
     if dropped:
         tries.append((plain, False, True))
     if where and dropped:
-        tries.append((unchecked(unplaced, kb)[0], True, True))
+        tries.append((unchecked(unplaced, kb, kept)[0], True, True))
     for frame, no_place, no_words in tries:
         loose = ground(frame, kb)
         if loose.status in ("none", "too_few"):

@@ -398,7 +398,9 @@ class Session:
         if not isinstance(said, f.ObjectFrame):
             return None
         d = self.domain
-        found = loosen(said, d.kb, d.places_may_be_stale, d.ignores_uncheckable_words)
+        words = d.ignores_uncheckable_words
+        kept = d.kind_words() if words else frozenset()
+        found = loosen(said, d.kb, d.places_may_be_stale, words, kept)
         if found is None:
             return None
         loose = found.grounding

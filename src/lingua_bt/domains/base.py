@@ -135,7 +135,7 @@ class Domain:
     places_may_be_stale = False
     # The world's files may not record what people see (the household's homes have no colours
     # or sizes): a word the world cannot check is dropped from a description that matches
-    # nothing, and the robot says so (``dialogue.loosening``).
+    # nothing, and the robot says so (``dialogue.loosening``); ``kind_words`` are always kept.
     ignores_uncheckable_words = False
 
     def __init__(self, clock: Clock | None = None) -> None:
@@ -180,6 +180,12 @@ class Domain:
     def nouns(self) -> frozenset[str]:
         """Nouns of several words this world's things are called ("milk drink"): the parser
         reads them as one noun where they are spelled out."""
+        return frozenset()
+
+    def kind_words(self) -> frozenset[str]:
+        """Words this domain tells its kinds apart by ("left" of the fridge's left door): never
+        dropped as a word it cannot check (``ignores_uncheckable_words``), so "the right door"
+        is never the left one, and "the instant ramen" never the plain ramen."""
         return frozenset()
 
     def goal_vocabulary(self) -> Vocabulary | None:

@@ -174,26 +174,36 @@ def checkable(kb: KnowledgeBase, word: str) -> bool:
     )
 
 
-def unchecked(frame: ObjectFrame, kb: KnowledgeBase) -> tuple[ObjectFrame, tuple[str, ...]]:
+def unchecked(
+    frame: ObjectFrame, kb: KnowledgeBase, kept: frozenset[str] = frozenset()
+) -> tuple[ObjectFrame, tuple[str, ...]]:
     """The description without the words this world has no way to check, and those words: the
     adjectives (``checkable``) and the leading words of a compound noun that names nothing here
     while its last words do, each word naming nothing itself ("the school book": a book; not
-    "the ramen cup", whose "ramen" names a thing here). Words it can check are all kept: "the
-    open fridge" stays a fridge that is open."""
-    dropped = [a for a in frame.adjectives if not checkable(kb, a)]
+    "the ramen cup", whose "ramen" names a thing here). Words it can check are all kept ("the
+    open fridge" stays a fridge that is open), and so are the ``kept`` words (those the domain
+    names its kinds by) and every word of a generic noun ("the small items" are not everything).
+    """
+    if frame.noun in GENERIC_NOUNS:
+        return frame, ()
+
+    def loose(word: str) -> bool:
+        return word not in kept and not checkable(kb, word)
+
+    dropped = [a for a in frame.adjectives if loose(a)]
     noun = frame.noun
     words = noun.split()
     if len(words) > 1 and not named(noun, kb):
         for start in range(1, len(words)):
             head, modifiers = " ".join(words[start:]), words[:start]
-            if named(head, kb) and not any(checkable(kb, m) for m in modifiers):
+            if named(head, kb) and all(loose(m) for m in modifiers):
                 noun = head
                 dropped.extend(modifiers)
                 break
     if not dropped:
         return frame, ()
-    kept = tuple(a for a in frame.adjectives if a not in dropped)
-    return replace(frame, noun=noun, adjectives=kept), tuple(dropped)
+    adjectives = tuple(a for a in frame.adjectives if a not in dropped)
+    return replace(frame, noun=noun, adjectives=adjectives), tuple(dropped)
 
 
 def _described_by(kb: KnowledgeBase, adjective: str, things: list[Thing]) -> set[str]:

@@ -133,7 +133,11 @@ def test_unchecked_words_among_several_things_are_asked_about(kitchen: Household
 
 
 def test_words_the_home_can_check_are_kept(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    # ... and the words it names its kinds by: "the right door" is never the left one
+    assert {"right", "instant", "front"} <= kitchen.kind_words()
     _, say = talker(kitchen)
+    assert say("open the right fridge door")[-1] == "Done: the fridge right door is open."
+    assert "I can't see a right back burner" in " ".join(say("turn on the right back burner"))
     assert "I can't see a hot mug" in " ".join(say("pick up the hot mug"))
     # "salt" names a thing here: "the salt plate" is not a plate whatever it is
     assert "I can't see a salt plate" in " ".join(say("pick up the salt plate"))

@@ -103,6 +103,10 @@ class Household(Domain):
         self._synced: tuple[int, tuple[float, ...]] | None = None  # the World sync() last saw
         super().__init__(clock)
 
+    def kind_words(self) -> frozenset[str]:
+        own = {w for o in self.world.objects.values() for w in o.words}
+        return vocabulary().kind_words() | {w.lower() for w in own}
+
     # --- the knowledge base ---------------------------------------------------------------------
     def type_parents(self) -> dict[str, str]:
         """Each class under its category (``CATEGORIES``), read off its affordances."""

@@ -9,6 +9,7 @@ endings (``tv channel up button``, ``channel up button``, ``up button``, ``butto
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib.resources import files
@@ -28,6 +29,13 @@ class Vocabulary:
         own = suffix_types(words)
         found = self.classes.get("_".join(words), ())
         return tuple(dict.fromkeys([*own, *found]))
+
+    def kind_words(self) -> frozenset[str]:
+        """Every word of every name of a class or content ("left", "instant", "energy"): words
+        this domain tells its kinds apart by, in any of its homes."""
+        names = [*self.classes, *self.contents]
+        names += [n for found in (*self.classes.values(), *self.contents.values()) for n in found]
+        return frozenset(w for n in names for w in re.split(r"[\s_-]+", n) if w)
 
     def content_names(self, content: str) -> tuple[str, ...]:
         return tuple(dict.fromkeys([content.replace("_", " "), *self.contents.get(content, ())]))

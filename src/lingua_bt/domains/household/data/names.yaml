@@ -42,8 +42,9 @@ classes:
   sink: {}
   sink_knob: {wordnet: faucet, aliases: [tap, water tap, sink knob]}
   fridge: {}
-  fridge_left_door: {wordnet: door, aliases: [fridge door, refrigerator door, left door]}
-  fridge_right_door: {wordnet: door, aliases: [freezer door, right door]}
+  fridge_left_door: {wordnet: door, aliases: [fridge door, refrigerator door, left door,
+                                               left fridge door]}
+  fridge_right_door: {wordnet: door, aliases: [freezer door, right door, right fridge door]}
   fridge_button: {wordnet: push button, aliases: [water dispenser, dispenser]}
   microwave: {}
   microwave_door: {wordnet: door, aliases: [microwave door]}
