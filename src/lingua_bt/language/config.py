@@ -281,6 +281,8 @@ class Requests:
     emphatic: tuple[str, ...]
     condition_echoes: tuple[str, ...]
     ensure_phrases: tuple[str, ...]
+    ensure_paraphrases: tuple[str, ...]
+    precautions: tuple[str, ...]
     modal_states: tuple[str, ...]
     modal_moves: tuple[str, ...]
     needs: tuple[str, ...]
@@ -298,6 +300,7 @@ class Requests:
     wish_markers: tuple[str, ...]
     closer_followers: WordSet
     order_prepositions: WordSet
+    gap_prepositions: WordSet
 
 
 @dataclass(frozen=True)

@@ -40,14 +40,17 @@ from typing import Any
 
 from lingua_bt.memory.method import WILDCARD, Condition, ConditionalEffect, Method
 from lingua_bt.planning.problem import (
+    Atoms,
     Clause,
     Goal,
     GroundAction,
     Holds,
     Step,
     all_effects,
+    atoms_of,
     clauses,
     drain,
+    fact_set,
     kb_holds,
 )
 from lingua_bt.world.kb import Fact, KnowledgeBase
@@ -186,10 +189,16 @@ class Grounder:
         self._lookup: dict[tuple[str, int], dict[tuple[str, ...], list[str]]] = {}
         # (schema, effect, clause: its index among the schema's conditional effects, or -1)
         self._achievers: dict[tuple[str, bool], list[tuple[Schema, Template, int]]] = {}
-        self._rank: list[tuple[tuple[int, ...], int]] = []  # sort key, order built
+        self._rank: list[int] = []  # sort keys, in the order built (``_rank_of``)
+        self._base: int | None = None
+        self._span = 1
         self._position: dict[str, dict[str, int]] = {}
         self._parts: dict[int, tuple[list[Template], ...]] = {}  # templates by kind, per schema
         self._everything: list[str] | None = None  # every object, for effects over all of them
+        self._sets: dict[frozenset[Fact], frozenset[Fact]] = {}  # see ``_shared``
+        self._over_all: dict[tuple[object, ...], list[Fact]] = {}  # see ``_ground_all``
+        self._sorted: tuple[GroundAction, ...] | None = None  # see ``actions``
+        self._atoms: Atoms | None = None  # see ``atoms``
         for s in schemas:
             for e in s.effects:
                 self._achievers.setdefault((e[0], not e[2]), []).append((s, e, -1))
@@ -235,7 +244,8 @@ class Grounder:
         self, predicate: str, position: int
     ) -> Generator[None, None, dict[tuple[str, ...], list[str]]]:
         found: dict[tuple[str, ...], list[str]] = {}
-        for k, f in enumerate(sorted(self._facts(predicate) or ())):
+        # in the set's order: the actions are sorted once built (``actions``)
+        for k, f in enumerate(self._facts(predicate) or ()):
             terms = f[1:]
             if position < len(terms):
                 rest = terms[:position] + terms[position + 1 :]
@@ -259,6 +269,7 @@ class Grounder:
                 yield
                 if self._facts(predicate) is None:
                     continue
+                yield  # listing the facts may have been a long step
                 for position, term in enumerate(terms):
                     if isinstance(term, int) and (predicate, position) not in self._lookup:
                         yield from self._indexing(predicate, position)
@@ -390,7 +401,7 @@ class Grounder:
                         return
                     action = self._build(s, ids)
                     self.built[(s.order, ids)] = action
-                    self._rank.append((self._rank_of(s, ids), len(self._rank)))
+                    self._rank.append(self._rank_of(s, ids))
                     for p in sorted(action.pre):
                         need(p, True)
                     for p in sorted(action.pre_not):
@@ -407,11 +418,16 @@ class Grounder:
                 [t for t in s.effects if t[2]],
             )
         pre, pre_not, add, delete = (
-            frozenset(f for t in ts for f in self._ground_all(t, ids)) for ts in parts
+            self._shared(fact_set(f for t in ts for f in self._ground_all(t, ids))) for ts in parts
         )
         binding = dict(zip(s.names, ids, strict=True))
         ground = tuple(clauses(s.conditional, binding, self.typed)) if s.conditional else ()
         return GroundAction(Step(s.label, ids), pre, pre_not, add, delete, ground)
+
+    def _shared(self, facts: frozenset[Fact]) -> frozenset[Fact]:
+        """One object per distinct fact set (``drive(a, b)`` for every ``b`` needs and deletes
+        the same ``at(robot, a)``): fewer objects for the garbage collector to walk."""
+        return self._sets.setdefault(facts, facts)
 
     def _forall(self, s: Schema, clause: int, binding: list[str | None]) -> dict[str, str]:
         """The ``forall`` variables of a clause that unifying its effect bound."""
@@ -433,15 +449,23 @@ class Grounder:
         (``not RobotNear(*)``, as PDDL's ``forall``)."""
         if WILDCARD not in template[1]:
             return [_ground(template, ids)]
-        if self._everything is None:
-            self._everything = [t.id for t in self.kb.things()]
-        return [
-            _ground(
-                (template[0], tuple(x if t == WILDCARD else t for t in template[1]), template[2]),
-                ids,
-            )
-            for x in self._everything
-        ]
+        key = (template, tuple(ids[t] for t in template[1] if isinstance(t, int)))
+        found = self._over_all.get(key)  # the same for every action binding the same terms
+        if found is None:
+            if self._everything is None:
+                self._everything = [t.id for t in self.kb.things()]
+            found = self._over_all[key] = [
+                _ground(
+                    (
+                        template[0],
+                        tuple(x if t == WILDCARD else t for t in template[1]),
+                        template[2],
+                    ),
+                    ids,
+                )
+                for x in self._everything
+            ]
+        return found
 
     def achieving(self, f: Fact, want: bool) -> list[GroundAction]:
         """The actions whose effects make ``f`` true (``want``) or false, at most
@@ -458,21 +482,41 @@ class Grounder:
                         return out
         return out
 
-    def _rank_of(self, s: Schema, ids: tuple[str, ...]) -> tuple[int, ...]:
-        """Method order, then each object's place among the objects of its parameter's type."""
-        ranks = [s.order]
+    def _rank_of(self, s: Schema, ids: tuple[str, ...]) -> int:
+        """Method order, then each object's place among the objects of its parameter's type,
+        as one integer (digits in base: the number of objects), so sorting thousands of actions
+        compares integers, not tuples."""
+        if self._base is None:
+            self._base = len(self.kb.things()) + 2
+            self._span = self._base ** max((len(x.types) for x in self.schemas), default=0)
+        rank = 0
         for value, type_ in zip(ids, s.types, strict=True):
             table = self._position.get(type_)
             if table is None:
                 table = self._position[type_] = {x: k for k, x in enumerate(self.typed(type_))}
-            ranks.append(table.get(value, -1))
-        return tuple(ranks)
+            rank = rank * self._base + table.get(value, -1) + 1
+        return s.order * self._span + rank
 
     @property
-    def actions(self) -> list[GroundAction]:
-        """The actions built so far, in method order, then the objects' order."""
+    def actions(self) -> tuple[GroundAction, ...]:
+        """The actions built so far, in method order, then the objects' order (kept once the
+        grounding is done: a cached grounding is asked again on every repair it serves)."""
+        if self._sorted is not None:
+            return self._sorted
         built = list(self.built.values())
-        return [built[k] for _, k in sorted(self._rank)]
+        out = tuple(built[k] for k in sorted(range(len(built)), key=self._rank.__getitem__))
+        if self.done:
+            self._sorted = out
+        return out
+
+    def atoms(self) -> Generator[None, None, Atoms]:
+        """``problem.atoms_of(self.actions)``, in slices; kept once the grounding is done."""
+        if self._atoms is not None:
+            return self._atoms
+        atoms = yield from atoms_of(self.actions)
+        if self.done:
+            self._atoms = atoms
+        return atoms
 
     def still_valid(self, kb: KnowledgeBase) -> bool:
         """Whether grounding again in ``kb`` would read the same static facts (so build the same

@@ -21,6 +21,8 @@ from lingua_bt.domains.cafe.actions import ROBOT
 from lingua_bt.domains.cafe.names import split_name
 from lingua_bt.errors import UsageError
 from lingua_bt.goals.derive import Accepts, Offer, source_preposition
+from lingua_bt.language.config import default_config
+from lingua_bt.language.lexicon.senses import LEXFILES
 from lingua_bt.memory.method import Condition
 from lingua_bt.world.grounding import INDEFINITE, Grounding
 from lingua_bt.world.kb import KnowledgeBase
@@ -28,6 +30,7 @@ from lingua_bt.world.kb import KnowledgeBase
 if TYPE_CHECKING:
     from lingua_bt.domains.cafe import Cafe
 
+THINGS = frozenset(LEXFILES.values())
 FILE = Path(__file__).resolve().parent / "data" / "vocabulary.yaml"
 
 
@@ -135,7 +138,21 @@ class CafeVocabulary:
         card = frame.cardinality
         wanted = None if card.kind == "all" else (card.n or 1)
         indefinite = card.kind == "any" or frame.determiner in INDEFINITE
+        if not found:  # "turn everything off", "all the appliances": each thing of the kind
+            found = tuple(t for t in self._of_kind(frame.noun, kb) if accepts(t))
+            indefinite = indefinite and card.kind != "all"
         return Grounding(frame.noun, found, wanted, indefinite)
+
+    def _of_kind(self, noun: str, kb: KnowledgeBase) -> list[str]:
+        """The things a word of no name stands for: a word standing for any thing
+        ("everything", "anything") the café's fixed things (appliances, furniture...: "bring
+        everything" is no waiter's request, so not its items); the name of one of the spec's
+        kinds ("appliance", "furniture") its objects."""
+        if noun in default_config().words.pronoun_nouns:
+            items = set(self.cafe.spec.objects.get("items", ()))
+            return [t for t in self.cafe.objects() if t in kb and t not in items]
+        kinds = {k for k in self.cafe.spec.objects if split_name(k)[0] == [noun]}
+        return [t for k in kinds for t in self.cafe.spec.objects[k] if t in kb]
 
     def _controls(self, appliance: str, kb: KnowledgeBase) -> list[str]:
         words = split_name(appliance)[0]
@@ -147,6 +164,15 @@ class CafeVocabulary:
 
     def name(self, thing: str, kb: KnowledgeBase) -> str:
         return self.cafe.names.spoken(thing) if thing in self.cafe.names.names else thing
+
+    def act(self, noun: str) -> str | None:
+        """A noun whose commonest WordNet sense is no thing one hands over (``LEXFILES``: "a
+        wipe" is an act), said as a verb of a method ("wipe" cleans); "a mop", first of all a
+        tool, is a thing asked for."""
+        senses = self.cafe.names.senses.synsets(noun)
+        if not senses or self.cafe.names.senses.lexfile(senses[0]) in THINGS:
+            return None
+        return noun if self._verbs.get(noun) else None
 
     # --- states and places ----------------------------------------------------------------------
     def state(self, subject: str, word: str, kb: KnowledgeBase) -> Condition | None:

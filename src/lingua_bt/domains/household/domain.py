@@ -81,6 +81,7 @@ class Household(Domain):
     tick_seconds = 0.5
     plan_axes = (0, 2)  # x and z: y is up in these scenes
     places_may_be_stale = True  # the corpus's homes are not laid out as the speakers saw them
+    ignores_uncheckable_words = True  # ... and their files give no colours, sizes or makes
 
     def __init__(
         self,
@@ -101,6 +102,10 @@ class Household(Domain):
         self._named: dict[str, list[str]] = {}
         self._synced: tuple[int, tuple[float, ...]] | None = None  # the World sync() last saw
         super().__init__(clock)
+
+    def kind_words(self) -> frozenset[str]:
+        own = {w for o in self.world.objects.values() for w in o.words}
+        return vocabulary().kind_words() | {w.lower() for w in own}
 
     # --- the knowledge base ---------------------------------------------------------------------
     def type_parents(self) -> dict[str, str]:

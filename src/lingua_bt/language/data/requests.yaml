@@ -56,9 +56,11 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           if you like, whichever is quicker, when you get a moment, when you have a minute,
           if it is no trouble, if it is not too much trouble, if that is okay, if that is ok,
           for now, for the moment, for the time being, for a moment, for the minute,
+          at all times, all the time, the whole time,
           when you are done, when you are finished, once you are done, once you are finished,
           when you are free, when you are ready, once you are free, too, as well, whichever you have,
-          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly]
+          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly,
+          just in case, in case, if you have a minute, if you have a second, if you get a minute]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as
@@ -121,6 +123,12 @@ condition_echoes: [if not, if so, if it is not, if it is, if they are not, if th
 
 # "Make sure the chairs are arranged and the floor has been swept": each condition its own.
 ensure_phrases: [make sure, make sure that, ensure, ensure that, check that, see that, be sure that]
+# "Close the curtains in case someone comes": what follows says why, never a state to reach (the
+# grammar reads it as a purpose; after a goal stated, which takes none, it is left out).
+precautions: [in case, just in case]
+# Other ways of saying "make sure" (the state request), said so at a clause start: "See to it that
+# the curtains are open", "would you make certain the AC is on?".
+ensure_paraphrases: [see to it that, see to it, make certain that, make certain, be certain that]
 
 # "The yogurt should be on table 2", "the tray must go to bar 2", "table 2 needs a straw": what a
 # thing or a place ought to have is wanted (a state to make sure of, or a thing to bring).
@@ -129,7 +137,9 @@ modal_states: [should be, must be, needs to be, need to be, has to be, have to b
 modal_moves: [should go, must go, needs to go, need to go, has to go, have to go, goes,
               should be taken, must be taken, should be brought, must be brought]
 needs: [needs, need, would like, wants, want, is waiting for, are waiting for, could use,
-        could do with, would love, is asking for, are asking for, has asked for, have asked for]
+        could do with, would love, is asking for, are asking for, has asked for, have asked for,
+        could really do with, could definitely do with, could certainly do with, really needs,
+        really need, badly needs, badly need, could use some, is in need of, are in need of]
 
 # "No need to bring a straw, just the milk drink": after a negated request, "just X" is X wanted.
 contrasts: [just, only, but just, but only, instead, rather]
@@ -169,8 +179,13 @@ location_verbs: [sitting, seated, sat, waiting, standing, over, right, based, st
 # these prepositions ("A slice of cake for the lounge"): a wish, as with a marker below.
 order_prepositions: [for]
 
+# "Deliver the cake to the lounge and the chocolate to table 8": a thing of a place list said with
+# one of these ("... and the chocolate to table 8") is a second delivery with its verb left out,
+# not a place of the first.
+gap_prepositions: [to, "on", onto, in, into, at]
+
 # A sentence that is only a noun phrase is a wish when one of these is said with it ("A coffee
 # for table 1, please", "Just the bill").
 wish_markers: [please, thanks, thank you, just, for me, for us, would be great, would be lovely,
                would be nice, would be perfect, would be wonderful, would be appreciated,
-               would be good, would be fantastic, would be brilliant]
+               would be good, would be fantastic, would be brilliant, too, as well, also]
