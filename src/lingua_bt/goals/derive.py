@@ -429,6 +429,7 @@ class Deriver:
         ambient = self._ambient(subject, prop)
         if ambient is not None:
             return negate(literal(ambient)) if frame.negated else literal(ambient)
+        some = False  # an indefinite subject ("a" one): any one of the things it names will do
         if isinstance(subject, F.Agent):
             ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
         else:
@@ -436,6 +437,7 @@ class Deriver:
             if not found.candidates:
                 raise GoalError(f"I don't know anything called '{_noun(subject)}' here.")
             ids = found.candidates
+            some = found.indefinite and found.wanted == 1
         parts = []
         for thing in ids:
             if "adjective" in prop:
@@ -443,7 +445,7 @@ class Deriver:
             else:
                 atom = self._placement(thing, str(prop["preposition"]), prop["object"])
             parts.append(literal(atom))
-        formula = conj(parts) or _never()
+        formula = (disj(parts) if some else conj(parts)) or _never()
         return negate(formula) if frame.negated else formula
 
     def _ambient(self, subject: F.Frame, prop: dict[str, object]) -> Condition | None:

@@ -45,6 +45,7 @@ from lingua_bt.trees.compiler import compile_frame
 from lingua_bt.trees.conditions import SENSING_VERBS, Check, evaluate, is_event
 from lingua_bt.trees.control import Prohibit, Tell, Trigger, compile_bound
 from lingua_bt.trees.loops import ForDuration, Loop
+from lingua_bt.trees.make_true import MakeTrue
 from lingua_bt.trees.naming import task_words
 from lingua_bt.trees.root import LinguaRoot
 from lingua_bt.trees.subtree import Subtree
@@ -196,6 +197,11 @@ class Exporter:
     @node.register
     def _(self, node: Check, scope: _Scope) -> ET.Element:
         return _check(node.condition)
+
+    @node.register
+    def _(self, node: MakeTrue, scope: _Scope) -> ET.Element:
+        # "make sure C": the exported tree checks C (a BehaviorTree.CPP engine has no planner)
+        return _check(node.assertion)
 
     @node.register
     def _(self, node: Subtree, scope: _Scope) -> ET.Element:

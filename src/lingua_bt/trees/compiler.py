@@ -14,7 +14,8 @@ while / until / n×   ``Loop`` (one loop: "keep A-ing until C" is ``Until``)
 for 30 minutes       ``ForDuration``
 statement            ``Subtree`` of the statement's method ("is")
 told assertion       ``Tell``
-goal assertion       ``Check`` ("make sure the tv is on")
+test assertion       ``Check`` ("check whether the tv is on")
+goal assertion       ``MakeTrue`` ("make sure the tv is on": checked, else planned true)
 ===================  =============================================================
 
 Compiling is pure: nothing here touches a robot; nodes bind to one at ``setup``.
@@ -29,6 +30,7 @@ from lingua_bt.errors import Unparseable
 from lingua_bt.trees.conditions import Check, check_condition
 from lingua_bt.trees.control import Prohibit, Tell, Trigger
 from lingua_bt.trees.loops import ForDuration, Loop
+from lingua_bt.trees.make_true import MakeTrue
 from lingua_bt.trees.subtree import Subtree
 
 Behaviour = py_trees.behaviour.Behaviour
@@ -64,9 +66,12 @@ def compile_frame(frame: f.Frame) -> Behaviour:
             return Loop(compile_frame(body), "repeat", times=times)
         case f.ForDuration(seconds=seconds, body=body):
             return ForDuration(compile_frame(_one_loop(body)), seconds)
-        case f.Assertion(told=told):
-            # said as a fact, the robot believes it; as a goal ("make sure C"), it checks it
-            return Tell(frame) if told else Check(frame)
+        case f.Assertion(told=True):
+            return Tell(frame)  # said as a fact, the robot believes it
+        case f.Assertion(goal=True):
+            return MakeTrue(frame)  # "make sure C": checked, made true when it is not
+        case f.Assertion():
+            return Check(frame)  # "check whether C"
         case f.Not(child=f.Task() as task):
             return Prohibit(task)
         case _:  # dialogue words, bare objects, questions: nothing to run

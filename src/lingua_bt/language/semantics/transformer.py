@@ -269,7 +269,13 @@ class Semantics(NounPhraseRules, ConditionRules, Transformer[Token, Any]):
         return self.plain([wait, *c[1:at], *c[at + 5 :]])
 
     def ensure(self, c: list[Any]) -> Cond:
-        return c[1]  # type: ignore[no-any-return]
+        cond: Cond = c[1]
+        # the ENSURE tag also covers tests ("check if", "look to see if"): only "make sure",
+        # "ensure", "be sure" ask for the state to be made so, not only checked
+        if " ".join(str(c[0]).lower().split()) in self.closed.words.goal_ensures:
+            for part in (cond, *cond.also):
+                part.goal = True
+        return cond
 
     def using_pre(self, c: list[Any]) -> Seq:
         body: Seq = c[-1]
