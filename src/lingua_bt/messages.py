@@ -327,8 +327,10 @@ def will_achieve(goal: str, steps: Sequence[str]) -> str:
     return f"To {goal}, I'll {', then '.join(steps)}."
 
 
-def already_achieved() -> str:
-    return "That's already the case."
+def already_achieved(facts: str = "") -> str:
+    """A request that asked for what already holds: "That's already the case: the tea is not on
+    the table 1."."""
+    return f"That's already the case: {facts}." if facts else "That's already the case."
 
 
 def goal_out_of_reach(why: str) -> str:

@@ -44,7 +44,8 @@ def run(cafe: Cafe, node: Achieve, limit: int = 2000) -> list[Status]:
 def test_a_goal_that_holds_is_done_at_once() -> None:
     cafe, node, said = rig("~Active_AC | Active_TubeLight")
     assert run(cafe, node) == [Status.SUCCESS]
-    assert said == ["That's already the case."]
+    assert said == []  # the session says so, naming what holds (dialogue/outcomes)
+    assert node.already and [str(a) for a in node.held or []] == ["not Active(AC)"]
     assert notation(node) == 'Achieve("~Active_AC | Active_TubeLight")'
 
 

@@ -49,10 +49,11 @@ def acknowledgement(job: Behaviour, status: Status, kb: KnowledgeBase) -> str | 
         return failed(job)
     if status != Status.SUCCESS:
         return None
-    if isinstance(job, Achieve):  # a request's goal: what of it holds now
-        if job.held is None:
-            return None  # "That's already the case." was said
-        return messages.done(_facts(kb, job.held)[0]) if job.held else messages.done_plain()
+    if isinstance(job, Achieve):  # a request's goal: what of it holds now, its constraints too
+        facts = _facts(kb, job.held or [], constraints=True)[0]
+        if job.already:
+            return messages.already_achieved(facts)
+        return messages.done(facts) if facts else messages.done_plain()
     made = job_calls(job)
     if not made or any(c.lesson for c in made) or all(c.task.verb == "be" for c in made):
         return None  # a told fact, a prohibition, a lesson, a name: they answer for themselves
@@ -117,13 +118,16 @@ def _still(job: Behaviour) -> str:
     return messages.still_working()
 
 
-def _facts(kb: KnowledgeBase, atoms: list[Condition], already: bool = False) -> tuple[str, int]:
+def _facts(
+    kb: KnowledgeBase, atoms: list[Condition], already: bool = False, constraints: bool = False
+) -> tuple[str, int]:
     """The atoms that hold now, as one clause ("the red block and the blue block are in the bin",
     "the gripper is open and empty"): the positive ones (the negative ones say what stopped being
     true, which reads as noise), or the negative ones when there are no others ("the brakes are
-    not locked"); and how many."""
+    not locked"); and how many. A request's ``constraints`` were asked for ("but no cake"):
+    they are shown too."""
     holding = list(dict.fromkeys(a for a in atoms if not atoms_hold(kb, [a])))
-    shown = [a for a in holding if not a.negated] or holding
+    shown = holding if constraints else [a for a in holding if not a.negated] or holding
     groups: dict[tuple[str, bool, tuple[str, ...]], list[str]] = {}
     for atom in shown:
         key = (atom.predicate, atom.negated, tuple(atom.terms[1:]))

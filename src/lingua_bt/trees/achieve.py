@@ -67,7 +67,8 @@ class Achieve(UsesRuntime, py_trees.composites.Selector):
         super().__init__(name=f'Achieve("{goal}")', memory=True, children=[*holds, *work])
         self.branches = branches
         self.work = work
-        self.held: list[Condition] | None = None  # the branch made true (None: it already was)
+        self.held: list[Condition] | None = None  # the literals of the branch that holds
+        self.already = False  # it held before anything was done
 
     def initialise(self) -> None:
         """Order the work by how far each branch is from holding (see the module docstring)."""
@@ -84,11 +85,11 @@ class Achieve(UsesRuntime, py_trees.composites.Selector):
 
     def terminate(self, new_status: Status) -> None:
         already = self.current_child in self.children[: len(self.branches)]
-        if new_status == Status.SUCCESS and already and self.runtime is not None:
-            self.rt.say(messages.already_achieved())
-        if new_status == Status.SUCCESS and not already and self.current_child is not None:
-            made = self.current_child.children[-1]  # the Goal leaf of the branch that worked
+        if new_status == Status.SUCCESS and self.current_child is not None:
+            # the Goal leaf of the branch that holds (the one that already did, or was made to)
+            made = self.current_child if already else self.current_child.children[-1]
             self.held = list(made.atoms) if isinstance(made, Holds) else []
+            self.already = already
         if new_status == Status.FAILURE and self.runtime is not None:
             # what was asked, and why the last way tried did not work
             why = next(

@@ -304,7 +304,44 @@ class Builder:
         name = "_".join([t.verb, *t.particles, *preps]).replace(" ", "_")
         particle = "_".join(t.particles) or None
         adverbs = (*self._modifiers(t), *t.adverbs)
-        return F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, adverbs)
+        return self._refusals(
+            F.Task(name, t.verb, particle, tuple(args), t.negated, t.text, adverbs)
+        )
+
+    def _refusals(self, task: F.Task) -> F.Frame:
+        """A thing of a task said with a negative quantifier: "bring no coffee to table 2",
+        "put nothing in the box" is the task not to be done with any such thing. "bring coffee
+        to table 2 but no cake": an exception from one thing (not from all of a kind) is a
+        contrast, the same task not to be done with the thing excepted."""
+        args, text, refused = [], task.text, False
+        for arg in task.args:
+            anything, negate = self._any(arg)
+            if negate and isinstance(arg, F.ObjectFrame) and isinstance(anything, F.ObjectFrame):
+                text = text.replace(arg.text, anything.text, 1)
+            refused = refused or negate
+            args.append(anything)
+        task = replace(task, args=tuple(args), negated=task.negated or refused, text=text)
+        first = task.args[0] if task.args else None
+        if not isinstance(first, F.ObjectFrame) or first.cardinality.kind == "all":
+            return task
+        refusals = [
+            replace(task, args=(anything, *task.args[1:]), negated=True, text="")
+            for r in first.relations
+            if r.preposition == "except"
+            for anything, negate in [self._any(r.object)]
+            if negate
+        ]
+        return F.Sequence((task, *refusals)) if refusals else task  # the "but" is the exception's
+
+    def _any(self, thing: F.Frame) -> tuple[F.Frame, bool]:
+        """A thing said with a negative quantifier as any such thing ("no more coffee": any
+        more coffee, "nothing": anything), and whether it was; others as they are."""
+        described, negate, _ = negative_quantifier(thing, self.config.words, subject=False)
+        if negate and isinstance(described, F.ObjectFrame) and described.text:
+            said = described.text
+            head = "none" if said.startswith("none") else "no"  # none -> any, nothing -> anything
+            described = replace(described, text="any" + said[len(head) :])
+        return described, negate
 
     def _loose_within(self, start: int, end: int) -> list[str]:
         """The skipped modifiers inside a condition ("... face directly away from the tv")."""
