@@ -459,7 +459,12 @@ class Session:
         top = self.listeners[-1] if self.listeners else None
         asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
         scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb, asked)
-        context = ParseContext(topic=self.current_topic(), scorer=scorer, names=self.domain.nouns())
+        context = ParseContext(
+            topic=self.current_topic(),
+            scorer=scorer,
+            names=self.domain.nouns(),
+            answering=bool(asked),
+        )
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None

@@ -88,6 +88,8 @@ class ParseContext:
     scorer: AttachmentScorer | None = None
     # nouns of several words the world knows ("milk drink"): read as one noun where spelled out
     names: frozenset[str] = frozenset()
+    # the robot asked which thing: a noun phrase said with "please" answers, it wishes for nothing
+    answering: bool = False
 
 
 class Parser:
@@ -129,7 +131,7 @@ class Parser:
         def parse_one(sentence: str, topic: F.Frame | None) -> F.Frame:
             return self._parse(sentence, replace(context, topic=topic))
 
-        return self._turns.read(text, tokens, context.topic, parse_one)
+        return self._turns.read(text, tokens, context.topic, parse_one, context.answering)
 
     def account(self, text: str, context: ParseContext | None = None) -> Coverage | None:
         """How each word is accounted for in the reading ``parse`` chooses: the frame part that

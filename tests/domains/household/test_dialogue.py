@@ -143,3 +143,12 @@ def test_only_where_a_thing_is_is_looked_past(living: Household, talker) -> None
     assert said.startswith("There are no books under the armchair; I'll use the two books.")
     said = " ".join(say("pick up the pillow of the television"))  # what it is: not looked past
     assert "There is no" not in said and "I can't see a pillow" in said
+
+
+def test_a_hesitant_polite_answer_answers_which_one(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(kitchen)
+    assert say("pick up the cup") == ["Which cup: the glass one, the long one or the mug one?"]
+    said = say("erm, the second one please")
+    assert said[-1].startswith("Done: I am holding the long")
+    assert kitchen.kb.holds("holding", "robot", "longcup_1")
+    assert session.root.idle and not session.awaiting

@@ -38,7 +38,8 @@ openers: [hello, hi, hey, hello there, hi there, good morning, good afternoon, g
           if it is no trouble, if that is okay, if that is ok, if that is alright, if that is all right,
           if you would, if you please, thanks, thank you, pls, plz, when you are done,
           when you are finished, once you are done, once you are finished, when you are free,
-          when you are ready]
+          when you are ready, umm, ummm, uhm, uhh, hm, hmmm, i guess, i think, i suppose, i reckon,
+          i believe]
 
 # Dropped at the end of a sentence or clause; inside a sentence, before one of
 # ``closer_followers`` ("lower it a little and ...", "..., if you can, and ...").
@@ -58,7 +59,8 @@ closers: [please, thanks, thank you, thanks a lot, thank you so much, thank you 
           for now, for the moment, for the time being, for a moment, for the minute,
           when you are done, when you are finished, once you are done, once you are finished,
           when you are free, when you are ready, once you are free, too, as well, whichever you have,
-          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly]
+          whichever is available, whichever you can, a notch, a touch, a few degrees, slightly,
+          i guess, i think, i suppose, i reckon, i believe]
 
 # Dropped before the imperative they introduce ("Could you bring ...", "I'd be grateful if you
 # could wipe ..."), longest first. Not "you can" / "feel free to": the grammar reads those as

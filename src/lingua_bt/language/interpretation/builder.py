@@ -336,7 +336,10 @@ class Builder:
     def _any(self, thing: F.Frame) -> tuple[F.Frame, bool]:
         """A thing said with a negative quantifier as any such thing ("no more coffee": any
         more coffee, "nothing": anything), and whether it was; others as they are."""
-        described, negate, _ = negative_quantifier(thing, self.config.words, subject=False)
+        words = self.config.words
+        if isinstance(thing, F.ObjectFrame) and thing.text in words.duration_bounds:
+            return thing, False  # "no more than" is a bound ("set it to no more than 3 minutes")
+        described, negate, _ = negative_quantifier(thing, words, subject=False)
         if negate and isinstance(described, F.ObjectFrame) and described.text:
             said = described.text
             head = "none" if said.startswith("none") else "no"  # none -> any, nothing -> anything

@@ -59,10 +59,19 @@ class TurnReader:
         return self.unwrapper.config
 
     def read(
-        self, text: str, tokens: list[Token], topic: F.Frame | None, parse_one: ParseOne
+        self,
+        text: str,
+        tokens: list[Token],
+        topic: F.Frame | None,
+        parse_one: ParseOne,
+        answering: bool = False,
     ) -> F.Frame:
         u = self.unwrapper
         tokens, renamed = numbered(tokens, u.lexicon, u.closed, self.config)
+        if answering:
+            answer = self._answer(tokens, topic, parse_one)
+            if answer is not None:
+                return answer
         parts = [u.unwrap(s) for s in sentences(tokens, self.config.requests.sentence_ends)]
         if len(parts) == 1 and not renamed and not parts[0].changed:
             try:
@@ -95,6 +104,23 @@ class TurnReader:
         if stories and not frames:
             raise stories[0]
         return combine(frames, courtesy)
+
+    def _answer(
+        self, tokens: list[Token], topic: F.Frame | None, parse_one: ParseOne
+    ) -> F.Frame | None:
+        """A thing said in answer to a question ("the red one please", "umm, the left one I
+        guess"): its fillers and politeness dropped, never read as a wish for the thing."""
+        parts = sentences(tokens, self.config.requests.sentence_ends)
+        if len(parts) != 1:
+            return None
+        part = self.unwrapper.unwrap(parts[0])
+        if part.courtesy is not None or not part.tokens:
+            return None
+        try:
+            frame = parse_one(text_of(part.tokens), topic)
+        except LinguaError:
+            return None
+        return frame if isinstance(frame, (F.ObjectFrame, F.SetFrame)) else None
 
     def sentence(self, part: Unwrapped, topic: F.Frame | None, parse_one: ParseOne) -> F.Frame:
         """One unwrapped sentence (see the module docstring); a bare thing with a wish marker
