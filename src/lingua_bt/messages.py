@@ -327,6 +327,13 @@ def will_achieve(goal: str, steps: Sequence[str]) -> str:
     return f"To {goal}, I'll {', then '.join(steps)}."
 
 
+def moving_placed(thing: str, predicate: str, place: str) -> str:
+    """A thing the robot put somewhere for an earlier instruction is moved again: "I'm taking
+    the red block out of the box, where I had put it."."""
+    away = {"in": "out of", "on": "off"}.get(predicate, "away from")
+    return f"I'm taking {_the(thing)} {away} {_the(place)}, where I had put it."
+
+
 def already_achieved(facts: str = "") -> str:
     """A request that asked for what already holds: "That's already the case: the tea is not on
     the table 1."."""

@@ -15,6 +15,7 @@ import py_trees
 from py_trees.common import Status
 
 from lingua_bt.execution.clock import Clock
+from lingua_bt.memory.method import Condition
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.trees.rules import Rule
 from lingua_bt.world.kb import KnowledgeBase
@@ -37,6 +38,9 @@ class Runtime:
     # "do not A": the rule (``rules``) -> the person's words, for the refusal
     prohibited: dict[Rule, str] = field(default_factory=dict)
     hooks: dict[str, Any] = field(default_factory=dict)  # extension points (planner, dialogue)
+    placed: list[Condition] = field(
+        default_factory=list
+    )  # effects made for the person (``placed``)
 
 
 def forbidden(rt: Runtime, label: str, ids: Sequence[str]) -> str | None:

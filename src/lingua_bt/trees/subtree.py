@@ -48,6 +48,7 @@ from py_trees.common import Status
 from lingua_bt import messages
 from lingua_bt.frames import Frame, ObjectFrame, Param, Ref, Task, map_frames
 from lingua_bt.memory.method import NAME_TYPE, Condition, Method
+from lingua_bt.trees import placed
 from lingua_bt.trees.conditions import Holds, atoms_hold
 from lingua_bt.trees.disambiguate import Disambiguate
 from lingua_bt.trees.failure import failure_reason
@@ -229,6 +230,7 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             self.feedback_message = failure_reason(child) or self.feedback_message
         if new_status is SUCCESS:
             self.achieved.extend(self.effects)
+            placed.record(self.rt, self._call[1] if self._call else (), self.effects)
             if isinstance(child, (ForEach, Disambiguate)):  # the call(s) made in our place
                 self.achieved.extend(a for c in child.children for a in getattr(c, "achieved", ()))
                 self.lesson |= any(getattr(c, "lesson", False) for c in child.children)
@@ -320,7 +322,19 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
             binding = {p.name: i for p, i in zip(method.params, ids, strict=True)}
             return not atoms_hold(self.rt.kb, [c.bind(binding) for c in method.effects])
 
-        return replace(grounding, candidates=tuple(sorted(left, key=done)))
+        def order(candidate: str) -> tuple[bool, bool]:  # not done yet, then not placed before
+            return done(candidate), bool(placed.placed(self.rt, candidate))
+
+        return replace(grounding, candidates=tuple(sorted(left, key=order)))
+
+    def enclosing_effects(self) -> list[Condition]:
+        """The effects of this call and of the calls it runs inside ("pick up" inside "put in")."""
+        found: list[Condition] = []
+        node: py_trees.behaviour.Behaviour | None = self
+        while node is not None:
+            found += node.effects if isinstance(node, Subtree) else []
+            node = node.parent
+        return found
 
     def call_depth(self) -> int:
         """How many Subtrees enclose this one (itself included)."""
@@ -366,6 +380,8 @@ class Subtree(UsesRuntime, py_trees.composites.Composite):
         )
         skippable = method.primitive is None and self.effects and not self.redo
         self.already = bool(skippable and not atoms_hold(kb, self.effects))
+        if not self.already:
+            placed.warn_moving(self.rt, ids, self.effects, self.enclosing_effects())
         hook = self.rt.hooks.get("preconditions")
         # what the tree is built from: the method, its arguments as they are described (a body
         # names them so) and typed (a domain picks its action by type), the effects check, the hook
