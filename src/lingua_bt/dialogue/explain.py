@@ -183,15 +183,20 @@ def verb_phrase(task: f.Task, method: Method | None = None) -> str:
     return " ".join(w for w in words if w)
 
 
+def _subject(frame: f.Frame, method: Method | None) -> str:
+    """A condition's subject as the robot says it: "I" for itself ("until I am at the garage")."""
+    return "I" if isinstance(frame, f.Agent) else mention(frame, method)
+
+
 def condition(frame: f.Frame, method: Method | None) -> str:
     match frame:
         case f.Not(child=child):
             return f"not ({condition(child, method)})"
         case f.Assertion(subject=subject, property={"adjective": adjective}, negated=negated):
-            said = mention(subject, method)
+            said = _subject(subject, method)
             return f"{said} {messages.be(said)}{' not' if negated else ''} {adjective}"
         case f.Assertion(subject=subject, property=prop, negated=negated):
-            said = mention(subject, method)
+            said = _subject(subject, method)
             where = f"{prop['preposition']} {mention(prop['object'], method)}"
             return f"{said} {messages.be(said)}{' not' if negated else ''} {where}"
         case f.Task(verb=verb) if verb in SENSING_VERBS:

@@ -179,7 +179,13 @@ def _true_of(frame: f.Assertion, subject: Grounding, kb: KnowledgeBase) -> tuple
         return tuple(c for c in subject.candidates if has_property(kb, kb[c], adjective))
     predicate = str(PREPOSITIONS.get(prop["preposition"], prop["preposition"]))
     others = ground(prop["object"], kb).candidates
-    return tuple(c for c in subject.candidates if any(kb.holds(predicate, c, o) for o in others))
+    # "until you are in the garage": the robot is in a place by being at it
+    robot_in = predicate == "in" and isinstance(frame.subject, f.Agent)
+    return tuple(
+        c
+        for c in subject.candidates
+        if any(kb.holds(predicate, c, o) or (robot_in and kb.holds(AT, c, o)) for o in others)
+    )
 
 
 def _empty(kb: KnowledgeBase, thing: str) -> bool:
