@@ -327,6 +327,15 @@ def will_achieve(goal: str, steps: Sequence[str]) -> str:
     return f"To {goal}, I'll {', then '.join(steps)}."
 
 
+def cannot_watch(subject: str, happening: str, noticed: Sequence[str]) -> str:
+    """A trigger on an event the world never reports: "I can't tell when a red block is
+    showing up, so I won't wait for it; I do notice when a block appears on the table."."""
+    said = f"I can't tell when {subject} is {happening}, so I won't wait for it"
+    if not noticed:
+        return f"{said}."
+    return f"{said}; I do notice when {_or_list(list(noticed))}."
+
+
 def moving_placed(thing: str, predicate: str, place: str) -> str:
     """A thing the robot put somewhere for an earlier instruction is moved again: "I'm taking
     the red block out of the box, where I had put it."."""

@@ -47,7 +47,7 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, outcomes, redirect, repeating
+from lingua_bt.dialogue import explain, forgetting, outcomes, redirect, repeating, watching
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -530,7 +530,11 @@ class Session:
 
     def run_frame(self, frame: f.Frame) -> bool:
         """Compile a program and start it as a new job; False (and the robot says why) when it
-        does not compile."""
+        does not compile or waits for what cannot happen here."""
+        never = watching.unwatchable(frame, self.domain.kb)
+        if never is not None:
+            self.say(never)
+            return False
         try:
             tree = compile_frame(frame)
         except LinguaError as err:
