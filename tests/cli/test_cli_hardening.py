@@ -209,3 +209,21 @@ def test_undecodable_stdin_is_replaced_not_a_traceback() -> None:
     )
     assert done.returncode == 0 and b"Traceback" not in done.stderr
     assert json.loads(done.stdout.splitlines()[0])["ok"] in (True, False)
+
+
+def test_run_names_a_broken_method_file_as_chat_does(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    methods = tmp_path / "methods"
+    methods.mkdir()
+    (methods / "stow.yaml").write_text("format: 1\nmethods:\n  - label: [stow\n", encoding="utf-8")
+    script = tmp_path / "s.txt"
+    script.write_text("@spawn block color=red on=table\n", encoding="utf-8")
+    main(["chat", "--methods", str(methods)])  # stdin is empty under pytest: it just starts
+    chat_out, _ = capsys.readouterr()
+    code, out, _err = run_cli(capsys, "run", str(script), "--methods", str(methods))
+    assert code == 0
+    named = [line for line in out.splitlines() if "stow.yaml" in line]
+    assert named and named[0].startswith("R: ") and "method file stow.yaml" in named[0]
+    assert named[0] in chat_out.splitlines()
+    assert out.index("stow.yaml") < out.index("block appears")  # said before the script runs

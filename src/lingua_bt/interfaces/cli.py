@@ -220,6 +220,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         bad.append(turn.line_no)
         print(f"lingua: {name} line {turn.line_no}: {err.message}", file=sys.stderr)
 
+    for line in session.transcript:  # what it said on waking (a broken method file), as chat does
+        print_line(console, line)
     turns = read_script(script)
     for line in run_script(session, turns, args.max_ticks, quiet=args.quiet, on_error=report):
         print_line(console, line)
