@@ -51,7 +51,13 @@ def resolve(
     ``state`` is what a condition says of it ("until it is full": containers get full)."""
     plural = word in ("them", "they", "these", "those")
     partitive = word in words.partitives
-    earlier = [m for m in mentions if m.clause != clause and (partitive or not m.kind)]
+    earlier = [
+        m
+        for m in mentions
+        if m.clause != clause
+        and (partitive or not m.kind)
+        and not isinstance(m.frame, (F.Agent, F.Speaker))  # "it" is never "you" or "me"
+    ]
     ranked = [m for m in reversed(earlier) if m.direct] + [
         m for m in reversed(earlier) if not m.direct
     ]
