@@ -25,6 +25,7 @@ ARRIVAL = "a trigger on an arrival is exported as the state 'at', not the robot'
 
 RULE = "a prohibition is checked by lingua's calls; the exported tree has no rule to check"
 FEEDING = "a trigger that sets itself off is stopped by lingua's trigger; the engine's fires on"
+ASKED = "an ambiguous reference: lingua asks which one, the exported tree fails instead"
 DIFFERENT = {
     "bell/lesson_do_it_again": LESSON,
     "bell/lesson_nothing_yet": LESSON,
@@ -60,6 +61,9 @@ DIFFERENT = {
     "tabletop/correction_outside_lesson": STOPPED,
     "tabletop/stop_doing_task": STOPPED,
     "bell/stop_doing_task": STOPPED,
+    "tabletop/answer_with_fillers": ASKED,
+    "tabletop/indefinite_spares_placed": GROUNDING,
+    "tabletop/no_thing_refused": RULE,
 }
 SPECS = all_specs()
 

@@ -124,6 +124,7 @@ ROBOT = Words(
     be=messages.be,
     gerund=gerund,
     senses=SENSING_VERBS,
+    agent_subject="I",  # "until I am at the garage", never "until myself is ..."
 )
 
 

@@ -37,6 +37,7 @@ class Words:
     senses: Collection[str] | None = None  # the verbs a task may have as a condition (None: any)
     program: Callable[[t.Frame], str | None] | None = None  # a step's own rendering, tried first
     params: Mapping[str, str] | None = None  # the types of the parameters of the method said
+    agent_subject: str | None = None  # the robot as a condition's subject ("until I am ...")
 
     def __post_init__(self) -> None:
         for name in ("steps", "conditions", "things"):  # read-only: styles are shared constants
@@ -80,7 +81,8 @@ class Words:
             case p.Not(child=child):
                 return self._say(self.conditions, "not", frame, condition=self.condition(child))
             case p.Assertion(subject=subject, property=prop, negated=negated):
-                said = self.thing(subject)
+                own = self.agent_subject if isinstance(subject, t.Agent) else None
+                said = own or self.thing(subject)
                 be = self.be(said) + (" not" if negated else "")
                 if "adjective" in prop:
                     return f"{said} {be} {prop['adjective']}"
