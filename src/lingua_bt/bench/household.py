@@ -19,6 +19,7 @@ Writes ``household_sentences.csv``, ``household_interactions.jsonl``, ``househol
 from __future__ import annotations
 
 import csv
+import gc
 import random
 import re
 import time
@@ -92,6 +93,8 @@ def classify(message: str, action_failed: bool) -> str:
     """The reason class of a failed job, from what the robot said and what failed."""
     if action_failed:
         return "action failed"
+    if messages.is_never_changes(message):  # "the coffee is not available, and nothing ..."
+        return "plan not found"
     probes = {
         "nothing matches": [
             messages.cannot_see("X").split(" a X")[0],  # "a" or "an"
@@ -241,6 +244,13 @@ def run_home(interactions: list[Interaction], data: str) -> list[InteractionResu
     there would keep it)."""
     planner = HybridPlanner()  # what Household.planner gives each session
     parser = Parser()
+    if interactions:  # start-up: the lexicon, the grammar and the household's vocabulary
+        parser.parse("take the cup")
+        Household(env=interactions[0].environment, data=Path(data))
+    # then, as ``lingua serve`` does once started, what start-up made is moved out of the
+    # collector's generations, so a full collection during a tick (or a repair) does not walk it
+    gc.collect()
+    gc.freeze()
     return [run_interaction(i, Path(data), planner, parser) for i in interactions]
 
 

@@ -47,7 +47,16 @@ from py_trees.common import Status
 
 from lingua_bt import frames as f
 from lingua_bt import messages
-from lingua_bt.dialogue import explain, forgetting, outcomes, redirect, repeating, watching
+from lingua_bt.dialogue import (
+    explain,
+    forgetting,
+    helping,
+    outcomes,
+    redirect,
+    repeating,
+    there,
+    watching,
+)
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
 from lingua_bt.dialogue.keeping import Keeper
@@ -55,6 +64,7 @@ from lingua_bt.dialogue.named_tasks import read_named_tasks
 from lingua_bt.dialogue.requests import GoalReader, RequestDesk, asking
 from lingua_bt.dialogue.scoring import WorldScorer
 from lingua_bt.dialogue.topic import acted_on, resolve_other, topic_of
+from lingua_bt.dialogue.unknown_words import unknown_condition_word
 from lingua_bt.dialogue.world_memory import WorldMemory
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, MethodFileError, StoreError
@@ -150,6 +160,7 @@ class Session:
         self.listeners: list[Listener] = []
         self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
         self.last_instruction: f.Frame | None = None  # what "do it again" repeats
+        self.last_place: there.Place | None = None  # what "there" is ("drive there")
         # a robot that takes goals (the café) turns each request into a job achieving its goal
         self.desk = (
             RequestDesk(self, GoalReader(self.domain, self.methods, self.parser))
@@ -456,6 +467,9 @@ class Session:
         # A robot that takes goals reads requests as ``lingua goal`` does, without the world's
         # scorer: the scorer's generic grounding prefers readings that drop the words it cannot
         # test ("a soft drink" read as "a drink"), and what is run must be what ``goal`` prints.
+        if helping.is_help_request(text):  # never a verb to learn, nor a step of a lesson
+            self.say(helping.capabilities(self.methods))
+            return
         top = self.listeners[-1] if self.listeners else None
         asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
         scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb, asked)
@@ -479,6 +493,15 @@ class Session:
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
         frame = resolve_other(frame, self.current_topic(), self.domain.kb)
+        placed = there.resolve(frame, self.last_place, self.methods)  # "drive there"
+        if placed.unplaced:
+            self.say(messages.where_is_there(placed.unplaced))
+            return
+        frame, self.last_place = placed.frame, placed.last
+        unknown = unknown_condition_word(frame, self.parser.lexicon, self.domain.kb)
+        if unknown is not None:  # "if the block is glorbish ...": never silently false
+            self.say(messages.unknown_word(unknown))
+            return
         frame = read_named_tasks(frame, self.methods, self.domain.kb)  # "do the rounds"
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):

@@ -35,7 +35,8 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Set as AbstractSet
+from dataclasses import dataclass, field, replace
 from typing import TypeVar
 
 from lingua_bt.memory.method import WILDCARD, Condition, ConditionalEffect, Method
@@ -43,6 +44,26 @@ from lingua_bt.world.kb import Fact, KnowledgeBase
 
 State = frozenset[Fact]
 CHUNK = 256  # atoms evaluated between pauses of a sliced build
+
+# Ground problems hold tens of thousands of fact sets that outlive many collections, and every
+# full pass of Python's cyclic collector walks each one: so the empty set is one shared object,
+# and simplifying keeps an action's own sets (and the action) where nothing is dropped.
+EMPTY: frozenset[Fact] = frozenset()
+
+
+def fact_set(facts: Iterable[Fact]) -> frozenset[Fact]:
+    """``frozenset(facts)``, the shared ``EMPTY`` when there are none."""
+    out = frozenset(facts)
+    return out if out else EMPTY
+
+
+def _within(facts: frozenset[Fact], keep: AbstractSet[Fact]) -> frozenset[Fact]:
+    """The facts that are in ``keep``: the same set when all are."""
+    if not facts:
+        return EMPTY
+    if facts <= keep:
+        return facts
+    return facts & keep or EMPTY
 
 
 @dataclass(frozen=True)
@@ -204,10 +225,10 @@ def ground_method(
         binding.update(zip(names, ids, strict=True))
         yield GroundAction(
             Step(method.label, ids),
-            pre=frozenset(_ground(t, binding) for t in pre if not t[2]),
-            pre_not=frozenset(_ground(t, binding) for t in pre if t[2]),
-            add=frozenset(_ground(t, binding) for t in eff if not t[2]),
-            delete=frozenset(_ground(t, binding) for t in eff if t[2]),
+            pre=fact_set(_ground(t, binding) for t in pre if not t[2]),
+            pre_not=fact_set(_ground(t, binding) for t in pre if t[2]),
+            add=fact_set(_ground(t, binding) for t in eff if not t[2]),
+            delete=fact_set(_ground(t, binding) for t in eff if t[2]),
             clauses=tuple(clauses(method.conditional_effects, binding, objects_of)),
         )
 
@@ -235,10 +256,10 @@ def clauses(
             if any(is_param and v not in full for t in when + then for is_param, v in t[1]):
                 continue  # names a variable it does not declare: cannot be grounded
             yield Clause(
-                frozenset(_ground(t, full) for t in when if not t[2]),
-                frozenset(_ground(t, full) for t in when if t[2]),
-                frozenset(_ground(t, full) for t in then if not t[2]),
-                frozenset(_ground(t, full) for t in then if t[2]),
+                fact_set(_ground(t, full) for t in when if not t[2]),
+                fact_set(_ground(t, full) for t in when if t[2]),
+                fact_set(_ground(t, full) for t in then if not t[2]),
+                fact_set(_ground(t, full) for t in then if t[2]),
             )
 
 
@@ -363,6 +384,7 @@ class Problem:
     actions: tuple[GroundAction, ...]
     ground_actions: int = 0  # before simplification, for reports
     unreachable: tuple[Fact, ...] = ()  # goal literals no action can ever achieve
+    digest: int | None = field(default=None, compare=False)  # ``key``'s hash, if computed
 
     @staticmethod
     def build(actions: Sequence[GroundAction], holds: Holds, goal: Goal) -> Problem:
@@ -371,20 +393,18 @@ class Problem:
 
     @staticmethod
     def building(
-        actions: Sequence[GroundAction], holds: Holds, goal: Goal
+        actions: Sequence[GroundAction],
+        holds: Holds,
+        goal: Goal,
+        atoms: Atoms | None = None,
     ) -> Generator[None, None, Problem]:
         """``build`` in small steps: yields every ``CHUNK`` atoms or actions, returns the
-        problem."""
-        mentioned: set[Fact] = goal.atoms()
-        changed: set[Fact] = set()
-        for k, a in enumerate(actions):
-            mentioned |= a.atoms() if a.clauses else a.pre | a.pre_not | a.add | a.delete
-            add, delete = a.changes()
-            changed |= add | delete
-            if k % CHUNK == CHUNK - 1:
-                yield
+        problem. ``atoms``: the actions' ``atoms_of``, if known (a grounding keeps them)."""
+        if atoms is None:
+            atoms = yield from atoms_of(actions)
+        mentioned, changed = atoms[0] | goal.atoms(), atoms[1]
         truth: dict[Fact, bool] = {}
-        for k, f in enumerate(sorted(mentioned)):
+        for k, f in enumerate(mentioned):
             truth[f] = holds(f)
             if k % CHUNK == CHUNK - 1:
                 yield
@@ -423,13 +443,47 @@ class Problem:
             )
         )
         fluent_goal = Goal(goal.true & changed, goal.false & changed)
-        reachable = yield from _reachable(list(simplified.values()), initial)
-        return Problem(initial, fluent_goal, tuple(reachable), len(actions), unreachable)
+        reachable = tuple((yield from _reachable(list(simplified.values()), initial)))
+        problem = Problem(initial, fluent_goal, reachable, len(actions), unreachable)
+        digest = yield from problem.hashing()
+        return replace(problem, digest=digest)
+
+    def hashing(self) -> Generator[None, None, int]:
+        """The cache key's hash, a few actions at a time (hashing thousands of actions at once
+        is a long step)."""
+        digest = hash((self.initial, self.goal, self.unreachable))
+        for k, a in enumerate(self.actions):
+            digest = hash((digest, a))
+            if k % CHUNK == CHUNK - 1:
+                yield
+        return digest
 
     @property
-    def key(self) -> tuple[object, ...]:
+    def key(self) -> ProblemKey:
         """Cache key: the goal, the relevant initial state and the actions that matter."""
-        return (self.initial, self.goal, self.actions, self.unreachable)
+        parts = (self.initial, self.goal, self.actions, self.unreachable)
+        digest = drain(self.hashing()) if self.digest is None else self.digest
+        return ProblemKey(parts, digest)
+
+
+class ProblemKey:
+    """A problem's parts with their hash computed once (a dictionary hashes its key on every
+    lookup and insertion; a tuple would hash every action each time)."""
+
+    __slots__ = ("digest", "parts")
+
+    def __init__(self, parts: tuple[object, ...], digest: int) -> None:
+        self.parts, self.digest = parts, digest
+
+    def __hash__(self) -> int:
+        return self.digest
+
+    def __eq__(self, other: object) -> bool:
+        return (
+            isinstance(other, ProblemKey)
+            and self.digest == other.digest
+            and self.parts == other.parts
+        )
 
 
 T = TypeVar("T")
@@ -444,27 +498,67 @@ def drain(steps: Generator[None, None, T]) -> T:
             return stop.value  # type: ignore[no-any-return]
 
 
+Atoms = tuple[frozenset[Fact], frozenset[Fact]]
+
+
+def atoms_of(actions: Sequence[GroundAction]) -> Generator[None, None, Atoms]:
+    """Every atom the actions mention, and every atom they may change, in slices."""
+    mentioned: set[Fact] = set()
+    changed: set[Fact] = set()
+    # a grounding shares equal fact sets between actions: each is merged once (by identity; the
+    # actions keep them alive meanwhile)
+    in_mentioned: set[int] = set()
+    in_changed: set[int] = set()
+    for k, a in enumerate(actions):
+        if a.clauses:
+            mentioned |= a.atoms()
+            add, delete = a.changes()
+            changed |= add | delete
+        else:
+            for facts in (a.pre, a.pre_not, a.add, a.delete):
+                if id(facts) not in in_mentioned:
+                    in_mentioned.add(id(facts))
+                    mentioned |= facts
+            for facts in (a.add, a.delete):
+                if id(facts) not in in_changed:
+                    in_changed.add(id(facts))
+                    changed |= facts
+        if k % CHUNK == CHUNK - 1:
+            yield
+    return frozenset(mentioned), frozenset(changed)
+
+
 def _simplified(
-    a: GroundAction, truth: dict[Fact, bool], changed: set[Fact], tested: set[Fact]
+    a: GroundAction, truth: dict[Fact, bool], changed: AbstractSet[Fact], tested: AbstractSet[Fact]
 ) -> GroundAction:
     """The action with only the atoms that matter; its clauses with their static conditions
     decided (a clause that can never fire is dropped; one that always fires, when nothing it
     tests can change, becomes part of the action's own effects)."""
     clauses = []
-    add, delete = a.add & tested, a.delete & tested
+    add, delete = _within(a.add, tested), _within(a.delete, tested)
     for c in a.clauses:
         if any(f not in changed and not truth[f] for f in c.pre) or any(
             f not in changed and truth[f] for f in c.pre_not
         ):
             continue
-        kept = Clause(c.pre & changed, c.pre_not & changed, c.add & tested, c.delete & tested)
+        kept = Clause(
+            _within(c.pre, changed),
+            _within(c.pre_not, changed),
+            _within(c.add, tested),
+            _within(c.delete, tested),
+        )
         if not (kept.add or kept.delete):
             continue
         if not (kept.pre or kept.pre_not):
             add, delete = add | kept.add, delete | kept.delete
         else:
             clauses.append(kept)
-    return GroundAction(a.step, a.pre & tested, a.pre_not & tested, add, delete, tuple(clauses))
+    pre, pre_not = _within(a.pre, tested), _within(a.pre_not, tested)
+    if (pre, pre_not, add, delete) == (a.pre, a.pre_not, a.add, a.delete) and tuple(
+        clauses
+    ) == a.clauses:
+        return a  # nothing dropped: the same action, not a copy
+    return GroundAction(a.step, pre, pre_not, add, delete, tuple(clauses))
 
 
 def _relevant(
