@@ -341,8 +341,26 @@ def will_achieve(goal: str, steps: Sequence[str]) -> str:
     return f"To {goal}, I'll {', then '.join(steps)}."
 
 
-def already_achieved() -> str:
-    return "That's already the case."
+def cannot_watch(subject: str, happening: str, noticed: Sequence[str]) -> str:
+    """A trigger on an event the world never reports: "I can't tell when a red block is
+    showing up, so I won't wait for it; I do notice when a block appears on the table."."""
+    said = f"I can't tell when {subject} is {happening}, so I won't wait for it"
+    if not noticed:
+        return f"{said}."
+    return f"{said}; I do notice when {_or_list(list(noticed))}."
+
+
+def moving_placed(thing: str, predicate: str, place: str) -> str:
+    """A thing the robot put somewhere for an earlier instruction is moved again: "I'm taking
+    the red block out of the box, where I had put it."."""
+    away = {"in": "out of", "on": "off"}.get(predicate, "away from")
+    return f"I'm taking {_the(thing)} {away} {_the(place)}, where I had put it."
+
+
+def already_achieved(facts: str = "") -> str:
+    """A request that asked for what already holds: "That's already the case: the tea is not on
+    the table 1."."""
+    return f"That's already the case: {facts}." if facts else "That's already the case."
 
 
 def goal_out_of_reach(why: str) -> str:

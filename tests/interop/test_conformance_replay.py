@@ -64,6 +64,9 @@ DIFFERENT = {
     "tabletop/correction_outside_lesson": STOPPED,
     "tabletop/stop_doing_task": STOPPED,
     "bell/stop_doing_task": STOPPED,
+    "tabletop/answer_with_fillers": QUESTION,
+    "tabletop/indefinite_spares_placed": GROUNDING,
+    "tabletop/no_thing_refused": RULE,
 }
 SPECS = all_specs()
 

@@ -55,6 +55,7 @@ from lingua_bt.dialogue import (
     redirect,
     repeating,
     there,
+    watching,
 )
 from lingua_bt.dialogue.faults import Fault, Faults
 from lingua_bt.dialogue.forgetting import Lesson, Pending
@@ -448,7 +449,12 @@ class Session:
         top = self.listeners[-1] if self.listeners else None
         asked = top.candidates if isinstance(top, Disambiguate) and top.asking else ()
         scorer = None if self.desk is not None else WorldScorer(self.methods, self.domain.kb, asked)
-        context = ParseContext(topic=self.current_topic(), scorer=scorer, names=self.domain.nouns())
+        context = ParseContext(
+            topic=self.current_topic(),
+            scorer=scorer,
+            names=self.domain.nouns(),
+            answering=bool(asked),
+        )
         result = self.parser.parse(text, context)
         if result.frame is None:
             assert result.error is not None
@@ -522,7 +528,11 @@ class Session:
 
     def run_frame(self, frame: f.Frame) -> bool:
         """Compile a program and start it as a new job; False (and the robot says why) when it
-        does not compile."""
+        does not compile or waits for what cannot happen here."""
+        never = watching.unwatchable(frame, self.domain.kb)
+        if never is not None:
+            self.say(never)
+            return False
         try:
             tree = compile_frame(frame)
         except LinguaError as err:
