@@ -125,3 +125,45 @@ def test_thanks_alone_is_answered_in_kind() -> None:
     session.hear("Thanks, that was lovely!")
     session.run_until_idle(50)
     assert session.said_since(1) == ["You're welcome."]
+
+
+def test_the_answer_to_which_one_carries_out_the_request() -> None:
+    session, said = play(["Please take a cake to the table.", "the second table"])
+    assert holds(session, "On_Cake_Table2")
+    assert session.root.idle and not session.awaiting
+    assert "R: I'm not waiting for an answer." not in said
+
+
+def test_an_answer_naming_none_of_them_asks_again() -> None:
+    session, said = play(["Bring some water to the window table.", "the bar"])
+    assert said[-1] == (
+        "R: Which window table do you mean: window table 6, window table 4 or window table 5?"
+    )
+    _session, said = play(["window table 5"], session)
+    assert holds(session, "On_Water_WindowTable5")
+
+
+def test_a_condition_is_tested_in_the_world_never_brought_about() -> None:
+    session, said = play(["If the air conditioner is running, draw the blinds."])
+    assert said[-2:] == [
+        "R: The air conditioner isn't running, so I didn't draw the blinds.",
+        "R: Is there something else I can do for you?",
+    ]
+    assert holds(session, "~Active_AC", "~Closed_Curtain") and session.root.idle
+    _session, said = play(["Switch on the AC.", "If the AC is on, draw the blinds."], session)
+    assert holds(session, "Active_AC", "Closed_Curtain")
+    assert session.root.idle and not session.awaiting
+
+
+def test_unless_a_state_holds_nothing_is_done_and_it_is_said() -> None:
+    session, said = play(["Sweep the floor.", "Unless the floor is clean, mop it."])
+    assert "R: The floor is clean, so I didn't mop it." in said
+    assert session.root.idle
+
+
+def test_a_condition_no_sensor_of_the_cafe_can_check_gets_a_clear_answer() -> None:
+    session, said = play(["Open the blinds unless it is foggy."])
+    assert said[-1] == (
+        "R: I can't tell whether it is foggy. Is there something else I can do for you?"
+    )
+    assert holds(session, "~Closed_Curtain") and session.root.idle

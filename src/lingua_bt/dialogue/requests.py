@@ -22,6 +22,7 @@ from lingua_bt import messages
 from lingua_bt.domains.base import Domain
 from lingua_bt.errors import LinguaError, UnknownWord
 from lingua_bt.goals.derive import (
+    AmbiguousGoal,
     Deriver,
     GoalContext,
     GoalError,
@@ -120,15 +121,28 @@ class GoalReader:
         return replace(result, parse_ms=parsed.parse_ms)
 
     def derive_frame(
-        self, frame: f.Frame, context: GoalContext | None = None, text: str = ""
+        self,
+        frame: f.Frame,
+        context: GoalContext | None = None,
+        text: str = "",
+        in_world: bool = False,
+        chosen: tuple[str, ...] = (),
     ) -> GoalResult:
-        """The goal of an understood request."""
+        """The goal of an understood request (``in_world``: a condition is tested in the world
+        now, as the robot that acts does, rather than written into the goal)."""
         t0 = time.perf_counter()
         error: LinguaError | None = None
         goal: Formula | None = None
         offers: tuple[Offer, ...] = ()
         said: tuple[str, ...] = ()
-        deriver = Deriver(self.methods, self.domain.kb, self.vocabulary, context or GoalContext())
+        deriver = Deriver(
+            self.methods,
+            self.domain.kb,
+            self.vocabulary,
+            context or GoalContext(),
+            in_world,
+            chosen,
+        )
         try:
             request = deriver.request(frame)
             goal, offers, said = request.goal, request.offers, request.said
@@ -145,6 +159,14 @@ class GoalReader:
             error = asking(err, messages.anything_else())
         ms = (time.perf_counter() - t0) * 1000.0
         return GoalResult(text or str(frame), goal, error, offers, said, frame, 0.0, ms)
+
+    def pick(self, answer: f.Frame, among: tuple[str, ...]) -> tuple[str, ...]:
+        """The things of ``among`` an answer to "which one?" names."""
+        deriver = Deriver(self.methods, self.domain.kb, self.vocabulary)
+        try:
+            return deriver.pick(answer, among)
+        except GoalError:
+            return ()
 
     def _unknown_word(self, frame: f.Frame, text: str) -> UnknownWord | None:
         """A verb no method has that is no word of the lexicon either ("zorble the tray"): the
@@ -211,6 +233,16 @@ class Desk(Protocol):
     def can_learn(self, frame: f.Frame) -> bool: ...
 
 
+@dataclass(frozen=True)
+class _Question:
+    """A "which one?" the desk asked: the request, the answers so far and the things left."""
+
+    request: f.Frame
+    chosen: tuple[str, ...]
+    candidates: tuple[str, ...]
+    words: str
+
+
 class RequestDesk:
     """The session's handling of requests in a domain that takes goals: each understood request
     becomes an ``Achieve`` job for its goal; a question (an offer, "which one?") is asked, and an
@@ -221,9 +253,14 @@ class RequestDesk:
         self.session, self.reader = session, reader
         self.context = GoalContext()
         self.offer: Offer | None = None
+        self.question: _Question | None = None  # "Which table do you mean?", asked last turn
 
     def respond(self, frame: f.Frame) -> bool:
         """Handle a frame; False when it is not a request here (the session goes on with it)."""
+        if self.question is not None:
+            question, self.question = self.question, None
+            if isinstance(frame, f.ObjectFrame | f.Anaphora):  # "table 2", "that one"
+                return self._answer(question, frame)
         if self.offer is not None:
             offer, self.offer = self.offer, None
             if isinstance(frame, f.Affirmative):
@@ -234,7 +271,21 @@ class RequestDesk:
                 return True
         if not is_program(frame):
             return False
-        result = self.reader.derive_frame(frame, self.context)
+        return self._request(frame)
+
+    def _answer(self, question: _Question, answer: f.Frame) -> bool:
+        picked = self.reader.pick(answer, question.candidates)
+        if len(picked) != 1:  # none of them, or still several: the question stands
+            self.question = question
+            self.session.say(question.words)
+            return True
+        return self._request(question.request, (*question.chosen, *picked))
+
+    def _request(self, frame: f.Frame, chosen: tuple[str, ...] = ()) -> bool:
+        result = self.reader.derive_frame(frame, self.context, in_world=True, chosen=chosen)
+        if isinstance(result.error, AmbiguousGoal) and result.error.candidates:
+            words = result.error.message
+            self.question = _Question(frame, chosen, result.error.candidates, words)
         if is_unknown_request(result.error) and _of_things(frame) and self.session.can_learn(frame):
             return False  # a verb it has no method for, said of things it knows: a lesson
         for sentence in result.said:

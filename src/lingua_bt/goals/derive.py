@@ -14,7 +14,9 @@ sequence A, B                A & B, where what B makes true replaces what it und
                              ("get the cake and put it on table 2": On_Cake_Table2 only)
 selector, "or" set           A | B (the robot achieves one branch)
 if C A (else B)              C & A  (| ~C & B): the condition is part of what is wanted,
-                             as the café spec's demonstrations have it
+                             as the café spec's demonstrations have it ("unless C": ~C);
+                             tested in the world instead (``in_world``, the robot that
+                             acts): A if C holds now, else B, else nothing and it says why
 when / while / until C A     C & A (a condition that is a task of the robot, "while you
                              bring the cake", is that task's goal)
 not A, "do not", "avoid"     ~A
@@ -37,6 +39,7 @@ from typing import Protocol
 from lingua_bt import frames as F
 from lingua_bt import messages
 from lingua_bt.errors import LinguaError
+from lingua_bt.goals.conditional import cannot_tell, is_test, not_done
 from lingua_bt.goals.formula import (
     And,
     Atom,
@@ -45,6 +48,7 @@ from lingua_bt.goals.formula import (
     Or,
     conj,
     disj,
+    evaluate,
     literal,
     negate,
 )
@@ -61,7 +65,21 @@ class GoalError(LinguaError):
 
 
 class AmbiguousGoal(GoalError):
+    """ "Which table do you mean?": the things the description could name (the answer picks)."""
+
     kind = "Ambiguous"
+
+    def __init__(self, message: str, candidates: tuple[str, ...] = ()) -> None:
+        super().__init__(message)
+        self.candidates = candidates
+
+
+class UnknownState(GoalError):
+    """A state word no atom of the world says of a thing ("the curtain is sunny")."""
+
+    def __init__(self, message: str, assertion: F.Assertion | None = None) -> None:
+        super().__init__(message)
+        self.assertion = assertion
 
 
 class UnknownRequest(GoalError):
@@ -147,6 +165,10 @@ class Deriver:
     kb: KnowledgeBase
     vocabulary: Vocabulary | None = None
     context: GoalContext = field(default_factory=GoalContext)
+    # a condition of the world ("if table 1 is dirty") is tested in it now, not made a goal
+    in_world: bool = False
+    # the answer to "Which table do you mean?": a description naming several of these, one
+    chosen: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         # predicates some method changes; a precondition on any other is static
@@ -169,10 +191,14 @@ class Deriver:
             case F.Selector(children=children):
                 return disj(g for c in children if (g := self.goal(c, offers, said)) is not None)
             case F.If(condition=c, then=then, else_=else_):
-                yes = self._sequence([self.condition(c), self.goal(then, offers, said)])
+                main = self.goal(then, offers, said)  # what cannot be done is said first
+                test = self._test(c)
+                if self.in_world and test is not None and is_test(c):
+                    return self._tested(test, frame, offers, said, main)
+                yes = self._sequence([test, main])
                 if else_ is None:
                     return yes
-                no = self._sequence([_not(self.condition(c)), self.goal(else_, offers, said)])
+                no = self._sequence([_not(test), self.goal(else_, offers, said)])
                 return disj(g for g in (yes, no) if g is not None)
             case (
                 F.When(condition=c, body=body)
@@ -390,7 +416,19 @@ class Deriver:
 
         return accepts
 
+    def pick(self, answer: F.Frame, among: Sequence[str]) -> tuple[str, ...]:
+        """The things of ``among`` an answer to "which one?" names ("table 2")."""
+        return self._found(answer, lambda thing: thing in among).candidates
+
     def _ground(self, frame: F.Frame, accepts: Accepts) -> Grounding:
+        found = self._found(frame, accepts)
+        if found.wanted == 1 and not found.indefinite:
+            picked = tuple(c for c in found.candidates if c in self.chosen)
+            if len(picked) == 1:
+                return replace(found, candidates=picked)
+        return found
+
+    def _found(self, frame: F.Frame, accepts: Accepts) -> Grounding:
         if isinstance(frame, F.Anaphora) and frame.resolved is None:
             raise GoalError(f"I don't know what '{frame.word or 'it'}' refers to.")
         frame = _unwrap(frame)
@@ -423,12 +461,45 @@ class Deriver:
                     return None
         return None
 
+    def _test(self, frame: F.Frame) -> Formula | None:
+        """A condition's formula; a state word the world has no atom for is one the robot
+        cannot tell, never one it would make true."""
+        try:
+            return self.condition(frame)
+        except UnknownState as why:
+            if why.assertion is None:
+                raise
+            raise GoalError(cannot_tell(why.assertion)) from None
+
+    def _tested(
+        self,
+        test: Formula,
+        frame: F.If,
+        offers: list[Offer],
+        said: list[str],
+        main: Formula | None,
+    ) -> Formula | None:
+        """The goal of a conditional whose condition is tested in the world now."""
+
+        def holds(c: Condition) -> bool:
+            return self.kb.holds(c.predicate, *c.terms[:2]) != c.negated
+
+        if evaluate(test, holds):
+            return main
+        if frame.else_ is not None:
+            return self.goal(frame.else_, offers, said)
+        said.append(not_done(frame.condition, frame.then))
+        return None
+
     def assertion(self, frame: F.Assertion) -> Formula:
         subject = _unwrap(frame.subject)
         prop = frame.property
         ambient = self._ambient(subject, prop)
         if ambient is not None:
             return negate(literal(ambient)) if frame.negated else literal(ambient)
+        if isinstance(subject, F.Anaphora) and subject.resolved is None and "adjective" in prop:
+            # "if it is raining": an "it" of no thing, and no state of the world its word says
+            raise UnknownState(f"I don't know what '{subject.word or 'it'}' refers to.", frame)
         some = False  # an indefinite subject ("a" one): any one of the things it names will do
         if isinstance(subject, F.Agent):
             ids: tuple[str, ...] = tuple(t.id for t in self.kb.things("robot"))
@@ -441,7 +512,10 @@ class Deriver:
         parts = []
         for thing in ids:
             if "adjective" in prop:
-                atom = self._state(thing, str(prop["adjective"]))
+                try:
+                    atom = self._state(thing, str(prop["adjective"]))
+                except UnknownState as why:
+                    raise UnknownState(why.message, frame) from None
             else:
                 atom = self._placement(thing, str(prop["preposition"]), prop["object"])
             parts.append(literal(atom))
@@ -471,7 +545,7 @@ class Deriver:
             atom = Condition(word, (thing,))
         if atom is None:
             name = self.vocabulary.name(thing, self.kb) if self.vocabulary else thing
-            raise GoalError(f"I can't make the {name} {word}.")
+            raise UnknownState(f"I can't make the {name} {word}.")
         return atom
 
     def _placement(self, thing: str, preposition: str, place_frame: F.Frame) -> Condition:
@@ -562,7 +636,8 @@ class _Bindings:
         for _, g in options:
             if g.wanted is not None and not g.indefinite and len(g.candidates) > g.wanted:
                 names = [vocabulary.name(c, kb) if vocabulary else c for c in g.candidates]
-                raise AmbiguousGoal(f"Which {g.noun} do you mean: {_or_list(names)}?")
+                question = f"Which {g.noun} do you mean: {_or_list(names)}?"
+                raise AmbiguousGoal(question, g.candidates)
 
     def formula(self, goal_of: Callable[[dict[str, str]], Formula]) -> Formula:
         def expand(i: int, binding: dict[str, str]) -> Formula:
