@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from lingua_bt.bench.cafe import dnf_literals, load_items, same_goal
+from lingua_bt.bench.cafe import Item, dnf_literals, execute, load_items, same_goal
+from lingua_bt.dialogue.requests import GoalReader
 from lingua_bt.errors import UsageError
 from lingua_bt.goals.formula import dnf, parse
 
@@ -58,3 +59,21 @@ def test_items_take_the_usual_field_names(tmp_path: Path) -> None:
     f.write_text("not json\n")
     with pytest.raises(UsageError, match=r"set\.jsonl line 1"):
         load_items(f)
+
+
+@pytest.mark.usefixtures("cafe_spec_path")
+@pytest.mark.parametrize(
+    "text, gold, right",
+    [
+        # said in a café where the condition it tests holds: the main clause is what is scored
+        ("If the strip light is on, draw the blinds.", "Active_TubeLight & Closed_Curtain", True),
+        ("Unless the blinds are drawn, put the AC on.", "~Closed_Curtain & Active_AC", True),
+        # the condition made to hold is the robot's reading: a gold naming another fails
+        ("If the strip light is on, draw the blinds.", "Active_HallLight & Closed_Curtain", False),
+    ],
+)
+def test_a_conditional_is_executed_where_its_condition_holds(
+    cafe_reader: GoalReader, cafe_spec_path: Path, text: str, gold: str, right: bool
+) -> None:
+    item = Item("x", text, gold)
+    assert execute(item, cafe_spec_path, cafe_reader.parser, cafe_reader) is right

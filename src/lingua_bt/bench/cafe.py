@@ -12,7 +12,12 @@ request) and scored by
 * **execution**: the request is said to a fresh café robot, which runs until idle; right when the
   gold goal holds in the world it ends in (for a no-goal item: when the robot asked and did
   nothing). A gold goal that already holds in the café as it starts (the lights are off) holds at
-  the end unless the robot undid it, whatever it understood: the table says how many do;
+  the end unless the robot undid it, whatever it understood: the table says how many do. A
+  conditional request ("if the AC is on, close the curtain") is said in a café where the
+  conditions it tests, as the robot reads them, hold: the robot tests a condition and acts only
+  when it holds (in a café where it fails it rightly does nothing), and the gold, as the spec's
+  demonstrations write it, conjoins the condition (``Active_AC & Closed_Curtain``); a condition
+  read wrongly makes a state the gold's condition does not name, and the item fails;
 * **latency**: parsing plus deriving, per request (median, 90th percentile of wall-clock time;
   and the median processor time, which a machine shared with other work does not inflate).
 
@@ -43,7 +48,13 @@ from lingua_bt.domains.cafe import Cafe
 from lingua_bt.domains.cafe import spec as cafe_spec
 from lingua_bt.errors import LinguaError, UsageError
 from lingua_bt.goals.derive import GoalContext
-from lingua_bt.goals.formula import Formula, evaluate, parse
+from lingua_bt.goals.formula import (
+    Formula,
+    branch_conditions,
+    dnf_branches,
+    evaluate,
+    parse,
+)
 from lingua_bt.language.parser import Parser, default_parser
 from lingua_bt.memory.registry import MethodRegistry
 from lingua_bt.messages import welcome
@@ -153,9 +164,15 @@ def exact(item: Item, result: GoalResult) -> bool:
     return result.ok and same_goal(str(result.goal), item.goal)
 
 
-def execute(item: Item, spec_path: Path, parser: Parser) -> bool:
-    """Say the request to a fresh café robot; does the world it leaves satisfy the gold goal?"""
-    session = Session(Cafe(spec_path=spec_path), parser=parser)
+def execute(item: Item, spec_path: Path, parser: Parser, reader: GoalReader) -> bool:
+    """Say the request to a fresh café robot (its conditions made to hold); does the world it
+    leaves satisfy the gold goal?"""
+    cafe = Cafe(spec_path=spec_path)
+    for condition in reader.conditions(item.text):
+        branches = dnf_branches(condition)
+        for c in branch_conditions(branches[0]) if branches else ():
+            cafe.set_atom(c.predicate, c.terms, not c.negated)
+    session = Session(cafe, parser=parser)
     session.hear(item.text)
     session.run_until_idle(MAX_TICKS)
     said = session.said_since(1)
@@ -176,7 +193,7 @@ def score_set(
         t0 = time.process_time()
         result = reader.read(item.text, GoalContext())
         cpu_ms = (time.process_time() - t0) * 1000.0
-        ran = execute(item, spec_path, parser) if run else None
+        ran = execute(item, spec_path, parser, reader) if run else None
         out.append(Outcome(item, result, exact(item, result), ran, cpu_ms))
     return out
 

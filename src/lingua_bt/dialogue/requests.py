@@ -160,6 +160,13 @@ class GoalReader:
         ms = (time.perf_counter() - t0) * 1000.0
         return GoalResult(text or str(frame), goal, error, offers, said, frame, 0.0, ms)
 
+    def conditions(self, text: str) -> list[Formula]:
+        """The conditions of the world a request tests before it acts ("if the AC is on")."""
+        parsed = self.parser.parse(text, ParseContext(names=self.domain.nouns()))
+        if parsed.frame is None:
+            return []
+        return Deriver(self.methods, self.domain.kb, self.vocabulary).tested(parsed.frame)
+
     def pick(self, answer: f.Frame, among: tuple[str, ...]) -> tuple[str, ...]:
         """The things of ``among`` an answer to "which one?" names."""
         deriver = Deriver(self.methods, self.domain.kb, self.vocabulary)

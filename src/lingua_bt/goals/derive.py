@@ -471,6 +471,19 @@ class Deriver:
                 raise
             raise GoalError(cannot_tell(why.assertion)) from None
 
+    def tested(self, frame: F.Frame) -> list[Formula]:
+        """The conditions of the world a request's conditionals test (``in_world``)."""
+        out = []
+        for part in F.walk(frame):
+            if isinstance(part, F.If) and is_test(part.condition):
+                try:
+                    test = self._test(part.condition)
+                except GoalError:
+                    continue
+                if test is not None:
+                    out.append(test)
+        return out
+
     def _tested(
         self,
         test: Formula,
