@@ -147,6 +147,7 @@ class Session:
         self.root.setup(runtime=self.runtime)
         self.inbox: deque[str] = deque()
         self.topic: f.Frame | None = None
+        self.used: deque[str] = deque(maxlen=8)  # what "another one" leaves out besides the topic
         self.listeners: list[Listener] = []
         self.forgetting: Pending | None = None  # a "forget ..." waiting for yes or no
         self.last_instruction: f.Frame | None = None  # what "do it again" repeats
@@ -386,6 +387,7 @@ class Session:
             node = node.parent
         if ids and ids[0] in self.domain.kb:
             self.topic = acted_on(self.domain.kb, ids[0])
+            self.used.append(ids[0])
 
     def _on_grounding(
         self, subtree: Subtree, index: int, grounding: Grounding
@@ -473,7 +475,7 @@ class Session:
 
     def respond(self, frame: f.Frame) -> None:
         """Act on one understood utterance (between ticks)."""
-        frame = resolve_other(frame, self.current_topic(), self.domain.kb)
+        frame = resolve_other(frame, self.current_topic(), self.domain.kb, tuple(self.used))
         frame = read_named_tasks(frame, self.methods, self.domain.kb)  # "do the rounds"
         frame = forgetting.permission(frame, self) or frame
         if isinstance(frame, f.Question):

@@ -482,14 +482,15 @@ def pred_state(pred: Pred) -> str:
 def _one_of(frame: F.Frame, before: F.Frame | None) -> F.Frame:
     """ "the blue one" after "the red block": a blue block, the noun of the object before.
 
-    Only a described "one" ("the blue one", "a bigger one") stands for a noun; the object
-    before is the nearest direct object of an earlier clause or the item before in a list.
+    Only a described "one" ("the blue one", "a bigger one", "another one") stands for a noun;
+    the object before is the nearest direct object of an earlier clause or the item before in a
+    list.
     Like a pronoun, the word is kept: an anaphora "one" resolved to the described thing."""
     antecedent = resolved(before) if before is not None else None
     if not (
         isinstance(frame, F.ObjectFrame)
         and frame.noun in ("one", "ones")
-        and frame.adjectives
+        and (frame.adjectives or frame.determiner == "another")
         and isinstance(antecedent, F.ObjectFrame)
         and antecedent.noun not in ("one", "ones")
     ):
