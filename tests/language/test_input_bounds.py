@@ -59,3 +59,17 @@ def test_the_reading_cache_has_a_size() -> None:
         parser.parse(" ".join("".join(rng.choices(string.ascii_lowercase, k=7)) for _ in range(6)))
     info = parser.lexicon._readings.cache_info()  # type: ignore[attr-defined]
     assert info.maxsize == READINGS_CACHED and info.currsize <= info.maxsize
+
+
+@pytest.mark.parametrize(
+    "line", ["z" * 20000, "pick up " + "q" * 17000, "x" * 9000 + " " + "y" * 9000]
+)
+def test_a_few_huge_words_are_too_long_in_characters_not_words(line: str) -> None:
+    result = parse(line)
+    assert result.error is not None and result.error.kind == "InputTooLong"
+    assert "characters" in result.error.message and "words" not in result.error.message
+
+
+def test_many_short_words_are_still_too_many_words() -> None:
+    result = parse("go " * 9000)
+    assert result.error is not None and "words" in result.error.message

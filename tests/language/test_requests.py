@@ -218,3 +218,16 @@ def test_request_frames_keep_the_contract(text: str) -> None:
 )
 def test_there_is_a_thing_in_a_state_is_the_thing_in_it(said: str, meant: str) -> None:
     assert tree(said) == tree(meant)
+
+
+@pytest.mark.parametrize(
+    ("text_speak", "spelled"),
+    [
+        ("could u open the drawer", "could you open the drawer"),
+        ("can u put ur cup on the shelf", "can you put your cup on the shelf"),
+        ("u should wipe the table", "you should wipe the table"),
+    ],
+)
+def test_text_speak_u_is_you(text_speak: str, spelled: str) -> None:
+    said, meant = parse_json(text_speak), parse_json(spelled)
+    assert said["ok"] and said["tree"] == meant["tree"]

@@ -11,7 +11,7 @@ Design:
   that
   matter to the grammar (, . ; : ! ?) are tokens of their own; every other symbol is dropped.
 - English clitics are split off: "don't" -> "do" "not", "it's" -> "it" "'s", "pot's" -> "pot" "'s";
-  the tagger decides whether "'s" is "is" or a genitive.
+  the tagger decides whether "'s" is "is" or a genitive. Text-speak "u" / "ur" is "you" / "your".
 - The length bound is checked before anything expensive: more than ``MAX_WORDS`` words, or more
   than ``MAX_MARKS`` punctuation marks (",,,," is no words but a long search), is an
   ``InputTooLong`` error, raised in time linear in a bounded prefix of the input.
@@ -66,6 +66,9 @@ _IRREGULAR = {
     "ain't": ("is", "not"),
     "let's": ("let's",),
     "o'clock": ("o'clock",),
+    # text-speak for the person addressed ("could u ...", "put it on ur left")
+    "u": ("you",),
+    "ur": ("your",),
 }
 _SYMBOLS = {"%": "percent", "&": "and"}
 
@@ -107,8 +110,10 @@ def tokenize(text: str, max_words: int = MAX_WORDS) -> list[Token]:
     """Split ``text`` into tokens; raise ``InputTooLong`` beyond ``max_words`` words."""
     too_many_words = len(text) > _MAX_CHARS and len(text.split(None, max_words + 1)) > max_words
     if too_many_words or len(text) > 2 * _MAX_CHARS:  # nothing that long is under the bound
+        # a few huge "words" are too long in characters, not in words
+        what = f"{max_words} words" if too_many_words else f"{2 * _MAX_CHARS} characters"
         raise InputTooLong(
-            f"That is too long for me: please say it in at most {max_words} words.", (0, len(text))
+            f"That is too long for me: please say it in at most {what}.", (0, len(text))
         )
     norm, index = normalise(text)
     tokens: list[Token] = []
