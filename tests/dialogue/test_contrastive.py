@@ -59,3 +59,11 @@ def test_another_one_in_the_same_sentence_takes_the_noun_before() -> None:
     assert frame is not None
     nouns = [n.noun for n in f.walk(frame) if isinstance(n, f.ObjectFrame)]
     assert nouns.count("cup") == 2 and "one" not in nouns
+
+
+def test_a_self_repair_is_done_as_mended(example_session: Session) -> None:
+    session = example_session
+    talk(session, "@spawn block color=red on=table", "@spawn block color=blue on=table")
+    said = talk(session, "put the blue block in the box, no wait, in the bin")
+    assert questions(said) == []
+    assert placed(session, "bin") == {"block_2"} and placed(session, "box") == set()

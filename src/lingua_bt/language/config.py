@@ -260,6 +260,7 @@ class Requests:
 
     __pydantic_config__ = STRICT
     sentence_ends: WordSet
+    self_repairs: tuple[str, ...]
     clause_breaks: WordSet
     leads: WordSet
     courtesies: tuple[str, ...]

@@ -330,6 +330,9 @@ corrections:
   that was not right: replace
   that is not what i meant: replace
   actually: replace
+  no wait: replace
+  oh wait: replace
+  wait no: replace
   instead: replace
   i meant: replace
   i mean: replace

@@ -10,6 +10,9 @@ format: 1
 # Where a turn's sentences end; after which words a clause starts ("..., but try not to ...");
 # what may come before an opener ("And, if possible, ..."); marks that end a sentence's words.
 sentence_ends: [".", "!", "?"]
+# A speaker taking back what they just said in the same turn ("put it in the bin, no wait, in the
+# box"): what follows replaces the instruction, or the part of it it starts like.
+self_repairs: [no wait, oh wait, wait no, no sorry, sorry i mean, i mean, or rather, no no]
 clause_breaks: [",", and, but, then, ";", or, so]
 leads: [and, ",", then, but]
 

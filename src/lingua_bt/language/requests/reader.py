@@ -29,6 +29,7 @@ from lingua_bt.errors import LinguaError, Unparseable
 from lingua_bt.language.config import LanguageConfig
 from lingua_bt.language.requests.numbers import numbered
 from lingua_bt.language.requests.phrases import made
+from lingua_bt.language.requests.repairs import repaired, split_repair
 from lingua_bt.language.requests.rules import Unwrapped
 from lingua_bt.language.requests.turns import combine, last_object, remap, sentences, text_of
 from lingua_bt.language.requests.wrappers import Unwrapper
@@ -62,6 +63,15 @@ class TurnReader:
         self, text: str, tokens: list[Token], topic: F.Frame | None, parse_one: ParseOne
     ) -> F.Frame:
         u = self.unwrapper
+        repair = split_repair(tokens, u.lists["self_repairs"])
+        if repair is not None:  # "..., no wait, in the box": the turn as the speaker mended it
+            words = self.config.words
+            kinds = (frozenset(words.prepositions), frozenset(words.determiners))
+            return repaired(
+                *repair,
+                kinds,
+                lambda said, about: self.read(text_of(said), list(said), about or topic, parse_one),
+            )
         tokens, renamed = numbered(tokens, u.lexicon, u.closed, self.config)
         parts = [u.unwrap(s) for s in sentences(tokens, self.config.requests.sentence_ends)]
         if len(parts) == 1 and not renamed and not parts[0].changed:
