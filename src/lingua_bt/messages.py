@@ -36,8 +36,21 @@ def count(n: int, noun: str) -> str:
 
 
 # --- grounding ------------------------------------------------------------------------------
+# Words that count or quantify but name no kind of thing: "an all" or "no anything" is no answer.
+_NO_KIND = frozenset(
+    {"all", "any", "anything", "nothing", "none", "something", "everything", "some", "each"}
+)
+
+
 def cannot_see(noun: str) -> str:
+    if noun in _NO_KIND:
+        return not_a_kind(noun)
     return f"I can't see {_a(noun)}."
+
+
+def not_a_kind(word: str) -> str:
+    """A quantifier read where a thing was expected ("all but one of ...")."""
+    return f"I don't know which things '{word}' means there."
 
 
 def not_there(described: str, instead: str = "", many: bool = False) -> str:
@@ -353,6 +366,8 @@ def greeting() -> str:
 
 def no_such_thing(verb: str, noun: str) -> str:
     """ "I can't put that: there is no shelf here." """
+    if noun in _NO_KIND:
+        return f"I can't {verb} that: {not_a_kind(noun)}"
     return f"I can't {verb} that: there is no {noun} here."
 
 

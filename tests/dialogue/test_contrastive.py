@@ -67,3 +67,12 @@ def test_a_self_repair_is_done_as_mended(example_session: Session) -> None:
     said = talk(session, "put the blue block in the box, no wait, in the bin")
     assert questions(said) == []
     assert placed(session, "bin") == {"block_2"} and placed(session, "box") == set()
+
+
+def test_a_quantifier_taken_for_a_thing_is_not_called_a_thing(example_session: Session) -> None:
+    """No "I can't see an all": the robot names the word it could not take for things."""
+    session = example_session
+    blue = ("@spawn block color=blue on=table",) * 3
+    said = talk(session, *blue, "put all but one of the blue blocks in the bin")
+    assert any("'all'" in line for line in said) and not any("an all" in line for line in said)
+    assert placed(session, "bin") == set()
