@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from lingua_bt.language.lexicon.inflect import plural
+from lingua_bt.language.lexicon.inflect import past, plural
 
 
 def _a(noun: str) -> str:
@@ -113,6 +113,14 @@ def task_failed(words: str, why: str) -> str:
     if why[:2] not in ("I ", "I'") and why[:1].isupper():
         why = why[:1].lower() + why[1:]  # one sentence: the reason follows the colon
     return f"I couldn't {words}: {why}"
+
+
+def partly_done(words: str, left: str, why: str) -> str:
+    """ "I put two of the three blocks in the box, but not the red block: <why>" """
+    if why[:2] not in ("I ", "I'") and why[:1].isupper():
+        why = why[:1].lower() + why[1:]
+    verb, _, rest = words.partition(" ")
+    return f"I {past(verb)} {rest}, but not {left}: {why}"
 
 
 def could_not_do() -> str:
@@ -385,6 +393,19 @@ def step_failed_in_plan(why: str) -> str:
     return why if why.endswith((".", "!", "?")) else why + "."
 
 
+NEVER_CHANGES = ", and nothing I can do changes that."
+
+
+def never_changes(state: str) -> str:
+    """An unmet precondition no action changes: "the shed is not reachable"; said as the reason
+    itself, with no "I can't find a way to ..." before it (``is_never_changes``)."""
+    return state + NEVER_CHANGES
+
+
+def is_never_changes(why: str) -> bool:
+    return why.endswith(NEVER_CHANGES)
+
+
 def nothing_achieves(goal: str) -> str:
     return f"I don't know anything that would {goal}."
 
@@ -607,6 +628,26 @@ def explain_method(title: str, steps: str) -> str:
 
 def explain_primitive(words: str, doc: str) -> str:
     return f"That's one of my basic skills. {doc}" if doc else f"I just {words}; it's built in."
+
+
+def unknown_word(word: str) -> str:
+    return f"Sorry, I don't know the word '{word}'."
+
+
+def where_is_there(words: str) -> str:
+    """ "drive there" when no place was mentioned before."""
+    return f"I don't know which place 'there' is in '{words}': please name the place."
+
+
+def capabilities(known: Sequence[str], taught: Sequence[str]) -> str:
+    """The answer to "help" / "what can you do?"."""
+    mine = "; ".join(known) if known else "nothing yet"
+    learnt = f" You taught me: {'; '.join(taught)}." if taught else ""
+    return (
+        f"I can {mine}.{learnt} Tell me what to do in plain English. If I don't know a verb, "
+        "I'll ask you how: tell me the steps one by one, then say 'try'. You can ask me "
+        "'how do you ...?', and say 'stop' to stop what I am doing."
+    )
 
 
 def cannot_answer() -> str:
