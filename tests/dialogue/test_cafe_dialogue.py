@@ -135,7 +135,7 @@ def test_the_answer_to_which_one_carries_out_the_request() -> None:
 
 
 def test_an_answer_naming_none_of_them_asks_again() -> None:
-    session, said = play(["Bring some water to the window table.", "the bar"])
+    session, said = play(["Carry some water over to that window table.", "the bar"])
     assert said[-1] == (
         "R: Which window table do you mean: window table 6, window table 4 or window table 5?"
     )
@@ -150,7 +150,7 @@ def test_a_condition_is_tested_in_the_world_never_brought_about() -> None:
         "R: Is there something else I can do for you?",
     ]
     assert holds(session, "~Active_AC", "~Closed_Curtain") and session.root.idle
-    _session, said = play(["Switch on the AC.", "If the AC is on, draw the blinds."], session)
+    _session, said = play(["Turn the AC on.", "If the AC is on, draw the blinds."], session)
     assert holds(session, "Active_AC", "Closed_Curtain")
     assert session.root.idle and not session.awaiting
 

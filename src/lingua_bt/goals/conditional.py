@@ -1,8 +1,9 @@
 """The words a conditional request's answer needs: what a tested condition says of the world.
 
-"If table 1 is dirty, clean it": when the robot tests the condition in the world and it does not
-hold, it says so in the person's words turned round ("Table 1 isn't dirty, so I didn't clean
-it."); a state no atom of the world can say ("unless it is sunny") is one it cannot tell.
+"If the chairs are messy, tidy them": when the robot tests the condition in the world and it
+does not hold, it says so in the person's words turned round ("The chairs aren't messy, so I
+didn't tidy them."); a state no atom of the world can say ("unless it is sunny") is one it
+cannot tell.
 """
 
 from __future__ import annotations
@@ -48,7 +49,7 @@ def how_it_is(condition: F.Frame, holds: bool) -> str | None:
 
 
 def not_done(condition: F.Frame, then: F.Frame) -> str:
-    """ "Table 1 isn't dirty, so I didn't clean it." """
+    """ "The chairs aren't messy, so I didn't tidy them." """
     tasks = [t.text for t in F.walk(then) if isinstance(t, F.Task) and t.text]
     did = f"so I didn't {' or '.join(tasks)}" if tasks else "so I did nothing"
     state = how_it_is(condition, False)

@@ -165,7 +165,7 @@ class Deriver:
     kb: KnowledgeBase
     vocabulary: Vocabulary | None = None
     context: GoalContext = field(default_factory=GoalContext)
-    # a condition of the world ("if table 1 is dirty") is tested in it now, not made a goal
+    # a condition of the world ("if the chairs are messy") is tested in it now, not made a goal
     in_world: bool = False
     # the answer to "Which table do you mean?": a description naming several of these, one
     chosen: tuple[str, ...] = ()
