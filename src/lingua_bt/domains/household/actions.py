@@ -80,11 +80,37 @@ class SkillAction(Action):
         self.domain.sync()
         if not outcome.ok:
             return self.fail(outcome.why or because(self.world, outcome, self.domain))
+        idle = nothing_happened(self.world, outcome, self.domain)
+        if idle is not None:
+            return self.fail(idle)
         self.queue.pop(0)
         if not self.queue:
             return Status.SUCCESS
         self._begin()
         return Status.RUNNING
+
+
+def nothing_happened(world: World, outcome: Outcome, domain: Household) -> str | None:
+    """Why a rule whose effects are all conditional changed nothing ("the coke is empty."), or
+    None when it changed something (or was done already): pouring from an empty can runs, but
+    none of its ``when`` effects fires, and that is not done."""
+    rule = world.rules.get(outcome.rule)
+    if rule is None or outcome.already or outcome.added or outcome.deleted:
+        return None
+    if not rule.effects or not all(e.conditions for e in rule.effects):
+        return None
+    conditions = [c for e in rule.effects for c in e.conditions]
+    contents = set(state_names().contents)
+    subjects = {c.terms[0] for c in conditions}
+    if len(subjects) == 1 and all(
+        c.predicate == "state" and not c.negated and state_names().canonical(c.terms[1]) in contents
+        for c in conditions
+    ):  # every effect needs the thing to hold some content: it holds none
+        term = next(iter(subjects))
+        oid = outcome.binding.get(term, world.resolve(term) or term)
+        return f"the {domain.describe(oid)} is empty."
+    unmet = rule.effects[0].conditions
+    return because(world, Outcome(False, rule.name, unmet=unmet, binding=outcome.binding), domain)
 
 
 def because(world: World, outcome: Outcome, domain: Household) -> str:

@@ -23,7 +23,8 @@ hot, on, open, …    a flag of ``states.yaml`` of x, of its part, or of the own
                     the water is hot)
 closed(x)           x can be opened and is not open
 off(x)              x can be switched and is not on (``OPPOSITES``)
-empty(x)            x can hold things and holds nothing
+empty(x)            x can hold things (or be filled) and holds nothing and is not full:
+                    "full" and "empty" never both hold (``states.settle_fullness``)
 of(x, y)            x is named after y: a part or belonging (``Tv_1PowerButton`` of ``Tv_1``);
                     for a content, y holds it (a vessel's contents, "the pot of water")
 graspable(x) …      the static guards: ``graspable``, ``support`` (things can be put on or
@@ -102,6 +103,16 @@ class Relations:
             for o in w.objects.values()
             if GRASPABLE in o.affordances
             and any(names.canonical(s) in names.contents for s in w.catalog_states(o.id))
+        }
+        # what can be full or empty: vessels, what is poured from (a can of coke), what holds
+        # a content or is written Filled at the start
+        self._fillable = self._vessels | {
+            o.id for o in w.objects.values() if "IsPourable" in o.affordances
+        }
+        self._fillable |= {
+            f[1]
+            for f in w.facts
+            if f[0] == "state" and (f[2] in names.contents or f[2] == names.filled)
         }
         # contents some object holds now or some rule puts somewhere (the tap's water)
         self._available = {f[2] for f in w.facts if f[0] == "state" and f[2] in names.contents}
@@ -220,7 +231,8 @@ class Relations:
         if predicate == "closed":
             return a in self._openable_things() and not self.flag(a, "open")
         if predicate == "empty":
-            return a in self._holders and not self._holds_anything(a)
+            holder = a in self._holders or a in self._fillable
+            return holder and not self._holds_anything(a) and not self.flag(a, "full")
         return self.static(predicate, a)
 
     def static(self, predicate: str, a: str) -> bool:

@@ -7,6 +7,9 @@ Read from ``data/states.yaml`` (documented there). Three kinds of state:
 * *flags* (``IsOn``, ``DoorIsOpen``, ``temperatureHigh``...): a one-place relation (``on``,
   ``open``, ``hot``) of the object or of one of its parts;
 * ignored ones (``Color``).
+
+``Filled`` (the flag "full") is in no rule of the PDDL, so nothing the rules do would touch it:
+``settle_fullness`` keeps it the opposite of "empty", following what an object holds.
 """
 
 from __future__ import annotations
@@ -64,6 +67,24 @@ class StateNames:
     def content_type(state: str) -> str:
         """``EnergyDrink`` → ``energy_drink`` (the data files' key of a class of that name)."""
         return "_".join(class_words(state))
+
+
+Fact = tuple[str, ...]
+
+
+def settle_fullness(facts: set[Fact], touched: set[str], *, emptied: bool) -> None:
+    """Make "full" agree with the contents of the ``touched`` objects, in place: an object that
+    holds a content is full; with ``emptied`` (after a rule took contents away) one that holds
+    none is no longer full. A data file's ``Filled=True`` with no content named is kept (it holds
+    something the file does not name), so ``emptied`` is False when an environment is read."""
+    names = state_names()
+    contents = set(names.contents)
+    for oid in touched:
+        holds = any(f[0] == "state" and f[1] == oid and f[2] in contents for f in facts)
+        if holds:
+            facts.add(("state", oid, names.filled))
+        elif emptied:
+            facts.discard(("state", oid, names.filled))
 
 
 @lru_cache(maxsize=1)

@@ -40,7 +40,7 @@ from functools import lru_cache
 from lingua_bt.domains.household.naming import ObjectName, analyse_names, object_id
 from lingua_bt.domains.household.rules import ROBOT, Effect, Literal, Rule
 from lingua_bt.domains.household.scene import ClassInfo, Position, Scene
-from lingua_bt.domains.household.states import state_names
+from lingua_bt.domains.household.states import settle_fullness, state_names
 
 SUPPORT_RADIUS = 25.0  # scene units (about centimetres)
 REACH = SUPPORT_RADIUS  # what the robot can reach from where it stands: as near as "on" is
@@ -225,10 +225,13 @@ class World:
     def apply(self, rule: Rule, args: Iterable[str]) -> tuple[set[Fact], set[Fact]]:
         """The effects of a rule whose precondition holds: (added, deleted), already applied."""
         adds, deletes = self.effects(rule, args)
+        before = set(self.facts)
         self.facts -= deletes
         self.facts |= adds
+        touched = {f[1] for f in adds | deletes if f[0] == "state"}
+        settle_fullness(self.facts, touched, emptied=True)
         self.version += 1
-        return adds - deletes, deletes - adds
+        return (adds - deletes) | (self.facts - before), (deletes - adds) | (before - self.facts)
 
     def changes_nothing(self, rule: Rule, args: Iterable[str]) -> bool:
         """Would running the rule leave every fact as it is (grasping what is held, closing
@@ -365,7 +368,14 @@ class World:
         before = self.place_of(rule_args[0]) if rule.name == "moveto" else None
         added, deleted = self.apply(rule, rule_args)
         self._move_things(rule, rule_args, added, before)
-        return Outcome(True, rule.name, added=tuple(sorted(added)), deleted=tuple(sorted(deleted)))
+        binding = dict(zip(rule.parameters, rule_args, strict=True))
+        return Outcome(
+            True,
+            rule.name,
+            binding=binding,
+            added=tuple(sorted(added)),
+            deleted=tuple(sorted(deleted)),
+        )
 
     def _move_things(
         self, rule: Rule, args: list[str], added: set[Fact], before: Position | None
@@ -438,7 +448,9 @@ def initial_states(
             }:
                 state = next(c for c in names.contents if c.lower() == "".join(words).lower())
             values[state] = names.truthy(state, value)
-    return {("state", oid, s) for s, true in values.items() if true}
+    facts: set[Fact] = {("state", oid, s) for s, true in values.items() if true}
+    settle_fullness(facts, {oid}, emptied=False)  # a bowl of chips written Filled=False is full
+    return facts
 
 
 def initial_relations(world: World) -> set[Fact]:
