@@ -73,7 +73,7 @@ Fact = tuple[str, ...]
 
 
 def settle_fullness(facts: set[Fact], touched: set[str], *, emptied: bool) -> None:
-    """Make "full" agree with the contents of the ``touched`` objects, in place: an object that
+    """Make "full" agree with what each ``touched`` object holds, in place: an object that
     holds a content is full; with ``emptied`` (after a rule took contents away) one that holds
     none is no longer full. A data file's ``Filled=True`` with no content named is kept (it holds
     something the file does not name), so ``emptied`` is False when an environment is read."""
