@@ -183,3 +183,27 @@ def test_a_hesitant_polite_answer_answers_which_one(kitchen: Household, talker) 
     assert said[-1].startswith("Done: I am holding the long")
     assert kitchen.kb.holds("holding", "robot", "longcup_1")
     assert session.root.idle and not session.awaiting
+
+
+def test_a_thing_asked_for_by_the_person_is_fetched(kitchen: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    # The recipient is the prepositional argument whatever the surface ("give me X" = "give X to
+    # me"): each verb of handing over has a method taking the thing and the person.
+    session, say = talker(kitchen)
+    say("give me the coke")
+    assert kitchen.kb.holds("holding", "robot", "coke_1")
+    session, say = talker(kitchen)
+    say("pass the coke to me")
+    assert kitchen.kb.holds("holding", "robot", "coke_1")
+    assert session.root.idle and not session.awaiting
+
+
+def test_bringing_to_a_person_fetches_it(living: Household, talker) -> None:  # type: ignore[no-untyped-def]
+    session, say = talker(living)
+    said = say("bring us the remote")
+    assert said[-1].startswith("Done")
+    assert any(
+        living.kb.holds("holding", "robot", t.id)
+        for t in living.kb.things()
+        if "remote" in t.id.lower()
+    )
+    assert session.root.idle

@@ -14,3 +14,15 @@ methods:
   learned: false
   steps:
   - put_on(?x, ?y)
+- label: bring_to
+  params:
+  - name: x
+    type: portable
+  - name: p
+    type: person
+  preconditions: []
+  effects: []
+  doc: 'Bring a thing to the person: fetch it (the person is where the robot started, not a place it can drive to).'
+  learned: false
+  steps:
+  - pick_up(?x)
