@@ -26,6 +26,11 @@ def settings(cmd: argparse.ArgumentParser) -> None:
     )
 
 
+def bench_output(cmd: argparse.ArgumentParser, help: str) -> None:
+    """A benchmark's ``--out DIR``: every benchmark writes into ./bench-results unless told."""
+    cmd.add_argument("--out", metavar="DIR", default="bench-results", help=help)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = CommandParser(prog="lingua", description="Teach a robot new tasks in plain English.")
     p.add_argument("--version", action="version", version=f"lingua-bt {__version__}")
@@ -101,11 +106,8 @@ def build_parser() -> argparse.ArgumentParser:
     planner = benches.add_parser(
         "planner", help="the planner beside Fast Downward and pyperplan as problems grow"
     )
-    planner.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write planner.csv and planner_growth.png (default ./bench-results)",
+    bench_output(
+        planner, "where to write planner.csv and planner_growth.png (default ./bench-results)"
     )
     planner.add_argument("--quick", action="store_true", help="small problems only")
     planner.add_argument(
@@ -123,12 +125,7 @@ def build_parser() -> argparse.ArgumentParser:
     trees = benches.add_parser(
         "trees", help="a tick of compiled trees vs plain py_trees; idle waiting triggers"
     )
-    trees.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write trees.csv and trees.png (default ./bench-results)",
-    )
+    bench_output(trees, "where to write trees.csv and trees.png (default ./bench-results)")
     trees.add_argument("--quick", action="store_true", help="small shapes, short timings")
     trees.add_argument(
         "--repeat", type=int_in(1, 100), default=3, help="interleaved repeats (default 3)"
@@ -142,12 +139,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="DIR",
         help="folder of the hand-annotated gold sets (default benchmarks/veil of the checkout)",
     )
-    veil.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write the CSVs and the chart (default ./bench-results)",
-    )
+    bench_output(veil, "where to write the CSVs and the chart (default ./bench-results)")
     veil.add_argument("--limit", type=int_in(1), help="a random sample of N sentences")
     veil.add_argument("--seed", type=int_in(0), default=0, help="seed of the sample (default 0)")
     veil.add_argument(
@@ -182,12 +174,7 @@ def build_parser() -> argparse.ArgumentParser:
     household.add_argument(
         "--jobs", type=int_in(1, 64), default=1, help="worker processes (default 1)"
     )
-    household.add_argument(
-        "--out",
-        metavar="DIR",
-        default="bench-results",
-        help="where to write the CSV, JSONL and chart (default ./bench-results)",
-    )
+    bench_output(household, "where to write the CSV, JSONL and chart (default ./bench-results)")
     settings(veil)
     _cafe(benches)
     _soak(benches)
@@ -207,7 +194,7 @@ def _cafe(benches: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
         metavar="DIR",
         help="folder of dev.jsonl / heldout.jsonl (default benchmarks/cafe)",
     )
-    cafe.add_argument("--out", metavar="DIR", default="bench-results", help="where to write CSVs")
+    bench_output(cafe, "where to write CSVs")
     cafe.add_argument("--no-exec", action="store_true", help="score the goals only, run nothing")
     settings(cafe)
 
@@ -223,9 +210,7 @@ def _soak(benches: argparse._SubParsersAction) -> None:  # type: ignore[type-arg
     )
     soak.add_argument("--rate", type=rate, default=20.0, help="target tick rate (20)")
     soak.add_argument("--quick", action="store_true", help="1,000 turns, 6 s phases")
-    soak.add_argument(
-        "--out", metavar="DIR", default="bench-results", help="where to write soak.csv"
-    )
+    bench_output(soak, "where to write soak.csv")
 
 
 def _coldstart(benches: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -235,9 +220,7 @@ def _coldstart(benches: argparse._SubParsersAction) -> None:  # type: ignore[typ
     cold.add_argument(
         "--repeat", type=int_in(1, 100), default=7, help="fresh processes per row (default 7)"
     )
-    cold.add_argument(
-        "--out", metavar="DIR", default="bench-results", help="where to write coldstart.csv"
-    )
+    bench_output(cold, "where to write coldstart.csv")
 
 
 def _methods(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
