@@ -6,16 +6,10 @@ Every sentence here is made up for the test; each class has several of its own.
 from __future__ import annotations
 
 import pytest
+from compact import notation as tree
 
 from lingua_bt import frames as F
 from lingua_bt.language.parser import parse
-from lingua_bt.pipeline import tree_notation
-
-
-def tree(text: str) -> str | None:
-    result = parse(text)
-    assert result.ok, (text, result.error and result.error.message)
-    return tree_notation(result)
 
 
 @pytest.mark.parametrize(
